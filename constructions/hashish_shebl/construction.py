@@ -1,0 +1,216 @@
+"""Hashish & Shebl (1989), §3.2 and Fig. 5: the graphical solution in nine steps.
+
+Every step is drafted with the kernel's instruments on the sheet; the given data (O, P, ν, φ and
+the image coordinates x, y) are the only things placed by number. The results — c, P₁, (x₁, y₁)
+and θ — are *read* on the sheet with the scale and the protractor. This module never imports
+:mod:`constructions.hashish_shebl.analytic` (a test walks the imports).
+
+Labels follow the paper: O′, O″, P′, P″, A′, A″, P₁′, P₁″, h_ρ, v_ρ, (A), (P₁), (B), x₁, y₁, x, y, θ.
+The auxiliary plane of step 5, shown in true size by rabatment, has its points in brackets:
+[D], [P], [P₁], [A]. D is the point of the camera axis found on the auxiliary sphere of step 2.
+The paper's step 5 says the cylinder–line intersection "gives point A"; it gives P₁ (NOTES).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+from drafting import geometry as g
+from drafting.geometry import Line, Point
+from drafting.instruments import Drafter, Pencil
+from drafting.monge import ELEVATION, MongeFrame, line_plane, plane_perpendicular, rabat
+from drafting.steps import LineClass, Step, readings
+from drafting.surfaces import cones_by_sphere, cylinder, line_cylinder_by_plane, true_length
+
+C = LineClass
+
+TEXTS = {
+    1: "The point O is represented by its horizontal and vertical projections O′ and O″.",
+    2: "The camera axis OA is the intersection of the cones Γ1 (axis Z, semi-vertex angle ν) and "
+    "Γ2 (axis through O parallel to Y, semi-vertex angle φ), found with an auxiliary sphere about O.",
+    3: "The point P is represented by its projections P′ and P″; the line OP is drawn.",
+    4: "The right circular cylinder ε with the camera axis as axis and radius r = √(x² + y²).",
+    5: "ε ∩ OP by the auxiliary plane through OP parallel to the axis gives P₁ (the paper says A); "
+    "A is the foot of P₁ on the axis.",
+    6: "The image plane ρ through A perpendicular to OA, by its traces h_ρ and v_ρ.",
+    7: "P₁ as the intersection of ρ with OP; its coordinates read off the views.",
+    8: "ρ revolved about v_ρ into the YZ plane: (A), (P₁), (B) and the axes x₁, y₁ in true size; "
+    "x₁, y₁ and c read with the scale.",
+    9: "The axes x and y drawn from the given (x, y); the swing θ read with the protractor.",
+}
+
+
+@dataclass(frozen=True, slots=True)
+class Given:
+    """The given data of §3.2: ν, φ (degrees), P, Z0, and the image coordinates (x, y) of P₁."""
+
+    nu: float
+    phi: float
+    P: tuple[float, float, float]
+    Z0: float
+    xy: tuple[float, float]
+
+    @classmethod
+    def from_values(cls, v: dict[str, object]) -> Given:
+        P = tuple(float(t) for t in v["P"])  # type: ignore[attr-defined]
+        xy = tuple(float(t) for t in v["xy"])  # type: ignore[attr-defined]
+        return cls(float(v["nu"]), float(v["phi"]), P, float(v["Z0"]), xy)  # type: ignore[arg-type]
+
+
+def steps(given: Given, frame: MongeFrame, pencil: Pencil = Pencil()) -> Iterator[Step]:
+    """Draft the nine steps on ``frame``; yields each :class:`Step` as it is closed."""
+    d = Drafter(pencil)
+    s = frame.scale
+    X0, Y0, Zp = given.P
+    ys = [0.0, Y0]
+
+    # -- step 1: O′ and O″ -------------------------------------------------------------------
+    frame.draw(d, min(ys) - 0.9 * given.Z0, max(ys) + 0.3 * given.Z0)
+    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE)  # the mark of Y = 0
+    O = frame.place(d, (0.0, 0.0, given.Z0), "O")
+    z_axis = d.ruler(origin, O.elev, C.AXIS, "Z")
+    yield d.step(1, TEXTS[1])
+
+    # -- step 2: the camera axis as Γ1 ∩ Γ2 -------------------------------------------------------
+    R = 0.55 * given.Z0 / s  # the auxiliary sphere's radius: a convenient round opening
+    cut = cones_by_sphere(d, frame, O, given.nu, given.phi, R)
+    D = cut.D
+    axis2 = d.ruler(O.elev, D.elev, C.RESULT)
+    axis1 = d.ruler(O.plan, D.plan, C.RESULT)
+    yield d.step(2, TEXTS[2])
+
+    # -- step 3: P′, P″ and the line OP -------------------------------------------------------------
+    P = frame.place(d, given.P, "P")
+    op2 = d.ruler(P.elev, O.elev, C.GIVEN)
+    op1 = d.ruler(P.plan, O.plan, C.GIVEN)
+    yield d.step(3, TEXTS[3])
+
+    # -- step 4: the cylinder ε of radius r about the axis --------------------------------------------
+    # r = √(x² + y²) by the right triangle with legs |x| and |y|, drawn beside the elevation
+    x, y = given.xy
+    corner = d.place(
+        frame.x0 + (min(ys) - 0.8 * given.Z0) / s,
+        frame.y_elev - 0.15 * given.Z0 / s,
+        ELEVATION,
+        None,
+        C.CONSTRUCTION,
+    )
+    leg1 = d.ruler(corner, corner.moved(10, 0))
+    t1 = d.lay_off(leg1, corner, abs(x) / s, cls=C.CONSTRUCTION)
+    leg2 = d.perpendicular(leg1, t1)
+    t2 = d.lay_off(leg2, t1, abs(y) / s, cls=C.CONSTRUCTION)
+    d.segment(corner, t2, C.CONSTRUCTION, "r")
+    r_mm = g.distance(corner, t2)
+    eps = cylinder(d, (axis1, axis2), O, D, r_mm, label="ε")
+    _ = eps
+    yield d.step(4, TEXTS[4])
+
+    # -- step 5: ε ∩ OP by the auxiliary plane through OP parallel to the axis ----------------------
+    cut5 = line_cylinder_by_plane(d, frame, O, D, P, r_mm, cls=C.CONSTRUCTION)
+    A = cut5.A
+    d.mark(A.plan, "A′", C.RESULT)
+    d.mark(A.elev, "A″", C.RESULT)
+    d.extend(axis1, A.plan)
+    d.extend(axis2, A.elev)
+    yield d.step(5, TEXTS[5])
+
+    # -- step 6: ρ ⊥ OA through A by its traces ----------------------------------------------------------
+    rho = plane_perpendicular(d, frame, A, O, labels=("h_ρ", "v_ρ"))
+    yield d.step(6, TEXTS[6])
+
+    # -- step 7: P₁ = ρ ∩ OP, and its coordinates ---------------------------------------------------------
+    P1 = line_plane(d, frame, rho, O, P, label="P₁", cls=C.RESULT)
+    d.extend(op1, P1.plan)
+    d.extend(op2, P1.elev)
+    gap = max(g.distance(P1.plan, cut5.P1.plan), g.distance(P1.elev, cut5.P1.elev))
+    d.record("P1 steps 5/7 gap [mm]", gap, "mm", "scale")
+    d.note(f"P₁ of step 7 coincides with P₁ of step 5 within {gap:.2e} mm")
+    frame.read_xyz(d, "P1", P1, origin)
+    yield d.step(7, TEXTS[7])
+
+    # -- step 8: ρ revolved about v_ρ into the YZ plane ----------------------------------------------------
+    xa_mm = abs(frame.ground_plan.side(A.plan))  # distance of A from the YZ plane, with the divider
+    xp_mm = abs(frame.ground_plan.side(P1.plan))
+    rA = rabat(d, rho.v, A.elev, xa_mm, "(A)")
+    rP1 = rabat(d, rho.v, P1.elev, xp_mm, "(P₁)")
+    B = d.intersect(rho.v, z_axis, label="(B)", cls=C.RESULT)  # B on the Z axis stays put: (B) = B″
+    y1 = d.ruler(rA, B, C.RESULT, "y₁")
+    x1_line = d.perpendicular(y1, rA, C.RESULT)
+    # x₁ = u × y₁: seen from +X (the elevation) it points clockwise from y₁
+    ux, uy = y1.direction
+    x1_dir = Line(rA, Point(rA.x - uy * 10, rA.y + ux * 10, ELEVATION))
+    x1_plus = d.lay_off(x1_dir, rA, 12.0, "x₁", C.RESULT)
+    d.extend(x1_line, x1_plus)
+    d.foot(rP1, y1)
+    d.foot(rP1, x1_line)
+    d.read_along("x1", rA, rP1, x1_dir, s)
+    d.read_along("y1", rA, rP1, y1, s)
+    true_length(d, frame, O, A, "c")
+    d.read_length("Z_B", origin, B, s)
+    yield d.step(8, TEXTS[8])
+
+    # -- step 9: the x and y axes from the given (x, y), and θ ---------------------------------------------
+    x_plus = _x_axis(d, rA, rP1, x / s, y / s)
+    d.read_angle("theta", rA, x1_plus, x_plus, arc_mm=10.0)
+    yield d.step(9, TEXTS[9])
+
+
+def _x_axis(d: Drafter, a: Point, p1: Point, x_mm: float, y_mm: float) -> Point:
+    """Draw the x and y axes through (A) such that (P₁) has image coordinates (x, y); return a
+    point on the positive x axis.
+
+    The foot Q of (P₁) on the x axis lies on the Thales circle over (A)(P₁) and at |x| from (A);
+    it lies to the right of (A)→(P₁) when x·y > 0.
+    """
+    if y_mm == 0:
+        xdir = Line(a, p1) if x_mm > 0 else Line(p1, a)
+        q = d.lay_off(xdir, a, 12.0, "x", C.RESULT)
+        d.ruler(a, q, C.RESULT)
+        return q
+    if x_mm == 0:
+        ydir = Line(a, p1) if y_mm > 0 else Line(p1, a)
+        ux, uy = ydir.direction
+        q = d.lay_off(Line(a, Point(a.x - uy * 10, a.y + ux * 10, a.view)), a, 12.0, "x", C.RESULT)
+        d.ruler(a, q, C.RESULT)
+        return q
+    # the midpoint of (A)(P₁) by the perpendicular bisector
+    c1 = d.compass(a, (a, p1), draw=False)
+    c2 = d.compass(p1, (a, p1), draw=False)
+    ap = Line(a, p1)
+    left = Point(a.x + ap.direction[1], a.y - ap.direction[0], a.view)
+    u = d.intersect(c1, c2, side_of=(ap, left))
+    v = d.intersect(c1, c2, side_of=(ap, Point(2 * a.x - left.x, 2 * a.y - left.y, a.view)))
+    bis = d.ruler(u, v)
+    m = d.intersect(bis, ap)
+    thales = d.compass(m, (m, a))
+    around = d.compass(a, abs(x_mm))
+    right = Point(2 * a.x - left.x, 2 * a.y - left.y, a.view)
+    q = d.intersect(thales, around, side_of=(ap, right if x_mm * y_mm > 0 else left), label=None)
+    xaxis = d.ruler(a, q, C.RESULT) if x_mm > 0 else d.ruler(q, a, C.RESULT)
+    plus = d.lay_off(Line(a, q) if x_mm > 0 else Line(q, a), a, max(abs(x_mm), 12.0), "x", C.RESULT)
+    d.extend(xaxis, plus)
+    d.segment(q, p1, C.CONSTRUCTION)
+    yaxis = d.perpendicular(xaxis, a, C.RESULT)
+    ux, uy = Line(a, plus).direction
+    y_plus = d.lay_off(Line(a, Point(a.x + uy * 10, a.y - ux * 10, a.view)), a, 12.0, "y", C.RESULT)
+    d.extend(yaxis, y_plus)
+    return plus
+
+
+def solve(
+    given: Given, frame: MongeFrame, pencil: Pencil = Pencil()
+) -> tuple[tuple[Step, ...], dict[str, object]]:
+    """Draft all nine steps; return them and the graphical results read on the sheet."""
+    done = tuple(steps(given, frame, pencil))
+    r = {k: v.value for k, v in readings(done).items()}
+    result: dict[str, object] = {
+        "c": r["c"],
+        "P1": [r["X_P1"], r["Y_P1"], r["Z_P1"]],
+        "x1": r["x1"],
+        "y1": r["y1"],
+        "theta_deg": r["theta"],
+        "B_Z": r["Z_B"],
+        "gap_mm": r["P1 steps 5/7 gap [mm]"],
+    }
+    return done, result

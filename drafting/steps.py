@@ -1,0 +1,91 @@
+"""What a construction drew: elements with a line class, a label and a step; steps; readings.
+
+A construction is a sequence of :class:`Step` records. Each step holds the elements drawn in it
+and the readings (measured lengths and angles) taken in it, so that any prefix of the steps can
+be rendered and a test can check any one step.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, field
+from enum import Enum
+
+from drafting.geometry import Shape
+
+
+class LineClass(Enum):
+    """The role of a drawn element, which decides its ISO 128 line type and weight."""
+
+    GIVEN = "given"  #: given data: wide continuous
+    RESULT = "result"  #: what the construction finds: wide continuous
+    CONSTRUCTION = "construction"  #: thin continuous (recall lines, compass arcs, auxiliaries)
+    AUXILIARY = "auxiliary"  #: thin continuous, auxiliary surfaces and views
+    HIDDEN = "hidden"  #: thin dashed
+    AXIS = "axis"  #: thin chain (long dash, dot): axes and centre lines
+    DIMENSION = "dimension"  #: thin continuous with arrowheads: readings
+    REFERENCE = "reference"  #: ground lines and fold lines: thin continuous
+
+
+@dataclass(frozen=True, slots=True)
+class Element:
+    """One drawn thing: a shape, its class, an optional label, the step that drew it.
+
+    ``label`` is the text as the paper writes it (``"P′"``, ``"(A)"``, ``"h_ρ"``); an element with a
+    label and a :class:`~drafting.geometry.Point` shape is a labelled point. ``id`` is stable: the
+    step number and the element's index in the step.
+    """
+
+    shape: Shape
+    cls: LineClass
+    step: int
+    id: str
+    label: str | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Reading:
+    """A measurement taken on the sheet with an instrument, in model units or degrees."""
+
+    name: str
+    value: float
+    unit: str
+    instrument: str  #: "scale" or "protractor"
+    step: int
+
+
+@dataclass(frozen=True, slots=True)
+class Step:
+    """One step of a construction: its number, the paper's words, what it drew and read."""
+
+    number: int
+    text: str
+    elements: tuple[Element, ...] = ()
+    readings: tuple[Reading, ...] = ()
+    ops: tuple[str, ...] = field(default=())  #: the drafting operations, in order, for the protocol
+
+    def labelled(self) -> dict[str, Element]:
+        return {e.label: e for e in self.elements if e.label}
+
+
+def elements(steps: Iterable[Step]) -> list[Element]:
+    """All elements of a sequence of steps, in drawing order."""
+    return [e for s in steps for e in s.elements]
+
+
+def readings(steps: Iterable[Step]) -> dict[str, Reading]:
+    """All readings of a sequence of steps by name (a later reading of a name wins)."""
+    return {r.name: r for s in steps for r in s.readings}
+
+
+def protocol(steps: Sequence[Step]) -> str:
+    """The construction protocol: a numbered text of what each step drew (like GeoGebra's)."""
+    lines: list[str] = []
+    for s in steps:
+        lines.append(f"{s.number}. {s.text}")
+        for k, op in enumerate(s.ops, 1):
+            lines.append(f"   {s.number}.{k} {op}")
+        for r in s.readings:
+            unit = "°" if r.unit == "deg" else (f" {r.unit}" if r.unit else "")
+            lines.append(f"   → {r.name} = {r.value:.4f}{unit} (read with the {r.instrument})")
+    return "\n".join(lines)

@@ -1,0 +1,438 @@
+"""Surfaces as textbooks draw them, and the compound operations built on them.
+
+Every function here is made only of the instruments of :class:`~drafting.instruments.Drafter`
+and the Monge operations of :mod:`drafting.monge`: no coordinate arithmetic on model numbers.
+
+- :func:`sphere`, :func:`vertical_cone`, :func:`frontal_cone`, :func:`cylinder` draw outlines;
+- :func:`cones_by_sphere`: the common generator of a cone with a vertical axis and a cone with an
+  axis parallel to Y, both with vertex O, by an auxiliary sphere about O (Hashish & Shebl, Fig. 5
+  step 2);
+- :func:`line_cylinder_by_plane`: a line through a point of a cylinder's axis cut by the cylinder,
+  by the auxiliary plane through the line parallel to the axis, shown in true size by rabatment
+  about its horizontal line (Fig. 5 step 5); :func:`line_cylinder_by_point_view`: the same for any
+  line, by two auxiliary views that show the axis as a point and the cylinder as a circle;
+- :func:`true_length`, :func:`true_triangle`, :func:`true_angle`, :func:`point_line_distance`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from drafting import geometry as g
+from drafting.errors import GeometryError, NoIntersection, Tangent, UserError
+from drafting.geometry import Circle, Line, Point
+from drafting.instruments import Drafter
+from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, View, aux_view, back, project, rabat
+from drafting.steps import LineClass
+
+C = LineClass
+
+
+class NoCommonGenerator(UserError, GeometryError):
+    """Two cones with a common vertex share no real generator."""
+
+
+# ----------------------------------------------------------------------------------------------
+# outlines
+
+
+def sphere(d: Drafter, O: Proj, radius_mm: float, cls: LineClass = C.AUXILIARY) -> tuple[Circle, Circle]:
+    """A sphere about O by its outlines: a circle of the same radius in each view."""
+    c1 = d.compass(O.plan, radius_mm, cls)
+    c2 = d.compass(O.elev, radius_mm, cls)
+    d.note(f"sphere about O of radius {radius_mm:.3f} mm drawn by its outlines")
+    return c1, c2
+
+
+def _generator(
+    d: Drafter,
+    apex: Point,
+    axis_to: Point,
+    angle_deg: float,
+    length_mm: float,
+    cls: LineClass,
+    label: str | None = None,
+) -> Line:
+    """A generator through ``apex`` at ``angle_deg`` from the axis ray apex→axis_to (protractor)."""
+    return d.lay_off_angle(apex, axis_to, angle_deg, cls, label, reach=length_mm)
+
+
+def vertical_cone(
+    d: Drafter,
+    O: Proj,
+    nu_deg: float,
+    length_mm: float,
+    up: bool = True,
+    cls: LineClass = C.AUXILIARY,
+    label: str | None = None,
+) -> tuple[Line, Line]:
+    """A cone of revolution with a vertical axis through O and semi-vertex angle ν: its two
+    contour generators in the elevation, laid off with the protractor from the axis."""
+    axis_to = O.elev.moved(0, -10 if up else 10)
+    l1 = _generator(d, O.elev, axis_to, nu_deg, length_mm, cls, label)
+    l2 = _generator(d, O.elev, axis_to, -nu_deg, length_mm, cls)
+    d.note(f"cone with vertical axis through O, semi-vertex angle {nu_deg:g}°: contour generators")
+    return l1, l2
+
+
+def frontal_cone(
+    d: Drafter,
+    O: Proj,
+    phi_deg: float,
+    length_mm: float,
+    toward_minus_y: bool = True,
+    cls: LineClass = C.AUXILIARY,
+    label: str | None = None,
+) -> tuple[Line, Line]:
+    """A cone of revolution whose axis through O is parallel to Y, semi-vertex angle φ: its two
+    contour generators in the elevation."""
+    axis_to = O.elev.moved(-10 if toward_minus_y else 10, 0)
+    l1 = _generator(d, O.elev, axis_to, phi_deg, length_mm, cls, label)
+    l2 = _generator(d, O.elev, axis_to, -phi_deg, length_mm, cls)
+    d.note(f"cone with axis through O parallel to Y, semi-vertex angle {phi_deg:g}°: contour generators")
+    return l1, l2
+
+
+def offset_line(
+    d: Drafter,
+    line: Line,
+    through: Point,
+    dist_mm: float,
+    side: float,
+    cls: LineClass,
+    label: str | None = None,
+    reach: Point | None = None,
+) -> Line:
+    """The parallel to ``line`` at ``dist_mm``, on its left (side > 0) or right: a perpendicular
+    at ``through`` (a point of the line), the distance laid off on it, and the parallel."""
+    perp = d.perpendicular(line, through)
+    ahead = perp.at(perp.param(through) + 1.0)
+    towards_left = line.side(ahead) > line.side(through)
+    sign = 1.0 if towards_left == (side > 0) else -1.0
+    p = d.lay_off(perp, through, sign * dist_mm)
+    return d.parallel(line, p, cls, label, reach=reach)
+
+
+def cylinder(
+    d: Drafter,
+    axis: tuple[Line, Line],
+    from_: Proj,
+    to: Proj,
+    r_mm: float,
+    cls: LineClass = C.AUXILIARY,
+    label: str | None = None,
+) -> dict[str, tuple[Line, Line]]:
+    """A cylinder of revolution of any axis by its contour generators: in each view the two lines
+    parallel to the axis' projection at the radius, drawn from ``from_`` to ``to``."""
+    out: dict[str, tuple[Line, Line]] = {}
+    for view, ax, a, b in ((PLAN, axis[0], from_.plan, to.plan), (ELEVATION, axis[1], from_.elev, to.elev)):
+        end = d.perpendicular(ax, b)
+        pair = []
+        for k, side in enumerate((1.0, -1.0)):
+            gen = offset_line(d, ax, a, r_mm, side, cls, label if (k == 0 and view == ELEVATION) else None)
+            d.extend(gen, d.intersect(gen, end))
+            pair.append(gen)
+        out[view] = (pair[0], pair[1])
+    d.note(f"cylinder of radius {r_mm:.3f} mm about the axis: contour generators in both views")
+    return out
+
+
+# ----------------------------------------------------------------------------------------------
+# cone ∩ cone by an auxiliary sphere
+
+
+@dataclass(frozen=True, slots=True)
+class ConesCut:
+    """The common generator OD of two cones, and the construction lines that found it."""
+
+    D: Proj
+    gen1: Line  #: Γ1's contour generator used (elevation)
+    gen2: Line  #: Γ2's contour generator used (elevation)
+
+
+def cones_by_sphere(
+    d: Drafter,
+    frame: MongeFrame,
+    O: Proj,
+    nu_deg: float,
+    phi_deg: float,
+    radius_mm: float,
+    *,
+    labels: tuple[str, str] = ("Γ1", "Γ2"),
+    point: str = "D",
+    cls: LineClass = C.CONSTRUCTION,
+) -> ConesCut:
+    """The common generator of Γ1 (axis the vertical through O, semi-vertex angle ν) and Γ2 (axis
+    through O parallel to Y, semi-vertex angle φ), on the side Z > Z_O, Y < Y_O, X < X_O.
+
+    An auxiliary sphere of radius R about O cuts Γ1 in a horizontal circle and Γ2 in a circle of a
+    plane Y = const; both are edge-on in the elevation, so they cross in D″. In the plan, Γ1's
+    circle is a circle about O′ of radius R·sin ν (taken from the elevation with the divider) and
+    the recall line from D″ meets it in D′ (two roots: the one with X < X_O is taken).
+    Raises :class:`NoCommonGenerator` when ν + φ < 90°.
+    """
+    _s1, s2 = sphere(d, O, radius_mm)
+    g1, _g1b = vertical_cone(d, O, nu_deg, 1.15 * radius_mm, label=labels[0])
+    g2, _g2b = frontal_cone(d, O, phi_deg, 1.15 * radius_mm, label=labels[1])
+    # Γ1's contour generator meets the sphere's contour at height R cos ν: the edge view of circle 1
+    e1 = d.intersect(g1, s2, side_of=(_horizontal(O.elev), O.elev.moved(0, -1)))
+    circle1 = d.parallel(frame.ground_elev, e1)
+    # Γ2's contour generator meets it at Y = −R cos φ: the edge view of circle 2 is a recall line
+    e2 = d.intersect(g2, s2, side_of=(_vertical(O.elev), O.elev.moved(-1, 0)))
+    circle2 = d.perpendicular(frame.ground_elev, e2)
+    D2 = d.intersect(circle1, circle2, label=f"{point}″")
+    # plan: circle 1 in true shape about O′, radius from the elevation (|e1 to the axis|)
+    axis2 = _vertical(O.elev)
+    r1 = d.foot(e1, axis2)
+    c1 = d.compass(O.plan, (r1, e1))
+    recall = frame.recall(d, D2)
+    minus_x = O.plan.moved(0, -1)  # the side X < X_O of the horizontal through O′
+    try:
+        D1 = d.intersect(recall, c1, side_of=(_horizontal(O.plan), minus_x), label=f"{point}′")
+    except Tangent:  # ν + φ = 90°: the generator lies in the plane X = X_O
+        D1 = d.intersect(recall, _horizontal(O.plan), label=f"{point}′")
+    except NoIntersection:
+        raise NoCommonGenerator(
+            f"cones Γ1 (ν = {nu_deg:g}°) and Γ2 (φ = {phi_deg:g}°) share no real generator: "
+            f"ν + φ = {nu_deg + phi_deg:g}° < 90°; choose ν + φ ≥ 90°"
+        ) from None
+    d.note("common generator OD of Γ1 and Γ2 by an auxiliary sphere about O")
+    return ConesCut(Proj(D1, D2), g1, g2)
+
+
+def _vertical(p: Point) -> Line:
+    return Line(p, p.moved(0, -10))
+
+
+def _horizontal(p: Point) -> Line:
+    return Line(p, p.moved(10, 0))
+
+
+# ----------------------------------------------------------------------------------------------
+# true lengths and true shapes
+
+
+def height_difference(d: Drafter, P: Point, Q: Point) -> float:
+    """|ΔZ| between two elevation points in sheet mm: the distance from Q″ to the horizontal
+    through P″, taken with the divider."""
+    hor = Line(P, P.moved(10, 0))
+    return abs(d._jitter_length(hor.side(Q)))
+
+
+def true_length(
+    d: Drafter, frame: MongeFrame, P: Proj, Q: Proj, name: str, *, read: bool = True, draw: bool = True
+) -> float:
+    """The true length of PQ by the right triangle on the plan: legs P′Q′ and |Z_P − Z_Q|.
+
+    Returns the true length in sheet mm; with ``read`` it is also read with the scale as ``name``.
+    """
+    dz = height_difference(d, P.elev, Q.elev)
+    if g.distance(P.plan, Q.plan) == 0:
+        length = dz
+        if read:
+            d.read_length(name, P.elev, Q.elev, frame.scale)
+        return length
+    base = Line(P.plan, Q.plan)
+    perp = (
+        d.perpendicular(base, Q.plan)
+        if draw
+        else Line(Q.plan, Q.plan.moved(-base.direction[1], base.direction[0]))
+    )
+    t = d.lay_off(perp, Q.plan, dz) if draw else perp.at(perp.param(Q.plan) + dz)
+    if draw:
+        d.segment(P.plan, t, C.CONSTRUCTION)
+    if read:
+        d.read_length(name, P.plan, t, frame.scale)
+    return g.distance(P.plan, t)
+
+
+def true_triangle(
+    d: Drafter,
+    frame: MongeFrame,
+    V: Proj,
+    P: Proj,
+    Q: Proj,
+    at: Point,
+    toward: Point,
+    labels: tuple[str, str, str] = ("(V)", "(P)", "(Q)"),
+) -> tuple[Point, Point, Point]:
+    """The true shape of triangle VPQ drawn at ``at`` (the image of V), VP along ``toward``:
+    three true lengths, then Q by two compass arcs (on the left of V→P)."""
+    vp = true_length(d, frame, V, P, "", read=False)
+    vq = true_length(d, frame, V, Q, "", read=False)
+    pq = true_length(d, frame, P, Q, "", read=False)
+    v = d.mark(at, labels[0], C.CONSTRUCTION)
+    base = d.ruler(v, toward)
+    p = d.lay_off(base, v, vp, labels[1], C.CONSTRUCTION)
+    q = _third(d, v, p, vq, pq, base)
+    d.mark(q, labels[2], C.CONSTRUCTION)
+    d.segment(v, q, C.CONSTRUCTION)
+    d.segment(p, q, C.CONSTRUCTION)
+    return v, p, q
+
+
+def _third(d: Drafter, v: Point, p: Point, vq: float, pq: float, base: Line) -> Point:
+    left = Point(v.x + base.direction[1], v.y - base.direction[0], v.view)
+    return d.intersect(d.compass(v, vq), d.compass(p, pq), side_of=(base, left))
+
+
+def true_angle(
+    d: Drafter, frame: MongeFrame, V: Proj, P: Proj, Q: Proj, name: str, at: Point, toward: Point
+) -> float:
+    """The true angle PVQ (0°–180°) between two lines through V, read with the protractor on
+    the true shape of the triangle VPQ."""
+    v, p, q = true_triangle(d, frame, V, P, Q, at, toward)
+    return abs(d.read_angle(name, v, p, q))
+
+
+def point_line_distance(
+    d: Drafter, frame: MongeFrame, Q: Proj, A: Proj, B: Proj, name: str, at: Point, toward: Point
+) -> float:
+    """The distance from Q to the line AB: the perpendicular from Q to AB on the true shape of
+    triangle ABQ, read with the scale."""
+    a, b, q = true_triangle(d, frame, A, B, Q, at, toward, ("(A)", "(B)", "(Q)"))
+    f = d.foot(q, Line(a, b))
+    return d.read_length(name, q, f, frame.scale)
+
+
+# ----------------------------------------------------------------------------------------------
+# line ∩ cylinder
+
+
+@dataclass(frozen=True, slots=True)
+class CylinderCut:
+    """Where a line through the axis point O meets a cylinder of revolution about OD.
+
+    ``P1`` is the root beyond O (on the side of O away from P), ``A`` the foot of P1 on the axis;
+    ``rab`` holds the rabatted points ((O), (D), (P), (P1), (A)) of the auxiliary plane, ``hinge`` its
+    hinge in the plan, and ``c_mm`` the true distance |OA| in sheet mm.
+    """
+
+    P1: Proj
+    A: Proj
+    rab: dict[str, Point]
+    hinge: Line
+    c_mm: float
+    alpha_deg: float
+
+
+def line_cylinder_by_plane(
+    d: Drafter,
+    frame: MongeFrame,
+    O: Proj,
+    D: Proj,
+    P: Proj,
+    r_mm: float,
+    *,
+    names: tuple[str, str] = ("P₁", "A"),
+    cls: LineClass = C.RESULT,
+    rab: str = "[{}]",
+) -> CylinderCut:
+    """Line OP ∩ the cylinder of radius r about the axis OD, by the auxiliary plane through OP
+    parallel to the axis — which, since OP and the axis both pass through O, is the plane ODP.
+
+    The plane is revolved about its horizontal line through O into the horizontal plane through O
+    (the plan): there it cuts the cylinder in the two generators parallel to O(D) at distance r,
+    and (P₁) is where O(P), produced beyond O, meets the one on the far side from (P). (A) is the foot
+    of (P₁) on O(D). Both are brought back by the perpendicular to the hinge (the affinity of the
+    rabatment has its axis through O), then into the elevation by their recall lines.
+    """
+    if g.distance(O.plan, P.plan) == 0:
+        raise GeometryError(
+            "the plan of OP is a point (P on the vertical through O): revolve about another line"
+        )
+    # the horizontal through O of the plane ODP: where the horizontal through O″ meets D″P″
+    hor2 = d.parallel(frame.ground_elev, O.elev)
+    dp2 = d.ruler(D.elev, P.elev)
+    dp1 = d.ruler(D.plan, P.plan)
+    K2 = d.intersect(hor2, dp2, label="K″", cls=C.CONSTRUCTION)
+    K1 = frame.to_plan(d, K2, dp1, label="K′", cls=C.CONSTRUCTION)
+    hinge = d.ruler(O.plan, K1, C.AXIS)
+    # revolve D and P about the hinge: their heights above O taken from the elevation
+    rD = _rabat(d, hinge, D.plan, height_difference(d, O.elev, D.elev), rab.format("D"))
+    rP = _rabat(d, hinge, P.plan, height_difference(d, O.elev, P.elev), rab.format("P"))
+    axis = d.ruler(O.plan, rD, C.AXIS)
+    ray = d.ruler(rP, O.plan)
+    far = -1.0 if axis.side(rP) > 0 else 1.0  # the generator on the side away from (P)
+    gen = offset_line(d, axis, O.plan, r_mm, far, C.AUXILIARY)
+    rP1 = d.intersect(ray, gen, label=rab.format(names[0]), cls=C.CONSTRUCTION)
+    if ray.param(rP1) < ray.param(O.plan):  # Line rP→O: beyond O means past O
+        raise GeometryError("the generator meets OP before O: P lies behind the camera")
+    rA = d.foot(rP1, axis, label=rab.format(names[1]))
+    c_mm = g.distance(O.plan, rA)
+    # back to the plan and the elevation
+    op1 = d.line_through(O.plan, P.plan)
+    od1 = d.line_through(O.plan, D.plan)
+    P1p = d.intersect(d.perpendicular(hinge, rP1), op1, label=f"{names[0]}′", cls=cls)
+    A1p = d.intersect(d.perpendicular(hinge, rA), od1, label=f"{names[1]}′", cls=cls)
+    op2 = d.line_through(O.elev, P.elev)
+    od2 = d.line_through(O.elev, D.elev)
+    P1e = frame.to_elev(d, P1p, op2, label=f"{names[0]}″", cls=cls)
+    A1e = frame.to_elev(d, A1p, od2, label=f"{names[1]}″", cls=cls)
+    hd = g.heading(O.plan, rD) - g.heading(O.plan, rP1)
+    alpha = abs((hd + 180.0) % 360.0 - 180.0)
+    d.note("ε ∩ OP by the auxiliary plane through OP parallel to the axis, shown in true size")
+    return CylinderCut(
+        Proj(P1p, P1e), Proj(A1p, A1e), {"(D)": rD, "(P)": rP, "(P1)": rP1, "(A)": rA}, hinge, c_mm, alpha
+    )
+
+
+def _rabat(d: Drafter, hinge: Line, p: Point, dist: float, label: str) -> Point:
+    return rabat(d, hinge, p, dist, label, C.CONSTRUCTION)
+
+
+def line_cylinder_by_point_view(
+    d: Drafter,
+    frame: MongeFrame,
+    O: Proj,
+    D: Proj,
+    P: Proj,
+    Q: Proj,
+    r_mm: float,
+    *,
+    offset_mm: float = 30.0,
+) -> tuple[Proj, Proj]:
+    """Line PQ ∩ the cylinder of radius r about the axis OD, for any line, by the point view of
+    the axis: an auxiliary view with its fold parallel to O′D′ shows the axis in true length, a
+    second with its fold perpendicular to that shows it as a point and the cylinder as a circle.
+    The line's projection there meets the circle; the two points go back view by view.
+    Returns both roots, ordered along P→Q.
+    """
+    base: View = frame.plan
+    # first fold: parallel to O′D′, offset_mm away from the plan's points
+    od1 = Line(O.plan, D.plan)
+    away = -1.0 if od1.side(P.plan) > 0 else 1.0
+    f1a = _offset_point(od1, O.plan, offset_mm, away)
+    f1b = Point(f1a.x + od1.direction[0] * 10, f1a.y + od1.direction[1] * 10, PLAN)
+    v1 = aux_view("aux1", base, f1a, f1b, away_from=O.plan)
+    O_1 = project(d, v1, base, O.plan, O.elev, "O₁")
+    D_1 = project(d, v1, base, D.plan, D.elev, "D₁")
+    P_1 = project(d, v1, base, P.plan, P.elev, "P₁")
+    Q_1 = project(d, v1, base, Q.plan, Q.elev, "Q₁")
+    # second fold: perpendicular to O₁D₁, beyond D₁
+    ax1 = Line(O_1, D_1)
+    f2a = ax1.at(ax1.param(D_1) + offset_mm)
+    f2b = Point(f2a.x - ax1.direction[1] * 10, f2a.y + ax1.direction[0] * 10, "aux1")
+    v2 = aux_view("aux2", v1, f2a, f2b, away_from=O_1)
+    O_2 = project(d, v2, v1, O_1, O.plan, "O₂")
+    P_2 = project(d, v2, v1, P_1, P.plan, "P₂")
+    Q_2 = project(d, v2, v1, Q_1, Q.plan, "Q₂")
+    circle = d.compass(O_2, r_mm, C.AUXILIARY)
+    roots = g.intersect_line_circle(Line(P_2, Q_2), circle)
+    out = []
+    pq1 = d.line_through(P_1, Q_1)
+    pq_plan = d.line_through(P.plan, Q.plan)
+    pq_elev = d.line_through(P.elev, Q.elev)
+    for r2 in roots:
+        d.mark(r2, None, C.CONSTRUCTION)
+        r1 = back(d, v2, r2, pq1)
+        rp = back(d, v1, r1, pq_plan)
+        re = frame.to_elev(d, rp, pq_elev)
+        out.append(Proj(rp, re))
+    return out[0], out[1]
+
+
+def _offset_point(line: Line, through: Point, dist: float, side: float) -> Point:
+    ux, uy = line.direction
+    lx, ly = uy, -ux  # left of the line as seen on the sheet
+    return Point(through.x + side * dist * lx, through.y + side * dist * ly, through.view)
