@@ -124,7 +124,7 @@ class MongeFrame:
         s = self.scale
         p1 = d.place(self.x0 + Y / s, self.y_plan + X / s, PLAN, f"{name}′", cls)
         p2 = d.place(self.x0 + Y / s, self.y_elev - Z / s, ELEVATION, f"{name}″", cls)
-        d.segment(p1.in_view(ELEVATION), p2, C.CONSTRUCTION)
+        d.segment(p1.in_view(ELEVATION), p2, C.RECALL)
         d.note(f"{name} = ({X:g}, {Y:g}, {Z:g}) placed as {name}′ and {name}″ with their recall line")
         return Proj(p1, p2)
 
@@ -137,7 +137,7 @@ class MongeFrame:
         ground = self.ground_plan if other == PLAN else self.ground_elev
         # set square on the ground line: the perpendicular through p, continued into the other view
         ux, uy = ground.direction
-        return d.line_through(q, Point(q.x - 10 * uy, q.y + 10 * ux, other))
+        return d.line_through(q, Point(q.x - 10 * uy, q.y + 10 * ux, other), C.RECALL)
 
     def to_elev(
         self, d: Drafter, p_plan: Point, on: Line, label: str | None = None, cls: LineClass | None = None
@@ -339,7 +339,8 @@ def rabat(
     if triangle:
         d.segment(f, t, C.CONSTRUCTION)
     arc = d.compass(f, (f, t), draw=False)
-    out = d.intersect(perp, arc, side_of=(hinge, p_proj), label=label, cls=cls)
+    # of the two roots, the one beyond p_proj seen from the hinge (robust under pencil noise)
+    out = d.intersect(perp, arc, nearest_to=p_proj, label=label, cls=cls)
     d.note(f"{label or 'point'} revolved about the hinge: true distance from the right triangle")
     return out
 

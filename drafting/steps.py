@@ -19,7 +19,8 @@ class LineClass(Enum):
 
     GIVEN = "given"  #: given data: wide continuous
     RESULT = "result"  #: what the construction finds: wide continuous
-    CONSTRUCTION = "construction"  #: thin continuous (recall lines, compass arcs, auxiliaries)
+    CONSTRUCTION = "construction"  #: thin continuous: compass arcs, set-square lines
+    RECALL = "recall"  #: thin continuous: recall (reference) lines joining two views
     AUXILIARY = "auxiliary"  #: thin continuous, auxiliary surfaces and views
     HIDDEN = "hidden"  #: thin dashed
     AXIS = "axis"  #: thin chain (long dash, dot): axes and centre lines

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 from drafting import geometry as g
 from drafting.geometry import Line, Point
-from drafting.instruments import Drafter, Pencil
+from drafting.instruments import EXACT, Drafter, Pencil
 from drafting.monge import ELEVATION, MongeFrame, line_plane, plane_perpendicular, rabat
 from drafting.steps import LineClass, Step, readings
 from drafting.surfaces import cones_by_sphere, cylinder, line_cylinder_by_plane, true_length
@@ -58,11 +58,11 @@ class Given:
         return cls(float(v["nu"]), float(v["phi"]), P, float(v["Z0"]), xy)  # type: ignore[arg-type]
 
 
-def steps(given: Given, frame: MongeFrame, pencil: Pencil = Pencil()) -> Iterator[Step]:
+def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[Step]:
     """Draft the nine steps on ``frame``; yields each :class:`Step` as it is closed."""
     d = Drafter(pencil)
     s = frame.scale
-    X0, Y0, Zp = given.P
+    Y0 = given.P[1]
     ys = [0.0, Y0]
 
     # -- step 1: O′ and O″ -------------------------------------------------------------------
@@ -186,7 +186,9 @@ def _x_axis(d: Drafter, a: Point, p1: Point, x_mm: float, y_mm: float) -> Point:
     thales = d.compass(m, (m, a))
     around = d.compass(a, abs(x_mm))
     right = Point(2 * a.x - left.x, 2 * a.y - left.y, a.view)
-    q = d.intersect(thales, around, side_of=(ap, right if x_mm * y_mm > 0 else left), label=None)
+    # the roots are symmetric about the line of centres (A)M, which runs along (A)(P₁)
+    centres = Line(a, m)
+    q = d.intersect(thales, around, side_of=(centres, right if x_mm * y_mm > 0 else left))
     xaxis = d.ruler(a, q, C.RESULT) if x_mm > 0 else d.ruler(q, a, C.RESULT)
     plus = d.lay_off(Line(a, q) if x_mm > 0 else Line(q, a), a, max(abs(x_mm), 12.0), "x", C.RESULT)
     d.extend(xaxis, plus)
@@ -199,7 +201,7 @@ def _x_axis(d: Drafter, a: Point, p1: Point, x_mm: float, y_mm: float) -> Point:
 
 
 def solve(
-    given: Given, frame: MongeFrame, pencil: Pencil = Pencil()
+    given: Given, frame: MongeFrame, pencil: Pencil = EXACT
 ) -> tuple[tuple[Step, ...], dict[str, object]]:
     """Draft all nine steps; return them and the graphical results read on the sheet."""
     done = tuple(steps(given, frame, pencil))

@@ -1,0 +1,197 @@
+"""``monge check hashish-shebl``: the graphical solution, read on the sheet, against the analytic
+one and the paper's printed values; and a pencil Monte Carlo of the drawing.
+
+This module compares the two paths, so it imports both; the graphical path itself
+(:mod:`constructions.hashish_shebl.construction`) never imports the analytic one.
+
+The pencil model (``--pencil σ``): every point the draughtsman marks is displaced by a Gaussian
+of σ mm in x and y, every length read or transferred by σ mm, and every angle laid off or read
+by σ_deg = σ / 50 mm in radians (a protractor of 50 mm radius read to the same σ). Samples are
+drawn with seeds ``seed, seed + 1, …``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from constructions.hashish_shebl import construction, solver
+from drafting.errors import GeometryError, UserError
+from drafting.instruments import EXACT, Pencil
+from drafting.monge import MongeFrame
+from drafting.sheet import parse_scale
+from drafting.steps import protocol
+
+KEYS = ("c", "P1", "x1", "y1", "theta_deg")
+#: the ratio printed under the paper's Fig. 5
+PAPER_SCALE = "1:3.852"
+PROTRACTOR_RADIUS_MM = 50.0
+
+
+def _flat(d: Mapping[str, Any]) -> dict[str, float]:
+    """{"c": …, "P1": [X, Y, Z], …} → {"c": …, "P1.X": …, "P1.Y": …, "P1.Z": …, …}."""
+    out: dict[str, float] = {}
+    for k in KEYS:
+        v = d[k]
+        if isinstance(v, (list, tuple)):
+            for axis, x in zip("XYZ", v, strict=True):
+                out[f"{k}.{axis}"] = float(x)
+        else:
+            out[k] = float(v)
+    return out
+
+
+def _pick(d: Mapping[str, Any]) -> dict[str, Any]:
+    return {k: d[k] for k in KEYS}
+
+
+def frame_for(scale_text: str, values: Mapping[str, Any] | None = None) -> MongeFrame:
+    """A frame at ``scale_text``; ``auto`` is the scale the default plate (A3) chooses."""
+    scale = parse_scale(scale_text)
+    if scale is None:
+        from drafting.layout import place_monge
+        from drafting.sheet import Sheet, drawing_area
+
+        given = construction.Given.from_values(dict(values or solver.DEFAULTS))
+        placed = place_monge(
+            lambda f: construction.solve(given, f), drawing_area(Sheet("A3", "landscape")), None
+        )
+        return placed.frame
+    return MongeFrame(200.0, 150.0, 150.0, scale.model_per_mm)
+
+
+def graphical(values: Mapping[str, Any], scale_text: str = "1:1", pencil: Pencil = EXACT) -> dict[str, Any]:
+    """The nine steps drafted at ``scale_text``; the results read on the sheet."""
+    given = construction.Given.from_values(dict(values))
+    return construction.solve(given, frame_for(scale_text, values), pencil)[1]
+
+
+@dataclass(frozen=True, slots=True)
+class Report:
+    analytic: dict[str, Any]
+    graphical: dict[str, Any]
+    paper: dict[str, Any] | None
+    pencil: dict[str, Any] | None
+
+    def as_json(self) -> dict[str, Any]:
+        return {
+            "analytic": self.analytic,
+            "graphical": self.graphical,
+            "paper": self.paper,
+            "pencil": self.pencil,
+        }
+
+    def table(self) -> str:
+        an, gr = _flat(self.analytic), _flat(self.graphical)
+        pa = _flat(self.paper) if self.paper else None
+        pg = _flat(self.paper["graphical"]) if self.paper else None
+        head = f"{'':<10}{'analytic':>14}{'graphical':>14}{'gr − an':>11}"
+        if pa and pg:
+            head += f"{'paper an.':>11}{'paper gr.':>11}{'pap.gr − an':>13}"
+        lines = [head]
+        for k in an:
+            row = f"{k:<10}{an[k]:>14.6f}{gr[k]:>14.6f}{gr[k] - an[k]:>11.1e}"
+            if pa and pg:
+                row += f"{pa[k]:>11.3f}{pg[k]:>11.3f}{pg[k] - an[k]:>13.3f}"
+            lines.append(row)
+        if self.pencil:
+            p = self.pencil
+            lines.append("")
+            lines.append(
+                f"pencil Monte Carlo: σ = {p['sigma_mm']} mm, σ_angle = {p['sigma_deg']:.3f}°, "
+                f"{p['samples']} samples ({p['failed']} spoilt), seed {p['seed']}, scale {p['scale']}"
+            )
+            lines.append(f"{'':<10}{'mean':>12}{'std':>10}{'95% from':>12}{'to':>10}  paper gr. inside")
+            for k, st in p["stats"].items():
+                inside = st.get("paper_graphical_inside")
+                mark = "–" if inside is None else ("yes" if inside else "no")
+                lo, hi = st["ci95"]
+                lines.append(f"{k:<10}{st['mean']:>12.4f}{st['std']:>10.4f}{lo:>12.4f}{hi:>10.4f}  {mark}")
+        return "\n".join(lines)
+
+
+def check(
+    values: Mapping[str, Any],
+    *,
+    pencil: float | None = None,
+    samples: int = 1000,
+    seed: int = 0,
+    scale: str | None = None,
+) -> Report:
+    """Analytic, graphical (exact drafting) and paper values; with ``pencil``, the Monte Carlo."""
+    an = solver.solve(dict(values))
+    paper = an.get("paper")
+    paper_out = None
+    if paper:
+        paper_out = {**_pick(paper["analytical"]), "graphical": _pick(paper["graphical"])}
+    scale_text = scale or "auto"
+    gr = graphical(values, scale_text)
+    mc = None
+    if pencil is not None and pencil > 0:
+        mc = monte_carlo(values, pencil, samples, seed, scale_text, paper_out)
+    return Report(_pick(an), _pick(gr), paper_out, mc)
+
+
+def monte_carlo(
+    values: Mapping[str, Any],
+    sigma_mm: float,
+    samples: int,
+    seed: int,
+    scale_text: str,
+    paper: Mapping[str, Any] | None,
+) -> dict[str, Any]:
+    """Re-draw the construction ``samples`` times with the pencil; statistics of each result."""
+    given = construction.Given.from_values(dict(values))
+    frame = frame_for(scale_text, values)
+    sigma_deg = math.degrees(sigma_mm / PROTRACTOR_RADIUS_MM)
+    runs: dict[str, list[float]] = {}
+    failed = 0
+    for i in range(samples):
+        try:
+            res = construction.solve(given, frame, Pencil(sigma_mm, sigma_deg, seed + i))[1]
+        except GeometryError:  # the noisy drawing lost an intersection: a spoilt drawing
+            failed += 1
+            continue
+        for k, v in _flat(res).items():
+            runs.setdefault(k, []).append(v)
+    if failed == samples:
+        raise UserError(f"--pencil {sigma_mm}: every one of {samples} noisy drawings failed; use a smaller σ")
+    ref = _flat(paper["graphical"]) if paper else {}
+    stats: dict[str, Any] = {}
+    for k, xs in runs.items():
+        xs.sort()
+        n = len(xs)
+        mean = sum(xs) / n
+        std = math.sqrt(sum((x - mean) ** 2 for x in xs) / (n - 1)) if n > 1 else 0.0
+        lo, hi = _quantile(xs, 0.025), _quantile(xs, 0.975)
+        entry: dict[str, Any] = {"mean": mean, "std": std, "ci95": [lo, hi]}
+        if k in ref:
+            entry["paper_graphical"] = ref[k]
+            entry["paper_graphical_inside"] = lo <= ref[k] <= hi
+        stats[k] = entry
+    return {
+        "sigma_mm": sigma_mm,
+        "sigma_deg": sigma_deg,
+        "samples": samples,
+        "failed": failed,
+        "seed": seed,
+        "scale": f"1:{frame.scale:g}" if frame.scale >= 1 else f"{1 / frame.scale:g}:1",
+        "stats": stats,
+    }
+
+
+def _quantile(sorted_xs: list[float], q: float) -> float:
+    """Linear-interpolated quantile of sorted data (numpy's default method)."""
+    pos = q * (len(sorted_xs) - 1)
+    i = math.floor(pos)
+    j = min(i + 1, len(sorted_xs) - 1)
+    return sorted_xs[i] + (sorted_xs[j] - sorted_xs[i]) * (pos - i)
+
+
+def protocol_text(values: Mapping[str, Any]) -> str:
+    """``monge protocol hashish-shebl``: the construction protocol of the nine steps."""
+    given = construction.Given.from_values(dict(values))
+    steps, _ = construction.solve(given, frame_for("1:1"))
+    return protocol(steps)

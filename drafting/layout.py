@@ -1,0 +1,161 @@
+"""Placing a Monge construction on the sheet: scale, view origins, no overlap between views.
+
+A construction is a function of its :class:`~drafting.monge.MongeFrame`. :func:`place_monge` runs
+it once on a trial frame (1 model unit = 1 mm, both ground lines at 0) to learn how far each view
+reaches, then chooses the scale (the largest ISO 5455 scale that fits, or the forced one), stacks
+the elevation above the plan — sharing the ground line when they do not overlap, on two parallel
+ground lines joined by the recall lines when they would — centres the drawing in its area, and
+runs the construction again on that frame. Only extents travel from the trial run to the final
+one: the construction itself is drafted afresh.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+
+from drafting.errors import UserError
+from drafting.geometry import Arc, Circle, Ellipse, Point, Polyline, Segment
+from drafting.monge import PLAN, MongeFrame
+from drafting.sheet import Rect, Scale, check_fit, choose_scale
+from drafting.steps import Element, LineClass, Step
+
+#: Room (mm) kept around the line work for labels.
+LABEL_MARGIN = 9.0
+#: Gap (mm) between the elevation and the plan when they are stacked on two ground lines.
+VIEW_GAP = 8.0
+
+
+@dataclass(frozen=True, slots=True)
+class Box:
+    x0: float
+    x1: float
+    y0: float
+    y1: float
+
+    @property
+    def w(self) -> float:
+        return self.x1 - self.x0
+
+    @property
+    def h(self) -> float:
+        return self.y1 - self.y0
+
+    def union(self, other: Box) -> Box:
+        return Box(
+            min(self.x0, other.x0), max(self.x1, other.x1), min(self.y0, other.y0), max(self.y1, other.y1)
+        )
+
+
+def shape_points(shape: object) -> list[tuple[float, float]]:
+    """Points that bound a shape (exact for points, segments, circles, ellipses)."""
+    if isinstance(shape, Point):
+        return [(shape.x, shape.y)]
+    if isinstance(shape, Segment):
+        return [(shape.p.x, shape.p.y), (shape.q.x, shape.q.y)]
+    if isinstance(shape, (Circle, Arc)):
+        c, r = shape.center, shape.radius
+        if isinstance(shape, Arc):
+            n = max(2, int(abs(shape.sweep_deg) / 5) + 1)
+            pts = []
+            for k in range(n + 1):
+                a = math.radians(shape.start_deg + shape.sweep_deg * k / n)
+                pts.append((c.x + r * math.cos(a), c.y - r * math.sin(a)))
+            return pts
+        return [(c.x - r, c.y - r), (c.x + r, c.y + r)]
+    if isinstance(shape, Ellipse):
+        (ux, uy), (vx, vy) = shape.u, shape.v
+        hx, hy = math.hypot(ux, vx), math.hypot(uy, vy)
+        return [(shape.center.x - hx, shape.center.y - hy), (shape.center.x + hx, shape.center.y + hy)]
+    if isinstance(shape, Polyline):
+        return [(p.x, p.y) for p in shape.points]
+    return []
+
+
+def extents(elements: Iterable[Element], skip: Sequence[LineClass] = (LineClass.RECALL,)) -> dict[str, Box]:
+    """The bounding box of each view's elements (recall lines, which join views, left out)."""
+    out: dict[str, Box] = {}
+    for e in elements:
+        if e.cls in skip:
+            continue
+        pts = shape_points(e.shape)
+        if not pts:
+            continue
+        xs, ys = [p[0] for p in pts], [p[1] for p in pts]
+        box = Box(min(xs), max(xs), min(ys), max(ys))
+        view = e.shape.view  # type: ignore[union-attr]
+        out[view] = out[view].union(box) if view in out else box
+    return out
+
+
+@dataclass(frozen=True, slots=True)
+class Placed:
+    """The construction drafted on its final frame."""
+
+    frame: MongeFrame
+    scale: Scale
+    steps: tuple[Step, ...]
+    result: object
+    extent: Box  #: the line work's extent on the sheet (mm)
+
+
+Run = Callable[[MongeFrame], tuple[tuple[Step, ...], object]]
+
+
+def place_monge(run: Run, area: Rect, scale: Scale | None, plan_views: Sequence[str] = (PLAN,)) -> Placed:
+    """Run the construction on a frame that fits ``area``; see the module docstring.
+
+    ``plan_views``: views that move with the plan (the rest move with the elevation). A forced
+    ``scale`` at which the drawing does not fit raises :class:`UserError` naming the scale that fits.
+    """
+    trial_steps, _ = run(MongeFrame(0.0, 0.0, 0.0, 1.0))
+    boxes = extents(e for s in trial_steps for e in s.elements)
+    upper = [b for v, b in boxes.items() if v not in plan_views]
+    lower = [b for v, b in boxes.items() if v in plan_views]
+    if not upper and not lower:
+        raise UserError("the construction drew nothing")
+    up = _union(upper)
+    lo = _union(lower)
+    stacked = up is not None and lo is not None and lo.y0 < up.y1
+    width = _union([b for b in (up, lo) if b is not None])
+    assert width is not None
+    if stacked:
+        assert up is not None and lo is not None
+        model_h = up.h + lo.h
+        gap = VIEW_GAP
+    else:
+        model_h = width.h
+        gap = 0.0
+    room_w = area.w - 2 * LABEL_MARGIN
+    room_h = area.h - 2 * LABEL_MARGIN - gap
+    if scale is None:
+        scale = choose_scale(width.w, model_h, room_w, room_h)
+    else:
+        fit = check_fit(width.w, model_h, room_w, room_h, scale)
+        if not fit.fits:
+            raise UserError(fit.message(scale, room_w, room_h))
+    s = scale.model_per_mm
+    drawn_w, drawn_h = width.w / s, model_h / s + gap
+    left = area.x + LABEL_MARGIN + (room_w - drawn_w) / 2
+    top = area.y + LABEL_MARGIN + (room_h + gap - drawn_h) / 2
+    x0 = left - width.x0 / s
+    if stacked:
+        assert up is not None and lo is not None
+        y_elev = top - up.y0 / s
+        y_plan = y_elev + (up.y1 - lo.y0) / s + gap
+    else:
+        y_elev = y_plan = top - width.y0 / s
+    frame = MongeFrame(x0, y_elev, y_plan, s)
+    steps, result = run(frame)
+    final = _union(list(extents(e for st in steps for e in st.elements).values()))
+    assert final is not None
+    return Placed(frame, scale, steps, result, final)
+
+
+def _union(boxes: Sequence[Box | None]) -> Box | None:
+    out: Box | None = None
+    for b in boxes:
+        if b is not None:
+            out = b if out is None else out.union(b)
+    return out

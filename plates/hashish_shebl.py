@@ -1,0 +1,110 @@
+"""Plate ``hashish-shebl``: Fig. 5 of Hashish & Shebl (1989), the nine-step graphical solution.
+
+The construction (``constructions/hashish_shebl/construction.py``) is drafted on a frame that
+:func:`drafting.layout.place_monge` fits to the sheet; beside it stand the table of results read
+on the sheet (with the analytic values and the paper's, for comparison, as in the paper's §3.3),
+the scale bar and the title block.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from constructions.hashish_shebl import construction as hs
+from drafting.geometry import Point
+from drafting.layout import place_monge
+from drafting.monge import MongeFrame
+from drafting.plate import Plate, StepMarker, Table, ViewInfo
+from drafting.sheet import Rect, Scale, Sheet, TitleBlock, default_scale_bar
+from drafting.steps import Step
+
+SOURCE = "Hashish & Shebl (1989), Alexandria Eng. J., §3.2, Fig. 5"
+TABLE_W = 112.0  #: room (mm) kept at the right of the drawing area for the results table
+
+#: the element whose label each circled step number stands near
+MARKER_AT = {1: "O″", 2: "D″", 3: "P″", 4: "ε", 5: "[P₁]", 6: "v_ρ", 7: "P₁″", 8: "(A)", 9: "x"}
+
+
+def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: TitleBlock) -> Plate:
+    """The full plate for parameters ``values`` (keys of ``monge solve hashish-shebl``)."""
+    given = hs.Given.from_values(values)
+    area = sheet_area(sheet)
+    draw = Rect(area.x, area.y, area.w - TABLE_W, area.h)
+
+    def run(frame: MongeFrame) -> tuple[tuple[Step, ...], object]:
+        return hs.solve(given, frame)
+
+    placed = place_monge(run, draw, scale)
+    graphical: dict[str, Any] = placed.result  # type: ignore[assignment]
+    frame = placed.frame
+    table = Table(
+        "Results read on the sheet",
+        _rows(values, graphical),
+        at=(draw.right + 4.0, area.y + 4.0),
+        height=2.5,
+        id="results",
+    )
+    return Plate(
+        sheet=sheet,
+        title_block=title,
+        scale=placed.scale,
+        steps=placed.steps,
+        views=(
+            ViewInfo("elevation", (frame.x0, frame.y_elev), ("Y:+x", "Z:-y"), frame.y_elev),
+            ViewInfo("plan", (frame.x0, frame.y_plan), ("Y:+x", "X:+y"), frame.y_plan),
+        ),
+        tables=(table,),
+        scale_bar=default_scale_bar(sheet, placed.scale),
+        step_numbers=_markers(placed.steps),
+        name="hashish-shebl",
+    )
+
+
+def sheet_area(sheet: Sheet) -> Rect:
+    from drafting.sheet import drawing_area
+
+    return drawing_area(sheet)
+
+
+def _rows(values: dict[str, Any], gr: dict[str, Any]) -> tuple[tuple[str, ...], ...]:
+    from constructions.hashish_shebl import solver
+
+    an = solver.solve(values)
+    paper = an.get("paper") or {}
+    pg = paper.get("graphical") if paper else None
+
+    def f(v: float, n: int = 3) -> str:
+        return f"{v:.{n}f}".replace("-", "−")
+
+    rows: list[tuple[str, ...]] = [("", "graphical", "analytic", "paper (gr.)")]
+    for key, name in (("c", "c"), ("x1", "x₁"), ("y1", "y₁")):
+        rows.append((name, f(gr[key]), f(an[key]), f(pg[key], 2) if pg else "–"))
+    for i, axis in enumerate("XYZ"):
+        rows.append((f"{axis}_P₁", f(gr["P1"][i]), f(an["P1"][i]), f(pg["P1"][i], 2) if pg else "–"))
+    rows.append(
+        (
+            "θ",
+            f(gr["theta_deg"], 2) + "°",
+            f(an["theta_deg"], 2) + "°",
+            f(pg["theta_deg"], 2) + "°" if pg else "–",
+        )
+    )
+    rows.append(("ν, φ", f"{values['nu']:g}°, {values['phi']:g}°", "", ""))
+    P = values["P"]
+    rows.append(("P", ", ".join(f"{v:g}" for v in P), "", ""))
+    rows.append(("Z₀; x, y", f"{values['Z0']:g}; " + ", ".join(f"{v:g}" for v in values["xy"]), "", ""))
+    return tuple(rows)
+
+
+def _markers(steps: tuple[Step, ...]) -> tuple[StepMarker, ...]:
+    out = []
+    for s in steps:
+        want = MARKER_AT.get(s.number)
+        for e in s.elements:
+            if e.label == want:
+                shape = e.shape
+                p = shape if isinstance(shape, Point) else getattr(shape, "p", None)
+                if isinstance(p, Point):
+                    out.append(StepMarker(s.number, p.x - 7.0, p.y - 7.0))
+                break
+    return tuple(out)
