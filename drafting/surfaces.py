@@ -327,6 +327,7 @@ def line_cylinder_by_plane(
     names: tuple[str, str] = ("P₁", "A"),
     cls: LineClass = C.RESULT,
     rab: str = "[{}]",
+    label_p1: bool = True,
 ) -> CylinderCut:
     """Line OP ∩ the cylinder of radius r about the axis OD, by the auxiliary plane through OP
     parallel to the axis — which, since OP and the axis both pass through O, is the plane ODP.
@@ -363,11 +364,11 @@ def line_cylinder_by_plane(
     # back to the plan and the elevation
     op1 = d.line_through(O.plan, P.plan)
     od1 = d.line_through(O.plan, D.plan)
-    P1p = d.intersect(d.perpendicular(hinge, rP1), op1, label=f"{names[0]}′", cls=cls)
+    P1p = d.intersect(d.perpendicular(hinge, rP1), op1, label=f"{names[0]}′" if label_p1 else None, cls=cls)
     A1p = d.intersect(d.perpendicular(hinge, rA), od1, label=f"{names[1]}′", cls=cls)
     op2 = d.line_through(O.elev, P.elev)
     od2 = d.line_through(O.elev, D.elev)
-    P1e = frame.to_elev(d, P1p, op2, label=f"{names[0]}″", cls=cls)
+    P1e = frame.to_elev(d, P1p, op2, label=f"{names[0]}″" if label_p1 else None, cls=cls)
     A1e = frame.to_elev(d, A1p, od2, label=f"{names[1]}″", cls=cls)
     hd = g.heading(O.plan, rD) - g.heading(O.plan, rP1)
     alpha = abs((hd + 180.0) % 360.0 - 180.0)

@@ -28,7 +28,7 @@ class PlateDef:
 
     def load(self) -> Callable[..., Any]:
         module, _, func = self.builder.partition(":")
-        return getattr(importlib.import_module(module), func)  # type: ignore[no-any-return]
+        return getattr(importlib.import_module(module), func)
 
 
 PLATES: dict[str, PlateDef] = {
@@ -39,6 +39,13 @@ PLATES: dict[str, PlateDef] = {
             "Hashish & Shebl Fig. 5: c, P1, (x1, y1) and θ in nine steps (A3)",
             "hashish-shebl",
             "plates.hashish_shebl:build",
+        ),
+        PlateDef(
+            "demo",
+            "Kernel demo: true length of a line, line ∩ plane, rabatment of a plane about its trace",
+            "",
+            "plates.demo:build",
+            series=True,
         ),
     )
 }
@@ -52,7 +59,7 @@ def _hook(table: dict[str, str], name: str, what: str) -> Callable[..., Any]:
     if name not in table:
         raise UserError(f"no {what} for {name!r}; available: {', '.join(table)}")
     module, _, func = table[name].partition(":")
-    return getattr(importlib.import_module(module), func)  # type: ignore[no-any-return]
+    return getattr(importlib.import_module(module), func)
 
 
 def checker(name: str) -> Callable[..., Any]:

@@ -15,7 +15,17 @@ from drafting.geometry import Point
 from drafting.layout import place_monge
 from drafting.monge import MongeFrame
 from drafting.plate import Plate, StepMarker, Table, ViewInfo
-from drafting.sheet import Rect, Scale, Sheet, TitleBlock, default_scale_bar
+from drafting.sheet import (
+    AREA_INSET,
+    SCALE_BAR_STRIP,
+    Rect,
+    Scale,
+    Sheet,
+    TitleBlock,
+    default_scale_bar,
+    drawing_area,
+    title_block_rect,
+)
 from drafting.steps import Step
 
 SOURCE = "Hashish & Shebl (1989), Alexandria Eng. J., §3.2, Fig. 5"
@@ -28,8 +38,7 @@ MARKER_AT = {1: "O″", 2: "D″", 3: "P″", 4: "ε", 5: "[P₁]", 6: "v_ρ", 7
 def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: TitleBlock) -> Plate:
     """The full plate for parameters ``values`` (keys of ``monge solve hashish-shebl``)."""
     given = hs.Given.from_values(values)
-    area = sheet_area(sheet)
-    draw = Rect(area.x, area.y, area.w - TABLE_W, area.h)
+    draw, table_at = areas(sheet)
 
     def run(frame: MongeFrame) -> tuple[tuple[Step, ...], object]:
         return hs.solve(given, frame)
@@ -40,7 +49,7 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
     table = Table(
         "Results read on the sheet",
         _rows(values, graphical),
-        at=(draw.right + 4.0, area.y + 4.0),
+        at=table_at,
         height=2.5,
         id="results",
     )
@@ -60,10 +69,22 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
     )
 
 
-def sheet_area(sheet: Sheet) -> Rect:
-    from drafting.sheet import drawing_area
+def areas(sheet: Sheet) -> tuple[Rect, tuple[float, float]]:
+    """The drawing's area and the results table's corner.
 
-    return drawing_area(sheet)
+    The drawing is tall (elevation over plan), so on a landscape sheet it takes the full height
+    beside the title block and the table stands above the title block; on a portrait sheet it
+    takes the area above the title block and the table its top-right corner.
+    """
+    f = sheet.frame
+    tb = title_block_rect(sheet)
+    inset = AREA_INSET
+    if sheet.width > sheet.height and tb.x - f.x > 0.45 * f.w:
+        bottom = f.bottom - inset - SCALE_BAR_STRIP
+        draw = Rect(f.x + inset, f.y + inset, tb.x - f.x - 2 * inset, bottom - f.y - inset)
+        return draw, (tb.x + inset, f.y + inset)
+    area = drawing_area(sheet)
+    return Rect(area.x, area.y, area.w - TABLE_W, area.h), (area.right - TABLE_W + 4.0, area.y)
 
 
 def _rows(values: dict[str, Any], gr: dict[str, Any]) -> tuple[tuple[str, ...], ...]:

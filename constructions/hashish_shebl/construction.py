@@ -99,7 +99,8 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     leg1 = d.ruler(corner, corner.moved(10, 0))
     t1 = d.lay_off(leg1, corner, abs(x) / s, cls=C.CONSTRUCTION)
     leg2 = d.perpendicular(leg1, t1)
-    t2 = d.lay_off(leg2, t1, abs(y) / s, cls=C.CONSTRUCTION)
+    up = -1.0 if leg2.direction[1] > 0 else 1.0  # lay |y| off upwards, away from the plan
+    t2 = d.lay_off(leg2, t1, up * abs(y) / s, cls=C.CONSTRUCTION)
     d.segment(corner, t2, C.CONSTRUCTION, "r")
     r_mm = g.distance(corner, t2)
     eps = cylinder(d, (axis1, axis2), O, D, r_mm, label="ε")
@@ -107,10 +108,9 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     yield d.step(4, TEXTS[4])
 
     # -- step 5: ε ∩ OP by the auxiliary plane through OP parallel to the axis ----------------------
-    cut5 = line_cylinder_by_plane(d, frame, O, D, P, r_mm, cls=C.CONSTRUCTION)
+    # P₁ is labelled where step 7 finds it again; here its bracketed true-size position [P₁]
+    cut5 = line_cylinder_by_plane(d, frame, O, D, P, r_mm, cls=C.RESULT, label_p1=False)
     A = cut5.A
-    d.mark(A.plan, "A′", C.RESULT)
-    d.mark(A.elev, "A″", C.RESULT)
     d.extend(axis1, A.plan)
     d.extend(axis2, A.elev)
     yield d.step(5, TEXTS[5])

@@ -1,0 +1,150 @@
+"""``monge solve abdel-messih``: the projective nets of Abdel-Messih, corrected for distortion.
+
+For each image radius r′ the ellipse of the map net (steps i)–v) of §III in the map-scale form,
+map cm), built with the corrected radius r′ − exaggerate·Δr′(r′) (§IV: to the displaced circle
+k′ of radius r′ corresponds the ellipse of the undisplaced circle of radius r′ − Δr′), and for
+each map ray angle θ its image angle θ′ (eq. 5). Defaults: the paper's Fig. 3 data (c = 20 cm,
+h = 100,000 cm, ν = 45°, n = 1/2, so the map is at 1:10,000), no distortion.
+
+Choices: ``radii`` defaults to 1, 2, …, 9 cm — all inside c·cot ν = 20 cm, where the maps are
+ellipses, and inside the shipped calibration tables (12.9 cm and 15 cm). ``rays`` are half-lines
+from H, default θ = 0°, 10°, …, 350°: the net is drawn on every side of H, and although
+θ + 180° maps to θ′ + 180° (so 0°–170° would determine the rest), a drawing program should not
+have to know that. ``exaggerate`` multiplies Δr′ so that micrometre distortions become visible
+on a plate; it must be stated on the plate.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+from constructions.abdel_messih import analytic, distortion
+from drafting.errors import ParamError
+from drafting.params import Spec, open_interval, positive
+
+NAME = "abdel-messih"
+DESCRIPTION = "Abdel-Messih: projective nets (rays and ellipses) corrected for radial distortion"
+
+
+def _positive_radii(values: tuple[float, ...]) -> str | None:
+    bad = [v for v in values if v <= 0]
+    return None if not bad else f"every radius r′ must be > 0 (got {bad[0]:g})"
+
+
+SPECS: tuple[Spec, ...] = (
+    Spec("c", "float", 20.0, "camera constant (principal distance) c", "cm", check=positive),
+    Spec("h", "float", 100000.0, "flying height h = NO", "cm", check=positive),
+    Spec("nu", "float", 45.0, "nadir distance (tilt) ν", "deg", check=open_interval(0, 90)),
+    Spec("n", "float", 0.5, "map scale n·c/h = 1 : h/(n c)", check=positive),
+    Spec(
+        "radii",
+        "floats",
+        tuple(float(i) for i in range(1, 10)),
+        "radii r′ of the image circles about H′",
+        "cm",
+        check=_positive_radii,
+    ),
+    Spec(
+        "rays",
+        "floats",
+        tuple(float(10 * i) for i in range(36)),
+        "map ray angles θ at H from the y axis",
+        "deg",
+    ),
+    Spec("distortion", "str", None, "radial distortion CSV: a path or a shipped table name"),
+    Spec("exaggerate", "float", 1.0, "factor applied to Δr′ (state it on the plate)", check=positive),
+)
+
+
+def _table(values: Mapping[str, Any]) -> distortion.DistortionTable | None:
+    name = values["distortion"]
+    return None if name is None else distortion.load(name)
+
+
+def _corrected(
+    values: Mapping[str, Any], table: distortion.DistortionTable | None
+) -> list[tuple[float, float]]:
+    """(r′, r′ − exaggerate·Δr′(r′)) per radius; ParamError if a radius is off the table."""
+    out = []
+    for r in values["radii"]:
+        dr = 0.0 if table is None else table(r)
+        out.append((r, r - values["exaggerate"] * dr))
+    return out
+
+
+def validate(values: Mapping[str, Any]) -> None:
+    """The distortion table loads, covers every radius, and leaves every corrected radius > 0."""
+    for r, rc in _corrected(values, _table(values)):
+        if rc <= 0:
+            raise ParamError(
+                "exaggerate",
+                values["exaggerate"],
+                f"makes the corrected radius r′ − exaggerate·Δr′ = {rc:g} cm ≤ 0 for r′ = {r:g} cm; "
+                "choose a smaller factor",
+            )
+
+
+def _scale_text(N: float) -> str:
+    return f"1:{round(N)}" if math.isclose(N, round(N), rel_tol=1e-12) else f"1:{N:.6g}"
+
+
+def solve(values: Mapping[str, Any]) -> dict[str, Any]:
+    """The net: ellipses per radius and rays per angle, JSON-ready, lengths in map/image cm."""
+    c, h, n = values["c"], values["h"], values["n"]
+    nu = math.radians(values["nu"])
+    ellipses = []
+    for r, rc in _corrected(values, _table(values)):
+        e = analytic.axes_map(c, nu, n, rc)
+        ellipses.append(
+            {
+                "r_image": r,
+                "r_corrected": rc,
+                "yA1": e.yA1,
+                "yA2": e.yA2,
+                "yM": e.yM,
+                "yM_image": e.yM_image,
+                "xB_image": e.xB_image,
+                "a": e.a,
+                "b": e.b,
+                "conic": e.conic,
+            }
+        )
+    rays = [
+        {"theta_map_deg": t, "theta_image_deg": math.degrees(analytic.eq5_image_angle(math.radians(t), nu))}
+        for t in values["rays"]
+    ]
+    return {
+        "ellipses": ellipses,
+        "rays": rays,
+        "map_scale": _scale_text(analytic.map_scale_denominator(c, h, n)),
+    }
+
+
+def _cell(v: Any, digits: int = 5) -> str:
+    if v is None:
+        return "—"
+    if isinstance(v, float):
+        # −0.00000 (a vertex on the nadir, up to rounding) reads as a sign error: print 0.
+        return f"{0.0 if abs(v) < 0.5 * 10**-digits else v:.{digits}f}"
+    return str(v)
+
+
+def _aligned(header: list[str], rows: list[list[str]]) -> str:
+    widths = [max(len(r[i]) for r in [header, *rows]) for i in range(len(header))]
+    out = [header, ["-" * w for w in widths], *rows]
+    return "\n".join("  ".join(c.rjust(w) for c, w in zip(r, widths, strict=True)) for r in out)
+
+
+def table(result: Mapping[str, Any]) -> str:
+    """Ellipses and rays as two aligned tables (map and image lengths in cm)."""
+    keys = ["r_image", "r_corrected", "yA1", "yA2", "yM", "yM_image", "xB_image", "a", "b", "conic"]
+    head = ["r′", "r′−Δr′", "y_A1", "y_A2", "y_M", "y′_M′", "x′_B′", "a (y)", "b (x)", "conic"]
+    digits = {"r_corrected": 7}
+    ell = [[_cell(e[k], digits.get(k, 5)) for k in keys] for e in result["ellipses"]]
+    rays = [[_cell(r["theta_map_deg"], 1), _cell(r["theta_image_deg"], 5)] for r in result["rays"]]
+    return (
+        f"Abdel-Messih, projective nets: map scale {result['map_scale']} (lengths in cm)\n\n"
+        f"{_aligned(head, ell)}\n\n{_aligned(['θ [deg]', 'θ′ [deg]'], rays)}"
+    )

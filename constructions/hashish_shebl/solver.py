@@ -1,0 +1,201 @@
+"""``monge solve hashish-shebl``: the orientation problem of Hashish & Shebl (1989), §3.
+
+Given ν, φ, Z0, the terrain point P and the image coordinates (x, y) of its image (only
+r = √(x² + y²) enters c, P1, x1, y1), print c, P1, (x1, y1), θ and the auxiliary points A, B.
+The defaults are the paper's worked example (§3.2); for it the output also carries the values the
+paper prints (``"paper"``), analytical and graphical.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+from constructions.hashish_shebl import analytic
+from drafting.errors import ParamError
+from drafting.params import Spec, half_open_interval, open_interval, positive
+
+NAME = "hashish-shebl"
+DESCRIPTION = "Hashish & Shebl (1989): focal length c, image point P1, (x1, y1) and swing θ of a tilted photo"
+
+SPECS: tuple[Spec, ...] = (
+    Spec(
+        "nu",
+        "float",
+        60.0,
+        "tilt ν: angle of the camera axis with the Z axis",
+        "deg",
+        check=open_interval(0, 90),
+    ),
+    Spec(
+        "phi",
+        "float",
+        40.0,
+        "angle φ of the camera axis with the Y axis (ν + φ ≥ 90°)",
+        "deg",
+        check=half_open_interval(0, 90),
+    ),
+    Spec("P", "vector", (40.0, 30.0, 42.5), "terrain point P = (X_P, Y_P, Z_P)", size=3),
+    Spec("Z0", "float", 45.0, "height of the centre of projection O = (0, 0, Z0)", check=positive),
+    Spec("xy", "vector", (8.1, -16.4), "ordinary image coordinates (x, y) of P1; r = √(x² + y²)", size=2),
+)
+
+DEFAULTS: dict[str, Any] = {s.key: s.default for s in SPECS}
+
+
+def dms(deg: float) -> str:
+    """20.0257025 → "20°01′32.5″" (degrees, minutes, seconds to a tenth)."""
+    tenths = round(abs(deg) * 36000)
+    d, rest = divmod(tenths, 36000)
+    m, s = divmod(rest, 600)
+    return f"{'-' if deg < 0 else ''}{d}°{m:02d}′{s // 10:02d}.{s % 10}″"
+
+
+# §3.3, the comparison table, exactly as printed.
+PAPER: dict[str, dict[str, Any]] = {
+    "analytical": {
+        "c": 24.975,
+        "P1": [-24.734, -18.55, 46.549],
+        "x1": 13.226,
+        "y1": -12.634,
+        "theta_deg": 19 + 59 / 60 + 53 / 3600,
+        "theta": "19°59′53″",
+    },
+    "graphical": {
+        "c": 24.9,
+        "P1": [-24.72, -18.52, 46.56],
+        "x1": 13.25,
+        "y1": -12.62,
+        "theta_deg": 19.80,
+        "theta": "19°48′",
+    },
+}
+
+
+def check_cones(nu: float, phi: float, key: str = "phi") -> None:
+    """§3.2 step 2: Γ1 and Γ2 share real generators only if ν + φ ≥ 90°."""
+    if nu + phi < 90:
+        raise ParamError(
+            key,
+            phi,
+            f"cones Γ1 (ν = {nu:g}°) and Γ2 (φ = {phi:g}°) share no real generator: "
+            f"ν + φ = {nu + phi:g}° < 90°; choose ν + φ ≥ 90°",
+        )
+
+
+def validate(values: Mapping[str, Any]) -> None:
+    """Cross-parameter checks: the cones, P in front of the camera and off its axis, r > 0."""
+    nu, phi, P, Z0, xy = values["nu"], values["phi"], values["P"], values["Z0"], values["xy"]
+    check_cones(nu, phi)
+    H, E, size = analytic.depth_and_offset(nu, phi, P, Z0)
+    if size == 0 or analytic.EPS * size >= E:
+        raise ParamError(
+            "P",
+            P,
+            "lies on the camera axis: its image is the principal point A for every c; move P off the axis",
+        )
+    if H <= 0:
+        raise ParamError(
+            "P",
+            P,
+            f"lies behind the camera (H = a·OP = {H:g} ≤ 0, so c would be ≤ 0); "
+            "choose P in front of the camera, on the terrain side of O",
+        )
+    if math.hypot(xy[0], xy[1]) == 0:
+        raise ParamError(
+            "xy", xy, "r = √(x² + y²) = 0: P1 would be the principal point; choose (x, y) ≠ (0, 0)"
+        )
+
+
+def _list(v: Sequence[float]) -> list[float]:
+    return [float(t) for t in v]
+
+
+def solve(values: Mapping[str, Any]) -> dict[str, Any]:
+    """The vector-geometry solution (it agrees with the closed forms to 1e-9), JSON-ready."""
+    nu, phi, P, Z0, xy = values["nu"], values["phi"], values["P"], values["Z0"], values["xy"]
+    sol = analytic.solve_vector(nu, phi, P, Z0, xy)
+    rej = analytic.rejected_roots(nu, phi, P, Z0, xy)
+    is_paper = all(values[k] == DEFAULTS[k] for k in DEFAULTS)
+    return {
+        "nu": nu,
+        "phi": phi,
+        "P": _list(P),
+        "Z0": Z0,
+        "xy": _list(xy),
+        "c": sol.c,
+        "P1": _list(sol.P1),
+        "x1": sol.x1,
+        "y1": sol.y1,
+        "theta_deg": sol.theta_deg,
+        "theta_dms": dms(sol.theta_deg),
+        "A": _list(sol.A),
+        "B": _list(sol.B),
+        "r": sol.r,
+        "E": sol.E,
+        "H": sol.H,
+        "alpha_deg": sol.alpha_deg,
+        "OP1": sol.OP1,
+        "axis": _list(sol.axis),
+        "rejected": {"c_other_axis": rej.c_other_axis, "P1_other_cylinder": _list(rej.P1_other_cylinder)},
+        "paper": PAPER if is_paper else None,
+    }
+
+
+def _fmt(v: Any) -> str:
+    if v is None:
+        return ""
+    if isinstance(v, (list, tuple)):
+        return "(" + ", ".join(f"{t:.5f}" for t in v) + ")"
+    if isinstance(v, float):
+        return f"{v:.5f}"
+    return str(v)
+
+
+def format_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> str:
+    """Columns padded to their widest cell, a rule under the header."""
+    widths = [max(len(r[i]) for r in [header, *rows]) for i in range(len(header))]
+    lines = [
+        "  ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=True)).rstrip()
+        for row in [header, *rows]
+    ]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    return "\n".join(lines)
+
+
+def table(result: Mapping[str, Any]) -> str:
+    """The solution as an aligned table; with the paper's columns for the paper's example."""
+    paper = result.get("paper")
+    ana = paper["analytical"] if paper else {}
+    gra = paper["graphical"] if paper else {}
+    rows = [
+        ("c", result["c"], ana.get("c"), gra.get("c")),
+        ("P1 (X, Y, Z)", result["P1"], ana.get("P1"), gra.get("P1")),
+        ("x1", result["x1"], ana.get("x1"), gra.get("x1")),
+        ("y1", result["y1"], ana.get("y1"), gra.get("y1")),
+        ("θ [deg]", result["theta_deg"], ana.get("theta_deg"), gra.get("theta_deg")),
+        ("θ", result["theta_dms"], ana.get("theta"), gra.get("theta")),
+        ("A", result["A"], None, None),
+        ("B", result["B"], None, None),
+        ("r", result["r"], None, None),
+        ("α = ∠(OA, OP1) [deg]", result["alpha_deg"], None, None),
+        ("|OP1|", result["OP1"], None, None),
+    ]
+    header = (
+        ["quantity", "solution", "paper, analytical", "paper, graphical"]
+        if paper
+        else ["quantity", "solution"]
+    )
+    n = len(header)
+    body = [[_fmt(v) for v in row[:n]] for row in rows]
+    given = (
+        f"ν = {result['nu']:g}°, φ = {result['phi']:g}°, P = ({', '.join(f'{v:g}' for v in result['P'])}), "
+        f"Z0 = {result['Z0']:g}, (x, y) = ({result['xy'][0]:g}, {result['xy'][1]:g})"
+    )
+    rej = result["rejected"]
+    note = (
+        f"rejected roots: other axis sign gives c = {rej['c_other_axis']:.5f}; "
+        f"other cylinder point P1 = {_fmt(rej['P1_other_cylinder'])}"
+    )
+    return f"Hashish & Shebl (1989), §3: {given}\n\n{format_table(header, body)}\n\n{note}"

@@ -1,0 +1,185 @@
+"""``monge build``: plates from the catalogue to SVG, PDF and PNG.
+
+Every plate is built completely in memory before anything is written; files are then written
+atomically (temporary file and rename), so a failed build leaves earlier outputs untouched.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from drafting.errors import UserError
+from drafting.plate import Plate
+from drafting.sheet import Scale, Sheet, TitleBlock, parse_scale
+from plates.catalogue import PLATES, PlateDef, plate
+
+FORMATS = ("svg", "pdf", "png")
+
+
+@dataclass(frozen=True, slots=True)
+class Options:
+    sheet: Sheet
+    scale: Scale | None
+    formats: tuple[str, ...]
+    dpi: int
+    out: Path
+    steps: bool
+    title: str | None = None
+    author: str = ""
+    institution: str = ""
+    date: str | None = None
+
+
+def parse_formats(text: str) -> tuple[str, ...]:
+    fmts = tuple(f.strip().lower() for f in text.split(",") if f.strip())
+    bad = [f for f in fmts if f not in FORMATS]
+    if not fmts or bad:
+        raise UserError(f"--format {text!r}: allowed are comma lists of {', '.join(FORMATS)}, e.g. svg,pdf")
+    return fmts
+
+
+def title_block(pdef: PlateDef, opts: Options, plate_title: str, source: str) -> TitleBlock:
+    return TitleBlock(
+        title=opts.title or plate_title,
+        construction=pdef.name,
+        source=source,
+        drawing_number=f"MONGE-{pdef.name.upper()}",
+        author=opts.author,
+        institution=opts.institution,
+        date=opts.date,
+    )
+
+
+TITLES = {
+    "hashish-shebl": (
+        "Orientation of a tilted photograph",
+        "Hashish & Shebl (1989), Alexandria Eng. J., §3.2, Fig. 5",
+    ),
+    "demo": (
+        "True length, piercing point, rabatment",
+        "Monge, Géométrie descriptive (1799): classical constructions",
+    ),
+}
+
+
+def make_plate(pdef: PlateDef, values: dict[str, Any], opts: Options) -> Plate:
+    """Build the plate in memory (no file is touched)."""
+    name, source = TITLES.get(pdef.name, (pdef.description, ""))
+    builder = pdef.load()
+    return builder(values, opts.sheet, opts.scale, title_block(pdef, opts, name, source))  # type: ignore[no-any-return]
+
+
+def render_files(pdef: PlateDef, p: Plate, opts: Options) -> dict[Path, bytes]:
+    """Every output file of one plate, as bytes, keyed by path."""
+    from drafting.render.svg import render_series, render_svg
+
+    files: dict[Path, bytes] = {}
+    svg = render_svg(p)
+    stem = opts.out / pdef.name
+    if "svg" in opts.formats:
+        files[stem.with_suffix(".svg")] = svg.encode("utf-8")
+    if "pdf" in opts.formats:
+        from drafting.render.pdf import svg_to_pdf
+
+        files[stem.with_suffix(".pdf")] = svg_to_pdf(svg)
+    if "png" in opts.formats:
+        from drafting.render.png import svg_to_png
+
+        files[stem.with_suffix(".png")] = svg_to_png(svg, dpi=opts.dpi)
+    if opts.steps and pdef.series:
+        pages = render_series(p)
+        for k, page in enumerate(pages, 1):
+            base = opts.out / f"{pdef.name}-step-{k}"
+            if "svg" in opts.formats:
+                files[base.with_suffix(".svg")] = page.encode("utf-8")
+            if "png" in opts.formats:
+                from drafting.render.png import svg_to_png
+
+                files[base.with_suffix(".png")] = svg_to_png(page, dpi=opts.dpi)
+        if "pdf" in opts.formats:
+            from drafting.render.pdf import svgs_to_pdf
+
+            files[opts.out / f"{pdef.name}-steps.pdf"] = svgs_to_pdf(pages)
+        protocol = _protocol(p)
+        files[opts.out / f"{pdef.name}-protocol.txt"] = protocol.encode("utf-8")
+    return files
+
+
+def _protocol(p: Plate) -> str:
+    from drafting.steps import protocol
+
+    return protocol(p.steps) + "\n"
+
+
+def write(files: dict[Path, bytes]) -> None:
+    from drafting.output import write_atomic
+
+    for path, data in files.items():
+        path.parent.mkdir(parents=True, exist_ok=True)
+        write_atomic(path, data)
+
+
+def _values(pdef: PlateDef, args: argparse.Namespace) -> dict[str, Any]:
+    if not pdef.construction:
+        if args.param or args.params:
+            raise UserError(f"plate {pdef.name!r} takes no parameters")
+        return {}
+    from drafting.cli import _values as resolve_values
+
+    _mod, values = resolve_values(pdef.construction, args)
+    return values
+
+
+def build_command(args: argparse.Namespace) -> int:
+    if args.all == bool(args.plate):
+        raise UserError("name one plate, or --all for the catalogue (see 'monge list')")
+    formats = parse_formats(args.format)
+    if not 10 <= args.dpi <= 2400:
+        raise UserError(f"--dpi {args.dpi}: allowed are 10 to 2400")
+    scale = parse_scale(args.scale)
+    names = list(PLATES) if args.all else [args.plate]
+    defs = [plate(n) for n in names]
+    tty = sys.stderr.isatty()
+    built: dict[Path, bytes] = {}
+    for i, pdef in enumerate(defs, 1):
+        sheet = Sheet(args.sheet or pdef.sheet, args.orientation or pdef.orientation)  # type: ignore[arg-type]
+        opts = Options(
+            sheet,
+            scale,
+            formats,
+            args.dpi,
+            Path(args.out),
+            args.steps,
+            args.title,
+            args.author or "",
+            args.institution or "",
+            args.date,
+        )
+        t = time.perf_counter()
+        values = _values(pdef, args)
+        p = make_plate(pdef, values, opts)
+        files = render_files(pdef, p, opts)
+        built.update(files)
+        if args.all:
+            _progress(i, len(defs), pdef.name, time.perf_counter() - t, tty)
+    write(built)
+    for path in sorted(built):
+        print(path)
+    return 0
+
+
+def _progress(i: int, n: int, name: str, seconds: float, tty: bool) -> None:
+    if tty:
+        width = 30
+        done = int(width * i / n)
+        bar = "#" * done + "." * (width - done)
+        end = "\n" if i == n else ""
+        sys.stderr.write(f"\r[{bar}] {i}/{n} {name:<24} {seconds:.2f} s{end}")
+    else:
+        sys.stderr.write(f"[{i}/{n}] {name} ({seconds:.2f} s)\n")
+    sys.stderr.flush()
