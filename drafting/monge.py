@@ -28,7 +28,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from drafting import geometry as g
-from drafting.errors import GeometryError
+from drafting.errors import GeometryError, Parallel
 from drafting.geometry import Line, Point
 from drafting.instruments import Drafter
 from drafting.steps import LineClass
@@ -299,9 +299,13 @@ def line_plane(
     l1 = d.line_through(P.plan, Q.plan)
     a1 = d.intersect(l1, plane.h)
     a2 = d.intersect(frame.recall(d, a1), frame.ground_elev)
-    b1 = d.intersect(l1, frame.ground_plan)
-    b2 = frame.to_elev(d, b1, plane.v)
-    cut2 = d.ruler(a2, b2)
+    try:
+        b1 = d.intersect(l1, frame.ground_plan)
+    except Parallel:  # PQ is a frontal line: its projecting plane is parallel to v's plane
+        cut2 = d.parallel(plane.v, a2)
+    else:
+        b2 = frame.to_elev(d, b1, plane.v)
+        cut2 = d.ruler(a2, b2)
     l2 = d.line_through(P.elev, Q.elev)
     x2 = d.intersect(cut2, l2, label=f"{label}″" if label else None, cls=cls)
     x1 = frame.to_plan(d, x2, l1, label=f"{label}′" if label else None, cls=cls)
@@ -331,8 +335,13 @@ def rabat(
     """
     perp = d.perpendicular(hinge, p_proj)
     f = d.intersect(perp, hinge)
-    if g.distance(f, p_proj) == 0:
-        raise GeometryError(f"{label or 'the point'} lies on the hinge {hinge}: choose the other revolution")
+    off = g.distance(f, p_proj)
+    if off <= g.TOL * g._scale(f, p_proj):  # within rounding: the side of the hinge is undetermined
+        raise GeometryError(
+            f"{label or 'the point'} projects onto the hinge {hinge} ({off:.2e} mm off it): its plane is "
+            "perpendicular to the projection plane (or the point lies on the hinge), so the revolution has "
+            "no side; revolve about another trace"
+        )
     # the right triangle: at p_proj, along the hinge's direction, lay off the distance
     leg = d.parallel(hinge, p_proj, reach=None)
     t = d.lay_off(leg, p_proj, abs(dist_mm))

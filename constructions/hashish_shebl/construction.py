@@ -73,7 +73,9 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     yield d.step(1, TEXTS[1])
 
     # -- step 2: the camera axis as Γ1 ∩ Γ2 -------------------------------------------------------
-    R = 0.55 * given.Z0 / s  # the auxiliary sphere's radius: a convenient round opening
+    # the auxiliary sphere's radius: any opening will do; 0.4·Z0 keeps its circles inside the
+    # drawing and D well clear of A
+    R = 0.4 * given.Z0 / s
     cut = cones_by_sphere(d, frame, O, given.nu, given.phi, R)
     D = cut.D
     axis2 = d.ruler(O.elev, D.elev, C.RESULT)
@@ -160,35 +162,29 @@ def _x_axis(d: Drafter, a: Point, p1: Point, x_mm: float, y_mm: float) -> Point:
     """Draw the x and y axes through (A) such that (P₁) has image coordinates (x, y); return a
     point on the positive x axis.
 
-    The foot Q of (P₁) on the x axis lies on the Thales circle over (A)(P₁) and at |x| from (A);
-    it lies to the right of (A)→(P₁) when x·y > 0.
+    The foot Q of (P₁) on the x axis is at |x| from (A) and |y| from (P₁); it lies to the right
+    of (A)→(P₁) when x·y > 0.
     """
-    if y_mm == 0:
+    r_mm = abs(complex(x_mm, y_mm))
+    if abs(y_mm) <= 1e-9 * r_mm:  # (P₁) on the x axis
         xdir = Line(a, p1) if x_mm > 0 else Line(p1, a)
         q = d.lay_off(xdir, a, 12.0, "x", C.RESULT)
         d.ruler(a, q, C.RESULT)
         return q
-    if x_mm == 0:
+    if abs(x_mm) <= 1e-9 * r_mm:  # (P₁) on the y axis
         ydir = Line(a, p1) if y_mm > 0 else Line(p1, a)
         ux, uy = ydir.direction
         q = d.lay_off(Line(a, Point(a.x - uy * 10, a.y + ux * 10, a.view)), a, 12.0, "x", C.RESULT)
         d.ruler(a, q, C.RESULT)
         return q
-    # the midpoint of (A)(P₁) by the perpendicular bisector
-    c1 = d.compass(a, (a, p1), draw=False)
-    c2 = d.compass(p1, (a, p1), draw=False)
+    # Q: at |x| from (A) and |y| from (P₁); the two arcs cross at the right angle AQP₁, so the
+    # intersection is well conditioned however small x or y
     ap = Line(a, p1)
     left = Point(a.x + ap.direction[1], a.y - ap.direction[0], a.view)
-    u = d.intersect(c1, c2, side_of=(ap, left))
-    v = d.intersect(c1, c2, side_of=(ap, Point(2 * a.x - left.x, 2 * a.y - left.y, a.view)))
-    bis = d.ruler(u, v)
-    m = d.intersect(bis, ap)
-    thales = d.compass(m, (m, a))
-    around = d.compass(a, abs(x_mm))
     right = Point(2 * a.x - left.x, 2 * a.y - left.y, a.view)
-    # the roots are symmetric about the line of centres (A)M, which runs along (A)(P₁)
-    centres = Line(a, m)
-    q = d.intersect(thales, around, side_of=(centres, right if x_mm * y_mm > 0 else left))
+    arc_a = d.compass(a, abs(x_mm))
+    arc_p = d.compass(p1, abs(y_mm))
+    q = d.intersect(arc_a, arc_p, side_of=(ap, right if x_mm * y_mm > 0 else left))
     xaxis = d.ruler(a, q, C.RESULT) if x_mm > 0 else d.ruler(q, a, C.RESULT)
     plus = d.lay_off(Line(a, q) if x_mm > 0 else Line(q, a), a, max(abs(x_mm), 12.0), "x", C.RESULT)
     d.extend(xaxis, plus)

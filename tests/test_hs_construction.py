@@ -1,0 +1,192 @@
+"""Hashish & Shebl Fig. 5 drafted with the kernel: graphical against analytic, and the plate."""
+
+from __future__ import annotations
+
+import math
+import re
+import xml.etree.ElementTree as ET
+from pathlib import Path
+from typing import Any
+
+import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+
+from constructions.hashish_shebl import analytic, solver
+from constructions.hashish_shebl.construction import Given, solve
+from drafting.errors import GeometryError
+from drafting.monge import MongeFrame
+from drafting.steps import readings
+
+PAPER = Given(60.0, 40.0, (40.0, 30.0, 42.5), 45.0, (8.1, -16.4))
+KEYS = ("c", "x1", "y1", "theta_deg")
+
+
+def _analytic(g: Given) -> dict[str, Any]:
+    return solver.solve({"nu": g.nu, "phi": g.phi, "P": g.P, "Z0": g.Z0, "xy": g.xy})
+
+
+def _assert_agree(gr: dict[str, Any], an: dict[str, Any], size: float, rel: float = 1e-9) -> None:
+    for k in ("c", "x1", "y1"):
+        assert gr[k] == pytest.approx(an[k], abs=rel * size), k
+    for i in range(3):
+        assert gr["P1"][i] == pytest.approx(an["P1"][i], abs=rel * size)
+    assert gr["theta_deg"] == pytest.approx(an["theta_deg"], abs=1e-7)
+
+
+@pytest.mark.parametrize("scale", [1.0, 0.5, 3.852])
+def test_paper_example_exact_drafting(scale: float) -> None:
+    _, gr = solve(PAPER, MongeFrame(200.0, 120.0, 190.0, scale))
+    an = _analytic(PAPER)
+    _assert_agree(gr, an, 100.0)
+    assert gr["c"] == pytest.approx(24.97575, abs=5e-6)
+    assert gr["theta_deg"] == pytest.approx(20.02570, abs=5e-6)
+    assert gr["gap_mm"] < 1e-9
+
+
+def test_paper_comparison_table() -> None:
+    """§3.3: the graphical column agrees with the analytic one within the paper's spread."""
+    _, gr = solve(PAPER, MongeFrame(200.0, 150.0, 150.0, 1.0))
+    paper = solver.PAPER
+    for k in ("c", "x1", "y1"):
+        assert abs(gr[k] - paper["analytical"][k]) <= 0.005
+        assert abs(paper["graphical"][k] - gr[k]) < 0.1  # the paper drew to a tenth
+    assert abs(gr["theta_deg"] - paper["analytical"]["theta_deg"]) <= 0.25
+
+
+def test_nine_steps_with_the_papers_labels() -> None:
+    steps, _ = solve(PAPER, MongeFrame(200.0, 150.0, 150.0, 1.0))
+    assert [s.number for s in steps] == list(range(1, 10))
+    want = {
+        1: {"O′", "O″"},
+        2: {"D′", "D″", "Γ1", "Γ2"},
+        3: {"P′", "P″"},
+        4: {"ε", "r"},
+        5: {"[P₁]", "A′", "A″"},
+        6: {"h_ρ", "v_ρ"},
+        7: {"P₁′", "P₁″"},
+        8: {"(A)", "(P₁)", "(B)", "x₁", "y₁"},
+        9: {"x", "y"},
+    }
+    for s in steps:
+        assert want[s.number] <= set(s.labelled()), (s.number, set(s.labelled()))
+    labels = [e.label for s in steps for e in s.elements if e.label]
+    assert len(labels) == len(set(labels)), "every label is drawn once"
+    assert {r.name for r in readings(steps).values()} >= {"c", "x1", "y1", "theta", "X_P1", "Y_P1", "Z_P1"}
+
+
+def test_results_are_readings_not_copies() -> None:
+    """Every graphical result comes from an instrument reading on the sheet."""
+    steps, gr = solve(PAPER, MongeFrame(200.0, 150.0, 150.0, 1.0))
+    r = readings(steps)
+    assert r["c"].instrument == "scale" and r["theta"].instrument == "protractor"
+    assert gr["c"] == r["c"].value
+
+
+def test_no_common_generator_is_a_clear_error() -> None:
+    with pytest.raises(GeometryError, match=r"share no real generator: ν \+ φ = 70° < 90°"):
+        solve(Given(30.0, 40.0, (40.0, 30.0, 42.5), 45.0, (8.1, -16.4)), MongeFrame(200, 150, 150, 1.0))
+
+
+@st.composite
+def configurations(draw: st.DrawFn) -> Given:
+    nu = draw(st.floats(20.0, 75.0))
+    phi = draw(st.floats(max(95.0 - nu, 15.0), 85.0))
+    Z0 = draw(st.floats(20.0, 150.0))
+    # P: a ground point seen at a moderate angle from the camera axis
+    a = analytic.eq12_axis(math.radians(nu), math.radians(phi))
+    t = Z0 / -a[2]  # the axis meets Z = 0 at distance t
+    spread = draw(st.floats(0.05, 0.6))
+    turn = draw(st.floats(0.0, 2 * math.pi))
+    zp = draw(st.floats(0.0, 0.8 * Z0))
+    # a point near the axis' foot, displaced sideways
+    X = a[0] * t + spread * t * math.cos(turn)
+    Y = a[1] * t + spread * t * math.sin(turn)
+    r = draw(st.floats(0.05, 0.6)) * Z0
+    ang = draw(st.floats(0.0, 2 * math.pi))
+    xy = (r * math.cos(ang), r * math.sin(ang))
+    assume(min(abs(xy[0]), abs(xy[1])) > 1e-3 * r)  # a sliver triangle for Q is a drafting limit
+    return Given(nu, phi, (X, Y, zp), Z0, xy)
+
+
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
+@given(configurations())
+def test_graphical_equals_analytic(g: Given) -> None:
+    values = {"nu": g.nu, "phi": g.phi, "P": g.P, "Z0": g.Z0, "xy": g.xy}
+    try:
+        solver.validate(values)
+    except Exception:
+        assume(False)
+    X, Y, _ = g.P
+    assume(abs(X) > 0.02 * g.Z0 and math.hypot(X, Y) > 0.05 * g.Z0)
+    an = solver.solve(values)
+    assume(an["alpha_deg"] < 75.0)
+    # O′P′ must not be nearly perpendicular to O′A′ (then it runs parallel to h_ρ)
+    A = an["A"]
+    cosang = (X * A[0] + Y * A[1]) / (math.hypot(X, Y) * math.hypot(A[0], A[1]) + 1e-300)
+    assume(abs(cosang) > 0.05)
+    _, gr = solve(g, MongeFrame(200.0, 150.0, 150.0, g.Z0 / 50.0))
+    size = max(g.Z0, abs(X), abs(Y), an["c"])
+    _assert_agree(gr, an, size)
+
+
+# -- the plate: re-measure the results from the built SVG ------------------------------------------
+
+
+def _svg(tmp_path: Path, *extra: str) -> ET.Element:
+    from drafting.cli import main
+
+    assert main(["build", "hashish-shebl", "--format", "svg", "--out", str(tmp_path), *extra]) == 0
+    return ET.parse(tmp_path / "hashish-shebl.svg").getroot()
+
+
+def _points(root: ET.Element) -> dict[str, tuple[float, float]]:
+    out: dict[str, tuple[float, float]] = {}
+    for el in root.iter():
+        if el.get("data-label") and el.get("data-x"):
+            out.setdefault(
+                el.get("data-label", ""), (float(el.get("data-x", "")), float(el.get("data-y", "")))
+            )
+    return out
+
+
+def _ratio(root: ET.Element) -> float:
+    m = re.fullmatch(r"([0-9.]+):([0-9.]+)", root.get("data-scale", ""))
+    assert m
+    return float(m.group(2)) / float(m.group(1))
+
+
+def _remeasure(root: ET.Element) -> dict[str, float]:
+    pts = _points(root)
+    s = _ratio(root)
+    ex, ey = (float(v) for v in root.get("data-view-elevation-origin", "").split(","))
+    _, py = (float(v) for v in root.get("data-view-plan-origin", "").split(","))
+    A, P1, B = pts["(A)"], pts["(P₁)"], pts["(B)"]
+    uy = (B[0] - A[0], B[1] - A[1])
+    n = math.hypot(*uy)
+    uy = (uy[0] / n, uy[1] / n)
+    ux = (-uy[1], uy[0])  # x₁: clockwise from y₁ as seen (y down)
+    d = (P1[0] - A[0], P1[1] - A[1])
+    x1 = (d[0] * ux[0] + d[1] * ux[1]) * s
+    y1 = (d[0] * uy[0] + d[1] * uy[1]) * s
+    p1p, p1e = pts["P₁′"], pts["P₁″"]
+    P1X, P1Y, P1Z = (p1p[1] - py) * s, (p1e[0] - ex) * s, (ey - p1e[1]) * s
+    Ap, Ae, Op, Oe = pts["A′"], pts["A″"], pts["O′"], pts["O″"]
+    c = math.sqrt((Ap[1] - Op[1]) ** 2 + (Ae[0] - Oe[0]) ** 2 + (Ae[1] - Oe[1]) ** 2) * s
+    xp, x1p = pts["x"], pts["x₁"]
+    h = math.atan2(-(xp[1] - A[1]), xp[0] - A[0]) - math.atan2(-(x1p[1] - A[1]), x1p[0] - A[0])
+    theta = math.degrees((h + math.pi) % (2 * math.pi) - math.pi)
+    return {"c": c, "x1": x1, "y1": y1, "X": P1X, "Y": P1Y, "Z": P1Z, "theta": theta}
+
+
+@pytest.mark.parametrize("scale", [[], ["--scale", "1:3.852"]], ids=["auto", "paper-ratio"])
+def test_svg_remeasured_agrees_with_analytic(tmp_path: Path, scale: list[str]) -> None:
+    root = _svg(tmp_path, *scale)
+    got = _remeasure(root)
+    an = _analytic(PAPER)
+    tol = 0.01 if not scale else 0.01 * 3.852
+    for k in ("c", "x1", "y1"):
+        assert got[k] == pytest.approx(an[k], abs=tol), k
+    for k, v in zip("XYZ", an["P1"], strict=True):
+        assert got[k] == pytest.approx(v, abs=tol), k
+    assert got["theta"] == pytest.approx(an["theta_deg"], abs=0.25)
