@@ -55,23 +55,11 @@ def title_block(pdef: PlateDef, opts: Options, plate_title: str, source: str) ->
     )
 
 
-TITLES = {
-    "hashish-shebl": (
-        "Orientation of a tilted photograph",
-        "Hashish & Shebl (1989), Alexandria Eng. J., §3.2, Fig. 5",
-    ),
-    "demo": (
-        "True length, piercing point, rabatment",
-        "Monge, Géométrie descriptive (1799): classical constructions",
-    ),
-}
-
-
 def make_plate(pdef: PlateDef, values: dict[str, Any], opts: Options) -> Plate:
     """Build the plate in memory (no file is touched)."""
-    name, source = TITLES.get(pdef.name, (pdef.description, ""))
     builder = pdef.load()
-    return builder(values, opts.sheet, opts.scale, title_block(pdef, opts, name, source))  # type: ignore[no-any-return]
+    block = title_block(pdef, opts, pdef.title or pdef.description, pdef.source)
+    return builder(values, opts.sheet, opts.scale, block)
 
 
 def render_files(pdef: PlateDef, p: Plate, opts: Options) -> dict[Path, bytes]:

@@ -22,6 +22,8 @@ class PlateDef:
     description: str
     construction: str
     builder: str
+    title: str = ""  #: the title block's title
+    source: str = ""  #: the title block's source: paper, section, figure
     sheet: str = "A3"
     orientation: str = "landscape"
     series: bool = True
@@ -39,13 +41,16 @@ PLATES: dict[str, PlateDef] = {
             "Hashish & Shebl Fig. 5: c, P1, (x1, y1) and θ in nine steps (A3)",
             "hashish-shebl",
             "plates.hashish_shebl:build",
+            title="Orientation of a tilted photograph",
+            source="Hashish & Shebl (1989), Alexandria Eng. J., §3.2, Fig. 5",
         ),
         PlateDef(
             "demo",
             "Kernel demo: true length of a line, line ∩ plane, rabatment of a plane about its trace",
             "",
             "plates.demo:build",
-            series=True,
+            title="True length, piercing point, rabatment",
+            source="Monge, Géométrie descriptive (1799): classical constructions",
         ),
     )
 }
