@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from drafting.errors import GeometryError, NoIntersection, Parallel, Tangent, ViewMismatch
 
@@ -52,22 +52,25 @@ class Line:
 
     p: Point
     q: Point
+    #: unit vector from p towards q, computed once
+    direction: tuple[float, float] = field(init=False, compare=False, repr=False)
 
     def __post_init__(self) -> None:
         same_view(self.p, self.q)
-        if self.p.x == self.q.x and self.p.y == self.q.y:
+        dx, dy = self.q.x - self.p.x, self.q.y - self.p.y
+        if dx == 0 and dy == 0:
             raise GeometryError(f"a line needs two distinct points, got {self.p} twice")
+        n = math.hypot(dx, dy)
+        object.__setattr__(self, "direction", (dx / n, dy / n))
 
     @property
     def view(self) -> str:
         return self.p.view
 
     @property
-    def direction(self) -> tuple[float, float]:
-        """Unit vector from p towards q."""
-        dx, dy = self.q.x - self.p.x, self.q.y - self.p.y
-        n = math.hypot(dx, dy)
-        return dx / n, dy / n
+    def key(self) -> tuple[float, float, float, float, str]:
+        """A cheap hashable identity of the line as drawn (its two defining points)."""
+        return (self.p.x, self.p.y, self.q.x, self.q.y, self.p.view)
 
     def at(self, t: float) -> Point:
         """The point at signed distance ``t`` (mm) from p towards q."""

@@ -64,8 +64,8 @@ class Drafter:
         self._ops: list[str] = []
         self._steps: list[Step] = []
         # drawn extent of each ruled line: line -> (t_min, t_max, class, view)
-        self._extent: dict[Line, tuple[float, float, LineClass]] = {}
-        self._undrawn: dict[Line, tuple[LineClass, str | None]] = {}
+        self._extent: dict[tuple[float, float, float, float, str], tuple[float, float, LineClass]] = {}
+        self._undrawn: dict[tuple[float, float, float, float, str], tuple[LineClass, str | None]] = {}
 
     # ------------------------------------------------------------------------------------------
     # the log
@@ -135,7 +135,7 @@ class Drafter:
     def _rule(self, line: Line, t0: float, t1: float, cls: LineClass, label: str | None) -> Line:
         lo, hi = min(t0, t1) - OVERRUN, max(t0, t1) + OVERRUN
         self.draw(Segment(line.at(lo), line.at(hi)), cls, label)
-        self._extent[line] = (lo, hi, cls)
+        self._extent[line.key] = (lo, hi, cls)
         return line
 
     def ruler(self, p: Point, q: Point, cls: LineClass = C.CONSTRUCTION, label: str | None = None) -> Line:
@@ -148,8 +148,13 @@ class Drafter:
     ) -> Line:
         """Like :meth:`ruler`, but draws nothing yet: the line is drawn as far as it is used."""
         line = Line(p, q)
-        if line not in self._extent:
-            self._undrawn.setdefault(line, (cls, label))
+        key = line.key
+        if key in self._extent:
+            if label is not None:  # already drawn unlabelled (e.g. a recall line): draw it as this one
+                lo, hi, _ = self._extent[key]
+                self._rule(line, lo + OVERRUN, hi - OVERRUN, cls, label)
+        elif label is not None or key not in self._undrawn:
+            self._undrawn[key] = (cls, label)
         return line
 
     def segment(
@@ -163,13 +168,15 @@ class Drafter:
     def extend(self, line: Line, to: Point, cls: LineClass | None = None) -> None:
         """Draw ``line`` on to ``to`` if it is not drawn that far yet (from p, if not drawn at all)."""
         t = line.param(to)
-        if line in self._undrawn:
-            ucls, ulabel = self._undrawn.pop(line)
+        key = line.key
+        if key in self._undrawn:
+            ucls, ulabel = self._undrawn.pop(key)
             self._rule(line, 0.0, t, cls or ucls, ulabel)
             return
-        if line not in self._extent:
+        extent = self._extent.get(key)
+        if extent is None:
             return
-        lo, hi, lcls = self._extent[line]
+        lo, hi, lcls = extent
         cls = cls or lcls
         if t < lo:
             self.draw(Segment(line.at(t - OVERRUN), line.at(lo)), cls)
@@ -177,7 +184,7 @@ class Drafter:
         elif t > hi:
             self.draw(Segment(line.at(hi), line.at(t + OVERRUN)), cls)
             hi = t + OVERRUN
-        self._extent[line] = (lo, hi, cls)
+        self._extent[key] = (lo, hi, cls)
 
     def _direction_line(
         self, through: Point, dx: float, dy: float, cls: LineClass, label: str | None, reach: Point | None
