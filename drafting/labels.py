@@ -1,0 +1,507 @@
+"""Automatic label placement on the sheet.
+
+Each label is tried at candidate positions around its element, nearest first: for a point, the
+eight compass positions (upper right, lower right, upper left, lower left, right, top, left,
+bottom, the cartographer's order of preference) on rings of increasing distance, and sixteen
+directions on the outer rings; for a line, both sides of several points along it (near its ends
+first, where the paper writes ``h_ρ``); for a circle, eight points outside it. A candidate is
+taken when its box
+
+- lies inside the frame (hard),
+- meets no keep-out rectangle (title block, scale bar, tables, notes; hard),
+- keeps a clearance from every label placed before (hard), and
+- keeps a clearance from all line work (soft: when no candidate is clear, the one touching the
+  fewest strokes wins).
+
+Line work is indexed once (:class:`Obstacles`: a grid with exact segment–box distances, not
+shapely's STRtree, see there why); the candidates of a label are tried in order and the first
+clear one is taken. Labels are placed in a fixed order (points, then lines, then circles; each
+by natural order of element id), so the result depends only on the input. A label pushed
+further than :data:`LEADER_FROM` mm from its element gets a thin leader line. Infinite lines
+are clipped to the drawing area with shapely (imported only then).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import re
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Literal
+
+from drafting import lettering
+from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment, Shape
+from drafting.sheet import Rect
+
+if TYPE_CHECKING:
+    from drafting.steps import Element
+
+#: Ring distances (mm) from the element at which candidates are tried.
+RINGS = (1.2, 2.0, 3.0, 4.5, 6.5, 9.0, 12.0, 16.0, 21.0, 27.0, 35.0, 45.0)
+#: Beyond this distance (mm) a leader line joins the label to its element.
+LEADER_FROM = 6.0
+#: Clearance (mm) between a label's box and line work (beyond the strokes' half-width).
+CLEARANCE = 0.4
+#: Gap (mm) kept between two labels.
+LABEL_GAP = 0.6
+#: Cell size (mm) of the grid index of the line work.
+CELL = 8.0
+#: Half the size of a point's cross (mm).
+POINT_MARK = 1.0
+
+_S = math.sqrt(0.5)
+_COMPASS = ((_S, -_S), (_S, _S), (-_S, -_S), (-_S, _S), (1.0, 0.0), (0.0, -1.0), (-1.0, 0.0), (0.0, 1.0))
+_SIXTEEN = _COMPASS + tuple(
+    (math.cos(math.radians(a)), -math.sin(math.radians(a)))
+    for a in (22.5, 67.5, 112.5, 157.5, 202.5, 247.5, 292.5, 337.5)
+)
+
+Kind = Literal["point", "line", "circle"]
+
+
+@dataclass(frozen=True, slots=True)
+class LabelRequest:
+    """A label to place: its text and where it may go.
+
+    ``anchors`` are ``(x, y, nx, ny)``: a point of the element and the direction away from it
+    the label should go; ``(nx, ny) = (0, 0)`` means any of the compass directions (a point).
+    """
+
+    id: str
+    text: str
+    kind: Kind
+    anchors: tuple[tuple[float, float, float, float], ...]
+    height: float = 3.5
+
+
+@dataclass(frozen=True, slots=True)
+class PlacedLabel:
+    """Where a label went: the centre of its ink box, the box (x, y, w, h), an optional leader."""
+
+    id: str
+    text: str
+    kind: Kind
+    x: float
+    y: float
+    bbox: tuple[float, float, float, float]
+    height: float
+    leader: tuple[tuple[float, float], tuple[float, float]] | None = None
+    clear: bool = True  #: False when no candidate kept clear of the line work
+
+
+# --- requests ------------------------------------------------------------------------------
+
+
+def point_label(id: str, text: str, x: float, y: float, height: float = 3.5) -> LabelRequest:
+    return LabelRequest(id, text, "point", ((x, y, 0.0, 0.0),), height)
+
+
+def _left_normal(dx: float, dy: float) -> tuple[float, float]:
+    n = math.hypot(dx, dy) or 1.0
+    return dy / n, -dx / n
+
+
+def segment_label(
+    id: str,
+    text: str,
+    p: tuple[float, float],
+    q: tuple[float, float],
+    height: float = 3.5,
+    at: Sequence[float] = (0.88, 0.12, 0.7, 0.3, 0.5),
+) -> LabelRequest:
+    """A label beside the segment p–q, tried at the fractions ``at`` along it, both sides."""
+    nx, ny = _left_normal(q[0] - p[0], q[1] - p[1])
+    anchors = []
+    for t in at:
+        x, y = p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])
+        anchors += [(x, y, nx, ny), (x, y, -nx, -ny)]
+    return LabelRequest(id, text, "line", tuple(anchors), height)
+
+
+def polyline_label(
+    id: str, text: str, pts: Sequence[tuple[float, float]], height: float = 3.5
+) -> LabelRequest:
+    """A label beside a chain of points, tried near its ends first, both sides."""
+    lengths = [math.dist(a, b) for a, b in itertools.pairwise(pts)]
+    total = sum(lengths) or 1.0
+    anchors: list[tuple[float, float, float, float]] = []
+    for t in (0.88, 0.12, 0.7, 0.3, 0.5):
+        s = t * total
+        for (a, b), seg in zip(itertools.pairwise(pts), lengths, strict=True):
+            if s <= seg or (a, b) == (pts[-2], pts[-1]):
+                f = s / seg if seg else 0.0
+                x, y = a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])
+                nx, ny = _left_normal(b[0] - a[0], b[1] - a[1])
+                anchors += [(x, y, nx, ny), (x, y, -nx, -ny)]
+                break
+            s -= seg
+    return LabelRequest(id, text, "line", tuple(anchors), height)
+
+
+def circle_label(id: str, text: str, cx: float, cy: float, r: float, height: float = 3.5) -> LabelRequest:
+    """A label outside the circle, tried at 45°, 135°, 315°, 225°, 90°, 0°, 180°, 270°."""
+    anchors = []
+    for a in (45, 135, 315, 225, 90, 0, 180, 270, 22.5, 67.5, 112.5, 157.5, 202.5, 247.5, 292.5, 337.5):
+        c, s = math.cos(math.radians(a)), -math.sin(math.radians(a))
+        anchors.append((cx + r * c, cy + r * s, c, s))
+    return LabelRequest(id, text, "circle", tuple(anchors), height)
+
+
+def _ellipse_label(id: str, text: str, e: Ellipse, height: float) -> LabelRequest:
+    anchors = []
+    for k in (1, 3, 7, 5, 2, 0, 4, 6):
+        p = e.at(k * math.pi / 4)
+        dx, dy = p.x - e.center.x, p.y - e.center.y
+        n = math.hypot(dx, dy) or 1.0
+        anchors.append((p.x, p.y, dx / n, dy / n))
+    return LabelRequest(id, text, "circle", tuple(anchors), height)
+
+
+def _arc_points(a: Arc, step_deg: float = 4.0) -> list[tuple[float, float]]:
+    n = max(2, math.ceil(abs(a.sweep_deg) / step_deg) + 1)
+    out = []
+    for i in range(n):
+        t = math.radians(a.start_deg + a.sweep_deg * i / (n - 1))
+        out.append((a.center.x + a.radius * math.cos(t), a.center.y - a.radius * math.sin(t)))
+    return out
+
+
+def _arc_label(id: str, text: str, a: Arc, height: float) -> LabelRequest:
+    anchors = []
+    for f in (0.5, 0.8, 0.2, 1.0, 0.0):
+        t = math.radians(a.start_deg + a.sweep_deg * f)
+        c, s = math.cos(t), -math.sin(t)
+        anchors.append((a.center.x + a.radius * c, a.center.y + a.radius * s, c, s))
+    return LabelRequest(id, text, "line", tuple(anchors), height)
+
+
+def clip_line(shape: Line | Ray, area: Rect) -> Segment | None:
+    """The part of an infinite line (or a ray) inside ``area``, as a segment; ``None`` if it misses."""
+    import shapely
+
+    if isinstance(shape, Ray):
+        p, q, ray = shape.origin, shape.through, True
+    else:
+        p, q, ray = shape.p, shape.q, False
+    dx, dy = q.x - p.x, q.y - p.y
+    n = math.hypot(dx, dy)
+    if n == 0:
+        return None
+    big = 4 * (area.w + area.h + abs(p.x - area.x) + abs(p.y - area.y))
+    ux, uy = dx / n, dy / n
+    a = (p.x, p.y) if ray else (p.x - big * ux, p.y - big * uy)
+    b = (p.x + big * ux, p.y + big * uy)
+    box = shapely.box(area.x, area.y, area.right, area.bottom)
+    cut = shapely.intersection(shapely.linestrings([a, b]), box)
+    if cut.is_empty or cut.geom_type != "LineString":
+        return None
+    (x0, y0), (x1, y1) = next(iter(cut.coords)), list(cut.coords)[-1]
+    # keep the direction p → q
+    if (x1 - x0) * ux + (y1 - y0) * uy < 0:
+        x0, y0, x1, y1 = x1, y1, x0, y0
+    return Segment(Point(x0, y0, p.view), Point(x1, y1, p.view))
+
+
+def request_for(element: Element, height: float, area: Rect) -> LabelRequest | None:
+    """The label request for a labelled element (``None`` when it has no label)."""
+    if not element.label:
+        return None
+    return request_for_shape(element.id, element.label, element.shape, height, area)
+
+
+def request_for_shape(id: str, text: str, shape: Shape, height: float, area: Rect) -> LabelRequest | None:
+    if isinstance(shape, Point):
+        return point_label(id, text, shape.x, shape.y, height)
+    if isinstance(shape, (Line, Ray)):
+        seg = clip_line(shape, area)
+        if seg is None:
+            return None
+        shape = seg
+    if isinstance(shape, Segment):
+        return segment_label(id, text, (shape.p.x, shape.p.y), (shape.q.x, shape.q.y), height)
+    if isinstance(shape, Circle):
+        return circle_label(id, text, shape.center.x, shape.center.y, shape.radius, height)
+    if isinstance(shape, Ellipse):
+        return _ellipse_label(id, text, shape, height)
+    if isinstance(shape, Arc):
+        return _arc_label(id, text, shape, height)
+    if isinstance(shape, Polyline):
+        pts = [(p.x, p.y) for p in shape.points]
+        if shape.closed:
+            pts.append(pts[0])
+        return polyline_label(id, text, pts, height)
+    raise TypeError(f"cannot label a {type(shape).__name__}")
+
+
+# --- obstacles -----------------------------------------------------------------------------
+
+
+def shape_coords(shape: Shape, area: Rect) -> list[list[tuple[float, float]]]:
+    """The shape as polylines in sheet mm (curves sampled, infinite lines clipped to ``area``)."""
+    if isinstance(shape, Point):
+        m = POINT_MARK
+        return [
+            [(shape.x - m, shape.y), (shape.x + m, shape.y)],
+            [(shape.x, shape.y - m), (shape.x, shape.y + m)],
+        ]
+    if isinstance(shape, (Line, Ray)):
+        seg = clip_line(shape, area)
+        return [] if seg is None else [[(seg.p.x, seg.p.y), (seg.q.x, seg.q.y)]]
+    if isinstance(shape, Segment):
+        return [[(shape.p.x, shape.p.y), (shape.q.x, shape.q.y)]]
+    if isinstance(shape, Circle):
+        return [_arc_points(Arc(shape.center, shape.radius, 0.0, 360.0))]
+    if isinstance(shape, Arc):
+        return [_arc_points(shape)]
+    if isinstance(shape, Ellipse):
+        return [[(p.x, p.y) for p in (shape.at(2 * math.pi * i / 72) for i in range(73))]]
+    if isinstance(shape, Polyline):
+        pts = [(p.x, p.y) for p in shape.points]
+        return [[*pts, pts[0]] if shape.closed else pts]
+    raise TypeError(f"cannot draw a {type(shape).__name__}")
+
+
+def _point_box_d2(px: float, py: float, b: tuple[float, float, float, float]) -> float:
+    dx = max(b[0] - px, 0.0, px - b[2])
+    dy = max(b[1] - py, 0.0, py - b[3])
+    return dx * dx + dy * dy
+
+
+def _point_seg_d2(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> float:
+    dx, dy = bx - ax, by - ay
+    L2 = dx * dx + dy * dy
+    t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((px - ax) * dx + (py - ay) * dy) / L2))
+    ex, ey = ax + t * dx - px, ay + t * dy - py
+    return ex * ex + ey * ey
+
+
+def _seg_crosses_box(
+    ax: float, ay: float, bx: float, by: float, b: tuple[float, float, float, float]
+) -> bool:
+    """Liang–Barsky: whether the segment meets the closed box."""
+    t0, t1 = 0.0, 1.0
+    dx, dy = bx - ax, by - ay
+    for p, q in ((-dx, ax - b[0]), (dx, b[2] - ax), (-dy, ay - b[1]), (dy, b[3] - ay)):
+        if p == 0:
+            if q < 0:
+                return False
+        else:
+            r = q / p
+            if p < 0:
+                t0 = max(t0, r)
+            else:
+                t1 = min(t1, r)
+            if t0 > t1:
+                return False
+    return True
+
+
+def seg_box_distance_le(
+    ax: float, ay: float, bx: float, by: float, b: tuple[float, float, float, float], r: float
+) -> bool:
+    """Whether the segment a–b comes within ``r`` of the box ``b`` = (x0, y0, x1, y1) (exact)."""
+    if min(ax, bx) > b[2] + r or max(ax, bx) < b[0] - r or min(ay, by) > b[3] + r or max(ay, by) < b[1] - r:
+        return False
+    if _seg_crosses_box(ax, ay, bx, by, b):
+        return True
+    r2 = r * r
+    if _point_box_d2(ax, ay, b) <= r2 or _point_box_d2(bx, by, b) <= r2:
+        return True
+    corners = ((b[0], b[1]), (b[2], b[1]), (b[0], b[3]), (b[2], b[3]))
+    return any(_point_seg_d2(cx, cy, ax, ay, bx, by) <= r2 for cx, cy in corners)
+
+
+class Obstacles:
+    """Line work indexed for distance queries, and rectangles labels must keep out of.
+
+    The index is a uniform grid of :data:`CELL` mm cells holding the strokes' segments (sampled
+    every half cell, so a query widened by a quarter cell finds every segment near a box), and
+    the test is the exact segment–box distance. A grid in plain Python rather than shapely's
+    STRtree: a plate has hundreds to thousands of strokes, the answers are the same, and it
+    spares the 0.1 s that importing numpy and shapely would add to every cold build.
+    """
+
+    def __init__(
+        self,
+        polylines: Iterable[Sequence[tuple[float, float]]] = (),
+        keep_out: Iterable[Rect] = (),
+        reach: float = 0.25 + CLEARANCE,
+    ) -> None:
+        self.keep_out = tuple(keep_out)
+        self.reach = reach
+        self._segs: list[tuple[float, float, float, float]] = []
+        self._grid: dict[tuple[int, int], list[int]] = {}
+        self._pending: list[Sequence[tuple[float, float]]] = list(polylines)
+
+    @classmethod
+    def from_elements(
+        cls, elements: Iterable[Element], area: Rect, keep_out: Iterable[Rect] = ()
+    ) -> Obstacles:
+        lines: list[Sequence[tuple[float, float]]] = []
+        for e in elements:
+            lines.extend(shape_coords(e.shape, area))
+        return cls(lines, keep_out)
+
+    def add_lines(self, polylines: Iterable[Sequence[tuple[float, float]]]) -> None:
+        """Add strokes (indexed when the next query needs them)."""
+        self._pending.extend(polylines)
+
+    def _index(self) -> None:
+        polylines, self._pending = self._pending, []
+        grid, segs, c = self._grid, self._segs, CELL
+        half = c / 2
+        for pl in polylines:
+            for (ax, ay), (bx, by) in itertools.pairwise(pl):
+                k = len(segs)
+                segs.append((ax, ay, bx, by))
+                n = max(1, math.ceil(math.hypot(bx - ax, by - ay) / half))
+                cells = {
+                    (math.floor((ax + (bx - ax) * i / n) / c), math.floor((ay + (by - ay) * i / n) / c))
+                    for i in range(n + 1)
+                }
+                for cell in cells:
+                    grid.setdefault(cell, []).append(k)
+
+    def _near(self, b: tuple[float, float, float, float]) -> set[int]:
+        if self._pending:
+            self._index()
+        c = CELL
+        m = self.reach + c / 4
+        out: set[int] = set()
+        grid = self._grid
+        for i in range(math.floor((b[0] - m) / c), math.floor((b[2] + m) / c) + 1):
+            for j in range(math.floor((b[1] - m) / c), math.floor((b[3] + m) / c) + 1):
+                ks = grid.get((i, j))
+                if ks:
+                    out.update(ks)
+        return out
+
+    def count(self, box: tuple[float, float, float, float], stop_at: int = 0) -> int:
+        """How many stroke segments come within the reach of the box (x0, y0, x1, y1).
+
+        With ``stop_at`` > 0, counting stops there (``count(b, 1) == 0`` asks "is b clear?").
+        """
+        n = 0
+        segs, r = self._segs, self.reach
+        for k in sorted(self._near(box)):
+            ax, ay, bx, by = segs[k]
+            if seg_box_distance_le(ax, ay, bx, by, box, r):
+                n += 1
+                if stop_at and n >= stop_at:
+                    break
+        return n
+
+    def hits(self, boxes: Sequence[tuple[float, float, float, float]]) -> list[int]:
+        """For each box (x0, y0, x1, y1), how many stroke segments come within the reach of it."""
+        return [self.count(b) for b in boxes]
+
+
+# --- placement -----------------------------------------------------------------------------
+
+
+def _natural(key: str) -> tuple[tuple[int, int | str], ...]:
+    return tuple((0, int(t)) if t.isdigit() else (1, t) for t in re.findall(r"\d+|\D+", key))
+
+
+_ORDER = {"point": 0, "line": 1, "circle": 2}
+
+
+def _directions(nx: float, ny: float, ring: int) -> Sequence[tuple[float, float]]:
+    if nx == 0 and ny == 0:
+        return _COMPASS if ring < 5 else _SIXTEEN
+    return ((nx, ny),)
+
+
+def _box_for(x: float, y: float, ux: float, uy: float, d: float, w: float, h: float) -> tuple[float, float]:
+    """Centre of a w × h box whose nearest corner (or edge) is ``d`` from (x, y) towards (ux, uy)."""
+    sx = (1 if ux > 0 else -1) if abs(ux) > 0.38 else 0
+    sy = (1 if uy > 0 else -1) if abs(uy) > 0.38 else 0
+    return x + d * ux + sx * w / 2, y + d * uy + sy * h / 2
+
+
+def place_labels(
+    requests: Iterable[LabelRequest],
+    obstacles: Obstacles,
+    frame: Rect,
+    *,
+    fixed: Iterable[PlacedLabel] = (),
+) -> list[PlacedLabel]:
+    """Place every label (see the module docstring), in a deterministic order.
+
+    ``frame`` bounds every label box; ``fixed`` labels are already placed and are kept clear of.
+    Returns the placed labels in placement order. A label for which no candidate inside the
+    frame and clear of other labels exists is left out.
+    """
+    placed: list[PlacedLabel] = list(fixed)
+    boxes: list[tuple[float, float, float, float]] = [
+        (p.bbox[0], p.bbox[1], p.bbox[0] + p.bbox[2], p.bbox[1] + p.bbox[3]) for p in placed
+    ]
+    keep = [(r.x, r.y, r.right, r.bottom) for r in obstacles.keep_out]
+    out: list[PlacedLabel] = []
+    gap = LABEL_GAP
+    for req in sorted(requests, key=lambda r: (_ORDER[r.kind], _natural(r.id), r.text)):
+        w, h = lettering.measure(req.text, req.height)
+        if w == 0:
+            continue
+        cands: list[tuple[float, float, float, float, float]] = []  # cx, cy, ring distance, ax, ay
+        for ring, d in enumerate(RINGS):
+            for ax, ay, nx, ny in req.anchors:
+                for ux, uy in _directions(nx, ny, ring):
+                    cx, cy = _box_for(ax, ay, ux, uy, d, w, h)
+                    cands.append((cx, cy, d, ax, ay))
+        valid: list[int] = []
+        cand_boxes: list[tuple[float, float, float, float]] = []
+        best = -1
+        for i, (cx, cy, _, _, _) in enumerate(cands):
+            b = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
+            if b[0] < frame.x or b[1] < frame.y or b[2] > frame.right or b[3] > frame.bottom:
+                continue
+            if any(b[0] < k[2] and k[0] < b[2] and b[1] < k[3] and k[1] < b[3] for k in keep):
+                continue
+            if any(
+                b[0] - gap < o[2] and o[0] < b[2] + gap and b[1] - gap < o[3] and o[1] < b[3] + gap
+                for o in boxes
+            ):
+                continue
+            valid.append(i)
+            cand_boxes.append(b)
+            if obstacles.count(b, stop_at=1) == 0:
+                best = len(valid) - 1  # the first clear candidate
+                break
+        if not valid:
+            continue
+        clear = best >= 0
+        if not clear:
+            # no clear candidate: the one touching the fewest strokes, the nearest among equals
+            hits = obstacles.hits(cand_boxes)
+            best = min(range(len(valid)), key=lambda j: (hits[j], j))
+        cx, cy, d, ax, ay = cands[valid[best]]
+        b = cand_boxes[best]
+        leader = None
+        if d >= LEADER_FROM:
+            # from the element's anchor to the nearest point of the box, stopping short of both
+            nx_, ny_ = min(max(ax, b[0]), b[2]), min(max(ay, b[1]), b[3])
+            L = math.hypot(nx_ - ax, ny_ - ay)
+            if L > 2.0:
+                f0, f1 = 1.0 / L, (L - 0.5) / L
+                leader = (
+                    (round(ax + f0 * (nx_ - ax), 3), round(ay + f0 * (ny_ - ay), 3)),
+                    (round(ax + f1 * (nx_ - ax), 3), round(ay + f1 * (ny_ - ay), 3)),
+                )
+        lab = PlacedLabel(
+            req.id,
+            req.text,
+            req.kind,
+            round(cx, 3),
+            round(cy, 3),
+            (round(b[0], 3), round(b[1], 3), round(w, 3), round(h, 3)),
+            req.height,
+            leader,
+            clear,
+        )
+        out.append(lab)
+        boxes.append(b)
+        if leader:
+            obstacles.add_lines([list(leader)])
+    return out

@@ -1,0 +1,379 @@
+"""Lettering as stroked paths, so that a plate looks the same on every machine.
+
+The font
+--------
+Glyphs come from the Hershey stroke fonts of the ``Hershey-Fonts`` package (module
+``HersheyFonts``, public-domain data digitised by A. V. Hershey at the NBS): ``futural`` (Futura
+Light, a single-stroke sans) for Latin letters, digits and punctuation, ``greek`` (the simplex Greek
+set, reached through Latin keys: ``n`` gives ν, ``f`` φ, ``G`` Γ …) and ``mathlow`` for a few signs
+(× · ± ° ∞ ≤ ≥ ≠ ∠ ∥ ⊥ →). A handful of glyphs the fonts lack are drawn here from strokes: the
+primes ′ ″ ‴, lowercase θ (the Greek set only has the script form ϑ), the dashes – — and the minus
+sign −, and the accents of é, è, ü, ç ….
+
+Why a stroke font: ISO 3098 lettering is a stroke lettering. Type B, our model, has the line
+thickness d = h/10 of the cap height h, round stroke ends, and even strokes of one weight; a
+single-stroke sans drawn as a path with ``stroke-width = h/10`` and round caps and joins is exactly
+that, and it needs no font on the reader's machine (cairosvg would otherwise substitute whatever
+system font it finds). Futura Light's letter shapes are close to type B's; the advance widths are
+Hershey's own.
+
+Metrics
+-------
+``height_mm`` is the cap height h (the height of ``H``). Hershey glyphs are 21 units from cap line
+to base line, so one unit is h/21. Subscripts (``P₁``, ``x₁`` with Unicode subscript digits, or the
+underscore forms ``h_ρ``, ``Γ_1``, ``x_{12}``) are drawn at 0.7 h with their base line dropped by
+0.35 h; superscripts (``x²``) at 0.7 h raised by 0.45 h. ``\\_`` is a literal underscore.
+
+All coordinates are sheet millimetres, y down, rounded to 0.001 mm; the output depends on nothing
+but the arguments. Plate lettering is never below 2.5 mm (ISO 3098's smallest height): smaller
+heights raise :class:`ValueError` unless ``allow_small=True``.
+"""
+
+from __future__ import annotations
+
+import unicodedata
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Any, Literal
+
+#: The smallest lettering height (mm) on a plate: ISO 3098's smallest nominal height.
+MIN_HEIGHT_MM = 2.5
+#: Stroke thickness as a fraction of the cap height (ISO 3098 type B: d = h/10).
+STROKE_RATIO = 0.1
+SUB_SCALE = 0.7
+SUB_DROP = 0.35
+SUP_RAISE = 0.45
+
+_UNITS = 21.0  # Hershey units from cap line (-12) to base line (9)
+_BASE = 9.0
+
+Anchor = Literal["start", "middle", "end", "nw", "n", "ne", "w", "c", "e", "sw", "s", "se"]
+
+Stroke = tuple[tuple[float, float], ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Glyph:
+    """One glyph in units of the cap height: origin at the left of the advance, on the base line."""
+
+    strokes: tuple[Stroke, ...]
+    advance: float
+
+
+# --- glyph sources ------------------------------------------------------------------------
+
+_GREEK_KEYS = {
+    "Α": "A", "Β": "B", "Χ": "C", "Δ": "D", "Ε": "E", "Φ": "F", "Γ": "G", "Η": "H", "Ι": "I",
+    "Κ": "K", "Λ": "L", "Μ": "M", "Ν": "N", "Ο": "O", "Π": "P", "Θ": "Q", "Ρ": "R", "Σ": "S",
+    "Τ": "T", "Υ": "U", "Ω": "W", "Ξ": "X", "Ψ": "Y", "Ζ": "Z",
+    "α": "a", "β": "b", "χ": "c", "δ": "d", "ε": "e", "ϵ": "e", "φ": "f", "ϕ": "f", "γ": "g",
+    "η": "h", "ι": "i", "κ": "k", "λ": "l", "μ": "m", "µ": "m", "ν": "n", "ο": "o", "π": "p",
+    "ϑ": "q", "ρ": "r", "σ": "s", "ς": "s", "τ": "t", "υ": "u", "ω": "w", "ξ": "x", "ψ": "y",
+    "ζ": "z",
+}  # fmt: skip
+
+_MATH_KEYS = {
+    "±": "!", "∓": '"', "×": "#", "·": "$", "⋅": "$", "≤": "&", "≥": "'", "≠": "?", "≡": "@",
+    "∝": "^", "∞": "_", "°": "`", "∠": "|", "∴": "~", "√": "b", "∈": "h", "→": "i", "↑": "j",
+    "←": "k", "↓": "l", "∂": "m", "∇": "n", "÷": "x", "∥": "y", "⊥": "z",
+}  # fmt: skip
+
+_SUBSCRIPTS = dict(zip("₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₒₓₕₖₗₘₙₚₛₜ", "0123456789+−=()aeoxhklmnpst", strict=True))
+_SUPERSCRIPTS = dict(zip("⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿ", "0123456789+−=()n", strict=True))
+_ALIASES = {"’": "'", "‘": "`", "“": '"', "”": '"', "‐": "-", "‑": "-", "\u00a0": " ", "\u2009": " "}
+
+
+_FONTS = ("futural", "greek", "mathlow")
+
+
+@lru_cache(maxsize=1)
+def _fonts() -> dict[str, dict[str, Any]]:
+    """The three fonts' glyphs, read from the package's archive in one pass."""
+    import io
+    import tarfile
+
+    from HersheyFonts import HersheyFonts
+
+    out: dict[str, dict[str, Any]] = {}
+    raw = getattr(HersheyFonts(), "_HersheyFonts__get_compressed_font_bytes", None)
+    if raw is not None:  # one decompression for all three fonts instead of one each
+        with tarfile.open(fileobj=io.BytesIO(raw()), mode="r") as tar:
+            for name in _FONTS:
+                member = tar.extractfile(name)
+                if member is not None:
+                    f = HersheyFonts()
+                    f.read_from_string_lines(member)
+                    out[name] = f.all_glyphs
+    for name in _FONTS:
+        if name not in out:
+            f = HersheyFonts()
+            f.load_default_font(name)
+            out[name] = f.all_glyphs
+    return out
+
+
+def _font(name: str) -> dict[str, Any]:
+    return _fonts()[name]
+
+
+def _from_hershey(font: str, key: str) -> Glyph:
+    g = _font(font)[key]
+    left = g.left_offset
+    strokes = tuple(tuple(((x - left) / _UNITS, (y - _BASE) / _UNITS) for x, y in s) for s in g.strokes if s)
+    return Glyph(strokes, g.char_width / _UNITS)
+
+
+def _units(strokes: list[list[tuple[float, float]]], advance: float) -> Glyph:
+    """A synthesised glyph given in Hershey units (cap line -12, base line 9, x from the left)."""
+    return Glyph(
+        tuple(tuple((x / _UNITS, (y - _BASE) / _UNITS) for x, y in s) for s in strokes), advance / _UNITS
+    )
+
+
+def _synth(ch: str) -> Glyph | None:
+    if ch == "′":
+        return _units([[(5.5, -12), (3.5, -6)]], 8)
+    if ch == "″":
+        return _units([[(5.5, -12), (3.5, -6)], [(9.5, -12), (7.5, -6)]], 12)
+    if ch == "‴":
+        return _units([[(5.5, -12), (3.5, -6)], [(9.5, -12), (7.5, -6)], [(13.5, -12), (11.5, -6)]], 16)
+    if ch == "θ":
+        zero = _font("futural")["0"]
+
+        # the digit 0 narrowed, with a bar, and slanted like the Greek set's lower case
+        def slant(x: float, y: float) -> tuple[float, float]:
+            return x + (_BASE - y) * 0.2, y
+
+        pts = [slant((x + 7) * 0.75 + 2, y) for x, y in zero.strokes[0]]
+        return _units([pts, [slant(2.6, -1.5), slant(12.9, -1.5)]], 17)
+    if ch == "-":
+        return _units([[(3, 0), (11, 0)]], 14)  # Futura's hyphen is as wide as its minus: shorten it
+    if ch == "–":
+        return _units([[(3, 0), (17, 0)]], 20)
+    if ch == "—":
+        return _units([[(3, 0), (31, 0)]], 34)
+    if ch == "−":
+        return _units([[(4, 0), (22, 0)]], 26)
+    if ch == "…":
+        dot = [(0.0, 4.0), (-1.0, 5.0), (0.0, 6.0), (1.0, 5.0), (0.0, 4.0)]
+        return _units([[(x + dx, y) for x, y in dot] for dx in (4, 10, 16)], 20)
+    return None
+
+
+# Accents in Hershey units about the glyph's centre x = 0, for lower case (above x-height) and
+# capitals (above the cap line); applied to the NFD base letter.
+_ACCENTS: dict[str, list[list[tuple[float, float]]]] = {
+    "\u0301": [[(-1, 0), (2, -3)]],  # acute
+    "\u0300": [[(1, 0), (-2, -3)]],  # grave
+    "\u0302": [[(-3, 0), (0, -3), (3, 0)]],  # circumflex
+    "\u030c": [[(-3, -3), (0, 0), (3, -3)]],  # caron
+    "\u0308": [[(-3, -1), (-3, -0.2)], [(3, -1), (3, -0.2)]],  # diaeresis
+    "\u0303": [[(-4, -0.5), (-2, -2), (2, -0.5), (4, -2)]],  # tilde
+    "\u0304": [[(-3.5, -1), (3.5, -1)]],  # macron
+    "\u030a": [[(0, -3), (-1.5, -1.5), (0, 0), (1.5, -1.5), (0, -3)]],  # ring
+}
+
+
+def _accented(ch: str) -> Glyph | None:
+    parts = unicodedata.normalize("NFD", ch)
+    if len(parts) != 2 or (parts[1] not in _ACCENTS and parts[1] != "\u0327"):
+        return None
+    base = glyph(parts[0])
+    if parts[0] in "ij":  # the accent replaces the dot: keep only the strokes below the x-height
+        base = Glyph(tuple(s for s in base.strokes if max(y for _, y in s) > -0.5), base.advance)
+    ink = _ink(base.strokes)
+    if ink is None:
+        return None
+    cx = (ink[0] + ink[2]) / 2
+    mark = parts[1]
+    if mark == "\u0327":  # cedilla below the base line
+        pts: list[list[tuple[float, float]]] = [
+            [(0.0, 9.0), (0.0, 11.0), (2.0, 12.0), (0.0, 14.0), (-2.0, 13.5)]
+        ]
+        dy = 0.0
+    else:
+        pts = _ACCENTS[mark]
+        top = ink[1] * _UNITS + _BASE  # top of the base glyph in Hershey units
+        dy = top - 2.0  # two units of clearance above the letter
+    extra = tuple(tuple((cx + x / _UNITS, (y + dy - _BASE) / _UNITS) for x, y in s) for s in pts)
+    return Glyph(base.strokes + extra, base.advance)
+
+
+def _tofu() -> Glyph:
+    """The placeholder box for a character no font here can draw."""
+    return _units([[(3, -9), (13, -9), (13, 9), (3, 9), (3, -9)]], 16)
+
+
+@lru_cache(maxsize=1024)
+def glyph(ch: str) -> Glyph:
+    """The glyph for one character (see the module docstring for the sources)."""
+    ch = _ALIASES.get(ch, ch)
+    synth = _synth(ch)
+    if synth is not None:
+        return synth
+    if " " <= ch <= "~":
+        return _from_hershey("futural", ch)
+    if ch in _GREEK_KEYS:
+        return _from_hershey("greek", _GREEK_KEYS[ch])
+    if ch in _MATH_KEYS:
+        return _from_hershey("mathlow", _MATH_KEYS[ch])
+    if unicodedata.category(ch).startswith("C") or ch.isspace():
+        return _from_hershey("futural", " ")
+    accented = _accented(ch)
+    if accented is not None:
+        return accented
+    compat = unicodedata.normalize("NFKD", ch)
+    if compat != ch and len(compat) == 1:
+        return glyph(compat)
+    return _tofu()
+
+
+def _ink(strokes: tuple[Stroke, ...]) -> tuple[float, float, float, float] | None:
+    pts = [p for s in strokes for p in s]
+    if not pts:
+        return None
+    xs = [p[0] for p in pts]
+    ys = [p[1] for p in pts]
+    return min(xs), min(ys), max(xs), max(ys)
+
+
+# --- text layout --------------------------------------------------------------------------
+
+
+def runs(text: str) -> list[tuple[str, int]]:
+    """The characters of ``text`` with their level: 0 normal, -1 subscript, +1 superscript.
+
+    ``_x`` subscripts one character, ``_{xy}`` a group, ``\\_`` is a literal underscore; Unicode
+    subscript and superscript characters map to their base characters at level -1 / +1.
+    """
+    out: list[tuple[str, int]] = []
+    i, n = 0, len(text)
+    while i < n:
+        ch = text[i]
+        if ch == "\\" and i + 1 < n and text[i + 1] == "_":
+            out.append(("_", 0))
+            i += 2
+            continue
+        if ch == "_" and i + 1 < n:
+            if text[i + 1] == "{":
+                end = text.find("}", i + 2)
+                if end > i + 2:
+                    out.extend((c, -1) for c in text[i + 2 : end])
+                    i = end + 1
+                    continue
+            elif not text[i + 1].isspace():
+                out.append((text[i + 1], -1))
+                i += 2
+                continue
+        if ch in _SUBSCRIPTS:
+            out.append((_SUBSCRIPTS[ch], -1))
+        elif ch in _SUPERSCRIPTS:
+            out.append((_SUPERSCRIPTS[ch], 1))
+        else:
+            out.append((ch, 0))
+        i += 1
+    return out
+
+
+@lru_cache(maxsize=4096)
+def _layout(text: str) -> tuple[tuple[tuple[Stroke, ...], float], tuple[float, float, float, float] | None]:
+    """Strokes of ``text`` at h = 1 (x from 0 at the start, base line y = 0) and its ink box."""
+    strokes: list[Stroke] = []
+    x = 0.0
+    for ch, level in runs(text):
+        g = glyph(ch)
+        if level == 0:
+            s, dy = 1.0, 0.0
+        elif level < 0:
+            s, dy = SUB_SCALE, SUB_DROP
+        else:
+            s, dy = SUB_SCALE, -SUP_RAISE
+        for st in g.strokes:
+            strokes.append(tuple((x + px * s, dy + py * s) for px, py in st))
+        x += g.advance * s
+    return (tuple(strokes), x), _ink(tuple(strokes))
+
+
+def _check_height(height_mm: float, allow_small: bool) -> None:
+    if not height_mm > 0:
+        raise ValueError(f"lettering height must be > 0 mm, got {height_mm!r}")
+    if height_mm < MIN_HEIGHT_MM - 1e-9 and not allow_small:
+        raise ValueError(
+            f"lettering height {height_mm:g} mm is below the {MIN_HEIGHT_MM:g} mm minimum for plates "
+            "(pass allow_small=True only for marks that are not plate lettering)"
+        )
+
+
+def advance(text: str, height_mm: float) -> float:
+    """The advance width (mm) of ``text``: where the next character would start."""
+    (_, adv), _ = _layout(text)
+    return adv * height_mm
+
+
+def stroke_width(height_mm: float) -> float:
+    """The stroke thickness d (mm) for lettering of cap height ``height_mm`` (ISO 3098 type B)."""
+    return round(height_mm * STROKE_RATIO, 3)
+
+
+def measure(text: str, height_mm: float, *, allow_small: bool = False) -> tuple[float, float]:
+    """Width and height (mm) of the ink box of ``text``, strokes' half-width included."""
+    _check_height(height_mm, allow_small)
+    _, ink = _layout(text)
+    d = stroke_width(height_mm)
+    if ink is None:
+        return 0.0, 0.0
+    return (ink[2] - ink[0]) * height_mm + d, (ink[3] - ink[1]) * height_mm + d
+
+
+def _f(v: float) -> str:
+    s = f"{v:.3f}".rstrip("0").rstrip(".")
+    return "0" if s in ("-0", "") else s
+
+
+def text_path(
+    text: str,
+    x: float,
+    y: float,
+    height_mm: float,
+    anchor: Anchor = "start",
+    *,
+    allow_small: bool = False,
+) -> tuple[str, tuple[float, float, float, float]]:
+    """The SVG path data of ``text`` lettered at cap height ``height_mm``, and its ink box.
+
+    ``anchor`` says what (x, y) is. ``"start"``, ``"middle"``, ``"end"``: a point on the base line
+    at the start, middle or end of the advance (as SVG's ``text-anchor``). A compass point
+    (``"nw"``, ``"n"``, ``"ne"``, ``"w"``, ``"c"``, ``"e"``, ``"sw"``, ``"s"``, ``"se"``): that point
+    of the ink box, so that ``anchor="c"`` centres the drawn strokes on (x, y).
+
+    Returns ``(d, (bx, by, bw, bh))``: ``d`` to be stroked with width :func:`stroke_width`, round
+    caps and joins, no fill; the box covers every stroke including its half-width. Text with no
+    ink (spaces) gives ``""`` and a zero-size box at the anchor.
+    """
+    _check_height(height_mm, allow_small)
+    (strokes, adv), ink = _layout(text)
+    h = height_mm
+    half = stroke_width(h) / 2
+    if ink is None:
+        return "", (round(x, 3), round(y, 3), 0.0, 0.0)
+    ix0, iy0, ix1, iy1 = ink[0] * h - half, ink[1] * h - half, ink[2] * h + half, ink[3] * h + half
+    if anchor in ("start", "middle", "end"):
+        ox = x - {"start": 0.0, "middle": adv * h / 2, "end": adv * h}[anchor]
+        oy = y
+    else:
+        if anchor not in ("nw", "n", "ne", "w", "c", "e", "sw", "s", "se"):
+            raise ValueError(f"unknown anchor {anchor!r}")
+        fx = 0.0 if "w" in anchor else 1.0 if "e" in anchor else 0.5
+        fy = 0.0 if "n" in anchor else 1.0 if "s" in anchor else 0.5
+        ox = x - (ix0 + fx * (ix1 - ix0))
+        oy = y - (iy0 + fy * (iy1 - iy0))
+    parts: list[str] = []
+    for st in strokes:
+        (px, py), rest = st[0], st[1:]
+        parts.append(f"M{_f(ox + px * h)},{_f(oy + py * h)}")
+        if not rest:
+            parts.append("h0")  # a dot: a zero-length stroke drawn by its round caps
+        for qx, qy in rest:
+            parts.append(f"L{_f(ox + qx * h)},{_f(oy + qy * h)}")
+    bx, by = round(ox + ix0, 3), round(oy + iy0, 3)
+    return "".join(parts), (bx, by, round(round(ox + ix1, 3) - bx, 3), round(round(oy + iy1, 3) - by, 3))

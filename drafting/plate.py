@@ -1,0 +1,133 @@
+"""The plate model: everything a renderer needs to draw one printable sheet, as plain data.
+
+A :class:`Plate` holds the sheet, the title block's fields, the scale, the construction's steps
+(elements already in sheet millimetres at their final position, y down), the views' placement
+on the sheet (so that a reader of the SVG can re-measure any result), tables, notes, the scale
+bar and the circled step numbers. Nothing here draws or measures; the renderers in
+:mod:`drafting.render` do. Building a plate::
+
+    from drafting.plate import Plate, Sheet, TitleBlock, ViewInfo
+    from drafting.sheet import default_scale_bar, parse_scale
+
+    sheet = Sheet("A3", "landscape")
+    scale = parse_scale("1:5")
+    plate = Plate(
+        sheet=sheet,
+        title_block=TitleBlock(title="True length of a segment", source="Monge (1799), §12"),
+        scale=scale,
+        steps=tuple(steps),
+        views=(ViewInfo("plan", (60.0, 150.0), ("Y:+x", "X:+y"), 150.0),),
+        scale_bar=default_scale_bar(sheet, scale, unit="mm"),
+    )
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Literal
+
+from drafting.sheet import Rect, Scale, ScaleBar, Sheet, TitleBlock, drawing_area
+from drafting.steps import Step
+
+__all__ = [
+    "Plate",
+    "Rect",
+    "Scale",
+    "ScaleBar",
+    "Sheet",
+    "StepMarker",
+    "Table",
+    "TitleBlock",
+    "ViewInfo",
+]
+
+
+@dataclass(frozen=True, slots=True)
+class ViewInfo:
+    """A view's placement: its ``origin`` on the sheet (mm), its axes, its ground line's y.
+
+    ``axes`` say how model axes run on the sheet, e.g. ``("Y:+x", "Z:-y")``: model Y along sheet
+    +x, model Z along sheet −y (up). ``name`` is used in SVG attribute names
+    (``data-view-NAME-origin``): letters, digits, ``-`` and ``_``.
+    """
+
+    name: str
+    origin: tuple[float, float]
+    axes: tuple[str, ...] = ()
+    ground_line_y: float | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Table:
+    """A small text table printed in the drawing area.
+
+    ``rows`` are rows of cells (the first row is a header when ``header``). ``at`` is the table's
+    top-left corner in sheet mm, or ``"auto"``: beside the drawing, where it meets no line work.
+    ``height`` is the cell lettering height (≥ 2.5 mm).
+    """
+
+    title: str
+    rows: tuple[tuple[str, ...], ...]
+    at: tuple[float, float] | Literal["auto"] = "auto"
+    height: float = 2.5
+    header: bool = True
+    id: str = ""  #: stable id; empty: ``table-K`` by position in :attr:`Plate.tables`
+
+
+@dataclass(frozen=True, slots=True)
+class StepMarker:
+    """A circled step number drawn at (x, y) on the sheet, in that step's layer."""
+
+    step: int
+    x: float
+    y: float
+
+
+@dataclass(frozen=True, slots=True)
+class Plate:
+    """One printable plate.
+
+    ``scale``: model units per sheet mm and its ratio text (see :class:`~drafting.sheet.Scale`).
+    ``highlight_step``: the step drawn highlighted (the newest one in a step series).
+    ``notes``: short texts printed in the drawing area (at ``notes_at``, their top-left corner,
+    or, when ``None``, placed like an ``"auto"`` table). ``drawing_area``: ``None`` means
+    :func:`drafting.sheet.drawing_area` of the sheet. ``line_width``: the wide line (ISO 128:
+    0.5 or 0.7 mm); thin lines are half of it. ``label_height``: lettering height of labels.
+    ``name``: the plate's catalogue name, used in metadata.
+    """
+
+    sheet: Sheet
+    title_block: TitleBlock
+    scale: Scale
+    steps: tuple[Step, ...] = ()
+    highlight_step: int | None = None
+    views: tuple[ViewInfo, ...] = ()
+    tables: tuple[Table, ...] = ()
+    notes: tuple[str, ...] = ()
+    notes_at: tuple[float, float] | None = None
+    scale_bar: ScaleBar | None = None
+    step_numbers: tuple[StepMarker, ...] = ()
+    drawing_area: Rect | None = None
+    line_width: float = 0.5
+    label_height: float = 3.5
+    name: str = ""
+
+    @property
+    def area(self) -> Rect:
+        """The drawing area in sheet mm."""
+        return self.drawing_area if self.drawing_area is not None else drawing_area(self.sheet)
+
+    def prefix(self, k: int) -> Plate:
+        """Plate ``k`` of the step series: steps 1..k, step k highlighted, sheet k of n."""
+        n = len(self.steps)
+        if not 1 <= k <= n:
+            raise ValueError(f"a step series of {n} steps has no plate {k}")
+        shown = self.steps[:k]
+        numbers = {s.number for s in shown}
+        return replace(
+            self,
+            steps=shown,
+            highlight_step=shown[-1].number,
+            step_numbers=tuple(m for m in self.step_numbers if m.step in numbers),
+            title_block=replace(self.title_block, sheet_k=k, sheet_n=n),
+        )

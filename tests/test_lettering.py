@@ -1,0 +1,166 @@
+"""Lettering: glyph sources, metrics, subscripts, bounding boxes, the 2.5 mm floor, determinism."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from drafting import lettering
+from drafting.lettering import glyph, measure, runs, stroke_width, text_path
+
+NUM = re.compile(r"-?\d+(?:\.\d+)?")
+
+
+def coords(d: str) -> list[tuple[float, float]]:
+    vals = [float(v) for v in NUM.findall(d.replace("h0", ""))]
+    return list(zip(vals[::2], vals[1::2], strict=True))
+
+
+GREEK = {  # the paper's letters and the Latin key of the Hershey 'greek' set that draws them
+    "ν": "n", "φ": "f", "ρ": "r", "ε": "e", "Γ": "G", "π": "p", "α": "a", "γ": "g", "λ": "l",
+    "μ": "m", "σ": "s", "ω": "w", "Δ": "D", "Θ": "Q", "Σ": "S", "Ω": "W", "Φ": "F", "ψ": "y",
+}  # fmt: skip
+
+
+@pytest.mark.parametrize(("ch", "key"), sorted(GREEK.items()))
+def test_greek_letters_come_from_the_greek_set(ch: str, key: str) -> None:
+    assert glyph(ch) == lettering._from_hershey("greek", key)
+    assert glyph(ch) != glyph(key), f"{ch} must not be drawn as the Latin {key}"
+
+
+def test_theta_is_drawn_and_differs_from_zero_and_script_theta() -> None:
+    th = glyph("θ")
+    assert th.strokes and th != glyph("0") and th != glyph("ϑ") and th != lettering._tofu()
+    assert len(th.strokes) == 2  # the oval and its bar
+
+
+def test_primes_sit_at_cap_height_and_widen_the_text() -> None:
+    for ch, n in (("′", 1), ("″", 2)):
+        g = glyph(ch)
+        assert len(g.strokes) == n
+        ys = [y for s in g.strokes for _, y in s]
+        assert min(ys) == pytest.approx(-1.0) and max(ys) < -0.6  # from the cap line, short
+    assert measure("P″", 5)[0] > measure("P′", 5)[0] > measure("P", 5)[0]
+
+
+def test_parentheses_enclose_the_letter() -> None:
+    _d, (x, _, w, _) = text_path("(A)", 0, 0, 5)
+    _, (ax, _, aw, _) = text_path("A", lettering.advance("(", 5), 0, 5)
+    assert x < ax and x + w > ax + aw
+
+
+def test_runs_parse_subscripts() -> None:
+    assert runs("h_ρ") == [("h", 0), ("ρ", -1)]
+    assert runs("Γ_1") == [("Γ", 0), ("1", -1)]
+    assert runs("x_{12}") == [("x", 0), ("1", -1), ("2", -1)]
+    assert runs("P₁") == [("P", 0), ("1", -1)]
+    assert runs(r"a\_b") == [("a", 0), ("_", 0), ("b", 0)]
+    assert runs("a_ b") == [("a", 0), ("_", 0), (" ", 0), ("b", 0)]
+    assert runs("x²") == [("x", 0), ("2", 1)]
+
+
+def test_unicode_and_underscore_subscripts_draw_the_same() -> None:
+    assert text_path("P₁", 10, 20, 3.5) == text_path("P_1", 10, 20, 3.5)
+    assert text_path("x₁", 10, 20, 3.5) == text_path("x_1", 10, 20, 3.5)
+
+
+def test_subscript_is_smaller_and_dropped() -> None:
+    h = 5.0
+    _, (_, _y1, _, h1) = text_path("1", 0, 0, h)
+    _, (_, ys, _, hs) = text_path("_1", 0, 0, h)
+    d = stroke_width(h)
+    # one path, one stroke width: the ink is 0.7 h high (plus the stroke), its base line 0.35 h down
+    assert hs - d == pytest.approx(0.7 * (h1 - d), abs=2e-3)
+    assert ys + hs == pytest.approx(0.35 * h + d / 2, abs=2e-3)
+
+
+def test_cap_height_and_stroke_width() -> None:
+    h = 3.5
+    _, (_, y, _, bh) = text_path("H", 0, 0, h)
+    d = stroke_width(h)
+    assert d == 0.35
+    assert bh == pytest.approx(h + d, abs=1e-3)
+    assert y == pytest.approx(-h - d / 2, abs=1e-3)
+
+
+@pytest.mark.parametrize("text", ["P′", "(P₁)", "h_ρ", "Γ_1", "A″B″", "1:3.852", "νφθρεΓπ", "g y j", "x²"])
+def test_bbox_covers_every_stroke_point(text: str) -> None:
+    h = 3.5
+    d, (x, y, w, bh) = text_path(text, 12.3, 45.6, h)
+    half = stroke_width(h) / 2
+    pts = coords(d)
+    assert pts
+    assert min(p[0] for p in pts) - half == pytest.approx(x, abs=2e-3)
+    assert max(p[0] for p in pts) + half == pytest.approx(x + w, abs=2e-3)
+    assert min(p[1] for p in pts) - half == pytest.approx(y, abs=2e-3)
+    assert max(p[1] for p in pts) + half == pytest.approx(y + bh, abs=2e-3)
+    assert measure(text, h) == pytest.approx((w, bh), abs=2e-3)
+
+
+@pytest.mark.parametrize("anchor", ["nw", "n", "ne", "w", "c", "e", "sw", "s", "se"])
+def test_compass_anchors_place_the_ink_box(anchor: str) -> None:
+    _, (x, y, w, h) = text_path("(A)", 100.0, 50.0, 3.5, anchor)  # type: ignore[arg-type]
+    fx = 0.0 if "w" in anchor else 1.0 if "e" in anchor else 0.5
+    fy = 0.0 if "n" in anchor else 1.0 if "s" in anchor else 0.5
+    assert x + fx * w == pytest.approx(100.0, abs=2e-3)
+    assert y + fy * h == pytest.approx(50.0, abs=2e-3)
+
+
+def test_text_anchors_on_the_base_line() -> None:
+    adv = lettering.advance("AB", 5)
+    _d0, b0 = text_path("AB", 10, 20, 5, "start")
+    _d1, b1 = text_path("AB", 10 + adv / 2, 20, 5, "middle")
+    _d2, b2 = text_path("AB", 10 + adv, 20, 5, "end")
+    assert b0 == pytest.approx(b1, abs=2e-3) and b0 == pytest.approx(b2, abs=2e-3)
+
+
+def test_coordinates_rounded_to_a_micrometre() -> None:
+    d, bbox = text_path("Distortion ×1000 (P₁)", 1 / 3, 2 / 7, 3.5)
+    for v in NUM.findall(d):
+        assert len(v.split(".")[1]) <= 3 if "." in v else True
+    for v in bbox:
+        assert round(v, 3) == v
+
+
+def test_deterministic_and_cached() -> None:
+    a = text_path("Γ₁ ∩ Γ₂ = (A)", 3.0, 4.0, 3.5)
+    lettering._layout.cache_clear()
+    lettering.glyph.cache_clear()
+    assert text_path("Γ₁ ∩ Γ₂ = (A)", 3.0, 4.0, 3.5) == a
+
+
+def test_below_minimum_height_raises() -> None:
+    with pytest.raises(ValueError, match=r"2\.5 mm"):
+        text_path("A", 0, 0, 2.0)
+    with pytest.raises(ValueError, match=r"2\.5 mm"):
+        measure("A", 1.8)
+    d, _ = text_path("A", 0, 0, 1.8, allow_small=True)
+    assert d
+    with pytest.raises(ValueError):
+        text_path("A", 0, 0, 0.0, allow_small=True)
+    text_path("A", 0, 0, 2.5)  # the minimum itself is allowed
+
+
+def test_unknown_character_draws_a_box_not_an_error() -> None:
+    assert glyph("漢") == lettering._tofu()
+    d, (_, _, w, _) = text_path("a漢b", 0, 0, 3.5)
+    assert d and w > 0
+
+
+def test_accented_and_symbols() -> None:
+    assert len(glyph("é").strokes) == len(glyph("e").strokes) + 1
+    assert glyph("×") == lettering._from_hershey("mathlow", "#")
+    assert glyph("°").strokes
+    assert glyph("—").advance > glyph("–").advance > glyph("-").advance
+
+
+def test_spaces_have_no_ink() -> None:
+    d, bbox = text_path("   ", 5, 6, 3.5)
+    assert d == "" and bbox == (5.0, 6.0, 0.0, 0.0)
+    assert measure(" ", 3.5) == (0.0, 0.0)
+
+
+def test_unknown_anchor() -> None:
+    with pytest.raises(ValueError, match="anchor"):
+        text_path("A", 0, 0, 3.5, "middle-ish")  # type: ignore[arg-type]
