@@ -137,7 +137,7 @@ def main() -> None:
         (
             f"1000 pencil re-draws ({failed} failed)",
             t_redraw,
-            f"{t_redraw:.3f} ms each".replace(f"{t_redraw:.3f}", f"{1000 * t_redraw / 1000:.3f}"),
+            f"{1e3 * t_redraw / 1000:.3f} ms each",
         ),
     ]
     width = max(len(r[0]) for r in rows)

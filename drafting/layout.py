@@ -19,6 +19,7 @@ from drafting.errors import UserError
 from drafting.geometry import Arc, Circle, Ellipse, Point, Polyline, Segment
 from drafting.monge import PLAN, MongeFrame
 from drafting.sheet import Rect, Scale, check_fit, choose_scale
+from drafting.plate import StepMarker
 from drafting.steps import Element, LineClass, Step
 
 #: Room (mm) kept around the line work for labels.
@@ -84,7 +85,7 @@ def extents(elements: Iterable[Element], skip: Sequence[LineClass] = (LineClass.
             continue
         xs, ys = [p[0] for p in pts], [p[1] for p in pts]
         box = Box(min(xs), max(xs), min(ys), max(ys))
-        view = e.shape.view  # type: ignore[union-attr]
+        view = e.shape.view
         out[view] = out[view].union(box) if view in out else box
     return out
 
@@ -159,3 +160,26 @@ def _union(boxes: Sequence[Box | None]) -> Box | None:
         if b is not None:
             out = b if out is None else out.union(b)
     return out
+
+
+def step_markers(
+    steps: Sequence[Step], anchor_labels: dict[int, str], area: Rect, height: float = 4.0
+) -> tuple[StepMarker, ...]:
+    """Circled step numbers near the element each step is known by (``anchor_labels``: step →
+    label), placed like labels: clear of the line work and of each other, inside ``area``."""
+    from drafting.labels import Obstacles, place_labels, point_label
+
+    elements = [e for s in steps for e in s.elements]
+    requests = []
+    for s in steps:
+        want = anchor_labels.get(s.number)
+        for e in s.elements:
+            if want is not None and e.label == want:
+                pts = shape_points(e.shape)
+                x = sum(p[0] for p in pts) / len(pts)
+                y = sum(p[1] for p in pts) / len(pts)
+                requests.append(point_label(f"step-{s.number}", "88", x, y, height))
+                break
+    placed = place_labels(requests, Obstacles.from_elements(elements, area), area)
+    out = [StepMarker(int(p.id.split("-")[1]), p.x, p.y) for p in placed]
+    return tuple(sorted(out, key=lambda m: m.step))

@@ -154,6 +154,14 @@ def _synth(ch: str) -> Glyph | None:
         return _units([[(3, 0), (31, 0)]], 34)
     if ch == "−":
         return _units([[(4, 0), (22, 0)]], 26)
+    if ch == "§":
+        # the section sign: two narrowed S shapes, the lower overlapping the upper
+        strokes = _font("futural")["S"].strokes
+
+        def half(dy: float) -> list[list[tuple[float, float]]]:
+            return [[(x * 0.75 + 1.0, -12 + (y + 12) * 0.62 + dy) for x, y in st] for st in strokes]
+
+        return _units(half(0.0) + half(8.0), 14)
     if ch == "…":
         dot = [(0.0, 4.0), (-1.0, 5.0), (0.0, 6.0), (1.0, 5.0), (0.0, 4.0)]
         return _units([[(x + dx, y) for x, y in dot] for dx in (4, 10, 16)], 20)

@@ -19,7 +19,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from drafting import geometry as g
-from drafting.errors import GeometryError, NoIntersection, Tangent, UserError
+from drafting.errors import GeometryError, NoIntersection, Parallel, Tangent, UserError
 from drafting.geometry import Circle, Line, Point
 from drafting.instruments import Drafter
 from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, View, aux_view, back, project, rabat
@@ -338,6 +338,11 @@ def line_cylinder_by_plane(
     of (P₁) on O(D). Both are brought back by the perpendicular to the hinge (the affinity of the
     rabatment has its axis through O), then into the elevation by their recall lines.
     """
+    if _on(P.plan, O.plan, D.plan) and _on(P.elev, O.elev, D.elev):
+        raise Parallel(
+            f"line OP (P′ {P.plan}, P″ {P.elev}) is parallel to the cylinder axis OD (D′ {D.plan}, "
+            f"D″ {D.elev}): it is the axis itself and meets the cylinder nowhere"
+        )
     if g.distance(O.plan, P.plan) == 0:
         raise GeometryError(
             "the plan of OP is a point (P on the vertical through O): revolve about another line"
@@ -376,6 +381,14 @@ def line_cylinder_by_plane(
     return CylinderCut(
         Proj(P1p, P1e), Proj(A1p, A1e), {"(D)": rD, "(P)": rP, "(P1)": rP1, "(A)": rA}, hinge, c_mm, alpha
     )
+
+
+def _on(p: Point, a: Point, b: Point) -> bool:
+    """Whether ``p`` lies (within rounding) on the projection of line ab, a point if a = b."""
+    tol = g.TOL * g._scale(p, a, b)
+    if g.distance(a, b) <= tol:
+        return g.distance(p, a) <= tol
+    return abs(Line(a, b).side(p)) <= tol
 
 
 def _rabat(d: Drafter, hinge: Line, p: Point, dist: float, label: str) -> Point:
@@ -418,6 +431,12 @@ def line_cylinder_by_point_view(
     O_2 = project(d, v2, v1, O_1, O.plan, "O₂")
     P_2 = project(d, v2, v1, P_1, P.plan, "P₂")
     Q_2 = project(d, v2, v1, Q_1, Q.plan, "Q₂")
+    if g.distance(P_2, Q_2) <= g.TOL * g._scale(P_2, Q_2):
+        raise Parallel(
+            f"line PQ (P′ {P.plan}, Q′ {Q.plan}) is parallel to the cylinder axis OD (O′ {O.plan}, "
+            f"D′ {D.plan}): it shows as a point in the axis' point view and meets the cylinder nowhere "
+            "or lies on it"
+        )
     circle = d.compass(O_2, r_mm, C.AUXILIARY)
     roots = g.intersect_line_circle(Line(P_2, Q_2), circle)
     out = []

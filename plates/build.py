@@ -62,39 +62,24 @@ def make_plate(pdef: PlateDef, values: dict[str, Any], opts: Options) -> Plate:
     return builder(values, opts.sheet, opts.scale, block)
 
 
-def render_files(pdef: PlateDef, p: Plate, opts: Options) -> dict[Path, bytes]:
-    """Every output file of one plate, as bytes, keyed by path."""
-    from drafting.render.svg import render_series, render_svg
+def render_files(pdef: PlateDef, p: Plate, opts: Options) -> dict[Path, bytes | str]:
+    """Every output file of one plate, in memory, keyed by path.
 
-    files: dict[Path, bytes] = {}
-    svg = render_svg(p)
-    stem = opts.out / pdef.name
-    if "svg" in opts.formats:
-        files[stem.with_suffix(".svg")] = svg.encode("utf-8")
-    if "pdf" in opts.formats:
-        from drafting.render.pdf import svg_to_pdf
+    ``PLATE.svg|pdf|png``; with ``--steps`` also ``PLATE-step-K.svg|png`` per step, the series as
+    one multi-page ``PLATE-steps.pdf``, and the construction protocol ``PLATE-protocol.txt``.
+    """
+    from drafting.render import build_outputs
 
-        files[stem.with_suffix(".pdf")] = svg_to_pdf(svg)
-    if "png" in opts.formats:
-        from drafting.render.png import svg_to_png
-
-        files[stem.with_suffix(".png")] = svg_to_png(svg, dpi=opts.dpi)
-    if opts.steps and pdef.series:
-        pages = render_series(p)
-        for k, page in enumerate(pages, 1):
-            base = opts.out / f"{pdef.name}-step-{k}"
-            if "svg" in opts.formats:
-                files[base.with_suffix(".svg")] = page.encode("utf-8")
-            if "png" in opts.formats:
-                from drafting.render.png import svg_to_png
-
-                files[base.with_suffix(".png")] = svg_to_png(page, dpi=opts.dpi)
-        if "pdf" in opts.formats:
-            from drafting.render.pdf import svgs_to_pdf
-
-            files[opts.out / f"{pdef.name}-steps.pdf"] = svgs_to_pdf(pages)
-        protocol = _protocol(p)
-        files[opts.out / f"{pdef.name}-protocol.txt"] = protocol.encode("utf-8")
+    files: dict[Path, bytes | str] = {}
+    for name, data in build_outputs(p, pdef.name, opts.formats, dpi=opts.dpi).items():
+        files[opts.out / name] = data
+    if opts.steps and pdef.series and p.steps:
+        series = build_outputs(p, pdef.name, opts.formats, dpi=opts.dpi, series=True)
+        for name, data in series.items():
+            if name == f"{pdef.name}.pdf":
+                name = f"{pdef.name}-steps.pdf"
+            files[opts.out / name] = data
+        files[opts.out / f"{pdef.name}-protocol.txt"] = _protocol(p)
     return files
 
 
@@ -104,12 +89,13 @@ def _protocol(p: Plate) -> str:
     return protocol(p.steps) + "\n"
 
 
-def write(files: dict[Path, bytes]) -> None:
-    from drafting.output import write_atomic
+def write(files: dict[Path, bytes | str]) -> None:
+    """Write every file atomically; all temporary files are written before any is renamed."""
+    from drafting.output import write_all
 
-    for path, data in files.items():
+    for path in files:
         path.parent.mkdir(parents=True, exist_ok=True)
-        write_atomic(path, data)
+    write_all({str(path): data for path, data in files.items()})
 
 
 def _values(pdef: PlateDef, args: argparse.Namespace) -> dict[str, Any]:
@@ -133,7 +119,7 @@ def build_command(args: argparse.Namespace) -> int:
     names = list(PLATES) if args.all else [args.plate]
     defs = [plate(n) for n in names]
     tty = sys.stderr.isatty()
-    built: dict[Path, bytes] = {}
+    built: dict[Path, bytes | str] = {}
     for i, pdef in enumerate(defs, 1):
         sheet = Sheet(args.sheet or pdef.sheet, args.orientation or pdef.orientation)  # type: ignore[arg-type]
         opts = Options(

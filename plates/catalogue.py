@@ -52,12 +52,47 @@ PLATES: dict[str, PlateDef] = {
             title="True length, piercing point, rabatment",
             source="Monge, Géométrie descriptive (1799): classical constructions",
         ),
+        PlateDef(
+            "abdel-messih-axes",
+            "Abdel-Messih §III: the axes of the map ellipse of a circle k′, steps i)–v), and a ray (A2)",
+            "abdel-messih",
+            "plates.abdel_messih:build_axes",
+            title="Axes of the map ellipse of an image circle",
+            source="Abdel-Messih, Projective nets, sect. III, Fig. 2",
+            sheet="A2",
+        ),
+        PlateDef(
+            "abdel-messih-image-net",
+            "Abdel-Messih: the image net at 1:1, rays through H′ and circles, 23 × 23 cm frame (A3)",
+            "abdel-messih",
+            "plates.abdel_messih:build_image_net",
+            title="Projective net of the image",
+            source="Abdel-Messih, Projective nets, sect. III, Fig. 3",
+            orientation="portrait",
+            series=False,
+        ),
+        PlateDef(
+            "abdel-messih-map-net",
+            "Abdel-Messih: the map net at 1 : h/(n c), rays through H and ellipses, distortion (A1)",
+            "abdel-messih",
+            "plates.abdel_messih:build_map_net",
+            title="Projective net of the map",
+            source="Abdel-Messih, Projective nets, sect. III–IV, Fig. 3",
+            sheet="A1",
+            series=False,
+        ),
     )
 }
 
 #: ``monge check NAME`` and ``monge protocol NAME``: construction → ``module:function``
-CHECKS = {"hashish-shebl": "constructions.hashish_shebl.check:check"}
-PROTOCOLS = {"hashish-shebl": "constructions.hashish_shebl.check:protocol_text"}
+CHECKS = {
+    "hashish-shebl": "constructions.hashish_shebl.check:check",
+    "abdel-messih": "constructions.abdel_messih.check:check",
+}
+PROTOCOLS = {
+    "hashish-shebl": "constructions.hashish_shebl.check:protocol_text",
+    "abdel-messih": "constructions.abdel_messih.check:protocol_text",
+}
 
 
 def _hook(table: dict[str, str], name: str, what: str) -> Callable[..., Any]:

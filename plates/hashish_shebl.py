@@ -11,10 +11,9 @@ from __future__ import annotations
 from typing import Any
 
 from constructions.hashish_shebl import construction as hs
-from drafting.geometry import Point
-from drafting.layout import place_monge
+from drafting.layout import place_monge, step_markers
 from drafting.monge import MongeFrame
-from drafting.plate import Plate, StepMarker, Table, ViewInfo
+from drafting.plate import Plate, Table, ViewInfo
 from drafting.sheet import (
     AREA_INSET,
     SCALE_BAR_STRIP,
@@ -32,7 +31,7 @@ SOURCE = "Hashish & Shebl (1989), Alexandria Eng. J., §3.2, Fig. 5"
 TABLE_W = 112.0  #: room (mm) kept at the right of the drawing area for the results table
 
 #: the element whose label each circled step number stands near
-MARKER_AT = {1: "O″", 2: "D″", 3: "P″", 4: "ε", 5: "[P₁]", 6: "v_ρ", 7: "P₁″", 8: "(A)", 9: "x"}
+MARKER_AT = {1: "O″", 2: "D″", 3: "P″", 4: "ε", 5: "[P₁]", 6: "v_ρ", 7: "P₁″", 8: "(B)", 9: "x"}
 
 
 def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: TitleBlock) -> Plate:
@@ -64,7 +63,7 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
         ),
         tables=(table,),
         scale_bar=default_scale_bar(sheet, placed.scale),
-        step_numbers=_markers(placed.steps),
+        step_numbers=step_markers(placed.steps, MARKER_AT, draw),
         name="hashish-shebl",
     )
 
@@ -115,17 +114,3 @@ def _rows(values: dict[str, Any], gr: dict[str, Any]) -> tuple[tuple[str, ...], 
     rows.append(("P", ", ".join(f"{v:g}" for v in P), "", ""))
     rows.append(("Z₀; x, y", f"{values['Z0']:g}; " + ", ".join(f"{v:g}" for v in values["xy"]), "", ""))
     return tuple(rows)
-
-
-def _markers(steps: tuple[Step, ...]) -> tuple[StepMarker, ...]:
-    out = []
-    for s in steps:
-        want = MARKER_AT.get(s.number)
-        for e in s.elements:
-            if e.label == want:
-                shape = e.shape
-                p = shape if isinstance(shape, Point) else getattr(shape, "p", None)
-                if isinstance(p, Point):
-                    out.append(StepMarker(s.number, p.x - 7.0, p.y - 7.0))
-                break
-    return tuple(out)
