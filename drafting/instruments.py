@@ -339,7 +339,6 @@ class Drafter:
         self.draw(Arc(vertex, arc_mm, h1, sweep), C.DIMENSION)
         value = self._jitter_angle(sweep)
         self._readings.append(Reading(name, value, "deg", "protractor", self._number))
-        self.note(f"read {name} = {value:.4f}° with the protractor at {vertex}")
         return value
 
     # ------------------------------------------------------------------------------------------
@@ -350,7 +349,6 @@ class Drafter:
         mm = self._jitter_length(g.distance(a, b))
         value = mm * scale
         self._readings.append(Reading(name, value, unit, "scale", self._number))
-        self.note(f"read {name} = {value:.4f} with the scale ({mm:.3f} mm on the sheet)")
         return value
 
     def read_offset(self, name: str, p: Point, line: Line, scale: float, unit: str = "") -> float:
@@ -358,7 +356,6 @@ class Drafter:
         mm = self._jitter_length(line.side(p))
         value = mm * scale
         self._readings.append(Reading(name, value, unit, "scale", self._number))
-        self.note(f"read {name} = {value:.4f} with the scale (offset {mm:.3f} mm from {line})")
         return value
 
     def read_along(
@@ -368,7 +365,6 @@ class Drafter:
         mm = self._jitter_length(line.param(p) - line.param(origin))
         value = mm * scale
         self._readings.append(Reading(name, value, unit, "scale", self._number))
-        self.note(f"read {name} = {value:.4f} with the scale along the line")
         return value
 
     def record(self, name: str, value: float, unit: str, instrument: str) -> float:

@@ -80,13 +80,26 @@ def readings(steps: Iterable[Step]) -> dict[str, Reading]:
 
 
 def protocol(steps: Sequence[Step]) -> str:
-    """The construction protocol: a numbered text of what each step drew (like GeoGebra's)."""
+    """The construction protocol: a numbered text of what each step drew and read (like
+    GeoGebra's): the step's words, its drafting operations, the labelled elements it drew with
+    their kind and line class, and the readings taken with the scale and the protractor."""
     lines: list[str] = []
     for s in steps:
         lines.append(f"{s.number}. {s.text}")
         for k, op in enumerate(s.ops, 1):
             lines.append(f"   {s.number}.{k} {op}")
+        drawn: dict[str, list[str]] = {}
+        for e in s.elements:
+            if e.label:
+                kind = type(e.shape).__name__.lower()
+                drawn.setdefault(f"{kind} ({e.cls.value})", []).append(e.label)
+        for what, labels in drawn.items():
+            lines.append(f"   drawn: {what}: {', '.join(labels)}")
+        counts: dict[str, int] = {}
+        for e in s.elements:
+            counts[e.cls.value] = counts.get(e.cls.value, 0) + 1
+        lines.append("   elements: " + ", ".join(f"{n} {c}" for c, n in counts.items()))
         for r in s.readings:
             unit = "°" if r.unit == "deg" else (f" {r.unit}" if r.unit else "")
-            lines.append(f"   → {r.name} = {r.value:.4f}{unit} (read with the {r.instrument})")
+            lines.append(f"   read: {r.name} = {r.value:.4f}{unit} (with the {r.instrument})")
     return "\n".join(lines)

@@ -232,7 +232,7 @@ def test_scale_readings_apply_the_views_scale() -> None:
     got = {r.name: (r.value, r.unit, r.instrument) for r in step.readings}
     assert got["ab"] == (pytest.approx(12.5), "m", "scale")
     assert got["h_up"][0] == pytest.approx(6.0) and got["sum"] == (1.5, "mm", "scale")
-    assert step.ops[0] == "read ab = 12.5000 with the scale (5.000 mm on the sheet)"
+    assert step.ops == ()  # readings are listed from the readings, not as operations
 
 
 # ----------------------------------------------------------------------------------------------
@@ -297,18 +297,24 @@ def test_readings_by_name_keep_the_last_one() -> None:
 
 def test_protocol_text() -> None:
     steps = little_construction()
-    text = protocol(steps)
-    lines = text.splitlines()
-    assert lines[0] == "1. Place A and B; draw AB."
-    assert lines[1] == "2. Mark M on AB at 20 mm from A."
-    assert lines[2] == "   2.1 read AM = 40.0000 with the scale (20.000 mm on the sheet)"
-    assert lines[3] == "   → AM = 40.0000 m (read with the scale)"
-    assert lines[4] == "3. Raise the perpendicular at M; X at 15 mm."
-    assert lines[5].startswith("   3.1 read MAX = -36.8699° with the protractor at (")
-    assert lines[6] == "   → MAX = -36.8699° (read with the protractor)"
-    assert len(lines) == 7
+    lines = protocol(steps).splitlines()
+    assert lines == [
+        "1. Place A and B; draw AB.",
+        "   drawn: point (given): A, B",
+        "   elements: 3 given",
+        "2. Mark M on AB at 20 mm from A.",
+        "   drawn: point (result): M",
+        "   elements: 1 construction, 1 result",
+        "   read: AM = 40.0000 m (with the scale)",
+        "3. Raise the perpendicular at M; X at 15 mm.",
+        "   drawn: point (construction): X",
+        "   drawn: polyline (hidden): poly",
+        lines[10],
+        "   read: MAX = -36.8699° (with the protractor)",
+    ]
+    assert lines[10].startswith("   elements: ") and "1 dimension" in lines[10] and "1 hidden" in lines[10]
     no_unit = protocol((Step(7, "t", readings=(readings(steps)["AM"].__class__("n", 2.0, "", "scale", 7),)),))
-    assert no_unit.splitlines()[1] == "   → n = 2.0000 (read with the scale)"
+    assert no_unit.splitlines()[-1] == "   read: n = 2.0000 (with the scale)"
 
 
 # ----------------------------------------------------------------------------------------------
