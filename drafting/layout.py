@@ -18,8 +18,8 @@ from dataclasses import dataclass
 from drafting.errors import UserError
 from drafting.geometry import Arc, Circle, Ellipse, Point, Polyline, Segment
 from drafting.monge import PLAN, MongeFrame
-from drafting.sheet import Rect, Scale, check_fit, choose_scale
 from drafting.plate import StepMarker
+from drafting.sheet import Rect, Scale, check_fit, choose_scale
 from drafting.steps import Element, LineClass, Step
 
 #: Room (mm) kept around the line work for labels.
