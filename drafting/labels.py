@@ -384,7 +384,7 @@ class Obstacles:
         """
         n = 0
         segs, r = self._segs, self.reach
-        for k in sorted(self._near(box)):
+        for k in self._near(box):  # the count does not depend on the order
             ax, ay, bx, by = segs[k]
             if seg_box_distance_le(ax, ay, bx, by, box, r):
                 n += 1
