@@ -50,7 +50,7 @@ PLATES: dict[str, PlateDef] = {
             "",
             "plates.demo:build",
             title="True length, piercing point, rabatment",
-            source="Monge, Géométrie descriptive (1799): classical constructions",
+            source="Monge, Géométrie descriptive (1799)",
         ),
         PlateDef(
             "abdel-messih-axes",
