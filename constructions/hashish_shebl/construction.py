@@ -73,9 +73,9 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     yield d.step(1, TEXTS[1])
 
     # -- step 2: the camera axis as Γ1 ∩ Γ2 -------------------------------------------------------
-    # the auxiliary sphere's radius: any opening will do; 0.4·Z0 keeps its circles inside the
-    # drawing and D well clear of A
-    R = 0.4 * given.Z0 / s
+    # the auxiliary sphere's radius: any opening will do. (A) and A″ both lie on O″A″, so 0.25·Z0
+    # keeps D″ clear of them for the paper's data (0.4·Z0 put D″ on (A))
+    R = 0.25 * given.Z0 / s
     cut = cones_by_sphere(d, frame, O, given.nu, given.phi, R)
     D = cut.D
     axis2 = d.ruler(O.elev, D.elev, C.RESULT)
