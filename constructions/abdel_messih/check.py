@@ -1,0 +1,298 @@
+"""``monge check abdel-messih``: the ellipse axes and the ray angles read on the sheet, against the
+paper's equations and a brute-force projection.
+
+For every radius r′ of ``radii`` (built with r′ − K·Δr′ when a distortion table is given, §IV):
+
+- **analytic**: steps i)–v) in the map-scale form (:func:`analytic.axes_map`, via the solver);
+- **graphical**: the same steps drafted on the sheet (:mod:`.construction`) and read with the
+  scale — y_A₁, y_A₂, y_M, y′_M′, x′_B′, a, b;
+- **brute force**: points of the circle k′ centrally projected through O onto the ground and a
+  conic fitted to them (:func:`analytic.project_circle_to_map`, :func:`analytic.fit_conic`):
+  centre, semi-axes, and so y_A₁ = y_M − a, y_A₂ = y_M + a.
+
+For every ray θ of ``rays``: θ′ of eq. (5) against θ′ drafted through the side view and read
+with the protractor. With exact drafting the graphical values agree with the analytic ones to
+about 1e-13 (tested to 1e-9).
+
+``--pencil σ``: the axis construction re-drawn ``samples`` times per radius with the kernel's
+pencil model (σ mm for every point marked and length transferred, σ_deg = σ / 50 mm in radians
+for every angle laid off or read), at the drawing scale of the axes plate (``--scale``); mean,
+standard deviation and 95 % interval of y_M, a and b.
+
+This module compares the paths, so it imports both; the graphical path itself never imports
+the analytic one.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from constructions.abdel_messih import analytic, construction, solver
+from drafting.errors import GeometryError, UserError
+from drafting.instruments import Pencil
+from drafting.monge import MongeFrame
+from drafting.sheet import Rect, Sheet, drawing_area, parse_scale
+from drafting.steps import protocol
+
+#: the quantities compared per radius (map cm, image cm)
+KEYS = ("yA1", "yA2", "yM", "yM_image", "xB_image", "a", "b")
+NAMES = {
+    "yA1": "y_A₁",
+    "yA2": "y_A₂",
+    "yM": "y_M",
+    "yM_image": "y′_M′",
+    "xB_image": "x′_B′",
+    "a": "a",
+    "b": "b",
+}
+PROTRACTOR_RADIUS_MM = 50.0
+BRUTE_SAMPLES = 720
+#: the axes plate's default sheet and the room its table takes (see plates/abdel_messih.py)
+PLATE_SHEET = Sheet("A2", "landscape")
+PLATE_TABLE_W = 130.0
+
+
+def frame_for(values: Mapping[str, Any], scale_text: str | None) -> MongeFrame:
+    """The frame of the axes construction at ``scale_text``; ``auto`` (or None) is the scale the
+    axes plate chooses on its default sheet for the plate's circle."""
+    scale = parse_scale(scale_text or "auto")
+    if scale is not None:
+        return MongeFrame(200.0, 150.0, 300.0, scale.model_per_mm)
+    from drafting.layout import place_monge
+
+    given = construction.plate_given(values)
+    a = drawing_area(PLATE_SHEET)
+    room = Rect(a.x, a.y, a.w - PLATE_TABLE_W, a.h)
+    placed = place_monge(lambda f: construction.solve(given, f), room, None, plan_views=(construction.MAP,))
+    return placed.frame
+
+
+def brute_force(values: Mapping[str, Any], r: float) -> dict[str, Any]:
+    """The circle of radius r′ projected point by point and a conic fitted (map cm)."""
+    c, h, n = float(values["c"]), float(values["h"]), float(values["n"])
+    nu = math.radians(float(values["nu"]))
+    pts = analytic.project_circle_to_map(c, h, nu, n, r, samples=BRUTE_SAMPLES, min_depth=1e-3)
+    fit = analytic.fit_conic(pts)
+    out: dict[str, Any] = {"conic": fit.kind}
+    if fit.kind == "ellipse":
+        assert fit.centre is not None and fit.semi_axis_y is not None
+        yM, a = fit.centre[1], fit.semi_axis_y
+        out.update({"yA1": yM - a, "yA2": yM + a, "yM": yM, "a": a, "b": fit.semi_axis_x})
+        out["x_centre"] = fit.centre[0]
+    return out
+
+
+@dataclass(frozen=True, slots=True)
+class Report:
+    """The check's results: per radius and per ray, and the pencil statistics if asked for."""
+
+    map_scale: str
+    ellipses: list[dict[str, Any]]
+    rays: list[dict[str, Any]]
+    pencil: dict[str, Any] | None
+
+    def as_json(self) -> dict[str, Any]:
+        return {
+            "map_scale": self.map_scale,
+            "ellipses": self.ellipses,
+            "rays": self.rays,
+            "pencil": self.pencil,
+        }
+
+    @property
+    def max_ellipse_diff(self) -> float:
+        """The largest |graphical − analytic| over every radius and quantity (cm)."""
+        return max((e["max_abs_diff"] or 0.0 for e in self.ellipses), default=0.0)
+
+    @property
+    def max_ray_diff(self) -> float:
+        """The largest |θ′ drafted − θ′ of eq. 5| (degrees)."""
+        return max((abs(r["diff_deg"]) for r in self.rays), default=0.0)
+
+    def table(self) -> str:
+        w = 13
+        head = f"{'':<14}" + "".join(f"{NAMES[k]:>{w}}" for k in KEYS)
+        lines = [
+            "Abdel-Messih, steps i)–v): analytic (eqs.), graphical (read on the sheet), brute force "
+            f"(projection + conic fit); map cm, image cm; map scale {self.map_scale}",
+            "",
+            head,
+        ]
+        for e in self.ellipses:
+            rc = e["r_corrected"]
+            corr = f", r′ − Δr′ = {rc:.6f}" if rc != e["r_image"] else ""
+            lines.append(f"r′ = {e['r_image']:g} cm{corr}: {e['conic']['analytic']}")
+            for row, key in (
+                ("analytic", "analytic"),
+                ("graphical", "graphical"),
+                ("brute force", "brute_force"),
+            ):
+                vals = e[key] or {}
+                cells = "".join(_cell(vals.get(k), w) for k in KEYS)
+                lines.append(f"  {row:<12}{cells}")
+            diff = e["graphical_minus_analytic"]
+            lines.append(f"  {'gr − an':<12}" + "".join(_cell(diff.get(k), w, exp=True) for k in KEYS))
+            bf = e["brute_force"] or {}
+            bdiff = {k: bf[k] - e["analytic"][k] for k in bf if k in e["analytic"]}
+            lines.append(f"  {'bf − an':<12}" + "".join(_cell(bdiff.get(k), w, exp=True) for k in KEYS))
+        lines.append("")
+        lines.append(f"max |graphical − analytic| = {self.max_ellipse_diff:.1e} cm")
+        lines.append("")
+        lines.append(
+            "Rays: θ at H (map), θ′ at H′ (image) by eq. (5) and drafted, read with the protractor [°]"
+        )
+        lines.append(f"{'θ':>8}{'eq. (5)':>13}{'drafted':>13}{'diff':>10}")
+        for r in self.rays:
+            lines.append(
+                f"{r['theta_map_deg']:>8g}{r['analytic_deg']:>13.6f}{r['graphical_deg']:>13.6f}{r['diff_deg']:>10.1e}"
+            )
+        lines.append(f"max |drafted − eq. (5)| = {self.max_ray_diff:.1e}°")
+        if self.pencil:
+            p = self.pencil
+            lines.append("")
+            lines.append(
+                f"pencil Monte Carlo: σ = {p['sigma_mm']} mm, σ_angle = {p['sigma_deg']:.3f}°, "
+                f"{p['samples']} samples per radius, seed {p['seed']}, scale {p['scale']}"
+            )
+            lines.append(f"{'r′':>6}{'':>3}{'mean':>11}{'std':>10}{'95% from':>11}{'to':>10}{'analytic':>11}")
+            for r_key, stats in p["stats"].items():
+                for k, st in stats.items():
+                    lo, hi = st["ci95"]
+                    lines.append(
+                        f"{r_key:>6}{k:>3}{st['mean']:>11.4f}{st['std']:>10.4f}{lo:>11.4f}{hi:>10.4f}"
+                        f"{st['analytic']:>11.4f}"
+                    )
+        return "\n".join(lines)
+
+
+def _cell(v: Any, w: int, exp: bool = False) -> str:
+    if v is None:
+        return f"{'-':>{w}}"
+    return f"{v:>{w}.1e}" if exp else f"{v:>{w}.6f}"
+
+
+def check(
+    values: Mapping[str, Any],
+    *,
+    pencil: float | None = None,
+    samples: int = 1000,
+    seed: int = 0,
+    scale: str | None = None,
+) -> Report:
+    """Analytic, graphical (exact drafting) and brute force per radius; eq. (5) against the drafted
+    rays; with ``pencil`` (σ in sheet mm), the Monte Carlo of the axis construction."""
+    vals = dict(values)
+    an = solver.solve(vals)
+    c, nu, n = float(vals["c"]), float(vals["nu"]), float(vals["n"])
+    ellipses = []
+    for e in an["ellipses"]:
+        r, rc = e["r_image"], e["r_corrected"]
+        gr = construction.axes(construction.Given(c, nu, n, r, r - rc))
+        bf = brute_force(vals, rc)
+        an_vals = {k: e[k] for k in KEYS} if e["conic"] == "ellipse" else {"yA1": e["yA1"]}
+        gr_vals = {k: gr[k] for k in KEYS if gr[k] is not None}
+        bf_vals = {k: bf[k] for k in KEYS if k in bf}
+        diff = {k: gr_vals[k] - an_vals[k] for k in an_vals if k in gr_vals}
+        ellipses.append(
+            {
+                "r_image": r,
+                "r_corrected": rc,
+                "conic": {"analytic": e["conic"], "graphical": gr["conic"], "brute_force": bf["conic"]},
+                "analytic": an_vals,
+                "graphical": gr_vals,
+                "brute_force": bf_vals or None,
+                "graphical_minus_analytic": diff,
+                "max_abs_diff": max((abs(v) for v in diff.values()), default=None),
+            }
+        )
+    thetas = [float(t) for t in vals["rays"]]
+    drafted = construction.image_angles(c, nu, n, thetas)
+    rays = [
+        {
+            "theta_map_deg": t,
+            "analytic_deg": ray["theta_image_deg"],
+            "graphical_deg": g,
+            "diff_deg": g - ray["theta_image_deg"],
+        }
+        for t, g, ray in zip(thetas, drafted, an["rays"], strict=True)
+    ]
+    mc = None
+    if pencil is not None and pencil > 0:
+        mc = monte_carlo(vals, an, pencil, samples, seed, scale)
+    return Report(an["map_scale"], ellipses, rays, mc)
+
+
+def monte_carlo(
+    values: Mapping[str, Any],
+    an: Mapping[str, Any],
+    sigma_mm: float,
+    samples: int,
+    seed: int,
+    scale_text: str | None,
+) -> dict[str, Any]:
+    """The axis construction re-drawn ``samples`` times per radius with the pencil."""
+    c, nu, n = float(values["c"]), float(values["nu"]), float(values["n"])
+    frame = frame_for(values, scale_text)
+    sigma_deg = math.degrees(sigma_mm / PROTRACTOR_RADIUS_MM)
+    stats: dict[str, Any] = {}
+    failed = 0
+    for e in an["ellipses"]:
+        if e["conic"] != "ellipse":
+            continue
+        r, rc = e["r_image"], e["r_corrected"]
+        given = construction.Given(c, nu, n, r, r - rc)
+        runs: dict[str, list[float]] = {"yM": [], "a": [], "b": []}
+        for i in range(samples):
+            try:
+                res = construction.solve(given, frame, Pencil(sigma_mm, sigma_deg, seed + i))[1]
+            except GeometryError:
+                failed += 1
+                continue
+            if res["conic"] != "ellipse":
+                failed += 1
+                continue
+            for k, xs in runs.items():
+                xs.append(float(res[k]))  # type: ignore[arg-type]
+        if not runs["a"]:
+            raise UserError(f"--pencil {sigma_mm}: every noisy drawing of r' = {r:g} failed; use a smaller σ")
+        stats[f"{r:g}"] = {k: _stats(xs, e[k]) for k, xs in runs.items()}
+    return {
+        "sigma_mm": sigma_mm,
+        "sigma_deg": sigma_deg,
+        "samples": samples,
+        "failed": failed,
+        "seed": seed,
+        "scale": f"1:{frame.scale:g}" if frame.scale >= 1 else f"{1 / frame.scale:g}:1",
+        "stats": stats,
+    }
+
+
+def _stats(xs: list[float], analytic_value: float) -> dict[str, Any]:
+    xs = sorted(xs)
+    m = len(xs)
+    mean = sum(xs) / m
+    std = math.sqrt(sum((x - mean) ** 2 for x in xs) / (m - 1)) if m > 1 else 0.0
+    return {
+        "mean": mean,
+        "std": std,
+        "ci95": [_quantile(xs, 0.025), _quantile(xs, 0.975)],
+        "analytic": analytic_value,
+    }
+
+
+def _quantile(sorted_xs: list[float], q: float) -> float:
+    """Linear-interpolated quantile of sorted data (numpy's default method)."""
+    pos = q * (len(sorted_xs) - 1)
+    i = math.floor(pos)
+    j = min(i + 1, len(sorted_xs) - 1)
+    return sorted_xs[i] + (sorted_xs[j] - sorted_xs[i]) * (pos - i)
+
+
+def protocol_text(values: Mapping[str, Any]) -> str:
+    """``monge protocol abdel-messih``: the protocol of the axes plate's construction."""
+    given = construction.plate_given(values)
+    steps, _ = construction.solve(given, frame_for(values, "1:1"))
+    return protocol(steps)

@@ -1,0 +1,490 @@
+"""Abdel-Messih, §III: the axes of the ellipse k and the rays of eq. (5), drafted on the sheet.
+
+The graphical path of the paper's nets. Everything is drafted with the kernel's instruments; the
+given data — the height n·c of O (the map-scale form of §III), the nadir distance ν, the camera
+constant c, the radius r′ of the circle k′ (and its distortion Δr′, §IV), a map ray angle θ —
+are the only things placed or laid off by number. Every result is *read* on the sheet with the
+scale or the protractor. This module never imports :mod:`constructions.abdel_messih.analytic`
+nor the solver (a test walks the imports).
+
+The drawing (sheet x to the right is the ground y axis):
+
+- the **side view**, the z–y plane: the ground line with the nadir N″, the centre of projection
+  O at height n·c above it, the camera axis at ν from the vertical, the picture plane (a
+  positive, normal to the axis at distance c from O) seen edge-on as its trace y′ through the
+  principal point H′. In the map-scale form the image is at 1:1 and the ground at the map
+  scale n·c/h, so O stands n·c map cm above N while H′ is c image cm from O: the angles, which
+  are all the construction uses, are those of the true figure;
+- the **picture plane revolved about y′** into the drawing: the circle (k′) about H′, the chord
+  through M′ parallel to x′ and its end (B′). Points on the hinge y′ (A₁′, A₂′, M′, H′) stay put;
+  revolved points are in brackets. +x′ is revolved to the side of the camera axis, so that from
+  +y′ to +x′ the sheet turns clockwise, as from +y to +x in the map;
+- the **map** below, sharing the sheet x of every y (recall lines): the y axis through N, A₁,
+  A₂, the centre M, the minor-axis end B and the ellipse k.
+
+Labels: the paper's A₁′, A₂′, M′, H′, B′ for the image, A₁, A₂, M, B, H, N for the map; the
+side view of a ground point carries ″ (A₁″ …), as the elevation does in Monge's notation.
+
+Model lengths are cm; the frame (:class:`~drafting.monge.MongeFrame`) counts model *mm* per sheet
+mm like every frame of the project, so 1:1 draws 1 cm as 10 mm; readings are returned in cm.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from constructions.abdel_messih import distortion
+from drafting import geometry as g
+from drafting.errors import Parallel
+from drafting.geometry import Arc, Circle, Ellipse, Line, Point
+from drafting.instruments import EXACT, Drafter, Pencil
+from drafting.monge import MongeFrame
+from drafting.steps import LineClass, Step, readings
+
+C = LineClass
+SIDE = "side"
+MAP = "map"
+
+TEXTS = {
+    1: "Given (map-scale form of §III): O at height n·c above the nadir N, the camera axis at the "
+    "nadir distance ν, the picture plane normal to it at distance c from O — its trace y′ through "
+    "the principal point H′; H, where the axis meets the ground, recalled to the map.",
+    2: "The picture plane revolved about y′ into the drawing: the circle (k′) of radius r′ about H′; "
+    "i) the ends A₁′, A₂′ of its diameter on y′.",
+    3: "i) The rays O A₁′ and O A₂′ meet the ground in A₁″ and A₂″, recalled to the map's y axis: "
+    "A₁ and A₂, the ends of the major axis; y_A₁ and y_A₂ read with the scale.",
+    4: "ii) The centre M of k, the midpoint of A₁A₂, by the perpendicular bisector; y_M read.",
+    5: "iii) M′, the image of M: M recalled to the ground line (M″), the ray O M″ meets y′ in M′; "
+    "y′_M′ read along y′ from H′.",
+    6: "iv) The chord of (k′) through M′ parallel to x′, and its end (B′); x′_B′ read.",
+    7: "v) B, the map point of B′: x_B = x′_B′·|OM″|/|OM′| by similar triangles on the ray O M″, "
+    "laid off from M parallel to x; B is an end of the minor axis.",
+    8: "The ellipse k drawn from its axes; the semi-axes a = |MA₂| and b = |MB| read with the scale.",
+    9: "A ray of the map through H at θ and its image through H′ (eq. 5): a point R of the ray "
+    "mapped through the side view (R″, R′) and by similar triangles ((R′)); θ′ read with the "
+    "protractor at H′ from y′.",
+}
+TEXT_2_CORRECTED = (
+    "The picture plane revolved about y′ into the drawing: the displaced circle (k′) of radius r′ "
+    "about H′ and the circle (e′) of radius r′ − Δr′ whose central projection it is (§IV); "
+    "i) the ends A₁′, A₂′ of the diameter of (e′) on y′."
+)
+NON_ELLIPSE = (
+    "i) The ray O A₁′ meets the ground in A₁″, recalled to the map: A₁, y_A₁ read. The ray O A₂′ "
+    "does not meet the ground in front of O (r′ ≥ c·cot ν): k is a {kind}, of which A₁ is the vertex; "
+    "steps ii)–v) do not apply."
+)
+
+
+@dataclass(frozen=True, slots=True)
+class Given:
+    """The given data, lengths in cm: c, ν (degrees), n; the radius r′ of k′ and Δr′.
+
+    ``dr`` is the radial distortion Δr′(r′) already multiplied by any exaggeration factor (given
+    data from a calibration table): the ellipse is built for the radius r′ − Δr′ (§IV).
+    ``theta`` is a map ray angle (degrees, at H from the y axis towards x) drafted in step 9,
+    or ``None`` for no ray.
+    """
+
+    c: float
+    nu: float
+    n: float
+    r: float
+    dr: float = 0.0
+    theta: float | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Setup:
+    """What step 1 draws: the side view, the picture plane's trace and the map's y axis."""
+
+    N2: Point  #: N″, the nadir in the side view (y = 0 on the ground line)
+    N: Point  #: N in the map
+    O: Point
+    ground: Line  #: the side view's ground line, directed +y
+    yaxis: Line  #: the map's y axis, directed +y
+    axis: Line  #: the camera axis, O → H″
+    H2: Point  #: H″
+    H: Point
+    H1: Point  #: H′, the principal point (on the hinge y′)
+    trace: Line  #: y′, the trace of the picture plane, directed +y′
+    cm: float  #: model cm per sheet mm
+
+    def mm(self, cm: float) -> float:
+        """Sheet mm for a model length in cm."""
+        return cm / self.cm
+
+
+def _recall(d: Drafter, p: Point, view: str) -> Line:
+    """The recall line through ``p`` into ``view``: perpendicular to the ground line (vertical)."""
+    q = p.in_view(view)
+    return d.line_through(q, Point(q.x, q.y - 10.0, view), C.RECALL)
+
+
+def _along(line: Line, at: Point, mm: float) -> Point:
+    """The point ``mm`` from ``at`` along ``line`` (towards ``line.q``): where the rule is set."""
+    return line.at(line.param(at) + mm)
+
+
+def setup(d: Drafter, given: Given, frame: MongeFrame) -> Setup:
+    """Step 1: the side view, the picture plane and the map's y axis (see :data:`TEXTS`)."""
+    cm = frame.scale / 10.0
+    nc = given.n * given.c
+    N2 = d.place(frame.x0, frame.y_elev, SIDE, "N″", C.GIVEN)
+    N = d.place(frame.x0, frame.y_plan, MAP, "N", C.GIVEN)
+    ground = d.line_through(N2, N2.moved(10.0, 0.0), C.REFERENCE, "π₁")
+    yaxis = d.line_through(N, N.moved(10.0, 0.0), C.AXIS, "y")
+    # O stands n·c above N″ (given): laid off on the vertical through N″ with the scale
+    vertical = d.line_through(N2, N2.moved(0.0, -10.0), C.AXIS, "z")
+    O = d.lay_off(vertical, N2, nc / cm, "O", C.GIVEN)
+    # the camera axis at the nadir distance ν from the vertical O N″, towards +y (protractor)
+    axis = d.lay_off_angle(O, N2, given.nu, C.GIVEN, reach=10.0)
+    H2 = d.intersect(axis, ground, label="H″", cls=C.CONSTRUCTION)
+    H1 = d.lay_off(axis, O, given.c / cm, "H′", C.GIVEN)
+    # the trace y′ ⊥ the axis through H′ (set square), directed to the side of +y: the image of
+    # the ground's y axis
+    stub = d.perpendicular(axis, H1, C.GIVEN)
+    ux, uy = stub.direction
+    sign = 1.0 if ux > 0 else -1.0
+    trace = d.line_through(H1, H1.moved(10.0 * sign * ux, 10.0 * sign * uy), C.GIVEN, "y′")
+    for end in (-1.0, 1.0):  # the picture plane, drawn a quarter of c either side of H′
+        d.extend(trace, _along(trace, H1, end * 0.25 * given.c / cm))
+    H = d.intersect(_recall(d, H2, MAP), yaxis, label="H", cls=C.CONSTRUCTION)
+    d.note(f"O laid off {nc:g} cm above N″; the axis at ν = {given.nu:g}°; H′ at c = {given.c:g} cm from O")
+    return Setup(N2, N, O, ground, yaxis, axis, H2, H, H1, trace, cm)
+
+
+# ----------------------------------------------------------------------------------------------
+# the two point maps: map → image and image → map, through the side view
+
+
+def _plus_x(su: Setup, at: Point) -> Line:
+    """The parallel to x′ through a point of y′ in the revolved picture plane, directed +x′."""
+    ux, uy = su.trace.direction
+    # +x′: clockwise (as seen) from +y′, i.e. (−uy, ux) on a y-down sheet
+    return Line(at, at.moved(-10.0 * uy, 10.0 * ux))
+
+
+def _plus_x_map(at: Point) -> Line:
+    """The parallel to x through a point of the map, directed +x (down the sheet, right of +y)."""
+    return Line(at, at.moved(0.0, 10.0))
+
+
+def _similar(d: Drafter, O: Point, near: Point, far: Point, a: Point, b: Point) -> Point:
+    """Similar triangles on the ray O → near → far: |ab| laid off perpendicular to the ray at
+    ``near`` gives T; O T meets the perpendicular at ``far`` in U, and |far U| = |ab|·|O far|/|O near|.
+    Returns U."""
+    ray = Line(O, far)
+    p_near = d.perpendicular(ray, near)
+    T = d.divider(a, b, on=p_near, start=near)
+    OT = d.ruler(O, T)
+    p_far = d.perpendicular(ray, far)
+    return d.intersect(OT, p_far)
+
+
+def _zero(su: Setup, a: Point, b: Point) -> bool:
+    """Whether two marked points coincide (an offset of nothing: no triangle to draw)."""
+    return g.distance(a, b) <= 1e-12 * su.mm(1.0)
+
+
+def to_image(d: Drafter, su: Setup, R: Point, name: str = "") -> tuple[Point, Point]:
+    """The image of a map point R: returns (R′ on y′, (R′) in the revolved picture plane).
+
+    R recalled to the ground line gives R″; the ray O R″ meets y′ in R′. The offset x of R
+    from the y axis becomes x′ = x·|OR′|/|OR″| by similar triangles on the ray, laid off from R′
+    parallel to x′ on the same side. ``name`` labels R″, R′ and (R′) (none if empty).
+    """
+
+    def lab(text: str) -> str | None:
+        return text if name else None
+
+    R2 = d.intersect(_recall(d, R, SIDE), su.ground, label=lab(f"{name}″"), cls=C.CONSTRUCTION)
+    ray = d.ruler(su.O, R2)
+    R1 = d.intersect(ray, su.trace, label=lab(f"{name}′"), cls=C.CONSTRUCTION)
+    F = d.foot(R, su.yaxis)
+    if _zero(su, F, R):  # R on the y axis: its image is on y′
+        return R1, R1
+    U = _similar(d, su.O, R2, R1, F, R)
+    sign = 1.0 if su.yaxis.side(R) < 0 else -1.0  # +x lies below the y axis (right of +y)
+    chord = d.perpendicular(su.trace, R1)
+    Rr = d.divider(R1, U, on=_plus_x(su, R1), start=R1, sign=sign, label=lab(f"({name}′)"), cls=C.RESULT)
+    d.extend(chord, Rr)
+    return R1, Rr
+
+
+def to_map(d: Drafter, su: Setup, Pr: Point, name: str = "") -> Point:
+    """The map point of a point (P′) of the revolved picture plane (its ray must reach the ground).
+
+    Its foot P′ on y′; the ray O P′ meets the ground in P″, recalled to the map's y axis (F);
+    x = x′·|OP″|/|OP′| by similar triangles, laid off from F parallel to x, on the side of +x
+    when (P′) lies on the side of +x′. ``name`` labels the map point (none if empty).
+    """
+    P1 = d.foot(Pr, su.trace)
+    ray = d.ruler(su.O, P1)
+    P2 = d.intersect(ray, su.ground)
+    F = d.intersect(_recall(d, P2, MAP), su.yaxis)
+    if _zero(su, P1, Pr):
+        return d.mark(F, name or None, C.RESULT)
+    U = _similar(d, su.O, P1, P2, P1, Pr)
+    sign = 1.0 if _plus_x(su, P1).param(Pr) > 0 else -1.0
+    xpar = d.perpendicular(su.yaxis, F)
+    P = d.divider(P2, U, on=_plus_x_map(F), start=F, sign=sign, label=name or None, cls=C.RESULT)
+    d.extend(xpar, P)
+    return P
+
+
+def meets_ground(su: Setup, through: Point) -> str:
+    """What the ray from O through a point of y′ does: ``"ellipse"`` when it meets the ground in
+    front of O, ``"parabola"`` when it runs parallel to it, ``"hyperbola"`` when it meets it behind
+    O (only the line does). Named after the conic the circle through that point maps to."""
+    ray = Line(su.O, through)
+    try:
+        p = g.intersect_lines(ray, su.ground)
+    except Parallel:
+        return "parabola"
+    return "ellipse" if ray.param(p) > 0 else "hyperbola"
+
+
+# ----------------------------------------------------------------------------------------------
+# the construction
+
+
+def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[Step]:
+    """Draft steps i)–v) of §III for one circle k′ (and, with ``given.theta``, one ray)."""
+    d = Drafter(pencil)
+    su = setup(d, given, frame)
+    cm = su.cm
+    yield d.step(1, TEXTS[1])
+
+    # -- step 2: (k′) about H′; A₁′ and A₂′ on y′ ------------------------------------------------------
+    r_end = d.lay_off(su.trace, su.H1, given.r / cm)
+    k1 = d.compass(su.H1, (su.H1, r_end), C.GIVEN, "(k′)")
+    if given.dr:  # §IV: the ellipse of the displaced circle k′ is that of (e′), radius r′ − Δr′
+        e_end = d.lay_off(su.trace, r_end, -given.dr / cm)
+        k1 = d.compass(su.H1, (su.H1, e_end), C.GIVEN, "(e′)")
+    far = 2.0 * k1.radius
+    A1p = d.intersect(su.trace, k1, nearest_to=_along(su.trace, su.H1, -far), label="A₁′", cls=C.GIVEN)
+    A2p = d.intersect(su.trace, k1, nearest_to=_along(su.trace, su.H1, far), label="A₂′", cls=C.GIVEN)
+    yield d.step(2, TEXT_2_CORRECTED if given.dr else TEXTS[2])
+
+    # -- step 3: A₁ and A₂ ----------------------------------------------------------------------------
+    ray1 = d.ruler(su.O, A1p)
+    A1s = d.intersect(ray1, su.ground, label="A₁″", cls=C.CONSTRUCTION)
+    A1 = d.intersect(_recall(d, A1s, MAP), su.yaxis, label="A₁", cls=C.RESULT)
+    d.read_along("yA1", su.N, A1, su.yaxis, cm, "cm")
+    ray2 = d.ruler(su.O, A2p)
+    # whether O A₂′ descends to the ground: its angle below the horizontal through O
+    depression = -d.read_angle("depression_A2", su.O, su.O.moved(10.0, 0.0), A2p, arc_mm=6.0)
+    kind = meets_ground(su, A2p)
+    number = 4
+    if kind != "ellipse":
+        d.note(f"the ray O A₂′ does not meet the ground in front of O ({depression:.4f}°): k is a {kind}")
+        yield d.step(3, NON_ELLIPSE.format(kind=kind))
+    else:
+        A2s = d.intersect(ray2, su.ground, label="A₂″", cls=C.CONSTRUCTION)
+        A2 = d.intersect(_recall(d, A2s, MAP), su.yaxis, label="A₂", cls=C.RESULT)
+        d.read_along("yA2", su.N, A2, su.yaxis, cm, "cm")
+        yield d.step(3, TEXTS[3])
+
+        # -- step 4: M by the perpendicular bisector of A₁A₂ -------------------------------------------
+        opening = 0.7 * g.distance(A1, A2)  # any opening over half |A₁A₂|
+        c1 = d.compass(A1, opening, draw=False)
+        c2 = d.compass(A2, opening, draw=False)
+        X1 = d.intersect(c1, c2, side_of=(su.yaxis, _along(_plus_x_map(A1), A1, -10.0)))
+        X2 = d.intersect(c1, c2, side_of=(su.yaxis, _along(_plus_x_map(A1), A1, 10.0)))
+        for circle in (c1, c2):  # the short arcs a draughtsman swings
+            for X in (X1, X2):
+                _arc_through(d, circle, X)
+        bisector = d.ruler(X1, X2)
+        M = d.intersect(bisector, su.yaxis, label="M", cls=C.RESULT)
+        d.read_along("yM", su.N, M, su.yaxis, cm, "cm")
+        yield d.step(4, TEXTS[4])
+
+        # -- step 5: M′ -----------------------------------------------------------------------------------
+        M2 = d.intersect(_recall(d, M, SIDE), su.ground, label="M″", cls=C.CONSTRUCTION)
+        OM = d.ruler(su.O, M2)
+        M1 = d.intersect(OM, su.trace, label="M′", cls=C.RESULT)
+        d.read_along("yM_image", su.H1, M1, su.trace, cm, "cm")
+        yield d.step(5, TEXTS[5])
+
+        # -- step 6: the chord through M′ parallel to x′, and (B′) ------------------------------------------
+        chord = d.perpendicular(su.trace, M1, C.CONSTRUCTION)
+        probe = _along(_plus_x(su, M1), M1, 10.0)
+        Br = d.intersect(chord, k1, side_of=(su.trace, probe), label="(B′)", cls=C.RESULT)
+        d.read_length("xB_image", M1, Br, cm, "cm")
+        yield d.step(6, TEXTS[6])
+
+        # -- step 7: B by similar triangles on the ray O M″ -----------------------------------------------
+        U = _similar(d, su.O, M1, M2, M1, Br)
+        xpar = d.perpendicular(su.yaxis, M, C.CONSTRUCTION)
+        B = d.divider(M2, U, on=_plus_x_map(M), start=M, label="B", cls=C.RESULT)
+        d.extend(xpar, B)
+        d.read_length("xB", M, B, cm, "cm")
+        yield d.step(7, TEXTS[7])
+
+        # -- step 8: the ellipse from its axes ------------------------------------------------------------
+        ellipse_from_axes(d, M, A2, B, C.RESULT, "k")
+        d.segment(A1, A2, C.AXIS)
+        d.read_length("a", M, A2, cm, "cm")
+        d.read_length("b", M, B, cm, "cm")
+        yield d.step(8, TEXTS[8])
+        number = 9
+
+    # -- a ray θ and its image --------------------------------------------------------------------------
+    if given.theta is not None:
+        ray_image(d, su, given.theta, "theta_image", label=True)
+        yield d.step(number, TEXTS[9])
+
+
+def _arc_through(d: Drafter, circle: Circle, p: Point, half_mm: float = 6.0) -> None:
+    """Draw a short arc of ``circle`` centred on its point ``p`` (about 2·half_mm long)."""
+    mid = g.heading(circle.center, p)
+    half = math.degrees(min(half_mm / circle.radius, 0.5))
+    d.draw(Arc(circle.center, circle.radius, mid - half, 2 * half), C.CONSTRUCTION)
+
+
+def ellipse_from_axes(
+    d: Drafter, M: Point, A: Point, B: Point, cls: LineClass = C.RESULT, label: str | None = None
+) -> Ellipse:
+    """Draw the ellipse with centre M through the ends A and B of two conjugate semi-diameters
+    (here the semi-axes), as an ellipsograph set to |MA| and |MB| draws it."""
+    g.same_view(M, A, B)
+    e = Ellipse(M, (A.x - M.x, A.y - M.y), (B.x - M.x, B.y - M.y))
+    d.draw(e, cls, label)
+    d.note(f"ellipse {label or ''} drawn about M through the axis ends".replace("  ", " "))
+    return e
+
+
+def ray_image(d: Drafter, su: Setup, theta: float, name: str, *, label: bool = False) -> float:
+    """Draft the image of the map ray through H at ``theta`` (degrees, from +y towards +x); read θ′.
+
+    R is laid off on the ray at half the height of O (ρ = n·c/2) from H: inside the map and well
+    clear of the vanishing line, which is n·c/(sin ν cos ν) ≥ 2·n·c from H. (R′) is its image
+    (:func:`to_image`); θ′ is the angle at H′ from +y′ to (R′), read with the protractor,
+    clockwise as seen (the sense from +y to +x), and stated within 180° of θ. The reading is
+    recorded as ``name`` (degrees).
+    """
+    H = su.H
+    ray = d.lay_off_angle(
+        H, _along(su.yaxis, H, 10.0), -theta, C.GIVEN if label else C.CONSTRUCTION, "θ" if label else None
+    )
+    rho = 0.5 * g.distance(su.N2, su.O)
+    R = d.lay_off(ray, H, rho, "R" if label else None, C.CONSTRUCTION)
+    _, Rr = to_image(d, su, R, "R" if label else "")
+    d.ruler(su.H1, Rr, C.RESULT, "θ′" if label else None)
+    arc = min(12.0, 0.5 * g.distance(su.H1, Rr))
+    raw = d.read_angle(f"{name} (protractor)", su.H1, _along(su.trace, su.H1, 10.0), Rr, arc_mm=arc)
+    value = -raw  # clockwise as seen is positive
+    value += 360.0 * round((theta - value) / 360.0)
+    return d.record(name, value, "deg", "protractor")
+
+
+# ----------------------------------------------------------------------------------------------
+# results
+
+KEYS = ("yA1", "yA2", "yM", "yM_image", "xB_image", "xB", "a", "b")
+
+
+def conic_of(depression_deg: float, ellipse: bool) -> str:
+    """The conic k from step 3: an ellipse when A₂ was found; else, from the depression of the
+    ray O A₂′ read there, a parabola when it runs parallel to the ground (within the kernel's
+    tolerance on the sine, :data:`drafting.geometry.TOL`), a hyperbola when it rises."""
+    if ellipse:
+        return "ellipse"
+    return "parabola" if abs(math.sin(math.radians(depression_deg))) <= g.TOL else "hyperbola"
+
+
+def solve(
+    given: Given, frame: MongeFrame, pencil: Pencil = EXACT
+) -> tuple[tuple[Step, ...], dict[str, object]]:
+    """Draft the steps; return them and the results read on the sheet (cm; θ′ in degrees).
+
+    Keys: ``conic`` (:func:`conic_of`), ``depression_A2_deg`` (the angle of the ray O A₂′ below
+    the horizontal), :data:`KEYS` (for a parabola or hyperbola only ``yA1`` is read, the others
+    are ``None``), and ``theta_image_deg`` when a ray was drafted.
+    """
+    done = tuple(steps(given, frame, pencil))
+    r = {k: v.value for k, v in readings(done).items()}
+    out: dict[str, object] = {"conic": conic_of(r["depression_A2"], "yA2" in r)}
+    out["depression_A2_deg"] = r["depression_A2"]
+    for k in KEYS:
+        out[k] = r.get(k)
+    if given.theta is not None:
+        out["theta_image_deg"] = r["theta_image"]
+    return done, out
+
+
+#: A sheet for drafting off the plates (the check, the dense nets): 1:1, the side view above
+#: the map on its own y axis.
+SCRATCH = MongeFrame(100.0, 150.0, 300.0, 1.0)
+
+
+def axes(given: Given, pencil: Pencil = EXACT, frame: MongeFrame = SCRATCH) -> dict[str, object]:
+    """The results of steps i)–v) for one circle, drafted on a scratch sheet (no ray)."""
+    return solve(Given(given.c, given.nu, given.n, given.r, given.dr), frame, pencil)[1]
+
+
+def image_angles(
+    c: float,
+    nu: float,
+    n: float,
+    thetas: Sequence[float],
+    pencil: Pencil = EXACT,
+    frame: MongeFrame = SCRATCH,
+) -> list[float]:
+    """θ′ (degrees) for each map ray θ, each drafted and read on one scratch sheet (:func:`ray_image`)."""
+    d = Drafter(pencil)
+    su = setup(d, Given(c, nu, n, 1.0), frame)
+    return [ray_image(d, su, t, f"theta_image[{i}]") for i, t in enumerate(thetas)]
+
+
+def map_points(
+    c: float, nu: float, n: float, points: Sequence[tuple[float, float]], pencil: Pencil = EXACT
+) -> list[tuple[float, float] | None]:
+    """Map (x, y) in map cm of image points (x′, y′) in cm, each drafted on a scratch sheet
+    (:func:`to_map`) and read with the scale; ``None`` for a point whose ray from O does not
+    reach the ground in front of O (on or beyond the horizon of the picture)."""
+    d = Drafter(pencil)
+    su = setup(d, Given(c, nu, n, 1.0), SCRATCH)
+    down = Line(su.yaxis.q, su.yaxis.p)  # read x as the offset to the left of −y: +x downwards
+    out: list[tuple[float, float] | None] = []
+    for i, (xi, yi) in enumerate(points):
+        on_y = d.lay_off(su.trace, su.H1, yi / su.cm)
+        if meets_ground(su, on_y) != "ellipse":
+            out.append(None)
+            continue
+        Pr = d.lay_off(_plus_x(su, on_y), on_y, xi / su.cm) if xi else on_y
+        P = to_map(d, su, Pr)
+        x = d.read_offset(f"x[{i}]", P, down, su.cm, "cm")
+        y = d.read_along(f"y[{i}]", su.N, P, su.yaxis, su.cm, "cm")
+        out.append((x, y))
+    return out
+
+
+def corrected(values: Mapping[str, Any], r: float) -> float:
+    """K·Δr′(r′) in cm for the radius r′: the distortion table's value (given data, interpolated)
+    times the exaggeration factor K; 0 without a table."""
+    name = values.get("distortion")
+    if name is None:
+        return 0.0
+    return float(values.get("exaggerate", 1.0)) * distortion.load(name)(r)
+
+
+def plate_given(values: Mapping[str, Any]) -> Given:
+    """The circle and the ray the axes plate draws from the net's parameters: the middle one of
+    ``radii`` (with its distortion) and the ray of ``rays`` nearest 45°."""
+    radii = [float(r) for r in values["radii"]]
+    r = radii[len(radii) // 2]
+    rays = [float(t) for t in values["rays"]]
+    theta = min(rays, key=lambda t: abs(t - 45.0))
+    return Given(float(values["c"]), float(values["nu"]), float(values["n"]), r, corrected(values, r), theta)
+
+
+def principal_point(c: float, nu: float, n: float) -> float:
+    """y_H in map cm: where the camera axis meets the ground, read off the side view."""
+    d = Drafter()
+    su = setup(d, Given(c, nu, n, 1.0), SCRATCH)
+    return d.read_along("yH", su.N2, su.H2, su.ground, su.cm, "cm")

@@ -1,0 +1,356 @@
+"""Abdel-Messih plates: the axis construction, the image net (and its film overlay), the map net.
+
+Structure of the SVG (sizes in mm, labels disjoint and inside the frame, lettering as outlines),
+the notes a plate must carry (non-ellipse radii, the exaggeration factor), the scale convention,
+results re-measured from the SVG, and byte-identical output.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+from typing import Any
+
+import pytest
+from hypothesis import HealthCheck, example, given, settings
+from hypothesis import strategies as st
+
+from constructions.abdel_messih import analytic as am
+from constructions.abdel_messih import solver
+from drafting.errors import UserError
+from drafting.geometry import Polyline
+from drafting.params import resolve
+from drafting.plate import Plate
+from drafting.render.svg import render_series, render_svg
+from drafting.sheet import Sheet, TitleBlock, parse_scale
+from drafting.steps import LineClass
+from plates import abdel_messih as pam
+from plates.catalogue import PLATES
+
+ROOT = Path(__file__).resolve().parents[1]
+NS = "{http://www.w3.org/2000/svg}"
+BUILDERS = {
+    "abdel-messih-axes": pam.build_axes,
+    "abdel-messih-image-net": pam.build_image_net,
+    "abdel-messih-map-net": pam.build_map_net,
+}
+ISO = {"A0": (841, 1189), "A1": (594, 841), "A2": (420, 594), "A3": (297, 420), "A4": (210, 297)}
+
+
+def values(**kw: str) -> dict[str, Any]:
+    return resolve(pam.SPECS, kw)
+
+
+def build(name: str, scale: str = "auto", sheet: Sheet | None = None, **kw: str) -> Plate:
+    """Build a plate in memory with ``kw`` as ``--param`` strings (the plate's default sheet)."""
+    pdef = PLATES[name]
+    sh = sheet or Sheet(pdef.sheet, pdef.orientation)  # type: ignore[arg-type]
+    vals = values(**kw)
+    solver.validate(vals)
+    return BUILDERS[name](vals, sh, parse_scale(scale), TitleBlock(pdef.title, name, pdef.source))
+
+
+_CACHE: dict[tuple[str, tuple[tuple[str, str], ...]], tuple[Plate, str]] = {}
+
+
+def plate_svg(name: str, **kw: str) -> tuple[Plate, str]:
+    key = (name, tuple(sorted(kw.items())))
+    if key not in _CACHE:
+        p = build(name, "auto", None, **kw)
+        _CACHE[key] = (p, render_svg(p))
+    return _CACHE[key]
+
+
+def labels(root: ET.Element) -> list[tuple[str, float, float, float, float]]:
+    out = []
+    for el in root.iter():
+        if "label" in (el.get("class") or "").split() and el.get("data-bbox"):
+            x, y, w, h = (float(t) for t in el.get("data-bbox", "").split(","))
+            out.append((el.get("data-text", ""), x, y, w, h))
+    return out
+
+
+def points(root: ET.Element) -> dict[str, tuple[float, float]]:
+    out: dict[str, tuple[float, float]] = {}
+    for el in root.iter():
+        if el.get("data-label") and el.get("data-x"):
+            out.setdefault(
+                el.get("data-label", ""), (float(el.get("data-x", "")), float(el.get("data-y", "")))
+            )
+    return out
+
+
+def ratio(root: ET.Element) -> float:
+    m = re.fullmatch(r"([0-9.]+):([0-9.]+)", root.get("data-scale", ""))
+    assert m
+    return float(m.group(2)) / float(m.group(1))
+
+
+# -- structure, for every plate -----------------------------------------------------------------------
+
+
+PLATE_CASES = [
+    ("abdel-messih-axes", {}),
+    ("abdel-messih-axes", {"radii": "25"}),
+    ("abdel-messih-image-net", {}),
+    ("abdel-messih-image-net", {"overlay": "true"}),
+    ("abdel-messih-map-net", {}),
+    ("abdel-messih-map-net", {"distortion": "aviogon-infrared-laboratory", "exaggerate": "20"}),
+    ("abdel-messih-map-net", {"distortion": "usgs-osl3221-wild-rc30-uag", "exaggerate": "2000"}),
+    ("abdel-messih-map-net", {"radii": "2,6,14,19,20,25", "nu": "45"}),
+]
+
+
+@pytest.mark.parametrize(("name", "kw"), PLATE_CASES, ids=lambda v: v if isinstance(v, str) else ",".join(v))
+def test_svg_structure(name: str, kw: dict[str, str]) -> None:
+    plate, svg = plate_svg(name, **kw)
+    root = ET.fromstring(svg)
+    W, H = plate.sheet.width, plate.sheet.height
+    assert root.get("width") == f"{W:g}mm" and root.get("height") == f"{H:g}mm"
+    assert root.get("viewBox") == f"0 0 {W:g} {H:g}"
+    assert tuple(sorted((W, H))) == ISO[plate.sheet.size]
+    assert not [el for el in root.iter() if el.tag == NS + "text"], "lettering must be outlines"
+    labs = labels(root)
+    assert len(labs) >= 5
+    for text, x, y, w, h in labs:
+        assert x >= 20 and y >= 10 and x + w <= W - 10 and y + h <= H - 10, text
+    for i in range(len(labs)):
+        for j in range(i + 1, len(labs)):
+            a, b = labs[i], labs[j]
+            ox = min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1])
+            oy = min(a[2] + a[4], b[2] + b[4]) - max(a[2], b[2])
+            assert not (ox > 0 and oy > 0 and ox * oy > 0.05), (a[0], b[0])
+    widths = {float(w) for w in re.findall(r'stroke-width="([0-9.]+)"', svg)}
+    assert {plate.line_width, plate.line_width / 2} <= widths
+
+
+@pytest.mark.parametrize(
+    ("name", "kw"),
+    [*PLATE_CASES, ("abdel-messih-map-net", {"nu": "60", "radii": "2,4,6,8,10,11.6,14"})],
+    ids=lambda v: v if isinstance(v, str) else ",".join(v),
+)
+def test_line_work_inside_the_frame(name: str, kw: dict[str, str]) -> None:
+    from drafting.layout import shape_points
+
+    plate, _ = plate_svg(name, **kw)
+    f = plate.sheet.frame
+    for s in plate.steps:
+        for e in s.elements:
+            if e.shape.view == "sheet":  # the centring marks' inner ends (a label keep-out)
+                continue
+            for x, y in shape_points(e.shape):
+                assert f.x < x < f.right and f.y < y < f.bottom, (s.number, e.id, e.label)
+
+
+def test_scale_convention() -> None:
+    """Image cm on a mm sheet: the bar's model length / mm length is 0.1 × the ratio; the map's
+    terrain metres: 0.001 × the ratio (plate-lint accepts both factors)."""
+    for name, factor, unit in (
+        ("abdel-messih-image-net", 0.1, "cm"),
+        ("abdel-messih-axes", 0.1, "cm"),
+        ("abdel-messih-map-net", 0.001, "m"),
+    ):
+        _, svg = plate_svg(name)
+        root = ET.fromstring(svg)
+        bar = next(el for el in root.iter() if el.get("class") == "scale-bar")
+        ml, lm = float(bar.get("data-model-length", "")), float(bar.get("data-length-mm", ""))
+        assert ml / lm == pytest.approx(factor * ratio(root), rel=1e-9), name
+        assert bar.get("data-unit") == unit
+    assert ET.fromstring(plate_svg("abdel-messih-image-net")[1]).get("data-scale") == "1:1"
+    assert ET.fromstring(plate_svg("abdel-messih-map-net")[1]).get("data-scale") == "1:10000"
+
+
+def _check_labels(plate: Plate) -> None:
+    """Labels inside the frame and disjoint, line work inside the frame."""
+    from drafting.layout import shape_points
+
+    f = plate.sheet.frame
+    for s in plate.steps:
+        for e in s.elements:
+            if e.shape.view != "sheet":
+                for x, y in shape_points(e.shape):
+                    assert f.x < x < f.right and f.y < y < f.bottom, (s.number, e.id, e.label)
+    root = ET.fromstring(render_svg(plate))
+    W, H = plate.sheet.width, plate.sheet.height
+    labs = labels(root)
+    assert len(labs) >= 5
+    for text, x, y, w, h in labs:
+        assert x >= 20 and y >= 10 and x + w <= W - 10 and y + h <= H - 10, text
+    boxes = sorted(labs, key=lambda b: b[1])
+    for i, a in enumerate(boxes):
+        for b in boxes[i + 1 :]:
+            if b[1] >= a[1] + a[3]:
+                break
+            oy = min(a[2] + a[4], b[2] + b[4]) - max(a[2], b[2])
+            ox = min(a[1] + a[3], b[1] + b[3]) - b[1]
+            assert not (ox > 0 and oy > 0 and ox * oy > 0.05), (a[0], b[0])
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    name=st.sampled_from(sorted(BUILDERS)),
+    c=st.floats(8.0, 30.0),
+    nu=st.floats(3.0, 82.0),
+    n=st.floats(0.2, 3.0),
+    radii=st.lists(st.floats(0.2, 15.0), min_size=1, max_size=5, unique=True),
+)
+@example(name="abdel-messih-map-net", c=8.0, nu=3.0, n=2.0, radii=[13.0])  # the only circle crosses the frame
+def test_any_valid_parameters_give_a_legible_plate(
+    name: str, c: float, nu: float, n: float, radii: list[float]
+) -> None:
+    kw = {"c": f"{c}", "nu": f"{nu}", "n": f"{n}", "radii": ",".join(f"{r}" for r in radii)}
+    _check_labels(build(name, "auto", None, **kw))
+
+
+# -- the axes plate --------------------------------------------------------------------------------------
+
+
+def test_axes_plate_remeasured_from_the_svg() -> None:
+    plate, svg = plate_svg("abdel-messih-axes")
+    root = ET.fromstring(svg)
+    pts = points(root)
+    cm = float(root.get("data-model-per-mm", ""))  # model cm per sheet mm
+    assert cm == pytest.approx(0.1 * ratio(root))
+    nx, ny = (float(v) for v in root.get("data-view-map-origin", "").split(","))
+    e = am.axes_map(20.0, math.radians(45.0), 0.5, 5.0)  # the middle radius of 1..9
+    assert (pts["A₁"][0] - nx) * cm == pytest.approx(e.yA1, abs=0.01)
+    assert (pts["A₂"][0] - nx) * cm == pytest.approx(e.yA2, abs=0.01)
+    assert (pts["M"][0] - nx) * cm == pytest.approx(e.yM, abs=0.01)
+    assert (pts["B"][1] - ny) * cm == pytest.approx(e.b, abs=0.01)
+    assert math.dist(pts["M′"], pts["(B′)"]) * cm == pytest.approx(e.xB_image, abs=0.01)
+    assert plate.tables[0].rows[0] == ("", "graphical", "eqs. i)–v)")
+
+
+def test_axes_step_series() -> None:
+    plate, _ = plate_svg("abdel-messih-axes")
+    pages = render_series(plate)
+    assert len(pages) == 9
+    last = ET.fromstring(pages[-1])
+    assert last.get("data-highlight-step") == "9"
+    assert [s.get("data-step") for s in last.iter(NS + "g") if s.get("class") == "step"] == [
+        str(k) for k in range(1, 10)
+    ]
+
+
+def test_axes_plate_says_when_k_is_not_an_ellipse() -> None:
+    plate, _ = plate_svg("abdel-messih-axes", radii="25")
+    assert any("hyperbola" in n for n in plate.notes)
+    assert dict((r[0], r[1]) for r in plate.tables[0].rows)["conic"] == "hyperbola"
+
+
+# -- the image net and its overlay ------------------------------------------------------------------------
+
+
+def test_image_net() -> None:
+    plate, svg = plate_svg("abdel-messih-image-net")
+    root = ET.fromstring(svg)
+    labs = {lab[0] for lab in labels(root)}
+    assert {"H′", "x′", "y′", "14.0°", "90.0°", "9"} <= labs
+    # the photograph frame at 1:1: 230 mm square
+    frame = next(
+        e.shape for e in plate.steps[0].elements if e.cls is LineClass.GIVEN and hasattr(e.shape, "closed")
+    )
+    xs = [p.x for p in frame.points]  # type: ignore[union-attr]
+    assert max(xs) - min(xs) == pytest.approx(230.0)
+    assert plate.tables and plate.tables[0].id == "rays"
+    rays = plate.steps[2].elements
+    assert sum(e.label is None for e in rays) == 36  # the rays, and a lettered index tick each
+    assert sum(e.label is not None for e in rays) == 36
+
+
+def test_overlay_plate() -> None:
+    plate, svg = plate_svg("abdel-messih-image-net", overlay="true")
+    assert plate.name == "abdel-messih-image-net-overlay" and "overlay" in plate.title_block.title
+    assert plate.tables == () and plate.scale.text == "1:1"
+    assert any("film" in n for n in plate.notes)
+    net = [e for s in plate.steps[1:] for e in s.elements]
+    assert net and all(e.cls is LineClass.REFERENCE for e in net)  # thin black lines
+    root = ET.fromstring(svg)
+    W, H = plate.sheet.width, plate.sheet.height
+    # no background: nothing fills the sheet
+    for el in root.iter(NS + "rect"):
+        assert not (
+            el.get("fill") and float(el.get("width", 0)) >= W - 1 and float(el.get("height", 0)) >= H - 1
+        )
+    assert root.get("fill") == "none"
+    with pytest.raises(UserError, match="overlay is 1:1"):
+        build("abdel-messih-image-net", sheet=Sheet("A4", "portrait"), overlay="true")
+    with pytest.raises(UserError, match="printed at 1:1"):
+        build("abdel-messih-image-net", scale="1:2", overlay="true")
+
+
+# -- the map net -----------------------------------------------------------------------------------------------
+
+
+def test_map_net_remeasured() -> None:
+    plate, svg = plate_svg("abdel-messih-map-net")
+    root = ET.fromstring(svg)
+    pts = points(root)
+    mm_per_map_cm = 10.0 * 10000.0 / ratio(root)  # 10 mm at the paper's scale 1:10000
+    assert (pts["N"][1] - pts["H"][1]) / mm_per_map_cm == pytest.approx(10.0, abs=1e-3)
+    ells = [e.shape for e in plate.steps[2].elements if e.cls is LineClass.REFERENCE]
+    assert len(ells) == 9
+    for r, ell in zip(range(1, 10), ells, strict=True):
+        a, b, _ = ell.axes()  # type: ignore[union-attr]
+        want = am.axes_map(20.0, math.radians(45.0), 0.5, float(r))
+        assert a / mm_per_map_cm == pytest.approx(want.a, abs=1e-9)
+        assert b / mm_per_map_cm == pytest.approx(want.b, abs=1e-9)
+    assert plate.notes and not any("exaggerated" in n for n in plate.notes)
+
+
+@pytest.mark.parametrize("table", ["aviogon-infrared-laboratory", "usgs-osl3221-wild-rc30-uag"])
+def test_map_net_with_distortion(table: str) -> None:
+    plate, svg = plate_svg("abdel-messih-map-net", distortion=table, exaggerate="20")
+    kinds = [e.cls for e in plate.steps[2].elements]
+    assert kinds.count(LineClass.HIDDEN) == 9 and kinds.count(LineClass.REFERENCE) == 9
+    assert any("exaggerated ×20" in n for n in plate.notes)
+    assert any(e.shape.view == "plot" for e in plate.steps[3].elements)  # the curve Δr′(r′)
+    labs = {lab[0] for lab in labels(ET.fromstring(svg))}
+    assert {"r′ [cm]", "Δr′ [µm]"} <= labs
+    assert 'aria-label="Δr′ exaggerated ×20:"' in svg
+
+
+def test_map_net_reports_every_radius_it_does_not_draw_as_an_ellipse() -> None:
+    plate, _ = plate_svg("abdel-messih-map-net", radii="2,6,14,19,20,25", nu="45")
+    text = " ".join(" ".join(plate.notes).split())
+    assert "parabola" in text and "hyperbola" in text and "19" in text
+    # with a larger tilt, circles inside the frame map to hyperbola arcs drawn inside the footprint
+    p2 = build("abdel-messih-map-net", nu="60", radii="4,8,11.6,14")
+    text2 = " ".join(" ".join(p2.notes).split())
+    assert "r′ = 11.6, 14 cm ≥ c·cot ν = 11.55 cm: their maps are hyperbolas, drawn as arcs" in text2
+    assert "Frame cut" in text2
+    assert any(isinstance(e.shape, Polyline) and e.label == "11.6" for e in p2.steps[2].elements)
+
+
+def test_map_net_forced_scale() -> None:
+    plate = build("abdel-messih-map-net", scale="1:20000")
+    assert plate.scale.text == "1:20000"
+    with pytest.raises(UserError, match="use --scale 1:10000 or smaller"):
+        build("abdel-messih-map-net", scale="1:5000")
+
+
+# -- determinism ---------------------------------------------------------------------------------------------------
+
+
+def test_byte_identical_across_runs(tmp_path: Path) -> None:
+    """Two builds in this process give the same bytes, and so do two fresh processes with
+    different hash seeds (the CLI's output)."""
+    for name in BUILDERS:
+        assert render_svg(build(name)) == render_svg(build(name)), name
+    outs = []
+    for seed in ("1", "12345"):
+        out = tmp_path / seed
+        code = (
+            "import sys; from drafting.cli import main;"
+            f"sys.exit(main(['build', 'abdel-messih-map-net', '--format', 'svg', '--out', {str(out)!r},"
+            " '--param', 'distortion=aviogon-infrared-laboratory', 'exaggerate=20']))"
+        )
+        env = {**os.environ, "PYTHONHASHSEED": seed}
+        subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT, env=env, capture_output=True)
+        outs.append((out / "abdel-messih-map-net.svg").read_bytes())
+    assert outs[0] == outs[1]
