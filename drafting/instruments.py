@@ -246,6 +246,17 @@ class Drafter:
             self.draw(circle, cls, label)
         return circle
 
+    def arc_mark(
+        self, circle: Circle, at: Point, half_mm: float = 4.0, cls: LineClass = C.CONSTRUCTION
+    ) -> Arc:
+        """Draw only the short arc of ``circle`` around ``at`` (how a draughtsman swings the
+        compass to cut a point), about 2·``half_mm`` long."""
+        half = math.degrees(half_mm / circle.radius) if circle.radius > half_mm else 60.0
+        start = g.heading(circle.center, at) - half
+        arc = Arc(circle.center, circle.radius, start, 2 * half)
+        self.draw(arc, cls)
+        return arc
+
     def divider(
         self,
         a: Point,

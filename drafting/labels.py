@@ -44,7 +44,7 @@ LEADER_FROM = 6.0
 #: Clearance (mm) between a label's box and line work (beyond the strokes' half-width).
 CLEARANCE = 0.4
 #: Gap (mm) kept between two labels.
-LABEL_GAP = 0.6
+LABEL_GAP = 1.2
 #: Cell size (mm) of the grid index of the line work.
 CELL = 8.0
 #: Half the size of a point's cross (mm).

@@ -171,7 +171,9 @@ def cones_by_sphere(
     the recall line from D″ meets it in D′ (two roots: the one with X < X_O is taken).
     Raises :class:`NoCommonGenerator` when ν + φ < 90°.
     """
-    _s1, s2 = sphere(d, O, radius_mm)
+    # only the sphere's contour in the elevation is used: the plan outline would be clutter
+    s2 = d.compass(O.elev, radius_mm, C.AUXILIARY)
+    d.note(f"auxiliary sphere about O of radius {radius_mm:.3f} mm (its contour in the elevation)")
     g1, _g1b = vertical_cone(d, O, nu_deg, 1.15 * radius_mm, label=labels[0])
     g2, _g2b = frontal_cone(d, O, phi_deg, 1.15 * radius_mm, label=labels[1])
     # Γ1's contour generator meets the sphere's contour at height R cos ν: the edge view of circle 1

@@ -73,9 +73,10 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     yield d.step(1, TEXTS[1])
 
     # -- step 2: the camera axis as Γ1 ∩ Γ2 -------------------------------------------------------
-    # the auxiliary sphere's radius: any opening will do. (A) and A″ both lie on O″A″, so 0.25·Z0
-    # keeps D″ clear of them for the paper's data (0.4·Z0 put D″ on (A))
-    R = 0.25 * given.Z0 / s
+    # the auxiliary sphere's radius: any opening will do, but a small sphere makes the recall line
+    # meet Γ1's circle at a glancing angle and K (step 5) ill-conditioned; 0.75·Z0 also keeps D″
+    # clear of A″ and (A), which lie on O″A″ too
+    R = 0.75 * given.Z0 / s
     cut = cones_by_sphere(d, frame, O, given.nu, given.phi, R)
     D = cut.D
     axis2 = d.ruler(O.elev, D.elev, C.RESULT)
@@ -182,9 +183,11 @@ def _x_axis(d: Drafter, a: Point, p1: Point, x_mm: float, y_mm: float) -> Point:
     ap = Line(a, p1)
     left = Point(a.x + ap.direction[1], a.y - ap.direction[0], a.view)
     right = Point(2 * a.x - left.x, 2 * a.y - left.y, a.view)
-    arc_a = d.compass(a, abs(x_mm))
-    arc_p = d.compass(p1, abs(y_mm))
+    arc_a = d.compass(a, abs(x_mm), draw=False)
+    arc_p = d.compass(p1, abs(y_mm), draw=False)
     q = d.intersect(arc_a, arc_p, side_of=(ap, right if x_mm * y_mm > 0 else left))
+    d.arc_mark(arc_a, q)
+    d.arc_mark(arc_p, q)
     xaxis = d.ruler(a, q, C.RESULT) if x_mm > 0 else d.ruler(q, a, C.RESULT)
     plus = d.lay_off(Line(a, q) if x_mm > 0 else Line(q, a), a, max(abs(x_mm), 12.0), "x", C.RESULT)
     d.extend(xaxis, plus)
