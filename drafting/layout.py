@@ -19,7 +19,17 @@ from drafting.errors import UserError
 from drafting.geometry import Arc, Circle, Ellipse, Point, Polyline, Segment
 from drafting.monge import PLAN, MongeFrame
 from drafting.plate import StepMarker
-from drafting.sheet import Rect, Scale, check_fit, choose_scale
+from drafting.sheet import (
+    AREA_INSET,
+    SCALE_BAR_STRIP,
+    Rect,
+    Scale,
+    Sheet,
+    check_fit,
+    choose_scale,
+    drawing_area,
+    title_block_rect,
+)
 from drafting.steps import Element, LineClass, Step
 
 #: Room (mm) kept around the line work for labels.
@@ -183,3 +193,23 @@ def step_markers(
     placed = place_labels(requests, Obstacles.from_elements(elements, area), area)
     out = [StepMarker(int(p.id.split("-")[1]), p.x, p.y) for p in placed]
     return tuple(sorted(out, key=lambda m: m.step))
+
+
+def tall_drawing_area(sheet: Sheet, table_w: float) -> tuple[Rect, tuple[float, float]]:
+    """The area for a tall drawing (elevation over plan) and the corner of a table beside it.
+
+    On a landscape sheet the drawing takes the full height beside the title block, above the
+    scale bar's strip, and the table stands above the title block; on a portrait sheet the
+    drawing takes the area above the title block less ``table_w`` at the right, where the table
+    goes.
+    """
+    f = sheet.frame
+    tb = title_block_rect(sheet)
+    if sheet.width > sheet.height and tb.x - f.x > 0.45 * f.w:
+        bottom = f.bottom - AREA_INSET - SCALE_BAR_STRIP
+        draw = Rect(
+            f.x + AREA_INSET, f.y + AREA_INSET, tb.x - f.x - 2 * AREA_INSET, bottom - f.y - AREA_INSET
+        )
+        return draw, (tb.x + AREA_INSET, f.y + AREA_INSET)
+    area = drawing_area(sheet)
+    return Rect(area.x, area.y, area.w - table_w, area.h), (area.right - table_w + 4.0, area.y)

@@ -11,19 +11,14 @@ from __future__ import annotations
 from typing import Any
 
 from constructions.hashish_shebl import construction as hs
-from drafting.layout import place_monge, step_markers
+from drafting.layout import place_monge, step_markers, tall_drawing_area
 from drafting.monge import MongeFrame
 from drafting.plate import Plate, Table, ViewInfo
 from drafting.sheet import (
-    AREA_INSET,
-    SCALE_BAR_STRIP,
-    Rect,
     Scale,
     Sheet,
     TitleBlock,
     default_scale_bar,
-    drawing_area,
-    title_block_rect,
 )
 from drafting.steps import Step
 
@@ -37,7 +32,7 @@ MARKER_AT = {1: "O″", 2: "D″", 3: "P″", 4: "ε", 5: "[P₁]", 6: "v_ρ", 7
 def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: TitleBlock) -> Plate:
     """The full plate for parameters ``values`` (keys of ``monge solve hashish-shebl``)."""
     given = hs.Given.from_values(values)
-    draw, table_at = areas(sheet)
+    draw, table_at = tall_drawing_area(sheet, TABLE_W)
 
     def run(frame: MongeFrame) -> tuple[tuple[Step, ...], object]:
         return hs.solve(given, frame)
@@ -66,24 +61,6 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
         step_numbers=step_markers(placed.steps, MARKER_AT, draw),
         name="hashish-shebl",
     )
-
-
-def areas(sheet: Sheet) -> tuple[Rect, tuple[float, float]]:
-    """The drawing's area and the results table's corner.
-
-    The drawing is tall (elevation over plan), so on a landscape sheet it takes the full height
-    beside the title block and the table stands above the title block; on a portrait sheet it
-    takes the area above the title block and the table its top-right corner.
-    """
-    f = sheet.frame
-    tb = title_block_rect(sheet)
-    inset = AREA_INSET
-    if sheet.width > sheet.height and tb.x - f.x > 0.45 * f.w:
-        bottom = f.bottom - inset - SCALE_BAR_STRIP
-        draw = Rect(f.x + inset, f.y + inset, tb.x - f.x - 2 * inset, bottom - f.y - inset)
-        return draw, (tb.x + inset, f.y + inset)
-    area = drawing_area(sheet)
-    return Rect(area.x, area.y, area.w - TABLE_W, area.h), (area.right - TABLE_W + 4.0, area.y)
 
 
 def _rows(values: dict[str, Any], gr: dict[str, Any]) -> tuple[tuple[str, ...], ...]:

@@ -28,6 +28,7 @@ KEYS = ("c", "P1", "x1", "y1", "theta_deg")
 #: the ratio printed under the paper's Fig. 5
 PAPER_SCALE = "1:3.852"
 PROTRACTOR_RADIUS_MM = 50.0
+TABLE_W = 112.0  #: as the plate keeps for its results table
 
 
 def _flat(d: Mapping[str, Any]) -> dict[str, float]:
@@ -51,14 +52,12 @@ def frame_for(scale_text: str, values: Mapping[str, Any] | None = None) -> Monge
     """A frame at ``scale_text``; ``auto`` is the scale the default plate (A3) chooses."""
     scale = parse_scale(scale_text)
     if scale is None:
-        from drafting.layout import place_monge
-        from drafting.sheet import Sheet, drawing_area
+        from drafting.layout import place_monge, tall_drawing_area
+        from drafting.sheet import Sheet
 
         given = construction.Given.from_values(dict(values or solver.DEFAULTS))
-        placed = place_monge(
-            lambda f: construction.solve(given, f), drawing_area(Sheet("A3", "landscape")), None
-        )
-        return placed.frame
+        area, _ = tall_drawing_area(Sheet("A3", "landscape"), TABLE_W)
+        return place_monge(lambda f: construction.solve(given, f), area, None).frame
     return MongeFrame(200.0, 150.0, 150.0, scale.model_per_mm)
 
 
