@@ -190,3 +190,38 @@ def test_svg_remeasured_agrees_with_analytic(tmp_path: Path, scale: list[str]) -
     for k, v in zip("XYZ", an["P1"], strict=True):
         assert got[k] == pytest.approx(v, abs=tol), k
     assert got["theta"] == pytest.approx(an["theta_deg"], abs=0.25)
+
+
+# -- the pencil Monte Carlo -----------------------------------------------------------------------
+
+
+def test_pencil_monte_carlo_is_seeded_and_centred() -> None:
+    from constructions.hashish_shebl.check import check
+
+    values = dict(solver.DEFAULTS)
+    a = check(values, pencil=0.2, samples=120, seed=7, scale="2:1").as_json()
+    b = check(values, pencil=0.2, samples=120, seed=7, scale="2:1").as_json()
+    c = check(values, pencil=0.2, samples=120, seed=8, scale="2:1").as_json()
+    assert a == b
+    assert a["pencil"]["stats"]["c"]["mean"] != c["pencil"]["stats"]["c"]["mean"]
+    st_c = a["pencil"]["stats"]["c"]
+    n = a["pencil"]["samples"] - a["pencil"]["failed"]
+    # the mean of the noisy drawings is near the exact value (within 4 standard errors)
+    assert abs(st_c["mean"] - a["analytic"]["c"]) < 4 * st_c["std"] / math.sqrt(n)
+    lo, hi = st_c["ci95"]
+    assert lo < a["analytic"]["c"] < hi
+    assert st_c["paper_graphical_inside"] is True
+    assert set(a["pencil"]["stats"]) == {"c", "P1.X", "P1.Y", "P1.Z", "x1", "y1", "theta_deg"}
+
+
+def test_pencil_spread_shrinks_with_a_larger_drawing() -> None:
+    from constructions.hashish_shebl.check import check
+
+    values = dict(solver.DEFAULTS)
+    small = check(values, pencil=0.2, samples=80, seed=1, scale="1:1").as_json()["pencil"]["stats"]["c"][
+        "std"
+    ]
+    large = check(values, pencil=0.2, samples=80, seed=1, scale="4:1").as_json()["pencil"]["stats"]["c"][
+        "std"
+    ]
+    assert large < small / 2
