@@ -97,8 +97,9 @@ def build_parser() -> argparse.ArgumentParser:
 # ----------------------------------------------------------------------------------------------
 
 
-def _values(name: str, args: argparse.Namespace) -> tuple[Any, dict[str, Any]]:
-    """Load construction ``name`` and resolve its parameters from --params and --param."""
+def _values(name: str, args: argparse.Namespace, specs: Any = None) -> tuple[Any, dict[str, Any]]:
+    """Load construction ``name`` and resolve its parameters from --params and --param
+    (against ``specs`` when given: a plate's keys, a superset of its construction's)."""
     from constructions import SOLVERS, load
     from drafting.params import parse_assignments, read_toml, resolve
 
@@ -107,7 +108,7 @@ def _values(name: str, args: argparse.Namespace) -> tuple[Any, dict[str, Any]]:
         raise UserError(f"unknown construction {name!r}; choose one of: {known} (see 'monge list')")
     mod = load(name)
     toml = read_toml(args.params) if args.params else None
-    values = resolve(mod.SPECS, parse_assignments(args.param), toml, construction=name)
+    values = resolve(specs or mod.SPECS, parse_assignments(args.param), toml, construction=name)
     mod.validate(values)
     return mod, values
 

@@ -30,6 +30,7 @@ from drafting.sheet import Rect, Scale, ScaleBar, Sheet, TitleBlock, drawing_are
 from drafting.steps import Step
 
 __all__ = [
+    "Figure",
     "Plate",
     "Rect",
     "Scale",
@@ -75,6 +76,22 @@ class Table:
 
 
 @dataclass(frozen=True, slots=True)
+class Figure:
+    """A plate that is a pictorial figure (:mod:`drafting.render.figure`): no sheet furniture,
+    cropped to its line work and labels plus ``margin`` mm.
+
+    ``width_mm``: the figure's width on the page, for a book's column; the geometry is scaled to
+    it while line weights and lettering keep their sizes (``None``: its natural size).
+    ``projection``: what projection it is drawn in (``data-projection``). The plate's ``sheet`` is
+    not used.
+    """
+
+    width_mm: float | None = None
+    projection: str = ""
+    margin: float = 1.5
+
+
+@dataclass(frozen=True, slots=True)
 class StepMarker:
     """A circled step number drawn at (x, y) on the sheet, in that step's layer."""
 
@@ -111,6 +128,7 @@ class Plate:
     line_width: float = 0.5
     label_height: float = 3.5
     name: str = ""
+    figure: Figure | None = None  #: a pictorial figure without a sheet (see :class:`Figure`)
 
     @property
     def area(self) -> Rect:

@@ -34,7 +34,9 @@ class Element:
 
     ``label`` is the text as the paper writes it (``"P′"``, ``"(A)"``, ``"h_ρ"``); an element with a
     label and a :class:`~drafting.geometry.Point` shape is a labelled point. ``id`` is stable: the
-    step number and the element's index in the step.
+    step number and the element's index in the step. ``fill``: a closed polyline drawn as a
+    filled area of that colour (e.g. ``"#ececec"``, light-grey shading of a plane), without stroke,
+    whatever its class.
     """
 
     shape: Shape
@@ -42,6 +44,7 @@ class Element:
     step: int
     id: str
     label: str | None = None
+    fill: str | None = None
 
 
 @dataclass(frozen=True, slots=True)

@@ -7,6 +7,7 @@ atomically (temporary file and rename), so a failed build leaves earlier outputs
 from __future__ import annotations
 
 import argparse
+import importlib
 import sys
 import time
 from dataclasses import dataclass
@@ -23,7 +24,7 @@ FORMATS = ("svg", "pdf", "png")
 
 @dataclass(frozen=True, slots=True)
 class Options:
-    sheet: Sheet
+    sheet: Sheet | None  #: None: a figure (a catalogue entry with sheet "") built without a sheet
     scale: Scale | None
     formats: tuple[str, ...]
     dpi: int
@@ -33,6 +34,7 @@ class Options:
     author: str = ""
     institution: str = ""
     date: str | None = None
+    width: float | None = None  #: --width of a figure, in mm
 
 
 def parse_formats(text: str) -> tuple[str, ...]:
@@ -59,7 +61,12 @@ def make_plate(pdef: PlateDef, values: dict[str, Any], opts: Options) -> Plate:
     """Build the plate in memory (no file is touched)."""
     builder = pdef.load()
     block = title_block(pdef, opts, pdef.title or pdef.description, pdef.source)
-    return builder(values, opts.sheet, opts.scale, block)
+    p = builder(values, opts.sheet, opts.scale, block)
+    if opts.width is not None and p.figure is not None:
+        from drafting.render.figure import with_width
+
+        p = with_width(p, opts.width)
+    return p
 
 
 def render_files(pdef: PlateDef, p: Plate, opts: Options) -> dict[Path, bytes | str]:
@@ -105,7 +112,9 @@ def _values(pdef: PlateDef, args: argparse.Namespace) -> dict[str, Any]:
         return {}
     from drafting.cli import _values as resolve_values
 
-    _mod, values = resolve_values(pdef.construction, args)
+    # a plate may take more keys than its construction (e.g. a net's overlay): its module's SPECS
+    module = importlib.import_module(pdef.builder.partition(":")[0])
+    _mod, values = resolve_values(pdef.construction, args, getattr(module, "SPECS", None))
     return values
 
 
@@ -120,8 +129,18 @@ def build_command(args: argparse.Namespace) -> int:
     defs = [plate(n) for n in names]
     tty = sys.stderr.isatty()
     built: dict[Path, bytes | str] = {}
+    width = None
+    if getattr(args, "width", None):
+        from drafting.render.figure import parse_width
+
+        width = parse_width(args.width)
     for i, pdef in enumerate(defs, 1):
-        sheet = Sheet(args.sheet or pdef.sheet, args.orientation or pdef.orientation)  # type: ignore[arg-type]
+        size = args.sheet or pdef.sheet  # "" in the catalogue: a figure, without a sheet
+        if width is not None and size and not args.all:
+            raise UserError(
+                f"--width applies to figures built without --sheet; {pdef.name!r} is drawn on a sheet"
+            )
+        sheet = Sheet(size, args.orientation or pdef.orientation) if size else None  # type: ignore[arg-type]
         opts = Options(
             sheet,
             scale,
@@ -133,6 +152,7 @@ def build_command(args: argparse.Namespace) -> int:
             args.author or "",
             args.institution or "",
             args.date,
+            width,
         )
         t = time.perf_counter()
         values = _values(pdef, args)

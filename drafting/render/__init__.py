@@ -6,7 +6,8 @@ package (and writing SVG) never loads it.
 :func:`build_outputs` renders everything a build asks for into memory, :func:`write_plate` then
 writes it atomically (:func:`drafting.output.write_all`): a build that fails leaves earlier files
 untouched. File names: ``STEM.svg``, ``STEM.pdf``, ``STEM.png``; for a step series
-``STEM-step-K.svg`` and ``STEM-step-K.png`` per step and one multi-page ``STEM.pdf``.
+``STEM-step-K.svg`` and ``STEM-step-K.png`` per step and one multi-page ``STEM.pdf``. A figure
+(:attr:`Plate.figure`) is drawn by :mod:`.figure`, without a sheet.
 """
 
 from __future__ import annotations
@@ -41,6 +42,10 @@ def build_outputs(
         from drafting.errors import UserError
 
         raise UserError(f"format {','.join(bad)}: allowed formats are {', '.join(FORMATS)}")
+    if plate.figure is not None:  # a pictorial figure: no sheet, cropped (no step series)
+        from drafting.render.figure import figure_outputs
+
+        return figure_outputs(plate, stem, fmts, dpi=dpi)
     files: dict[str, bytes | str] = {}
     raster = "pdf" in fmts or "png" in fmts
     if series and plate.steps:

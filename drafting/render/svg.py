@@ -26,7 +26,8 @@ What the document holds
 - A point is a small cross; a result point also gets a small ring. A labelled point carries
   ``data-label``, ``data-x``, ``data-y`` (sheet mm). ``DIMENSION`` elements are drawn as
   readings: a segment with arrowheads at both ends, an arc (an angle arc) with arrowheads at both
-  ends, an open polyline (a leader) with an arrowhead at its last point.
+  ends, an open polyline (a leader) with an arrowhead at its last point. A polyline element with
+  a ``fill`` (:attr:`Element.fill`) is a filled area without stroke (``class="fill"``).
 - Lettering is paths (no ``<text>``) from :mod:`drafting.lettering`, searchable through
   ``aria-label`` and a ``<title>`` child. Each label is a ``<g class="label">`` with
   ``data-text`` and ``data-bbox="x,y,w,h"`` (sheet mm).
@@ -471,6 +472,8 @@ def _element_el(e: Element, eid: str, area: Rect, thin: float, colour: str) -> s
         )
     if isinstance(s, Polyline):
         chain = " ".join(f"{num(p.x)},{num(p.y)}" for p in s.points)
+        if e.fill is not None:  # a shaded area (e.g. a plane's light grey): filled, not stroked
+            return f'<polygon id="{eid}"{attrs} class="fill" points="{chain}" fill="{esc(e.fill)}" stroke="none"/>'
         if s.closed:
             return f'<polygon id="{eid}"{attrs} points="{chain}"/>'
         if dim:

@@ -1,0 +1,227 @@
+"""Figures: a plate without a sheet (:attr:`Plate.figure`), cropped to its drawing, for a book.
+
+A figure has no frame, title block, scale bar or tables: its SVG is as large as its line work
+and labels plus a margin (:attr:`Figure.margin`), in mm, with a ``viewBox`` from (0, 0). With
+:attr:`Figure.width_mm` (``monge build … --width 120mm``) the *geometry* is scaled so that the
+figure is exactly that wide, line weights and lettering keeping their sizes (a figure set in a
+book's column keeps 0.5/0.25 mm lines and legible labels); its ``data-scale`` then says the
+scale it was drawn at.
+
+Labels are placed with :mod:`drafting.labels` under the plates' rules (the same candidates, the
+same clearances, the same lettering), inside a frame 40 mm around the line work; the figure's
+box then includes them. Elements and labels are drawn by :mod:`drafting.render.svg`'s own
+element and label writers, one Inkscape layer per step, so a figure's SVG reads like a plate's:
+``class="label"`` groups with ``data-text`` and ``data-bbox``, labelled points with ``data-x``,
+``data-y``. The root carries ``data-figure="true"`` and ``data-projection``.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, replace
+
+from drafting import __version__
+from drafting.errors import UserError
+from drafting.labels import Obstacles, PlacedLabel, place_labels, request_for, shape_coords
+from drafting.pictorial import extent, transform_steps, translate_label
+from drafting.plate import Figure, Plate
+from drafting.render.svg import INKSCAPE_NS, SVG_NS, Layout, _Ids, _step_layer, esc, num
+from drafting.sheet import Rect, Scale, parse_scale
+from drafting.steps import Step
+
+#: Room (mm) around the line work where labels may go.
+LABEL_ROOM = 40.0
+#: Room (mm) kept around the line work's sampled extent for stroke widths, point rings, arrowheads.
+INK_PAD = 1.0
+
+_WIDTH_RE = re.compile(r"\s*([0-9]+(?:\.[0-9]*)?|\.[0-9]+)\s*(mm|cm|in)?\s*")
+_PER_UNIT = {"mm": 1.0, "cm": 10.0, "in": 25.4}
+
+
+def parse_width(text: str) -> float:
+    """``"120mm"``, ``"12cm"``, ``"4.7in"`` or ``"120"`` (mm) → millimetres.
+
+    Raises :class:`~drafting.errors.UserError` naming the value and the allowed forms.
+    """
+    m = _WIDTH_RE.fullmatch(text)
+    if not m:
+        raise UserError(f"--width {text!r}: give a length such as 120mm, 12cm or 4.7in")
+    mm = float(m.group(1)) * _PER_UNIT[m.group(2) or "mm"]
+    if not 20.0 <= mm <= 1000.0:
+        raise UserError(f"--width {text!r}: a figure must be 20 mm to 1000 mm wide")
+    return mm
+
+
+def with_width(plate: Plate, width_mm: float) -> Plate:
+    """The figure ``plate`` set to be ``width_mm`` wide; a plate on a sheet has no width to set."""
+    if plate.figure is None:
+        raise UserError(
+            f"--width applies to figures built without --sheet; {plate.name or 'this plate'} is a plate on a sheet"
+        )
+    return replace(plate, figure=replace(plate.figure, width_mm=float(width_mm)))
+
+
+# --- layout --------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True)
+class FigureLayout:
+    """A figure ready to draw: ``plate`` moved (and scaled) so that its box is 0 0 ``width``
+    ``height``, with its labels placed (``layout``)."""
+
+    plate: Plate
+    layout: Layout
+    width: float
+    height: float
+
+
+def _place(
+    steps: Sequence[Step], label_height: float
+) -> tuple[list[PlacedLabel], tuple[float, float, float, float]]:
+    """Labels placed around the line work, and the box (x0, y0, x1, y1) of line work and labels."""
+    x0, y0, x1, y1 = extent(steps)
+    frame = Rect(x0 - LABEL_ROOM, y0 - LABEL_ROOM, x1 - x0 + 2 * LABEL_ROOM, y1 - y0 + 2 * LABEL_ROOM)
+    elements = [e for s in steps for e in s.elements]
+    requests = [r for r in (request_for(e, label_height, frame) for e in elements) if r is not None]
+    lines: list[Sequence[tuple[float, float]]] = []
+    for e in elements:
+        lines.extend(shape_coords(e.shape, frame))
+    placed = place_labels(requests, Obstacles(lines), frame) if requests else []
+    bx0, by0, bx1, by1 = x0 - INK_PAD, y0 - INK_PAD, x1 + INK_PAD, y1 + INK_PAD
+    for lab in placed:
+        x, y, w, h = lab.bbox
+        bx0, by0, bx1, by1 = min(bx0, x), min(by0, y), max(bx1, x + w), max(by1, y + h)
+    return placed, (bx0, by0, bx1, by1)
+
+
+def _scale_text(model_per_mm: float) -> str:
+    if model_per_mm >= 1:
+        return f"1:{model_per_mm:.6g}"
+    return f"{1 / model_per_mm:.6g}:1"
+
+
+def layout_figure(plate: Plate) -> FigureLayout:
+    """Scale the figure to its width (if it has one), place its labels and crop it."""
+    fig = plate.figure if plate.figure is not None else Figure()
+    margin = fig.margin
+    h = plate.label_height
+
+    def attempt(
+        k: float,
+    ) -> tuple[float, tuple[Step, ...], list[PlacedLabel], tuple[float, float, float, float]]:
+        steps = plate.steps if k == 1.0 else transform_steps(plate.steps, k)
+        placed, box = _place(steps, h)
+        return box[2] - box[0] + 2 * margin, steps, placed, box
+
+    k = 1.0
+    w, steps, placed, box = attempt(k)
+    W = fig.width_mm
+    if W is not None:
+        best = None  # the widest attempt that is not wider than W
+        ka, wa = k, w
+        kb = k * W / w
+        for _ in range(16):
+            wb, sb, pb, bb = attempt(kb)
+            if wb <= W + 1e-9 and (best is None or wb > best[1]):
+                best = (kb, wb, sb, pb, bb)
+            if abs(wb - W) < 0.02 and wb <= W + 1e-9:
+                break
+            # secant step on the width as a function of the scale (a plain ratio if it did not move)
+            knew = kb * W / wb if wb == wa else kb + (W - wb) * (kb - ka) / (wb - wa)
+            if not knew > 0:
+                knew = kb * 0.5
+            ka, wa, kb = kb, wb, knew
+        while best is None:  # the label placement jumped above W each time: shrink until it fits
+            kb *= 0.97
+            wb, sb, pb, bb = attempt(kb)
+            if wb <= W + 1e-9:
+                best = (kb, wb, sb, pb, bb)
+        k, w, steps, placed, box = best
+    width = W if W is not None else w
+    height = box[3] - box[1] + 2 * margin
+    # move the box to (0, 0); the slack of a width that labels could not fill exactly is centred
+    dx = round(margin - box[0] + (width - w) / 2, 3)
+    dy = round(margin - box[1], 3)
+    moved = transform_steps(steps, 1.0, dx, dy)
+    labels = {lab.id: translate_label(lab, dx, dy) for lab in placed}
+    scale = plate.scale
+    if k != 1.0:
+        ratio = parse_scale(plate.scale.text)  # 1 : N as drawn, whatever the model's unit
+        n = ratio.model_per_mm / k if ratio is not None else plate.scale.model_per_mm / k
+        scale = Scale(plate.scale.model_per_mm / k, _scale_text(n))
+    width, height = round(width, 3), round(height, 3)
+    out = replace(plate, steps=moved, scale=scale, drawing_area=Rect(0.0, 0.0, width, height))
+    return FigureLayout(out, Layout(labels, (), None, ()), width, height)
+
+
+# --- SVG -----------------------------------------------------------------------------------
+
+
+def render_figure(plate: Plate, fl: FigureLayout | None = None, *, merge_strokes: bool = False) -> str:
+    """The figure as an SVG document; ``fl`` defaults to :func:`layout_figure` of ``plate``."""
+    if fl is None:
+        fl = layout_figure(plate)
+    p = fl.plate
+    W, H = fl.width, fl.height
+    tb = p.title_block
+    projection = p.figure.projection if p.figure is not None else ""
+    root = [
+        f'xmlns="{SVG_NS}"',
+        f'xmlns:inkscape="{INKSCAPE_NS}"',
+        'version="1.1"',
+        f'width="{num(W)}mm"',
+        f'height="{num(H)}mm"',
+        f'viewBox="0 0 {num(W)} {num(H)}"',
+        'data-figure="true"',
+        f'data-scale="{esc(p.scale.text)}"',
+        f'data-model-per-mm="{esc(repr(p.scale.model_per_mm))}"',
+        f'data-line-width="{num(p.line_width)}"',
+        f'data-generator="Monge {__version__}"',
+    ]
+    if projection:
+        root.append(f'data-projection="{esc(projection)}"')
+    if p.name:
+        root.append(f'data-plate="{esc(p.name)}"')
+    if p.steps:
+        root.append(f'data-steps="{",".join(str(s.number) for s in p.steps)}"')
+    root += [
+        'fill="none"',
+        'stroke="#000000"',
+        'stroke-linecap="round"',
+        'stroke-linejoin="round"',
+        'role="img"',
+        f'aria-label="{esc(tb.title)}"',
+    ]
+    out: list[str] = ['<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n', f"<svg {' '.join(root)}>\n"]
+    out.append(f"<title>{esc(tb.title)}</title>\n")
+    desc = " — ".join(t for t in (tb.construction, tb.source, projection) if t)
+    out.append(f"<desc>{esc(desc or tb.title)}</desc>\n")
+    ids = _Ids()
+    for step in p.steps:
+        _step_layer(step, p, fl.layout, ids, out, False, merge_strokes)
+        out.append("\n")
+    out.append("</svg>\n")
+    return "".join(out)
+
+
+def figure_outputs(
+    plate: Plate, stem: str, formats: Iterable[str], *, dpi: float = 150
+) -> dict[str, bytes | str]:
+    """File name → content of a figure: ``STEM.svg``, ``STEM.pdf``, ``STEM.png`` as asked."""
+    fmts = list(formats)
+    fl = layout_figure(plate)
+    files: dict[str, bytes | str] = {}
+    if "svg" in fmts:
+        files[f"{stem}.svg"] = render_figure(plate, fl)
+    if "pdf" in fmts or "png" in fmts:
+        merged = render_figure(plate, fl, merge_strokes=True)
+        if "pdf" in fmts:
+            from drafting.render.pdf import plate_metadata, svg_to_pdf
+
+            files[f"{stem}.pdf"] = svg_to_pdf(merged, **plate_metadata(plate))
+        if "png" in fmts:
+            from drafting.render.png import svg_to_png
+
+            files[f"{stem}.png"] = svg_to_png(merged, dpi)
+    return files
