@@ -128,6 +128,7 @@ class Plate:
     line_width: float = 0.5
     label_height: float = 3.5
     name: str = ""
+    transparent: bool = False  #: PNG without the white background (a net printed on film)
     figure: Figure | None = None  #: a pictorial figure without a sheet (see :class:`Figure`)
 
     @property

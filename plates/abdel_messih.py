@@ -1,16 +1,31 @@
 """Plates of Abdel-Messih's projective nets: the axis construction and the two nets.
 
 - ``abdel-messih-axes``: steps i)–v) of §III for one circle k′ (the middle one of ``radii``; pass
-  ``--param radii=R`` for another), and one ray with its image (the ray of ``rays`` nearest
-  45°), drafted in the side view, the revolved picture plane and the map; a table of the
-  results read on the sheet beside the analytic ones. Step series with ``--steps``.
+  ``--param radii=R`` for another), and one ray of the given pencil (the one nearest 45°) with
+  its corresponding ray, drafted in the side view, the revolved picture plane and the map; a
+  table of the results read on the sheet beside the analytic ones. Step series with ``--steps``.
 - ``abdel-messih-image-net``: the image at 1:1 — the 23 × 23 cm photograph frame, H′, the circles
-  r′ of ``radii`` and the images of the map rays (θ′ drafted and read, eq. 5). With
+  r′ of ``radii`` and the rays through H′ (by default θ′ every 10°, given). With
   ``--param overlay=true`` the same net for printing on film (see :func:`build_image_net`).
 - ``abdel-messih-map-net``: the map at the scale the paper derives, 1 : h/(n·c): N, H, the map
-  rays θ through H, the ellipses (each placed from the axes drafted for it), the footprint of
-  the photograph frame; with ``distortion=`` the uncorrected ellipses dashed, the corrected ones
-  solid and a plot of Δr′(r′).
+  rays through H (by default drafted from the image rays, θ read), the ellipses (each placed
+  from the axes drafted for it), the footprint of the photograph frame; with ``distortion=`` the
+  uncorrected ellipses dashed, the corrected ones solid and a plot of Δr′(r′).
+
+Rays: ``rays`` and ``image_rays``
+---------------------------------
+The paper chooses the net in the image: "a net of rays through H′ and concentric circles about
+H′". So the three plates are driven by ``image_rays`` (θ′ at H′ from y′, default 0°, 10°, …,
+350°): the image rays are the given, regular pencil, and each map ray through H is drafted from
+its image ray through the side view and read with the protractor
+(:func:`constructions.abdel_messih.construction.ray_map`). The solver's ``rays`` (map angles θ,
+the input of ``monge solve`` and of the check's map → image part) drives them instead when it is
+set to anything but its default: then the map rays are given and the image rays drafted
+(:func:`~constructions.abdel_messih.construction.ray_image`). Setting both is an error (see
+:func:`~constructions.abdel_messih.construction.ray_pencil`). Either way the image net is
+labelled with θ′ and the map net with θ — the given angle as given, the drafted one as read to
+0.1° — and the rays tables list the given angle beside the one read; the notes say which pencil
+is given.
 
 Units and scales (one convention for the three plates)
 ------------------------------------------------------
@@ -34,6 +49,7 @@ from __future__ import annotations
 import itertools
 import math
 from dataclasses import dataclass, replace
+from functools import cached_property
 from typing import Any
 
 from constructions.abdel_messih import construction as cn
@@ -73,9 +89,17 @@ C = LineClass
 FORMAT = 23.0
 TABLE_W = 130.0  #: room (mm) kept beside the axis construction for its results table
 
-#: ``--param overlay=true`` for the image net: the solver's keys and this one
+#: the plates' keys: the solver's, ``image_rays`` (the given pencil of the nets unless ``rays``
+#: is set, see the module docstring) and ``overlay`` (the image net for film)
 SPECS: tuple[Spec, ...] = (
     *solver.SPECS,
+    Spec(
+        "image_rays",
+        "floats",
+        cn.EVERY_10,
+        "image ray angles θ′ at H′ from the y′ axis: the nets' given rays (unless rays is set)",
+        "deg",
+    ),
     Spec("overlay", "bool", False, "image net for printing on film: no tables, transparent background"),
 )
 
@@ -109,6 +133,59 @@ def _exaggeration_note(values: dict[str, Any]) -> list[str]:
     return [f"Δr′ exaggerated ×{k:g}:", f"corrected with r′ − {k:g}·Δr′(r′)."]
 
 
+class _Pencil:
+    """The nets' rays: θ′ (image) and θ (map) per ray, one of them given, the other drafted on a
+    scratch sheet and read when it is first asked for (:func:`cn.ray_pencil` says which is given)."""
+
+    def __init__(self, values: dict[str, Any]) -> None:
+        self._cnn = float(values["c"]), float(values["nu"]), float(values["n"])
+        given = cn.ray_pencil(values)
+        self.given = given.given  #: "image" (θ′ given) or "map" (θ given)
+        self._angles = list(given.angles)
+
+    @cached_property
+    def image(self) -> list[float]:
+        """θ′ per ray (degrees): given, or drafted from θ and read (:func:`cn.image_angles`)."""
+        return self._angles if self.given == "image" else cn.image_angles(*self._cnn, self._angles)
+
+    @cached_property
+    def map(self) -> list[float]:
+        """θ per ray (degrees): given, or drafted from θ′ and read (:func:`cn.map_angles`)."""
+        return self._angles if self.given == "map" else cn.map_angles(*self._cnn, self._angles)
+
+    def image_labels(self) -> list[str]:
+        """The rays' labels in the image: θ′ as given, or as read to 0.1°."""
+        return [(_given_deg if self.given == "image" else _deg)(t) for t in self.image]
+
+    def map_labels(self) -> list[str]:
+        """The rays' labels in the map: θ as given, or as read to 0.1°."""
+        return [(_given_deg if self.given == "map" else _deg)(t) for t in self.map]
+
+    def map_note(self) -> str:
+        """The map net's line on its rays."""
+        if self.given == "image":
+            return (
+                "Rays: θ at H from y, labelled as read; each drafted through the side view from its "
+                f"image ray θ′ (given, {_pencil_text(self.image)})."
+            )
+        return f"Rays: θ at H from y, given ({_pencil_text(self.map)}); the image rays θ′ drafted from them."
+
+
+def _pencil_text(angles: list[float]) -> str:
+    """``every 10° from 0°`` for a regular pencil, else the count of rays."""
+    steps = {round(b - a, 9) for a, b in itertools.pairwise(angles)}
+    if len(angles) > 2 and len(steps) == 1:
+        return f"every {_given_deg(steps.pop())} from {_given_deg(angles[0])}"
+    return f"{len(angles)} ray{'s' if len(angles) > 1 else ''}"
+
+
+def _eq5_map_deg(theta_image: float, nu: float) -> float:
+    """θ of eq. (5) for θ′ (degrees): tan θ = cos ν·tan θ′, in the quadrant of θ′."""
+    t, v = math.radians(theta_image), math.radians(nu)
+    out = math.degrees(math.atan2(math.sin(t) * math.cos(v), math.cos(t)))
+    return out + 360.0 * round((theta_image - out) / 360.0)
+
+
 # ==============================================================================================
 # abdel-messih-axes
 
@@ -134,7 +211,7 @@ def build_axes(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title:
     gr: dict[str, Any] = placed.result  # type: ignore[assignment]
     frame = placed.frame
     plate_scale = _cm(placed.scale)
-    an = solver.solve({**values, "radii": (given.r,), "rays": (given.theta,)})
+    an = solver.solve({**values, "radii": (given.r,), "rays": (given.theta or 0.0,)})
     rows = _axes_rows(values, given, gr, an)
     notes = [
         "Map-scale form of §III, in cm:",
@@ -191,6 +268,14 @@ def _axes_rows(
                 f"θ′ (θ = {given.theta:g}°)",
                 _fmt(gr["theta_image_deg"], 3) + "°",
                 _fmt(an["rays"][0]["theta_image_deg"], 3) + "°",
+            )
+        )
+    if given.theta_image is not None:
+        rows.append(
+            (
+                f"θ (θ′ = {given.theta_image:g}°)",
+                _fmt(gr["theta_map_deg"], 3) + "°",
+                _fmt(_eq5_map_deg(given.theta_image, given.nu), 3) + "°",
             )
         )
     rows.append(("conic", str(gr["conic"]), str(e["conic"])))
@@ -354,24 +439,6 @@ TICK = 6.0  #: mm: the index tick beyond a net's boundary that carries a ray's l
 NET_LABEL_H = 2.5  #: lettering height (mm) of the nets' labels
 
 
-def _centring_marks(d: Drafter, sheet: Sheet) -> None:
-    """Trace the parts of the ISO 5457 centring marks that reach 5 mm inside the frame, so that
-    the label placer keeps the nets' outer labels off them.
-
-    Work-around: the renderer's label layout does not count the sheet's centring marks as
-    obstacles; these thin lines lie under the 0.7 mm marks and change nothing visible.
-    """
-    f = sheet.frame
-    cx, cy = sheet.width / 2, sheet.height / 2
-    for a, b in (
-        ((f.x + 0.5, cy), (f.x + 5.0, cy)),
-        ((f.right - 5.0, cy), (f.right - 0.5, cy)),
-        ((cx, f.y + 0.5), (cx, f.y + 5.0)),
-        ((cx, f.bottom - 5.0), (cx, f.bottom - 0.5)),
-    ):
-        d.segment(Point(*a, "sheet"), Point(*b, "sheet"), C.REFERENCE)
-
-
 def _rays(
     d: Drafter, rays: list[tuple[Point, Point, str | None]], cls: LineClass, crowd: float = 1.25
 ) -> int:
@@ -462,7 +529,13 @@ def _wrap(lines: list[str], width_mm: float, height: float = 3.5) -> list[str]:
 
 
 def _deg(v: float) -> str:
-    return f"{v:.1f}°".replace("-", "−")
+    """An angle read, to 0.1° (−0.0 printed as 0.0)."""
+    return f"{0.0 if abs(v) < 0.05 else v:.1f}°".replace("-", "−")
+
+
+def _given_deg(v: float) -> str:
+    """A given angle, as given."""
+    return f"{v:g}°".replace("-", "−")
 
 
 # ==============================================================================================
@@ -472,9 +545,12 @@ def _deg(v: float) -> str:
 def build_image_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: TitleBlock) -> Plate:
     """Plate ``abdel-messih-image-net``: the image net at 1:1 in the 23 × 23 cm frame.
 
-    The circles r′ about H′ are the given net (compass); each ray is the image of a map ray θ
-    (``rays``), its angle θ′ drafted through the side view and read with the protractor
-    (:func:`constructions.abdel_messih.construction.image_angles`), then laid off at H′.
+    The circles r′ about H′ and the rays through H′ at θ′ (``image_rays``, labelled with θ′)
+    are the given net, drawn with the compass and the protractor; the rays table lists each θ′
+    beside the map angle θ drafted from it through the side view and read
+    (:func:`constructions.abdel_messih.construction.map_angles`). With ``rays`` set (module
+    docstring) each ray is instead the image of a map ray θ, its angle θ′ drafted and read
+    (:func:`~constructions.abdel_messih.construction.image_angles`), then laid off at H′.
 
     ``overlay=true``: the net for printing on film and laying over a 23 × 23 cm contact print. It
     keeps the sheet's frame and title block, which identify the film and lie outside the
@@ -489,10 +565,10 @@ def build_image_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, t
     resolves a plate's parameters with its builder module's ``SPECS``.
     """
     overlay = bool(values.get("overlay", False))
-    c, nu, n = float(values["c"]), float(values["nu"]), float(values["n"])
     radii = [float(r) for r in values["radii"]]
-    thetas = [float(t) for t in values["rays"]]
-    images = cn.image_angles(c, nu, n, thetas)
+    pencil = _Pencil(values)
+    images = pencil.image
+    ray_text = pencil.image_labels()
     area = drawing_area(sheet)
     side = FORMAT * 10.0  # model mm
     notes_h = 40.0 if overlay else 72.0
@@ -534,14 +610,13 @@ def build_image_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, t
     d.segment(_to_boundary(H1, H1.moved(-10, 0), edges), _to_boundary(H1, right, edges), C.AXIS, "x′")
     if overlay:
         _trim_marks(d, corners)
-    _centring_marks(d, sheet)
     d.step(
         1,
         f"The photograph: its {FORMAT:g} × {FORMAT:g} cm frame, the principal point H′, the axes x′ and y′.",
     )
 
     # -- step 2: the circles --------------------------------------------------------------------------
-    lab_r = _radius_labels(radii, len(thetas))
+    lab_r = _radius_labels(radii, len(images))
     outside: list[float] = []
     for i, r in enumerate(radii):
         pieces = _circle_in_rect(H1, r * mm, frame_rect)
@@ -553,31 +628,41 @@ def build_image_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, t
     d.step(2, "The circles k′ of radii r′ about H′, with the compass (labelled with r′ in cm).")
 
     # -- step 3: the rays ---------------------------------------------------------------------------------
-    lab_t = _ray_labels(thetas)
+    lab_t = _ray_labels(images)
     inner = min(radii) * mm  # the rays start on the innermost circle: H′ stays clear
     rays: list[tuple[Point, Point, str | None]] = []
     for i, tp in enumerate(images):
         toward = _ray_direction(H1, up, tp)
         end = _to_boundary(H1, toward, edges)
         start = Line(H1, toward).at(inner) if inner < g_distance(H1, end) else H1
-        rays.append((start, end, _deg(tp) if i in lab_t else None))
+        rays.append((start, end, ray_text[i] if i in lab_t else None))
     crowded = _rays(d, rays, net_cls)
-    d.step(
-        3,
-        "The rays through H′: for each map ray θ its image angle θ′, drafted through the side view "
-        "(eq. 5) and read with the protractor, laid off at H′ from y′ (labelled with θ′).",
-    )
+    if pencil.given == "image":
+        text = (
+            "The rays through H′ at the given angles θ′ from y′, with the protractor (labelled with θ′); "
+            "the map angle θ of each is drafted through the side view (eq. 5) and read (table)."
+        )
+    else:
+        text = (
+            "The rays through H′: for each map ray θ its image angle θ′, drafted through the side view "
+            "(eq. 5) and read with the protractor, laid off at H′ from y′ (labelled with θ′)."
+        )
+    d.step(3, text)
     steps = d.steps
     tables: tuple[Table, ...] = ()
     top = frame_rect.bottom + NET_MARGIN + 2.0
-    if not overlay and len(thetas) <= 36:
-        tables = (_ray_table(thetas, images, (area.x + NET_MARGIN, top)),)
-    notes_x = area.x + area.w / 2 + 4.0 if tables else area.x + NET_MARGIN
+    if not overlay and len(images) <= 36:
+        tables = (_ray_table(pencil, (area.x + NET_MARGIN, top)),)
+    notes_x = area.x + NET_MARGIN
+    if tables:
+        from drafting.render.svg import table_size
+
+        notes_x = max(area.x + area.w / 2 + 4.0, area.x + NET_MARGIN + table_size(tables[0])[0] + 6.0)
     notes_at = (notes_x, top)
     notes = [
-        *_image_notes(values, overlay, scale),
+        *_image_notes(values, overlay, scale, pencil.given, bool(tables)),
         *_outside_note(outside),
-        *_radii_note(radii, len(thetas)),
+        *_radii_note(radii, len(images)),
         *_crowded_note(crowded),
     ]
     notes = _wrap(notes, area.right - notes_x - 2.0)
@@ -594,6 +679,7 @@ def build_image_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, t
         scale_bar=default_scale_bar(sheet, plate_scale, unit="cm"),
         label_height=NET_LABEL_H,
         name="abdel-messih-image-net-overlay" if overlay else "abdel-messih-image-net",
+        transparent=overlay,
     )
 
 
@@ -606,13 +692,21 @@ def _trim_marks(d: Drafter, corners: list[Point], length: float = 8.0, gap: floa
         d.segment(p.moved(0.0, sy * gap), p.moved(0.0, sy * (gap + length)), C.REFERENCE)
 
 
-def _image_notes(values: dict[str, Any], overlay: bool, scale: Scale) -> list[str]:
+def _image_notes(values: dict[str, Any], overlay: bool, scale: Scale, given: str, table: bool) -> list[str]:
     c, nu, n = values["c"], values["nu"], values["n"]
-    lines = [
-        f"Image at {scale.text}, lengths in cm; c = {c:g} cm, ν = {nu:g}°, n = {n:g}.",
-        "Circles: r′ in cm. Rays: θ′, the image of the map ray θ (eq. 5),",
-        "drafted through the side view and read with the protractor.",
-    ]
+    lines = [f"Image at {scale.text}, lengths in cm; c = {c:g} cm, ν = {nu:g}°, n = {n:g}."]
+    if given == "image" and not table:
+        lines += ["Circles: r′ in cm. Rays: θ′ at H′ from y′, given."]
+    elif given == "image":
+        lines += [
+            "Circles: r′ in cm. Rays: θ′ at H′ from y′, given; the map angle θ of each drafted "
+            "through the side view (eq. 5) and read with the protractor (table)."
+        ]
+    else:
+        lines += [
+            "Circles: r′ in cm. Rays: θ′, the image of the given map ray θ (eq. 5), drafted "
+            "through the side view and read with the protractor."
+        ]
     if overlay:
         lines = [
             "For printing on film at 100 % (no page scaling): the bar must read 10 cm.",
@@ -623,17 +717,24 @@ def _image_notes(values: dict[str, Any], overlay: bool, scale: Scale) -> list[st
     return lines
 
 
-def _ray_table(thetas: list[float], images: list[float], at: tuple[float, float]) -> Table:
-    """θ and the θ′ read for it, in three pairs of columns."""
-    rows: list[tuple[str, ...]] = [("θ", "θ′ read") * 3]
-    per = math.ceil(len(thetas) / 3)
+def _ray_table(pencil: _Pencil, at: tuple[float, float], height: float = 2.5) -> Table:
+    """The given angle and the one read for it (θ′ given, θ read; or θ given, θ′ read), in three
+    pairs of columns."""
+    if pencil.given == "image":
+        given, read, head = pencil.image, pencil.map, ("θ′", "θ read")
+        title = "Rays: image θ′ given, map θ read (degrees)"
+    else:
+        given, read, head = pencil.map, pencil.image, ("θ", "θ′ read")
+        title = "Rays: map θ given, image θ′ read (degrees)"
+    rows: list[tuple[str, ...]] = [head * 3]
+    per = math.ceil(len(given) / 3)
     for i in range(per):
         row: list[str] = []
         for j in range(3):
             k = i + j * per
-            row += [f"{thetas[k]:g}°", f"{images[k]:.3f}°"] if k < len(thetas) else ["", ""]
+            row += [_given_deg(given[k]), _fmt(read[k], 3) + "°"] if k < len(given) else ["", ""]
         rows.append(tuple(row))
-    return Table("Rays: map θ and image θ′ (degrees)", tuple(rows), at=at, height=2.5, id="rays")
+    return Table(title, tuple(rows), at=at, height=height, id="rays")
 
 
 # ==============================================================================================
@@ -725,7 +826,9 @@ def _terrain_scale(N: float, k: float) -> Scale:
 def build_map_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: TitleBlock) -> Plate:
     """Plate ``abdel-messih-map-net``: the map net at the paper's scale 1 : h/(n·c).
 
-    N and the axes; H from the side view; the rays θ through H, clipped to the footprint of the
+    N and the axes; H from the side view; the rays θ through H — each drafted from its image ray
+    θ′ of ``image_rays`` and read (:func:`constructions.abdel_messih.construction.map_angles`),
+    or given by ``rays`` (module docstring) —, labelled with θ, clipped to the footprint of the
     photograph frame (its corners mapped through the side view); the ellipse of each circle r′,
     placed from the axes drafted for it (one scratch construction per ellipse, steps i)–v),
     read with the scale and laid off here). With a distortion table the ellipses of r′ − K·Δr′
@@ -737,7 +840,9 @@ def build_map_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, tit
     N = h / (n * c)
     table = _table(values)
     net = _net_data(values)
-    thetas = [float(t) for t in values["rays"]]
+    pencil = _Pencil(values)
+    thetas = pencil.map
+    ray_text = pencil.map_labels()
     area = drawing_area(sheet)
     column = PLOT_COLUMN if sheet.width >= 400 else 0.0
     room = Rect(area.x, area.y, area.w - column, area.h)
@@ -776,7 +881,6 @@ def build_map_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, tit
     d.extend(xaxis, plot(x1, 0.0))
     corners = [plot(x, y) for x, y in net.footprint]
     d.draw(Polyline(tuple(corners), closed=True), C.REFERENCE, "photograph frame")
-    _centring_marks(d, sheet)
     d.step(1, "The map: the nadir N, the axes x and y, H (read off the side view), and the photograph "
            "frame's footprint (its corners mapped through the side view).")  # fmt: skip
 
@@ -810,9 +914,16 @@ def build_map_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, tit
         if inner is not None:
             ray = Line(H, toward)
             start = max(intersect_line_ellipse(ray, inner), key=ray.param)
-        rays.append((start, end, f"{t:g}°" if i in lab_t else None))
+        rays.append((start, end, ray_text[i] if i in lab_t else None))
     crowded = _rays(d, rays, C.REFERENCE)
-    d.step(2, "The rays through H at the map angles θ from y, with the protractor, to the frame's footprint.")
+    if pencil.given == "image":
+        text = (
+            "The rays through H at the map angles θ from y (labelled with θ), each drafted from its image "
+            "ray θ′ through the side view (eq. 5) and read, laid off with the protractor to the frame's footprint."
+        )
+    else:
+        text = "The rays through H at the given map angles θ from y, with the protractor, to the frame's footprint."
+    d.step(2, text)
 
     # -- step 3: the ellipses --------------------------------------------------------------------------------
     lab_r = _radius_labels([e[0] for e in net.ellipses], len(thetas))
@@ -842,6 +953,7 @@ def build_map_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, tit
     tables: list[Table] = []
     notes = [
         *_map_notes(values, net, N, k, table, outside),
+        pencil.map_note(),
         *_radii_note([float(r) for r in values["radii"]], len(thetas)),
         *_crowded_note(crowded),
     ]
@@ -855,6 +967,11 @@ def build_map_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, tit
         if len(net.ellipses) <= 12:
             tables.append(_ellipse_table(net, (col_x, y_tab), float(values.get("exaggerate", 1.0))))
             y_tab += 8.0 + 4.9 * (len(net.ellipses) + 1) + 10.0
+        if len(thetas) <= 36:
+            from drafting.render.svg import table_size
+
+            tables.append(_ray_table(pencil, (col_x, y_tab)))
+            y_tab += table_size(tables[-1])[1] + 10.0
         notes_at = (col_x, y_tab)
         notes = _wrap(notes, area.right - col_x - 2.0)
     plate_scale = _terrain_scale(N, k)
@@ -969,3 +1086,10 @@ def _distortion_plot(d: Drafter, table: dist.DistortionTable, values: dict[str, 
     for r in values["radii"]:
         if r <= r_hi:
             d.mark(at(r, table(r) * um), None, C.RESULT)
+
+
+def build_image_net_overlay(
+    values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: TitleBlock
+) -> Plate:
+    """``abdel-messih-image-net-overlay``: the image net with ``overlay=true``, for film."""
+    return build_image_net({**values, "overlay": True}, sheet, scale, title)

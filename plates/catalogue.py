@@ -72,6 +72,16 @@ PLATES: dict[str, PlateDef] = {
             series=False,
         ),
         PlateDef(
+            "abdel-messih-image-net-overlay",
+            "Abdel-Messih: the image net at 1:1 on a transparent background, to print on film (A3)",
+            "abdel-messih",
+            "plates.abdel_messih:build_image_net_overlay",
+            title="Projective net of the image",
+            source="Abdel-Messih, Projective nets, §III, Fig. 3",
+            orientation="portrait",
+            series=False,
+        ),
+        PlateDef(
             "abdel-messih-map-net",
             "Abdel-Messih: the map net at 1 : h/(n c), rays through H and ellipses, distortion (A1)",
             "abdel-messih",

@@ -14,6 +14,7 @@ from hypothesis import strategies as st
 from constructions.abdel_messih import analytic as am
 from constructions.abdel_messih import check, construction, solver
 from constructions.abdel_messih.construction import Given, solve
+from drafting.errors import ParamError
 from drafting.monge import MongeFrame
 from drafting.params import resolve
 from drafting.steps import readings
@@ -199,6 +200,78 @@ def test_rays_graphical_equals_eq5(c: float, nu: float, n: float, thetas: list[f
         assert g == pytest.approx(_eq5(t, nu), abs=1e-9), t
 
 
+def _eq5_map(theta_image: float, nu: float) -> float:
+    """θ for θ′ by eq. (5), independently of check.eq5_map_angle: the θ within 90° of θ′ whose
+    image angle (analytic.eq5_image_angle) is θ′."""
+    t = math.radians(theta_image)
+    base = math.degrees(math.atan(math.cos(math.radians(nu)) * math.tan(t))) if math.cos(t) else 90.0
+    return min((base + 180.0 * k for k in range(-8, 9)), key=lambda v: abs(v - theta_image))
+
+
+def test_default_image_rays_to_1e9() -> None:
+    """The paper's direction: the image pencil every 10° (the plates' default) drafted to the map."""
+    got = construction.map_angles(C, NU, N, construction.EVERY_10)
+    for t, g in zip(construction.EVERY_10, got, strict=True):
+        assert g == pytest.approx(_eq5_map(t, NU), abs=1e-9), t
+        assert g == pytest.approx(check.eq5_map_angle(t, NU), abs=1e-9), t
+        assert _eq5(g, NU) == pytest.approx(t, abs=1e-9), t  # and back through eq. (5)
+    assert got[9] == pytest.approx(90.0, abs=1e-12) and got[18] == pytest.approx(180.0, abs=1e-12)
+
+
+@settings(max_examples=100, deadline=None)
+@given(
+    c=st.floats(5.0, 40.0),
+    nu=st.floats(1.0, 85.0),
+    n=st.floats(0.1, 5.0),
+    thetas=st.lists(st.floats(-360.0, 720.0), min_size=1, max_size=6),
+)
+def test_image_rays_graphical_equals_eq5(c: float, nu: float, n: float, thetas: list[float]) -> None:
+    """Image → map: θ drafted from θ′ through the side view, read at H, agrees with eq. (5)."""
+    got = construction.map_angles(c, nu, n, thetas)
+    for t, g in zip(thetas, got, strict=True):
+        assert g == pytest.approx(_eq5_map(t, nu), abs=1e-9), t
+        assert _eq5(g, nu) == pytest.approx(t, abs=1e-9), t
+
+
+def test_image_ray_step_drafts_the_map_ray() -> None:
+    """Given θ′: step 9 lays the image ray off at H′, maps a point of it through the side view and
+    reads θ at H with the protractor; with both rays, θ → θ′ is step 9 and θ′ → θ step 10."""
+    steps, gr = solve(Given(C, NU, N, 6.0, theta_image=40.0), construction.SCRATCH)
+    assert [s.number for s in steps] == list(range(1, 10))
+    assert {"θ′", "(R′)", "R′", "R″", "R", "θ"} <= set(steps[-1].labelled())
+    r = readings(steps)
+    assert r["theta_map"].instrument == "protractor" and gr["theta_map_deg"] == r["theta_map"].value
+    assert gr["theta_map_deg"] == pytest.approx(_eq5_map(40.0, NU), abs=1e-9)
+    assert "theta_image_deg" not in gr
+    steps, gr = solve(Given(C, NU, N, 6.0, theta=40.0, theta_image=40.0), construction.SCRATCH)
+    assert [s.number for s in steps] == list(range(1, 11))
+    assert {"(S′)", "S′", "S″", "S"} <= set(steps[-1].labelled()) and "(S′)" in steps[-1].text
+    labels = [e.label for s in steps for e in s.elements if e.label]
+    assert len(labels) == len(set(labels)), "every label is drawn once"
+    assert gr["theta_map_deg"] == pytest.approx(_eq5_map(40.0, NU), abs=1e-9)
+    assert gr["theta_image_deg"] == pytest.approx(_eq5(40.0, NU), abs=1e-9)
+    # beyond the ellipses (r′ ≥ c·cot ν) the ray still follows, as step 4
+    steps, gr = solve(Given(C, NU, N, 25.0, theta_image=-70.0), construction.SCRATCH)
+    assert [s.number for s in steps] == [1, 2, 3, 4]
+    assert gr["theta_map_deg"] == pytest.approx(_eq5_map(-70.0, NU), abs=1e-9)
+
+
+def test_ray_pencil_rule() -> None:
+    """image_rays drives the plates unless rays is set to anything but its default; not both."""
+    rays_default = next(s.default for s in solver.SPECS if s.key == "rays")
+    assert rays_default == construction.EVERY_10
+    assert construction.ray_pencil(DEFAULTS) == construction.RayPencil("image", construction.EVERY_10)
+    assert construction.ray_pencil({**DEFAULTS, "image_rays": (5.0, 15.0)}).angles == (5.0, 15.0)
+    mine = construction.ray_pencil({**DEFAULTS, "rays": (0.0, 45.0)})
+    assert mine == construction.RayPencil("map", (0.0, 45.0))
+    with pytest.raises(ParamError, match="not both"):
+        construction.ray_pencil({**DEFAULTS, "rays": (0.0, 45.0), "image_rays": (5.0,)})
+    g = construction.plate_given(DEFAULTS)
+    assert (g.theta, g.theta_image) == (None, 40.0)
+    g = construction.plate_given({**DEFAULTS, "rays": (10.0, 50.0)})
+    assert (g.theta, g.theta_image) == (50.0, None)
+
+
 def test_map_points_agree_with_eqs_3_and_4() -> None:
     pts = [(11.5, 11.5), (-11.5, -11.5), (0.0, 0.0), (3.0, 0.0), (-2.0, 7.0)]
     nu = math.radians(NU)
@@ -216,15 +289,22 @@ def test_map_points_agree_with_eqs_3_and_4() -> None:
 def test_check_report_defaults() -> None:
     rep = check.check(DEFAULTS)
     assert rep.max_ellipse_diff < 1e-9 and rep.max_ray_diff < 1e-9
-    assert len(rep.ellipses) == 9 and len(rep.rays) == 36
+    assert len(rep.ellipses) == 9 and len(rep.rays) == 36 and len(rep.image_rays) == 36
+    for r in rep.image_rays:  # image → map: θ′ every 10°, θ drafted and read
+        assert r["graphical_deg"] == pytest.approx(_eq5_map(r["theta_image_deg"], NU), abs=1e-9)
+    assert [r["theta_image_deg"] for r in rep.image_rays] == list(construction.EVERY_10)
     for e in rep.ellipses:
         assert e["conic"] == {"analytic": "ellipse", "graphical": "ellipse", "brute_force": "ellipse"}
         for k, v in e["brute_force"].items():
             assert v == pytest.approx(e["analytic"][k], abs=1e-8), k
     data = rep.as_json()
-    assert set(data) == {"map_scale", "ellipses", "rays", "pencil"} and data["map_scale"] == "1:10000"
+    assert set(data) == {"map_scale", "ellipses", "rays", "image_rays", "pencil"}
+    assert data["map_scale"] == "1:10000"
     text = rep.table()
     assert "brute force" in text and "max |graphical − analytic|" in text and "eq. (5)" in text
+    assert "map → image" in text and "image → map" in text
+    rep = check.check({**DEFAULTS, "nu": 60.0, "image_rays": (25.0, 95.0)})
+    assert [r["theta_image_deg"] for r in rep.image_rays] == [25.0, 95.0] and rep.max_ray_diff < 1e-9
 
 
 def test_check_reports_non_ellipses_and_distortion() -> None:

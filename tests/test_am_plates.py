@@ -21,9 +21,10 @@ from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from constructions.abdel_messih import analytic as am
-from constructions.abdel_messih import solver
-from drafting.errors import UserError
-from drafting.geometry import Polyline
+from constructions.abdel_messih import check, solver
+from constructions.abdel_messih import construction as cn
+from drafting.errors import ParamError, UserError
+from drafting.geometry import Polyline, Segment
 from drafting.params import resolve
 from drafting.plate import Plate
 from drafting.render.svg import render_series, render_svg
@@ -44,6 +45,14 @@ ISO = {"A0": (841, 1189), "A1": (594, 841), "A2": (420, 594), "A3": (297, 420), 
 
 def values(**kw: str) -> dict[str, Any]:
     return resolve(pam.SPECS, kw)
+
+
+def test_specs() -> None:
+    """The plates' keys: the solver's, image_rays (θ′ every 10° by default) and overlay."""
+    keys = [s.key for s in pam.SPECS]
+    assert keys[: len(solver.SPECS)] == [s.key for s in solver.SPECS]
+    assert keys[len(solver.SPECS) :] == ["image_rays", "overlay"]
+    assert values()["image_rays"] == cn.EVERY_10 == tuple(10.0 * i for i in range(36))
 
 
 def build(name: str, scale: str = "auto", sheet: Sheet | None = None, **kw: str) -> Plate:
@@ -224,6 +233,11 @@ def test_axes_plate_remeasured_from_the_svg() -> None:
     assert (pts["B"][1] - ny) * cm == pytest.approx(e.b, abs=0.01)
     assert math.dist(pts["M′"], pts["(B′)"]) * cm == pytest.approx(e.xB_image, abs=0.01)
     assert plate.tables[0].rows[0] == ("", "graphical", "eqs. i)–v)")
+    # the ray of the image pencil nearest 45° (θ′ = 40°) and its map ray, drafted and read
+    row = next(r for r in plate.tables[0].rows if r[0] == "θ (θ′ = 40°)")
+    assert row[1] == row[2] == f"{check.eq5_map_angle(40.0, 45.0):.3f}°"
+    theta = math.degrees(math.atan2(pts["R"][1] - pts["H"][1], pts["R"][0] - pts["H"][0]))
+    assert theta == pytest.approx(check.eq5_map_angle(40.0, 45.0), abs=1e-3)  # re-measured: +y right, +x down
 
 
 def test_axes_step_series() -> None:
@@ -246,11 +260,44 @@ def test_axes_plate_says_when_k_is_not_an_ellipse() -> None:
 # -- the image net and its overlay ------------------------------------------------------------------------
 
 
+def _ray_angles(elements: Any) -> list[float]:
+    """The directions of a net's rays (its unlabelled segments; the index ticks carry the labels),
+    in degrees clockwise as seen from sheet-up — from y′ towards x′ in the image, from y towards
+    x in the map — in [0°, 360°)."""
+    out = []
+    for e in elements:
+        if e.label is None and isinstance(e.shape, Segment):
+            dx, dy = e.shape.q.x - e.shape.p.x, e.shape.q.y - e.shape.p.y
+            out.append(math.degrees(math.atan2(dx, -dy)) % 360.0)
+    return out
+
+
+def _svg_ray_angles(svg: str, step: int) -> list[float]:
+    """The same directions parsed from the SVG: the unlabelled lines of the step's group."""
+    root = ET.fromstring(svg)
+    group = next(
+        el for el in root.iter(NS + "g") if el.get("class") == "step" and el.get("data-step") == f"{step}"
+    )
+    out = []
+    for el in group.iter(NS + "line"):
+        if el.get("data-label"):
+            continue
+        x1, y1, x2, y2 = (float(el.get(k, "")) for k in ("x1", "y1", "x2", "y2"))
+        out.append(math.degrees(math.atan2(x2 - x1, -(y2 - y1))) % 360.0)
+    return out
+
+
+def _same_angles(got: list[float], want: list[float], tol: float) -> None:
+    assert len(got) == len(want)
+    for g, w in zip(got, want, strict=True):
+        assert (g - w + 180.0) % 360.0 - 180.0 == pytest.approx(0.0, abs=tol), (g, w)
+
+
 def test_image_net() -> None:
     plate, svg = plate_svg("abdel-messih-image-net")
     root = ET.fromstring(svg)
     labs = {lab[0] for lab in labels(root)}
-    assert {"H′", "x′", "y′", "14.0°", "90.0°", "9"} <= labs
+    assert {"H′", "x′", "y′", "10°", "90°", "350°", "9"} <= labs
     # the photograph frame at 1:1: 230 mm square
     frame = next(
         e.shape for e in plate.steps[0].elements if e.cls is LineClass.GIVEN and hasattr(e.shape, "closed")
@@ -261,6 +308,61 @@ def test_image_net() -> None:
     rays = plate.steps[2].elements
     assert sum(e.label is None for e in rays) == 36  # the rays, and a lettered index tick each
     assert sum(e.label is not None for e in rays) == 36
+    # the paper's net: the image rays every 10° from y′, as given (issue 6)
+    _same_angles(_ray_angles(rays), [10.0 * i for i in range(36)], 1e-9)
+    svg_angles = _svg_ray_angles(svg, 3)
+    _same_angles(svg_angles, [10.0 * i for i in range(36)], 1e-3)  # SVG: 3 decimals
+    table = plate.tables[0]
+    assert table.rows[0] == ("θ′", "θ read") * 3 and "θ′ given" in table.title
+    assert table.rows[1][:2] == ("0°", "0.000°") and table.rows[2][:2] == ("10°", "7.107°")
+    assert any("given" in n for n in plate.notes)
+
+
+def test_map_net_rays_drafted_from_the_image_rays() -> None:
+    """The map net's rays through H are those of the image rays every 10°, by eq. (5) to 1e-9,
+    labelled with θ as read; the same pairs as the image net's."""
+    plate, svg = plate_svg("abdel-messih-map-net")
+    want = [check.eq5_map_angle(10.0 * i, 45.0) for i in range(36)]
+    _same_angles(_ray_angles(plate.steps[1].elements), want, 1e-9)
+    labs = {lab[0] for lab in labels(ET.fromstring(svg))}
+    assert {"0.0°", "7.1°", "30.7°", "90.0°"} <= labs
+    rays = next(t for t in plate.tables if t.id == "rays")
+    assert rays.rows == plate_svg("abdel-messih-image-net")[0].tables[0].rows
+    text = " ".join(" ".join(plate.notes).split())
+    assert "each drafted through the side view from its image ray θ′ (given, every 10° from 0°)" in text
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    nu=st.floats(5.0, 70.0),
+    image_rays=st.lists(st.floats(-180.0, 540.0), min_size=1, max_size=4, unique=True),
+)
+def test_nets_rays_agree_with_eq5(nu: float, image_rays: list[float]) -> None:
+    """Any image pencil: the image net draws it as given, the map net the rays drafted from it."""
+    kw = {"nu": f"{nu!r}", "image_rays": ",".join(f"{t!r}" for t in image_rays)}
+    image = build("abdel-messih-image-net", "auto", None, **kw)
+    _same_angles(_ray_angles(image.steps[2].elements), image_rays, 1e-9)
+    net = build("abdel-messih-map-net", "auto", None, **kw)
+    _same_angles(_ray_angles(net.steps[1].elements), [check.eq5_map_angle(t, nu) for t in image_rays], 1e-9)
+
+
+def test_map_rays_given_instead() -> None:
+    """rays set (and image_rays not): the map rays are given and the image rays drafted."""
+    plate = build("abdel-messih-image-net", rays="0,45,90")
+    _same_angles(
+        _ray_angles(plate.steps[2].elements),
+        [am.eq5_image_angle(math.radians(t), math.radians(45.0)) * 180 / math.pi for t in (0, 45, 90)],
+        1e-9,
+    )
+    assert plate.tables[0].rows[0] == ("θ", "θ′ read") * 3 and "map θ given" in plate.tables[0].title
+    net = build("abdel-messih-map-net", rays="0,45,90")
+    _same_angles(_ray_angles(net.steps[1].elements), [0.0, 45.0, 90.0], 1e-9)
+    assert {e.label for e in net.steps[1].elements if e.label} == {"0°", "45°", "90°"}
+    axes = build("abdel-messih-axes", rays="0,45,90")
+    assert any(r[0] == "θ′ (θ = 45°)" for r in axes.tables[0].rows)
+    for name in BUILDERS:
+        with pytest.raises(ParamError, match="not both"):
+            build(name, rays="0,45", image_rays="0,30")
 
 
 def test_overlay_plate() -> None:

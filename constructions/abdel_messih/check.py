@@ -10,9 +10,12 @@ For every radius r′ of ``radii`` (built with r′ − K·Δr′ when a distort
   conic fitted to them (:func:`analytic.project_circle_to_map`, :func:`analytic.fit_conic`):
   centre, semi-axes, and so y_A₁ = y_M − a, y_A₂ = y_M + a.
 
-For every ray θ of ``rays``: θ′ of eq. (5) against θ′ drafted through the side view and read
-with the protractor. With exact drafting the graphical values agree with the analytic ones to
-about 1e-13 (tested to 1e-9).
+Rays, both directions of eq. (5), each drafted through the side view and read with the
+protractor: map → image for every map ray θ of ``rays`` (θ′ drafted against θ′ of eq. 5), and
+image → map — the direction of the nets, whose image rays are the given pencil — for every
+image ray θ′ of ``image_rays`` (θ drafted against θ of eq. 5, tan θ = cos ν·tan θ′; default
+0°, 10°, …, 350° when the parameters have no such key, as the solver's have not). With exact
+drafting the graphical values agree with the analytic ones to about 1e-13 (tested to 1e-9).
 
 ``--pencil σ``: the axis construction re-drawn ``samples`` times per radius with the kernel's
 pencil model (σ mm for every point marked and length transferred, σ_deg = σ / 50 mm in radians
@@ -27,7 +30,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from constructions.abdel_messih import analytic, construction, solver
@@ -87,18 +90,21 @@ def brute_force(values: Mapping[str, Any], r: float) -> dict[str, Any]:
 
 @dataclass(frozen=True, slots=True)
 class Report:
-    """The check's results: per radius and per ray, and the pencil statistics if asked for."""
+    """The check's results: per radius and per ray (map → image in ``rays``, image → map in
+    ``image_rays``), and the pencil statistics if asked for."""
 
     map_scale: str
     ellipses: list[dict[str, Any]]
     rays: list[dict[str, Any]]
     pencil: dict[str, Any] | None
+    image_rays: list[dict[str, Any]] = field(default_factory=list)
 
     def as_json(self) -> dict[str, Any]:
         return {
             "map_scale": self.map_scale,
             "ellipses": self.ellipses,
             "rays": self.rays,
+            "image_rays": self.image_rays,
             "pencil": self.pencil,
         }
 
@@ -109,8 +115,8 @@ class Report:
 
     @property
     def max_ray_diff(self) -> float:
-        """The largest |θ′ drafted − θ′ of eq. 5| (degrees)."""
-        return max((abs(r["diff_deg"]) for r in self.rays), default=0.0)
+        """The largest |drafted − eq. 5| over both directions (degrees)."""
+        return max((abs(r["diff_deg"]) for r in (*self.rays, *self.image_rays)), default=0.0)
 
     def table(self) -> str:
         w = 13
@@ -144,12 +150,21 @@ class Report:
         lines.append(
             "Rays: θ at H (map), θ′ at H′ (image) by eq. (5) and drafted, read with the protractor [°]"
         )
+        lines.append("map → image: θ given (rays), θ′")
         lines.append(f"{'θ':>8}{'eq. (5)':>13}{'drafted':>13}{'diff':>10}")
         for r in self.rays:
             lines.append(
                 f"{r['theta_map_deg']:>8g}{r['analytic_deg']:>13.6f}{r['graphical_deg']:>13.6f}{r['diff_deg']:>10.1e}"
             )
-        lines.append(f"max |drafted − eq. (5)| = {self.max_ray_diff:.1e}°")
+        if self.image_rays:
+            lines.append("image → map: θ′ given (image_rays), θ")
+            lines.append(f"{'θ′':>8}{'eq. (5)':>13}{'drafted':>13}{'diff':>10}")
+            for r in self.image_rays:
+                lines.append(
+                    f"{r['theta_image_deg']:>8g}{r['analytic_deg']:>13.6f}{r['graphical_deg']:>13.6f}"
+                    f"{r['diff_deg']:>10.1e}"
+                )
+        lines.append(f"max |drafted − eq. (5)| = {self.max_ray_diff:.1e}° (both directions)")
         if self.pencil:
             p = self.pencil
             lines.append("")
@@ -219,10 +234,26 @@ def check(
         }
         for t, g, ray in zip(thetas, drafted, an["rays"], strict=True)
     ]
+    images = [float(t) for t in vals.get("image_rays", construction.EVERY_10)]
+    drafted_map = construction.map_angles(c, nu, n, images)
+    image_rays = []
+    for t, g in zip(images, drafted_map, strict=True):
+        want = eq5_map_angle(t, float(vals["nu"]))
+        image_rays.append(
+            {"theta_image_deg": t, "analytic_deg": want, "graphical_deg": g, "diff_deg": g - want}
+        )
     mc = None
     if pencil is not None and pencil > 0:
         mc = monte_carlo(vals, an, pencil, samples, seed, scale)
-    return Report(an["map_scale"], ellipses, rays, mc)
+    return Report(an["map_scale"], ellipses, rays, mc, image_rays)
+
+
+def eq5_map_angle(theta_image: float, nu: float) -> float:
+    """Eq. (5) solved for the map angle (degrees): tan θ = cos ν·tan θ′, θ in the quadrant of
+    θ′ (:func:`analytic.eq5_image_angle` is its inverse), within 90° of θ′."""
+    t = math.radians(theta_image)
+    out = math.degrees(math.atan2(math.sin(t) * math.cos(math.radians(nu)), math.cos(t)))
+    return out + 360.0 * round((theta_image - out) / 360.0)
 
 
 def monte_carlo(

@@ -2,10 +2,10 @@
 
 The graphical path of the paper's nets. Everything is drafted with the kernel's instruments; the
 given data — the height n·c of O (the map-scale form of §III), the nadir distance ν, the camera
-constant c, the radius r′ of the circle k′ (and its distortion Δr′, §IV), a map ray angle θ —
-are the only things placed or laid off by number. Every result is *read* on the sheet with the
-scale or the protractor. This module never imports :mod:`constructions.abdel_messih.analytic`
-nor the solver (a test walks the imports).
+constant c, the radius r′ of the circle k′ (and its distortion Δr′, §IV), a map ray angle θ or
+an image ray angle θ′ — are the only things placed or laid off by number. Every result is *read*
+on the sheet with the scale or the protractor. This module never imports
+:mod:`constructions.abdel_messih.analytic` nor the solver (a test walks the imports).
 
 The drawing (sheet x to the right is the ground y axis):
 
@@ -21,6 +21,10 @@ The drawing (sheet x to the right is the ground y axis):
   +y′ to +x′ the sheet turns clockwise, as from +y to +x in the map;
 - the **map** below, sharing the sheet x of every y (recall lines): the y axis through N, A₁,
   A₂, the centre M, the minor-axis end B and the ellipse k.
+
+The rays of eq. (5) are drafted both ways: a map ray θ through H to its image through H′
+(:func:`ray_image`), and — the paper's direction, the image net being the one chosen — an image
+ray θ′ through H′ to the map ray through H (:func:`ray_map`), each through the same side view.
 
 Labels: the paper's A₁′, A₂′, M′, H′, B′ for the image, A₁, A₂, M, B, H, N for the map; the
 side view of a ground point carries ″ (A₁″ …), as the elevation does in Monge's notation.
@@ -38,7 +42,7 @@ from typing import Any
 
 from constructions.abdel_messih import distortion
 from drafting import geometry as g
-from drafting.errors import Parallel
+from drafting.errors import Parallel, ParamError
 from drafting.geometry import Arc, Circle, Ellipse, Line, Point
 from drafting.instruments import EXACT, Drafter, Pencil
 from drafting.monge import MongeFrame
@@ -66,6 +70,10 @@ TEXTS = {
     9: "A ray of the map through H at θ and its image through H′ (eq. 5): a point R of the ray "
     "mapped through the side view (R″, R′) and by similar triangles ((R′)); θ′ read with the "
     "protractor at H′ from y′.",
+    10: "A ray of the image through H′ at θ′ (given) and its map ray through H (eq. 5): a point "
+    "({p}′) of the image ray; the parallel to x′ through it meets y′ in {p}′; the ray O {p}′ meets "
+    "the ground in {p}″, recalled to the map's y axis; x = x′·|O{p}″|/|O{p}′| by similar triangles, "
+    "laid off parallel to x: {p}; the map ray H {p}, θ read with the protractor at H from y.",
 }
 TEXT_2_CORRECTED = (
     "The picture plane revolved about y′ into the drawing: the displaced circle (k′) of radius r′ "
@@ -85,8 +93,10 @@ class Given:
 
     ``dr`` is the radial distortion Δr′(r′) already multiplied by any exaggeration factor (given
     data from a calibration table): the ellipse is built for the radius r′ − Δr′ (§IV).
-    ``theta`` is a map ray angle (degrees, at H from the y axis towards x) drafted in step 9,
-    or ``None`` for no ray.
+    ``theta`` is a map ray angle (degrees, at H from the y axis towards x) whose image ray is
+    drafted, ``theta_image`` an image ray angle (degrees, at H′ from the y′ axis towards x′) whose
+    map ray is drafted; each ``None`` for no such ray. They follow step 8 (or step 3 for a
+    parabola or hyperbola), the map → image ray first.
     """
 
     c: float
@@ -95,6 +105,7 @@ class Given:
     r: float
     dr: float = 0.0
     theta: float | None = None
+    theta_image: float | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -220,11 +231,14 @@ def to_map(d: Drafter, su: Setup, Pr: Point, name: str = "") -> Point:
 
     Its foot P′ on y′; the ray O P′ meets the ground in P″, recalled to the map's y axis (F);
     x = x′·|OP″|/|OP′| by similar triangles, laid off from F parallel to x, on the side of +x
-    when (P′) lies on the side of +x′. ``name`` labels the map point (none if empty).
+    when (P′) lies on the side of +x′. ``name`` labels the map point P, and P′ and P″ with its
+    primes (none if empty).
     """
     P1 = d.foot(Pr, su.trace)
+    if name and not _zero(su, P1, Pr):
+        d.mark(P1, f"{name}′", C.CONSTRUCTION)
     ray = d.ruler(su.O, P1)
-    P2 = d.intersect(ray, su.ground)
+    P2 = d.intersect(ray, su.ground, label=f"{name}″" if name else None, cls=C.CONSTRUCTION)
     F = d.intersect(_recall(d, P2, MAP), su.yaxis)
     if _zero(su, P1, Pr):
         return d.mark(F, name or None, C.RESULT)
@@ -333,10 +347,15 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
         yield d.step(8, TEXTS[8])
         number = 9
 
-    # -- a ray θ and its image --------------------------------------------------------------------------
+    # -- a ray θ and its image; an image ray θ′ and its map ray ------------------------------------------
     if given.theta is not None:
         ray_image(d, su, given.theta, "theta_image", label=True)
         yield d.step(number, TEXTS[9])
+        number += 1
+    if given.theta_image is not None:
+        letter = "R" if given.theta is None else "S"  # the labels of step 9 are R's
+        ray_map(d, su, given.theta_image, "theta_map", letter=letter, rays=given.theta is None)
+        yield d.step(number, TEXTS[10].format(p=letter))
 
 
 def _arc_through(d: Drafter, circle: Circle, p: Point, half_mm: float = 6.0) -> None:
@@ -382,6 +401,49 @@ def ray_image(d: Drafter, su: Setup, theta: float, name: str, *, label: bool = F
     return d.record(name, value, "deg", "protractor")
 
 
+def horizon_mm(su: Setup) -> float:
+    """|H′V′| in sheet mm: V′, where the horizontal through O meets y′, is the image of the
+    ground's points at infinity ahead (y′ = c·cot ν). Only points of the picture plane below
+    the parallel to x′ through V′ map to the ground in front of O."""
+    level = Line(su.O, su.O.moved(10.0, 0.0))
+    try:
+        V = g.intersect_lines(level, su.trace)
+    except Parallel:  # the picture plane is vertical (ν = 90°): no horizon ahead
+        return math.inf
+    return su.trace.param(V) - su.trace.param(su.H1)
+
+
+def ray_map(
+    d: Drafter, su: Setup, theta_image: float, name: str, *, letter: str = "", rays: bool = True
+) -> float:
+    """Draft the map ray through H for the image ray through H′ at ``theta_image`` (degrees, from
+    +y′ towards +x′, clockwise as seen); read θ. The reverse of :func:`ray_image`.
+
+    The image ray is laid off at H′ in the revolved picture plane with the protractor. (R′) is
+    laid off on it at ρ′ = ½·min(c, c·cot ν) from H′ (in the picture, well below its horizon
+    V′ at c·cot ν, so that every direction of the ray maps to the ground in front of O); its map
+    point R is found by :func:`to_map`: the foot R′ on y′ — where the parallel to x′ through
+    (R′) meets y′ —, the ray O R′ to the ground (R″), recalled to the map's y axis, and
+    x = x′·|OR″|/|OR′| by similar triangles. θ is the angle at H from +y to R, read with the
+    protractor, clockwise as seen (the sense from +y to +x), stated within 180° of θ′; it is
+    recorded as ``name`` (degrees). ``letter`` names the points (unlabelled if empty);
+    ``rays`` labels the image ray θ′ and the map ray θ when ``letter`` is given.
+    """
+    H1 = su.H1
+    lab = bool(letter)
+    cls = C.GIVEN if lab else C.CONSTRUCTION
+    ray = d.lay_off_angle(H1, _along(su.trace, H1, 10.0), -theta_image, cls, "θ′" if lab and rays else None)
+    rho = 0.5 * min(g.distance(su.O, H1), horizon_mm(su))
+    Rr = d.lay_off(ray, H1, rho, f"({letter}′)" if lab else None, C.CONSTRUCTION)
+    R = to_map(d, su, Rr, letter)
+    d.ruler(su.H, R, C.RESULT, "θ" if lab and rays else None)
+    arc = min(12.0, 0.5 * g.distance(su.H, R))
+    raw = d.read_angle(f"{name} (protractor)", su.H, _along(su.yaxis, su.H, 10.0), R, arc_mm=arc)
+    value = -raw  # clockwise as seen is positive
+    value += 360.0 * round((theta_image - value) / 360.0)
+    return d.record(name, value, "deg", "protractor")
+
+
 # ----------------------------------------------------------------------------------------------
 # results
 
@@ -404,7 +466,8 @@ def solve(
 
     Keys: ``conic`` (:func:`conic_of`), ``depression_A2_deg`` (the angle of the ray O A₂′ below
     the horizontal), :data:`KEYS` (for a parabola or hyperbola only ``yA1`` is read, the others
-    are ``None``), and ``theta_image_deg`` when a ray was drafted.
+    are ``None``), ``theta_image_deg`` when a map ray θ was drafted to the image and
+    ``theta_map_deg`` when an image ray θ′ was drafted to the map.
     """
     done = tuple(steps(given, frame, pencil))
     r = {k: v.value for k, v in readings(done).items()}
@@ -414,6 +477,8 @@ def solve(
         out[k] = r.get(k)
     if given.theta is not None:
         out["theta_image_deg"] = r["theta_image"]
+    if given.theta_image is not None:
+        out["theta_map_deg"] = r["theta_map"]
     return done, out
 
 
@@ -439,6 +504,20 @@ def image_angles(
     d = Drafter(pencil)
     su = setup(d, Given(c, nu, n, 1.0), frame)
     return [ray_image(d, su, t, f"theta_image[{i}]") for i, t in enumerate(thetas)]
+
+
+def map_angles(
+    c: float,
+    nu: float,
+    n: float,
+    thetas_image: Sequence[float],
+    pencil: Pencil = EXACT,
+    frame: MongeFrame = SCRATCH,
+) -> list[float]:
+    """θ (degrees) for each image ray θ′, each drafted and read on one scratch sheet (:func:`ray_map`)."""
+    d = Drafter(pencil)
+    su = setup(d, Given(c, nu, n, 1.0), frame)
+    return [ray_map(d, su, t, f"theta_map[{i}]") for i, t in enumerate(thetas_image)]
 
 
 def map_points(
@@ -473,14 +552,54 @@ def corrected(values: Mapping[str, Any], r: float) -> float:
     return float(values.get("exaggerate", 1.0)) * distortion.load(name)(r)
 
 
+#: the default of both ray keys, ``rays`` (θ) and ``image_rays`` (θ′): 0°, 10°, …, 350°
+EVERY_10 = tuple(float(10 * i) for i in range(36))
+
+
+@dataclass(frozen=True, slots=True)
+class RayPencil:
+    """The pencil of rays the plates draw: which one is given, and its angles (degrees).
+
+    ``given == "image"``: the image rays θ′ (``image_rays``) are given — a regular pencil about
+    H′, as the paper chooses the net — and each map ray is drafted from its image ray
+    (:func:`ray_map`). ``given == "map"``: the map rays θ (``rays``) are given and each image ray
+    is drafted from its map ray (:func:`ray_image`).
+    """
+
+    given: str
+    angles: tuple[float, ...]
+
+
+def ray_pencil(values: Mapping[str, Any]) -> RayPencil:
+    """The rule for ``rays`` and ``image_rays`` on the plates: the image pencil ``image_rays``
+    (default θ′ = 0°, 10°, …, 350°) is given, unless ``rays`` (the map angles θ of ``monge
+    solve``) is set to anything but its default — then the map pencil is given. Setting both is
+    an error. A value missing from ``values`` (parameters resolved with the solver's specs,
+    which have no ``image_rays``) counts as its default."""
+    rays = tuple(float(t) for t in values.get("rays", EVERY_10))
+    image = tuple(float(t) for t in values.get("image_rays", EVERY_10))
+    if rays != EVERY_10:
+        if image != EVERY_10:
+            raise ParamError(
+                "rays",
+                rays,
+                "give the nets either rays (map angles θ) or image_rays (image angles θ′), not both",
+            )
+        return RayPencil("map", rays)
+    return RayPencil("image", image)
+
+
 def plate_given(values: Mapping[str, Any]) -> Given:
     """The circle and the ray the axes plate draws from the net's parameters: the middle one of
-    ``radii`` (with its distortion) and the ray of ``rays`` nearest 45°."""
+    ``radii`` (with its distortion) and the ray nearest 45° of the given pencil
+    (:func:`ray_pencil`): an image ray θ′ drafted to the map, or a map ray θ drafted to the image."""
     radii = [float(r) for r in values["radii"]]
     r = radii[len(radii) // 2]
-    rays = [float(t) for t in values["rays"]]
-    theta = min(rays, key=lambda t: abs(t - 45.0))
-    return Given(float(values["c"]), float(values["nu"]), float(values["n"]), r, corrected(values, r), theta)
+    pencil = ray_pencil(values)
+    ray = min(pencil.angles, key=lambda t: abs(t - 45.0))
+    theta, theta_image = (ray, None) if pencil.given == "map" else (None, ray)
+    c, nu, n = float(values["c"]), float(values["nu"]), float(values["n"])
+    return Given(c, nu, n, r, corrected(values, r), theta, theta_image)
 
 
 def principal_point(c: float, nu: float, n: float) -> float:

@@ -65,7 +65,7 @@ def build_outputs(
                 from drafting.render.png import svg_to_png
 
                 for k, page in enumerate(pages, 1):
-                    files[f"{stem}-step-{k}.png"] = svg_to_png(page, dpi)
+                    files[f"{stem}-step-{k}.png"] = svg_to_png(page, dpi, transparent=plate.transparent)
         return files
     layout = layout_plate(plate)
     if "svg" in fmts:
@@ -79,7 +79,7 @@ def build_outputs(
         if "png" in fmts:
             from drafting.render.png import svg_to_png
 
-            files[f"{stem}.png"] = svg_to_png(merged, dpi)
+            files[f"{stem}.png"] = svg_to_png(merged, dpi, transparent=plate.transparent)
     return files
 
 

@@ -7,13 +7,15 @@ from drafting.plate import Plate
 DEFAULT_DPI = 150
 
 
-def svg_to_png(svg: str, dpi: float = DEFAULT_DPI) -> bytes:
-    """Rasterise an SVG document (sized in mm) at ``dpi`` on white; A3 at 150 dpi is 2480 × 1754 px."""
+def svg_to_png(svg: str, dpi: float = DEFAULT_DPI, *, transparent: bool = False) -> bytes:
+    """Rasterise an SVG document (sized in mm) at ``dpi`` on white (or, with ``transparent``, on
+    nothing: an RGBA image for printing on film); A3 at 150 dpi is 2480 × 1754 px."""
     if not dpi > 0:
         raise ValueError(f"dpi must be > 0, got {dpi!r}")
     import cairosvg
 
-    out = cairosvg.svg2png(bytestring=svg.encode("utf-8"), dpi=dpi, background_color="white")
+    background = None if transparent else "white"
+    out = cairosvg.svg2png(bytestring=svg.encode("utf-8"), dpi=dpi, background_color=background)
     assert isinstance(out, bytes)
     return out
 
@@ -22,4 +24,4 @@ def render_png(plate: Plate, dpi: float = DEFAULT_DPI) -> bytes:
     """The plate as a PNG image."""
     from drafting.render.svg import render_svg
 
-    return svg_to_png(render_svg(plate, merge_strokes=True), dpi)
+    return svg_to_png(render_svg(plate, merge_strokes=True), dpi, transparent=plate.transparent)

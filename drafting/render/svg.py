@@ -59,6 +59,7 @@ from drafting.sheet import (
     Lettering,
     Prim,
     Rect,
+    Sheet,
     Stroke,
     frame,
     scale_bar,
@@ -250,6 +251,19 @@ def _scale_bar_rect(plate: Plate) -> Rect | None:
     return Rect(r.x - 1.0, r.y - 1.0, r.w + 2.0, r.h + 2.0)
 
 
+def _centring_keep_out(sheet: Sheet) -> list[Rect]:
+    """The parts of the four centring marks that reach into the frame: no label may sit on them."""
+    f = sheet.frame
+    cx, cy = sheet.width / 2, sheet.height / 2
+    reach, half = 5.0 + 0.5, 1.0
+    return [
+        Rect(f.x, cy - half, reach, 2 * half),
+        Rect(f.right - reach, cy - half, reach, 2 * half),
+        Rect(cx - half, f.y, 2 * half, reach),
+        Rect(cx - half, f.bottom - reach, 2 * half, reach),
+    ]
+
+
 def _marker_rect(x: float, y: float) -> Rect:
     r = _MARKER_R + 0.5
     return Rect(x - r, y - r, 2 * r, 2 * r)
@@ -271,7 +285,7 @@ def layout_plate(plate: Plate) -> Layout:
         if req is not None:
             requests.append(req)
     auto = any(t.at == "auto" for t in plate.tables) or (plate.notes and plate.notes_at is None)
-    keep: list[Rect] = [title_block_rect(sheet)]
+    keep: list[Rect] = [title_block_rect(sheet), *_centring_keep_out(sheet)]
     sb = _scale_bar_rect(plate)
     if sb is not None:
         keep.append(sb)

@@ -1,0 +1,118 @@
+"""``monge build``: file names, step series, atomic writes, forced scales, the overlay's PNG."""
+
+from __future__ import annotations
+
+import io
+import re
+from pathlib import Path
+
+import pytest
+
+from drafting.cli import main
+
+
+def build(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
+    try:
+        code = main(["build", *argv])
+    except SystemExit as exc:
+        code = int(exc.code or 0)
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_series_files_and_protocol(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = build(capsys, "hashish-shebl", "--steps", "--format", "svg,pdf", "--out", str(tmp_path))
+    assert code == 0
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert "hashish-shebl.svg" in names and "hashish-shebl.pdf" in names
+    assert [f"hashish-shebl-step-{k}.svg" for k in range(1, 10)] == sorted(
+        (n for n in names if re.fullmatch(r"hashish-shebl-step-\d\.svg", n)), key=lambda n: int(n[-5])
+    )
+    assert "hashish-shebl-steps.pdf" in names and "hashish-shebl-protocol.txt" in names
+    protocol = (tmp_path / "hashish-shebl-protocol.txt").read_text(encoding="utf-8")
+    assert protocol.startswith("1. The point O") and "9. The axes x and y" in protocol
+    # plate k shows steps 1..k: its layers are those of the first k steps
+    step3 = (tmp_path / "hashish-shebl-step-3.svg").read_text(encoding="utf-8")
+    assert 'data-steps="1,2,3"' in step3
+    from pypdf import PdfReader
+
+    assert len(PdfReader(tmp_path / "hashish-shebl-steps.pdf").pages) == 9
+    assert sorted(out.split()) == sorted(str(p) for p in tmp_path.iterdir())
+
+
+def test_failed_build_leaves_earlier_outputs_untouched(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert build(capsys, "hashish-shebl", "--format", "svg", "--out", str(tmp_path))[0] == 0
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    code, _, err = build(
+        capsys, "hashish-shebl", "--format", "svg", "--out", str(tmp_path), "--param", "nu=20"
+    )
+    assert code == 2 and "share no real generator" in err
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
+
+
+def test_forced_scale_that_does_not_fit_names_the_one_that_does(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    code, _, err = build(capsys, "hashish-shebl", "--scale", "5:1", "--out", str(tmp_path))
+    assert code == 2
+    assert re.search(r"does not fit the sheet at 5:1: .*use --scale 1:1 or smaller", err), err
+    assert not list(tmp_path.iterdir())
+
+
+def test_paper_ratio_is_accepted(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    code, _, _ = build(
+        capsys, "hashish-shebl", "--scale", "1:3.852", "--format", "svg", "--out", str(tmp_path)
+    )
+    assert code == 0
+    svg = (tmp_path / "hashish-shebl.svg").read_text(encoding="utf-8")
+    assert 'data-scale="1:3.852"' in svg
+
+
+def test_overlay_png_is_transparent(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from PIL import Image
+
+    assert (
+        build(
+            capsys, "abdel-messih-image-net-overlay", "--format", "png", "--dpi", "20", "--out", str(tmp_path)
+        )[0]
+        == 0
+    )
+    assert (
+        build(capsys, "abdel-messih-image-net", "--format", "png", "--dpi", "20", "--out", str(tmp_path))[0]
+        == 0
+    )
+    film = Image.open(io.BytesIO((tmp_path / "abdel-messih-image-net-overlay.png").read_bytes()))
+    paper = Image.open(io.BytesIO((tmp_path / "abdel-messih-image-net.png").read_bytes())).convert("RGBA")
+    assert film.mode == "RGBA" and film.getpixel((2, 2))[3] == 0
+    assert paper.getpixel((2, 2)) == (255, 255, 255, 255)
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (["--format", "svg,gif"], "--format 'svg,gif'"),
+        (["--dpi", "0"], "--dpi 0"),
+        (["--sheet", "A5"], "sheet 'A5'"),
+        ([], "name one plate, or --all"),
+    ],
+)
+def test_bad_build_options(
+    argv: list[str], message: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    plate = [] if not argv else ["demo"]
+    code, _, err = build(capsys, *plate, *argv, "--out", str(tmp_path))
+    assert code == 2 and message in err and "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_all_reports_progress_per_plate(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from plates.catalogue import PLATES
+
+    code, _, err = build(capsys, "--all", "--format", "svg", "--out", str(tmp_path))
+    assert code == 0
+    lines = err.strip().splitlines()
+    assert len(lines) == len(PLATES)
+    assert all(re.match(r"\[\d+/\d+\] \S+ \(\d+\.\d\d s\)", line) for line in lines)
+    assert {p.stem for p in tmp_path.glob("*.svg")} == set(PLATES)
