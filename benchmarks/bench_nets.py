@@ -24,13 +24,13 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from constructions.abdel_messih import solver  # noqa: E402
+
 from drafting.params import resolve  # noqa: E402
 from drafting.plate import Plate  # noqa: E402
 from drafting.render.pdf import svg_to_pdf  # noqa: E402
 from drafting.render.svg import render_svg  # noqa: E402
 from drafting.sheet import Sheet, TitleBlock  # noqa: E402
-from plates.abdel_messih import build_map_net  # noqa: E402
+from plates.abdel_messih import SPECS, build_map_net  # noqa: E402
 
 SIZES = ((90, 25), (180, 50), (270, 75), (360, 100))
 GOAL_SVG, GOAL_PDF = 0.3, 1.0
@@ -46,11 +46,12 @@ def best(fn: Callable[[], object], repeat: int = 5) -> float:
 
 
 def net(rays: int, ellipses: int) -> Plate:
-    """The map net with ``rays`` rays (every 360/rays degrees) and ``ellipses`` radii up to 9 cm."""
+    """The map net with ``rays`` image rays (every 360/rays degrees; their map rays drafted) and
+    ``ellipses`` radii up to 9 cm."""
     values = resolve(
-        solver.SPECS,
+        SPECS,
         {
-            "rays": ",".join(f"{360 * i / rays:g}" for i in range(rays)),
+            "image_rays": ",".join(f"{360 * i / rays:g}" for i in range(rays)),
             "radii": ",".join(f"{9 * (i + 1) / ellipses:g}" for i in range(ellipses)),
         },
     )
