@@ -69,7 +69,7 @@ from drafting.geometry import (
 )
 from drafting.geometry import distance as g_distance
 from drafting.instruments import Drafter
-from drafting.layout import place_monge
+from drafting.layout import place_monge, tall_drawing_area
 from drafting.monge import MongeFrame
 from drafting.params import Spec
 from drafting.plate import Plate, StepMarker, Table, ViewInfo
@@ -194,9 +194,9 @@ MARKER_AT = {1: "O", 2: "A₂′", 3: "A₁″", 4: "M", 5: "M′", 6: "(B′)",
 
 
 def _axes_areas(sheet: Sheet) -> tuple[Rect, tuple[float, float]]:
-    """The drawing's area and the table's corner: the table at the right of the drawing area."""
-    area = drawing_area(sheet)
-    return Rect(area.x, area.y, area.w - TABLE_W, area.h), (area.right - TABLE_W + 4.0, area.y)
+    """The drawing's area and the table's corner: the side view over the map is a tall drawing,
+    so on a landscape sheet it takes the full height beside the title block (as Fig. 5 does)."""
+    return tall_drawing_area(sheet, TABLE_W)
 
 
 def build_axes(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: TitleBlock) -> Plate:
