@@ -80,6 +80,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--all", action="store_true", help="build every plate of the catalogue")
     p.add_argument("--sheet", default=None, help="ISO sheet A4–A0 (default: the plate's)")
     p.add_argument("--orientation", choices=("landscape", "portrait"), default=None)
+    p.add_argument("--zones", action="store_true", help="grid reference zones in the margin (ISO 5457)")
     p.add_argument("--scale", default="auto", help="auto (largest ISO 5455 scale that fits), 1:N or N:1")
     p.add_argument("--format", default="svg,pdf,png", help="comma list of svg, pdf, png (default all three)")
     p.add_argument("--dpi", type=int, default=150, help="PNG resolution (default 150)")

@@ -140,7 +140,8 @@ def build_command(args: argparse.Namespace) -> int:
             raise UserError(
                 f"--width applies to figures built without --sheet; {pdef.name!r} is drawn on a sheet"
             )
-        sheet = Sheet(size, args.orientation or pdef.orientation) if size else None  # type: ignore[arg-type]
+        orientation = args.orientation or pdef.orientation
+        sheet = Sheet(size, orientation, zones=bool(getattr(args, "zones", False))) if size else None  # type: ignore[arg-type]
         opts = Options(
             sheet,
             scale,

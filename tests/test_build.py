@@ -116,3 +116,11 @@ def test_all_reports_progress_per_plate(tmp_path: Path, capsys: pytest.CaptureFi
     assert len(lines) == len(PLATES)
     assert all(re.match(r"\[\d+/\d+\] \S+ \(\d+\.\d\d s\)", line) for line in lines)
     assert {p.stem for p in tmp_path.glob("*.svg")} == set(PLATES)
+
+
+def test_zones_flag_draws_grid_reference_zones(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert build(capsys, "demo", "--format", "svg", "--out", str(tmp_path))[0] == 0
+    plain = (tmp_path / "demo.svg").read_text(encoding="utf-8")
+    assert build(capsys, "demo", "--zones", "--format", "svg", "--out", str(tmp_path))[0] == 0
+    zoned = (tmp_path / "demo.svg").read_text(encoding="utf-8")
+    assert 'id="zones"' in zoned and 'id="zones"' not in plain
