@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from drafting.errors import UserError
 from drafting.geometry import Arc, Circle, Ellipse, Point, Polyline, Segment
 from drafting.monge import PLAN, MongeFrame
-from drafting.plate import StepMarker
+from drafting.plate import StepMarker, ViewInfo
 from drafting.sheet import (
     AREA_INSET,
     SCALE_BAR_STRIP,
@@ -213,3 +213,18 @@ def tall_drawing_area(sheet: Sheet, table_w: float) -> tuple[Rect, tuple[float, 
         return draw, (tb.x + AREA_INSET, f.y + AREA_INSET)
     area = drawing_area(sheet)
     return Rect(area.x, area.y, area.w - table_w, area.h), (area.right - table_w + 4.0, area.y)
+
+
+def monge_views(
+    frame: MongeFrame,
+    names: tuple[str, str] = ("elevation", "plan"),
+    axes: tuple[str, str, str] = ("Y", "Z", "X"),
+) -> tuple[ViewInfo, ViewInfo]:
+    """The two views' placement for the SVG (``data-view-NAME-origin`` …): the elevation (upper)
+    view shows ``axes[0]`` to the right and ``axes[1]`` up, the plan ``axes[0]`` and ``axes[2]``
+    down, each from its own ground line."""
+    h, v, d = axes
+    return (
+        ViewInfo(names[0], (frame.x0, frame.y_elev), (f"{h}:+x", f"{v}:-y"), frame.y_elev),
+        ViewInfo(names[1], (frame.x0, frame.y_plan), (f"{h}:+x", f"{d}:+y"), frame.y_plan),
+    )

@@ -69,7 +69,7 @@ from drafting.geometry import (
 )
 from drafting.geometry import distance as g_distance
 from drafting.instruments import Drafter
-from drafting.layout import place_monge, tall_drawing_area
+from drafting.layout import monge_views, place_monge, tall_drawing_area
 from drafting.monge import MongeFrame
 from drafting.params import Spec
 from drafting.plate import Plate, StepMarker, Table, ViewInfo
@@ -233,10 +233,7 @@ def build_axes(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title:
         title_block=title,
         scale=plate_scale,
         steps=placed.steps,
-        views=(
-            ViewInfo("side", (frame.x0, frame.y_elev), ("y:+x", "z:-y"), frame.y_elev),
-            ViewInfo("map", (frame.x0, frame.y_plan), ("y:+x", "x:+y"), frame.y_plan),
-        ),
+        views=monge_views(frame, ("side", "map"), ("y", "z", "x")),
         tables=(Table("Results read on the sheet (cm)", rows, at=table_at, height=2.5, id="results"),),
         notes=tuple(notes),
         notes_at=(table_at[0], table_at[1] + 8.0 + 5.6 * (len(rows) + 1)),

@@ -14,9 +14,9 @@ from typing import Any
 
 from drafting.geometry import Line, Point
 from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.layout import place_monge
+from drafting.layout import monge_views, place_monge
 from drafting.monge import ELEVATION, PLAN, MongeFrame, Traces, line_plane, rabat
-from drafting.plate import Plate, Table, ViewInfo
+from drafting.plate import Plate, Table
 from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar, drawing_area
 from drafting.steps import LineClass, Step, readings
 from drafting.surfaces import height_difference, true_length
@@ -91,10 +91,7 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
         title_block=title,
         scale=placed.scale,
         steps=placed.steps,
-        views=(
-            ViewInfo("elevation", (frame.x0, frame.y_elev), ("Y:+x", "Z:-y"), frame.y_elev),
-            ViewInfo("plan", (frame.x0, frame.y_plan), ("Y:+x", "X:+y"), frame.y_plan),
-        ),
+        views=monge_views(frame),
         tables=(Table("Readings", rows, id="readings"),),
         scale_bar=default_scale_bar(sheet, placed.scale),
         name="demo",

@@ -11,9 +11,9 @@ from __future__ import annotations
 from typing import Any
 
 from constructions.hashish_shebl import construction as hs
-from drafting.layout import place_monge, step_markers, tall_drawing_area
+from drafting.layout import monge_views, place_monge, step_markers, tall_drawing_area
 from drafting.monge import MongeFrame
-from drafting.plate import Plate, Table, ViewInfo
+from drafting.plate import Plate, Table
 from drafting.sheet import (
     Scale,
     Sheet,
@@ -52,10 +52,7 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
         title_block=title,
         scale=placed.scale,
         steps=placed.steps,
-        views=(
-            ViewInfo("elevation", (frame.x0, frame.y_elev), ("Y:+x", "Z:-y"), frame.y_elev),
-            ViewInfo("plan", (frame.x0, frame.y_plan), ("Y:+x", "X:+y"), frame.y_plan),
-        ),
+        views=monge_views(frame),
         tables=(table,),
         scale_bar=default_scale_bar(sheet, placed.scale),
         step_numbers=step_markers(placed.steps, MARKER_AT, draw),

@@ -38,6 +38,7 @@ from drafting.errors import GeometryError, UserError
 from drafting.instruments import Pencil
 from drafting.monge import MongeFrame
 from drafting.sheet import Rect, Sheet, drawing_area, parse_scale
+from drafting.spread import summary
 from drafting.steps import protocol
 
 #: the quantities compared per radius (map cm, image cm)
@@ -302,24 +303,7 @@ def monte_carlo(
 
 
 def _stats(xs: list[float], analytic_value: float) -> dict[str, Any]:
-    xs = sorted(xs)
-    m = len(xs)
-    mean = sum(xs) / m
-    std = math.sqrt(sum((x - mean) ** 2 for x in xs) / (m - 1)) if m > 1 else 0.0
-    return {
-        "mean": mean,
-        "std": std,
-        "ci95": [_quantile(xs, 0.025), _quantile(xs, 0.975)],
-        "analytic": analytic_value,
-    }
-
-
-def _quantile(sorted_xs: list[float], q: float) -> float:
-    """Linear-interpolated quantile of sorted data (numpy's default method)."""
-    pos = q * (len(sorted_xs) - 1)
-    i = math.floor(pos)
-    j = min(i + 1, len(sorted_xs) - 1)
-    return sorted_xs[i] + (sorted_xs[j] - sorted_xs[i]) * (pos - i)
+    return {**summary(xs), "analytic": analytic_value}
 
 
 def protocol_text(values: Mapping[str, Any]) -> str:

@@ -22,6 +22,7 @@ from drafting.errors import GeometryError, UserError
 from drafting.instruments import EXACT, Pencil
 from drafting.monge import MongeFrame
 from drafting.sheet import parse_scale
+from drafting.spread import summary
 from drafting.steps import protocol
 
 KEYS = ("c", "P1", "x1", "y1", "theta_deg")
@@ -160,12 +161,8 @@ def monte_carlo(
     ref = _flat(paper["graphical"]) if paper else {}
     stats: dict[str, Any] = {}
     for k, xs in runs.items():
-        xs.sort()
-        n = len(xs)
-        mean = sum(xs) / n
-        std = math.sqrt(sum((x - mean) ** 2 for x in xs) / (n - 1)) if n > 1 else 0.0
-        lo, hi = _quantile(xs, 0.025), _quantile(xs, 0.975)
-        entry: dict[str, Any] = {"mean": mean, "std": std, "ci95": [lo, hi]}
+        entry: dict[str, Any] = summary(xs)
+        lo, hi = entry["ci95"]
         if k in ref:
             entry["paper_graphical"] = ref[k]
             entry["paper_graphical_inside"] = lo <= ref[k] <= hi
@@ -179,14 +176,6 @@ def monte_carlo(
         "scale": f"1:{frame.scale:g}" if frame.scale >= 1 else f"{1 / frame.scale:g}:1",
         "stats": stats,
     }
-
-
-def _quantile(sorted_xs: list[float], q: float) -> float:
-    """Linear-interpolated quantile of sorted data (numpy's default method)."""
-    pos = q * (len(sorted_xs) - 1)
-    i = math.floor(pos)
-    j = min(i + 1, len(sorted_xs) - 1)
-    return sorted_xs[i] + (sorted_xs[j] - sorted_xs[i]) * (pos - i)
 
 
 def protocol_text(values: Mapping[str, Any]) -> str:

@@ -22,34 +22,23 @@ from collections.abc import Mapping
 from typing import Any
 
 from constructions.hashish_shebl import analytic
+from constructions.hashish_shebl.solver import SPECS as HS_SPECS
 from constructions.hashish_shebl.solver import check_cones, format_table
 from drafting.errors import GeometryError, Parallel, ParamError
-from drafting.params import Spec, half_open_interval, open_interval, positive
+from drafting.params import Spec, positive
 
 NAME = "hashish-shebl-transform"
 DESCRIPTION = "Hashish & Shebl (1989) §2.3–2.4: ground point on the terrain plane π ↔ image coordinates"
 
 DEFAULT_P: tuple[float, float] = (40.0, 30.0)
 
+_SHARED = {s.key: s for s in HS_SPECS}
+
 SPECS: tuple[Spec, ...] = (
-    Spec(
-        "nu",
-        "float",
-        60.0,
-        "tilt ν: angle of the camera axis with the Z axis",
-        "deg",
-        check=open_interval(0, 90),
-    ),
-    Spec(
-        "phi",
-        "float",
-        40.0,
-        "angle φ of the camera axis with the Y axis (ν + φ ≥ 90°)",
-        "deg",
-        check=half_open_interval(0, 90),
-    ),
+    _SHARED["nu"],
+    _SHARED["phi"],
     Spec("c", "float", 24.97575, "focal length c = OA (the worked example's, to 5 decimals)", check=positive),
-    Spec("Z0", "float", 45.0, "height of the centre of projection O = (0, 0, Z0)", check=positive),
+    _SHARED["Z0"],
     Spec("theta", "float", 20.0257, "swing θ between the (x, y) and (x1, y1) axes", "deg"),
     Spec("a", "float", 0.0, "terrain plane π: Z = aX + bY − k (k from eq. 8)"),
     Spec("b", "float", 0.0, "terrain plane π: Z = aX + bY − k (k from eq. 8)"),
