@@ -3,7 +3,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: test plates lint bench clean
+.PHONY: test plates gallery bench clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -19,6 +19,9 @@ test: $(STAMP)
 
 plates: $(STAMP)
 	$(BIN)/monge build --all --format svg,pdf,png --out plates/out
+
+gallery: $(STAMP)
+	$(BIN)/monge build --all --format png --dpi 40 --out plates/gallery
 
 bench: $(STAMP)
 	for b in benchmarks/bench_*.py; do $(BIN)/python $$b; done
