@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from drafting.errors import UserError
 from drafting.geometry import Arc, Circle, Ellipse, Point, Polyline, Segment
@@ -84,11 +84,17 @@ def shape_points(shape: object) -> list[tuple[float, float]]:
     return []
 
 
-def extents(elements: Iterable[Element], skip: Sequence[LineClass] = (LineClass.RECALL,)) -> dict[str, Box]:
-    """The bounding box of each view's elements (recall lines, which join views, left out)."""
+def extents(
+    elements: Iterable[Element], skip: Sequence[LineClass] = (LineClass.RECALL,), points_only: bool = False
+) -> dict[str, Box]:
+    """The bounding box of each view's elements (recall lines, which join views, left out).
+
+    ``points_only``: only points, circles, arcs and ellipses count, not the lines drawn through
+    them (a trace may run far past the points that matter).
+    """
     out: dict[str, Box] = {}
     for e in elements:
-        if e.cls in skip:
+        if e.cls in skip or (points_only and isinstance(e.shape, (Segment, Polyline))):
             continue
         pts = shape_points(e.shape)
         if not pts:
@@ -109,19 +115,26 @@ class Placed:
     steps: tuple[Step, ...]
     result: object
     extent: Box  #: the line work's extent on the sheet (mm)
+    cut: tuple[str, ...] = ()  #: labelled lines cut at the drawing's edge (``fit_points``)
+    outside: tuple[str, ...] = ()  #: labelled lines wholly outside the drawing
 
 
 Run = Callable[[MongeFrame], tuple[tuple[Step, ...], object]]
 
 
-def place_monge(run: Run, area: Rect, scale: Scale | None, plan_views: Sequence[str] = (PLAN,)) -> Placed:
+def place_monge(
+    run: Run, area: Rect, scale: Scale | None, plan_views: Sequence[str] = (PLAN,), fit_points: bool = False
+) -> Placed:
     """Run the construction on a frame that fits ``area``; see the module docstring.
 
     ``plan_views``: views that move with the plan (the rest move with the elevation). A forced
     ``scale`` at which the drawing does not fit raises :class:`UserError` naming the scale that fits.
+    ``fit_points``: fit the points and circles only, and cut the lines at the area's edge — for a
+    construction whose auxiliary lines (a plane's traces, say) may run far beyond its points:
+    the intersections are found on the whole lines, the sheet shows the part that fits.
     """
     trial_steps, _ = run(MongeFrame(0.0, 0.0, 0.0, 1.0))
-    boxes = extents(e for s in trial_steps for e in s.elements)
+    boxes = extents((e for s in trial_steps for e in s.elements), points_only=fit_points)
     upper = [b for v, b in boxes.items() if v not in plan_views]
     lower = [b for v, b in boxes.items() if v in plan_views]
     if not upper and not lower:
@@ -159,9 +172,78 @@ def place_monge(run: Run, area: Rect, scale: Scale | None, plan_views: Sequence[
         y_elev = y_plan = top - width.y0 / s
     frame = MongeFrame(x0, y_elev, y_plan, s)
     steps, result = run(frame)
+    if fit_points:
+        regions = {}
+        if stacked:  # each view keeps to its side of the gap; recall lines cross it
+            assert up is not None
+            split = y_elev + up.y1 / s + gap / 2
+            upper_r = Rect(area.x, area.y, area.w, split - area.y)
+            lower_r = Rect(area.x, split, area.w, area.bottom - split)
+            regions = {v: (lower_r if v in plan_views else upper_r) for v in boxes}
+        clipped = clip_steps(steps, area, regions)
+        steps, cut, outside = clipped.steps, clipped.cut, clipped.outside
+    else:
+        cut = outside = ()
     final = _union(list(extents(e for st in steps for e in st.elements).values()))
     assert final is not None
-    return Placed(frame, scale, steps, result, final)
+    return Placed(frame, scale, steps, result, final, cut, outside)
+
+
+def clip_segment(seg: Segment, r: Rect) -> Segment | None:
+    """The part of ``seg`` inside the rectangle (Liang–Barsky), or ``None``."""
+    x0, y0, dx, dy = seg.p.x, seg.p.y, seg.q.x - seg.p.x, seg.q.y - seg.p.y
+    t0, t1 = 0.0, 1.0
+    for p, q in ((-dx, x0 - r.x), (dx, r.right - x0), (-dy, y0 - r.y), (dy, r.bottom - y0)):
+        if p == 0:
+            if q < 0:
+                return None
+            continue
+        t = q / p
+        if p < 0:
+            t0 = max(t0, t)
+        else:
+            t1 = min(t1, t)
+        if t0 > t1:
+            return None
+    if t0 == 0.0 and t1 == 1.0:
+        return seg
+    view = seg.view
+    return Segment(Point(x0 + t0 * dx, y0 + t0 * dy, view), Point(x0 + t1 * dx, y0 + t1 * dy, view))
+
+
+@dataclass(frozen=True, slots=True)
+class Clipped:
+    """Steps whose segments were cut at the drawing's edge, and the labelled lines affected."""
+
+    steps: tuple[Step, ...]
+    cut: tuple[str, ...]  #: labelled lines shown in part
+    outside: tuple[str, ...]  #: labelled lines wholly outside the drawing (not shown)
+
+
+def clip_steps(steps: Sequence[Step], area: Rect, regions: dict[str, Rect] | None = None) -> Clipped:
+    """The steps with every segment cut at the edge of its view's region (``regions``, by view
+    name; else ``area``), recall lines at the area's; segments wholly outside are dropped."""
+    out = []
+    cut_labels: list[str] = []
+    outside: list[str] = []
+    regions = regions or {}
+    for s in steps:
+        kept = []
+        for e in s.elements:
+            if isinstance(e.shape, Segment):
+                rect = area if e.cls is LineClass.RECALL else regions.get(e.shape.view, area)
+                cut = clip_segment(e.shape, rect)
+                if cut is None:
+                    if e.label:
+                        outside.append(e.label)
+                    continue
+                if cut is not e.shape:
+                    if e.label:
+                        cut_labels.append(e.label)
+                    e = replace(e, shape=cut)
+            kept.append(e)
+        out.append(replace(s, elements=tuple(kept)))
+    return Clipped(tuple(out), tuple(cut_labels), tuple(outside))
 
 
 def _union(boxes: Sequence[Box | None]) -> Box | None:

@@ -37,7 +37,7 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
     def run(frame: MongeFrame) -> tuple[tuple[Step, ...], object]:
         return hs.solve(given, frame)
 
-    placed = place_monge(run, draw, scale)
+    placed = place_monge(run, draw, scale, fit_points=True)
     graphical: dict[str, Any] = placed.result  # type: ignore[assignment]
     frame = placed.frame
     table = Table(
@@ -54,6 +54,8 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
         steps=placed.steps,
         views=monge_views(frame),
         tables=(table,),
+        notes=_clip_notes(placed.outside),
+        notes_at=(table_at[0], table_at[1] + 8.0 + 5.6 * (len(table.rows) + 1)) if placed.outside else None,
         scale_bar=default_scale_bar(sheet, placed.scale),
         step_numbers=step_markers(placed.steps, MARKER_AT, draw),
         name="hashish-shebl",
@@ -83,8 +85,23 @@ def _rows(values: dict[str, Any], gr: dict[str, Any]) -> tuple[tuple[str, ...], 
             f(pg["theta_deg"], 2) + "°" if pg else "–",
         )
     )
-    rows.append(("ν, φ", f"{values['nu']:g}°, {values['phi']:g}°", "", ""))
-    P = values["P"]
-    rows.append(("P", ", ".join(f"{v:g}" for v in P), "", ""))
-    rows.append(("Z₀; x, y", f"{values['Z0']:g}; " + ", ".join(f"{v:g}" for v in values["xy"]), "", ""))
+
+    def g(v: float) -> str:
+        return f"{v:g}".replace("-", "−")
+
+    rows.append(("ν, φ", f"{g(values['nu'])}°, {g(values['phi'])}°", "", ""))
+    rows.append(("P", ", ".join(g(v) for v in values["P"]), "", ""))
+    rows.append(("Z₀; x, y", f"{g(values['Z0'])}; " + ", ".join(g(v) for v in values["xy"]), "", ""))
     return tuple(rows)
+
+
+def _clip_notes(outside: tuple[str, ...]) -> tuple[str, ...]:
+    """Say so when a labelled line of the construction runs wholly outside the drawing."""
+    if not outside:
+        return ()
+    names = ", ".join(dict.fromkeys(outside))
+    return (
+        f"{names}: wholly outside the drawing at this",
+        "scale (its intersections are found on the",
+        "whole line); lines are cut at the edge.",
+    )

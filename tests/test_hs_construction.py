@@ -225,3 +225,87 @@ def test_pencil_spread_shrinks_with_a_larger_drawing() -> None:
         "std"
     ]
     assert large < small / 2
+
+
+# -- the plate adapts to any valid configuration ---------------------------------------------------
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
+@given(configurations())
+def test_plate_layout_adapts(g: Given) -> None:
+    """Views apart, line work inside the drawing area, labels inside the frame and disjoint."""
+    from drafting.layout import extents
+    from drafting.render.svg import layout_plate, render_svg
+    from drafting.sheet import Sheet, TitleBlock
+    from plates.hashish_shebl import build
+
+    values = {"nu": g.nu, "phi": g.phi, "P": g.P, "Z0": g.Z0, "xy": g.xy}
+    try:
+        solver.validate(values)
+    except Exception:
+        assume(False)
+    X, Y, _ = g.P
+    assume(abs(X) > 0.02 * g.Z0 and math.hypot(X, Y) > 0.05 * g.Z0)
+    an = solver.solve(values)
+    assume(an["alpha_deg"] < 75.0)
+    A = an["A"]
+    assume(abs(X * A[0] + Y * A[1]) / (math.hypot(X, Y) * math.hypot(A[0], A[1])) > 0.05)
+    sheet = Sheet("A3", "landscape")
+    plate = build(values, sheet, None, TitleBlock("t"))
+    elements = [e for s in plate.steps for e in s.elements]
+    boxes = extents(elements)
+    up, lo = boxes["elevation"], boxes["plan"]
+    assert up.y1 <= lo.y0 + 1e-6 or plate.views[0].ground_line_y == plate.views[1].ground_line_y
+    f = sheet.frame
+    everything = extents(elements, skip=())
+    for box in everything.values():
+        assert f.x <= box.x0 and box.x1 <= f.right and f.y <= box.y0 and box.y1 <= f.bottom
+    layout = layout_plate(plate)
+    labels = [
+        (p.bbox[0], p.bbox[1], p.bbox[0] + p.bbox[2], p.bbox[1] + p.bbox[3]) for p in layout.labels.values()
+    ]
+    for x0, y0, x1, y1 in labels:
+        assert f.x <= x0 and x1 <= f.right and f.y <= y0 and y1 <= f.bottom
+    for i, a in enumerate(labels):
+        for b in labels[i + 1 :]:
+            assert not (a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3])
+    root = ET.fromstring(render_svg(plate, layout))
+    assert root.get("data-scale")
+
+
+def test_a_trace_far_off_is_cut_and_said_so() -> None:
+    """ν = 35°: h_ρ meets the ground line far away; the scale stays 1:1, the line is cut at the
+    drawing's edge, and the plate says that h_ρ lies wholly outside."""
+    from drafting.sheet import Sheet, TitleBlock
+    from plates.hashish_shebl import build
+
+    values = {"nu": 35.0, "phi": 70.0, "P": (30.0, -20.0, 5.0), "Z0": 60.0, "xy": (10.0, 6.0)}
+    plate = build(values, Sheet("A3", "landscape"), None, TitleBlock("t"))
+    assert plate.scale.text == "1:1"
+    assert any("h_ρ" in n and "outside" in n for n in plate.notes)
+    area = plate.steps  # every segment lies inside the frame
+    f = Sheet("A3", "landscape").frame
+    for s in area:
+        for e in s.elements:
+            if hasattr(e.shape, "q"):
+                for p in (e.shape.p, e.shape.q):
+                    assert f.x <= p.x <= f.right and f.y <= p.y <= f.bottom
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.floats(-50, 150), st.floats(-50, 150), st.floats(-50, 150), st.floats(-50, 150))
+def test_clip_segment_agrees_with_shapely(x0: float, y0: float, x1: float, y1: float) -> None:
+    from shapely.geometry import LineString, box
+
+    from drafting.geometry import Point, Segment
+    from drafting.layout import clip_segment
+    from drafting.sheet import Rect
+
+    assume(math.hypot(x1 - x0, y1 - y0) > 1e-3)
+    seg = Segment(Point(x0, y0), Point(x1, y1))
+    got = clip_segment(seg, Rect(0, 0, 100, 80))
+    want = LineString([(x0, y0), (x1, y1)]).intersection(box(0, 0, 100, 80))
+    if got is None:
+        assert want.is_empty or want.length < 1e-9
+    else:
+        assert got.length == pytest.approx(want.length, abs=1e-9)

@@ -58,7 +58,7 @@ def frame_for(scale_text: str, values: Mapping[str, Any] | None = None) -> Monge
 
         given = construction.Given.from_values(dict(values or solver.DEFAULTS))
         area, _ = tall_drawing_area(Sheet("A3", "landscape"), TABLE_W)
-        return place_monge(lambda f: construction.solve(given, f), area, None).frame
+        return place_monge(lambda f: construction.solve(given, f), area, None, fit_points=True).frame
     return MongeFrame(200.0, 150.0, 150.0, scale.model_per_mm)
 
 
