@@ -109,9 +109,10 @@ def configurations(draw: st.DrawFn) -> Given:
     return Given(nu, phi, (X, Y, zp), Z0, xy)
 
 
-@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
-@given(configurations())
-def test_graphical_equals_analytic(g: Given) -> None:
+def _drawable(g: Given) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The configuration's values and analytic solution; hypothesis skips configurations that
+    are invalid or near the drafting's degenerate cases (P′ near the ground line or O′, a grazing
+    cylinder cut, O′P′ nearly perpendicular to O′A′ and so parallel to h_ρ)."""
     values = {"nu": g.nu, "phi": g.phi, "P": g.P, "Z0": g.Z0, "xy": g.xy}
     try:
         solver.validate(values)
@@ -121,10 +122,16 @@ def test_graphical_equals_analytic(g: Given) -> None:
     assume(abs(X) > 0.02 * g.Z0 and math.hypot(X, Y) > 0.05 * g.Z0)
     an = solver.solve(values)
     assume(an["alpha_deg"] < 75.0)
-    # O′P′ must not be nearly perpendicular to O′A′ (then it runs parallel to h_ρ)
     A = an["A"]
-    cosang = (X * A[0] + Y * A[1]) / (math.hypot(X, Y) * math.hypot(A[0], A[1]) + 1e-300)
-    assume(abs(cosang) > 0.05)
+    assume(abs(X * A[0] + Y * A[1]) / (math.hypot(X, Y) * math.hypot(A[0], A[1])) > 0.05)
+    return values, an
+
+
+@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
+@given(configurations())
+def test_graphical_equals_analytic(g: Given) -> None:
+    values, an = _drawable(g)
+    X, Y, _ = g.P
     _, gr = solve(g, MongeFrame(200.0, 150.0, 150.0, g.Z0 / 50.0))
     size = max(g.Z0, abs(X), abs(Y), an["c"])
     _assert_agree(gr, an, size)
@@ -239,17 +246,7 @@ def test_plate_layout_adapts(g: Given) -> None:
     from drafting.sheet import Sheet, TitleBlock
     from plates.hashish_shebl import build
 
-    values = {"nu": g.nu, "phi": g.phi, "P": g.P, "Z0": g.Z0, "xy": g.xy}
-    try:
-        solver.validate(values)
-    except Exception:
-        assume(False)
-    X, Y, _ = g.P
-    assume(abs(X) > 0.02 * g.Z0 and math.hypot(X, Y) > 0.05 * g.Z0)
-    an = solver.solve(values)
-    assume(an["alpha_deg"] < 75.0)
-    A = an["A"]
-    assume(abs(X * A[0] + Y * A[1]) / (math.hypot(X, Y) * math.hypot(A[0], A[1])) > 0.05)
+    values, _an = _drawable(g)
     sheet = Sheet("A3", "landscape")
     plate = build(values, sheet, None, TitleBlock("t"))
     elements = [e for s in plate.steps for e in s.elements]
