@@ -130,7 +130,7 @@ def _drawable(g: Given) -> tuple[dict[str, Any], dict[str, Any]]:
 @settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
 @given(configurations())
 def test_graphical_equals_analytic(g: Given) -> None:
-    values, an = _drawable(g)
+    _values, an = _drawable(g)
     X, Y, _ = g.P
     _, gr = solve(g, MongeFrame(200.0, 150.0, 150.0, g.Z0 / 50.0))
     size = max(g.Z0, abs(X), abs(Y), an["c"])
