@@ -240,20 +240,36 @@ class Traces:
 
 
 def trace_h(d: Drafter, frame: MongeFrame, P: Proj, Q: Proj, label: str | None = None) -> Proj:
-    """The horizontal trace of line PQ (where it meets Z = 0)."""
+    """The horizontal trace of line PQ (where it meets Z = 0).
+
+    A vertical line (its plan a point) meets Z = 0 at its plan point, whose elevation is on the
+    ground line.
+    """
+    cls = C.CONSTRUCTION if label else None
+    if g.isclose(P.plan, Q.plan, g.TOL * g._scale(P.plan, Q.plan)):
+        h1 = d.mark(P.plan, label, C.CONSTRUCTION) if label else P.plan
+        return Proj(h1, d.intersect(frame.recall(d, h1), frame.ground_elev))
     l2 = d.line_through(P.elev, Q.elev)
     h2 = d.intersect(l2, frame.ground_elev)
     l1 = d.line_through(P.plan, Q.plan)
-    h1 = frame.to_plan(d, h2, l1, label=label, cls=C.CONSTRUCTION if label else None)
+    h1 = frame.to_plan(d, h2, l1, label=label, cls=cls)
     return Proj(h1, h2)
 
 
 def trace_v(d: Drafter, frame: MongeFrame, P: Proj, Q: Proj, label: str | None = None) -> Proj:
-    """The vertical trace of line PQ (where it meets X = 0)."""
+    """The vertical trace of line PQ (where it meets X = 0).
+
+    A line perpendicular to the vertical plane (its elevation a point) meets X = 0 at its
+    elevation point, whose plan is on the ground line.
+    """
+    cls = C.CONSTRUCTION if label else None
+    if g.isclose(P.elev, Q.elev, g.TOL * g._scale(P.elev, Q.elev)):
+        v2 = d.mark(P.elev, label, C.CONSTRUCTION) if label else P.elev
+        return Proj(d.intersect(frame.recall(d, v2), frame.ground_plan), v2)
     l1 = d.line_through(P.plan, Q.plan)
     v1 = d.intersect(l1, frame.ground_plan)
     l2 = d.line_through(P.elev, Q.elev)
-    v2 = frame.to_elev(d, v1, l2, label=label, cls=C.CONSTRUCTION if label else None)
+    v2 = frame.to_elev(d, v1, l2, label=label, cls=cls)
     return Proj(v1, v2)
 
 

@@ -497,3 +497,22 @@ def test_rabat_raises_for_a_point_whose_projection_lies_on_the_hinge() -> None:
     on = hinge.at(37.0)
     with pytest.raises(GeometryError, match=r"\(P\) .*hinge line through \(150\.0000, 170\.0000\) in plan"):
         rabat(d, hinge, on, 12.0, "(P)")
+
+
+def test_traces_of_lines_whose_projection_is_a_point() -> None:
+    """A vertical line meets Z = 0 at its plan point; a line along X meets X = 0 at its
+    elevation point (the textbook answer, not an error)."""
+    from drafting.instruments import Drafter
+    from drafting.monge import MongeFrame, trace_h, trace_v
+
+    frame = MongeFrame(100.0, 80.0, 120.0, 2.0)
+    d = Drafter()
+    P = frame.place(d, (10.0, 20.0, 30.0), "P")
+    Q = frame.place(d, (10.0, 20.0, 50.0), "Q")
+    H = trace_h(d, frame, P, Q)
+    assert (H.plan.x, H.plan.y) == (P.plan.x, P.plan.y)
+    assert abs(H.elev.y - 80.0) < 1e-12 and abs(H.elev.x - P.plan.x) < 1e-12
+    R = frame.place(d, (-5.0, 20.0, 30.0), "R")
+    V = trace_v(d, frame, P, R)
+    assert (V.elev.x, V.elev.y) == (P.elev.x, P.elev.y)
+    assert abs(V.plan.y - 120.0) < 1e-12 and abs(V.plan.x - P.elev.x) < 1e-12
