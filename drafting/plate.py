@@ -73,6 +73,20 @@ class Table:
     height: float = 2.5
     header: bool = True
     id: str = ""  #: stable id; empty: ``table-K`` by position in :attr:`Plate.tables`
+    #: per row, the step whose reading fills it (0: known from the start); with ``read_column``
+    #: the cells a step series has not read yet show "…" (see :meth:`upto`)
+    row_steps: tuple[int, ...] = ()
+    read_column: int = 1
+
+    def upto(self, k: int) -> Table:
+        """The table as it stands after step ``k``: readings of later steps not yet taken."""
+        if not self.row_steps:
+            return self
+        rows = tuple(
+            row if step <= k else tuple("…" if i == self.read_column else c for i, c in enumerate(row))
+            for row, step in zip(self.rows, self.row_steps, strict=True)
+        )
+        return replace(self, rows=rows)
 
 
 @dataclass(frozen=True, slots=True)
@@ -149,4 +163,5 @@ class Plate:
             highlight_step=shown[-1].number,
             step_numbers=tuple(m for m in self.step_numbers if m.step in numbers),
             title_block=replace(self.title_block, sheet_k=k, sheet_n=n),
+            tables=tuple(t.upto(shown[-1].number) for t in self.tables),
         )

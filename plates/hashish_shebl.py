@@ -23,6 +23,8 @@ from drafting.sheet import (
 from drafting.steps import Step
 
 SOURCE = "Hashish & Shebl (1989), Alexandria Eng. J., §3.2, Fig. 5"
+#: the step whose reading fills each row of the results table (header, c, x₁, y₁, P₁ ×3, θ, data)
+ROW_STEPS = (0, 8, 8, 8, 7, 7, 7, 9, 0, 0, 0)
 TABLE_W = 112.0  #: room (mm) kept at the right of the drawing area for the results table
 
 #: the element whose label each circled step number stands near
@@ -46,6 +48,7 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
         at=table_at,
         height=2.5,
         id="results",
+        row_steps=ROW_STEPS,
     )
     return Plate(
         sheet=sheet,

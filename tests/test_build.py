@@ -124,3 +124,17 @@ def test_zones_flag_draws_grid_reference_zones(tmp_path: Path, capsys: pytest.Ca
     assert build(capsys, "demo", "--zones", "--format", "svg", "--out", str(tmp_path))[0] == 0
     zoned = (tmp_path / "demo.svg").read_text(encoding="utf-8")
     assert 'id="zones"' in zoned and 'id="zones"' not in plain
+
+
+def test_series_table_shows_only_what_has_been_read() -> None:
+    from constructions.hashish_shebl import solver
+    from drafting.sheet import Sheet, TitleBlock
+    from plates.hashish_shebl import build as build_hs
+
+    plate = build_hs(dict(solver.DEFAULTS), Sheet("A3", "landscape"), None, TitleBlock("t"))
+    rows = {r[0]: r for r in plate.tables[0].rows}
+    seventh = {r[0]: r for r in plate.prefix(7).tables[0].rows}
+    assert seventh["c"][1] == "…" and seventh["θ"][1] == "…"
+    assert seventh["X_P₁"][1] == rows["X_P₁"][1] != "…"
+    assert seventh["c"][2] == rows["c"][2]  # the analytic column is known from the start
+    assert plate.prefix(9).tables == plate.tables
