@@ -222,7 +222,15 @@ def height_difference(d: Drafter, P: Point, Q: Point) -> float:
 
 
 def true_length(
-    d: Drafter, frame: MongeFrame, P: Proj, Q: Proj, name: str, *, read: bool = True, draw: bool = True
+    d: Drafter,
+    frame: MongeFrame,
+    P: Proj,
+    Q: Proj,
+    name: str,
+    *,
+    read: bool = True,
+    draw: bool = True,
+    label: str | None = None,
 ) -> float:
     """The true length of PQ by the right triangle on the plan: legs P′Q′ and |Z_P − Z_Q|.
 
@@ -242,7 +250,7 @@ def true_length(
     )
     t = d.lay_off(perp, Q.plan, dz) if draw else perp.at(perp.param(Q.plan) + dz)
     if draw:
-        d.segment(P.plan, t, C.CONSTRUCTION)
+        d.segment(P.plan, t, C.CONSTRUCTION, label)
     if read:
         d.read_length(name, P.plan, t, frame.scale)
     return g.distance(P.plan, t)

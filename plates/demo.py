@@ -14,7 +14,7 @@ from typing import Any
 
 from drafting.geometry import Line, Point
 from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.layout import monge_views, place_monge
+from drafting.layout import monge_views, place_monge, step_markers
 from drafting.monge import ELEVATION, PLAN, MongeFrame, Traces, line_plane, rabat
 from drafting.plate import Plate, Table
 from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar, drawing_area
@@ -48,7 +48,7 @@ def steps(frame: MongeFrame, pencil: Pencil = EXACT) -> tuple[tuple[Step, ...], 
     alpha = Traces(h, v)
     yield_ = [d.step(1, "Given: the line AB by its projections, the plane α by its traces h_α and v_α.")]
 
-    true_length(d, frame, pa, pb, "AB")
+    true_length(d, frame, pa, pb, "AB", label="[AB]")
     yield_.append(
         d.step(2, "True length of AB: the right triangle on A′B′ with the height difference of A″, B″.")
     )
@@ -94,5 +94,6 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
         views=monge_views(frame),
         tables=(Table("Readings", rows, id="readings"),),
         scale_bar=default_scale_bar(sheet, placed.scale),
+        step_numbers=step_markers(placed.steps, {1: "v_α", 2: "[AB]", 3: "I″", 4: "(V)", 5: "Q″"}, area),
         name="demo",
     )
