@@ -26,7 +26,7 @@ from drafting.errors import UserError
 from drafting.labels import Obstacles, PlacedLabel, place_labels, request_for, shape_coords
 from drafting.pictorial import extent, transform_steps, translate_label
 from drafting.plate import Figure, Plate
-from drafting.render.svg import INKSCAPE_NS, SVG_NS, Layout, _Ids, _step_layer, esc, num
+from drafting.render.svg import INKSCAPE_NS, SVG_NS, Layout, _Ids, _step_layer, esc, num, open_document
 from drafting.sheet import Rect, Scale, parse_scale
 from drafting.steps import Step
 
@@ -185,18 +185,7 @@ def render_figure(plate: Plate, fl: FigureLayout | None = None, *, merge_strokes
         root.append(f'data-plate="{esc(p.name)}"')
     if p.steps:
         root.append(f'data-steps="{",".join(str(s.number) for s in p.steps)}"')
-    root += [
-        'fill="none"',
-        'stroke="#000000"',
-        'stroke-linecap="round"',
-        'stroke-linejoin="round"',
-        'role="img"',
-        f'aria-label="{esc(tb.title)}"',
-    ]
-    out: list[str] = ['<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n', f"<svg {' '.join(root)}>\n"]
-    out.append(f"<title>{esc(tb.title)}</title>\n")
-    desc = " — ".join(t for t in (tb.construction, tb.source, projection) if t)
-    out.append(f"<desc>{esc(desc or tb.title)}</desc>\n")
+    out = open_document(root, tb.title, " — ".join(t for t in (tb.construction, tb.source, projection) if t))
     ids = _Ids()
     for step in p.steps:
         _step_layer(step, p, fl.layout, ids, out, False, merge_strokes)

@@ -618,6 +618,27 @@ def _notes_prims(notes: Sequence[str], rect: Rect) -> Group:
     return Group("notes", "notes", tuple(items), label="Notes")
 
 
+def open_document(root: list[str], title: str, desc: str) -> list[str]:
+    """The XML declaration, the ``<svg>`` start tag (``root`` attributes and the drawing
+    defaults: no fill, black round-capped strokes, the title as ``aria-label``), ``<title>`` and
+    ``<desc>`` (the title when ``desc`` is empty): the opening shared by plates and figures."""
+    attrs = [
+        *root,
+        'fill="none"',
+        'stroke="#000000"',
+        'stroke-linecap="round"',
+        'stroke-linejoin="round"',
+        'role="img"',
+        f'aria-label="{esc(title)}"',
+    ]
+    return [
+        '<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n',
+        f"<svg {' '.join(attrs)}>\n",
+        f"<title>{esc(title)}</title>\n",
+        f"<desc>{esc(desc or title)}</desc>\n",
+    ]
+
+
 def render_svg(plate: Plate, layout: Layout | None = None, *, merge_strokes: bool = False) -> str:
     """The plate as an SVG document (a ``str``); ``layout`` defaults to :func:`layout_plate`.
 
@@ -658,18 +679,7 @@ def render_svg(plate: Plate, layout: Layout | None = None, *, merge_strokes: boo
             root.append(f'data-view-{n}-axes="{esc(",".join(v.axes))}"')
         if v.ground_line_y is not None:
             root.append(f'data-view-{n}-ground-line-y="{num(v.ground_line_y)}"')
-    root += [
-        'fill="none"',
-        'stroke="#000000"',
-        'stroke-linecap="round"',
-        'stroke-linejoin="round"',
-        'role="img"',
-        f'aria-label="{esc(tb.title)}"',
-    ]
-    out: list[str] = ['<?xml version="1.0" encoding="UTF-8" standalone="no"?>\n', f"<svg {' '.join(root)}>\n"]
-    out.append(f"<title>{esc(tb.title)}</title>\n")
-    desc = " — ".join(t for t in (tb.construction, tb.source) if t)
-    out.append(f"<desc>{esc(desc or tb.title)}</desc>\n")
+    out = open_document(root, tb.title, " — ".join(t for t in (tb.construction, tb.source) if t))
 
     out.append('<g id="sheet" inkscape:groupmode="layer" inkscape:label="Sheet">')
     _prim(frame(sheet), out, ids)
