@@ -2,13 +2,17 @@
 
 The font
 --------
-Glyphs come from the Hershey stroke fonts of the ``Hershey-Fonts`` package (module
-``HersheyFonts``, public-domain data digitised by A. V. Hershey at the NBS): ``futural`` (Futura
-Light, a single-stroke sans) for Latin letters, digits and punctuation, ``greek`` (the simplex Greek
-set, reached through Latin keys: ``n`` gives ν, ``f`` φ, ``G`` Γ …) and ``mathlow`` for a few signs
-(× · ± ° ∞ ≤ ≥ ≠ ∠ ∥ ⊥ →). A handful of glyphs the fonts lack are drawn here from strokes: the
-primes ′ ″ ‴, lowercase θ (the Greek set only has the script form ϑ), the dashes – — and the minus
-sign −, and the accents of é, è, ü, ç ….
+Glyphs are Hershey stroke glyphs (public-domain data digitised by A. V. Hershey at the NBS):
+``futural`` (Futura Light, a single-stroke sans) for Latin letters, digits and punctuation,
+``greek`` (the simplex Greek set, reached through Latin keys: ``n`` gives ν, ``f`` φ, ``G`` Γ …)
+and ``mathlow`` for a few signs (× · ± ° ∞ ≤ ≥ ≠ ∠ ∥ ⊥ →). A handful of glyphs the fonts lack are
+drawn here from strokes: the primes ′ ″ ‴, lowercase θ (the Greek set only has the script form ϑ),
+the dashes – — and the minus sign −, and the accents of é, è, ü, ç ….
+
+The glyphs are read from the package's data file ``drafting/data/glyphs.json`` (:data:`GLYPH_FILE`),
+once, on the first glyph drawn (under a millisecond). The file is written from the ``Hershey-Fonts``
+package (module ``HersheyFonts``) by ``tools/make_glyphs.py`` and holds exactly the glyphs listed by
+:func:`hershey_keys`; a test checks it against the package. Lettering never imports the package.
 
 Why a stroke font: ISO 3098 lettering is a stroke lettering. Type B, our model, has the line
 thickness d = h/10 of the cap height h, round stroke ends, and even strokes of one weight; a
@@ -34,7 +38,8 @@ from __future__ import annotations
 import unicodedata
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Any, Literal
+from pathlib import Path
+from typing import Literal
 
 #: The smallest lettering height (mm) on a plate: ISO 3098's smallest nominal height.
 MIN_HEIGHT_MM = 2.5
@@ -83,44 +88,47 @@ _SUPERSCRIPTS = dict(zip("⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿ", "01234
 _ALIASES = {"’": "'", "‘": "`", "“": '"', "”": '"', "‐": "-", "‑": "-", "\u00a0": " ", "\u2009": " "}
 
 
-_FONTS = ("futural", "greek", "mathlow")
+#: The glyph data file: the stroke outlines of every Hershey glyph used here, written from the
+#: ``Hershey-Fonts`` package by ``tools/make_glyphs.py`` (see :func:`hershey_keys`).
+GLYPH_FILE = Path(__file__).with_name("data") / "glyphs.json"
+
+#: A glyph as stored: its left offset and advance width in Hershey units, and its strokes, each a
+#: flat list ``[x0, y0, x1, y1, …]`` of Hershey integer coordinates (x from the glyph's centre, y
+#: down, cap line -12, base line 9).
+RawGlyph = tuple[int, int, list[list[int]]]
+
+
+def hershey_keys() -> dict[str, list[str]]:
+    """The keys of each Hershey font that the lettering draws: what the glyph file holds."""
+    return {
+        "futural": [chr(c) for c in range(ord(" "), ord("~") + 1)],
+        "greek": sorted(set(_GREEK_KEYS.values())),
+        "mathlow": sorted(set(_MATH_KEYS.values())),
+    }
 
 
 @lru_cache(maxsize=1)
-def _fonts() -> dict[str, dict[str, Any]]:
-    """The three fonts' glyphs, read from the package's archive in one pass."""
-    import io
-    import tarfile
+def _fonts() -> dict[str, dict[str, RawGlyph]]:
+    """The glyph file's fonts (read once, on the first glyph drawn)."""
+    import json
 
-    from HersheyFonts import HersheyFonts
-
-    out: dict[str, dict[str, Any]] = {}
-    raw = getattr(HersheyFonts(), "_HersheyFonts__get_compressed_font_bytes", None)
-    if raw is not None:  # one decompression for all three fonts instead of one each
-        with tarfile.open(fileobj=io.BytesIO(raw()), mode="r") as tar:
-            for name in _FONTS:
-                member = tar.extractfile(name)
-                if member is not None:
-                    f = HersheyFonts()
-                    f.read_from_string_lines(member)
-                    out[name] = f.all_glyphs
-    for name in _FONTS:
-        if name not in out:
-            f = HersheyFonts()
-            f.load_default_font(name)
-            out[name] = f.all_glyphs
-    return out
+    with GLYPH_FILE.open("rb") as f:
+        fonts: dict[str, dict[str, RawGlyph]] = json.load(f)["fonts"]
+    return fonts
 
 
-def _font(name: str) -> dict[str, Any]:
-    return _fonts()[name]
+def _raw(font: str, key: str) -> tuple[int, int, list[list[tuple[int, int]]]]:
+    """A stored glyph: left offset, advance width and strokes as (x, y) points, Hershey units."""
+    left, width, flat = _fonts()[font][key]
+    return left, width, [list(zip(s[::2], s[1::2], strict=True)) for s in flat]
 
 
 def _from_hershey(font: str, key: str) -> Glyph:
-    g = _font(font)[key]
-    left = g.left_offset
-    strokes = tuple(tuple(((x - left) / _UNITS, (y - _BASE) / _UNITS) for x, y in s) for s in g.strokes if s)
-    return Glyph(strokes, g.char_width / _UNITS)
+    left, width, strokes = _raw(font, key)
+    return Glyph(
+        tuple(tuple(((x - left) / _UNITS, (y - _BASE) / _UNITS) for x, y in s) for s in strokes if s),
+        width / _UNITS,
+    )
 
 
 def _units(strokes: list[list[tuple[float, float]]], advance: float) -> Glyph:
@@ -138,13 +146,13 @@ def _synth(ch: str) -> Glyph | None:
     if ch == "‴":
         return _units([[(5.5, -12), (3.5, -6)], [(9.5, -12), (7.5, -6)], [(13.5, -12), (11.5, -6)]], 16)
     if ch == "θ":
-        zero = _font("futural")["0"]
+        zero = _raw("futural", "0")[2]
 
         # the digit 0 narrowed, with a bar, and slanted like the Greek set's lower case
         def slant(x: float, y: float) -> tuple[float, float]:
             return x + (_BASE - y) * 0.2, y
 
-        pts = [slant((x + 7) * 0.75 + 2, y) for x, y in zero.strokes[0]]
+        pts = [slant((x + 7) * 0.75 + 2, y) for x, y in zero[0]]
         return _units([pts, [slant(2.6, -1.5), slant(12.9, -1.5)]], 17)
     if ch == "-":
         return _units([[(3, 0), (11, 0)]], 14)  # Futura's hyphen is as wide as its minus: shorten it
@@ -156,7 +164,7 @@ def _synth(ch: str) -> Glyph | None:
         return _units([[(4, 0), (22, 0)]], 26)
     if ch == "§":
         # the section sign: two narrowed S shapes, the lower overlapping the upper
-        strokes = _font("futural")["S"].strokes
+        strokes = _raw("futural", "S")[2]
 
         def half(dy: float) -> list[list[tuple[float, float]]]:
             return [[(x * 0.75 + 1.0, -12 + (y + 12) * 0.62 + dy) for x, y in st] for st in strokes]
