@@ -18,7 +18,7 @@ import time
 from pathlib import Path
 
 REPEAT = 5
-MONGE = [sys.executable, "-m", "drafting"]
+MONGE = [sys.executable, "-m", "plates"]
 
 
 def timed(args: list[str], env: dict[str, str]) -> float:

@@ -36,15 +36,24 @@ class Spec:
     size: int = 0
     check: Callable[[Any], str | None] | None = None
 
+    @property
+    def allowed(self) -> str:
+        """What the range check allows, in words (``"(0°, 90°)"``); empty when unchecked."""
+        return str(getattr(self.check, "allowed", "")) if self.check is not None else ""
+
 
 def positive(v: float) -> str | None:
     return None if v > 0 else "must be > 0"
+
+
+positive.allowed = "> 0"  # type: ignore[attr-defined]
 
 
 def open_interval(lo: float, hi: float, unit: str = "°") -> Callable[[float], str | None]:
     def check(v: float) -> str | None:
         return None if lo < v < hi else f"must lie in ({lo:g}{unit}, {hi:g}{unit})"
 
+    check.allowed = f"({lo:g}{unit}, {hi:g}{unit})"  # type: ignore[attr-defined]
     return check
 
 
@@ -52,6 +61,7 @@ def half_open_interval(lo: float, hi: float, unit: str = "°") -> Callable[[floa
     def check(v: float) -> str | None:
         return None if lo < v <= hi else f"must lie in ({lo:g}{unit}, {hi:g}{unit}]"
 
+    check.allowed = f"({lo:g}{unit}, {hi:g}{unit}]"  # type: ignore[attr-defined]
     return check
 
 
@@ -192,3 +202,18 @@ def describe(specs: Sequence[Spec]) -> list[str]:
         unit = f" [{s.unit}]" if s.unit else ""
         lines.append(f"{s.key}{unit} (default {default}): {s.help}")
     return lines
+
+
+def describe_table(specs: Sequence[Spec]) -> str:
+    """``monge params``: one row per parameter: key, kind, default, unit, allowed, help."""
+    rows = [("key", "kind", "default", "unit", "allowed", "meaning")]
+    for s in specs:
+        default = s.default
+        if isinstance(default, tuple):
+            default = ",".join(f"{v:g}" for v in default)
+        kind = f"vector of {s.size}" if s.kind == "vector" else s.kind
+        rows.append((s.key, kind, str(default), s.unit or "-", s.allowed or "any", s.help))
+    widths = [max(len(r[i]) for r in rows) for i in range(5)]
+    return "\n".join(
+        "  ".join(f"{c:<{w}}" for c, w in zip(r[:5], widths, strict=True)) + "  " + r[5] for r in rows
+    )

@@ -17,7 +17,7 @@ from typing import Any
 from drafting.errors import UserError
 from drafting.plate import Plate
 from drafting.sheet import Scale, Sheet, TitleBlock, parse_scale
-from plates.catalogue import PLATES, PlateDef, plate
+from plates.catalogue import PLATES, PlateDef, generic_def, plate
 
 FORMATS = ("svg", "pdf", "png")
 
@@ -106,16 +106,28 @@ def write(files: dict[Path, bytes | str]) -> None:
 
 
 def _values(pdef: PlateDef, args: argparse.Namespace) -> dict[str, Any]:
-    if not pdef.construction:
+    c = pdef.construction
+    if c is None or not c.specs:
         if args.param or args.params:
             raise UserError(f"plate {pdef.name!r} takes no parameters")
-        return {}
-    from drafting.cli import _values as resolve_values
+        return c.defaults if c is not None else {}
+    from plates.cli import resolve_values
 
     # a plate may take more keys than its construction (e.g. a net's overlay): its module's SPECS
     module = importlib.import_module(pdef.builder.partition(":")[0])
-    _mod, values = resolve_values(pdef.construction, args, getattr(module, "SPECS", None))
-    return values
+    return resolve_values(c, args, getattr(module, "SPECS", None))
+
+
+def _plate_def(name: str) -> PlateDef:
+    """A catalogue plate, or the generic plate of a construction defined in a file."""
+    from constructions.registry import from_file, is_file_name
+
+    if not is_file_name(name):
+        return plate(name)
+    c = from_file(name)
+    if c.draft is None:
+        raise UserError(f"{name}: construction {c.name} has no graphical path (draft) to build")
+    return generic_def(c)
 
 
 def build_command(args: argparse.Namespace) -> int:
@@ -126,7 +138,7 @@ def build_command(args: argparse.Namespace) -> int:
         raise UserError(f"--dpi {args.dpi}: allowed are 10 to 2400")
     scale = parse_scale(args.scale)
     names = list(PLATES) if args.all else [args.plate]
-    defs = [plate(n) for n in names]
+    defs = [_plate_def(n) for n in names]
     tty = sys.stderr.isatty()
     built: dict[Path, bytes | str] = {}
     width = None

@@ -1,15 +1,21 @@
-"""The plate catalogue: one entry per plate, each naming its construction and its builder.
+"""The plate catalogue: one entry per plate, each naming its construction object and its builder.
 
-Builders are imported lazily (``module:function``) so that ``monge list`` stays fast.
+Builders are imported lazily (``module:function``) so that ``monge list`` stays fast; the
+construction objects are light (their drafting and analytic modules load on first use).
 """
 
 from __future__ import annotations
 
+import functools
 import importlib
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from constructions.abdel_messih import ABDEL_MESSIH
+from constructions.hashish_shebl import HASHISH_SHEBL, TRANSFORM
+from constructions.monge_demo import DEMO
+from constructions.protocol import Construction
 from drafting.errors import UserError
 
 
@@ -20,7 +26,7 @@ class PlateDef:
 
     name: str
     description: str
-    construction: str
+    construction: Construction | None  #: None: a plate without parameters
     builder: str
     title: str = ""  #: the title block's title
     source: str = ""  #: the title block's source: paper, section, figure
@@ -29,8 +35,30 @@ class PlateDef:
     series: bool = True
 
     def load(self) -> Callable[..., Any]:
+        """The builder ``(values, sheet, scale, title_block) -> Plate``."""
         module, _, func = self.builder.partition(":")
-        return getattr(importlib.import_module(module), func)
+        builder = getattr(importlib.import_module(module), func)
+        if self.builder == GENERIC:
+            return functools.partial(builder, self.construction)
+        return builder
+
+
+#: the plate of any construction that has no plate of its own (:mod:`plates.generic`)
+GENERIC = "plates.generic:build"
+
+
+def generic_def(c: Construction) -> PlateDef:
+    """The generic plate of construction ``c``: the drawing, the results table, the title block."""
+    return PlateDef(
+        c.name,
+        c.description,
+        c,
+        GENERIC,
+        title=c.title or c.description,
+        source=c.source,
+        sheet=c.layout.sheet,
+        orientation=c.layout.orientation,
+    )
 
 
 PLATES: dict[str, PlateDef] = {
@@ -39,7 +67,7 @@ PLATES: dict[str, PlateDef] = {
         PlateDef(
             "hashish-shebl",
             "Hashish & Shebl Fig. 5: c, P1, (x1, y1) and θ in nine steps (A3)",
-            "hashish-shebl",
+            HASHISH_SHEBL,
             "plates.hashish_shebl:build",
             title="Orientation of a tilted photograph",
             source="Hashish & Shebl (1989), Alexandria Eng. J., §3.2, Fig. 5",
@@ -47,7 +75,7 @@ PLATES: dict[str, PlateDef] = {
         PlateDef(
             "demo",
             "Kernel demo: true length of a line, line ∩ plane, rabatment of a plane about its trace",
-            "",
+            DEMO,
             "plates.demo:build",
             title="True length, piercing point, rabatment",
             source="Monge, Géométrie descriptive (1799)",
@@ -55,7 +83,7 @@ PLATES: dict[str, PlateDef] = {
         PlateDef(
             "abdel-messih-axes",
             "Abdel-Messih §III: the axes of the map ellipse of a circle k′, steps i)–v), and a ray (A2)",
-            "abdel-messih",
+            ABDEL_MESSIH,
             "plates.abdel_messih:build_axes",
             title="Axes of the map ellipse of an image circle",
             source="Abdel-Messih, Projective nets, §III, Fig. 2",
@@ -64,7 +92,7 @@ PLATES: dict[str, PlateDef] = {
         PlateDef(
             "abdel-messih-image-net",
             "Abdel-Messih: the image net at 1:1, rays through H′ and circles, 23 × 23 cm frame (A3)",
-            "abdel-messih",
+            ABDEL_MESSIH,
             "plates.abdel_messih:build_image_net",
             title="Projective net of the image",
             source="Abdel-Messih, Projective nets, §III, Fig. 3",
@@ -74,7 +102,7 @@ PLATES: dict[str, PlateDef] = {
         PlateDef(
             "abdel-messih-image-net-overlay",
             "Abdel-Messih: the image net at 1:1 on a transparent background, to print on film (A3)",
-            "abdel-messih",
+            ABDEL_MESSIH,
             "plates.abdel_messih:build_image_net_overlay",
             title="Projective net of the image",
             source="Abdel-Messih, Projective nets, §III, Fig. 3",
@@ -84,7 +112,7 @@ PLATES: dict[str, PlateDef] = {
         PlateDef(
             "abdel-messih-map-net",
             "Abdel-Messih: the map net at 1 : h/(n c), rays through H and ellipses, distortion (A1)",
-            "abdel-messih",
+            ABDEL_MESSIH,
             "plates.abdel_messih:build_map_net",
             title="Projective net of the map",
             source="Abdel-Messih, Projective nets, §III–IV, Fig. 3",
@@ -95,7 +123,7 @@ PLATES: dict[str, PlateDef] = {
         PlateDef(
             "hashish-shebl-fig1",
             "Figure: Hashish & Shebl Fig. 1, the frame: O, Z, camera axis, π with N_a, π1 with L, ρ with A, B",
-            "hashish-shebl-transform",
+            TRANSFORM,
             "plates.figures:build_hs_fig1",
             title="The frame of reference",
             source="Hashish & Shebl (1989), Alexandria Eng. J., §2.1, Fig. 1",
@@ -105,7 +133,7 @@ PLATES: dict[str, PlateDef] = {
         PlateDef(
             "hashish-shebl-fig2",
             "Figure: Hashish & Shebl Fig. 2, the trace triangle MVT of π, γ and N_a",
-            "hashish-shebl-transform",
+            TRANSFORM,
             "plates.figures:build_hs_fig2",
             title="The trace triangle of the terrain plane",
             source="Hashish & Shebl (1989), Alexandria Eng. J., §2.3, Fig. 2",
@@ -115,7 +143,7 @@ PLATES: dict[str, PlateDef] = {
         PlateDef(
             "hashish-shebl-fig3",
             "Figure: Hashish & Shebl Fig. 3, the image plane ρ with x, y and x1, y1, A, B, P1, θ",
-            "hashish-shebl",
+            HASHISH_SHEBL,
             "plates.figures:build_hs_fig3",
             title="The image coordinate systems",
             source="Hashish & Shebl (1989), Alexandria Eng. J., §2.2, §2.4, Fig. 3",
@@ -125,7 +153,7 @@ PLATES: dict[str, PlateDef] = {
         PlateDef(
             "hashish-shebl-fig4",
             "Figure: Hashish & Shebl Fig. 4, the cylinder about OA, the line OP, P1, A, c, r",
-            "hashish-shebl",
+            HASHISH_SHEBL,
             "plates.figures:build_hs_fig4",
             title="The analytical solution: cylinder and line",
             source="Hashish & Shebl (1989), Alexandria Eng. J., §3.1, Fig. 4",
@@ -135,7 +163,7 @@ PLATES: dict[str, PlateDef] = {
         PlateDef(
             "abdel-messih-fig1",
             "Figure: Abdel-Messih Fig. 1, oblique image over a horizontal terrain: O, N, H, H′, P, P′",
-            "abdel-messih",
+            ABDEL_MESSIH,
             "plates.figures:build_am_fig1",
             title="Oblique image over a horizontal terrain",
             source="Abdel-Messih, Projective nets, §II, Fig. 1",
@@ -145,7 +173,7 @@ PLATES: dict[str, PlateDef] = {
         PlateDef(
             "abdel-messih-fig2",
             "Figure: Abdel-Messih Fig. 2, the circle k′ and the ellipse k: A1, A2, M, B and their images",
-            "abdel-messih",
+            ABDEL_MESSIH,
             "plates.figures:build_am_fig2",
             title="The circle k′ and its map, the ellipse k",
             source="Abdel-Messih, Projective nets, §III, Fig. 2",
@@ -154,31 +182,6 @@ PLATES: dict[str, PlateDef] = {
         ),
     )
 }
-
-#: ``monge check NAME`` and ``monge protocol NAME``: construction → ``module:function``
-CHECKS = {
-    "hashish-shebl": "constructions.hashish_shebl.check:check",
-    "abdel-messih": "constructions.abdel_messih.check:check",
-}
-PROTOCOLS = {
-    "hashish-shebl": "constructions.hashish_shebl.check:protocol_text",
-    "abdel-messih": "constructions.abdel_messih.check:protocol_text",
-}
-
-
-def _hook(table: dict[str, str], name: str, what: str) -> Callable[..., Any]:
-    if name not in table:
-        raise UserError(f"no {what} for {name!r}; available: {', '.join(table)}")
-    module, _, func = table[name].partition(":")
-    return getattr(importlib.import_module(module), func)
-
-
-def checker(name: str) -> Callable[..., Any]:
-    return _hook(CHECKS, name, "graphical check")
-
-
-def protocol(name: str) -> Callable[..., Any]:
-    return _hook(PROTOCOLS, name, "construction protocol")
 
 
 def plate(name: str) -> PlateDef:

@@ -1,83 +1,20 @@
-"""Plate ``demo``: the kernel's classical operations on a given point, line and plane.
-
-A line AB and a plane α given by its traces h_α, v_α (through the ground-line point M):
-1. the given data in plan and elevation;
-2. the true length of AB by the right triangle on its plan;
-3. the point I where AB pierces α, by the vertical projecting plane through AB;
-4. α revolved about h_α into the horizontal plane: (V) and (I), and the revolved trace (v_α);
-5. a given point Q, and its distance |QI| read off as a true length.
-"""
+"""Plate ``demo``: the kernel demo construction (:mod:`constructions.monge_demo`) on a sheet,
+with the readings taken on it."""
 
 from __future__ import annotations
 
 from typing import Any
 
-from drafting.geometry import Line, Point
-from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.layout import monge_views, place_monge, step_markers
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Traces, line_plane, rabat
+from constructions.monge_demo import DEMO
+from drafting.layout import monge_views, step_markers
 from drafting.plate import Plate, Table
 from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar, drawing_area
-from drafting.steps import LineClass, Step, readings
-from drafting.surfaces import height_difference, true_length
-
-C = LineClass
-A = (10.0, -40.0, 30.0)
-B = (38.0, 28.0, 8.0)
-Q = (30.0, 40.0, 20.0)
-M_Y = -60.0  #: where α's traces meet the ground line
-H = (45.0, -5.0, 0.0)  #: a point of h_α
-V = (0.0, -30.0, 40.0)  #: a point of v_α
-
-
-def steps(frame: MongeFrame, pencil: Pencil = EXACT) -> tuple[tuple[Step, ...], dict[str, float]]:
-    d = Drafter(pencil)
-    s = frame.scale
-    frame.draw(d, M_Y - 10, 55)
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE)
-    pa = frame.place(d, A, "A")
-    pb = frame.place(d, B, "B")
-    d.ruler(pa.plan, pb.plan, C.GIVEN)
-    d.ruler(pa.elev, pb.elev, C.GIVEN)
-    m2 = d.place(frame.x0 + M_Y / s, frame.y_elev, ELEVATION, "M″")
-    m1 = d.place(frame.x0 + M_Y / s, frame.y_plan, PLAN, "M′")
-    h1 = d.place(frame.x0 + H[1] / s, frame.y_plan + H[0] / s, PLAN)
-    v2 = d.place(frame.x0 + V[1] / s, frame.y_elev - V[2] / s, ELEVATION)
-    h = d.ruler(m1, h1, C.GIVEN, "h_α")
-    v = d.ruler(m2, v2, C.GIVEN, "v_α")
-    alpha = Traces(h, v)
-    yield_ = [d.step(1, "Given: the line AB by its projections, the plane α by its traces h_α and v_α.")]
-
-    true_length(d, frame, pa, pb, "AB", label="[AB]")
-    yield_.append(
-        d.step(2, "True length of AB: the right triangle on A′B′ with the height difference of A″, B″.")
-    )
-
-    pi = line_plane(d, frame, alpha, pa, pb, label="I")
-    yield_.append(d.step(3, "AB ∩ α by the vertical projecting plane through AB: the point I."))
-
-    v1 = d.intersect(frame.recall(d, v2), frame.ground_plan, label="V′", cls=C.CONSTRUCTION)
-    d.mark(v2, "V″", C.GIVEN)
-    rv = rabat(d, h, v1, height_difference(d, origin, v2), "(V)")
-    d.ruler(m1, rv, C.RESULT, "(v_α)")
-    ri = rabat(d, h, pi.plan, height_difference(d, origin, pi.elev), "(I)")
-    d.read_length("(M)(I)", m1, ri, s)
-    yield_.append(
-        d.step(4, "α revolved about h_α into the horizontal plane: (V), the revolved trace (v_α) and (I).")
-    )
-
-    pq = frame.place(d, Q, "Q")
-    true_length(d, frame, pq, pi, "QI")
-    _ = Line(Point(0, 0, PLAN), Point(1, 0, PLAN))
-    yield_.append(d.step(5, "A given point Q; its distance to I as the true length of QI."))
-    done = tuple(yield_)
-    return done, {k: r.value for k, r in readings(done).items()}
 
 
 def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: TitleBlock) -> Plate:
     """The demo plate (it takes no parameters)."""
     area = drawing_area(sheet)
-    placed = place_monge(lambda f: steps(f), area, scale)
+    placed = DEMO.place(values, sheet, scale)
     frame = placed.frame
     res: dict[str, float] = placed.result  # type: ignore[assignment]
     rows = (

@@ -448,9 +448,9 @@ def test_byte_identical_across_runs(tmp_path: Path) -> None:
     for seed in ("1", "12345"):
         out = tmp_path / seed
         code = (
-            "import sys; from drafting.cli import main;"
+            "import sys; from plates.cli import main;"
             f"sys.exit(main(['build', 'abdel-messih-map-net', '--format', 'svg', '--out', {str(out)!r},"
-            " '--param', 'distortion=aviogon-infrared-laboratory', 'exaggerate=20']))"
+            " '--param', 'distortion=aviogon-infrared-laboratory', '--param', 'exaggerate=20']))"
         )
         env = {**os.environ, "PYTHONHASHSEED": seed}
         subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT, env=env, capture_output=True)

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from drafting.cli import main
+from plates.cli import main
 
 
 def build(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from drafting.cli import main
+from plates.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -96,7 +96,7 @@ def test_protocol_lists_nine_steps(capsys: pytest.CaptureFixture[str]) -> None:
     assert [int(line.split(".")[0]) for line in numbered] == list(range(1, 10))
 
 
-@pytest.mark.parametrize("entry", [["monge"], [sys.executable, "-m", "drafting"]])
+@pytest.mark.parametrize("entry", [["monge"], [sys.executable, "-m", "plates"]])
 def test_entry_points(entry: list[str]) -> None:
     exe = entry
     if entry == ["monge"]:
@@ -110,7 +110,7 @@ def test_entry_points(entry: list[str]) -> None:
 
 def test_solve_does_not_import_renderers() -> None:
     code = (
-        "import sys; from drafting.cli import main; main(['solve', 'hashish-shebl']);"
+        "import sys; from plates.cli import main; main(['solve', 'hashish-shebl']);"
         "bad = [m for m in ('svgwrite', 'cairosvg', 'shapely') if m in sys.modules]; print(bad)"
     )
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
@@ -210,7 +210,7 @@ def test_user_error(
 def test_user_error_in_a_subprocess_has_no_traceback() -> None:
     env = dict(os.environ)
     proc = subprocess.run(
-        [sys.executable, "-m", "drafting", "solve", "hashish-shebl", "--param", "nu=30"],
+        [sys.executable, "-m", "plates", "solve", "hashish-shebl", "--param", "nu=30"],
         capture_output=True,
         text=True,
         check=False,

@@ -141,7 +141,7 @@ def test_graphical_equals_analytic(g: Given) -> None:
 
 
 def _svg(tmp_path: Path, *extra: str) -> ET.Element:
-    from drafting.cli import main
+    from plates.cli import main
 
     assert main(["build", "hashish-shebl", "--format", "svg", "--out", str(tmp_path), *extra]) == 0
     return ET.parse(tmp_path / "hashish-shebl.svg").getroot()

@@ -1,0 +1,23 @@
+"""Abdel-Messih, "Projective nets corrected for radial distortion": the axes of the map ellipse of
+an image circle, steps i)–v) of §III (:mod:`.construction`), the rays, and the nets; analytic in
+:mod:`.analytic`, distortion tables in :mod:`.distortion`."""
+
+from constructions.abdel_messih import params
+from constructions.protocol import Construction, Layout, lazy
+
+ABDEL_MESSIH = Construction(
+    name=params.NAME,
+    description=params.DESCRIPTION,
+    specs=params.SPECS,
+    draft=lazy("constructions.abdel_messih.construction:draft"),
+    solve=lazy("constructions.abdel_messih.solver:solve"),
+    validate=lazy("constructions.abdel_messih.solver:validate"),
+    table=lazy("constructions.abdel_messih.solver:table"),
+    # the axes plate: the side view over the map, full height beside the title block on A2
+    layout=Layout(sheet="A2", table_w=130.0, plan_views=("map",), scratch=(200.0, 150.0, 300.0)),
+    check=lazy("constructions.abdel_messih.check:check"),
+    title="Axes of the map ellipse of an image circle",
+    source="Abdel-Messih, Projective nets, §III, Fig. 2",
+)
+
+CONSTRUCTIONS = (ABDEL_MESSIH,)

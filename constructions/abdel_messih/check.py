@@ -37,7 +37,7 @@ from constructions.abdel_messih import analytic, construction, solver
 from drafting.errors import GeometryError, UserError
 from drafting.instruments import Pencil
 from drafting.monge import MongeFrame
-from drafting.sheet import Rect, Sheet, drawing_area, parse_scale
+from drafting.sheet import parse_scale
 from drafting.spread import summary
 from drafting.steps import protocol
 
@@ -52,26 +52,15 @@ NAMES = {
     "a": "a",
     "b": "b",
 }
-PROTRACTOR_RADIUS_MM = 50.0
 BRUTE_SAMPLES = 720
-#: the axes plate's default sheet and the room its table takes (see plates/abdel_messih.py)
-PLATE_SHEET = Sheet("A2", "landscape")
-PLATE_TABLE_W = 130.0
 
 
 def frame_for(values: Mapping[str, Any], scale_text: str | None) -> MongeFrame:
-    """The frame of the axes construction at ``scale_text``; ``auto`` (or None) is the scale the
-    axes plate chooses on its default sheet for the plate's circle."""
-    scale = parse_scale(scale_text or "auto")
-    if scale is not None:
-        return MongeFrame(200.0, 150.0, 300.0, scale.model_per_mm)
-    from drafting.layout import place_monge
+    """The frame of the axes construction at ``scale_text``; ``auto`` (or None) is the axes
+    plate's on its default sheet (the construction's layout)."""
+    from constructions.abdel_messih import ABDEL_MESSIH
 
-    given = construction.plate_given(values)
-    a = drawing_area(PLATE_SHEET)
-    room = Rect(a.x, a.y, a.w - PLATE_TABLE_W, a.h)
-    placed = place_monge(lambda f: construction.solve(given, f), room, None, plan_views=(construction.MAP,))
-    return placed.frame
+    return ABDEL_MESSIH.frame(values, parse_scale(scale_text or "auto"))
 
 
 def brute_force(values: Mapping[str, Any], r: float) -> dict[str, Any]:
@@ -266,9 +255,12 @@ def monte_carlo(
     scale_text: str | None,
 ) -> dict[str, Any]:
     """The axis construction re-drawn ``samples`` times per radius with the pencil."""
+    from constructions.checking import monte_carlo as draw_many
+    from constructions.checking import scale_text as ratio
+    from constructions.checking import sigma_deg
+
     c, nu, n = float(values["c"]), float(values["nu"]), float(values["n"])
     frame = frame_for(values, scale_text)
-    sigma_deg = math.degrees(sigma_mm / PROTRACTOR_RADIUS_MM)
     stats: dict[str, Any] = {}
     failed = 0
     for e in an["ellipses"]:
@@ -276,28 +268,28 @@ def monte_carlo(
             continue
         r, rc = e["r_image"], e["r_corrected"]
         given = construction.Given(c, nu, n, r, r - rc)
-        runs: dict[str, list[float]] = {"yM": [], "a": [], "b": []}
-        for i in range(samples):
-            try:
-                res = construction.solve(given, frame, Pencil(sigma_mm, sigma_deg, seed + i))[1]
-            except GeometryError:
-                failed += 1
-                continue
-            if res["conic"] != "ellipse":
-                failed += 1
-                continue
-            for k, xs in runs.items():
-                xs.append(float(res[k]))  # type: ignore[arg-type]
-        if not runs["a"]:
-            raise UserError(f"--pencil {sigma_mm}: every noisy drawing of r' = {r:g} failed; use a smaller σ")
-        stats[f"{r:g}"] = {k: _stats(xs, e[k]) for k, xs in runs.items()}
+
+        def draw(pencil: Pencil, given: construction.Given = given) -> dict[str, float]:
+            res = construction.solve(given, frame, pencil)[1]
+            if res["conic"] != "ellipse":  # the noisy drawing lost the ellipse: spoilt
+                raise GeometryError("the noisy drawing's conic is not an ellipse")
+            return {k: float(res[k]) for k in ("yM", "a", "b")}  # type: ignore[arg-type]
+
+        try:
+            spread = draw_many(draw, sigma_mm, samples, seed)
+        except UserError:
+            raise UserError(
+                f"--pencil {sigma_mm}: every noisy drawing of r' = {r:g} failed; use a smaller σ"
+            ) from None
+        failed += spread.failed
+        stats[f"{r:g}"] = {k: _stats(xs, e[k]) for k, xs in spread.runs.items()}
     return {
         "sigma_mm": sigma_mm,
-        "sigma_deg": sigma_deg,
+        "sigma_deg": sigma_deg(sigma_mm),
         "samples": samples,
         "failed": failed,
         "seed": seed,
-        "scale": f"1:{frame.scale:g}" if frame.scale >= 1 else f"{1 / frame.scale:g}:1",
+        "scale": ratio(frame),
         "stats": stats,
     }
 
@@ -308,6 +300,6 @@ def _stats(xs: list[float], analytic_value: float) -> dict[str, Any]:
 
 def protocol_text(values: Mapping[str, Any]) -> str:
     """``monge protocol abdel-messih``: the protocol of the axes plate's construction."""
-    given = construction.plate_given(values)
-    steps, _ = construction.solve(given, frame_for(values, "1:1"))
-    return protocol(steps)
+    from constructions.abdel_messih import ABDEL_MESSIH
+
+    return protocol(ABDEL_MESSIH.place(values).steps)

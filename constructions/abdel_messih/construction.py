@@ -607,3 +607,11 @@ def principal_point(c: float, nu: float, n: float) -> float:
     d = Drafter()
     su = setup(d, Given(c, nu, n, 1.0), SCRATCH)
     return d.read_along("yH", su.N2, su.H2, su.ground, su.cm, "cm")
+
+
+def draft(
+    values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT
+) -> tuple[tuple[Step, ...], dict[str, object]]:
+    """The construction protocol's ``draft``: steps i)–v) and one ray for the plate's circle
+    (:func:`plate_given`)."""
+    return solve(plate_given(values), frame, pencil)

@@ -12,13 +12,11 @@ drawn with seeds ``seed, seed + 1, …``.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 from constructions.hashish_shebl import construction, solver
-from drafting.errors import GeometryError, UserError
 from drafting.instruments import EXACT, Pencil
 from drafting.monge import MongeFrame
 from drafting.sheet import parse_scale
@@ -28,8 +26,6 @@ from drafting.steps import protocol
 KEYS = ("c", "P1", "x1", "y1", "theta_deg")
 #: the ratio printed under the paper's Fig. 5
 PAPER_SCALE = "1:3.852"
-PROTRACTOR_RADIUS_MM = 50.0
-TABLE_W = 112.0  #: as the plate keeps for its results table
 
 
 def _flat(d: Mapping[str, Any]) -> dict[str, float]:
@@ -50,16 +46,10 @@ def _pick(d: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def frame_for(scale_text: str, values: Mapping[str, Any] | None = None) -> MongeFrame:
-    """A frame at ``scale_text``; ``auto`` is the scale the default plate (A3) chooses."""
-    scale = parse_scale(scale_text)
-    if scale is None:
-        from drafting.layout import place_monge, tall_drawing_area
-        from drafting.sheet import Sheet
+    """A frame at ``scale_text``; ``auto`` is the plate's (the construction's layout)."""
+    from constructions.hashish_shebl import HASHISH_SHEBL
 
-        given = construction.Given.from_values(dict(values or solver.DEFAULTS))
-        area, _ = tall_drawing_area(Sheet("A3", "landscape"), TABLE_W)
-        return place_monge(lambda f: construction.solve(given, f), area, None, fit_points=True).frame
-    return MongeFrame(200.0, 150.0, 150.0, scale.model_per_mm)
+    return HASHISH_SHEBL.frame(dict(values or solver.DEFAULTS), parse_scale(scale_text))
 
 
 def graphical(values: Mapping[str, Any], scale_text: str = "1:1", pencil: Pencil = EXACT) -> dict[str, Any]:
@@ -143,21 +133,14 @@ def monte_carlo(
     paper: Mapping[str, Any] | None,
 ) -> dict[str, Any]:
     """Re-draw the construction ``samples`` times with the pencil; statistics of each result."""
+    from constructions.checking import monte_carlo as draw_many
+    from constructions.checking import scale_text as ratio
+    from constructions.checking import sigma_deg
+
     given = construction.Given.from_values(dict(values))
     frame = frame_for(scale_text, values)
-    sigma_deg = math.degrees(sigma_mm / PROTRACTOR_RADIUS_MM)
-    runs: dict[str, list[float]] = {}
-    failed = 0
-    for i in range(samples):
-        try:
-            res = construction.solve(given, frame, Pencil(sigma_mm, sigma_deg, seed + i))[1]
-        except GeometryError:  # the noisy drawing lost an intersection: a spoilt drawing
-            failed += 1
-            continue
-        for k, v in _flat(res).items():
-            runs.setdefault(k, []).append(v)
-    if failed == samples:
-        raise UserError(f"--pencil {sigma_mm}: every one of {samples} noisy drawings failed; use a smaller σ")
+    spread = draw_many(lambda p: _flat(construction.solve(given, frame, p)[1]), sigma_mm, samples, seed)
+    runs, failed = spread.runs, spread.failed
     ref = _flat(paper["graphical"]) if paper else {}
     stats: dict[str, Any] = {}
     for k, xs in runs.items():
@@ -169,17 +152,17 @@ def monte_carlo(
         stats[k] = entry
     return {
         "sigma_mm": sigma_mm,
-        "sigma_deg": sigma_deg,
+        "sigma_deg": sigma_deg(sigma_mm),
         "samples": samples,
         "failed": failed,
         "seed": seed,
-        "scale": f"1:{frame.scale:g}" if frame.scale >= 1 else f"{1 / frame.scale:g}:1",
+        "scale": ratio(frame),
         "stats": stats,
     }
 
 
 def protocol_text(values: Mapping[str, Any]) -> str:
-    """``monge protocol hashish-shebl``: the construction protocol of the nine steps."""
-    given = construction.Given.from_values(dict(values))
-    steps, _ = construction.solve(given, frame_for("1:1"))
-    return protocol(steps)
+    """``monge protocol hashish-shebl``: the protocol of the nine steps as the plate draws them."""
+    from constructions.hashish_shebl import HASHISH_SHEBL
+
+    return protocol(HASHISH_SHEBL.place(dict(values)).steps)

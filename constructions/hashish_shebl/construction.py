@@ -13,7 +13,7 @@ The paper's step 5 says the cylinder–line intersection "gives point A"; it giv
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 
 from drafting import geometry as g
@@ -215,3 +215,10 @@ def solve(
         "gap_mm": r["P1 steps 5/7 gap [mm]"],
     }
     return done, result
+
+
+def draft(
+    values: Mapping[str, object], frame: MongeFrame, pencil: Pencil = EXACT
+) -> tuple[tuple[Step, ...], dict[str, object]]:
+    """The construction protocol's ``draft``: the nine steps for parameter values."""
+    return solve(Given.from_values(dict(values)), frame, pencil)

@@ -13,33 +13,10 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from constructions.hashish_shebl import analytic
+from constructions.hashish_shebl.params import DESCRIPTION as DESCRIPTION
+from constructions.hashish_shebl.params import NAME as NAME
+from constructions.hashish_shebl.params import SPECS as SPECS
 from drafting.errors import ParamError
-from drafting.params import Spec, half_open_interval, open_interval, positive
-
-NAME = "hashish-shebl"
-DESCRIPTION = "Hashish & Shebl (1989): focal length c, image point P1, (x1, y1) and swing θ of a tilted photo"
-
-SPECS: tuple[Spec, ...] = (
-    Spec(
-        "nu",
-        "float",
-        60.0,
-        "tilt ν: angle of the camera axis with the Z axis",
-        "deg",
-        check=open_interval(0, 90),
-    ),
-    Spec(
-        "phi",
-        "float",
-        40.0,
-        "angle φ of the camera axis with the Y axis (ν + φ ≥ 90°)",
-        "deg",
-        check=half_open_interval(0, 90),
-    ),
-    Spec("P", "vector", (40.0, 30.0, 42.5), "terrain point P = (X_P, Y_P, Z_P)", size=3),
-    Spec("Z0", "float", 45.0, "height of the centre of projection O = (0, 0, Z0)", check=positive),
-    Spec("xy", "vector", (8.1, -16.4), "ordinary image coordinates (x, y) of P1; r = √(x² + y²)", size=2),
-)
 
 DEFAULTS: dict[str, Any] = {s.key: s.default for s in SPECS}
 

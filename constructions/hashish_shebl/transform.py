@@ -22,35 +22,14 @@ from collections.abc import Mapping
 from typing import Any
 
 from constructions.hashish_shebl import analytic
-from constructions.hashish_shebl.solver import SPECS as HS_SPECS
+from constructions.hashish_shebl import params
+from constructions.hashish_shebl.params import DEFAULT_P
 from constructions.hashish_shebl.solver import check_cones, format_table
 from drafting.errors import GeometryError, Parallel, ParamError
-from drafting.params import Spec, positive
 
-NAME = "hashish-shebl-transform"
-DESCRIPTION = "Hashish & Shebl (1989) §2.3–2.4: ground point on the terrain plane π ↔ image coordinates"
-
-DEFAULT_P: tuple[float, float] = (40.0, 30.0)
-
-_SHARED = {s.key: s for s in HS_SPECS}
-
-SPECS: tuple[Spec, ...] = (
-    _SHARED["nu"],
-    _SHARED["phi"],
-    Spec("c", "float", 24.97575, "focal length c = OA (the worked example's, to 5 decimals)", check=positive),
-    _SHARED["Z0"],
-    Spec("theta", "float", 20.0257, "swing θ between the (x, y) and (x1, y1) axes", "deg"),
-    Spec("a", "float", 0.0, "terrain plane π: Z = aX + bY − k (k from eq. 8)"),
-    Spec("b", "float", 0.0, "terrain plane π: Z = aX + bY − k (k from eq. 8)"),
-    Spec(
-        "P",
-        "vector",
-        None,
-        "ground point (X, Y) on π, Z from eq. 9 (default 40,30 unless xy is given)",
-        size=2,
-    ),
-    Spec("xy", "vector", None, "image coordinates (x, y) to take back to π (instead of P)", size=2),
-)
+NAME = params.TRANSFORM_NAME
+DESCRIPTION = params.TRANSFORM_DESCRIPTION
+SPECS = params.TRANSFORM_SPECS
 
 
 def _ground_point(values: Mapping[str, Any]) -> tuple[float, float] | None:

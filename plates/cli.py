@@ -1,4 +1,4 @@
-"""The ``monge`` command: list, solve, check, build, protocol.
+"""The ``monge`` command: list, params, solve, check, protocol, build.
 
 Every user error ends the run with exit status 2 and one line on stderr that says what is wrong
 and how to fix it. Commands import only what they need, so that ``monge --help`` and
@@ -11,9 +11,13 @@ import argparse
 import json
 import sys
 from collections.abc import Sequence
-from typing import Any, NoReturn
+from typing import TYPE_CHECKING, Any, NoReturn
 
+from drafting import __version__
 from drafting.errors import GeometryError, UserError
+
+if TYPE_CHECKING:  # kept out of start-up
+    from constructions.protocol import Construction
 
 
 class _Parser(argparse.ArgumentParser):
@@ -23,14 +27,16 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: {message} (see '{self.prog} --help')\n")
 
 
+NAME_HELP = "construction name (see 'monge list'), or a Python file defining one (./mine.py)"
+
+
 def _add_params(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--param",
-        action="extend",
-        nargs="+",
+        action="append",
         default=[],
         metavar="KEY=VALUE",
-        help="set a parameter (vectors as comma lists, angles in degrees); repeatable",
+        help="set one parameter (vectors as comma lists, angles in degrees); repeat for more",
     )
     p.add_argument(
         "--params", metavar="FILE.toml", help="read parameters from a TOML table; --param overrides it"
@@ -48,18 +54,22 @@ def build_parser() -> argparse.ArgumentParser:
         prog="monge",
         description="Descriptive-geometry drafting: classical photogrammetric constructions as printable plates.",
     )
+    parser.add_argument("--version", action="version", version=f"monge {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
 
     sub.add_parser("list", help="list the constructions and plates")
 
+    p = sub.add_parser("params", help="a construction's parameters: defaults, ranges, units")
+    p.add_argument("name", metavar="NAME", help=NAME_HELP)
+
     p = sub.add_parser("solve", help="the analytic solution of a construction")
-    p.add_argument("name", metavar="NAME", help="construction name (see 'monge list')")
+    p.add_argument("name", metavar="NAME", help=NAME_HELP)
     _add_params(p)
     _add_format(p)
 
     p = sub.add_parser("check", help="graphical (read on the sheet) against analytic and the paper's values")
-    p.add_argument("name", metavar="NAME")
+    p.add_argument("name", metavar="NAME", help=NAME_HELP)
     _add_params(p)
     p.add_argument(
         "--pencil", type=float, metavar="MM", help="pencil noise σ in sheet mm: Monte Carlo re-drawing"
@@ -72,14 +82,19 @@ def build_parser() -> argparse.ArgumentParser:
     _add_format(p)
 
     p = sub.add_parser("protocol", help="the construction protocol: what each step drew")
-    p.add_argument("name", metavar="NAME")
+    p.add_argument("name", metavar="NAME", help=NAME_HELP)
     _add_params(p)
 
     p = sub.add_parser("build", help="build plates to SVG, PDF and PNG")
-    p.add_argument("plate", nargs="?", metavar="PLATE", help="plate name (see 'monge list')")
+    p.add_argument(
+        "plate",
+        nargs="?",
+        metavar="PLATE",
+        help="plate name (see 'monge list'), or a Python file defining a construction (./mine.py)",
+    )
     p.add_argument("--all", action="store_true", help="build every plate of the catalogue")
     p.add_argument("--sheet", default=None, help="ISO sheet A4–A0 (default: the plate's)")
-    p.add_argument("--orientation", choices=("landscape", "portrait"), default=None)
+    p.add_argument("--orientation", choices=("landscape", "portrait"), default=None, help="sheet orientation")
     p.add_argument("--zones", action="store_true", help="grid reference zones in the margin (ISO 5457)")
     p.add_argument("--scale", default="auto", help="auto (largest ISO 5455 scale that fits), 1:N or N:1")
     p.add_argument("--format", default="svg,pdf,png", help="comma list of svg, pdf, png (default all three)")
@@ -98,56 +113,83 @@ def build_parser() -> argparse.ArgumentParser:
 # ----------------------------------------------------------------------------------------------
 
 
-def _values(name: str, args: argparse.Namespace, specs: Any = None) -> tuple[Any, dict[str, Any]]:
-    """Load construction ``name`` and resolve its parameters from --params and --param
-    (against ``specs`` when given: a plate's keys, a superset of its construction's)."""
-    from constructions import SOLVERS, load
+def resolve_values(construction: Construction, args: argparse.Namespace, specs: Any = None) -> dict[str, Any]:
+    """The construction's parameters from --params and --param (against ``specs`` when given:
+    a plate's keys, a superset of its construction's), validated."""
     from drafting.params import parse_assignments, read_toml, resolve
 
-    if name not in SOLVERS:
-        known = ", ".join(SOLVERS)
-        raise UserError(f"unknown construction {name!r}; choose one of: {known} (see 'monge list')")
-    mod = load(name)
     toml = read_toml(args.params) if args.params else None
-    values = resolve(specs or mod.SPECS, parse_assignments(args.param), toml, construction=name)
-    mod.validate(values)
-    return mod, values
+    values = resolve(
+        specs or construction.specs, parse_assignments(args.param), toml, construction=construction.name
+    )
+    construction.validate(values)
+    return values
+
+
+def _construction(name: str) -> Construction:
+    from constructions.registry import get
+
+    return get(name)
 
 
 def cmd_list(args: argparse.Namespace) -> int:
-    from constructions import SOLVERS
+    from constructions.registry import all_constructions
     from plates.catalogue import PLATES
 
-    width = max(len(n) for n in [*SOLVERS, *PLATES])
-    print("constructions (monge solve / check NAME):")
-    for name, (_mod, desc) in SOLVERS.items():
-        print(f"  {name:<{width}}  {desc}")
+    table = all_constructions()
+    width = max(len(n) for n in [*table, *PLATES])
+    print("constructions (monge params / solve / check / protocol NAME):")
+    for name, c in table.items():
+        can = [w for w, ok in (("solve", c.solve), ("check", c.draft), ("protocol", c.draft)) if ok]
+        print(f"  {name:<{width}}  {c.description} [{', '.join(can)}]")
     print("plates (monge build PLATE):")
     for name, plate in PLATES.items():
         print(f"  {name:<{width}}  {plate.description}")
     return 0
 
 
-def cmd_solve(args: argparse.Namespace) -> int:
-    mod, values = _values(args.name, args)
-    result = mod.solve(values)
-    if args.format == "json":
-        print(json.dumps(result, indent=2, ensure_ascii=False))
-    else:
-        print(mod.table(result))
+def cmd_params(args: argparse.Namespace) -> int:
+    from drafting.params import describe_table
+
+    c = _construction(args.name)
+    print(f"{c.name}: {c.description}")
+    print(describe_table(c.specs))
     return 0
 
 
-def cmd_check(args: argparse.Namespace) -> int:
-    from plates.catalogue import checker
+def cmd_solve(args: argparse.Namespace) -> int:
+    c = _construction(args.name)
+    if c.solve is None:
+        raise UserError(f"{c.name} has no analytic solution; 'monge check {args.name}' checks its readings")
+    values = resolve_values(c, args)
+    result = c.solve(values)
+    if args.format == "json":
+        print(json.dumps(result, indent=2, ensure_ascii=False))
+    elif c.table is not None:
+        print(c.table(result))
+    else:
+        print(json.dumps(result, indent=2, ensure_ascii=False))
+    return 0
 
-    check = checker(args.name)
-    _mod, values = _values(args.name, args)
+
+def _drawable(c: Construction, command: str) -> None:
+    if c.draft is None:
+        raise UserError(
+            f"{c.name} is solved analytically only (no drawing to {command}); try 'monge solve {c.name}'"
+        )
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    from constructions.checking import check
+
+    c = _construction(args.name)
+    _drawable(c, "check")
+    values = resolve_values(c, args)
     if args.pencil is not None and not args.pencil >= 0:
         raise UserError(f"--pencil {args.pencil}: the pencil's σ must be ≥ 0 mm")
     if args.samples < 1:
         raise UserError(f"--samples {args.samples}: need at least 1 sample")
-    report = check(values, pencil=args.pencil, samples=args.samples, seed=args.seed, scale=args.scale)
+    report = check(c, values, pencil=args.pencil, samples=args.samples, seed=args.seed, scale=args.scale)
     if args.format == "json":
         print(json.dumps(report.as_json(), indent=2, ensure_ascii=False))
     else:
@@ -156,11 +198,12 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 
 def cmd_protocol(args: argparse.Namespace) -> int:
-    from plates.catalogue import protocol
+    from drafting.steps import protocol
 
-    make = protocol(args.name)
-    _mod, values = _values(args.name, args)
-    print(make(values))
+    c = _construction(args.name)
+    _drawable(c, "protocol")
+    values = resolve_values(c, args)
+    print(protocol(c.place(values).steps))
     return 0
 
 
@@ -172,6 +215,7 @@ def cmd_build(args: argparse.Namespace) -> int:
 
 COMMANDS = {
     "list": cmd_list,
+    "params": cmd_params,
     "solve": cmd_solve,
     "check": cmd_check,
     "protocol": cmd_protocol,

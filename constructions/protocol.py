@@ -1,0 +1,184 @@
+"""The construction protocol: one object per construction, the single extension point of Monge.
+
+A construction is a :class:`Construction`: its name and one line about it, its parameters
+(:class:`drafting.params.Spec`: kind, default, range, unit, help), a cross-parameter
+``validate``, the graphical path ``draft(values, frame, pencil) -> (steps, results)``, an
+optional analytic ``solve(values) -> dict``, and the :class:`Layout` it is drawn on, so that the
+plate and ``monge check`` draft on one frame at one scale.
+
+A package in :mod:`constructions` exports its constructions as ``CONSTRUCTIONS`` (a tuple) in its
+``__init__``; an installed distribution exports them through the entry-point group
+``monge.constructions``; a file passed as ``./my_construction.py`` defines them at top level
+(see :mod:`constructions.registry`). Heavy modules are referenced with :func:`lazy`, so that
+listing the constructions imports none of their drafting or analytic code.
+"""
+
+from __future__ import annotations
+
+import importlib
+import random
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+from drafting.params import Spec
+
+if TYPE_CHECKING:  # the kernel's drafting modules are imported when a construction is drawn
+    from drafting.instruments import Pencil
+    from drafting.layout import Placed
+    from drafting.monge import MongeFrame
+    from drafting.sheet import Rect, Scale, Sheet
+    from drafting.steps import Step
+
+Values = Mapping[str, Any]
+#: the graphical path: the steps drawn on ``frame`` and the results read on the sheet
+Draft = Callable[[Values, "MongeFrame", "Pencil"], tuple[tuple["Step", ...], Mapping[str, Any]]]
+Solve = Callable[[Values], dict[str, Any]]
+
+
+def lazy(ref: str) -> Callable[..., Any]:
+    """A callable standing for ``"package.module:function"``, imported on its first call."""
+    module, _, name = ref.partition(":")
+    target: list[Callable[..., Any]] = []
+
+    def call(*args: Any, **kwargs: Any) -> Any:
+        if not target:
+            target.append(getattr(importlib.import_module(module), name))
+        return target[0](*args, **kwargs)
+
+    call.__name__ = name
+    call.__qualname__ = name
+    call.__doc__ = f"{ref} (imported on first call)"
+    return call
+
+
+def no_check(values: Values) -> None:
+    """The default ``validate``: the parameter specs' own ranges suffice."""
+
+
+@dataclass(frozen=True, slots=True)
+class Result:
+    """A quantity read on the sheet and compared with the analytic solution.
+
+    ``key`` is a flat key of the draft's and the solve's results (``"c"``, ``"P1.X"``: component
+    X of the vector ``P1``); ``unit`` is ``""`` for model units or ``"deg"``.
+    """
+
+    key: str
+    unit: str = ""
+    label: str = ""  #: as printed on the plate (``"x₁"``); empty: the key
+
+
+@dataclass(frozen=True, slots=True)
+class Layout:
+    """How a construction is drawn on a sheet: the default sheet, the room kept beside the
+    drawing for the results table, which views move with the plan, and whether only the points
+    are fitted (long lines cut at the drawing's edge). ``scratch``: the frame's origin (x0,
+    y_elev, y_plan) at a forced scale, where no fitting is needed (``monge check --scale``)."""
+
+    sheet: str = "A3"
+    orientation: str = "landscape"
+    table_w: float = 112.0
+    plan_views: tuple[str, ...] = ("plan",)
+    fit_points: bool = False
+    tall: bool = True  #: the table as a column of the full height beside the drawing
+    scratch: tuple[float, float, float] = (200.0, 150.0, 150.0)
+
+    def sheet_of(self, sheet: Sheet | None = None) -> Sheet:
+        from drafting.sheet import Sheet
+
+        return sheet if sheet is not None else Sheet(self.sheet, self.orientation)  # type: ignore[arg-type]
+
+
+@dataclass(frozen=True, slots=True)
+class Construction:
+    """One construction; see the module docstring.
+
+    ``draft`` is ``None`` for a construction that has only an analytic solution (it can be
+    solved, not built or checked). ``solve`` is ``None`` for one without an analytic solution:
+    it still builds, and ``monge check`` checks its readings for consistency (the same drawing
+    at two scales reads the same). ``given`` turns the values into the given data the plate
+    lists (name → value), ``sample(rng)`` returns valid, well-conditioned values (worksheets and
+    property tests use it). ``check`` and ``protocol_text`` override the generic ones
+    (:mod:`constructions.checking`) where a construction reports more.
+    """
+
+    name: str
+    description: str
+    specs: tuple[Spec, ...]
+    draft: Draft | None = None
+    solve: Solve | None = None
+    validate: Callable[[Values], None] = no_check
+    table: Callable[[Mapping[str, Any]], str] | None = None  #: the text table of ``solve``'s result
+    layout: Layout = field(default_factory=Layout)
+    results: tuple[Result, ...] = ()
+    sample: Callable[[random.Random], dict[str, Any]] | None = None
+    check: Callable[..., Any] | None = None
+    title: str = ""  #: the plate's title; empty: the description
+    source: str = ""  #: the title block's source: paper, section, figure
+    steps_text: Sequence[str] = ()  #: the task in words, one line each (worksheets)
+
+    @property
+    def defaults(self) -> dict[str, Any]:
+        return {s.key: s.default for s in self.specs}
+
+    def place(self, values: Values, sheet: Sheet | None = None, scale: Scale | None = None) -> Placed:
+        """Draft on the frame the plate uses: fitted to ``sheet`` (default: the layout's) beside
+        the results table, at ``scale`` (``None``: the largest ISO 5455 scale that fits)."""
+        from drafting.instruments import EXACT
+        from drafting.layout import place_monge
+
+        if self.draft is None:
+            raise TypeError(f"construction {self.name} has no graphical path")
+        draft = self.draft
+        area = self.drawing_room(self.layout.sheet_of(sheet))
+
+        def run(frame: MongeFrame) -> tuple[tuple[Step, ...], object]:
+            return draft(values, frame, EXACT)
+
+        return place_monge(run, area, scale, self.layout.plan_views, fit_points=self.layout.fit_points)
+
+    def drawing_room(self, sheet: Sheet) -> Rect:
+        """The part of the sheet's drawing area the construction is fitted into."""
+        from drafting.layout import tall_drawing_area
+        from drafting.sheet import Rect, drawing_area
+
+        if self.layout.tall:
+            return tall_drawing_area(sheet, self.layout.table_w)[0]
+        a = drawing_area(sheet)
+        return Rect(a.x, a.y, a.w - self.layout.table_w, a.h)
+
+    def frame(self, values: Values, scale: Scale | None = None) -> MongeFrame:
+        """The frame of ``monge check`` and ``monge protocol``: the plate's at ``None`` (auto), a
+        scratch frame at a forced scale."""
+        from drafting.monge import MongeFrame
+
+        if scale is None:
+            return self.place(values).frame
+        x0, ye, yp = self.layout.scratch
+        return MongeFrame(x0, ye, yp, scale.model_per_mm)
+
+    def run(
+        self, values: Values, frame: MongeFrame, pencil: Pencil | None = None
+    ) -> tuple[tuple[Step, ...], Mapping[str, Any]]:
+        """Draft on ``frame`` (exactly, unless a ``pencil`` is given)."""
+        from drafting.instruments import EXACT
+
+        if self.draft is None:
+            raise TypeError(f"construction {self.name} has no graphical path")
+        return self.draft(values, frame, pencil or EXACT)
+
+
+def flat(d: Mapping[str, Any], keys: Sequence[str] | None = None) -> dict[str, float]:
+    """``{"c": 1, "P1": [X, Y, Z]}`` → ``{"c": 1, "P1.X": X, "P1.Y": Y, "P1.Z": Z}``; numbers only
+    (``None`` and strings are left out); ``keys``: only these top-level keys, in that order."""
+    out: dict[str, float] = {}
+    for k in keys if keys is not None else list(d):
+        v = d.get(k)
+        if isinstance(v, (list, tuple)) and all(isinstance(x, (int, float)) for x in v):
+            names = "XYZ" if len(v) <= 3 else [str(i) for i in range(len(v))]
+            for axis, x in zip(names, v, strict=False):
+                out[f"{k}.{axis}"] = float(x)
+        elif isinstance(v, (int, float)) and not isinstance(v, bool):
+            out[k] = float(v)
+    return out

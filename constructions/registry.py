@@ -1,0 +1,140 @@
+"""One registry of constructions, filled from three places.
+
+1. The packages of :mod:`constructions`: each exports ``CONSTRUCTIONS`` (a tuple of
+   :class:`~constructions.protocol.Construction`) from its ``__init__``.
+2. Installed distributions, through the entry-point group ``monge.constructions``: an entry
+   point names a :class:`Construction` or a sequence of them
+   (``[project.entry-points."monge.constructions"] mine = "my_package:CONSTRUCTION"``).
+3. A file: a NAME that ends in ``.py`` or contains a path separator is read as a Python file
+   whose top-level :class:`Construction` objects are taken (``monge build ./mine.py``); a file
+   with several names one with ``./mine.py:NAME``.
+
+Names are unique: a second construction of a known name is an error naming both sources.
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import os
+import pkgutil
+import sys
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+from constructions.protocol import Construction
+from drafting.errors import UserError
+
+ENTRY_POINT_GROUP = "monge.constructions"
+
+_BUILTIN: dict[str, Construction] | None = None
+
+
+def _add(table: dict[str, Construction], items: Iterable[Any], source: str) -> None:
+    for c in items:
+        if not isinstance(c, Construction):
+            raise UserError(f"{source}: {c!r} is not a Construction (see constructions/protocol.py)")
+        if c.name in table:
+            raise UserError(f"{source}: a construction named {c.name!r} is already registered")
+        table[c.name] = c
+
+
+def builtin() -> dict[str, Construction]:
+    """The constructions of the packages in :mod:`constructions`, by name, in package order."""
+    global _BUILTIN
+    if _BUILTIN is None:
+        import constructions
+
+        table: dict[str, Construction] = {}
+        for info in sorted(pkgutil.iter_modules(constructions.__path__), key=lambda m: m.name):
+            if not info.ispkg:
+                continue
+            module = importlib.import_module(f"constructions.{info.name}")
+            _add(table, getattr(module, "CONSTRUCTIONS", ()), f"constructions.{info.name}")
+        _BUILTIN = table
+    return _BUILTIN
+
+
+def installed() -> dict[str, Construction]:
+    """The constructions of installed distributions (entry-point group ``monge.constructions``)."""
+    from importlib.metadata import entry_points
+
+    table: dict[str, Construction] = {}
+    for ep in sorted(entry_points(group=ENTRY_POINT_GROUP), key=lambda e: e.name):
+        try:
+            obj = ep.load()
+        except Exception as exc:  # a broken plug-in is a user error, not a crash of monge
+            raise UserError(f"entry point {ep.name} = {ep.value}: cannot be loaded ({exc})") from None
+        _add(table, obj if isinstance(obj, (list, tuple)) else (obj,), f"entry point {ep.name}")
+    return table
+
+
+def _split(name: str) -> tuple[str, str]:
+    """``"dir/mine.py:NAME"`` → ``("dir/mine.py", "NAME")``; ``"mine.py"`` → ``("mine.py", "")``."""
+    if ".py:" in name:
+        path, _, wanted = name.rpartition(":")
+        return path, wanted
+    return name, ""
+
+
+def is_file_name(name: str) -> bool:
+    path = _split(name)[0]
+    return path.endswith(".py") or os.sep in path or "/" in path
+
+
+def from_file(name: str) -> Construction:
+    """The construction defined in a Python file: ``path.py`` (its only one) or ``path.py:NAME``."""
+    path_text, wanted = _split(name)
+    path = Path(path_text)
+    if not path.is_file():
+        raise UserError(f"{name}: no such file; give the path of a Python file that defines a Construction")
+    module_name = "monge_user_" + "".join(ch if ch.isalnum() else "_" for ch in path.stem)
+    spec = importlib.util.spec_from_file_location(module_name, path)
+    if spec is None or spec.loader is None:
+        raise UserError(f"{path}: not a Python file")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[module_name] = module
+    try:
+        spec.loader.exec_module(module)
+    except UserError:
+        raise
+    except Exception as exc:
+        raise UserError(f"{path}: error while loading it: {type(exc).__name__}: {exc}") from None
+    found = {v.name: v for v in vars(module).values() if isinstance(v, Construction)}
+    if wanted:
+        if wanted not in found:
+            raise UserError(
+                f"{path} defines no construction {wanted!r}; it defines: {', '.join(found) or 'none'}"
+            )
+        return found[wanted]
+    if len(found) != 1:
+        names = ", ".join(found) or "none"
+        raise UserError(
+            f"{path}: expected one Construction at top level, found {len(found)} ({names}); "
+            f"name one as {path}:NAME"
+        )
+    return next(iter(found.values()))
+
+
+def all_constructions() -> dict[str, Construction]:
+    """Built-in and installed constructions, by name."""
+    table = dict(builtin())
+    for name, c in installed().items():
+        if name in table:
+            raise UserError(f"entry point {name}: a built-in construction has that name")
+        table[name] = c
+    return table
+
+
+def get(name: str) -> Construction:
+    """The construction called ``name``, or defined in the file ``name``; a clear error if none."""
+    if is_file_name(name):
+        return from_file(name)
+    table = builtin()
+    if name in table:
+        return table[name]
+    table = all_constructions()
+    if name in table:
+        return table[name]
+    raise UserError(f"unknown construction {name!r}; choose one of: {', '.join(table)} (see 'monge list')")

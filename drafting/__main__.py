@@ -1,7 +1,0 @@
-"""``python -m drafting`` does what ``monge`` does."""
-
-import sys
-
-from drafting.cli import main
-
-sys.exit(main())

@@ -1,0 +1,97 @@
+"""The generic plate of a construction: its drawing fitted to the sheet beside a results table
+(graphical, and analytic where the construction has a solution), the given data, the scale bar,
+the title block and a circled number per step.
+
+Every construction that has no plate of its own is built this way: the classic problems, and a
+construction a user defines in a file (``monge build ./mine.py``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from constructions.protocol import Construction, flat
+from drafting.layout import monge_views, step_markers, tall_drawing_area
+from drafting.plate import Plate, Table
+from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar
+from drafting.steps import Step
+
+
+def _num(v: float, n: int = 3) -> str:
+    return f"{v:.{n}f}".replace("-", "−")
+
+
+def _given(v: Any) -> str:
+    if isinstance(v, (list, tuple)):
+        return ", ".join(_given(x) for x in v)
+    if isinstance(v, float):
+        return f"{v:g}".replace("-", "−")
+    return str(v)
+
+
+def result_rows(
+    c: Construction, values: Mapping[str, Any], graphical: Mapping[str, Any]
+) -> tuple[tuple[str, ...], ...]:
+    """The results table's rows: a header, one row per result, then the given data."""
+    gr = flat(graphical)
+    an = flat(c.solve(values)) if c.solve is not None else {}
+    keys = [r for r in c.results if r.key in gr] if c.results else []
+    header: tuple[str, ...] = ("", "graphical", "analytic") if an else ("", "graphical")
+    rows: list[tuple[str, ...]] = [header]
+    for r in keys:
+        unit = "°" if r.unit == "deg" else ""
+        row = (r.label or r.key, _num(gr[r.key]) + unit)
+        rows.append((*row, _num(an[r.key]) + unit if r.key in an else "–") if an else row)
+    for s in c.specs:
+        row = (s.key, _given(values[s.key]))
+        rows.append((*row, "") if an else row)
+    return tuple(rows)
+
+
+def _reading_steps(steps: tuple[Step, ...], keys: list[str], n_given: int) -> tuple[int, ...]:
+    taken = {r.name: s.number for s in steps for r in s.readings}
+    return (0, *(taken.get(k.partition(".")[0], 0) for k in keys), *([0] * n_given))
+
+
+def _anchors(steps: tuple[Step, ...]) -> dict[int, str]:
+    """Each step's circled number stands near the first element it labelled."""
+    out: dict[int, str] = {}
+    for s in steps:
+        for e in s.elements:
+            if e.label:
+                out[s.number] = e.label
+                break
+    return out
+
+
+def build(
+    c: Construction, values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: TitleBlock
+) -> Plate:
+    """The generic plate of ``c`` for parameter ``values``."""
+    placed = c.place(values, sheet, scale)
+    room = c.drawing_room(sheet)
+    graphical: Mapping[str, Any] = placed.result  # type: ignore[assignment]
+    rows = result_rows(c, values, graphical)
+    keys = [r.key for r in c.results if r.key in flat(graphical)]
+    row_steps = _reading_steps(placed.steps, keys, len(c.specs))
+    at: tuple[float, float] | str = tall_drawing_area(sheet, c.layout.table_w)[1] if c.layout.tall else "auto"
+    table = Table(
+        "Results read on the sheet",
+        rows,
+        at=at,  # type: ignore[arg-type]
+        height=2.5,
+        id="results",
+        row_steps=row_steps if len(row_steps) == len(rows) else (),
+    )
+    return Plate(
+        sheet=sheet,
+        title_block=title,
+        scale=placed.scale,
+        steps=placed.steps,
+        views=monge_views(placed.frame),
+        tables=(table,),
+        scale_bar=default_scale_bar(sheet, placed.scale),
+        step_numbers=step_markers(placed.steps, _anchors(placed.steps), room),
+        name=c.name,
+    )
