@@ -188,3 +188,19 @@ def plate(name: str) -> PlateDef:
     if name not in PLATES:
         raise UserError(f"unknown plate {name!r}; choose one of: {', '.join(PLATES)} (see 'monge list')")
     return PLATES[name]
+
+
+def _generic_plates() -> dict[str, PlateDef]:
+    """A generic plate for every built-in construction that can be drawn and has none of its own
+    (the classic problems): named like the construction, after the papers' plates."""
+    from constructions.registry import builtin
+
+    named = {p.construction.name for p in PLATES.values() if p.construction is not None}
+    return {
+        c.name: generic_def(c)
+        for c in builtin().values()
+        if c.draft is not None and c.name not in named and c.name not in PLATES
+    }
+
+
+PLATES.update(_generic_plates())
