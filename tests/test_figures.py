@@ -21,13 +21,12 @@ from typing import Any
 
 import pytest
 
-from constructions import load
-from drafting.cli import main
 from drafting.errors import ParamError, UserError
 from drafting.render.figure import layout_figure, parse_width, render_figure, with_width
 from drafting.sheet import Sheet, TitleBlock
 from plates import figures
 from plates.catalogue import PLATES
+from plates.cli import main
 
 NS = "{http://www.w3.org/2000/svg}"
 ROOT = Path(__file__).resolve().parent.parent
@@ -44,8 +43,8 @@ FIGURES = {
 
 
 def defaults(name: str) -> dict[str, Any]:
-    mod = load(PLATES[name].construction)
-    return {s.key: s.default for s in mod.SPECS}
+    c = PLATES[name].construction
+    return c.defaults if c is not None else {}
 
 
 def build(name: str, values: dict[str, Any] | None = None, sheet: Sheet | None = None) -> Any:
@@ -175,7 +174,7 @@ def test_identical_across_processes_and_hash_seeds(tmp_path: Path) -> None:
             [
                 sys.executable,
                 "-m",
-                "drafting",
+                "plates",
                 "build",
                 "hashish-shebl-fig4",
                 "--format",
@@ -248,8 +247,8 @@ def test_plate_lint_figure_passes(tmp_path: Path, svgs: dict[str, str]) -> None:
 
 
 def test_terrain_defaults_and_errors() -> None:
-    assert figures._terrain({"a": 0.0, "b": 0.0}) == figures.TERRAIN_AB
-    assert figures._terrain({"a": 0.2, "b": 0.0}) == (0.2, 0.0)
+    assert figures.hashish_shebl._terrain({"a": 0.0, "b": 0.0}) == figures.TERRAIN_AB
+    assert figures.hashish_shebl._terrain({"a": 0.2, "b": 0.0}) == (0.2, 0.0)
     with pytest.raises(ParamError, match="no trace triangle"):
         build("hashish-shebl-fig2", {**defaults("hashish-shebl-fig2"), "a": 0.3, "b": 0.0})
     with pytest.raises(ParamError, match="not an ellipse"):
