@@ -29,6 +29,27 @@ class ParamError(UserError):
         super().__init__(f"parameter {key}={_show(value)}: {allowed}")
 
 
+class LetteringError(UserError):
+    """Text has characters the stroke lettering cannot draw (CJK, emoji, unassigned code points …).
+
+    ``text`` is the text, ``chars`` the characters that cannot be drawn, each once, in order.
+    The message shows the text (cut at 60 characters) and names each character with its code
+    point.
+    """
+
+    def __init__(self, text: str, chars: list[str]) -> None:
+        self.text = text
+        self.chars = chars
+        shown = text if len(text) <= 60 else text[:59] + "…"
+        names = ", ".join(f"{c!r} (U+{ord(c):04X})" for c in chars[:8])
+        if len(chars) > 8:
+            names += f" and {len(chars) - 8} more"
+        super().__init__(
+            f"text {shown!r} has characters the stroke lettering cannot draw: {names}; "
+            "use Latin, Greek or Russian Cyrillic letters, digits and common signs"
+        )
+
+
 class GeometryError(MongeError, ArithmeticError):
     """A drafting operation cannot be carried out on the given elements."""
 

@@ -4,10 +4,20 @@ The font
 --------
 Glyphs are Hershey stroke glyphs (public-domain data digitised by A. V. Hershey at the NBS):
 ``futural`` (Futura Light, a single-stroke sans) for Latin letters, digits and punctuation,
-``greek`` (the simplex Greek set, reached through Latin keys: ``n`` gives ν, ``f`` φ, ``G`` Γ …)
-and ``mathlow`` for a few signs (× · ± ° ∞ ≤ ≥ ≠ ∠ ∥ ⊥ →). A handful of glyphs the fonts lack are
+``greek`` (the simplex Greek set, reached through Latin keys: ``n`` gives ν, ``f`` φ, ``G`` Γ …),
+``mathlow`` for a few signs (× · ± ° ∞ ≤ ≥ ≠ ∠ ∥ ⊥ → ∩ ∪ ⊂ ⊃ ∃), and ``cyrillic`` (with one
+capital, Й, from ``cyrilc_1``) for the Russian alphabet. A handful of glyphs the fonts lack are
 drawn here from strokes: the primes ′ ″ ‴, lowercase θ (the Greek set only has the script form ϑ),
-the dashes – — and the minus sign −, and the accents of é, è, ü, ç ….
+the small э (the set only has the capital), the dashes – — and the minus sign −, and the accents
+of é, è, ü, ç, ё …. Compatibility characters are drawn as what they stand for (① as 1, № as No,
+½ as 1/2), and text is composed (NFC) first, so that e + U+0301 is drawn as é.
+
+Hershey digitised no simplex (single-stroke) Cyrillic: its Cyrillic is the complex serif set, whose
+doubled stems make Cyrillic lettering look heavier than the Latin and Greek at the same height.
+
+A character the lettering cannot draw (CJK, emoji, unassigned or private-use code points, letters
+of other scripts) raises :class:`~drafting.errors.LetteringError`, a user error that names the
+text and each such character with its code point; nothing is drawn in its place.
 
 The glyphs are read from the package's data file ``drafting/data/glyphs.json`` (:data:`GLYPH_FILE`),
 once, on the first glyph drawn (under a millisecond). The file is written from the ``Hershey-Fonts``
@@ -40,6 +50,8 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 from typing import Literal
+
+from drafting.errors import LetteringError
 
 #: The smallest lettering height (mm) on a plate: ISO 3098's smallest nominal height.
 MIN_HEIGHT_MM = 2.5
@@ -80,12 +92,27 @@ _GREEK_KEYS = {
 _MATH_KEYS = {
     "±": "!", "∓": '"', "×": "#", "·": "$", "⋅": "$", "≤": "&", "≥": "'", "≠": "?", "≡": "@",
     "∝": "^", "∞": "_", "°": "`", "∠": "|", "∴": "~", "√": "b", "∈": "h", "→": "i", "↑": "j",
-    "←": "k", "↓": "l", "∂": "m", "∇": "n", "÷": "x", "∥": "y", "⊥": "z",
+    "←": "k", "↓": "l", "∂": "m", "∇": "n", "÷": "x", "∥": "y", "⊥": "z", "⊂": "d", "∪": "e",
+    "⊃": "f", "∩": "g", "∃": "v",
 }  # fmt: skip
+
+# The Russian alphabet in Hershey's Cyrillic set (font ``cyrillic``, on a phonetic keyboard of Latin
+# keys); its capital Й is missing (its key draws И) and comes from ``cyrilc_1``, its small э is the
+# capital (drawn here at x-height, see :func:`_synth`). Ё ё are Е е with a diaeresis.
+_CYRILLIC_KEYS = dict(
+    zip(
+        "АБВГДЕЖЗИКЛМНОПРСТУФХЦЧШЩЪЫЬЭЮЯабвгдежзийклмнопрстуфхцчшщъыьюя",
+        "ABVGD[HZIKLMNOPRSTYFX`JQW]$_CU^abvgd{hzieklmnoprstyfx%jqw|&~u}",
+        strict=True,
+    )
+)
+_CYRILLIC_EXTRA = {"Й": ("cyrilc_1", "J")}
 
 _SUBSCRIPTS = dict(zip("₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₒₓₕₖₗₘₙₚₛₜ", "0123456789+−=()aeoxhklmnpst", strict=True))
 _SUPERSCRIPTS = dict(zip("⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿ", "0123456789+−=()n", strict=True))
-_ALIASES = {"’": "'", "‘": "`", "“": '"', "”": '"', "‐": "-", "‑": "-", "\u00a0": " ", "\u2009": " "}
+_ALIASES = {
+    "’": "'", "‘": "`", "“": '"', "”": '"', "‐": "-", "‑": "-", "\u00a0": " ", "\u2009": " ", "⁄": "/",
+}  # fmt: skip
 
 
 #: The glyph data file: the stroke outlines of every Hershey glyph used here, written from the
@@ -104,6 +131,8 @@ def hershey_keys() -> dict[str, list[str]]:
         "futural": [chr(c) for c in range(ord(" "), ord("~") + 1)],
         "greek": sorted(set(_GREEK_KEYS.values())),
         "mathlow": sorted(set(_MATH_KEYS.values())),
+        "cyrillic": sorted(set(_CYRILLIC_KEYS.values()) | {"C"}),
+        "cyrilc_1": sorted(key for font, key in _CYRILLIC_EXTRA.values() if font == "cyrilc_1"),
     }
 
 
@@ -170,6 +199,13 @@ def _synth(ch: str) -> Glyph | None:
             return [[(x * 0.75 + 1.0, -12 + (y + 12) * 0.62 + dy) for x, y in st] for st in strokes]
 
         return _units(half(0.0) + half(8.0), 14)
+    if ch == "э":
+        # Hershey's Cyrillic set has only the capital Э: brought down to the x-height and narrowed
+        left, width, strokes = _raw("cyrillic", "C")
+        return _units(
+            [[((x - left) * 0.85, _BASE - (_BASE - y) * 14 / 21) for x, y in st] for st in strokes],
+            width * 0.85,
+        )
     if ch == "…":
         dot = [(0.0, 4.0), (-1.0, 5.0), (0.0, 6.0), (1.0, 5.0), (0.0, 4.0)]
         return _units([[(x + dx, y) for x, y in dot] for dx in (4, 10, 16)], 20)
@@ -194,7 +230,10 @@ def _accented(ch: str) -> Glyph | None:
     parts = unicodedata.normalize("NFD", ch)
     if len(parts) != 2 or (parts[1] not in _ACCENTS and parts[1] != "\u0327"):
         return None
-    base = glyph(parts[0])
+    found = _lookup(parts[0])
+    if found is None:
+        return None
+    base = found
     if parts[0] in "ij":  # the accent replaces the dot: keep only the strokes below the x-height
         base = Glyph(tuple(s for s in base.strokes if max(y for _, y in s) > -0.5), base.advance)
     ink = _ink(base.strokes)
@@ -215,14 +254,19 @@ def _accented(ch: str) -> Glyph | None:
     return Glyph(base.strokes + extra, base.advance)
 
 
-def _tofu() -> Glyph:
-    """The placeholder box for a character no font here can draw."""
-    return _units([[(3, -9), (13, -9), (13, 9), (3, 9), (3, -9)]], 16)
+def _joined(glyphs: list[Glyph]) -> Glyph:
+    """Several glyphs as one, side by side (a compatibility sequence such as № → No)."""
+    strokes: list[Stroke] = []
+    x = 0.0
+    for g in glyphs:
+        strokes.extend(tuple((x + px, py) for px, py in st) for st in g.strokes)
+        x += g.advance
+    return Glyph(tuple(strokes), x)
 
 
 @lru_cache(maxsize=1024)
-def glyph(ch: str) -> Glyph:
-    """The glyph for one character (see the module docstring for the sources)."""
+def _lookup(ch: str) -> Glyph | None:
+    """The glyph for one character, or ``None`` if the lettering cannot draw it."""
     ch = _ALIASES.get(ch, ch)
     synth = _synth(ch)
     if synth is not None:
@@ -233,15 +277,47 @@ def glyph(ch: str) -> Glyph:
         return _from_hershey("greek", _GREEK_KEYS[ch])
     if ch in _MATH_KEYS:
         return _from_hershey("mathlow", _MATH_KEYS[ch])
-    if unicodedata.category(ch).startswith("C") or ch.isspace():
+    if ch in _CYRILLIC_KEYS:
+        return _from_hershey("cyrillic", _CYRILLIC_KEYS[ch])
+    if ch in _CYRILLIC_EXTRA:
+        return _from_hershey(*_CYRILLIC_EXTRA[ch])
+    category = unicodedata.category(ch)
+    if category in ("Cc", "Cf") or ch.isspace():  # controls and format characters: a space
         return _from_hershey("futural", " ")
+    if category.startswith("C"):  # surrogates, private use, unassigned
+        return None
     accented = _accented(ch)
     if accented is not None:
         return accented
     compat = unicodedata.normalize("NFKD", ch)
     if compat != ch and len(compat) == 1:
-        return glyph(compat)
-    return _tofu()
+        return _lookup(compat)
+    if compat != ch and len(compat) <= 4:  # a compatibility sequence: № → No, ﬁ → fi, ½ → 1/2
+        parts = [_lookup(c) for c in compat]
+        if all(g is not None for g in parts):
+            return _joined([g for g in parts if g is not None])
+    return None
+
+
+def glyph(ch: str) -> Glyph:
+    """The glyph for one character (see the module docstring for the sources).
+
+    Raises :class:`~drafting.errors.LetteringError` for a character the lettering cannot draw.
+    """
+    g = _lookup(ch)
+    if g is None:
+        raise LetteringError(ch, [ch])
+    return g
+
+
+def undrawable(text: str) -> list[str]:
+    """The characters of ``text`` the lettering cannot draw, each once, in order of appearance."""
+    return list(dict.fromkeys(ch for ch, _ in runs(_nfc(text)) if _lookup(ch) is None))
+
+
+def _nfc(text: str) -> str:
+    """``text`` composed (NFC): a letter followed by a combining accent becomes the accented letter."""
+    return text if unicodedata.is_normalized("NFC", text) else unicodedata.normalize("NFC", text)
 
 
 def _ink(strokes: tuple[Stroke, ...]) -> tuple[float, float, float, float] | None:
@@ -294,10 +370,16 @@ def runs(text: str) -> list[tuple[str, int]]:
 @lru_cache(maxsize=4096)
 def _layout(text: str) -> tuple[tuple[tuple[Stroke, ...], float], tuple[float, float, float, float] | None]:
     """Strokes of ``text`` at h = 1 (x from 0 at the start, base line y = 0) and its ink box."""
+    chars = runs(_nfc(text))
+    glyphs = [_lookup(ch) for ch, _ in chars]
+    if None in glyphs:
+        raise LetteringError(
+            text, list(dict.fromkeys(ch for (ch, _), g in zip(chars, glyphs, strict=True) if g is None))
+        )
     strokes: list[Stroke] = []
     x = 0.0
-    for ch, level in runs(text):
-        g = glyph(ch)
+    for (_ch, level), g in zip(chars, glyphs, strict=True):
+        assert g is not None
         if level == 0:
             s, dy = 1.0, 0.0
         elif level < 0:

@@ -31,7 +31,7 @@ def test_greek_letters_come_from_the_greek_set(ch: str, key: str) -> None:
 
 def test_theta_is_drawn_and_differs_from_zero_and_script_theta() -> None:
     th = glyph("θ")
-    assert th.strokes and th != glyph("0") and th != glyph("ϑ") and th != lettering._tofu()
+    assert th.strokes and th != glyph("0") and th != glyph("ϑ")
     assert len(th.strokes) == 2  # the oval and its bar
 
 
@@ -126,7 +126,8 @@ def test_coordinates_rounded_to_a_micrometre() -> None:
 def test_deterministic_and_cached() -> None:
     a = text_path("Γ₁ ∩ Γ₂ = (A)", 3.0, 4.0, 3.5)
     lettering._layout.cache_clear()
-    lettering.glyph.cache_clear()
+    lettering._lookup.cache_clear()
+    lettering._fonts.cache_clear()  # the glyph file read again
     assert text_path("Γ₁ ∩ Γ₂ = (A)", 3.0, 4.0, 3.5) == a
 
 
@@ -142,10 +143,89 @@ def test_below_minimum_height_raises() -> None:
     text_path("A", 0, 0, 2.5)  # the minimum itself is allowed
 
 
-def test_unknown_character_draws_a_box_not_an_error() -> None:
-    assert glyph("漢") == lettering._tofu()
-    d, (_, _, w, _) = text_path("a漢b", 0, 0, 3.5)
-    assert d and w > 0
+@pytest.mark.parametrize(
+    ("text", "named"),
+    [
+        ("x😀", "'😀' (U+1F600)"),
+        ("a漢b", "'漢' (U+6F22)"),
+        ("漢字 漢", "'漢' (U+6F22), '字' (U+5B57);"),  # each character once
+        ("P_😀", "'😀' (U+1F600)"),  # in a subscript too
+        ("\ue000", "'\\ue000' (U+E000)"),  # private use: no longer drawn as a silent space
+        ("\udcff", "'\\udcff' (U+DCFF)"),  # a lone surrogate (undecodable bytes in argv)
+    ],
+)
+def test_undrawable_characters_raise_a_clear_error(text: str, named: str) -> None:
+    from drafting.errors import LetteringError, UserError
+
+    with pytest.raises(LetteringError) as info:
+        text_path(text, 0, 0, 3.5)
+    assert isinstance(info.value, UserError)
+    msg = str(info.value)
+    assert "\n" not in msg
+    assert msg.startswith(f"text {text!r} has characters the stroke lettering cannot draw: {named}")
+    assert msg.endswith("use Latin, Greek or Russian Cyrillic letters, digits and common signs")
+    for f in (lettering.advance, measure):
+        with pytest.raises(LetteringError):
+            f(text, 3.5)
+    assert lettering.undrawable(text) == info.value.chars
+
+
+def test_undrawable_error_names_each_character_once_and_cuts_long_texts() -> None:
+    from drafting.errors import LetteringError
+
+    text = "A" * 100 + "".join(chr(0x4E00 + i) for i in range(20)) * 3
+    with pytest.raises(LetteringError) as info:
+        lettering.advance(text, 3.5)
+    assert len(info.value.chars) == 20
+    msg = str(info.value)
+    assert "…" in msg and "and 12 more" in msg and len(msg) < 400
+
+
+def test_glyph_of_an_undrawable_character_raises() -> None:
+    from drafting.errors import LetteringError
+
+    with pytest.raises(LetteringError, match=r"U\+1F600"):
+        glyph("😀")
+
+
+@pytest.mark.parametrize(
+    "text", ["Начертательная геометрия", "ЁЛКА ёлка", "Съёмка: этюд № 5", "ЙЦУКЕН йцукен"]
+)
+def test_cyrillic_is_drawn(text: str) -> None:
+    d, (_, _, w, h) = text_path(text, 0, 0, 5)
+    assert d and w > 0 and h > 0
+    assert lettering.undrawable(text) == []
+
+
+def test_every_russian_letter_is_its_own_glyph() -> None:
+    letters = "АБВГДЕЁЖЗИЙКЛМНОПРСТУФХЦЧШЩЪЫЬЭЮЯабвгдеёжзийклмнопрстуфхцчшщъыьэюя"
+    glyphs = [glyph(c) for c in letters]
+    assert all(g.strokes for g in glyphs)
+    assert len({(g.strokes, g.advance) for g in glyphs}) == len(letters)
+    assert glyph("Й") != glyph("И") and glyph("й") != glyph("и")
+    assert len(glyph("Ё").strokes) == len(glyph("Е").strokes) + 2  # the diaeresis' two dots
+    # small letters sit at the x-height (э is the capital Э brought down): lower than the capitals
+    for small, cap in (("э", "Э"), ("а", "А"), ("я", "Я")):
+        top_small = min(y for s in glyph(small).strokes for _, y in s)
+        top_cap = min(y for s in glyph(cap).strokes for _, y in s)
+        assert top_small > top_cap + 0.25
+
+
+def test_cyrillic_is_not_drawn_with_latin_glyphs() -> None:
+    for cyr, lat in zip("АВЕКМНОРСТХаеорсух", "ABEKMHOPCTXaeopcyx", strict=True):
+        assert glyph(cyr) != glyph(lat)
+
+
+def test_composed_and_decomposed_accents_draw_the_same() -> None:
+    assert text_path("e\u0301te\u0301", 1, 2, 3.5) == text_path("été", 1, 2, 3.5)
+    assert text_path("Е\u0308ж", 1, 2, 3.5) == text_path("Ёж", 1, 2, 3.5)
+
+
+def test_compatibility_sequences_and_new_signs() -> None:
+    assert glyph("№").advance == pytest.approx(glyph("N").advance + glyph("o").advance)
+    assert glyph("½").advance == pytest.approx(2 * glyph("1").advance + glyph("/").advance)
+    for ch, key in (("∩", "g"), ("∪", "e"), ("⊂", "d"), ("⊃", "f"), ("∃", "v")):
+        assert glyph(ch) == lettering._from_hershey("mathlow", key)
 
 
 def test_accented_and_symbols() -> None:
