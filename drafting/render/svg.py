@@ -1,4 +1,5 @@
-"""The SVG writer: a :class:`~drafting.plate.Plate` to an SVG document, at true scale in mm.
+"""The SVG backend: the render model (:mod:`drafting.render.model`) of a plate written as an SVG
+document, at true scale in mm.
 
 Plain string formatting, not svgwrite: the document is a fixed, small vocabulary (``g``,
 ``line``, ``path``, ``circle``, ``ellipse``, ``polyline``, ``rect``), so building it from
@@ -38,86 +39,51 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from collections.abc import Iterable
 
-from drafting import __version__, lettering
-from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment
-from drafting.labels import (
-    LabelRequest,
-    Obstacles,
-    PlacedLabel,
-    clip_line,
-    place_labels,
-    request_for,
-    shape_coords,
+from drafting import lettering
+from drafting.plate import Plate
+from drafting.render import model as m
+from drafting.render.scene import Ids as _Ids
+from drafting.render.scene import Layout, layout_plate, scene, step_layer, table_size
+from drafting.render.style import (
+    ARROW_LENGTH,
+    CLASS_ORDER,
+    COLOURS,
+    HIGHLIGHT,
+    LABEL_COLOUR,
+    RESULT_RING,
+    WIDE_CLASSES,
+    dash_array,
+    weight,
 )
-from drafting.plate import Plate, Table
-from drafting.sheet import (
-    Box,
-    Group,
-    Lettering,
-    Prim,
-    Rect,
-    Sheet,
-    Stroke,
-    frame,
-    scale_bar,
-    scale_bar_extent,
-    title_block,
-    title_block_rect,
-)
-from drafting.steps import Element, LineClass, Step
+from drafting.sheet import Box, Group, Lettering, Prim, Stroke
+from drafting.steps import Step
+
+__all__ = [
+    "ARROW_LENGTH",
+    "CLASS_ORDER",
+    "COLOURS",
+    "HIGHLIGHT",
+    "INKSCAPE_NS",
+    "LABEL_COLOUR",
+    "SVG_NS",
+    "WIDE_CLASSES",
+    "Layout",
+    "dash_array",
+    "emit",
+    "esc",
+    "layout_plate",
+    "num",
+    "open_document",
+    "render_series",
+    "render_svg",
+    "table_size",
+    "weight",
+]
 
 SVG_NS = "http://www.w3.org/2000/svg"
 INKSCAPE_NS = "http://www.inkscape.org/namespaces/inkscape"
-
-_ORDER = (
-    "reference",
-    "axis",
-    "recall",
-    "construction",
-    "auxiliary",
-    "hidden",
-    "dimension",
-    "given",
-    "result",
-)
-#: Draw order of the line classes inside a step (wide lines last, on top); a class this module
-#: does not know is drawn thin, after the thin ones it knows.
-CLASS_ORDER = tuple(
-    sorted(LineClass, key=lambda c: (_ORDER.index(c.value) if c.value in _ORDER else 6.5, c.value))
-)
-WIDE_CLASSES = frozenset({LineClass.GIVEN, LineClass.RESULT})
-_COLOURS = {
-    "given": "#000000",
-    "result": "#1d56c4",
-    "construction": "#3c3c3c",
-    "recall": "#3c3c3c",
-    "auxiliary": "#3c3c3c",
-}
-COLOURS = {c: _COLOURS.get(c.value, "#000000") for c in LineClass}
-HIGHLIGHT = "#b0001e"  #: the newest step of a series: dark red, printing about 78 % grey
-LABEL_COLOUR = "#000000"
-ARROW_LENGTH = 3.0  #: mm, ISO 129 closed filled arrowhead
-ARROW_HALF_ANGLE = 15.0  #: degrees
-RESULT_RING = 1.3  #: mm, radius of the ring around a result point
-
-
-def weight(cls: LineClass, line_width: float = 0.5) -> float:
-    """The stroke width (mm) of a line class: wide, or thin = half of wide."""
-    return line_width if cls in WIDE_CLASSES else line_width / 2
-
-
-def dash_array(cls: LineClass, line_width: float = 0.5) -> tuple[float, ...]:
-    """The ISO 128 dash pattern of a class, scaled to its weight d and corrected for round caps."""
-    d = weight(cls, line_width)
-    if cls is LineClass.HIDDEN:
-        return (12 * d - d, 3 * d + d)
-    if cls is LineClass.AXIS:
-        # the dot: a dash of 0.1 d, drawn as a round dot by its caps (renderers drop 0-length dashes)
-        return (24 * d - d, 3 * d + d, 0.1 * d, 3 * d + d)
-    return ()
 
 
 # --- formatting ----------------------------------------------------------------------------
@@ -149,179 +115,8 @@ def _nums(vs: Iterable[float]) -> str:
     return " ".join(num(v) for v in vs)
 
 
-_ID_BAD = re.compile(r"[^A-Za-z0-9_.-]")
 
-
-class _Ids:
-    """Stable, unique XML ids for one document."""
-
-    def __init__(self) -> None:
-        self.seen: dict[str, int] = {}
-
-    def __call__(self, raw: str, prefix: str = "e-") -> str:
-        base = prefix + _ID_BAD.sub("_", raw)
-        n = self.seen.get(base, 0)
-        self.seen[base] = n + 1
-        return base if n == 0 else f"{base}-{n + 1}"
-
-
-def _name(name: str) -> str:
-    return re.sub(r"[^A-Za-z0-9_-]", "-", name) or "view"
-
-
-# --- layout: labels, tables, notes ---------------------------------------------------------
-
-
-@dataclass(frozen=True, slots=True)
-class Layout:
-    """Positions computed for a plate, shared by every page of a step series."""
-
-    labels: dict[str, PlacedLabel]
-    tables: tuple[Rect, ...]
-    notes: Rect | None
-    keep_out: tuple[Rect, ...]
-
-
-def _line_h(h: float) -> float:
-    return 1.6 * h
-
-
-_NOTE_H = 3.5
-_PAD = 1.2
-_TITLE_ROW = 3.5 + 2 * _PAD + 1.2  #: a table's title line: room for its descenders
-
-
-def table_size(table: Table) -> tuple[float, float, list[float]]:
-    """Width, height (mm) of a table and its column widths."""
-    h = table.height
-    ncols = max((len(r) for r in table.rows), default=0)
-    cols = [0.0] * ncols
-    for row in table.rows:
-        for j, cell in enumerate(row):
-            cols[j] = max(cols[j], lettering.advance(cell, h) + 2 * _PAD)
-    w = max(sum(cols), lettering.advance(table.title, 3.5) + 2 * _PAD if table.title else 0.0)
-    if cols and sum(cols) < w:
-        cols[-1] += w - sum(cols)
-    title_h = _TITLE_ROW if table.title else 0.0
-    return w, title_h + len(table.rows) * (h + 2 * _PAD), cols
-
-
-def notes_size(notes: Sequence[str]) -> tuple[float, float]:
-    w = max((lettering.advance(n, _NOTE_H) for n in notes), default=0.0)
-    return w, _NOTE_H + (len(notes) - 1) * _line_h(_NOTE_H) + 1.2
-
-
-def _extent(obst: Sequence[Sequence[tuple[float, float]]], area: Rect) -> Rect:
-    xs = [p[0] for pl in obst for p in pl]
-    ys = [p[1] for pl in obst for p in pl]
-    if not xs:
-        return Rect(area.x + area.w / 2, area.y + area.h / 2, 0.0, 0.0)
-    return Rect(min(xs), min(ys), max(xs) - min(xs), max(ys) - min(ys))
-
-
-def _auto_place(w: float, h: float, ext: Rect, area: Rect, obstacles: Obstacles, taken: list[Rect]) -> Rect:
-    """A w × h rectangle beside the drawing (right, left, below, above) or in a corner of the area."""
-    g = 8.0
-    cands = [
-        (ext.right + g, ext.y),
-        (ext.x - g - w, ext.y),
-        (ext.x, ext.bottom + g),
-        (ext.x, ext.y - g - h),
-        (area.right - w, area.y),
-        (area.x, area.y),
-        (area.right - w, area.bottom - h),
-        (area.x, area.bottom - h),
-    ]
-    # slide down the right and left sides past earlier tables
-    for t in taken:
-        cands.insert(0, (t.x, t.bottom + 4.0))
-    rects = [Rect(x, y, w, h) for x, y in cands]
-    ok = [r for r in rects if area.contains(r) and not any(r.intersects(t) for t in taken)]
-    if not ok:
-        return rects[4]
-    hits = obstacles.hits([(r.x - 1, r.y - 1, r.right + 1, r.bottom + 1) for r in ok])
-    return ok[min(range(len(ok)), key=lambda i: (hits[i], i))]
-
-
-def _scale_bar_rect(plate: Plate) -> Rect | None:
-    b = plate.scale_bar
-    if b is None:
-        return None
-    r = scale_bar_extent(b, plate.scale)
-    return Rect(r.x - 1.0, r.y - 1.0, r.w + 2.0, r.h + 2.0)
-
-
-def _centring_keep_out(sheet: Sheet) -> list[Rect]:
-    """The parts of the four centring marks that reach into the frame: no label may sit on them."""
-    f = sheet.frame
-    cx, cy = sheet.width / 2, sheet.height / 2
-    reach, half = 5.0 + 0.5, 1.0
-    return [
-        Rect(f.x, cy - half, reach, 2 * half),
-        Rect(f.right - reach, cy - half, reach, 2 * half),
-        Rect(cx - half, f.y, 2 * half, reach),
-        Rect(cx - half, f.bottom - reach, 2 * half, reach),
-    ]
-
-
-def _marker_rect(x: float, y: float) -> Rect:
-    r = _MARKER_R + 0.5
-    return Rect(x - r, y - r, 2 * r, 2 * r)
-
-
-_MARKER_R = 3.0
-
-
-def layout_plate(plate: Plate) -> Layout:
-    """Place tables, notes and labels for ``plate`` (all its steps)."""
-    area = plate.area
-    sheet = plate.sheet
-    elements = [e for s in plate.steps for e in s.elements]
-    for e in elements:
-        _check_finite(e)
-    requests: list[LabelRequest] = []
-    for e in elements:
-        req = request_for(e, plate.label_height, area)
-        if req is not None:
-            requests.append(req)
-    auto = any(t.at == "auto" for t in plate.tables) or (plate.notes and plate.notes_at is None)
-    keep: list[Rect] = [title_block_rect(sheet), *_centring_keep_out(sheet)]
-    sb = _scale_bar_rect(plate)
-    if sb is not None:
-        keep.append(sb)
-    keep += [_marker_rect(m.x, m.y) for m in plate.step_numbers]
-    polylines: list[list[tuple[float, float]]] = []
-    if requests or auto:  # the line work is needed only to keep labels and tables off it
-        for e in elements:
-            polylines.extend(shape_coords(e.shape, area))
-    obstacles = Obstacles(polylines, keep)
-    ext = _extent(polylines, area) if auto else area
-    tables: list[Rect] = []
-    for t in plate.tables:
-        w, h, _ = table_size(t)
-        r = (
-            Rect(t.at[0], t.at[1], w, h)
-            if t.at != "auto"
-            else _auto_place(w, h, ext, area, obstacles, tables)
-        )
-        tables.append(r)
-    notes = None
-    if plate.notes:
-        w, h = notes_size(plate.notes)
-        if plate.notes_at is not None:
-            notes = Rect(plate.notes_at[0], plate.notes_at[1], w, h)
-        else:
-            notes = _auto_place(w, h, ext, area, obstacles, tables)
-    keep += tables
-    if notes is not None:
-        keep.append(notes)
-    obstacles.keep_out = tuple(keep)
-    frame_box = sheet.frame.inset(1.0)
-    placed = place_labels(requests, obstacles, frame_box) if requests else []
-    return Layout({p.id: p for p in placed}, tuple(tables), notes, tuple(keep))
-
-
-# --- primitives ----------------------------------------------------------------------------
+# --- nodes ---------------------------------------------------------------------------------
 
 
 def _lettering_el(
@@ -370,20 +165,8 @@ def _prim(p: Prim, out: list[str], ids: _Ids) -> None:
         raise TypeError(f"unknown primitive {p!r}")
 
 
-# --- elements ------------------------------------------------------------------------------
-
-
-def arrowhead(tip: tuple[float, float], toward: tuple[float, float], length: float = ARROW_LENGTH) -> str:
-    """Path data of a closed arrowhead at ``tip``, pointing from ``toward`` to ``tip``."""
-    dx, dy = tip[0] - toward[0], tip[1] - toward[1]
-    n = math.hypot(dx, dy) or 1.0
-    ux, uy = dx / n, dy / n
-    w = length * math.tan(math.radians(ARROW_HALF_ANGLE))
-    bx, by = tip[0] - length * ux, tip[1] - length * uy
-    return (
-        f"M{num(tip[0])},{num(tip[1])}L{num(bx - w * uy)},{num(by + w * ux)}"
-        f"L{num(bx + w * uy)},{num(by - w * ux)}Z"
-    )
+def _heads(heads: Iterable[tuple[m.XY, m.XY, m.XY]]) -> str:
+    return "".join(f"M{num(t[0])},{num(t[1])}L{num(a[0])},{num(a[1])}L{num(b[0])},{num(b[1])}Z" for t, a, b in heads)
 
 
 def angle_arc_path(center: tuple[float, float], radius: float, start_deg: float, sweep_deg: float) -> str:
@@ -404,218 +187,93 @@ def angle_arc_path(center: tuple[float, float], radius: float, start_deg: float,
     return "".join(parts)
 
 
-def _point_el(e: Element, p: Point, eid: str, thin: float, attrs: str) -> str:
-    m = 1.0
-    d = f"M{num(p.x - m)},{num(p.y)}h{num(2 * m)}M{num(p.x)},{num(p.y - m)}v{num(2 * m)}"
-    if e.cls is LineClass.RESULT:
+def _meta(meta: m.Meta) -> str:
+    return "".join(f' {k}="{esc(v)}"' for k, v in meta)
+
+
+def _body(n: m.Line | m.Arc | m.Poly, head: str) -> str:
+    """A node's tag without its closing ``/>``: ``head`` holds id and data attributes."""
+    if isinstance(n, m.Line):
+        (x1, y1), (x2, y2) = n.p, n.q
+        return f"<line{head} x1=\"{x1:.3f}\" y1=\"{y1:.3f}\" x2=\"{x2:.3f}\" y2=\"{y2:.3f}\""
+    if isinstance(n, m.Arc):
+        return f'<path{head} d="{angle_arc_path(n.center, n.r, n.start, n.sweep)}"'
+    chain = " ".join(f"{num(x)},{num(y)}" for x, y in n.points)
+    return f'<{"polygon" if n.closed else "polyline"}{head} points="{chain}"'
+
+
+def _node(n: object, out: list[str], ids: _Ids) -> None:
+    if isinstance(n, m.Layer):
+        _layer(n, out, ids)
+    elif isinstance(n, m.Mark):
         r = RESULT_RING
-        d += f"M{num(p.x + r)},{num(p.y)}A{num(r)},{num(r)} 0 1 0 {num(p.x - r)},{num(p.y)}A{num(r)},{num(r)} 0 1 0 {num(p.x + r)},{num(p.y)}"
-    return f'<path id="{eid}" class="point"{attrs} stroke-width="{num(thin)}" d="{d}"/>'
-
-
-def _check_finite(e: Element) -> None:
-    s = e.shape
-    if isinstance(s, Polyline):
-        vals = [v for p in s.points for v in (p.x, p.y)]
-    elif isinstance(s, Point):
-        vals = [s.x, s.y]
-    elif isinstance(s, (Segment, Line)):
-        vals = [s.p.x, s.p.y, s.q.x, s.q.y]
-    elif isinstance(s, Ray):
-        vals = [s.origin.x, s.origin.y, s.through.x, s.through.y]
-    elif isinstance(s, Ellipse):
-        vals = [s.center.x, s.center.y, *s.u, *s.v]
+        d = f"M{num(n.x - 1)},{num(n.y)}h{num(2)}M{num(n.x)},{num(n.y - 1)}v{num(2)}"
+        if n.ring:
+            d += f"M{num(n.x + r)},{num(n.y)}A{num(r)},{num(r)} 0 1 0 {num(n.x - r)},{num(n.y)}A{num(r)},{num(r)} 0 1 0 {num(n.x + r)},{num(n.y)}"
+        out.append(f'<path id="{n.id}" class="point"{_meta(n.meta)} stroke-width="{num(n.width)}" d="{d}"/>')
+    elif isinstance(n, m.Line | m.Arc):
+        out.append(_body(n, f' id="{n.id}"{_meta(n.meta)}') + "/>")
+    elif isinstance(n, m.Poly):
+        head = f' id="{n.id}"{_meta(n.meta)}'
+        if n.fill is not None:
+            chain = " ".join(f"{num(x)},{num(y)}" for x, y in n.points)
+            out.append(f'<polygon{head} class="fill" points="{chain}" fill="{esc(n.fill)}" stroke="none"/>')
+        else:
+            out.append(_body(n, head) + "/>")
+    elif isinstance(n, m.Circle):
+        out.append(
+            f'<circle id="{n.id}"{_meta(n.meta)} cx="{num(n.center[0])}" cy="{num(n.center[1])}" r="{num(n.r)}"/>'
+        )
+    elif isinstance(n, m.Ellipse):
+        cx, cy = n.center
+        rot = f' transform="rotate({-n.angle:.4f} {num(cx)} {num(cy)})"' if abs(n.angle) > 1e-9 else ""
+        out.append(
+            f'<ellipse id="{n.id}"{_meta(n.meta)} cx="{num(cx)}" cy="{num(cy)}" rx="{num(n.rx)}" ry="{num(n.ry)}"{rot}/>'
+        )
+    elif isinstance(n, m.Reading):
+        out.append(
+            f'<g id="{n.id}"{_meta(n.meta)} class="reading">{_body(n.body, "")}/>'
+            f'<path class="arrowhead" fill="{n.colour}" stroke="none" d="{_heads(n.heads)}"/></g>'
+        )
+    elif isinstance(n, m.Merged):
+        d = "".join(f"M{p[0]:.3f},{p[1]:.3f}L{q[0]:.3f},{q[1]:.3f}" for p, q in n.segments)
+        out.append(f'<path id="{n.id}" class="merged" d="{d}"/>')
+    elif isinstance(n, m.Label):
+        d, _ = lettering.text_path(n.text, n.x, n.y, n.height, "c")
+        t = esc(n.text)
+        bb = ",".join(num(v) for v in n.bbox)
+        leader = ""
+        if n.leader:
+            (x1, y1), (x2, y2) = n.leader
+            leader = f'<line class="leader" x1="{num(x1)}" y1="{num(y1)}" x2="{num(x2)}" y2="{num(y2)}" stroke-width="{num(n.leader_width)}"/>'
+        out.append(
+            f'<g id="{n.id}" class="label" data-for="{esc(n.for_id)}" data-text="{t}" data-bbox="{bb}" '
+            f'aria-label="{t}" stroke="{n.colour}" stroke-width="{num(lettering.stroke_width(n.height))}">'
+            f'<title>{t}</title>{leader}<path d="{d}"/></g>'
+        )
+    elif isinstance(n, m.Marker):
+        out.append(
+            f'<g id="{n.id}" class="step-number" data-step="{n.step}" aria-label="Step {n.step}">'
+            f'<circle cx="{num(n.x)}" cy="{num(n.y)}" r="{num(n.r)}" stroke-width="{num(n.width)}"/>'
+            f"{_lettering_el(str(n.step), n.x, n.y, 3.5, 'c')}</g>"
+        )
     else:
-        vals = [s.center.x, s.center.y, s.radius, getattr(s, "start_deg", 0.0), getattr(s, "sweep_deg", 0.0)]
-    if not math.isfinite(sum(vals)):
-        raise ValueError(
-            f"element {e.id} (step {e.step}, label {e.label!r}) has a non-finite coordinate: {s}"
-        )
+        _prim(n, out, ids)  # type: ignore[arg-type]
 
 
-def _element_el(e: Element, eid: str, area: Rect, thin: float, colour: str) -> str:
-    """One element as SVG (ids and data attributes included)."""
-    s = e.shape
-    attrs = ""
-    if e.label:
-        attrs = f' data-label="{esc(e.label)}"'
-        if isinstance(s, Point):
-            attrs += f' data-x="{num(s.x)}" data-y="{num(s.y)}"'
-    if isinstance(s, Point):
-        return _point_el(e, s, eid, thin, attrs)
-    dim = e.cls is LineClass.DIMENSION
-    if isinstance(s, (Line, Ray)):
-        seg = clip_line(s, area)
-        if seg is None:
-            return ""
-        s = seg
-    if isinstance(s, Segment):
-        x1, y1, x2, y2 = s.p.x, s.p.y, s.q.x, s.q.y
-        coords = f'x1="{x1:.3f}" y1="{y1:.3f}" x2="{x2:.3f}" y2="{y2:.3f}"'
-        if dim and s.length > 0:
-            al = min(ARROW_LENGTH, s.length / 3)
-            heads = arrowhead((x1, y1), (x2, y2), al) + arrowhead((x2, y2), (x1, y1), al)
-            return (
-                f'<g id="{eid}"{attrs} class="reading"><line {coords}/>'
-                f'<path class="arrowhead" fill="{colour}" stroke="none" d="{heads}"/></g>'
-            )
-        return f'<line id="{eid}"{attrs} {coords}/>'
-    if isinstance(s, Circle):
-        return (
-            f'<circle id="{eid}"{attrs} cx="{num(s.center.x)}" cy="{num(s.center.y)}" r="{num(s.radius)}"/>'
-        )
-    if isinstance(s, Arc):
-        d = angle_arc_path((s.center.x, s.center.y), s.radius, s.start_deg, s.sweep_deg)
-        if dim and s.sweep_deg != 0:
-            pts = shape_coords(s, area)[0]
-            al = min(ARROW_LENGTH, s.radius * math.radians(abs(s.sweep_deg)) / 3)
-            heads = arrowhead(pts[0], pts[1], al) + arrowhead(pts[-1], pts[-2], al)
-            return (
-                f'<g id="{eid}"{attrs} class="reading"><path d="{d}"/>'
-                f'<path class="arrowhead" fill="{colour}" stroke="none" d="{heads}"/></g>'
-            )
-        return f'<path id="{eid}"{attrs} d="{d}"/>'
-    if isinstance(s, Ellipse):
-        a, b, ang = s.axes()
-        rot = (
-            f' transform="rotate({-ang:.4f} {num(s.center.x)} {num(s.center.y)})"' if abs(ang) > 1e-9 else ""
-        )
-        return (
-            f'<ellipse id="{eid}"{attrs} cx="{num(s.center.x)}" cy="{num(s.center.y)}" '
-            f'rx="{num(a)}" ry="{num(b)}"{rot}/>'
-        )
-    if isinstance(s, Polyline):
-        chain = " ".join(f"{num(p.x)},{num(p.y)}" for p in s.points)
-        if e.fill is not None:  # a shaded area (e.g. a plane's light grey): filled, not stroked
-            return f'<polygon id="{eid}"{attrs} class="fill" points="{chain}" fill="{esc(e.fill)}" stroke="none"/>'
-        if s.closed:
-            return f'<polygon id="{eid}"{attrs} points="{chain}"/>'
-        if dim:
-            last, before = s.points[-1], s.points[-2]
-            head = arrowhead((last.x, last.y), (before.x, before.y))
-            return (
-                f'<g id="{eid}"{attrs} class="reading"><polyline points="{chain}"/>'
-                f'<path class="arrowhead" fill="{colour}" stroke="none" d="{head}"/></g>'
-            )
-        return f'<polyline id="{eid}"{attrs} points="{chain}"/>'
-    raise TypeError(f"cannot draw a {type(s).__name__}")
-
-
-def _label_el(lab: PlacedLabel, lid: str, colour: str) -> str:
-    d, bbox = lettering.text_path(lab.text, lab.x, lab.y, lab.height, "c")
-    t = esc(lab.text)
-    bb = ",".join(num(v) for v in bbox)
-    leader = ""
-    if lab.leader:
-        (x1, y1), (x2, y2) = lab.leader
-        w = num(lettering.stroke_width(lab.height) if lab.height < 5 else 0.25)
-        leader = f'<line class="leader" x1="{num(x1)}" y1="{num(y1)}" x2="{num(x2)}" y2="{num(y2)}" stroke-width="{w}"/>'
-    return (
-        f'<g id="{lid}" class="label" data-for="{esc(lab.id)}" data-text="{t}" data-bbox="{bb}" '
-        f'aria-label="{t}" stroke="{colour}" stroke-width="{num(lettering.stroke_width(lab.height))}">'
-        f'<title>{t}</title>{leader}<path d="{d}"/></g>'
-    )
-
-
-def _short(text: str, n: int = 60) -> str:
-    text = " ".join(text.split())
-    return text if len(text) <= n else text[: n - 1].rstrip() + "…"
-
-
-def _step_layer(
-    step: Step, plate: Plate, layout: Layout, ids: _Ids, out: list[str], highlighted: bool, merge: bool
-) -> None:
-    area = plate.area
-    lw = plate.line_width
-    thin = lw / 2
-    sid = ids(str(step.number), "step-")
-    title = f"Step {step.number} — {_short(step.text)}" if step.text else f"Step {step.number}"
-    hl = ' data-highlight="true"' if highlighted else ""
-    out.append(
-        f'<g id="{sid}" class="step" data-step="{step.number}"{hl} '
-        f'inkscape:groupmode="layer" inkscape:label="{esc(title)}">'
-    )
-    by_class: dict[LineClass, list[Element]] = {}
-    for e in step.elements:
-        by_class.setdefault(e.cls, []).append(e)
-    for cls in CLASS_ORDER:
-        els = by_class.get(cls)
-        if not els:
-            continue
-        colour = HIGHLIGHT if highlighted else COLOURS[cls]
-        dash = dash_array(cls, lw)
-        dash_attr = f' stroke-dasharray="{_nums(dash)}"' if dash else ""
-        out.append(
-            f'<g id="{sid}-{cls.value}" class="{cls.value}" inkscape:groupmode="layer" '
-            f'inkscape:label="Step {step.number} · {cls.value}" stroke="{colour}" '
-            f'stroke-width="{num(weight(cls, lw))}"{dash_attr}>'
-        )
-        merged: list[str] = []
-        for e in els:
-            if merge and type(e.shape) is Segment and not e.label and cls is not LineClass.DIMENSION:
-                p, q = e.shape.p, e.shape.q
-                merged.append(f"M{p.x:.3f},{p.y:.3f}L{q.x:.3f},{q.y:.3f}")
-                continue
-            s = _element_el(e, ids(e.id), area, thin, colour)
-            if s:
-                out.append(s)
-        if merged:
-            out.append(f'<path id="{sid}-{cls.value}-segments" class="merged" d="{"".join(merged)}"/>')
-        out.append("</g>")
-    labs = [layout.labels[e.id] for e in step.elements if e.label and e.id in layout.labels]
-    markers = [m for m in plate.step_numbers if m.step == step.number]
-    if labs or markers:
-        colour = HIGHLIGHT if highlighted else LABEL_COLOUR
-        out.append(
-            f'<g id="{sid}-labels" class="labels" inkscape:groupmode="layer" '
-            f'inkscape:label="Step {step.number} · labels" stroke="{colour}">'
-        )
-        for lab in labs:
-            out.append(_label_el(lab, ids(lab.id, "label-"), colour))
-        for k, m in enumerate(markers):
-            mid = ids(f"{step.number}-{k + 1}", "step-number-")
-            out.append(
-                f'<g id="{mid}" class="step-number" data-step="{step.number}" aria-label="Step {step.number}">'
-                f'<circle cx="{num(m.x)}" cy="{num(m.y)}" r="{num(_MARKER_R)}" stroke-width="{num(thin)}"/>'
-                f"{_lettering_el(str(step.number), m.x, m.y, 3.5, 'c')}</g>"
-            )
-        out.append("</g>")
-    out.append("</g>")
-
-
-def _table_prims(table: Table, rect: Rect, tid: str) -> Group:
-    w, _h, cols = table_size(table)
-    x0, y = rect.x, rect.y
-    items: list[Prim] = []
-    th = table.height
-    if table.title:
-        items.append(Lettering(table.title, x0 + _PAD, y + _PAD + 3.5, 3.5))
-        y += _TITLE_ROW
-    top = y
-    rh = th + 2 * _PAD
-    for i, row in enumerate(table.rows):
-        x = x0
-        for j, cell in enumerate(row):
-            items.append(Lettering(cell, x + _PAD, y + _PAD + th, th))
-            x += cols[j]
-        y += rh
-        if i == 0 and table.header:
-            items.append(Stroke(((x0, y), (x0 + w, y)), 0.25))
-    items.append(Box(x0, top, w, y - top, stroke_width=0.25))
-    x = x0
-    for c in cols[:-1]:
-        x += c
-        items.append(Stroke(((x, top), (x, y)), 0.25))
-    return Group(tid, "table", tuple(items), label=table.title or "Table")
-
-
-def _notes_prims(notes: Sequence[str], rect: Rect) -> Group:
-    items: list[Prim] = []
-    y = rect.y + _NOTE_H
-    for n in notes:
-        items.append(Lettering(n, rect.x, y, _NOTE_H))
-        y += _line_h(_NOTE_H)
-    return Group("notes", "notes", tuple(items), label="Notes")
+def _layer(layer: m.Layer, out: list[str], ids: _Ids) -> None:
+    attrs = " ".join(f'{k}="{esc(v)}"' for k, v in layer.attrs)
+    st = layer.style
+    if st.colour is not None:
+        attrs += f' stroke="{st.colour}"'
+    if st.width is not None:
+        attrs += f' stroke-width="{num(st.width)}"'
+    if st.dash:
+        attrs += f' stroke-dasharray="{_nums(st.dash)}"'
+    out.append(f"<g {attrs}>")
+    for n in layer.items:
+        _node(n, out, ids)
+    out.append("</g>" + layer.tail)
 
 
 def open_document(root: list[str], title: str, desc: str) -> list[str]:
@@ -639,73 +297,33 @@ def open_document(root: list[str], title: str, desc: str) -> list[str]:
     ]
 
 
+def emit(doc: m.Doc) -> str:
+    """The render-model document as SVG text."""
+    root = [
+        f'xmlns="{SVG_NS}"',
+        f'xmlns:inkscape="{INKSCAPE_NS}"',
+        'version="1.1"',
+        f'width="{num(doc.width)}mm"',
+        f'height="{num(doc.height)}mm"',
+        f'viewBox="0 0 {num(doc.width)} {num(doc.height)}"',
+        *doc.root,
+    ]
+    out = open_document(root, doc.title, doc.desc)
+    ids = _Ids()
+    for layer in doc.layers:
+        _layer(layer, out, ids)
+    out.append("</svg>\n")
+    return "".join(out)
+
+
 def render_svg(plate: Plate, layout: Layout | None = None, *, merge_strokes: bool = False) -> str:
     """The plate as an SVG document (a ``str``); ``layout`` defaults to :func:`layout_plate`.
 
     ``merge_strokes``: draw the unlabelled segments of each step and line class as one path
     (no per-element id). It looks the same and rasterises far faster with cairosvg (about
-    0.1 ms per element otherwise); the PDF and PNG renderers use it.
+    0.1 ms per element otherwise).
     """
-    if layout is None:
-        layout = layout_plate(plate)
-    sheet = plate.sheet
-    W, H = sheet.width, sheet.height
-    ids = _Ids()
-    tb = plate.title_block
-    root = [
-        f'xmlns="{SVG_NS}"',
-        f'xmlns:inkscape="{INKSCAPE_NS}"',
-        'version="1.1"',
-        f'width="{num(W)}mm"',
-        f'height="{num(H)}mm"',
-        f'viewBox="0 0 {num(W)} {num(H)}"',
-        f'data-scale="{esc(plate.scale.text)}"',
-        f'data-model-per-mm="{esc(repr(plate.scale.model_per_mm))}"',
-        f'data-sheet="{sheet.size}"',
-        f'data-orientation="{sheet.orientation}"',
-        f'data-line-width="{num(plate.line_width)}"',
-        f'data-generator="Monge {__version__}"',
-    ]
-    if plate.name:
-        root.append(f'data-plate="{esc(plate.name)}"')
-    if plate.steps:
-        root.append(f'data-steps="{",".join(str(s.number) for s in plate.steps)}"')
-    if plate.highlight_step is not None:
-        root.append(f'data-highlight-step="{plate.highlight_step}"')
-    for v in plate.views:
-        n = _name(v.name)
-        root.append(f'data-view-{n}-origin="{num(v.origin[0])},{num(v.origin[1])}"')
-        if v.axes:
-            root.append(f'data-view-{n}-axes="{esc(",".join(v.axes))}"')
-        if v.ground_line_y is not None:
-            root.append(f'data-view-{n}-ground-line-y="{num(v.ground_line_y)}"')
-    out = open_document(root, tb.title, " — ".join(t for t in (tb.construction, tb.source) if t))
-
-    out.append('<g id="sheet" inkscape:groupmode="layer" inkscape:label="Sheet">')
-    _prim(frame(sheet), out, ids)
-    _prim(title_block(sheet, tb, plate.scale.text), out, ids)
-    out.append("</g>\n")
-
-    for step in plate.steps:
-        _step_layer(step, plate, layout, ids, out, plate.highlight_step == step.number, merge_strokes)
-        out.append("\n")
-
-    extras: list[Prim] = []
-    if plate.scale_bar is not None:
-        extras.append(scale_bar(plate.scale_bar, plate.scale))
-    for k, (t, r) in enumerate(zip(plate.tables, layout.tables, strict=True)):
-        extras.append(_table_prims(t, r, t.id or f"table-{k + 1}"))
-    if plate.notes and layout.notes is not None:
-        extras.append(_notes_prims(plate.notes, layout.notes))
-    if extras:
-        out.append(
-            '<g id="annotations" inkscape:groupmode="layer" inkscape:label="Scale bar, tables, notes">'
-        )
-        for p in extras:
-            _prim(p, out, ids)
-        out.append("</g>\n")
-    out.append("</svg>\n")
-    return "".join(out)
+    return emit(scene(plate, layout, merge_strokes=merge_strokes))
 
 
 def render_series(plate: Plate, *, merge_strokes: bool = False) -> list[str]:
@@ -719,3 +337,10 @@ def render_series(plate: Plate, *, merge_strokes: bool = False) -> list[str]:
         render_svg(plate.prefix(k), layout, merge_strokes=merge_strokes)
         for k in range(1, len(plate.steps) + 1)
     ]
+
+
+def _step_layer(
+    step: Step, plate: Plate, layout: Layout, ids: _Ids, out: list[str], highlighted: bool, merge: bool
+) -> None:
+    """One step's layer written into ``out`` (the figures' writer uses it)."""
+    _layer(step_layer(step, plate, layout, ids, highlighted, merge), out, ids)

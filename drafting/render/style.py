@@ -1,0 +1,69 @@
+"""The ISO 128 style table: line weights, dash patterns and colours of each line class.
+
+One table that every backend reads (SVG, PDF, DXF, HTML): wide and thin lines in a 2:1 ratio
+(:attr:`~drafting.plate.Plate.line_width`, thin half of it); given and result lines wide,
+construction, recall, auxiliary, reference and dimension lines thin; hidden lines thin dashed
+(dash 12d, gap 3d), axes thin long-dash–dot (24d, 3d, dot, 3d), the dash lengths corrected for
+the round caps. Greyscale: given black, result a mid-dark blue (about 70 % grey: wide and dark,
+yet lighter than the given lines; result points are ringed), construction dark grey and thin;
+the highlighted step dark red (about 78 % grey).
+"""
+
+from __future__ import annotations
+
+from drafting.steps import LineClass
+
+_ORDER = (
+    "reference",
+    "axis",
+    "recall",
+    "construction",
+    "auxiliary",
+    "hidden",
+    "dimension",
+    "given",
+    "result",
+)
+#: Draw order of the line classes inside a step (wide lines last, on top); a class this module
+#: does not know is drawn thin, after the thin ones it knows.
+CLASS_ORDER = tuple(
+    sorted(LineClass, key=lambda c: (_ORDER.index(c.value) if c.value in _ORDER else 6.5, c.value))
+)
+WIDE_CLASSES = frozenset({LineClass.GIVEN, LineClass.RESULT})
+_COLOURS = {
+    "given": "#000000",
+    "result": "#1d56c4",
+    "construction": "#3c3c3c",
+    "recall": "#3c3c3c",
+    "auxiliary": "#3c3c3c",
+}
+COLOURS = {c: _COLOURS.get(c.value, "#000000") for c in LineClass}
+HIGHLIGHT = "#b0001e"  #: the newest step of a series: dark red, printing about 78 % grey
+LABEL_COLOUR = "#000000"
+ARROW_LENGTH = 3.0  #: mm, ISO 129 closed filled arrowhead
+ARROW_HALF_ANGLE = 15.0  #: degrees
+RESULT_RING = 1.3  #: mm, radius of the ring around a result point
+POINT_CROSS = 1.0  #: mm, half the arm of a point's cross
+MARKER_RADIUS = 3.0  #: mm, the circle of a step number
+
+
+def weight(cls: LineClass, line_width: float = 0.5) -> float:
+    """The stroke width (mm) of a line class: wide, or thin = half of wide."""
+    return line_width if cls in WIDE_CLASSES else line_width / 2
+
+
+def dash_array(cls: LineClass, line_width: float = 0.5) -> tuple[float, ...]:
+    """The ISO 128 dash pattern of a class, scaled to its weight d and corrected for round caps."""
+    d = weight(cls, line_width)
+    if cls is LineClass.HIDDEN:
+        return (12 * d - d, 3 * d + d)
+    if cls is LineClass.AXIS:
+        # the dot: a dash of 0.1 d, drawn as a round dot by its caps (renderers drop 0-length dashes)
+        return (24 * d - d, 3 * d + d, 0.1 * d, 3 * d + d)
+    return ()
+
+
+def rgb(colour: str) -> tuple[float, float, float]:
+    """``"#1d56c4"`` → (r, g, b) in 0…1."""
+    c = colour.lstrip("#")
+    return int(c[0:2], 16) / 255, int(c[2:4], 16) / 255, int(c[4:6], 16) / 255
