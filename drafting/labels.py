@@ -18,7 +18,7 @@ shapely's STRtree, see there why); the candidates of a label are tried in order 
 clear one is taken. Labels are placed in a fixed order (points, then lines, then circles; each
 by natural order of element id), so the result depends only on the input. A label pushed
 further than :data:`LEADER_FROM` mm from its element gets a thin leader line. Infinite lines
-are clipped to the drawing area with shapely (imported only then).
+are clipped to the drawing area (:func:`drafting.clipping.clip_line`).
 """
 
 from __future__ import annotations
@@ -31,6 +31,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Literal
 
 from drafting import lettering
+from drafting.clipping import clip_line as clip_line  # re-exported: drafting.render.svg imports it here
 from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment, Shape
 from drafting.sheet import Rect
 
@@ -174,33 +175,6 @@ def _arc_label(id: str, text: str, a: Arc, height: float) -> LabelRequest:
         c, s = math.cos(t), -math.sin(t)
         anchors.append((a.center.x + a.radius * c, a.center.y + a.radius * s, c, s))
     return LabelRequest(id, text, "line", tuple(anchors), height)
-
-
-def clip_line(shape: Line | Ray, area: Rect) -> Segment | None:
-    """The part of an infinite line (or a ray) inside ``area``, as a segment; ``None`` if it misses."""
-    import shapely
-
-    if isinstance(shape, Ray):
-        p, q, ray = shape.origin, shape.through, True
-    else:
-        p, q, ray = shape.p, shape.q, False
-    dx, dy = q.x - p.x, q.y - p.y
-    n = math.hypot(dx, dy)
-    if n == 0:
-        return None
-    big = 4 * (area.w + area.h + abs(p.x - area.x) + abs(p.y - area.y))
-    ux, uy = dx / n, dy / n
-    a = (p.x, p.y) if ray else (p.x - big * ux, p.y - big * uy)
-    b = (p.x + big * ux, p.y + big * uy)
-    box = shapely.box(area.x, area.y, area.right, area.bottom)
-    cut = shapely.intersection(shapely.linestrings([a, b]), box)
-    if cut.is_empty or cut.geom_type != "LineString":
-        return None
-    (x0, y0), (x1, y1) = next(iter(cut.coords)), list(cut.coords)[-1]
-    # keep the direction p → q
-    if (x1 - x0) * ux + (y1 - y0) * uy < 0:
-        x0, y0, x1, y1 = x1, y1, x0, y0
-    return Segment(Point(x0, y0, p.view), Point(x1, y1, p.view))
 
 
 def request_for(element: Element, height: float, area: Rect) -> LabelRequest | None:

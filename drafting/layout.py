@@ -15,6 +15,7 @@ import math
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, replace
 
+from drafting.clipping import clip_segment
 from drafting.errors import UserError
 from drafting.geometry import Arc, Circle, Ellipse, Point, Polyline, Segment
 from drafting.monge import PLAN, MongeFrame
@@ -36,27 +37,6 @@ from drafting.steps import Element, LineClass, Step
 LABEL_MARGIN = 9.0
 #: Gap (mm) between the elevation and the plan when they are stacked on two ground lines.
 VIEW_GAP = 8.0
-
-
-@dataclass(frozen=True, slots=True)
-class Box:
-    x0: float
-    x1: float
-    y0: float
-    y1: float
-
-    @property
-    def w(self) -> float:
-        return self.x1 - self.x0
-
-    @property
-    def h(self) -> float:
-        return self.y1 - self.y0
-
-    def union(self, other: Box) -> Box:
-        return Box(
-            min(self.x0, other.x0), max(self.x1, other.x1), min(self.y0, other.y0), max(self.y1, other.y1)
-        )
 
 
 def shape_points(shape: object) -> list[tuple[float, float]]:
@@ -86,13 +66,13 @@ def shape_points(shape: object) -> list[tuple[float, float]]:
 
 def extents(
     elements: Iterable[Element], skip: Sequence[LineClass] = (LineClass.RECALL,), points_only: bool = False
-) -> dict[str, Box]:
+) -> dict[str, Rect]:
     """The bounding box of each view's elements (recall lines, which join views, left out).
 
     ``points_only``: only points, circles, arcs and ellipses count, not the lines drawn through
     them (a trace may run far past the points that matter).
     """
-    out: dict[str, Box] = {}
+    out: dict[str, Rect] = {}
     for e in elements:
         if e.cls in skip or (points_only and isinstance(e.shape, (Segment, Polyline))):
             continue
@@ -100,7 +80,7 @@ def extents(
         if not pts:
             continue
         xs, ys = [p[0] for p in pts], [p[1] for p in pts]
-        box = Box(min(xs), max(xs), min(ys), max(ys))
+        box = Rect.from_bounds(min(xs), min(ys), max(xs), max(ys))
         view = e.shape.view
         out[view] = out[view].union(box) if view in out else box
     return out
@@ -114,7 +94,7 @@ class Placed:
     scale: Scale
     steps: tuple[Step, ...]
     result: object
-    extent: Box  #: the line work's extent on the sheet (mm)
+    extent: Rect  #: the line work's extent on the sheet (mm)
     cut: tuple[str, ...] = ()  #: labelled lines cut at the drawing's edge (``fit_points``)
     outside: tuple[str, ...] = ()  #: labelled lines wholly outside the drawing
 
@@ -189,28 +169,6 @@ def place_monge(
     return Placed(frame, scale, steps, result, final, cut, outside)
 
 
-def clip_segment(seg: Segment, r: Rect) -> Segment | None:
-    """The part of ``seg`` inside the rectangle (Liang–Barsky), or ``None``."""
-    x0, y0, dx, dy = seg.p.x, seg.p.y, seg.q.x - seg.p.x, seg.q.y - seg.p.y
-    t0, t1 = 0.0, 1.0
-    for p, q in ((-dx, x0 - r.x), (dx, r.right - x0), (-dy, y0 - r.y), (dy, r.bottom - y0)):
-        if p == 0:
-            if q < 0:
-                return None
-            continue
-        t = q / p
-        if p < 0:
-            t0 = max(t0, t)
-        else:
-            t1 = min(t1, t)
-        if t0 > t1:
-            return None
-    if t0 == 0.0 and t1 == 1.0:
-        return seg
-    view = seg.view
-    return Segment(Point(x0 + t0 * dx, y0 + t0 * dy, view), Point(x0 + t1 * dx, y0 + t1 * dy, view))
-
-
 @dataclass(frozen=True, slots=True)
 class Clipped:
     """Steps whose segments were cut at the drawing's edge, and the labelled lines affected."""
@@ -246,8 +204,8 @@ def clip_steps(steps: Sequence[Step], area: Rect, regions: dict[str, Rect] | Non
     return Clipped(tuple(out), tuple(cut_labels), tuple(outside))
 
 
-def _union(boxes: Sequence[Box | None]) -> Box | None:
-    out: Box | None = None
+def _union(boxes: Sequence[Rect | None]) -> Rect | None:
+    out: Rect | None = None
     for b in boxes:
         if b is not None:
             out = b if out is None else out.union(b)

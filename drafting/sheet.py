@@ -53,12 +53,20 @@ Orientation = Literal["landscape", "portrait"]
 
 @dataclass(frozen=True, slots=True)
 class Rect:
-    """An axis-aligned rectangle in sheet mm (y down): top-left corner, width, height."""
+    """An axis-aligned rectangle in sheet mm (y down): top-left corner, width, height.
+
+    Also a bounding box: :meth:`from_bounds`, the bounds ``x0 … x1``, ``y0 … y1`` and :meth:`union`.
+    """
 
     x: float
     y: float
     w: float
     h: float
+
+    @classmethod
+    def from_bounds(cls, x0: float, y0: float, x1: float, y1: float) -> Rect:
+        """The rectangle from ``x0`` to ``x1`` across and ``y0`` to ``y1`` down."""
+        return cls(x0, y0, x1 - x0, y1 - y0)
 
     @property
     def right(self) -> float:
@@ -67,6 +75,31 @@ class Rect:
     @property
     def bottom(self) -> float:
         return self.y + self.h
+
+    @property
+    def x0(self) -> float:
+        return self.x
+
+    @property
+    def y0(self) -> float:
+        return self.y
+
+    @property
+    def x1(self) -> float:
+        return self.right
+
+    @property
+    def y1(self) -> float:
+        return self.bottom
+
+    def union(self, other: Rect) -> Rect:
+        """The smallest rectangle holding both."""
+        return Rect.from_bounds(
+            min(self.x, other.x),
+            min(self.y, other.y),
+            max(self.right, other.right),
+            max(self.bottom, other.bottom),
+        )
 
     def contains(self, other: Rect, tol: float = 1e-9) -> bool:
         return (

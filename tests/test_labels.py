@@ -17,7 +17,6 @@ from drafting.labels import (
     Obstacles,
     PlacedLabel,
     circle_label,
-    clip_line,
     place_labels,
     point_label,
     request_for,
@@ -175,14 +174,6 @@ def test_request_for_elements() -> None:
     line = Element(Line(Point(100, 100), Point(101, 101)), LineClass.CONSTRUCTION, 1, "1.3", "l")
     r = request_for(line, 3.5, area)
     assert r is not None and all(area.x - 1e-9 <= a[0] <= area.right + 1e-9 for a in r.anchors)
-
-
-def test_clip_line_to_the_area() -> None:
-    area = Rect(25, 15, 380, 220)
-    seg = clip_line(Line(Point(100, 100), Point(110, 100)), area)
-    assert seg is not None
-    assert (seg.p.x, seg.q.x) == pytest.approx((25, 405)) and seg.p.y == pytest.approx(100)
-    assert clip_line(Line(Point(0, 0), Point(1, 0)), area) is None
 
 
 @pytest.mark.parametrize("n", [60])
