@@ -11,7 +11,7 @@ from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 from constructions.hashish_shebl import analytic as hs
-from constructions.hashish_shebl import solver
+from constructions.hashish_shebl import errata, solver
 from drafting.errors import NoIntersection, ParamError
 from drafting.params import resolve
 
@@ -207,7 +207,7 @@ def test_erratum_eq4_gamma() -> None:
     VM = [m - v for m, v in zip(M, V, strict=True)]
     true = math.acos(sum(p * q for p, q in zip(VT, VM, strict=True)) / math.hypot(*VT) / math.hypot(*VM))
     assert abs(hs.eq4_gamma(a, b) - true) <= 1e-12
-    assert abs(hs.printed_eq4_gamma(a, b) - true) > 0.01
+    assert abs(errata.printed_eq4_gamma(a, b) - true) > 0.01
     # eq. 2 (the sides) and eq. 3 (law of cosines) are right: they give the corrected eq. 4
     VMl, VTl, MTl = hs.eq2_trace_triangle(a, b, k)
     assert abs(VMl - math.hypot(*VM)) <= 1e-12 and abs(VTl - math.hypot(*VT)) <= 1e-12
@@ -223,7 +223,7 @@ def test_erratum_eq6_VNa() -> None:
     true = sum((p - q) ** 2 for p, q in zip(Na, V, strict=True))
     assert abs(hs.eq6_VNa_squared(nu, phi, Z0, k, b) - true) <= 1e-9 * true
     gamma = hs.eq4_gamma(a, b)
-    assert abs(hs.printed_eq6_VNa_squared(nu, phi, Z0, k, b, gamma) - true) > 1.0
+    assert abs(errata.printed_eq6_VNa_squared(nu, phi, Z0, k, b, gamma) - true) > 1.0
     # eq. 5 holds, and eq. 7 (law of cosines at V) closes with the corrected eqs. 4 and 6
     TNa2 = sum((p - q) ** 2 for p, q in zip(Na, T, strict=True))
     assert abs(hs.eq5_TNa_squared(nu, Z0, k) - TNa2) <= 1e-9 * TNa2
@@ -265,20 +265,20 @@ def test_erratum_eq18_XA(exact: hs.Solution) -> None:
 
 
 def test_erratum_eq21_root(exact: hs.Solution) -> None:
-    assert abs(hs.printed_eq21_x1(nu, phi, P, Z0, exact.c) - 13.226) > 1.0
+    assert abs(errata.printed_eq21_x1(nu, phi, P, Z0, exact.c) - 13.226) > 1.0
     assert abs(hs.eq21_x1(nu, phi, P, Z0, exact.c) - exact.x1) <= 1e-9
 
 
 def test_erratum_eq22_cos_theta(exact: hs.Solution) -> None:
     t = math.radians(exact.theta_deg)
-    xp, _ = hs.printed_eq22_xy(nu, phi, P, Z0, exact.c, t)
+    xp, _ = errata.printed_eq22_xy(nu, phi, P, Z0, exact.c, t)
     assert abs(xp - XY[0]) > 1.0
     x, y = hs.eq22_xy(nu, phi, P, Z0, exact.c, t)
     assert abs(x - XY[0]) <= 1e-9 and abs(y - XY[1]) <= 1e-9
 
 
 def test_erratum_eq24_cos_phi(exact: hs.Solution) -> None:
-    Ep = hs.printed_eq24_E(nu, phi, P, Z0)
+    Ep = errata.printed_eq24_E(nu, phi, P, Z0)
     assert abs(Ep - exact.E) > 0.5
     assert abs(exact.r * exact.H / Ep - 24.975) > 0.5  # eq. 25 with it misses the paper's c
     assert abs(hs.eq24_E(nu, phi, P, Z0) - exact.E) <= 1e-9
@@ -287,7 +287,7 @@ def test_erratum_eq24_cos_phi(exact: hs.Solution) -> None:
 
 def test_erratum_eq24_sign_and_step1(exact: hs.Solution) -> None:
     """The printed + is the rejected root; §3.1 step 1's "Zp > Z0" means Z_P1 > Z0."""
-    printed = hs.printed_eq24_P1(nu, phi, P, Z0, exact.r)
+    printed = errata.printed_eq24_P1(nu, phi, P, Z0, exact.r)
     assert printed[2] < Z0  # between O and P: not the image
     assert abs(hs.eq13_image_plane(nu, phi, exact.c, Z0, printed)) > 1.0
     image = hs.eq24_P1(nu, phi, P, Z0, exact.r)
@@ -296,7 +296,7 @@ def test_erratum_eq24_sign_and_step1(exact: hs.Solution) -> None:
 
 
 def test_erratum_eq26(exact: hs.Solution) -> None:
-    printed = hs.printed_eq26_y1(nu, phi, P, Z0, exact.r)
+    printed = errata.printed_eq26_y1(nu, phi, P, Z0, exact.r)
     assert abs(abs(printed) - 12.634) > 1.0
     assert abs(hs.eq26_y1(nu, phi, P, Z0, exact.r) - exact.y1) <= 1e-9
     assert abs(abs(hs.eq26_y1(nu, phi, P, Z0, exact.r)) - 12.634) <= 0.005
@@ -309,10 +309,10 @@ def test_erratum_eq27_quadrant(exact: hs.Solution) -> None:
     y = exact.y1 * math.cos(t) - exact.x1 * math.sin(t)
     s = hs.solve_vector(NU, PHI, P, Z0, (x, y))
     assert abs(s.theta_deg - 150.0) <= 1e-9
-    assert abs(math.degrees(hs.printed_eq27_theta(x, y, s.x1, s.y1)) - 30.0) <= 1e-9
+    assert abs(math.degrees(errata.printed_eq27_theta(x, y, s.x1, s.y1)) - 30.0) <= 1e-9
     assert abs(math.degrees(hs.eq27_theta(x, y, s.x1, s.y1)) - 150.0) <= 1e-9
     # in the worked example both forms agree (θ < 90°)
-    assert abs(math.degrees(hs.printed_eq27_theta(*XY, exact.x1, exact.y1)) - exact.theta_deg) <= 1e-9
+    assert abs(math.degrees(errata.printed_eq27_theta(*XY, exact.x1, exact.y1)) - exact.theta_deg) <= 1e-9
 
 
 def test_erratum_paper_theta_below_its_own_x1_y1() -> None:
@@ -321,7 +321,7 @@ def test_erratum_paper_theta_below_its_own_x1_y1() -> None:
     (The rounded x1, y1 are not exactly at distance r, so the atan2 form gives 1′42.5″.)
     """
     ana = solver.PAPER["analytical"]
-    own = math.degrees(hs.printed_eq27_theta(*XY, ana["x1"], ana["y1"]))
+    own = math.degrees(errata.printed_eq27_theta(*XY, ana["x1"], ana["y1"]))
     assert abs((own - ana["theta_deg"]) * 3600 - 100) <= 1.0
     both = math.degrees(hs.eq27_theta(*XY, ana["x1"], ana["y1"]))
     assert abs((both - ana["theta_deg"]) * 3600 - 102.5) <= 0.5

@@ -9,8 +9,8 @@ its image coordinates (x1, y1), the focal length c and the swing θ):
   ``ERRATA.md`` corrected;
 * :func:`solve_vector`, plain vector geometry that uses none of those formulas.
 
-The printed (wrong) forms are kept as ``printed_eqNN_...`` so that the tests can show that each
-printed form fails on the worked example and the corrected one holds.
+The printed (wrong) forms are kept as ``printed_eqNN_...`` in :mod:`.errata`, so that the tests
+can show that each printed form fails on the worked example and the corrected one holds.
 
 Frame and conventions (``../shared/NOTES.md``, which reproduce every number the paper prints):
 O = (0, 0, Z0), the Z axis vertical through O; ν and φ are the angles of the camera axis with the
@@ -33,7 +33,8 @@ Rejected roots. Two choices are made where the geometry offers two answers:
 
 All angles taken by the ``eq``/``printed_eq`` functions are in radians; :func:`solve_closed_form`
 and :func:`solve_vector` take degrees, as the parameters do. Lengths carry the paper's (unnamed)
-unit. Pure ``math``: importing this module costs nothing measurable.
+unit. Pure ``math`` (vectors as tuples, :mod:`drafting.vec3`): importing this module costs
+nothing measurable.
 """
 
 from __future__ import annotations
@@ -43,48 +44,11 @@ from dataclasses import dataclass
 from typing import Literal
 
 from drafting.errors import NoIntersection, Parallel
-
-Vec3 = tuple[float, float, float]
-Vec2 = tuple[float, float]
+from drafting.vec3 import Vec2, Vec3, add, cross, dot, mul, norm, sub, unit, vec3
 
 # Relative tolerance below which a length counts as zero (a point on the camera axis, a ray
 # parallel to a plane): far above rounding noise, far below any drawable configuration.
 EPS = 1e-12
-
-
-# --- small vector helpers (tuples keep the module free of numpy and cheap to import) ----------
-
-
-def _add(p: Vec3, q: Vec3) -> Vec3:
-    return (p[0] + q[0], p[1] + q[1], p[2] + q[2])
-
-
-def _sub(p: Vec3, q: Vec3) -> Vec3:
-    return (p[0] - q[0], p[1] - q[1], p[2] - q[2])
-
-
-def _mul(k: float, p: Vec3) -> Vec3:
-    return (k * p[0], k * p[1], k * p[2])
-
-
-def _dot(p: Vec3, q: Vec3) -> float:
-    return p[0] * q[0] + p[1] * q[1] + p[2] * q[2]
-
-
-def _cross(p: Vec3, q: Vec3) -> Vec3:
-    return (p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0])
-
-
-def _norm(p: Vec3) -> float:
-    return math.sqrt(_dot(p, p))
-
-
-def _unit(p: Vec3) -> Vec3:
-    return _mul(1.0 / _norm(p), p)
-
-
-def _vec3(p: tuple[float, ...] | list[float]) -> Vec3:
-    return (float(p[0]), float(p[1]), float(p[2]))
 
 
 # --- the square root shared by eqs. 8-26 ----------------------------------------------------------
@@ -133,14 +97,9 @@ def eq4_gamma(a: float, b: float) -> float:
     """Eq. (4) corrected: γ = ∠TVM = cos⁻¹[a / √((1 + b²)(a² + b²))] (for a, b > 0).
 
     It follows from eqs. (2) and (3); the printed (1 + a²) in place of (a² + b²) does not
-    (:func:`printed_eq4_gamma`).
+    (:func:`.errata.printed_eq4_gamma`).
     """
     return math.acos(a / math.sqrt((1 + b * b) * (a * a + b * b)))
-
-
-def printed_eq4_gamma(a: float, b: float) -> float:
-    """Eq. (4) as printed: γ = cos⁻¹[a / √((1 + b²)(1 + a²))]. Wrong unless a² = 1."""
-    return math.acos(a / math.sqrt((1 + b * b) * (1 + a * a)))
 
 
 def eq5_TNa_squared(nu: float, Z0: float, k: float) -> float:
@@ -151,11 +110,6 @@ def eq5_TNa_squared(nu: float, Z0: float, k: float) -> float:
 def eq6_VNa_squared(nu: float, phi: float, Z0: float, k: float, b: float) -> float:
     """Eq. (6) corrected: VN_a² = k²/b² − 2 k Z0 cos φ / (b cos ν) + Z0² tan²ν."""
     return k * k / (b * b) - 2 * k * Z0 * math.cos(phi) / (b * math.cos(nu)) + Z0 * Z0 * math.tan(nu) ** 2
-
-
-def printed_eq6_VNa_squared(nu: float, phi: float, Z0: float, k: float, b: float, gamma: float) -> float:
-    """Eq. (6) as printed, with cos γ in the middle term where cos ν belongs."""
-    return k * k / (b * b) - 2 * k * Z0 * math.cos(phi) / (b * math.cos(gamma)) + Z0 * Z0 * math.tan(nu) ** 2
 
 
 def eq8_k(nu: float, phi: float, Z0: float, a: float, b: float) -> float:
@@ -235,7 +189,7 @@ def eq18_y1_abs(nu: float, phi: float, c: float, Z0: float, P1: Vec3) -> float:
     """Eq. (18): |y1|, the projection of A P1 on the y1 axis (with Z_A, where the print has X_A)."""
     A = eq10_A(nu, phi, c, Z0)
     d = eq16_y1_axis(nu, phi)
-    return abs(_dot(d, _sub(A, P1))) / _norm(d)
+    return abs(dot(d, sub(A, P1))) / norm(d)
 
 
 def eq19_y1(nu: float, phi: float, P: Vec3, Z0: float, c: float) -> float:
@@ -265,12 +219,6 @@ def eq21_x1(nu: float, phi: float, P: Vec3, Z0: float, c: float) -> float:
     return c * (P[0] * math.cos(phi) - P[1] * s) / (math.sin(nu) * H)
 
 
-def printed_eq21_x1(nu: float, phi: float, P: Vec3, Z0: float, c: float) -> float:
-    """Eq. (21) as the text reads: the root is √(sin ν − cos φ), without the squares."""
-    H = eq15_H(nu, phi, P, Z0)
-    return c * (P[0] * math.cos(phi) - P[1] * math.sqrt(math.sin(nu) - math.cos(phi))) / (math.sin(nu) * H)
-
-
 # --- §2.4.iii: the ordinary image coordinates (x, y) ----------------------------------------------------
 
 
@@ -290,23 +238,6 @@ def eq22_xy(nu: float, phi: float, P: Vec3, Z0: float, c: float, theta: float) -
     return (x, y)
 
 
-def printed_eq22_xy(nu: float, phi: float, P: Vec3, Z0: float, c: float, theta: float) -> Vec2:
-    """Eq. (22) as printed in its first line: cos θ where cos φ belongs (X_P csc ν cos θ).
-
-    Signs as in :func:`eq22_xy`, so that only that misprint differs; y is printed with cos φ.
-    """
-    H = eq15_H(nu, phi, P, Z0)
-    s = axis_x_ratio(nu, phi)
-    csc = 1 / math.sin(nu)
-    w = 1 / math.tan(nu) - (Z0 - P[2]) * csc / H
-    qx = P[0] * csc * math.cos(theta) - P[1] * csc * s
-    qy = P[0] * csc * math.cos(phi) - P[1] * csc * s
-    return (
-        (c * math.cos(theta) / H) * qx - c * math.sin(theta) * w,
-        -c * math.cos(theta) * w - (c * math.sin(theta) / H) * qy,
-    )
-
-
 # --- §3.1: the orientation problem, via the cylinder of radius r ---------------------------------------
 
 
@@ -314,23 +245,17 @@ def eq23_cylinder(nu: float, phi: float, Z0: float, X: Vec3) -> float:
     """Eq. (23): the left-hand side, the squared distance of X from the camera axis (= r² on ε)."""
     d = (X[0], X[1], X[2] - Z0)
     al = eq12_axis(nu, phi)
-    return _dot(d, d) - _dot(al, d) ** 2 / _dot(al, al)
+    return dot(d, d) - dot(al, d) ** 2 / dot(al, al)
 
 
 def eq24_E(nu: float, phi: float, P: Vec3, Z0: float) -> float:
     """Eq. (24): E = √(|OP|² − (a·OP)²), the distance of P from the camera axis.
 
     E² = X_P² + Y_P² + (Z0 − Z_P)² − [Y_P cos φ + X_P √(sin²ν − cos²φ) + (Z0 − Z_P) cos ν]²; the
-    text reads cos φ in the last term (:func:`printed_eq24_E`).
+    text reads cos φ in the last term (:func:`.errata.printed_eq24_E`).
     """
     H = eq15_H(nu, phi, P, Z0)
     return math.sqrt(max(P[0] ** 2 + P[1] ** 2 + (Z0 - P[2]) ** 2 - H * H, 0.0))
-
-
-def printed_eq24_E(nu: float, phi: float, P: Vec3, Z0: float) -> float:
-    """Eq. (24) as the text reads: (Z0 − Z_P) cos φ inside the bracket, where cos ν belongs."""
-    Hp = P[0] * axis_x_ratio(nu, phi) + P[1] * math.cos(phi) + (Z0 - P[2]) * math.cos(phi)
-    return math.sqrt(P[0] ** 2 + P[1] ** 2 + (Z0 - P[2]) ** 2 - Hp * Hp)
 
 
 def eq24_P1(
@@ -345,11 +270,6 @@ def eq24_P1(
     E = eq24_E(nu, phi, P, Z0)
     t = -r / E if root == "image" else r / E
     return eq14_line_OP(P, Z0, t)
-
-
-def printed_eq24_P1(nu: float, phi: float, P: Vec3, Z0: float, r: float) -> Vec3:
-    """Eq. (24) as the text reads: X_P1 = +r X_P / E, … — the rejected root, with Z_P1 < Z0."""
-    return eq24_P1(nu, phi, P, Z0, r, root="rejected")
 
 
 def eq25_c(nu: float, phi: float, P: Vec3, Z0: float, r: float) -> float:
@@ -369,16 +289,6 @@ def eq26_y1(nu: float, phi: float, P: Vec3, Z0: float, r: float) -> float:
     return -r / math.tan(nu) * bracket / eq24_E(nu, phi, P, Z0)
 
 
-def printed_eq26_y1(nu: float, phi: float, P: Vec3, Z0: float, r: float) -> float:
-    """Eq. (26) as printed: X_P (sin²ν − cos²φ) without the root, and tan φ in the last term."""
-    bracket = (
-        P[1] * math.cos(phi)
-        + P[0] * (math.sin(nu) ** 2 - math.cos(phi) ** 2)
-        - (Z0 - P[2]) * math.sin(nu) * math.tan(phi)
-    )
-    return r / math.tan(nu) * bracket / eq24_E(nu, phi, P, Z0)
-
-
 def eq27_theta(x: float, y: float, x1: float, y1: float) -> float:
     """Eq. (27), corrected: the swing θ (radians, in (−π, π]) from (x, y) and (x1, y1).
 
@@ -386,11 +296,6 @@ def eq27_theta(x: float, y: float, x1: float, y1: float) -> float:
     first (θ = sin⁻¹[(x y1 − y x1)/r²]), which cannot tell θ from 180° − θ, and names the swing φ.
     """
     return math.atan2(x * y1 - y * x1, x * x1 + y * y1)
-
-
-def printed_eq27_theta(x: float, y: float, x1: float, y1: float) -> float:
-    """Eq. (27) as printed: sin⁻¹[(x y1 − y x1)/r²], always in [−90°, 90°]."""
-    return math.asin((x * y1 - y * x1) / (x * x + y * y))
 
 
 # --- the two solutions of the orientation problem -------------------------------------------------------
@@ -429,7 +334,7 @@ def solve_closed_form(nu_deg: float, phi_deg: float, P: Vec3, Z0: float, xy: Vec
     eq. (21) with that c, θ by eq. (27); A by eq. (10), B on the Z axis, the axes by eqs. (12) and (16).
     """
     nu, phi = math.radians(nu_deg), math.radians(phi_deg)
-    P = _vec3(P)
+    P = vec3(P)
     x, y = float(xy[0]), float(xy[1])
     r = math.hypot(x, y)
     H = eq15_H(nu, phi, P, Z0)
@@ -457,7 +362,7 @@ def solve_closed_form(nu_deg: float, phi_deg: float, P: Vec3, Z0: float, xy: Vec
         OP1=math.hypot(r, c),
         axis=eq12_axis(nu, phi),
         x1_axis=x1_axis,
-        y1_axis=_mul(1 / math.tan(nu), eq16_y1_axis(nu, phi)),
+        y1_axis=mul(1 / math.tan(nu), eq16_y1_axis(nu, phi)),
     )
 
 
@@ -489,30 +394,30 @@ def solve_vector(
     """
     O: Vec3 = (0.0, 0.0, float(Z0))
     a = camera_axis(nu_deg, phi_deg, sign)
-    u = _mul(-1.0, a)
+    u = mul(-1.0, a)
     x, y = float(xy[0]), float(xy[1])
     r = math.hypot(x, y)
-    d = _sub(_vec3(P), O)
-    H = _dot(d, a)
-    perp = _sub(d, _mul(H, a))
-    E = _norm(perp)
-    if EPS * _norm(d) >= E:
+    d = sub(vec3(P), O)
+    H = dot(d, a)
+    perp = sub(d, mul(H, a))
+    E = norm(perp)
+    if EPS * norm(d) >= E:
         raise NoIntersection(f"P = {P} lies on the camera axis: its image is the principal point for any c")
     # The two points of OP at distance r from the axis are O ± (r/E)·OP; the image is beyond O.
-    P1 = _sub(O, _mul(r / E, d))
-    c = _dot(_sub(P1, O), u)
-    A = _add(O, _mul(c, u))
+    P1 = sub(O, mul(r / E, d))
+    c = dot(sub(P1, O), u)
+    A = add(O, mul(c, u))
     # B: the Z axis O + s·(0, 0, 1) meets ρ, the plane through A normal to a.
     ez: Vec3 = (0.0, 0.0, 1.0)
-    den = _dot(ez, a)
+    den = dot(ez, a)
     if abs(den) <= EPS:
         raise Parallel("the Z axis is parallel to the image plane ρ (ν = 90°): no point B")
-    B = _add(O, _mul(_dot(_sub(A, O), a) / den, ez))
-    y1_axis = _unit(_sub(B, A))
-    x1_axis = _cross(u, y1_axis)
-    AP1 = _sub(P1, A)
-    x1, y1 = _dot(AP1, x1_axis), _dot(AP1, y1_axis)
-    OP1 = _sub(P1, O)
+    B = add(O, mul(dot(sub(A, O), a) / den, ez))
+    y1_axis = unit(sub(B, A))
+    x1_axis = cross(u, y1_axis)
+    AP1 = sub(P1, A)
+    x1, y1 = dot(AP1, x1_axis), dot(AP1, y1_axis)
+    OP1 = sub(P1, O)
     return Solution(
         c=c,
         P1=P1,
@@ -524,8 +429,8 @@ def solve_vector(
         r=r,
         E=E,
         H=H,
-        alpha_deg=math.degrees(math.atan2(_norm(_cross(u, OP1)), _dot(u, OP1))),
-        OP1=_norm(OP1),
+        alpha_deg=math.degrees(math.atan2(norm(cross(u, OP1)), dot(u, OP1))),
+        OP1=norm(OP1),
         axis=a,
         x1_axis=x1_axis,
         y1_axis=y1_axis,
@@ -539,8 +444,8 @@ def depth_and_offset(nu_deg: float, phi_deg: float, P: Vec3, Z0: float) -> tuple
     """
     a = camera_axis(nu_deg, phi_deg)
     d = (float(P[0]), float(P[1]), float(P[2]) - Z0)
-    H = _dot(d, a)
-    return H, _norm(_sub(d, _mul(H, a))), _norm(d)
+    H = dot(d, a)
+    return H, norm(sub(d, mul(H, a))), norm(d)
 
 
 @dataclass(frozen=True, slots=True)
@@ -560,12 +465,12 @@ def rejected_roots(nu_deg: float, phi_deg: float, P: Vec3, Z0: float, xy: Vec2) 
     """The rejected roots of the worked problem: c = 2.98886 and P1 = (14.835, 11.126, 43.454) there."""
     a = camera_axis(nu_deg, phi_deg, -1)
     d = (P[0], P[1], P[2] - Z0)
-    H = _dot(d, a)
-    E = _norm(_sub(d, _mul(H, a)))
+    H = dot(d, a)
+    E = norm(sub(d, mul(H, a)))
     r = math.hypot(xy[0], xy[1])
     nu, phi = math.radians(nu_deg), math.radians(phi_deg)
     return RejectedRoots(
-        c_other_axis=r * H / E, P1_other_cylinder=eq24_P1(nu, phi, _vec3(P), Z0, r, "rejected")
+        c_other_axis=r * H / E, P1_other_cylinder=eq24_P1(nu, phi, vec3(P), Z0, r, "rejected")
     )
 
 
@@ -599,7 +504,7 @@ def ground_to_image(
     k = eq8_k(nu, phi, Z0, a, b)
     P = (float(XY[0]), float(XY[1]), eq9_Z(nu, phi, Z0, a, b, XY[0], XY[1]))
     H = eq15_H(nu, phi, P, Z0)
-    if EPS * max(_norm((P[0], P[1], P[2] - Z0)), 1.0) >= H:
+    if EPS * max(norm((P[0], P[1], P[2] - Z0)), 1.0) >= H:
         raise NoIntersection(f"P = {P} is not in front of the camera: H = a·OP = {H:g} ≤ 0")
     x, y = eq22_xy(nu, phi, P, Z0, c, theta)
     return Transformed(
@@ -633,20 +538,20 @@ def image_to_ground(
     A = eq10_A(nu, phi, c, Z0)
     s = axis_x_ratio(nu, phi)
     x1_axis: Vec3 = (-math.cos(phi) / math.sin(nu), s / math.sin(nu), 0.0)
-    y1_axis = _mul(1 / math.tan(nu), eq16_y1_axis(nu, phi))
-    P1 = _add(A, _add(_mul(x1, x1_axis), _mul(y1, y1_axis)))
+    y1_axis = mul(1 / math.tan(nu), eq16_y1_axis(nu, phi))
+    P1 = add(A, add(mul(x1, x1_axis), mul(y1, y1_axis)))
     k = eq8_k(nu, phi, Z0, a, b)
     # π: n·X = k with n = (a, b, −1); the ray O + t (O − P1), t > 0, runs from O towards the terrain.
     n: Vec3 = (a, b, -1.0)
-    ray = _sub(O, P1)
-    den = _dot(n, ray)
-    if abs(den) <= EPS * _norm(n) * _norm(ray):
+    ray = sub(O, P1)
+    den = dot(n, ray)
+    if abs(den) <= EPS * norm(n) * norm(ray):
         raise Parallel(f"the ray from P1 = {P1} through O is parallel to the terrain plane π")
-    t = (k - _dot(n, O)) / den
+    t = (k - dot(n, O)) / den
     if t <= 0:
         raise NoIntersection(f"the ray from P1 = {P1} through O meets π only behind the camera (t = {t:g})")
     return Transformed(
-        P=_add(O, _mul(t, ray)),
+        P=add(O, mul(t, ray)),
         P1=P1,
         x1=x1,
         y1=y1,
