@@ -363,26 +363,27 @@ def test_pdf_page_is_the_sheet() -> None:
     assert float(box.height) == pytest.approx(297 / 25.4 * 72, abs=0.01)  # 841.89 pt
     meta = r.metadata
     assert meta is not None and meta.title == "Sample plate: every shape, class and label"
-    assert "/CreationDate" not in meta and "/ModDate" not in meta
-    assert b"CreationDate" not in data
+    # no clock time: reportlab's invariant mode writes one fixed date (2000-01-01) or none
+    for key in ("/CreationDate", "/ModDate"):
+        assert meta.get(key) in (None, "D:20000101000000+00'00'")
 
 
 def test_pdf_a4_portrait_page() -> None:
-    from drafting.render.pdf import svg_to_pdf
+    from drafting.render.pdf import render_pdf
 
-    box = _pdf_reader(svg_to_pdf(render_svg(tiny_plate()))).pages[0].mediabox
+    box = _pdf_reader(render_pdf(tiny_plate())).pages[0].mediabox
     assert (float(box.width), float(box.height)) == pytest.approx((595.28, 841.89), abs=0.01)
 
 
 def test_series_pdf_has_a_page_per_step() -> None:
-    from drafting.render.pdf import render_series_pdf, svgs_to_pdf
+    from drafting.render.pdf import docs_to_pdf, render_series_pdf
 
     data = render_series_pdf(sample_plate())
     r = _pdf_reader(data)
     assert len(r.pages) == 4
     assert all(float(p.mediabox.width) == pytest.approx(1190.55, abs=0.01) for p in r.pages)
-    with pytest.raises(TypeError):
-        svgs_to_pdf("<svg/>")
+    with pytest.raises(ValueError):
+        docs_to_pdf([])
 
 
 def _fills_and_strokes(
@@ -517,12 +518,11 @@ import hashlib, sys
 sys.path.insert(0, {root!r})
 from drafting.render.sample import sample_plate
 from drafting.render.svg import render_svg, render_series
-from drafting.render.pdf import svg_to_pdf, svgs_to_pdf
+from drafting.render.pdf import render_pdf, render_series_pdf
 from drafting.render.png import svg_to_png
 p = sample_plate()
 svg = render_svg(p)
-pages = render_series(p)
-for data in (svg.encode(), svg_to_pdf(svg), svgs_to_pdf(pages), svg_to_png(svg, 40)):
+for data in (svg.encode(), render_pdf(p), render_series_pdf(p), svg_to_png(svg, 40)):
     print(hashlib.sha256(data).hexdigest())
 """
 

@@ -1,7 +1,12 @@
-"""Renderers: a :class:`~drafting.plate.Plate` to SVG (:mod:`.svg`), PDF (:mod:`.pdf`), PNG (:mod:`.png`).
+"""Renderers: a :class:`~drafting.plate.Plate` laid out once into the render model
+(:mod:`.scene` → :mod:`.model`), then drawn by one backend per format.
 
-Only :mod:`.pdf` and :mod:`.png` use cairosvg, imported inside their functions, so importing this
-package (and writing SVG) never loads it.
+:data:`BACKENDS` maps a format to the module and function that draws it (``module:function``,
+imported on first use, as matplotlib's backend table): SVG (:mod:`.svg`), PDF drawn directly
+(:mod:`.pdf`, reportlab), PNG (:mod:`.png`, cairosvg from the SVG), HTML step player
+(:mod:`.html`) and DXF (:mod:`.dxf`, ezdxf). Each backend function takes ``(plate, stem,
+series=…, dpi=…, cache=…)`` and returns file name → content; ``cache`` shares the layout and the
+documents between the backends of one build.
 
 :func:`build_outputs` renders everything a build asks for into memory, :func:`write_plate` then
 writes it atomically (:func:`drafting.output.write_all`): a build that fails leaves earlier files
@@ -12,74 +17,48 @@ untouched. File names: ``STEM.svg``, ``STEM.pdf``, ``STEM.png``; for a step seri
 
 from __future__ import annotations
 
+import importlib
 import os
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from pathlib import Path
+from typing import Any
 
 from drafting.plate import Plate
-from drafting.render.svg import Layout, layout_plate, render_series, render_svg
 
-FORMATS = ("svg", "pdf", "png")
+#: format → the backend's ``module:function``
+BACKENDS: dict[str, str] = {
+    "svg": "drafting.render.backends:svg",
+    "pdf": "drafting.render.backends:pdf",
+    "png": "drafting.render.backends:png",
+    "html": "drafting.render.html:backend",
+    "dxf": "drafting.render.dxf:backend",
+}
+FORMATS = tuple(BACKENDS)
 
-__all__ = [
-    "FORMATS",
-    "Layout",
-    "build_outputs",
-    "layout_plate",
-    "render_series",
-    "render_svg",
-    "write_plate",
-]
+__all__ = ["BACKENDS", "FORMATS", "backend", "build_outputs", "write_plate"]
+
+
+def backend(fmt: str) -> Callable[..., dict[str, bytes | str]]:
+    """The function that draws format ``fmt`` (imported on first use)."""
+    module, _, func = BACKENDS[fmt].partition(":")
+    fn: Callable[..., dict[str, bytes | str]] = getattr(importlib.import_module(module), func)
+    return fn
 
 
 def build_outputs(
     plate: Plate, stem: str, formats: Iterable[str] = ("svg",), *, dpi: float = 150, series: bool = False
 ) -> dict[str, bytes | str]:
     """File name → content for the requested formats (see the module docstring for names)."""
-    fmts = list(dict.fromkeys(formats))
-    bad = [f for f in fmts if f not in FORMATS]
+    fmts = list(dict.fromkeys(f.lower() for f in formats))
+    bad = [f for f in fmts if f not in BACKENDS]
     if bad:
         from drafting.errors import UserError
 
         raise UserError(f"format {','.join(bad)}: allowed formats are {', '.join(FORMATS)}")
-    if plate.figure is not None:  # a pictorial figure: no sheet, cropped (no step series)
-        from drafting.render.figure import figure_outputs
-
-        return figure_outputs(plate, stem, fmts, dpi=dpi)
     files: dict[str, bytes | str] = {}
-    raster = "pdf" in fmts or "png" in fmts
-    if series and plate.steps:
-        layout = layout_plate(plate)
-        n = len(plate.steps)
-        if "svg" in fmts:
-            for k in range(1, n + 1):
-                files[f"{stem}-step-{k}.svg"] = render_svg(plate.prefix(k), layout)
-        if raster:
-            # the raster outputs draw from the same layout, with merged strokes (faster in cairosvg)
-            pages = [render_svg(plate.prefix(k), layout, merge_strokes=True) for k in range(1, n + 1)]
-            if "pdf" in fmts:
-                from drafting.render.pdf import plate_metadata, svgs_to_pdf
-
-                files[f"{stem}.pdf"] = svgs_to_pdf(pages, **plate_metadata(plate))
-            if "png" in fmts:
-                from drafting.render.png import svg_to_png
-
-                for k, page in enumerate(pages, 1):
-                    files[f"{stem}-step-{k}.png"] = svg_to_png(page, dpi, transparent=plate.transparent)
-        return files
-    layout = layout_plate(plate)
-    if "svg" in fmts:
-        files[f"{stem}.svg"] = render_svg(plate, layout)
-    if raster:
-        merged = render_svg(plate, layout, merge_strokes=True)
-        if "pdf" in fmts:
-            from drafting.render.pdf import plate_metadata, svg_to_pdf
-
-            files[f"{stem}.pdf"] = svg_to_pdf(merged, **plate_metadata(plate))
-        if "png" in fmts:
-            from drafting.render.png import svg_to_png
-
-            files[f"{stem}.png"] = svg_to_png(merged, dpi, transparent=plate.transparent)
+    cache: dict[str, Any] = {}
+    for fmt in fmts:
+        files.update(backend(fmt)(plate, stem, dpi=dpi, series=series and bool(plate.steps), cache=cache))
     return files
 
 

@@ -26,7 +26,9 @@ from drafting.errors import UserError
 from drafting.labels import Obstacles, PlacedLabel, place_labels, request_for, shape_coords
 from drafting.pictorial import extent, transform_steps, translate_label
 from drafting.plate import Figure, Plate
-from drafting.render.svg import INKSCAPE_NS, SVG_NS, Layout, _Ids, _step_layer, esc, num, open_document
+from drafting.render import model as m
+from drafting.render.scene import Ids, Layout, step_layer
+from drafting.render.svg import emit, esc, num
 from drafting.sheet import Rect, Scale, parse_scale
 from drafting.steps import Step
 
@@ -158,21 +160,14 @@ def layout_figure(plate: Plate) -> FigureLayout:
 # --- SVG -----------------------------------------------------------------------------------
 
 
-def render_figure(plate: Plate, fl: FigureLayout | None = None, *, merge_strokes: bool = False) -> str:
-    """The figure as an SVG document; ``fl`` defaults to :func:`layout_figure` of ``plate``."""
+def figure_doc(plate: Plate, fl: FigureLayout | None = None, *, merge_strokes: bool = False) -> m.Doc:
+    """The figure as a render-model document; ``fl`` defaults to :func:`layout_figure` of ``plate``."""
     if fl is None:
         fl = layout_figure(plate)
     p = fl.plate
-    W, H = fl.width, fl.height
     tb = p.title_block
     projection = p.figure.projection if p.figure is not None else ""
     root = [
-        f'xmlns="{SVG_NS}"',
-        f'xmlns:inkscape="{INKSCAPE_NS}"',
-        'version="1.1"',
-        f'width="{num(W)}mm"',
-        f'height="{num(H)}mm"',
-        f'viewBox="0 0 {num(W)} {num(H)}"',
         'data-figure="true"',
         f'data-scale="{esc(p.scale.text)}"',
         f'data-model-per-mm="{esc(repr(p.scale.model_per_mm))}"',
@@ -185,13 +180,18 @@ def render_figure(plate: Plate, fl: FigureLayout | None = None, *, merge_strokes
         root.append(f'data-plate="{esc(p.name)}"')
     if p.steps:
         root.append(f'data-steps="{",".join(str(s.number) for s in p.steps)}"')
-    out = open_document(root, tb.title, " — ".join(t for t in (tb.construction, tb.source, projection) if t))
-    ids = _Ids()
+    ids = Ids()
+    layers = []
     for step in p.steps:
-        _step_layer(step, p, fl.layout, ids, out, False, merge_strokes)
-        out.append("\n")
-    out.append("</svg>\n")
-    return "".join(out)
+        layer = step_layer(step, p, fl.layout, ids, False, merge_strokes)
+        layers.append(m.Layer(layer.kind, layer.attrs, layer.items, layer.style, layer.step, tail="\n"))
+    desc = " — ".join(t for t in (tb.construction, tb.source, projection) if t)
+    return m.Doc(fl.width, fl.height, tuple(root), tb.title, desc, tuple(layers), figure=True)
+
+
+def render_figure(plate: Plate, fl: FigureLayout | None = None, *, merge_strokes: bool = False) -> str:
+    """The figure as an SVG document; ``fl`` defaults to :func:`layout_figure` of ``plate``."""
+    return emit(figure_doc(plate, fl, merge_strokes=merge_strokes))
 
 
 def figure_outputs(
@@ -204,13 +204,13 @@ def figure_outputs(
     if "svg" in fmts:
         files[f"{stem}.svg"] = render_figure(plate, fl)
     if "pdf" in fmts or "png" in fmts:
-        merged = render_figure(plate, fl, merge_strokes=True)
+        doc = figure_doc(plate, fl, merge_strokes=True)
         if "pdf" in fmts:
-            from drafting.render.pdf import plate_metadata, svg_to_pdf
+            from drafting.render.pdf import docs_to_pdf, plate_metadata
 
-            files[f"{stem}.pdf"] = svg_to_pdf(merged, **plate_metadata(plate))
+            files[f"{stem}.pdf"] = docs_to_pdf([doc], **plate_metadata(plate))
         if "png" in fmts:
             from drafting.render.png import svg_to_png
 
-            files[f"{stem}.png"] = svg_to_png(merged, dpi)
+            files[f"{stem}.png"] = svg_to_png(emit(doc), dpi)
     return files

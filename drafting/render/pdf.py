@@ -1,94 +1,296 @@
-"""PDF output through cairosvg (imported here, lazily: it costs about 0.2 s to import).
+"""The PDF backend: the render model (:mod:`drafting.render.model`) drawn straight into a PDF.
 
-Each page is the SVG drawn by cairosvg onto one cairo PDF surface (cairocffi, which cairosvg
-already depends on), so a step series becomes one multi-page PDF without any PDF merging
-library. The page size is the sheet's (A3 landscape: 420 × 297 mm = 1190.55 × 841.89 pt).
-The metadata are fixed (title, author, subject, creator) and the creation date, which cairo
-would otherwise stamp with the clock, is suppressed: the same plate gives the same bytes on
-every run.
+reportlab's canvas (imported here, lazily) draws every node as PDF path operators in sheet
+millimetres: the page is the sheet (A3 landscape: 420 × 297 mm = 1190.55 × 841.89 pt), one
+coordinate transform maps millimetres with y down onto PDF points, and the line weights, dash
+patterns and colours are those of the ISO 128 table (:mod:`drafting.render.style`) that the SVG
+uses. The stroked lettering is drawn as paths from :func:`drafting.lettering.text_path`; under it
+the same text is written invisibly (text render mode 3, Helvetica, not embedded), so that a
+reader can search and copy the plate's labels, titles and tables.
+
+``invariant=1`` leaves the clock and random document ids out of the file: the same plate gives
+the same bytes on every run. A step series is one PDF, a page per step.
+
+Why reportlab: it installs from wheels on every platform, is maintained, writes reproducible
+files, and its canvas is a thin layer over PDF's own operators (about 25 ms to import); drawing
+the model directly avoids cairosvg's re-parsing of our own SVG (170 ms for the map net).
 """
 
 from __future__ import annotations
 
 import io
+import math
 import re
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from typing import Any
 
-from drafting import __version__
+from drafting import __version__, lettering
 from drafting.plate import Plate
+from drafting.render import model as m
+from drafting.render.style import RESULT_RING, rgb
+from drafting.sheet import Box, Group, Lettering, Stroke
 
 CREATOR = f"Monge {__version__}"
+PT_PER_MM = 72.0 / 25.4
+_CMD = re.compile(r"([MLh])(-?[0-9.]+)(?:,(-?[0-9.]+))?")
+#: sub- and superscripts, which the standard fonts lack, searchable as plain characters (P₁ → P1)
+_PLAIN = str.maketrans("₀₁₂₃₄₅₆₇₈₉₊₋ₐₑₒₓₕₖₗₘₙₚₛₜ⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻ⁿ", "0123456789+-aeoxhklmnpst0123456789+-n")
 
 
-def _svg_meta(svg: str) -> tuple[str, str]:
-    """The ``<title>`` and ``<desc>`` of an SVG written by :mod:`drafting.render.svg`, unescaped."""
-    from html import unescape
+def _letter_path(p: Any, d: str) -> None:
+    """Lettering path data (``M x,y`` ``L x,y`` ``h0``, as :func:`lettering.text_path` writes it)."""
+    x = y = 0.0
+    for cmd, a, b in _CMD.findall(d):
+        if cmd == "M":
+            x, y = float(a), float(b)
+            p.moveTo(x, y)
+        elif cmd == "L":
+            x, y = float(a), float(b)
+            p.lineTo(x, y)
+        else:  # h0: a dot, drawn by the round caps of a zero-length stroke
+            x += float(a)
+            p.lineTo(x, y)
 
-    t = re.search(r"<title>(.*?)</title>", svg, re.S)
-    d = re.search(r"<desc>(.*?)</desc>", svg, re.S)
-    return (unescape(t.group(1)) if t else ""), (unescape(d.group(1)) if d else "")
+
+class _Painter:
+    """Draws render-model nodes on a reportlab canvas whose user space is sheet mm, y down."""
+
+    def __init__(self, canvas: Any) -> None:
+        self.c = canvas
+        self.colour = "#000000"
+        self.width = 0.25
+        self.dash: tuple[float, ...] = ()
+
+    # -- state -------------------------------------------------------------------------------
+
+    def _stroke_state(self, colour: str | None, width: float | None, dash: tuple[float, ...] | None) -> None:
+        c = self.c
+        if colour is not None:
+            self.colour = colour
+        if width is not None:
+            self.width = width
+        if dash is not None:
+            self.dash = dash
+        c.setStrokeColorRGB(*rgb(self.colour))
+        c.setLineWidth(self.width)
+        c.setDash(list(self.dash) if self.dash else [], 0)
+
+    def _stroke(self, path: Any) -> None:
+        self.c.drawPath(path, stroke=1, fill=0)
+
+    def text(self, text: str, x: float, y: float, h: float) -> None:
+        """The invisible, searchable copy of a lettered text, its base line at (x, y)."""
+        if not text.strip():
+            return
+        c = self.c
+        c.saveState()
+        c.translate(x, y)
+        c.scale(1, -1)
+        t = c.beginText(0, 0)
+        t.setTextRenderMode(3)
+        t.setFont("Helvetica", h * 1.4)
+        t.textOut(text.translate(_PLAIN))
+        c.drawText(t)
+        c.restoreState()
+
+    def letters(
+        self, text: str, x: float, y: float, h: float, anchor: Any, allow_small: bool = False
+    ) -> None:
+        d, box = lettering.text_path(text, x, y, h, anchor, allow_small=allow_small)
+        if not d:
+            return
+        c = self.c
+        c.saveState()
+        c.setLineWidth(lettering.stroke_width(h))
+        c.setDash([], 0)
+        p = c.beginPath()
+        _letter_path(p, d)
+        self._stroke(p)
+        c.restoreState()
+        bx, by, _bw, bh = box
+        self.text(text, bx, by + bh, h)
+
+    # -- nodes -------------------------------------------------------------------------------
+
+    def layer(self, layer: m.Layer) -> None:
+        c = self.c
+        c.saveState()
+        saved = (self.colour, self.width, self.dash)
+        st = layer.style
+        self._stroke_state(st.colour, st.width, st.dash if (st.dash or st.width is not None) else None)
+        for n in layer.items:
+            self.node(n)
+        self.colour, self.width, self.dash = saved
+        c.restoreState()
+
+    def node(self, n: object) -> None:
+        c = self.c
+        if isinstance(n, m.Layer):
+            self.layer(n)
+        elif isinstance(n, m.Mark):
+            c.saveState()
+            c.setLineWidth(n.width)
+            c.setDash([], 0)
+            p = c.beginPath()
+            p.moveTo(n.x - 1, n.y)
+            p.lineTo(n.x + 1, n.y)
+            p.moveTo(n.x, n.y - 1)
+            p.lineTo(n.x, n.y + 1)
+            if n.ring:
+                p.circle(n.x, n.y, RESULT_RING)
+            self._stroke(p)
+            c.restoreState()
+        elif isinstance(n, m.Reading):
+            self._body(n.body)
+            c.saveState()
+            c.setFillColorRGB(*rgb(n.colour))
+            for tip, a, b in n.heads:
+                p = c.beginPath()
+                p.moveTo(*tip)
+                p.lineTo(*a)
+                p.lineTo(*b)
+                p.close()
+                c.drawPath(p, stroke=0, fill=1)
+            c.restoreState()
+        elif isinstance(n, m.Line | m.Arc | m.Poly):
+            if isinstance(n, m.Poly) and n.fill is not None:
+                c.saveState()
+                c.setFillColorRGB(*rgb(n.fill))
+                p = c.beginPath()
+                p.moveTo(*n.points[0])
+                for q in n.points[1:]:
+                    p.lineTo(*q)
+                p.close()
+                c.drawPath(p, stroke=0, fill=1)
+                c.restoreState()
+            else:
+                self._body(n)
+        elif isinstance(n, m.Circle):
+            p = c.beginPath()
+            p.circle(n.center[0], n.center[1], n.r)
+            self._stroke(p)
+        elif isinstance(n, m.Ellipse):
+            c.saveState()
+            c.translate(*n.center)
+            c.rotate(-n.angle)  # counter-clockwise on the sheet is clockwise in y-down space
+            p = c.beginPath()
+            p.ellipse(-n.rx, -n.ry, 2 * n.rx, 2 * n.ry)
+            self._stroke(p)
+            c.restoreState()
+        elif isinstance(n, m.Merged):
+            p = c.beginPath()
+            for a, b in n.segments:
+                p.moveTo(*a)
+                p.lineTo(*b)
+            self._stroke(p)
+        elif isinstance(n, m.Label):
+            c.saveState()
+            self._stroke_state(n.colour, None, ())
+            if n.leader:
+                c.setLineWidth(n.leader_width)
+                p = c.beginPath()
+                p.moveTo(*n.leader[0])
+                p.lineTo(*n.leader[1])
+                self._stroke(p)
+            self.letters(n.text, n.x, n.y, n.height, "c")
+            c.restoreState()
+        elif isinstance(n, m.Marker):
+            c.saveState()
+            c.setLineWidth(n.width)
+            c.setDash([], 0)
+            p = c.beginPath()
+            p.circle(n.x, n.y, n.r)
+            self._stroke(p)
+            self.letters(str(n.step), n.x, n.y, 3.5, "c")
+            c.restoreState()
+        else:
+            self.prim(n)
+
+    def _body(self, n: m.Line | m.Arc | m.Poly) -> None:
+        c = self.c
+        p = c.beginPath()
+        if isinstance(n, m.Line):
+            p.moveTo(*n.p)
+            p.lineTo(*n.q)
+        elif isinstance(n, m.Arc):
+            # sheet-counter-clockwise angles (y up) are clockwise in the y-down user space
+            cx, cy = n.center
+            a0 = math.radians(n.start)
+            p.moveTo(cx + n.r * math.cos(a0), cy - n.r * math.sin(a0))
+            p.arcTo(cx - n.r, cy - n.r, cx + n.r, cy + n.r, -n.start, -n.sweep)
+        else:
+            p.moveTo(*n.points[0])
+            for q in n.points[1:]:
+                p.lineTo(*q)
+            if n.closed:
+                p.close()
+        self._stroke(p)
+
+    def prim(self, n: object) -> None:
+        """The sheet furniture of :mod:`drafting.sheet` (frame, title block, scale bar, tables)."""
+        c = self.c
+        if isinstance(n, Group):
+            for q in n.items:
+                self.prim(q)
+        elif isinstance(n, Stroke):
+            c.saveState()
+            c.setLineWidth(n.width)
+            c.setDash(list(n.dash) if n.dash else [], 0)
+            p = c.beginPath()
+            p.moveTo(*n.points[0])
+            for pt in n.points[1:]:
+                p.lineTo(*pt)
+            if n.closed:
+                p.close()
+            self._stroke(p)
+            c.restoreState()
+        elif isinstance(n, Box):
+            c.saveState()
+            if n.fill:
+                c.setFillColorRGB(0, 0, 0)
+            if n.stroke_width > 0:
+                c.setLineWidth(n.stroke_width)
+                c.setDash([], 0)
+            c.rect(n.x, n.y, n.w, n.h, stroke=1 if n.stroke_width > 0 else 0, fill=1 if n.fill else 0)
+            c.restoreState()
+        elif isinstance(n, Lettering):
+            self.letters(n.text, n.x, n.y, n.height, n.anchor, n.allow_small)
+        else:  # pragma: no cover - exhaustive
+            raise TypeError(f"unknown primitive {n!r}")
 
 
-def svg_to_pdf(
-    svg: str, *, title: str | None = None, author: str = "", subject: str | None = None, keywords: str = ""
+def docs_to_pdf(
+    docs: Sequence[m.Doc], *, title: str = "", author: str = "", subject: str = "", keywords: str = ""
 ) -> bytes:
-    """A one-page PDF of an SVG document, the page the size of the SVG (in mm).
-
-    ``title`` and ``subject`` default to the SVG's ``<title>`` and ``<desc>``.
-    """
-    return svgs_to_pdf([svg], title=title, author=author, subject=subject, keywords=keywords)
-
-
-def svgs_to_pdf(
-    pages: Sequence[str],
-    *,
-    title: str | None = None,
-    author: str = "",
-    subject: str | None = None,
-    keywords: str = "",
-) -> bytes:
-    """One PDF with a page per SVG document, each page the size of its SVG (in mm).
-
-    ``title`` and ``subject`` default to the first page's ``<title>`` and ``<desc>``.
-    """
-    if not pages:
+    """One PDF, a page per render-model document, each page the size of its document (mm)."""
+    if not docs:
         raise ValueError("a PDF needs at least one page")
-    if isinstance(pages, str):
-        raise TypeError("svgs_to_pdf() takes a sequence of SVG documents; use svg_to_pdf() for one")
-    t0, d0 = _svg_meta(pages[0])
-    title = t0 if title is None else title
-    subject = d0 if subject is None else subject
-    import cairocffi
-    from cairosvg.parser import Tree
-    from cairosvg.surface import PDFSurface
+    from reportlab.pdfgen.canvas import Canvas
 
     buf = io.BytesIO()
-    # the first page's size is set again for each page below
-    surface = cairocffi.PDFSurface(buf, 595.0, 842.0)
-    for key, value in (
-        (cairocffi.PDF_METADATA_TITLE, title),
-        (cairocffi.PDF_METADATA_AUTHOR, author),
-        (cairocffi.PDF_METADATA_SUBJECT, subject),
-        (cairocffi.PDF_METADATA_KEYWORDS, keywords),
-        (cairocffi.PDF_METADATA_CREATOR, CREATOR),
-    ):
-        if value:
-            surface.set_metadata(key, value)
-    surface.set_metadata(cairocffi.PDF_METADATA_CREATE_DATE, "")
-    surface.set_metadata(cairocffi.PDF_METADATA_MOD_DATE, "")
-
-    class _Page(PDFSurface):
-        """cairosvg's PDF surface, drawing onto the shared multi-page surface."""
-
-        def _create_surface(self, width: float, height: float) -> tuple[Any, float, float]:
-            surface.set_size(width, height)
-            return surface, width, height
-
-    for svg in pages:
-        _Page(Tree(bytestring=svg.encode("utf-8")), None, 96)
-        surface.show_page()
-    surface.finish()
+    first = docs[0]
+    c = Canvas(
+        buf, pagesize=(first.width * PT_PER_MM, first.height * PT_PER_MM), invariant=1, pageCompression=1
+    )
+    c.setTitle(title or first.title)
+    c.setAuthor(author)
+    c.setSubject(subject or first.desc)
+    c.setKeywords(keywords)
+    c.setCreator(CREATOR)
+    c.setProducer(CREATOR)
+    for doc in docs:
+        c.setPageSize((doc.width * PT_PER_MM, doc.height * PT_PER_MM))
+        c.saveState()
+        c.transform(PT_PER_MM, 0, 0, -PT_PER_MM, 0, doc.height * PT_PER_MM)  # mm, y down
+        c.setLineCap(1)
+        c.setLineJoin(1)
+        c.setStrokeColorRGB(0, 0, 0)
+        painter = _Painter(c)
+        for layer in doc.layers:
+            painter.layer(layer)
+        c.restoreState()
+        c.showPage()
+    c.save()
     return buf.getvalue()
 
 
@@ -101,18 +303,17 @@ def plate_metadata(plate: Plate) -> dict[str, str]:
 
 def render_pdf(plate: Plate) -> bytes:
     """The plate as a one-page PDF."""
-    from drafting.render.svg import render_svg
+    from drafting.render.scene import scene
 
-    return svg_to_pdf(render_svg(plate, merge_strokes=True), **plate_metadata(plate))
+    return docs_to_pdf([scene(plate, merge_strokes=True)], **plate_metadata(plate))
 
 
-def render_series_pdf(plate: Plate, pages: Sequence[str] | None = None) -> bytes:
-    """The step series of ``plate`` as one PDF, a page per step prefix.
+def render_series_pdf(plate: Plate, docs: Iterable[m.Doc] | None = None) -> bytes:
+    """The step series of ``plate`` as one PDF, a page per step prefix (``docs``: the pages'
+    documents, when already made)."""
+    from drafting.render.scene import layout_plate, scene
 
-    ``pages`` may pass the SVGs of :func:`drafting.render.svg.render_series` already made.
-    """
-    from drafting.render.svg import render_series
-
-    return svgs_to_pdf(
-        pages if pages is not None else render_series(plate, merge_strokes=True), **plate_metadata(plate)
-    )
+    if docs is None:
+        layout = layout_plate(plate)
+        docs = [scene(plate.prefix(k), layout, merge_strokes=True) for k in range(1, len(plate.steps) + 1)]
+    return docs_to_pdf(list(docs), **plate_metadata(plate))

@@ -1,0 +1,109 @@
+"""The direct PDF backend against the SVG (the reference, rasterised by cairosvg): pixels,
+searchable text, page size, determinism."""
+
+from __future__ import annotations
+
+import io
+from typing import Any
+
+import numpy as np
+import pytest
+
+from drafting.sheet import Sheet, TitleBlock
+from plates.catalogue import PLATES
+
+pdfium = pytest.importorskip("pypdfium2", reason="pypdfium2 (dev extra) rasterises the PDF")
+
+DPI = 100
+#: the share of the sheet's pixels inked (grey < 160) in one rendering with no ink within one
+#: pixel in the other: the PDF rendered by pdfium against the SVG rendered by cairosvg. The one
+#: pixel of slack absorbs the renderers' different anti-aliasing of hairlines and lettering.
+TOLERANCE = 1e-4
+
+
+def _dilate(mask: np.ndarray) -> np.ndarray:
+    out = mask.copy()
+    out[1:, :] |= mask[:-1, :]
+    out[:-1, :] |= mask[1:, :]
+    out[:, 1:] |= out[:, :-1].copy()
+    out[:, :-1] |= out[:, 1:].copy()
+    return out
+
+
+def changed_share(a: np.ndarray, b: np.ndarray) -> float:
+    ia, ib = a < 160, b < 160
+    return float((ia & ~_dilate(ib) | ib & ~_dilate(ia)).mean())
+
+
+def _plate(name: str) -> Any:
+    pdef = PLATES[name]
+    c = pdef.construction
+    values = c.defaults if c is not None else {}
+    sheet = Sheet(pdef.sheet, pdef.orientation) if pdef.sheet else None  # type: ignore[arg-type]
+    return pdef.load()(values, sheet, None, TitleBlock(pdef.title, pdef.name, pdef.source))
+
+
+def _grey_pdf(data: bytes) -> np.ndarray:
+    doc = pdfium.PdfDocument(data)
+    return np.asarray(doc[0].render(scale=DPI / 72).to_pil().convert("L"), dtype=np.int16)
+
+
+def _grey_png(data: bytes, size: tuple[int, int]) -> np.ndarray:
+    from PIL import Image
+
+    img = Image.open(io.BytesIO(data)).convert("L").resize(size)
+    return np.asarray(img, dtype=np.int16)
+
+
+@pytest.mark.parametrize("name", ["hashish-shebl", "demo", "abdel-messih-axes", "hashish-shebl-fig4"])
+def test_pdf_pixels_match_the_svg(name: str) -> None:
+    from drafting.render import build_outputs
+
+    files = build_outputs(_plate(name), name, ("pdf", "png"), dpi=DPI)
+    pdf = _grey_pdf(files[f"{name}.pdf"])  # type: ignore[arg-type]
+    png = _grey_png(files[f"{name}.png"], (pdf.shape[1], pdf.shape[0]))  # type: ignore[arg-type]
+    changed = changed_share(pdf, png)
+    ink = float((png < 128).mean())
+    assert ink > 0.005  # the comparison is of a drawn plate, not of two blank pages
+    assert changed < TOLERANCE, f"{name}: {changed:.4f} of the pixels differ"
+
+
+def test_pdf_misses_a_line_that_the_svg_has() -> None:
+    """The comparison can fail: a plate with one step fewer differs from the full one."""
+    from drafting.render import build_outputs
+
+    full = _plate("hashish-shebl")
+    short = full.prefix(len(full.steps) - 1)
+    a = _grey_pdf(build_outputs(short, "a", ("pdf",))["a.pdf"])  # type: ignore[arg-type]
+    png = build_outputs(full, "b", ("png",), dpi=DPI)["b.png"]
+    b = _grey_png(png, (a.shape[1], a.shape[0]))  # type: ignore[arg-type]
+    assert changed_share(a, b) > 3 * TOLERANCE  # a step missing: 6e-4 at 100 dpi
+
+
+def test_pdf_text_is_searchable() -> None:
+    import pypdf
+
+    from drafting.render import build_outputs
+
+    data = build_outputs(_plate("hashish-shebl"), "hs", ("pdf",))["hs.pdf"]
+    text = pypdf.PdfReader(io.BytesIO(data)).pages[0].extract_text()  # type: ignore[arg-type]
+    for want in ("Orientation of a tilted photograph", "Results read on the sheet", "P1″", "(A)", "Γ1", "θ"):
+        assert want in text, want
+
+
+def test_step_series_pdf_has_a_page_per_step() -> None:
+    import pypdf
+
+    from drafting.render import build_outputs
+
+    p = _plate("hashish-shebl")
+    data = build_outputs(p, "hs", ("pdf",), series=True)["hs.pdf"]
+    assert len(pypdf.PdfReader(io.BytesIO(data)).pages) == len(p.steps)  # type: ignore[arg-type]
+
+
+def test_pdf_bytes_are_deterministic() -> None:
+    from drafting.render import build_outputs
+
+    a = build_outputs(_plate("demo"), "d", ("pdf",))["d.pdf"]
+    b = build_outputs(_plate("demo"), "d", ("pdf",))["d.pdf"]
+    assert a == b
