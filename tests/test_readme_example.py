@@ -34,6 +34,7 @@ def test_readme_example_builds_checks_and_lists(tmp_path: Path, capsys: pytest.C
     table = capsys.readouterr().out
     row = next(line for line in table.splitlines() if line.startswith("AB"))
     analytic, graphical, diff = row.split()[1:4]
+    assert float(graphical) == pytest.approx(float(analytic), abs=1e-9)
     assert float(analytic) == pytest.approx(76.759364, abs=1e-6)
     assert abs(float(diff)) < 1e-9
     assert main(["params", str(path)]) == 0
