@@ -338,33 +338,75 @@ def runs(text: str) -> list[tuple[str, int]]:
     ``_x`` subscripts one character, ``_{xy}`` a group, ``\\_`` is a literal underscore; Unicode
     subscript and superscript characters map to their base characters at level -1 / +1.
     """
-    out: list[tuple[str, int]] = []
+    return [(ch, level) for ch, level, _ in _parse(text)]
+
+
+def _parse(text: str) -> list[tuple[str, int, int]]:
+    """:func:`runs` with, for each character, the index in ``text`` just after the markup that
+    gave it (one index for all the characters of a ``_{…}`` group). Linear in ``len(text)``."""
+    out: list[tuple[str, int, int]] = []
     i, n = 0, len(text)
+    close = -2  # the first "}" at or after i + 2 once looked up (-1: there is none)
     while i < n:
         ch = text[i]
         if ch == "\\" and i + 1 < n and text[i + 1] == "_":
-            out.append(("_", 0))
+            out.append(("_", 0, i + 2))
             i += 2
             continue
         if ch == "_" and i + 1 < n:
             if text[i + 1] == "{":
-                end = text.find("}", i + 2)
+                if close != -1 and close < i + 2:
+                    close = text.find("}", i + 2)
+                end = close
                 if end > i + 2:
-                    out.extend((c, -1) for c in text[i + 2 : end])
+                    out.extend((c, -1, end + 1) for c in text[i + 2 : end])
                     i = end + 1
                     continue
             elif not text[i + 1].isspace():
-                out.append((text[i + 1], -1))
+                out.append((text[i + 1], -1, i + 2))
                 i += 2
                 continue
         if ch in _SUBSCRIPTS:
-            out.append((_SUBSCRIPTS[ch], -1))
+            out.append((_SUBSCRIPTS[ch], -1, i + 1))
         elif ch in _SUPERSCRIPTS:
-            out.append((_SUPERSCRIPTS[ch], 1))
+            out.append((_SUPERSCRIPTS[ch], 1, i + 1))
         else:
-            out.append((ch, 0))
+            out.append((ch, 0, i + 1))
         i += 1
     return out
+
+
+def _scale(level: int) -> float:
+    return 1.0 if level == 0 else SUB_SCALE
+
+
+def composed(text: str) -> str:
+    """``text`` as the lettering draws it: composed (NFC), so that e + U+0301 is é."""
+    return _nfc(text)
+
+
+@lru_cache(maxsize=64)
+def cut_points(text: str) -> tuple[tuple[int, float], ...]:
+    """Where ``text`` may be cut, and the advance there: ``(i, a)`` for every ``i`` such that
+    ``text[:i]`` ends after a whole drawn character (never inside ``_{…}``, ``_x`` or ``\\_``),
+    ``a`` the advance of ``text[:i]`` at height 1, exactly as :func:`advance` adds it up; the
+    first point is ``(0, 0.0)``. ``text`` must be :func:`composed`. Linear in ``len(text)``.
+
+    Raises :class:`~drafting.errors.LetteringError` if ``text`` has characters that cannot be drawn.
+    """
+    parsed = _parse(text)
+    bad = [ch for ch, _, _ in parsed if _lookup(ch) is None]
+    if bad:
+        raise LetteringError(text, list(dict.fromkeys(bad)))
+    out: list[tuple[int, float]] = [(0, 0.0)]
+    x = 0.0
+    for k, (ch, level, end) in enumerate(parsed):
+        g = _lookup(ch)
+        assert g is not None
+        x += g.advance * _scale(level)
+        if k + 1 == len(parsed) or parsed[k + 1][2] != end:
+            out.append((end, x))
+    return tuple(out)
 
 
 @lru_cache(maxsize=4096)

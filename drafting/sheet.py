@@ -357,7 +357,16 @@ def title_block_rect(sheet: Sheet) -> Rect:
 
 
 def _fit_line(text: str, width: float, nominal: float) -> tuple[str, float]:
-    """A height (≥ 2.5 mm, ≤ nominal) at which ``text`` fits ``width``, shortened with … if need be."""
+    """The text and height (≥ 2.5 mm, ≤ ``nominal``) at which a title-block value fits ``width``.
+
+    The rule for a value too long for its field: it is lettered smaller, at the largest height
+    (rounded down to 0.1 mm) at which it fits, but never below 2.5 mm (ISO 3098's smallest); if it
+    does not fit at 2.5 mm it is cut after the last whole character that leaves room for an
+    ellipsis, trailing spaces dropped, and ``…`` appended (``"A very long title …"`` →
+    ``"A very long ti…"``). A cut never falls inside lettering markup (``_{…}``, ``_x``, ``\\_``):
+    a subscript is kept whole or dropped. Any length is accepted; the work is linear in it (a
+    10,000-character title fits in milliseconds).
+    """
     if not text:
         return text, nominal
     adv = lettering.advance(text, nominal)
@@ -366,10 +375,17 @@ def _fit_line(text: str, width: float, nominal: float) -> tuple[str, float]:
     h = max(lettering.MIN_HEIGHT_MM, math.floor(nominal * width / adv * 10) / 10)
     if lettering.advance(text, h) <= width:
         return text, h
-    cut = text
-    while cut and lettering.advance(cut + "…", h) > width:
-        cut = cut[:-1]
-    return cut.rstrip() + "…", h
+    text = lettering.composed(text)
+    ellipsis = lettering.advance("…", 1.0)
+    cut = ""
+    for end, a in reversed(lettering.cut_points(text)):
+        if (a + ellipsis) * h <= width:  # the sum advance() makes of text[:end] + "…"
+            cut = text[:end]
+            break
+    cut = cut.rstrip()
+    if cut.endswith("_") and not cut.endswith("\\_"):
+        cut = cut[:-1] + "\\_"  # a lone underscore stays one: "_…" would subscript the ellipsis
+    return cut + "…", h
 
 
 def _field(fid: str, caption: str, value: str, x: float, y: float, w: float, h: float, vh: float) -> Group:

@@ -244,3 +244,109 @@ def test_spaces_have_no_ink() -> None:
 def test_unknown_anchor() -> None:
     with pytest.raises(ValueError, match="anchor"):
         text_path("A", 0, 0, 3.5, "middle-ish")  # type: ignore[arg-type]
+
+
+# --- title-block fitting (drafting.sheet._fit_line) ----------------------------------------
+
+
+def _old_fit_line(text: str, width: float, nominal: float) -> tuple[str, float]:
+    """The quadratic fitting this replaces, kept to check that normal titles fit as before."""
+    import math
+
+    if not text:
+        return text, nominal
+    adv = lettering.advance(text, nominal)
+    if adv <= width:
+        return text, nominal
+    h = max(lettering.MIN_HEIGHT_MM, math.floor(nominal * width / adv * 10) / 10)
+    if lettering.advance(text, h) <= width:
+        return text, h
+    cut = text
+    while cut and lettering.advance(cut + "…", h) > width:
+        cut = cut[:-1]
+    return cut.rstrip() + "…", h
+
+
+@pytest.mark.parametrize(
+    "title",
+    [
+        "Hashish & Shebl (1989), Fig. 5: focal length and swing of a tilted photograph",
+        "Descriptive geometry " * 12,
+        "Начертательная геометрия: проекции точки, прямой и плоскости на две плоскости " * 2,
+        "True length of AB, the traces of the plane α and the rabatment about h′ " * 3,
+        "Short",
+    ],
+)
+@pytest.mark.parametrize("width", [27.0, 64.0, 127.0, 177.0])
+def test_title_fitting_is_unchanged_for_normal_titles(title: str, width: float) -> None:
+    from drafting.sheet import _fit_line
+
+    for nominal in (3.5, 5.0):
+        assert _fit_line(title, width, nominal) == _old_fit_line(title, width, nominal)
+
+
+def test_a_10000_character_title_fits_in_under_a_second() -> None:
+    import time
+
+    from drafting.sheet import Group, Lettering, Sheet, TitleBlock, title_block
+
+    title = ("Descriptive geometry " * 500)[:10_000]
+    t = time.perf_counter()
+    for sheet in (Sheet("A3"), Sheet("A4")):
+        group = title_block(sheet, TitleBlock(title=title, author=title, source=title))
+    assert time.perf_counter() - t < 1.0
+    # the rule: at 2.5 mm, cut after the last whole word part that leaves room for "…"
+    field = next(g for g in group.items if isinstance(g, Group) and g.id == "tb-title")
+    text = field.items[1]
+    assert isinstance(text, Lettering)
+    assert text.height == lettering.MIN_HEIGHT_MM
+    assert text.text.endswith("…") and title.startswith(text.text[:-1])
+    assert 20 < len(text.text) < 200
+
+
+def test_overlong_text_is_cut_with_an_ellipsis_at_the_field_width() -> None:
+    from drafting.sheet import _fit_line
+
+    title = "x" * 10_000
+    text, h = _fit_line(title, 100.0, 5.0)
+    assert h == 2.5 and text.endswith("…")
+    assert lettering.advance(text, h) <= 100.0
+    assert lettering.advance(text[:-1] + "x…", h) > 100.0  # one character more would not fit
+
+
+def test_a_cut_never_splits_lettering_markup() -> None:
+    from drafting.sheet import _fit_line
+
+    for title in ("P_{12} " * 40, "h_ρ " * 60, r"a\_b " * 60, "Γ_1 and " * 40, "ab_ " * 40, "ab_ " * 41):
+        text, h = _fit_line(title, 60.0, 3.5)
+        assert text.endswith("…")
+        body = text[:-1]
+        assert body.count("_{") == body.count("}")  # no group left open
+        assert runs(text)[-1] == ("…", 0)  # the ellipsis is not drawn as a subscript
+        assert runs(text)[:-1] == runs(title)[: len(runs(text)) - 1]  # the same characters as drawn
+        assert lettering.advance(text, h) <= 60.0
+
+
+def test_a_cut_after_a_lone_underscore_keeps_it_literal() -> None:
+    from drafting.sheet import _fit_line
+
+    text, h = _fit_line("ab_ " * 40, 30.0, 3.5)
+    assert text == "ab_ ab_ ab\\_…" and h == 2.5  # not "ab_…", which would subscript the ellipsis
+    assert runs(text)[-2:] == [("_", 0), ("…", 0)]
+
+
+def test_cut_points_follow_the_markup_and_add_up_like_advance() -> None:
+    text = r"P_{12}x_ρ\_a"
+    points = lettering.cut_points(text)
+    assert [i for i, _ in points] == [0, 1, 6, 7, 9, 11, 12]
+    for i, a in points:
+        assert a == lettering.advance(text[:i], 1.0)
+
+
+def test_parsing_is_linear_for_many_open_groups() -> None:
+    import time
+
+    text = "_{" * 20_000
+    t = time.perf_counter()
+    assert len(runs(text)) == 40_000
+    assert time.perf_counter() - t < 0.5
