@@ -1,0 +1,435 @@
+"""The DXF backend: the render model (:mod:`drafting.render.model`) of a plate as a DXF R2013
+drawing for CAD, written with ezdxf (imported inside the functions: it costs about 0.3 s).
+
+What the drawing holds
+----------------------
+- **Model space**: the construction at true size in model units (``$INSUNITS`` mm,
+  ``$MEASUREMENT`` metric). One coordinate system for every view, the sheet's scaled: a point at
+  sheet (x, y) mm (y down) is at model (k·x, k·(H − y)) with k = :attr:`Scale.model_per_mm` and H
+  the sheet's height, so up is up and the sheet's lower-left corner is the origin.
+- **Paper space**: a layout named after the sheet (``A3 landscape``) of the sheet's size in mm,
+  holding the frame and title block (layer ``SHEET``), the scale bar, tables and notes
+  (``ANNOTATIONS``), and one viewport (``VIEWPORT``) showing the model space at the plate's
+  scale, so that the layout prints like the SVG.
+- **Layers** per step and line class, ``S05-CONSTRUCTION``, and per step for its labels and
+  step numbers, ``S05-LABELS``; nothing is on layer ``0``. A layer carries its class's style
+  from the ISO 128 table (:mod:`drafting.render.style`): true colour (and the nearest ACI
+  colour), lineweight (wide and thin: 0.50 and 0.25 mm for a 0.5 mm plate), linetype
+  (``Continuous``; ezdxf's standard ``DASHED`` for hidden lines, ``DASHDOT`` for axes). Entities
+  take colour, lineweight and linetype ``BYLAYER``; points' crosses and rings and label leaders
+  keep their own (thin) lineweight, as in the SVG.
+- **Linetype scale** per entity: ezdxf's metric ``DASHED`` has a 1.27 mm dash, so a hidden line of
+  weight d gets ``ltscale`` = 12 d / 1.27 · k (ISO 128: dash 12 d), the axes' ``DASHDOT`` (a
+  2.54 mm dash) 24 d / 2.54 · k; ``$LTSCALE`` = 1 and ``$PSLTSCALE`` = 0, so the dashes have
+  their ISO length on paper both in model space and through the viewport.
+- **Labels** are TEXT (MTEXT where they use the ``_x`` subscript markup of
+  :mod:`drafting.lettering`) in the text style ``MONGE`` (DejaVu Sans, which has every Greek
+  letter, prime and subscript digit the papers use), at the labels' cap height, centred where
+  :mod:`drafting.labels` placed them. The sheet's lettering is TEXT in paper space.
+- **Points** are a cross (and a ring for a result) as on the sheet, plus a POINT entity at the
+  exact position; every labelled element's entities carry XDATA ``MONGE``: the element's id and
+  label, so a CAD user (and a test) finds ``O″`` by name.
+- **Deterministic**: ezdxf's fixed metadata (no creation time, constant GUIDs), entities in the
+  render model's order: the same plate gives the same bytes.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import TYPE_CHECKING, Any
+
+from drafting import lettering
+from drafting.plate import Plate
+from drafting.render import model as m
+from drafting.render.style import POINT_CROSS, RESULT_RING, rgb
+from drafting.sheet import Box, Group, Lettering, Prim, Stroke
+
+if TYPE_CHECKING:
+    from ezdxf.colors import RGB
+    from ezdxf.document import Drawing
+    from ezdxf.layouts import BaseLayout
+
+__all__ = ["APPID", "FONT", "STYLE", "backend", "dxf_document", "layer_name", "write_dxf"]
+
+APPID = "MONGE"  #: XDATA application id: (element id, label) of labelled elements
+STYLE = "MONGE"  #: the text style of labels and lettering
+FONT = "DejaVuSans.ttf"
+#: ezdxf's metric standard linetypes (pattern × 2.54) and the length of their first dash, mm
+LINETYPES = {"hidden": ("DASHED", 12.0, 1.27), "axis": ("DASHDOT", 24.0, 2.54)}
+
+
+def layer_name(step: int, what: str) -> str:
+    """``S05-CONSTRUCTION``: the layer of step 5's construction lines (``what`` a line class or
+    ``"labels"``)."""
+    return f"S{step:02d}-{what.upper()}"
+
+
+def lineweight(mm: float) -> int:
+    """The DXF lineweight (1/100 mm) nearest to ``mm``: 0.5 → 50, 0.25 → 25."""
+    from ezdxf.lldxf.const import VALID_DXF_LINEWEIGHTS
+
+    return min(VALID_DXF_LINEWEIGHTS, key=lambda w: (abs(w - 100 * mm), w))
+
+
+def _aci(colour: str) -> int:
+    """The ACI colour nearest to ``colour`` (for viewers that ignore true colour)."""
+    from ezdxf.colors import aci2rgb
+
+    r, g, b = (round(255 * c) for c in rgb(colour))
+
+    def dist(i: int) -> int:
+        c = aci2rgb(i)
+        return (c[0] - r) ** 2 + (c[1] - g) ** 2 + (c[2] - b) ** 2
+
+    return min(range(1, 256), key=lambda i: (dist(i), i))
+
+
+_SUB = dict(
+    zip("0123456789+-=()aehijklmnoprstuvxβγρφχ−", "₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓᵦᵧᵨᵩᵪ₋", strict=True)
+)
+_SUP = dict(zip("0123456789+-=()ni−", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿⁱ⁻", strict=True))
+
+
+def dxf_text(text: str) -> tuple[str, bool]:
+    """A label's text for DXF and whether it needs MTEXT: the ``_x`` / ``_{xy}`` markup of
+    :mod:`drafting.lettering` as Unicode subscripts (``h_ρ`` → ``hᵨ``: plain TEXT, which every
+    viewer draws), or, for a character without one, MTEXT stacking (``\\S^x;``)."""
+    levels = lettering.runs(text)
+    if all(level == 0 or ch in (_SUB if level < 0 else _SUP) for ch, level in levels):
+        return "".join(ch if level == 0 else (_SUB if level < 0 else _SUP)[ch] for ch, level in levels), False
+    parts: list[str] = []
+    for ch, level in levels:
+        c = {"\\": "\\\\", "{": "\\{", "}": "\\}", "^": "\\^", ";": "\\;"}.get(ch, ch)
+        if level < 0:
+            parts.append(f"\\S^{c};")
+        elif level > 0:
+            parts.append(f"\\S{c}^;")
+        else:
+            parts.append(c)
+    return "".join(parts), True
+
+
+@contextmanager
+def _fixed_metadata() -> Iterator[None]:
+    """ezdxf stamps the clock and random GUIDs into the header unless told to write fixed ones."""
+    import ezdxf
+
+    before = ezdxf.options.write_fixed_meta_data_for_testing
+    ezdxf.options.write_fixed_meta_data_for_testing = True
+    try:
+        yield
+    finally:
+        ezdxf.options.write_fixed_meta_data_for_testing = before
+
+
+class _Writer:
+    """Turns render-model nodes into entities of one ezdxf layout, sheet (x, y) → (k·x, k·(H − y))."""
+
+    def __init__(self, doc: Drawing, space: BaseLayout, k: float, height: float) -> None:
+        self.doc = doc
+        self.space = space
+        self.k = k
+        self.height = height
+
+    def xy(self, p: m.XY) -> tuple[float, float]:
+        return (self.k * p[0], self.k * (self.height - p[1]))
+
+    def attribs(self, layer: str, meta: m.Meta = (), **extra: Any) -> dict[str, Any]:
+        a: dict[str, Any] = {"layer": layer, **extra}
+        lt = self.doc.layers.get(layer).dxf.linetype
+        for name, dash, unit in LINETYPES.values():
+            if lt == name:
+                d = self.doc.layers.get(layer).dxf.lineweight / 100
+                a["ltscale"] = round(dash * d / unit * self.k, 6)
+        return a
+
+    def tag(self, entity: Any, eid: str, meta: m.Meta) -> None:
+        label = dict(meta).get("data-label")
+        if label:
+            entity.set_xdata(APPID, [(1000, eid), (1000, label)])
+
+    # --- drawing primitives ---------------------------------------------------------------
+
+    def line(self, p: m.XY, q: m.XY, layer: str, **extra: Any) -> Any:
+        return self.space.add_line(self.xy(p), self.xy(q), dxfattribs=self.attribs(layer, **extra))
+
+    def arc(self, c: m.XY, r: float, start: float, sweep: float, layer: str) -> Any:
+        # the model's arcs turn counter-clockwise as seen on the sheet, as DXF's do with y up
+        a0, a1 = (start, start + sweep) if sweep >= 0 else (start + sweep, start)
+        if abs(sweep) >= 360:
+            return self.space.add_circle(self.xy(c), self.k * r, dxfattribs=self.attribs(layer))
+        return self.space.add_arc(self.xy(c), self.k * r, a0 % 360, a1 % 360, dxfattribs=self.attribs(layer))
+
+    def poly(self, pts: tuple[m.XY, ...], closed: bool, layer: str) -> Any:
+        return self.space.add_lwpolyline(
+            [self.xy(p) for p in pts], close=closed, dxfattribs=self.attribs(layer)
+        )
+
+    def solid(self, tri: tuple[m.XY, m.XY, m.XY], layer: str) -> Any:
+        a, b, c = (self.xy(p) for p in tri)
+        return self.space.add_solid([a, b, c, c], dxfattribs=self.attribs(layer))
+
+    def text(
+        self, text: str, at: m.XY, height: float, align: str, layer: str, colour: str | None = None
+    ) -> Any:
+        from ezdxf.enums import MTextEntityAlignment, TextEntityAlignment
+
+        extra: dict[str, Any] = {"style": STYLE}
+        if colour is not None:
+            extra["true_color"] = _true(colour)
+        content, mtext = dxf_text(text)
+        if mtext:
+            mt = self.space.add_mtext(
+                content, dxfattribs=self.attribs(layer, char_height=self.k * height, **extra)
+            )
+            # MTEXT has no base line: its bottom stands for it (the subscripts hang below)
+            attach = {"LEFT": "BOTTOM_LEFT", "CENTER": "BOTTOM_CENTER", "RIGHT": "BOTTOM_RIGHT"}.get(
+                align, align
+            )
+            mt.set_location(self.xy(at), attachment_point=MTextEntityAlignment[attach])
+            return mt
+        t = self.space.add_text(content, height=self.k * height, dxfattribs=self.attribs(layer, **extra))
+        t.set_placement(self.xy(at), align=TextEntityAlignment[align])
+        return t
+
+    # --- render-model nodes ------------------------------------------------------------------
+
+    def node(self, n: object, layer: str) -> None:
+        if isinstance(n, m.Mark):
+            self.mark(n, layer)
+        elif isinstance(n, m.Line):
+            self.tag(self.line(n.p, n.q, layer), n.id, n.meta)
+        elif isinstance(n, m.Circle):
+            e = self.space.add_circle(self.xy(n.center), self.k * n.r, dxfattribs=self.attribs(layer))
+            self.tag(e, n.id, n.meta)
+        elif isinstance(n, m.Arc):
+            self.tag(self.arc(n.center, n.r, n.start, n.sweep, layer), n.id, n.meta)
+        elif isinstance(n, m.Ellipse):
+            self.ellipse(n, layer)
+        elif isinstance(n, m.Poly):
+            self.polygon(n, layer)
+        elif isinstance(n, m.Reading):
+            body = n.body
+            if isinstance(body, m.Line):
+                e = self.line(body.p, body.q, layer)
+            elif isinstance(body, m.Arc):
+                e = self.arc(body.center, body.r, body.start, body.sweep, layer)
+            else:
+                e = self.poly(body.points, body.closed, layer)
+            self.tag(e, n.id, n.meta)
+            for head in n.heads:
+                self.solid(head, layer)
+        elif isinstance(n, m.Merged):
+            for p, q in n.segments:
+                self.line(p, q, layer)
+        elif isinstance(n, m.Label):
+            self.label(n, layer)
+        elif isinstance(n, m.Marker):
+            w = lineweight(n.width)
+            self.space.add_circle(
+                self.xy((n.x, n.y)), self.k * n.r, dxfattribs=self.attribs(layer, lineweight=w)
+            )
+            self.text(str(n.step), (n.x, n.y), 3.5, "MIDDLE_CENTER", layer)
+        else:
+            raise TypeError(f"the DXF writer cannot draw a {type(n).__name__} in layer {layer}")
+
+    def mark(self, n: m.Mark, layer: str) -> None:
+        w = lineweight(n.width)
+        c = POINT_CROSS
+        self.line((n.x - c, n.y), (n.x + c, n.y), layer, lineweight=w)
+        self.line((n.x, n.y - c), (n.x, n.y + c), layer, lineweight=w)
+        if n.ring:
+            self.space.add_circle(
+                self.xy((n.x, n.y)), self.k * RESULT_RING, dxfattribs=self.attribs(layer, lineweight=w)
+            )
+        point = self.space.add_point(self.xy((n.x, n.y)), dxfattribs=self.attribs(layer))
+        self.tag(point, n.id, n.meta)
+
+    def ellipse(self, n: m.Ellipse, layer: str) -> None:
+        rx, ry, ang = n.rx, n.ry, n.angle
+        if ry > rx:  # DXF wants the major axis and a ratio ≤ 1
+            rx, ry, ang = ry, rx, ang + 90.0
+        t = math.radians(ang)  # counter-clockwise on the sheet: counter-clockwise with y up
+        major = (self.k * rx * math.cos(t), self.k * rx * math.sin(t), 0.0)
+        if rx <= 0:
+            return
+        e = self.space.add_ellipse(self.xy(n.center), major, ry / rx, dxfattribs=self.attribs(layer))
+        self.tag(e, n.id, n.meta)
+
+    def polygon(self, n: m.Poly, layer: str) -> None:
+        if n.fill is None:
+            self.tag(self.poly(n.points, n.closed, layer), n.id, n.meta)
+            return
+        hatch = self.space.add_hatch(dxfattribs=self.attribs(layer))
+        hatch.set_solid_fill(rgb=_rgb(n.fill), style=0)
+        hatch.paths.add_polyline_path([self.xy(p) for p in n.points], is_closed=True)
+        self.tag(hatch, n.id, n.meta)
+
+    def label(self, n: m.Label, layer: str) -> None:
+        if n.leader:
+            self.line(n.leader[0], n.leader[1], layer, lineweight=lineweight(n.leader_width))
+        self.tag(
+            self.text(n.text, (n.x, n.y), n.height, "MIDDLE_CENTER", layer), n.id, (("data-label", n.text),)
+        )
+
+    # --- sheet furniture (paper space) -----------------------------------------------------------
+
+    def prim(self, p: Prim, layer: str) -> None:
+        if isinstance(p, Group):
+            for q in p.items:
+                self.prim(q, layer)
+        elif isinstance(p, Stroke):
+            extra: dict[str, Any] = {"lineweight": lineweight(p.width)}
+            if p.dash:
+                extra["linetype"] = "DASHED"
+                extra["ltscale"] = round(p.dash[0] / 1.27, 6)
+            self.space.add_lwpolyline(
+                [self.xy(q) for q in p.points], close=p.closed, dxfattribs=self.attribs(layer, **extra)
+            )
+        elif isinstance(p, Box):
+            corners = [(p.x, p.y), (p.x + p.w, p.y), (p.x + p.w, p.y + p.h), (p.x, p.y + p.h)]
+            if p.fill:
+                hatch = self.space.add_hatch(color=7, dxfattribs=self.attribs(layer))
+                hatch.set_solid_fill(color=7, style=0, rgb=_rgb("#000000"))
+                hatch.paths.add_polyline_path([self.xy(q) for q in corners], is_closed=True)
+            if p.stroke_width > 0:
+                self.space.add_lwpolyline(
+                    [self.xy(q) for q in corners],
+                    close=True,
+                    dxfattribs=self.attribs(layer, lineweight=lineweight(p.stroke_width)),
+                )
+        elif isinstance(p, Lettering):
+            self.lettering(p, layer)
+        else:  # pragma: no cover - exhaustive
+            raise TypeError(f"unknown primitive {p!r}")
+
+    def lettering(self, p: Lettering, layer: str) -> None:
+        if not p.text.strip():
+            return
+        base = {"start": "LEFT", "middle": "CENTER", "end": "RIGHT"}
+        if p.anchor in base:
+            self.text(p.text, (p.x, p.y), p.height, base[p.anchor], layer)
+            return
+        # a compass anchor names a point of the ink box: place the text by that point
+        _, (bx, by, bw, bh) = lettering.text_path(
+            p.text, p.x, p.y, p.height, p.anchor, allow_small=p.allow_small
+        )
+        v = {"n": "TOP", "s": "BOTTOM"}.get(p.anchor[0], "MIDDLE")
+        h = {"w": "LEFT", "e": "RIGHT"}.get(p.anchor[-1], "CENTER")
+        x = {"LEFT": bx, "RIGHT": bx + bw}.get(h, bx + bw / 2)
+        y = {"TOP": by, "BOTTOM": by + bh}.get(v, by + bh / 2)
+        self.text(p.text, (x, y), p.height, f"{v}_{h}", layer)
+
+
+def _rgb(colour: str) -> RGB:
+    from ezdxf.colors import RGB
+
+    r, g, b = (round(255 * c) for c in rgb(colour))
+    return RGB(r, g, b)
+
+
+def _true(colour: str) -> int:
+    from ezdxf.colors import rgb2int
+
+    return rgb2int(_rgb(colour))
+
+
+def _new_layer(doc: Drawing, name: str, colour: str, width: float, linetype: str = "Continuous") -> None:
+    if name in doc.layers:
+        return
+    layer = doc.layers.add(name, color=_aci(colour), linetype=linetype, lineweight=lineweight(width))
+    layer.rgb = _rgb(colour)
+
+
+def _doc_of(plate: Plate) -> tuple[m.Doc, float]:
+    """The render-model document of ``plate`` (a figure's cropped one) and its model units per mm."""
+    if plate.figure is not None:
+        from drafting.render.html import figure_doc
+
+        doc, scale = figure_doc(plate)
+        return doc, scale
+    from drafting.render.scene import scene
+
+    return scene(plate), plate.scale.model_per_mm
+
+
+def dxf_document(plate: Plate) -> Drawing:
+    """The plate as an ezdxf drawing (see the module docstring); write it with :func:`write_dxf`."""
+    with _fixed_metadata():
+        return _build(plate)
+
+
+def _build(plate: Plate) -> Drawing:
+    import ezdxf
+
+    doc_m, k = _doc_of(plate)
+    doc = ezdxf.new("R2013", setup=True, units=4)  # setup: the standard linetypes and text styles
+    doc.header["$MEASUREMENT"] = 1
+    doc.header["$LTSCALE"] = 1.0
+    doc.header["$PSLTSCALE"] = 0
+    doc.header["$LWDISPLAY"] = 1
+    doc.appids.add(APPID)
+    doc.styles.add(STYLE, font=FONT)
+    doc.header["$TEXTSTYLE"] = STYLE
+    lw = plate.line_width
+    thin = lw / 2
+    msp = doc.modelspace()
+    model = _Writer(doc, msp, k, doc_m.height)
+    paper_name = f"{plate.sheet.size} {plate.sheet.orientation}" if plate.figure is None else "Figure"
+    doc.layouts.rename("Layout1", paper_name)
+    psp = doc.paperspace(paper_name)
+    psp.page_setup(size=(doc_m.width, doc_m.height), margins=(0, 0, 0, 0), units="mm")
+    paper = _Writer(doc, psp, 1.0, doc_m.height)
+    for layer in doc_m.layers:
+        if layer.kind == "step":
+            for sub in layer.items:
+                assert isinstance(sub, m.Layer) and sub.step is not None
+                _step_sublayer(doc, model, sub, thin)
+        else:
+            name = {"sheet": "SHEET"}.get(layer.kind, "ANNOTATIONS")
+            _new_layer(doc, name, "#000000", thin)
+            for item in layer.items:
+                paper.prim(item, name)  # type: ignore[arg-type]
+    _new_layer(doc, "VIEWPORT", "#808080", thin)
+    vp = psp.add_viewport(
+        center=(doc_m.width / 2, doc_m.height / 2),
+        size=(doc_m.width, doc_m.height),
+        view_center_point=(k * doc_m.width / 2, k * doc_m.height / 2),
+        view_height=k * doc_m.height,
+        dxfattribs={"layer": "VIEWPORT"},
+    )
+    vp.dxf.flags = vp.dxf.flags | 16384  # locked: the scale cannot be changed by accident
+    doc.layers.get("VIEWPORT").dxf.plot = 0
+    msp.reset_extents((0.0, 0.0, 0.0), (k * doc_m.width, k * doc_m.height, 0.0))
+    psp.reset_extents((0.0, 0.0, 0.0), (doc_m.width, doc_m.height, 0.0))
+    doc.set_modelspace_vport(height=k * doc_m.height, center=(k * doc_m.width / 2, k * doc_m.height / 2))
+    return doc
+
+
+def _step_sublayer(doc: Drawing, w: _Writer, sub: m.Layer, thin: float) -> None:
+    assert sub.step is not None
+    what = sub.cls if sub.kind == "class" and sub.cls else "labels"
+    name = layer_name(sub.step, what)
+    colour = sub.style.colour or "#000000"
+    width = sub.style.width if sub.style.width is not None else thin
+    linetype = LINETYPES[what][0] if what in LINETYPES else "Continuous"
+    _new_layer(doc, name, colour, width, linetype)
+    for n in sub.items:
+        w.node(n, name)
+
+
+def write_dxf(doc: Drawing) -> str:
+    """The drawing as DXF text (UTF-8 for R2013), with ezdxf's fixed metadata."""
+    out = io.StringIO()
+    with _fixed_metadata():
+        doc.write(out)
+    return out.getvalue()
+
+
+def backend(plate: Plate, stem: str, *, dpi: float = 150, series: bool = False) -> dict[str, bytes | str]:
+    """``STEM.dxf``: the whole plate (a step series is one drawing: its steps are layers)."""
+    _ = dpi, series
+    return {f"{stem}.dxf": write_dxf(dxf_document(plate))}
