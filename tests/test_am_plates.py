@@ -7,6 +7,7 @@ results re-measured from the SVG, and byte-identical output.
 
 from __future__ import annotations
 
+import json
 import math
 import os
 import re
@@ -434,6 +435,118 @@ def test_map_net_forced_scale() -> None:
     assert plate.scale.text == "1:20000"
     with pytest.raises(UserError, match="use --scale 1:10000 or smaller"):
         build("abdel-messih-map-net", scale="1:5000")
+
+
+# -- the nets drafted by the construction, without a plate -------------------------------------------------------
+
+
+def test_nets_draft_without_plates_renderers_or_the_analytic_module() -> None:
+    """constructions.abdel_messih.nets drafts both nets on its own: it loads no plate, no
+    renderer, no shapely and no analytic module (the drawing finds its results on the sheet)."""
+    code = """
+import json, sys
+from constructions.abdel_messih import nets
+from constructions.abdel_messih.params import SPECS
+from drafting.instruments import Drafter
+from drafting.params import resolve
+v = resolve(SPECS, {"distortion": "aviogon-infrared-laboratory"})
+nets.draft_image_net(Drafter(), (150.0, 150.0), 10.0, v["radii"], nets.NetRays(v))
+nets.draft_map_net(Drafter(), (300.0, 400.0), 10.0, nets.map_net_data(v), nets.NetRays(v))
+print(json.dumps(sorted(sys.modules)))
+"""
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
+    loaded = json.loads(out.stdout)
+    assert "constructions.abdel_messih.nets" in loaded
+    bad = [
+        m
+        for m in loaded
+        if "analytic" in m.split(".")
+        or m.split(".")[0] in {"plates", "shapely", "svgwrite", "cairosvg"}
+        or m.startswith("drafting.render")
+    ]
+    assert not bad
+
+
+def _on_rect_edge(p: Any, r: Any, tol: float = 1e-9) -> bool:
+    inside = r.x - tol <= p.x <= r.right + tol and r.y - tol <= p.y <= r.bottom + tol
+    edge = min(abs(p.x - r.x), abs(p.x - r.right), abs(p.y - r.y), abs(p.y - r.bottom)) <= tol
+    return inside and edge
+
+
+def _to_edges(p: Any, edges: list[Segment]) -> float:
+    """The distance (mm) from ``p`` to the nearest of the polygon's ``edges`` (as lines)."""
+    return min(abs(e.line.side(p)) for e in edges)
+
+
+def test_image_net_drafted_at_any_place_and_scale() -> None:
+    """The image net about a given H′: circles cut at the frame, those outside it reported, the
+    rays from the innermost circle to the frame at the given θ′, every other ray lettered."""
+    from constructions.abdel_messih import nets
+    from drafting.clipping import clip_circle
+    from drafting.geometry import Arc, Circle
+    from drafting.instruments import Drafter
+
+    v = values(image_rays=",".join(str(t) for t in range(0, 360, 5)))  # 72 rays
+    rays = nets.NetRays(v)
+    radii = [1.0, 6.0, 11.5, 14.0, 17.0]  # 11.5 touches the edges, 17 > 11.5·√2 lies outside
+    d = Drafter()
+    net = nets.draft_image_net(d, (123.0, 145.0), 5.0, radii, rays)  # 1:2
+    assert [s.number for s in d.steps] == [1, 2, 3]
+    assert (net.H1.x, net.H1.y) == (123.0, 145.0)
+    assert (net.frame.w, net.frame.h) == (115.0, 115.0)  # 23 cm at 5 mm per cm
+    assert net.outside == (17.0,)
+    circles = [e for e in d.steps[1].elements if isinstance(e.shape, (Circle, Arc))]
+    want = [p for r in radii for p in clip_circle(net.H1, r * 5.0, net.frame)]
+    assert [e.shape for e in circles] == want
+    assert {e.label for e in circles if e.label} == {"1", "6", "11.5", "14"}
+    ray_segs = [e.shape for e in d.steps[2].elements if e.label is None]
+    assert len(ray_segs) == 72
+    for seg, theta in zip(ray_segs, rays.image, strict=True):
+        assert isinstance(seg, Segment)
+        assert math.dist((seg.p.x, seg.p.y), (net.H1.x, net.H1.y)) == pytest.approx(5.0)  # r′ = 1 cm
+        assert _on_rect_edge(seg.q, net.frame)
+        # θ′ clockwise (as seen) from y′, which points up the sheet
+        got = math.degrees(math.atan2(seg.q.x - net.H1.x, net.H1.y - seg.q.y))
+        assert (got - theta + 180.0) % 360.0 - 180.0 == pytest.approx(0.0, abs=1e-9)
+    lettered = [e.label for e in d.steps[2].elements if e.label]
+    assert lettered == [f"{t}°" for t in range(0, 360, 10)]  # 72 rays: every other one
+    assert net.crowded == 0
+
+
+def test_map_net_rays_and_ellipses_stay_inside_the_footprint() -> None:
+    """The map net about a given N: the rays end on the frame's footprint, and every ellipse
+    (cut where its circle crosses the frame) stays inside it."""
+    from constructions.abdel_messih import nets
+    from drafting.clipping import inside_convex, polygon_edges
+    from drafting.geometry import Ellipse
+    from drafting.instruments import Drafter
+
+    v = values(nu="60", radii="2,5,8,11,14")
+    data = nets.map_net_data(v)
+    assert data.cut is not None  # tilted far enough for the frame to be cut before the horizon
+    d = Drafter()
+    net = nets.draft_map_net(d, (200.0, 300.0), 10.0, data, nets.NetRays(v))
+    assert [s.number for s in d.steps] == [1, 2, 3]
+    assert (net.N.x, net.N.y) == (200.0, 300.0)
+    frame = next(e.shape for e in d.steps[0].elements if e.label == "photograph frame")
+    assert isinstance(frame, Polyline) and frame.closed
+    corners = list(frame.points)
+    edges = polygon_edges(corners)
+    rays = [e.shape for e in d.steps[1].elements if e.label is None]
+    assert len(rays) == 36
+    for seg in rays:
+        assert isinstance(seg, Segment)
+        assert _to_edges(seg.q, edges) <= 1e-9
+    pieces = [e.shape for e in d.steps[2].elements]
+    assert pieces
+    for piece in pieces:
+        if isinstance(piece, Ellipse):
+            pts = [piece.at(2 * math.pi * i / 64) for i in range(64)]
+        else:
+            assert isinstance(piece, Polyline)
+            pts = list(piece.points)
+        for p in pts:
+            assert inside_convex(corners, p) or _to_edges(p, edges) <= 1e-6
 
 
 # -- determinism ---------------------------------------------------------------------------------------------------
