@@ -3,7 +3,8 @@ drawing for CAD, written with ezdxf (imported inside the functions: it costs abo
 
 What the drawing holds
 ----------------------
-- **Model space**: the construction at true size in model units (``$INSUNITS`` mm,
+- **Model space**: the construction at true size in model units (``$INSUNITS`` the unit the
+  scale implies, mm for a plate drawn 1:1 at one unit a mm, cm or m for the nets (:func:`model_unit`);
   ``$MEASUREMENT`` metric). One coordinate system for every view, the sheet's scaled: a point at
   sheet (x, y) mm (y down) is at model (k·x, k·(H − y)) with k = :attr:`Scale.model_per_mm` and H
   the sheet's height, so up is up and the sheet's lower-left corner is the origin.
@@ -72,6 +73,27 @@ def lineweight(mm: float) -> int:
     from ezdxf.lldxf.const import VALID_DXF_LINEWEIGHTS
 
     return min(VALID_DXF_LINEWEIGHTS, key=lambda w: (abs(w - 100 * mm), w))
+
+
+#: DXF $INSUNITS codes of the model units a scale can imply (mm per model unit → code)
+_INSUNITS = {1.0: 4, 10.0: 5, 1000.0: 6, 25.4: 1, 304.8: 2, 1e6: 7}
+
+
+def model_unit(text: str, model_per_mm: float) -> int:
+    """The DXF ``$INSUNITS`` code of the model unit that a scale implies: a ratio 1 : N drawn at
+    ``model_per_mm`` units per mm makes the unit N / ``model_per_mm`` mm (1:1 at 0.1 units per mm:
+    cm; 1:10000 at 10 per mm: m). 0 (unitless) when the ratio cannot be read or names no unit."""
+    from drafting.errors import UserError
+    from drafting.sheet import parse_scale
+
+    try:
+        ratio = parse_scale(text)
+    except UserError:
+        return 0
+    if ratio is None or model_per_mm <= 0:
+        return 0
+    unit = ratio.model_per_mm / model_per_mm
+    return next((code for mm, code in _INSUNITS.items() if math.isclose(unit, mm, rel_tol=1e-6)), 0)
 
 
 def _aci(colour: str) -> int:
@@ -271,9 +293,9 @@ class _Writer:
     def label(self, n: m.Label, layer: str) -> None:
         if n.leader:
             self.line(n.leader[0], n.leader[1], layer, lineweight=lineweight(n.leader_width))
-        self.tag(
-            self.text(n.text, (n.x, n.y), n.height, "MIDDLE_CENTER", layer), n.id, (("data-label", n.text),)
-        )
+        # XDATA: the labelled element's id (the label's ``data-for``) and the text
+        text = self.text(n.text, (n.x, n.y), n.height, "MIDDLE_CENTER", layer)
+        self.tag(text, n.for_id, (("data-label", n.text),))
 
     # --- sheet furniture (paper space) -----------------------------------------------------------
 
@@ -344,16 +366,17 @@ def _new_layer(doc: Drawing, name: str, colour: str, width: float, linetype: str
     layer.rgb = _rgb(colour)
 
 
-def _doc_of(plate: Plate) -> tuple[m.Doc, float]:
-    """The render-model document of ``plate`` (a figure's cropped one) and its model units per mm."""
+def _doc_of(plate: Plate) -> tuple[m.Doc, float, str]:
+    """The render-model document of ``plate`` (a figure's cropped one), its model units per mm
+    and its scale's text."""
     if plate.figure is not None:
         from drafting.render.html import figure_doc
 
         doc, scale = figure_doc(plate)
-        return doc, scale
+        return doc, scale.model_per_mm, scale.text
     from drafting.render.scene import scene
 
-    return scene(plate), plate.scale.model_per_mm
+    return scene(plate), plate.scale.model_per_mm, plate.scale.text
 
 
 def dxf_document(plate: Plate) -> Drawing:
@@ -365,8 +388,9 @@ def dxf_document(plate: Plate) -> Drawing:
 def _build(plate: Plate) -> Drawing:
     import ezdxf
 
-    doc_m, k = _doc_of(plate)
+    doc_m, k, scale_text = _doc_of(plate)
     doc = ezdxf.new("R2013", setup=True, units=4)  # setup: the standard linetypes and text styles
+    doc.header["$INSUNITS"] = model_unit(scale_text, k)
     doc.header["$MEASUREMENT"] = 1
     doc.header["$LTSCALE"] = 1.0
     doc.header["$PSLTSCALE"] = 0

@@ -37,7 +37,7 @@ from __future__ import annotations
 import html
 from dataclasses import replace
 
-from drafting.plate import Plate, Table
+from drafting.plate import Plate, Scale, Table
 from drafting.render import model as m
 from drafting.render.style import HIGHLIGHT
 from drafting.steps import protocol
@@ -48,9 +48,9 @@ PACE_MS = 1500  #: play: one step every 1.5 s
 TOGGLES = ("construction", "auxiliary", "hidden", "recall", "labels")
 
 
-def figure_doc(plate: Plate) -> tuple[m.Doc, float]:
+def figure_doc(plate: Plate) -> tuple[m.Doc, Scale]:
     """The render-model document of a figure (:attr:`Plate.figure`: cropped, without a sheet, as
-    :func:`drafting.render.figure.render_figure` draws it) and its model units per mm."""
+    :func:`drafting.render.figure.render_figure` draws it) and the scale it is drawn at."""
     from drafting import __version__
     from drafting.render.figure import layout_figure
     from drafting.render.scene import Ids, step_layer
@@ -76,7 +76,7 @@ def figure_doc(plate: Plate) -> tuple[m.Doc, float]:
     tb = p.title_block
     desc = " — ".join(t for t in (tb.construction, tb.source, projection) if t)
     doc = m.Doc(fl.width, fl.height, tuple(root), tb.title, desc, tuple(layers), figure=True)
-    return doc, p.scale.model_per_mm
+    return doc, p.scale
 
 
 def _sheet_doc(plate: Plate) -> m.Doc:

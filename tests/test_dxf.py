@@ -1,0 +1,337 @@
+"""The DXF backend (:mod:`drafting.render.dxf`), read back with ezdxf.
+
+The drawings are read back from the text the backend writes: ``audit()`` clean; nothing on layer
+0; a layer per step and line class with the ISO 128 lineweight, linetype and colour of its class;
+every labelled point at its model coordinates (sheet mm × model units per mm, y up from the
+sheet's lower edge), for a 1:1 plate in mm and for plates in other units; the labels as text
+where they were placed; OA of Fig. 5 measuring c; the paper-space sheet with its viewport at the
+plate's scale. The model space is rendered by ezdxf's drawing add-on (its SVG backend, then
+cairosvg: no new dependency) and compared with cairosvg's rendering of the plate's SVG without
+sheet and labels: at most :data:`TOLERANCE` of the inked pixels may differ by more than one pixel
+of position, while the same comparison with the last step missing must exceed it.
+"""
+
+from __future__ import annotations
+
+import io
+import re
+from dataclasses import replace
+from functools import cache
+from typing import Any
+
+import numpy as np
+import pytest
+
+ezdxf = pytest.importorskip("ezdxf", reason="ezdxf is not installed: pip install -e '.[dev]'")
+
+from drafting.geometry import Point  # noqa: E402
+from drafting.plate import Plate  # noqa: E402
+from drafting.render import dxf  # noqa: E402
+from drafting.render import model as m  # noqa: E402
+from drafting.render.html import figure_doc  # noqa: E402
+from drafting.render.scene import layout_plate, scene  # noqa: E402
+from drafting.render.style import COLOURS, rgb  # noqa: E402
+from drafting.render.svg import emit  # noqa: E402
+from drafting.sheet import Sheet, TitleBlock  # noqa: E402
+from drafting.steps import LineClass  # noqa: E402
+from plates.catalogue import PLATES  # noqa: E402
+
+#: the share of inked pixels (either image) farther than one pixel from ink in the other image
+TOLERANCE = 0.01
+DPI = 50
+
+
+@cache
+def plate(name: str) -> Plate:
+    pdef = PLATES[name]
+    c = pdef.construction
+    values: dict[str, Any] = dict(c.defaults) if c is not None else {}
+    sheet = Sheet(pdef.sheet, pdef.orientation) if pdef.sheet else None  # type: ignore[arg-type]
+    return pdef.load()(values, sheet, None, TitleBlock(pdef.title, pdef.name, pdef.source))
+
+
+@cache
+def dxf_text(name: str) -> str:
+    files = dxf.backend(plate(name), name, dpi=150, series=False)
+    assert list(files) == [f"{name}.dxf"]
+    text = files[f"{name}.dxf"]
+    assert isinstance(text, str)
+    return text
+
+
+def read(name: str) -> Any:
+    return ezdxf.read(io.StringIO(dxf_text(name)))
+
+
+def model_xy(p: Plate, x: float, y: float) -> tuple[float, float]:
+    """Where the module docstring says a sheet point goes: (k·x, k·(H − y))."""
+    k = p.scale.model_per_mm
+    return k * x, k * (p.sheet.height - y)
+
+
+def test_backend_signature_and_determinism() -> None:
+    a = dxf.backend(plate("hashish-shebl"), "hs", dpi=150, series=True)
+    b = dxf.backend(plate("hashish-shebl"), "hs", dpi=72, series=False)
+    assert list(a) == ["hs.dxf"]
+    assert a == b  # no clock, no random GUID in the header
+    text = a["hs.dxf"]
+    assert isinstance(text, str)
+    assert "$TDUPDATE" in text
+
+
+@pytest.mark.parametrize("name", ["hashish-shebl", "abdel-messih-axes", "hashish-shebl-fig4"])
+def test_audit_clean_r2013_metric(name: str) -> None:
+    doc = read(name)
+    auditor = doc.audit()
+    assert not auditor.has_errors, [str(e) for e in auditor.errors]
+    assert not auditor.fixes, [str(f) for f in auditor.fixes]
+    assert doc.dxfversion >= "AC1027"  # R2013
+    assert doc.header["$MEASUREMENT"] == 1
+
+
+def test_units_follow_the_scale() -> None:
+    # HS is drawn 1:1 at one model unit a mm; the AM image net 1:1 at 0.1 units a mm (cm);
+    # the map net 1:10000 at 10 units a mm (m)
+    assert read("hashish-shebl").header["$INSUNITS"] == 4
+    assert read("abdel-messih-axes").header["$INSUNITS"] == 5
+    assert read("abdel-messih-map-net").header["$INSUNITS"] == 6
+    assert dxf.model_unit("1:1", 2.0) == 0  # 2 mm a unit: no DXF unit
+
+
+def test_nothing_on_layer_0() -> None:
+    doc = read("hashish-shebl")
+    on0 = [(lay.name, e.dxftype()) for lay in doc.layouts for e in lay if e.dxf.layer == "0"]
+    assert on0 == []
+    assert len(doc.modelspace()) > 100
+
+
+@pytest.mark.parametrize("name", ["hashish-shebl", "hashish-shebl-fig4"])
+def test_layers_per_step_and_class(name: str) -> None:
+    p = plate(name)
+    doc = read(name)
+    wanted = {(e.step, e.cls) for s in p.steps for e in s.elements}
+    names = {layer.dxf.name for layer in doc.layers}
+    step_layers = {n for n in names if re.fullmatch(r"S\d\d-[A-Z]+", n)}
+    doc_m = figure_doc(p)[0] if p.figure is not None else scene(p)
+    subs = {
+        (sub.step, sub.cls or "labels")
+        for lay in doc_m.layers
+        if lay.kind == "step"
+        for sub in lay.items
+        if isinstance(sub, m.Layer)
+    }
+    assert {(step, cls.value) for step, cls in wanted} <= subs
+    assert step_layers == {f"S{step:02d}-{what.upper()}" for step, what in subs}
+    for step, cls in wanted:
+        layer = doc.layers.get(f"S{step:02d}-{cls.value.upper()}")
+        wide = cls in (LineClass.GIVEN, LineClass.RESULT)
+        assert layer.dxf.lineweight == (50 if wide else 25), (layer.dxf.name, layer.dxf.lineweight)
+        expected_lt = {LineClass.HIDDEN: "DASHED", LineClass.AXIS: "DASHDOT"}.get(cls, "Continuous")
+        assert layer.dxf.linetype == expected_lt, layer.dxf.name
+        assert layer.rgb == tuple(round(255 * c) for c in rgb(COLOURS[cls])), layer.dxf.name
+    for lt in ("DASHED", "DASHDOT"):
+        assert lt in doc.linetypes
+
+
+def test_dashed_entities_scaled_to_the_sheet() -> None:
+    # fig. 4 has hidden lines and an axis at 1.25:1: the dashes have their ISO length on paper
+    p = plate("hashish-shebl-fig4")
+    doc = read("hashish-shebl-fig4")
+    k = figure_doc(p)[1].model_per_mm
+    assert doc.header["$LTSCALE"] == 1.0
+    assert doc.header["$PSLTSCALE"] == 0
+    seen = set()
+    for e in doc.modelspace():
+        layer = doc.layers.get(e.dxf.layer)
+        if layer.dxf.linetype in ("DASHED", "DASHDOT") and e.dxftype() in ("LINE", "ARC", "LWPOLYLINE"):
+            d = layer.dxf.lineweight / 100
+            dash = {"DASHED": 12 * d / 1.27, "DASHDOT": 24 * d / 2.54}[layer.dxf.linetype]
+            assert e.dxf.ltscale == pytest.approx(dash * k, rel=1e-5), e.dxf.layer
+            seen.add(layer.dxf.linetype)
+    assert seen == {"DASHED", "DASHDOT"}
+
+
+def _labelled_points(p: Plate) -> list[tuple[str, int, LineClass, float, float]]:
+    return [
+        (e.label, e.step, e.cls, e.shape.x, e.shape.y)
+        for s in p.steps
+        for e in s.elements
+        if e.label and isinstance(e.shape, Point)
+    ]
+
+
+@pytest.mark.parametrize("name", ["hashish-shebl", "abdel-messih-axes", "demo"])
+def test_labelled_points_at_model_coordinates(name: str) -> None:
+    p = plate(name)
+    doc = read(name)
+    found: dict[tuple[str, str], Any] = {}
+    for e in doc.modelspace().query("POINT"):
+        if e.has_xdata(dxf.APPID):
+            _id, label = (t.value for t in e.get_xdata(dxf.APPID))
+            found[(label, e.dxf.layer)] = e.dxf.location
+    expected = _labelled_points(p)
+    assert expected
+    for label, step, cls, x, y in expected:
+        loc = found[(label, f"S{step:02d}-{cls.value.upper()}")]
+        X, Y = model_xy(p, x, y)
+        assert loc.x == pytest.approx(X, abs=1e-9) and loc.y == pytest.approx(Y, abs=1e-9), label
+
+
+def test_labels_are_text_where_placed() -> None:
+    p = plate("hashish-shebl")
+    doc = read("hashish-shebl")
+    layout = layout_plate(p)
+    style = doc.styles.get(dxf.STYLE)
+    assert style.dxf.font == dxf.FONT
+    texts = {}
+    for e in doc.modelspace().query("TEXT MTEXT"):
+        if e.has_xdata(dxf.APPID):
+            texts[e.get_xdata(dxf.APPID)[0].value] = e
+    by_id = {e.id: (s.number, e) for s in p.steps for e in s.elements}
+    assert len(layout.labels) > 20
+    for lab in layout.labels.values():
+        t = texts[lab.id]
+        step, _ = by_id[lab.id]
+        assert t.dxf.layer == f"S{step:02d}-LABELS"
+        assert t.dxf.style == dxf.STYLE
+        X, Y = model_xy(p, lab.x, lab.y)
+        if t.dxftype() == "TEXT":
+            assert t.dxf.text == dxf.dxf_text(lab.text)[0]
+            assert t.get_align_enum().name == "MIDDLE_CENTER"
+            at = t.dxf.align_point
+            assert t.dxf.height == pytest.approx(lab.height * p.scale.model_per_mm)
+        else:
+            at = t.dxf.insert
+        assert (at.x, at.y) == pytest.approx((X, Y), abs=1e-9), lab.text
+    # the markup of h_ρ becomes a Unicode subscript: plain TEXT every viewer draws
+    assert dxf.dxf_text("h_ρ") == ("hᵨ", False)
+    assert dxf.dxf_text("A_Q") == ("A\\S^Q;", True)
+
+
+def test_oa_of_fig5_measures_c() -> None:
+    # step 8 draws the true length of OA on the plan: the right triangle's hypotenuse from O′
+    from constructions.hashish_shebl import solver
+
+    p = plate("hashish-shebl")
+    doc = read("hashish-shebl")
+    c = solver.solve(PLATES["hashish-shebl"].construction.defaults)["c"]  # type: ignore[union-attr]
+    o1 = next((x, y) for label, _s, _c, x, y in _labelled_points(p) if label == "O′")
+    O = ezdxf.math.Vec3(*model_xy(p, *o1))
+    lines = [
+        e
+        for e in doc.modelspace().query('LINE[layer=="S08-CONSTRUCTION"]')
+        if e.dxf.start.isclose(O, abs_tol=1e-9) or e.dxf.end.isclose(O, abs_tol=1e-9)
+    ]
+    assert len(lines) == 1
+    length = lines[0].dxf.start.distance(lines[0].dxf.end)
+    assert length == pytest.approx(c, rel=1e-9)
+    reading = next(r for s in p.steps for r in s.readings if r.name == "c")
+    assert reading.step == 8 and length == pytest.approx(reading.value, rel=1e-12)
+
+
+@pytest.mark.parametrize("name", ["hashish-shebl", "abdel-messih-map-net"])
+def test_paper_space_sheet_and_viewport(name: str) -> None:
+    p = plate(name)
+    doc = read(name)
+    k = p.scale.model_per_mm
+    W, H = p.sheet.width, p.sheet.height
+    layout = doc.paperspace(f"{p.sheet.size} {p.sheet.orientation}")
+    assert (layout.dxf.paper_width, layout.dxf.paper_height) == pytest.approx((W, H))
+    vps = [v for v in layout.query("VIEWPORT") if v.dxf.id != 1]  # id 1: the layout's own
+    assert len(vps) == 1
+    vp = vps[0]
+    assert vp.dxf.layer == "VIEWPORT"
+    assert (vp.dxf.width, vp.dxf.height) == pytest.approx((W, H))
+    assert vp.dxf.view_height == pytest.approx(k * H)  # one paper mm shows k model units
+    assert (vp.dxf.view_center_point.x, vp.dxf.view_center_point.y) == pytest.approx((k * W / 2, k * H / 2))
+    layers = {e.dxf.layer for e in layout}
+    assert {"SHEET", "ANNOTATIONS", "VIEWPORT"} <= layers
+    texts = {e.dxf.text for e in layout.query('TEXT[layer=="SHEET"]')}
+    assert p.title_block.title in texts
+    # the frame: a closed polyline of 0.7 mm around the drawing space
+    frames = [e for e in layout.query('LWPOLYLINE[layer=="SHEET"]') if e.closed and e.dxf.lineweight >= 50]
+    assert frames
+    if name == "hashish-shebl":
+        assert any(t.dxf.text == "24.976" for t in layout.query('TEXT[layer=="ANNOTATIONS"]'))
+
+
+@pytest.mark.parametrize("name", sorted(PLATES))
+def test_every_catalogue_plate_builds(name: str) -> None:
+    doc = read(name)
+    assert not doc.audit().has_errors
+    assert len(doc.modelspace()) > 0
+    assert all(e.dxf.layer != "0" for lay in doc.layouts for e in lay)
+
+
+# --- rendered pixels -------------------------------------------------------------------------
+
+
+def _ink(png: bytes) -> np.ndarray:
+    from PIL import Image
+
+    im = Image.open(io.BytesIO(png)).convert("L")
+    return np.asarray(im) < 160
+
+
+def _dilate(a: np.ndarray) -> np.ndarray:
+    out = a.copy()
+    out[1:, :] |= a[:-1, :]
+    out[:-1, :] |= a[1:, :]
+    out[:, 1:] |= out[:, :-1].copy()
+    out[:, :-1] |= out[:, 1:].copy()
+    return out
+
+
+def changed_share(a: np.ndarray, b: np.ndarray) -> float:
+    """The share of inked pixels (in either image) with no ink within one pixel in the other."""
+    assert a.shape == b.shape
+    changed = (a & ~_dilate(b)) | (b & ~_dilate(a))
+    return float(changed.sum()) / max(1, int((a | b).sum()))
+
+
+def _reference(p: Plate, upto: int | None = None) -> bytes:
+    """cairosvg's PNG of the plate's step layers without labels (the DXF's model space)."""
+    from drafting.render.png import svg_to_png
+
+    doc = scene(p)
+    steps = [layer for layer in doc.layers if layer.kind == "step"][:upto]
+    layers = tuple(
+        replace(layer, items=tuple(s for s in layer.items if isinstance(s, m.Layer) and s.kind != "labels"))
+        for layer in steps
+    )
+    return svg_to_png(emit(replace(doc, layers=layers)), DPI)
+
+
+def _dxf_render(p: Plate, doc: Any) -> bytes:
+    import cairosvg
+    from ezdxf.addons.drawing import Frontend, RenderContext, config, layout, svg
+
+    for layer in doc.layers:
+        if layer.dxf.name.endswith("-LABELS"):
+            layer.off()
+    k = p.scale.model_per_mm
+    W, H = p.sheet.width, p.sheet.height
+    backend = svg.SVGBackend()
+    cfg = config.Configuration(
+        background_policy=config.BackgroundPolicy.WHITE, color_policy=config.ColorPolicy.COLOR
+    )
+    Frontend(RenderContext(doc), backend, config=cfg).draw_layout(doc.modelspace())
+    page = layout.Page(W, H, layout.Units.mm, margins=layout.Margins.all(0))
+    box = ezdxf.math.BoundingBox2d([(0, 0), (k * W, k * H)])
+    text = backend.get_string(page, settings=layout.Settings(fit_page=False, scale=1 / k), render_box=box)
+    out = cairosvg.svg2png(bytestring=text.encode(), dpi=DPI, background_color="white")
+    assert isinstance(out, bytes)
+    return out
+
+
+def test_model_space_renders_like_the_svg() -> None:
+    p = plate("hashish-shebl")
+    got = _ink(_dxf_render(p, read("hashish-shebl")))
+    want = _ink(_reference(p))
+    assert got.shape == want.shape
+    share = changed_share(got, want)
+    assert share < TOLERANCE, f"{share:.3%} of the inked pixels differ (tolerance {TOLERANCE:.0%})"
+    # the comparison sees a step missing: without step 9 the SVG differs by more
+    fewer = _ink(_reference(p, upto=len(p.steps) - 1))
+    assert changed_share(got, fewer) > TOLERANCE
+    assert changed_share(got, fewer) > 2 * share  # measured: 0.44 % and 1.2 %
