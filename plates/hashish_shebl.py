@@ -66,6 +66,8 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
 
 
 def _rows(values: dict[str, Any], gr: dict[str, Any]) -> tuple[tuple[str, ...], ...]:
+    """The results table: graphical, analytic and, for the paper's own example only, the
+    paper's graphical values (§3.3); then the given data."""
     from constructions.hashish_shebl import solver
 
     an = solver.solve(values)
@@ -75,26 +77,29 @@ def _rows(values: dict[str, Any], gr: dict[str, Any]) -> tuple[tuple[str, ...], 
     def f(v: float, n: int = 3) -> str:
         return f"{v:.{n}f}".replace("-", "−")
 
-    rows: list[tuple[str, ...]] = [("", "graphical", "analytic", "paper (gr.)")]
+    def row(name: str, g: str, a: str, p: str) -> tuple[str, ...]:
+        return (name, g, a, p) if pg else (name, g, a)
+
+    rows: list[tuple[str, ...]] = [row("", "graphical", "analytic", "paper (gr.)")]
     for key, name in (("c", "c"), ("x1", "x₁"), ("y1", "y₁")):
-        rows.append((name, f(gr[key]), f(an[key]), f(pg[key], 2) if pg else "–"))
+        rows.append(row(name, f(gr[key]), f(an[key]), f(pg[key], 2) if pg else ""))
     for i, axis in enumerate("XYZ"):
-        rows.append((f"{axis}_P₁", f(gr["P1"][i]), f(an["P1"][i]), f(pg["P1"][i], 2) if pg else "–"))
+        rows.append(row(f"{axis}_P₁", f(gr["P1"][i]), f(an["P1"][i]), f(pg["P1"][i], 2) if pg else ""))
     rows.append(
-        (
+        row(
             "θ",
             f(gr["theta_deg"], 2) + "°",
             f(an["theta_deg"], 2) + "°",
-            f(pg["theta_deg"], 2) + "°" if pg else "–",
+            f(pg["theta_deg"], 2) + "°" if pg else "",
         )
     )
 
     def g(v: float) -> str:
         return f"{v:g}".replace("-", "−")
 
-    rows.append(("ν, φ", f"{g(values['nu'])}°, {g(values['phi'])}°", "", ""))
-    rows.append(("P", ", ".join(g(v) for v in values["P"]), "", ""))
-    rows.append(("Z₀; x, y", f"{g(values['Z0'])}; " + ", ".join(g(v) for v in values["xy"]), "", ""))
+    rows.append(row("ν, φ", f"{g(values['nu'])}°, {g(values['phi'])}°", "", ""))
+    rows.append(row("P", ", ".join(g(v) for v in values["P"]), "", ""))
+    rows.append(row("Z₀; x, y", f"{g(values['Z0'])}; " + ", ".join(g(v) for v in values["xy"]), "", ""))
     return tuple(rows)
 
 

@@ -3,7 +3,10 @@
 A table is a CSV file: ``#`` comment lines, a header naming the columns and their units by
 suffix, ``radial_distance_<unit>`` and ``radial_distortion_<unit>`` with unit ``mm``, ``cm`` or
 ``um`` (also ``µm``), any other column (e.g. ``field_angle_deg``) ignored, then one row per
-calibrated radius. Values are converted to the paper's cm.
+calibrated radius. Values are converted to the paper's cm. Radial distances lie in 0 to
+:data:`MAX_DISTANCE_CM` (the largest image radius a net takes), distortions within
+± :data:`MAX_DISTORTION_CM` (a calibration's are micrometres): a row beyond is refused, naming
+its line.
 
 Between the rows Δr′ is interpolated by a monotone piecewise cubic (PCHIP, Fritsch & Carlson
 1980 with the Fritsch–Butland derivatives): smooth (C¹) and free of overshoot, so the
@@ -24,7 +27,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from constructions.abdel_messih.params import MAX_RADIUS
 from drafting.errors import ParamError
+from drafting.params import parse_number
 
 DATA = Path(__file__).with_name("data")
 
@@ -36,6 +41,12 @@ SHIPPED: dict[str, str] = {
 # Factor from each accepted unit to cm.
 TO_CM: dict[str, float] = {"cm": 1.0, "mm": 0.1, "um": 1e-4, "µm": 1e-4, "μm": 1e-4}
 
+#: the largest radial distance of a row (cm): the largest image radius r′ of the nets
+MAX_DISTANCE_CM = MAX_RADIUS
+#: the largest |Δr′| of a row (cm): 10 cm, far beyond any calibrated lens
+MAX_DISTORTION_CM = 10.0
+
+_NON_FINITE = re.compile(r"[+-]?(nan|inf|infinity)", re.IGNORECASE)
 _COLUMN = re.compile(r"^radial[ _]?(distance|distortion)\s*[_ (\[]\s*(cm|mm|um|µm|μm)\s*[)\]]?$")
 
 
@@ -202,13 +213,22 @@ def parse(text: str, source: str, key: str = "distortion") -> DistortionTable:
             raise fail(f"line {no}: {len(cells)} columns where the header has {len(names)}")
         values = []
         for j in (jr, jd):
-            try:
-                v = float(cells[j])
-            except ValueError:
-                raise fail(f"line {no}: {cells[j]!r} is not a number") from None
-            if not math.isfinite(v):
+            v = parse_number(cells[j])
+            if v is None and not _NON_FINITE.fullmatch(cells[j]):
+                raise fail(f"line {no}: {cells[j]!r} is not a number")
+            if v is None or not math.isfinite(v):
                 raise fail(f"line {no}: {cells[j]!r} is not a finite number")
             values.append(v)
+        if values[0] * TO_CM[ur] > MAX_DISTANCE_CM:
+            raise fail(
+                f"line {no}: radial distance {values[0]:g} {ur} is beyond {MAX_DISTANCE_CM / TO_CM[ur]:g} {ur} "
+                f"({MAX_DISTANCE_CM:g} cm, the largest image radius); check the column's unit"
+            )
+        if abs(values[1]) * TO_CM[ud] > MAX_DISTORTION_CM:
+            raise fail(
+                f"line {no}: radial distortion {values[1]:g} {ud} lies outside "
+                f"±{MAX_DISTORTION_CM / TO_CM[ud]:g} {ud} ({MAX_DISTORTION_CM:g} cm); check the column's unit"
+            )
         r.append(values[0] * TO_CM[ur])
         dr.append(values[1] * TO_CM[ud])
     if len(r) < 2:
