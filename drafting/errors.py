@@ -49,6 +49,25 @@ class LetteringError(UserError):
             "use Latin, Greek or Russian Cyrillic letters, digits and common signs"
         )
 
+    def __reduce__(self) -> tuple[type[LetteringError], tuple[str, list[str]]]:
+        return (type(self), (self.text, self.chars))
+
+
+class OutputError(UserError, OSError):
+    """An output file cannot be written: ``path`` and the ``reason`` (no space left, not a folder …).
+
+    The message is one line, ``cannot write PATH: REASON``. Also an :class:`OSError`, so that
+    code catching OS errors around writing still catches it.
+    """
+
+    def __init__(self, path: str, reason: str) -> None:
+        self.path = path
+        self.reason = reason
+        super().__init__(f"cannot write {path}: {reason}")
+
+    def __reduce__(self) -> tuple[type[OutputError], tuple[str, str]]:
+        return (type(self), (self.path, self.reason))
+
 
 class GeometryError(MongeError, ArithmeticError):
     """A drafting operation cannot be carried out on the given elements."""
