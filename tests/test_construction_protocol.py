@@ -37,7 +37,7 @@ def test_check_draws_at_the_plates_scale(name: str) -> None:
     frame = c.frame(c.defaults)
     plate = _plate_scale(c)
     # a plate may show its scale in other units (the Abdel-Messih axes plate: cm on the sheet)
-    assert frame.scale == pytest.approx(plate) or frame.scale * 10 == pytest.approx(plate)
+    assert frame.scale == pytest.approx(plate) or frame.scale == pytest.approx(plate * 10)
 
 
 def test_lazy_reference_imports_on_first_call() -> None:

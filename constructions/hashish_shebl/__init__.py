@@ -24,6 +24,7 @@ HASHISH_SHEBL = Construction(
         Result("theta_deg", "deg", label="θ"),
     ),
     check=lazy("constructions.hashish_shebl.check:check"),
+    sample=lazy("constructions.hashish_shebl.sampler:sample"),
     title="Orientation of a tilted photograph",
     source="Hashish & Shebl (1989), Alexandria Eng. J., §3.2, Fig. 5",
 )

@@ -23,12 +23,12 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from drafting import lettering
+from drafting.clipping import clip_line
 from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment
 from drafting.labels import (
     LabelRequest,
     Obstacles,
     PlacedLabel,
-    clip_line,
     place_labels,
     request_for,
     shape_coords,
