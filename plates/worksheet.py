@@ -209,6 +209,10 @@ def _job(args: tuple[str, Student, int, str, str, float]) -> Variant:
     return make_variant(get(name), student, seed, Sheet(size, orientation), sigma)  # type: ignore[arg-type]
 
 
+def _repeats(seen: set[tuple[Any, ...]]) -> Callable[[dict[str, Any]], bool]:
+    return lambda values: _frozen(values) in seen
+
+
 def variants(
     constructions: Sequence[Construction],
     students: Sequence[Student],
@@ -240,9 +244,7 @@ def variants(
     for i, v in enumerate(out):
         seen = by_c.setdefault(v.construction, set())
         if _frozen(v.values) in seen:
-            out[i] = make_variant(
-                cs[v.construction], v.student, seed, sheet, sigma, lambda x, seen=seen: _frozen(x) in seen
-            )
+            out[i] = make_variant(cs[v.construction], v.student, seed, sheet, sigma, _repeats(seen))
         seen.add(_frozen(out[i].values))
     return out
 
