@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from itertools import combinations
+from itertools import combinations, pairwise
 
 from drafting import geometry as g
 from drafting.errors import GeometryError, Parallel
@@ -129,7 +129,7 @@ class Chain:
     def __post_init__(self) -> None:
         if not self.views or self.views[0].name not in (PLAN, ELEVATION):
             raise GeometryError("a chain of views starts with the plan or the elevation")
-        for a, b in zip(self.views, self.views[1:], strict=False):
+        for a, b in pairwise(self.views):
             if b.base != a.name:
                 raise GeometryError(f"view {b.name} is not derived from {a.name}")
 
@@ -421,6 +421,40 @@ def _candidate(through: Line, line: SpaceLine, view: str) -> tuple[Point, Point,
     return p, q, s1 * s2
 
 
+@dataclass(frozen=True, slots=True)
+class _Box:
+    """The sheet box around some points (both views together: they share the sheet)."""
+
+    x0: float
+    x1: float
+    y0: float
+    y1: float
+
+    @classmethod
+    def around(cls, pts: Sequence[Point]) -> _Box:
+        return cls(min(p.x for p in pts), max(p.x for p in pts), min(p.y for p in pts), max(p.y for p in pts))
+
+    @property
+    def size(self) -> float:
+        return max(1e-9, self.x1 - self.x0, self.y1 - self.y0)
+
+    def outside(self, p: Point) -> float:
+        dx = max(self.x0 - p.x, 0.0, p.x - self.x1)
+        dy = max(self.y0 - p.y, 0.0, p.y - self.y1)
+        return float(dx + dy)
+
+
+@dataclass(frozen=True, slots=True)
+class Piercing:
+    """Where a line meets a plane: ``point``, and the projecting plane used — ``view`` is the
+    view in which it is edge-on (its trace there is the line's projection) and ``marks`` the
+    points 1, 2 on that projection."""
+
+    point: Proj
+    view: str
+    marks: tuple[Point, Point]
+
+
 def pierce(
     d: Drafter,
     frame: MongeFrame,
@@ -430,7 +464,7 @@ def pierce(
     label: str = "",
     cls: LineClass = C.RESULT,
     numbers: tuple[str, str] = ("1", "2"),
-) -> Proj:
+) -> Piercing:
     """Where ``line`` meets the plane that contains the lines ``plane`` (at least two of them).
 
     By a projecting plane through the line (Monge §§ 23–24): the vertical one, whose plan is the
@@ -439,7 +473,8 @@ def pierce(
     lines of the plane in points 1 and 2, recalled onto their other projections; the line 1–2 there
     (the cut of the projecting plane with the plane) meets the line's other projection in the
     piercing point, which is recalled back. The choice of the projecting plane and of the two lines
-    is the draughtsman's look at the sheet: the pair whose points 1 and 2 lie farthest apart.
+    is the draughtsman's look at the sheet: points 1 and 2 well apart, on the figure rather than
+    far off it, cut at fair angles. Returns the point, the view of the projecting plane and the points 1, 2 there.
     """
     best: tuple[float, str, int, int] | None = None
     profile = True
@@ -450,6 +485,7 @@ def pierce(
             continue
         profile = False
         cands = [_candidate(through, ln, view) for ln in plane]
+        box = _Box.around([p for ln in plane for p in (ln.plan.p, ln.plan.q, ln.elev.p, ln.elev.q)])
         for i, j in combinations(range(len(plane)), 2):
             ci, cj = cands[i], cands[j]
             if ci is None or cj is None:
@@ -460,10 +496,12 @@ def pierce(
             crossing = _sin(Line(ci[1], cj[1]), other_proj)
             if crossing <= g.TOL:
                 continue
-            score = sep * min(ci[2], cj[2]) * crossing * recall_ok
+            # points 1, 2 far off the figure make a drawing that no longer fits the sheet
+            near = (1.0 + (box.outside(ci[0]) + box.outside(cj[0])) / box.size) ** -2
+            score = min(sep / box.size, 1.0) * min(ci[2], cj[2]) * crossing * recall_ok * near
             if best is None or score > best[0]:
                 best = (score, view, i, j)
-    name = f"line {label} " if label else "the line "
+    name = f"the line (to pierce in {label}) " if label else "the line "
     if profile:
         raise GeometryError(
             f"{name}is a profile line (both projections perpendicular to the ground line): "
@@ -478,11 +516,12 @@ def pierce(
     through, other_proj = (line.plan, line.elev) if view == PLAN else (line.elev, line.plan)
     to_other = frame.to_elev if view == PLAN else frame.to_plan
     marks = ("′", "″") if view == PLAN else ("″", "′")
-    ends = []
+    ends, marks_at = [], []
     for k, n in zip((i, j), numbers, strict=True):
         ln = plane[k]
         mine, other = (ln.plan, ln.elev) if view == PLAN else (ln.elev, ln.plan)
         p = d.intersect(through, mine, label=f"{n}{marks[0]}", cls=C.CONSTRUCTION)
+        marks_at.append(p)
         ends.append(to_other(d, p, other, label=f"{n}{marks[1]}", cls=C.CONSTRUCTION))
     cut = d.ruler(ends[0], ends[1], C.CONSTRUCTION)
     x_other = d.intersect(cut, other_proj, label=f"{label}{marks[1]}" if label else None, cls=cls)
@@ -492,7 +531,8 @@ def pierce(
         f"{label or 'the piercing point'} by the projecting plane through the line's "
         f"{'plan' if view == PLAN else 'elevation'}"
     )
-    return Proj(x_mine, x_other) if view == PLAN else Proj(x_other, x_mine)
+    point = Proj(x_mine, x_other) if view == PLAN else Proj(x_other, x_mine)
+    return Piercing(point, view, (marks_at[0], marks_at[1]))
 
 
 def back_through(d: Drafter, chain: Chain, p: Point, on: Sequence[Line], label: str | None = None) -> Point:
@@ -506,3 +546,89 @@ def back_through(d: Drafter, chain: Chain, p: Point, on: Sequence[Line], label: 
     for k in range(len(chain.views) - 1, 0, -1):
         p = back(d, chain.views[k], p, on[k - 1], label=label if k == 1 else None, cls=C.CONSTRUCTION)
     return p
+
+
+def set_square(d: Drafter, line: Line, through: Point, label: str = "") -> Line:
+    """The perpendicular to ``line`` through a point, with the set square, *not drawn*: for a line
+    whose drawing the caller decides afterwards (a result drawn with its visibility, and only the
+    rest of it as a construction line, e.g. with :func:`draw_beyond`)."""
+    g.same_view(line.p, through)
+    ux, uy = line.direction
+    d.note(f"{label or 'a line'}: the perpendicular to the line through the point (set square)")
+    return Line(through, through.moved(-10 * uy, 10 * ux))
+
+
+def draw_beyond(
+    d: Drafter,
+    p: Point,
+    q: Point,
+    reach: Sequence[Point],
+    cls: LineClass = C.CONSTRUCTION,
+    label: str | None = None,
+) -> None:
+    """Draw the line pq outside the segment pq as far as the points ``reach`` (feet on the line):
+    the construction part of a line whose segment pq is drawn otherwise."""
+    line = Line(p, q)
+    end = line.param(q)
+    lo = min([0.0, *(line.param(r) for r in reach)])
+    hi = max([end, *(line.param(r) for r in reach)])
+    if lo < 0:
+        d.segment(line.at(lo), p, cls, label)
+        label = None
+    if hi > end:
+        d.segment(q, line.at(hi), cls, label)
+
+
+# ----------------------------------------------------------------------------------------------
+# visibility
+
+
+def _inside(p: Point, face: Sequence[Point]) -> bool:
+    sides = [Line(face[k], face[(k + 1) % len(face)]).side(p) for k in range(len(face))]
+    return all(s >= 0 for s in sides) or all(s <= 0 for s in sides)
+
+
+def segment_past(
+    d: Drafter,
+    p: Point,
+    q: Point,
+    face: Sequence[Point],
+    behind: bool,
+    cls: LineClass = C.RESULT,
+    label: str | None = None,
+) -> tuple[tuple[Point, Point, bool], ...]:
+    """Draw the segment pq of one view past an opaque plane face (a convex polygon of that view).
+
+    ``behind``: the segment lies behind the face as this view sees it (the draughtsman's decision
+    from the other view). Then the part of pq whose projection falls inside the face is hidden
+    (thin dashed) and the rest is drawn in ``cls``; the pieces meet where pq crosses the face's
+    sides. Returns the pieces as (from, to, hidden); ``label`` goes on the longest visible one.
+    """
+    if not behind or g.distance(p, q) == 0:
+        d.segment(p, q, cls, label)
+        return ((p, q, False),)
+    pq = Line(p, q)
+    length = pq.param(q)
+    cuts = [0.0, length]
+    for k in range(len(face)):
+        a, b = face[k], face[(k + 1) % len(face)]
+        edge = Line(a, b)
+        if _sin(pq, edge) <= g.TOL:
+            continue
+        x = g.intersect_lines(pq, edge)
+        t, u = pq.param(x), edge.param(x)
+        if 0 < t < length and 0 <= u <= edge.param(b):
+            d.intersect(pq, edge)  # the crossing, found with the ruler on the face's side
+            cuts.append(t)
+    cuts.sort()
+    pieces = []
+    for t0, t1 in pairwise(cuts):
+        if t1 - t0 <= g.TOL * max(1.0, length):
+            continue
+        a, b = pq.at(t0) if t0 > 0 else p, pq.at(t1) if t1 < length else q
+        pieces.append((a, b, _inside(pq.at((t0 + t1) / 2), face)))
+    visible = [pc for pc in pieces if not pc[2]]
+    longest = max(visible, key=lambda pc: g.distance(pc[0], pc[1])) if visible else None
+    for a, b, hidden in pieces:
+        d.segment(a, b, C.HIDDEN if hidden else cls, label if (a, b, hidden) == longest else None)
+    return tuple(pieces)

@@ -250,7 +250,10 @@ def test_pierce_finds_where_a_line_meets_a_plane(
     sides = [join(d, U, W) for U, W in ((A, B), (B, Cp), (Cp, A))]
     sides += [horizontal(d, frame, A, B, Cp).line, frontal(d, frame, A, B, Cp).line]
     X = pierce(d, frame, join(d, P, Q), sides, label="X")
-    assert model(frame, X) == pytest.approx(x, abs=1e-8 * 200)
+    assert model(frame, X.point) == pytest.approx(x, abs=1e-8 * 200)
+    # the points 1, 2 lie on the line's projection in the view where the projecting plane is edge-on
+    on = Line(P.plan, Q.plan) if X.view == PLAN else Line(P.elev, Q.elev)
+    assert max(abs(on.side(m)) for m in X.marks) <= REL * 1000
     labels = {e.label for e in d.step(1, "t").elements if e.label}
     assert {"X′", "X″", "1′", "1″", "2′", "2″"} <= labels
 
@@ -274,7 +277,7 @@ def test_pierce_of_a_profile_line_says_so() -> None:
         frame.place(d, p, k) for p, k in (((10, 0, 10), "A"), ((40, 30, 20), "B"), ((5, 50, 40), "C"))
     )
     P, Q = frame.place(d, (20, 10, 30), "P"), frame.place(d, (50, 10, 5), "Q")
-    with pytest.raises(GeometryError, match="line n is a profile line"):
+    with pytest.raises(GeometryError, match="the line .to pierce in n. is a profile line"):
         pierce(d, frame, join(d, P, Q), [join(d, A, B), join(d, A, Cp)], label="n")
 
 

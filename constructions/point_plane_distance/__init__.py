@@ -1,0 +1,32 @@
+"""``point-plane-distance``: the perpendicular from a point to a plane given by three points,
+by a horizontal and a frontal of the plane; its foot by a projecting plane; the true distance."""
+
+from constructions.point_plane_distance import params
+from constructions.protocol import Construction, Layout, Result, lazy
+
+POINT_PLANE_DISTANCE = Construction(
+    name=params.NAME,
+    description=params.DESCRIPTION,
+    specs=params.SPECS,
+    draft=lazy("constructions.point_plane_distance.construction:draft"),
+    solve=lazy("constructions.point_plane_distance.analytic:solve"),
+    validate=lazy("constructions.point_plane_distance.validate:validate"),
+    layout=Layout(sheet="A3", table_w=112.0),
+    results=(
+        Result("distance", label="|PF|"),
+        Result("F.X", label="X_F"),
+        Result("F.Y", label="Y_F"),
+        Result("F.Z", label="Z_F"),
+    ),
+    sample=lazy("constructions.point_plane_distance.sampler:sample"),
+    title="Distance from a point to a plane",
+    source="Monge, Géométrie descriptive (1799), § 27: the perpendicular to a plane",
+    steps_text=(
+        "Draw a horizontal h and a frontal f of the plane ABC.",
+        "Draw the perpendicular n from P: n′ ⊥ h′, n″ ⊥ f″.",
+        "Find its foot F by a projecting plane through n.",
+        "Find the true length of PF.",
+    ),
+)
+
+CONSTRUCTIONS = (POINT_PLANE_DISTANCE,)
