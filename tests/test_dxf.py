@@ -184,7 +184,8 @@ def test_labels_are_text_where_placed() -> None:
     style = doc.styles.get(dxf.STYLE)
     assert style.dxf.font == dxf.FONT
     texts = {}
-    for e in doc.modelspace().query("TEXT MTEXT"):
+    assert len(doc.modelspace().query("MTEXT")) == 0
+    for e in doc.modelspace().query("TEXT"):
         if e.has_xdata(dxf.APPID):
             texts[e.get_xdata(dxf.APPID)[0].value] = e
     by_id = {e.id: (s.number, e) for s in p.steps for e in s.elements}
@@ -195,17 +196,17 @@ def test_labels_are_text_where_placed() -> None:
         assert t.dxf.layer == f"S{step:02d}-LABELS"
         assert t.dxf.style == dxf.STYLE
         X, Y = model_xy(p, lab.x, lab.y)
-        if t.dxftype() == "TEXT":
-            assert t.dxf.text == dxf.dxf_text(lab.text)[0]
-            assert t.get_align_enum().name == "MIDDLE_CENTER"
-            at = t.dxf.align_point
-            assert t.dxf.height == pytest.approx(lab.height * p.scale.model_per_mm)
-        else:
-            at = t.dxf.insert
+        assert t.dxf.text == dxf.dxf_text(lab.text)
+        assert t.get_align_enum().name == "MIDDLE_CENTER"
+        at = t.dxf.align_point
+        assert t.dxf.height == pytest.approx(lab.height * p.scale.model_per_mm)
         assert (at.x, at.y) == pytest.approx((X, Y), abs=1e-9), lab.text
     # the markup of h_ρ becomes a Unicode subscript: plain TEXT every viewer draws
-    assert dxf.dxf_text("h_ρ") == ("hᵨ", False)
-    assert dxf.dxf_text("A_Q") == ("A\\S^Q;", True)
+    assert dxf.dxf_text("h_ρ") == "hᵨ"
+    assert dxf.dxf_text("x_{12}") == "x₁₂"
+    assert dxf.dxf_text("P₁″") == "P₁″"
+    assert dxf.dxf_text("X_P₁") == "X_P₁"  # no Unicode subscript P: the markup as written
+    assert "hᵨ" in {t.dxf.text for t in doc.modelspace().query("TEXT")}
 
 
 def test_oa_of_fig5_measures_c() -> None:

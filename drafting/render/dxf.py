@@ -23,8 +23,8 @@ What the drawing holds
   weight d gets ``ltscale`` = 12 d / 1.27 · k (ISO 128: dash 12 d), the axes' ``DASHDOT`` (a
   2.54 mm dash) 24 d / 2.54 · k; ``$LTSCALE`` = 1 and ``$PSLTSCALE`` = 0, so the dashes have
   their ISO length on paper both in model space and through the viewport.
-- **Labels** are TEXT (MTEXT where they use the ``_x`` subscript markup of
-  :mod:`drafting.lettering`) in the text style ``MONGE`` (DejaVu Sans, which has every Greek
+- **Labels** are TEXT (the ``_x`` subscript markup of :mod:`drafting.lettering` as Unicode
+  subscripts: :func:`dxf_text`) in the text style ``MONGE`` (DejaVu Sans, which has every Greek
   letter, prime and subscript digit the papers use), at the labels' cap height, centred where
   :mod:`drafting.labels` placed them. The sheet's lettering is TEXT in paper space.
 - **Points** are a cross (and a ring for a result) as on the sheet, plus a POINT entity at the
@@ -115,23 +115,15 @@ _SUB = dict(
 _SUP = dict(zip("0123456789+-=()ni−", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿⁱ⁻", strict=True))
 
 
-def dxf_text(text: str) -> tuple[str, bool]:
-    """A label's text for DXF and whether it needs MTEXT: the ``_x`` / ``_{xy}`` markup of
-    :mod:`drafting.lettering` as Unicode subscripts (``h_ρ`` → ``hᵨ``: plain TEXT, which every
-    viewer draws), or, for a character without one, MTEXT stacking (``\\S^x;``)."""
+def dxf_text(text: str) -> str:
+    """A label's text for DXF TEXT: the ``_x`` / ``_{xy}`` markup of :mod:`drafting.lettering` as
+    Unicode subscripts (``h_ρ`` → ``hᵨ``, ``P₁`` stays), which every viewer draws; a subscript
+    without a Unicode form keeps its markup as written (``X_P₁``: MTEXT stacking would be the
+    alternative, but ezdxf's own viewer draws it wrong)."""
     levels = lettering.runs(text)
     if all(level == 0 or ch in (_SUB if level < 0 else _SUP) for ch, level in levels):
-        return "".join(ch if level == 0 else (_SUB if level < 0 else _SUP)[ch] for ch, level in levels), False
-    parts: list[str] = []
-    for ch, level in levels:
-        c = {"\\": "\\\\", "{": "\\{", "}": "\\}", "^": "\\^", ";": "\\;"}.get(ch, ch)
-        if level < 0:
-            parts.append(f"\\S^{c};")
-        elif level > 0:
-            parts.append(f"\\S{c}^;")
-        else:
-            parts.append(c)
-    return "".join(parts), True
+        return "".join(ch if level == 0 else (_SUB if level < 0 else _SUP)[ch] for ch, level in levels)
+    return text
 
 
 @contextmanager
@@ -194,26 +186,12 @@ class _Writer:
         a, b, c = (self.xy(p) for p in tri)
         return self.space.add_solid([a, b, c, c], dxfattribs=self.attribs(layer))
 
-    def text(
-        self, text: str, at: m.XY, height: float, align: str, layer: str, colour: str | None = None
-    ) -> Any:
-        from ezdxf.enums import MTextEntityAlignment, TextEntityAlignment
+    def text(self, text: str, at: m.XY, height: float, align: str, layer: str) -> Any:
+        from ezdxf.enums import TextEntityAlignment
 
-        extra: dict[str, Any] = {"style": STYLE}
-        if colour is not None:
-            extra["true_color"] = _true(colour)
-        content, mtext = dxf_text(text)
-        if mtext:
-            mt = self.space.add_mtext(
-                content, dxfattribs=self.attribs(layer, char_height=self.k * height, **extra)
-            )
-            # MTEXT has no base line: its bottom stands for it (the subscripts hang below)
-            attach = {"LEFT": "BOTTOM_LEFT", "CENTER": "BOTTOM_CENTER", "RIGHT": "BOTTOM_RIGHT"}.get(
-                align, align
-            )
-            mt.set_location(self.xy(at), attachment_point=MTextEntityAlignment[attach])
-            return mt
-        t = self.space.add_text(content, height=self.k * height, dxfattribs=self.attribs(layer, **extra))
+        t = self.space.add_text(
+            dxf_text(text), height=self.k * height, dxfattribs=self.attribs(layer, style=STYLE)
+        )
         t.set_placement(self.xy(at), align=TextEntityAlignment[align])
         return t
 
@@ -351,12 +329,6 @@ def _rgb(colour: str) -> RGB:
 
     r, g, b = (round(255 * c) for c in rgb(colour))
     return RGB(r, g, b)
-
-
-def _true(colour: str) -> int:
-    from ezdxf.colors import rgb2int
-
-    return rgb2int(_rgb(colour))
 
 
 def _new_layer(doc: Drawing, name: str, colour: str, width: float, linetype: str = "Continuous") -> None:
