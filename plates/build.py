@@ -1,25 +1,52 @@
 """``monge build``: plates from the catalogue to SVG, PDF and PNG.
 
 Every plate is built completely in memory before anything is written; files are then written
-atomically (temporary file and rename), so a failed build leaves earlier outputs untouched.
+atomically (temporary file and rename), so a failed build leaves earlier outputs untouched and
+no stray file. The output folder is checked before any plate is drawn.
+
+``--all --jobs N`` builds the plates in N processes; each plate is built from its name alone, as
+in one process, so the files are the same bytes (the written set is the same: all or none).
+
+Options mean what they say or are refused: ``--steps`` needs a plate with a step series,
+``--zones`` a sheet, ``--scale`` and ``--width`` are two ways of sizing a figure (give one), and a
+parameter a plate does not draw (:data:`NOT_DRAWN`) is refused. With ``--all`` each plate takes
+the options that apply to it.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
+import math
+import os
+import stat
 import sys
 import time
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from drafting.errors import UserError
+from drafting.errors import MongeError, UserError
 from drafting.plate import Plate
-from drafting.sheet import Scale, Sheet, TitleBlock, parse_scale
+from drafting.sheet import PREFERRED, Scale, Sheet, TitleBlock, parse_scale
+from drafting.steps import Step
 from plates.catalogue import PLATES, PlateDef, generic_def, plate
 
 FORMATS = ("svg", "pdf", "png")
+#: the most processes ``--jobs`` starts
+MAX_JOBS = 64
+
+#: parameters a plate takes (its construction's) but does not draw: the image net is the
+#: photograph's own net, which distortion does not change (it corrects the map: §IV)
+NOT_DRAWN: dict[str, tuple[str, ...]] = {
+    "abdel-messih-image-net": ("distortion", "exaggerate"),
+    "abdel-messih-image-net-overlay": ("distortion", "exaggerate"),
+}
+_NOT_DRAWN_WHY = (
+    "distortion and exaggerate correct the map (abdel-messih-map-net), not the image net; leave them out"
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -69,6 +96,14 @@ def make_plate(pdef: PlateDef, values: dict[str, Any], opts: Options) -> Plate:
     return p
 
 
+def protocol_text(steps: tuple[Step, ...] | list[Step]) -> str:
+    """The construction protocol as ``monge protocol`` prints it and ``--steps`` writes it to
+    ``PLATE-protocol.txt``: one text, ending in a newline."""
+    from drafting.steps import protocol
+
+    return protocol(steps) + "\n"
+
+
 def render_files(pdef: PlateDef, p: Plate, opts: Options) -> dict[Path, bytes | str]:
     """Every output file of one plate, in memory, keyed by path.
 
@@ -86,36 +121,93 @@ def render_files(pdef: PlateDef, p: Plate, opts: Options) -> dict[Path, bytes | 
             if name == f"{pdef.name}.pdf":
                 name = f"{pdef.name}-steps.pdf"
             files[opts.out / name] = data
-        files[opts.out / f"{pdef.name}-protocol.txt"] = _protocol(p)
+        files[opts.out / f"{pdef.name}-protocol.txt"] = protocol_text(p.steps)
     return files
 
 
-def _protocol(p: Plate) -> str:
-    from drafting.steps import protocol
-
-    return protocol(p.steps) + "\n"
+# -- the output folder -------------------------------------------------------------------------
 
 
-def write(files: dict[Path, bytes | str]) -> None:
-    """Write every file atomically; all temporary files are written before any is renamed."""
+def check_out(text: str) -> Path:
+    """``--out``: a folder that exists or can be made, checked before anything is drawn."""
+    if not text.strip():
+        raise UserError("--out '': give an output folder, e.g. --out plates/out")
+    out = Path(text)
+    probe = out
+    while True:
+        try:
+            st = probe.stat()
+        except (FileNotFoundError, NotADirectoryError):
+            if probe.parent == probe:
+                return out
+            probe = probe.parent
+            continue
+        except OSError as exc:
+            raise UserError(f"--out {text}: cannot use {probe} ({exc.strerror})") from None
+        break
+    where = "it" if probe == out else str(probe)
+    if not stat.S_ISDIR(st.st_mode):
+        raise UserError(f"--out {text}: {where} exists and is not a folder; name a folder for the plates")
+    if not os.access(probe, os.W_OK | os.X_OK):
+        raise UserError(f"--out {text}: {where} is not writable; choose another folder")
+    return out
+
+
+def write(files: Mapping[Path, bytes | str]) -> None:
+    """Write every file atomically; all temporary files are written before any is renamed.
+
+    Folders made for the files are removed again when the files cannot be written."""
     from drafting.output import write_all
 
-    for path in files:
-        path.parent.mkdir(parents=True, exist_ok=True)
-    write_all({str(path): data for path, data in files.items()})
+    made: list[Path] = []
+    try:
+        for folder in sorted({path.parent for path in files}):
+            for d in reversed([folder, *folder.parents]):
+                if not d.exists():
+                    try:
+                        d.mkdir()
+                    except OSError as exc:
+                        raise UserError(f"the folder {d} cannot be made ({exc.strerror or exc})") from None
+                    made.append(d)
+        write_all({str(path): data for path, data in files.items()})
+    except UserError:  # drafting.output's OutputError: its message names the path already
+        _remove(made)
+        raise
+    except OSError as exc:
+        _remove(made)
+        name = exc.filename or next(iter(files), "")
+        raise UserError(f"cannot write {name}: {exc.strerror or exc}") from None
+    except BaseException:
+        _remove(made)
+        raise
 
 
-def _values(pdef: PlateDef, args: argparse.Namespace) -> dict[str, Any]:
+def _remove(folders: list[Path]) -> None:
+    for d in reversed(folders):
+        with contextlib.suppress(OSError):  # not empty: someone else's files
+            d.rmdir()
+
+
+# -- one plate ---------------------------------------------------------------------------------
+
+
+def _values(pdef: PlateDef, args: argparse.Namespace) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The plate's values and those the user gave."""
     c = pdef.construction
     if c is None or not c.specs:
-        if args.param or args.params:
+        if args.param or args.params is not None:
             raise UserError(f"plate {pdef.name!r} takes no parameters")
-        return c.defaults if c is not None else {}
-    from plates.cli import resolve_values
+        return (c.defaults if c is not None else {}), {}
+    from plates.cli import resolve_given, show_value
 
     # a plate may take more keys than its construction (e.g. a net's overlay): its module's SPECS
     module = importlib.import_module(pdef.builder.partition(":")[0])
-    return resolve_values(c, args, getattr(module, "SPECS", None))
+    values, given = resolve_given(c, args, getattr(module, "SPECS", None))
+    unused = [k for k in NOT_DRAWN.get(pdef.name, ()) if k in given]
+    if unused:
+        shown = ", ".join(f"{k}={show_value(given[k])}" for k in unused)
+        raise UserError(f"plate {pdef.name} does not use {shown}: {_NOT_DRAWN_WHY}")
+    return values, given
 
 
 def _plate_def(name: str) -> PlateDef:
@@ -130,54 +222,163 @@ def _plate_def(name: str) -> PlateDef:
     return generic_def(c)
 
 
+@dataclass(frozen=True, slots=True)
+class Common:
+    """The options every plate of a run shares."""
+
+    scale: Scale | None
+    formats: tuple[str, ...]
+    dpi: int
+    out: Path
+    width: float | None
+
+
+def _options(pdef: PlateDef, args: argparse.Namespace, common: Common) -> Options:
+    size = args.sheet or pdef.sheet  # "" in the catalogue: a figure, without a sheet
+    single = not args.all
+    if single and common.width is not None and size:
+        raise UserError(
+            f"--width applies to figures built without --sheet; {pdef.name!r} is drawn on a sheet"
+        )
+    if single and args.zones and not size:
+        raise UserError(
+            f"--zones: {pdef.name} is a figure without a sheet, so it has no margin for zones; "
+            "add --sheet A4 (or larger) or leave --zones out"
+        )
+    if single and args.steps and not pdef.series:
+        raise UserError(f"--steps: plate {pdef.name} has no step series; leave --steps out")
+    orientation = args.orientation or pdef.orientation
+    sheet = Sheet(size, orientation, zones=bool(args.zones)) if size else None  # type: ignore[arg-type]
+    return Options(
+        sheet,
+        common.scale,
+        common.formats,
+        common.dpi,
+        common.out,
+        args.steps,
+        args.title,
+        args.author or "",
+        args.institution or "",
+        args.date,
+        common.width,
+    )
+
+
+def build_one(pdef: PlateDef, args: argparse.Namespace, common: Common) -> dict[Path, bytes | str]:
+    """One plate's files, in memory; a drafting failure names the parameters given."""
+    from plates.cli import drawing
+
+    opts = _options(pdef, args, common)
+    values, given = _values(pdef, args)
+    with drawing(given, f"plate {pdef.name} cannot be drawn"):
+        return render_files(pdef, make_plate(pdef, values, opts), opts)
+
+
+def _job(name: str, args: argparse.Namespace, common: Common) -> tuple[str, Any, float]:
+    """A ``--jobs`` worker: ``("ok", files, seconds)`` or ``("error", message, seconds)``.
+
+    Errors come back as their one-line message: Monge's errors carry their own arguments and do
+    not survive pickling as themselves."""
+    t = time.perf_counter()
+    try:
+        files = build_one(_plate_def(name), args, common)
+    except (MongeError, ArithmeticError) as exc:
+        message = str(exc) if isinstance(exc, UserError) else f"plate {name}: {exc}"
+        return "error", message, time.perf_counter() - t
+    except Exception as exc:
+        return "bug", f"plate {name}: {type(exc).__name__}: {exc}", time.perf_counter() - t
+    return "ok", files, time.perf_counter() - t
+
+
+def _is_iso(scale: Scale) -> bool:
+    return any(math.isclose(scale.model_per_mm, m, rel_tol=1e-9) for m, _ in PREFERRED)
+
+
 def build_command(args: argparse.Namespace) -> int:
     if args.all == bool(args.plate):
-        raise UserError("name one plate, or --all for the catalogue (see 'monge list')")
+        taken = [p for p in args.param if "=" not in p]
+        hint = (
+            f"; --param took {taken[0]!r} as its KEY=VALUE: was that PLATE?" if taken and not args.all else ""
+        )
+        raise UserError(f"name one plate, or --all for the catalogue (see 'monge list'){hint}")
     formats = parse_formats(args.format)
     if not 10 <= args.dpi <= 2400:
         raise UserError(f"--dpi {args.dpi}: allowed are 10 to 2400")
+    if not 1 <= args.jobs <= MAX_JOBS:
+        raise UserError(f"--jobs {args.jobs}: allowed are 1 to {MAX_JOBS} processes")
+    if args.jobs > 1 and not args.all:
+        raise UserError(f"--jobs {args.jobs}: applies to --all (one plate is built in one process)")
     scale = parse_scale(args.scale)
-    names = list(PLATES) if args.all else [args.plate]
-    defs = [_plate_def(n) for n in names]
-    tty = sys.stderr.isatty()
-    built: dict[Path, bytes | str] = {}
     width = None
-    if getattr(args, "width", None):
+    if args.width is not None:
         from drafting.render.figure import parse_width
 
         width = parse_width(args.width)
-    for i, pdef in enumerate(defs, 1):
-        size = args.sheet or pdef.sheet  # "" in the catalogue: a figure, without a sheet
-        if width is not None and size and not args.all:
+        if scale is not None:
             raise UserError(
-                f"--width applies to figures built without --sheet; {pdef.name!r} is drawn on a sheet"
+                f"--scale {args.scale} and --width {args.width} both size the figure; give one of them"
             )
-        orientation = args.orientation or pdef.orientation
-        sheet = Sheet(size, orientation, zones=bool(getattr(args, "zones", False))) if size else None  # type: ignore[arg-type]
-        opts = Options(
-            sheet,
-            scale,
-            formats,
-            args.dpi,
-            Path(args.out),
-            args.steps,
-            args.title,
-            args.author or "",
-            args.institution or "",
-            args.date,
-            width,
+    out = check_out(args.out)
+    names = list(PLATES) if args.all else [args.plate]
+    defs = [_plate_def(n) for n in names]
+    common = Common(scale, formats, args.dpi, out, width)
+    built = _build_all(defs, args, common)
+    if scale is not None and not _is_iso(scale):
+        print(
+            f"monge: note: {scale.text} is not an ISO 5455 scale; the drawing is at {scale.text}, "
+            "lettering and line weights keep their print size (a reduced drawing gets crowded)",
+            file=sys.stderr,
         )
-        t = time.perf_counter()
-        values = _values(pdef, args)
-        p = make_plate(pdef, values, opts)
-        files = render_files(pdef, p, opts)
-        built.update(files)
-        if args.all:
-            _progress(i, len(defs), pdef.name, time.perf_counter() - t, tty)
     write(built)
-    for path in sorted(built):
-        print(path)
+    from plates.cli import emit
+
+    emit("\n".join(str(path) for path in sorted(built)))
     return 0
+
+
+def _build_all(defs: list[PlateDef], args: argparse.Namespace, common: Common) -> dict[Path, bytes | str]:
+    """Every plate's files, in catalogue order, in this process or in ``--jobs`` processes."""
+    tty = sys.stderr.isatty()
+    results: dict[int, dict[Path, bytes | str]] = {}
+    if args.jobs == 1:
+        for i, pdef in enumerate(defs):
+            t = time.perf_counter()
+            results[i] = build_one(pdef, args, common)
+            if args.all:
+                _progress(i + 1, len(defs), pdef.name, time.perf_counter() - t, tty)
+    else:
+        for done, (i, files, seconds) in enumerate(_parallel(defs, args, common), 1):
+            results[i] = files
+            _progress(done, len(defs), defs[i].name, seconds, tty)
+    built: dict[Path, bytes | str] = {}
+    for i in range(len(defs)):
+        built.update(results[i])
+    return built
+
+
+def _parallel(
+    defs: list[PlateDef], args: argparse.Namespace, common: Common
+) -> Iterator[tuple[int, dict[Path, bytes | str], float]]:
+    """``(index, files, seconds)`` per plate as the worker processes finish them."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
+    jobs = min(args.jobs, len(defs))
+    plain = argparse.Namespace(**vars(args))
+    with ProcessPoolExecutor(jobs, mp_context=multiprocessing.get_context(method)) as pool:
+        futures = {pool.submit(_job, d.name, plain, common): i for i, d in enumerate(defs)}
+        try:
+            for future in as_completed(futures):
+                kind, payload, seconds = future.result()
+                if kind == "error":
+                    raise UserError(payload)
+                if kind == "bug":
+                    raise RuntimeError(payload)
+                yield futures[future], payload, seconds
+        except BaseException:
+            pool.shutdown(wait=True, cancel_futures=True)
+            raise
 
 
 def _progress(i: int, n: int, name: str, seconds: float, tty: bool) -> None:

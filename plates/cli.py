@@ -1,17 +1,29 @@
 """The ``monge`` command: list, params, solve, check, protocol, build.
 
-Every user error ends the run with exit status 2 and one line on stderr that says what is wrong
-and how to fix it. Commands import only what they need, so that ``monge --help`` and
-``monge solve`` start fast (no svgwrite, no cairosvg).
+Every failure ends the run with one line on stderr and no traceback: a user error (a bad
+option or parameter, a construction that cannot be drawn with the parameters given, an output
+that cannot be written) with exit status 2, saying what is wrong and how to fix it; a bug of
+Monge itself with exit status 70 (``MONGE_DEBUG=1`` shows its traceback). Commands import only
+what they need, so that ``monge --help`` and ``monge solve`` start fast (no svgwrite, no
+cairosvg).
+
+Option values that are keywords (``--format SVG``, ``--sheet a4``, ``--orientation Portrait``,
+``--scale AUTO``) are read case-insensitively; names (of constructions, plates, parameters) are
+exact.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
+import re
 import sys
-from collections.abc import Sequence
-from typing import TYPE_CHECKING, Any, NoReturn
+import threading
+import time
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
+from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 
 from drafting import __version__
 from drafting.errors import GeometryError, UserError
@@ -19,12 +31,37 @@ from drafting.errors import GeometryError, UserError
 if TYPE_CHECKING:  # kept out of start-up
     from constructions.protocol import Construction
 
+#: the largest ``check --samples``: 100,000 noisy drawings take minutes already
+MAX_SAMPLES = 100_000
+DEFAULT_SAMPLES = 1000
+#: a check that runs longer than this (s) shows its progress on a terminal's stderr
+PROGRESS_AFTER = 1.0
+#: exit status of a bug in Monge (EX_SOFTWARE of sysexits.h); user errors exit with 2
+EXIT_BUG = 70
+
+
+class _UsageError(Exception):
+    """An argparse usage error, turned into one line by :func:`main` (which knows the argv)."""
+
+    def __init__(self, prog: str, message: str) -> None:
+        super().__init__(message)
+        self.prog = prog
+        self.message = message
+
 
 class _Parser(argparse.ArgumentParser):
-    """An argument parser whose usage errors are one line and exit status 2."""
+    """An argument parser whose usage errors are one line and exit status 2 (see :func:`main`)."""
 
     def error(self, message: str) -> NoReturn:
-        self.exit(2, f"{self.prog}: {message} (see '{self.prog} --help')\n")
+        raise _UsageError(self.prog, message)
+
+
+def whole_number(text: str) -> int:
+    """An argparse type: a whole number written with ASCII digits only (``int()`` also takes
+    ``1_000`` and other scripts' digits)."""
+    if not re.fullmatch(r"[+-]?[0-9]+", text.strip()):
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number (digits only, e.g. 1000)")
+    return int(text)
 
 
 NAME_HELP = "construction name (see 'monge list'), or a Python file defining one (./mine.py)"
@@ -45,7 +82,11 @@ def _add_params(p: argparse.ArgumentParser) -> None:
 
 def _add_format(p: argparse.ArgumentParser) -> None:
     p.add_argument(
-        "--format", choices=("table", "json"), default="table", help="output format (default table)"
+        "--format",
+        type=str.lower,
+        choices=("table", "json", "csv"),
+        default="table",
+        help="output format: table, json, or csv (one row per value: key, value; default table)",
     )
 
 
@@ -54,8 +95,10 @@ def build_parser() -> argparse.ArgumentParser:
         prog="monge",
         description="Descriptive-geometry drafting: classical photogrammetric constructions as printable plates.",
     )
-    parser.add_argument("--version", action="version", version=f"monge {__version__}")
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    parser.add_argument(
+        "--version", action="version", version=f"monge {__version__}", help="print the version"
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser, help="what to do")
     sub.required = True
 
     sub.add_parser("list", help="list the constructions and plates")
@@ -72,12 +115,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("name", metavar="NAME", help=NAME_HELP)
     _add_params(p)
     p.add_argument(
-        "--pencil", type=float, metavar="MM", help="pencil noise σ in sheet mm: Monte Carlo re-drawing"
+        "--pencil",
+        metavar="MM",
+        help="pencil noise σ in sheet mm (a finite number ≥ 0): Monte Carlo re-drawing",
     )
     p.add_argument(
-        "--samples", type=int, default=1000, metavar="N", help="Monte Carlo samples (default 1000)"
+        "--samples",
+        type=whole_number,
+        metavar="N",
+        help=f"Monte Carlo samples, 1 to {MAX_SAMPLES} (default {DEFAULT_SAMPLES}; needs --pencil)",
     )
-    p.add_argument("--seed", type=int, default=0, metavar="S", help="seed of the pencil noise (default 0)")
+    p.add_argument(
+        "--seed", type=whole_number, metavar="S", help="seed of the pencil noise (default 0; needs --pencil)"
+    )
     p.add_argument("--scale", default="auto", help="drawing scale: auto (the plate's, default), 1:N or N:1")
     _add_format(p)
 
@@ -93,37 +143,109 @@ def build_parser() -> argparse.ArgumentParser:
         help="plate name (see 'monge list'), or a Python file defining a construction (./mine.py)",
     )
     p.add_argument("--all", action="store_true", help="build every plate of the catalogue")
-    p.add_argument("--sheet", default=None, help="ISO sheet A4–A0 (default: the plate's)")
-    p.add_argument("--orientation", choices=("landscape", "portrait"), default=None, help="sheet orientation")
-    p.add_argument("--zones", action="store_true", help="grid reference zones in the margin (ISO 5457)")
-    p.add_argument("--scale", default="auto", help="auto (largest ISO 5455 scale that fits), 1:N or N:1")
+    p.add_argument(
+        "--jobs",
+        type=whole_number,
+        default=1,
+        metavar="N",
+        help="with --all: build in N processes (the same files as one; default 1)",
+    )
+    p.add_argument("--sheet", type=str.upper, default=None, help="ISO sheet A4–A0 (default: the plate's)")
+    p.add_argument(
+        "--orientation",
+        type=str.lower,
+        choices=("landscape", "portrait"),
+        default=None,
+        help="sheet orientation, landscape or portrait (default: the plate's)",
+    )
+    p.add_argument(
+        "--zones",
+        action="store_true",
+        help="grid reference zones in the margin (ISO 5457); plates on a sheet",
+    )
+    p.add_argument(
+        "--scale",
+        default="auto",
+        help="auto (largest ISO 5455 scale that fits), 1:N or N:1; not with --width",
+    )
     p.add_argument("--format", default="svg,pdf,png", help="comma list of svg, pdf, png (default all three)")
-    p.add_argument("--dpi", type=int, default=150, help="PNG resolution (default 150)")
+    p.add_argument("--dpi", type=whole_number, default=150, help="PNG resolution (default 150)")
     p.add_argument("--out", default="plates/out", metavar="DIR", help="output folder (default plates/out)")
-    p.add_argument("--steps", action="store_true", help="also build the step series, one plate per step")
+    p.add_argument(
+        "--steps",
+        action="store_true",
+        help="also build the step series, one plate per step, and the protocol (plates with a series)",
+    )
     p.add_argument("--title", default=None, help="title in the title block")
     p.add_argument("--author", default=None, help="author in the title block")
     p.add_argument("--institution", default=None, help="institution in the title block")
     p.add_argument("--date", default=None, help="date in the title block (none printed unless given)")
-    p.add_argument("--width", default=None, help="figure width for pictorial figures, e.g. 120mm")
+    p.add_argument(
+        "--width", default=None, help="figure width for pictorial figures, e.g. 120mm; not with --scale"
+    )
     _add_params(p)
     return parser
 
 
-# ----------------------------------------------------------------------------------------------
+# -- parameters --------------------------------------------------------------------------------
+
+
+def resolve_given(
+    construction: Construction, args: argparse.Namespace, specs: Any = None
+) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The construction's parameters from --params and --param (against ``specs`` when given:
+    a plate's keys, a superset of its construction's), validated; and those the user gave."""
+    from drafting.params import parse_assignments, read_toml, resolve
+
+    toml = read_toml(args.params) if args.params is not None else None
+    overrides = parse_assignments(args.param)
+    values = resolve(specs or construction.specs, overrides, toml, construction=construction.name)
+    given = {k: values[k] for k in values if k in (toml or {}) or k in overrides}
+    with drawing(given):
+        construction.validate(values)
+    return values, given
 
 
 def resolve_values(construction: Construction, args: argparse.Namespace, specs: Any = None) -> dict[str, Any]:
-    """The construction's parameters from --params and --param (against ``specs`` when given:
-    a plate's keys, a superset of its construction's), validated."""
-    from drafting.params import parse_assignments, read_toml, resolve
+    """:func:`resolve_given` without the given keys."""
+    return resolve_given(construction, args, specs)[0]
 
-    toml = read_toml(args.params) if args.params else None
-    values = resolve(
-        specs or construction.specs, parse_assignments(args.param), toml, construction=construction.name
-    )
-    construction.validate(values)
-    return values
+
+def show_value(v: Any) -> str:
+    """A parameter value as ``--param`` writes it: ``40,30,42.5``; long lists cut with ``…``."""
+    if isinstance(v, (list, tuple)):
+        text = ",".join(show_value(x) for x in v)
+    elif isinstance(v, bool):
+        text = str(v).lower()
+    elif isinstance(v, float):
+        text = f"{v:g}"
+    else:
+        text = str(v)
+    return text if len(text) <= 40 else text[:39] + "…"
+
+
+DRAWN = "the construction cannot be drawn"
+
+
+def cannot_draw(exc: BaseException, given: Mapping[str, Any], what: str = DRAWN) -> str:
+    """The one line for a drafting operation that fails: ``what`` failed, the parameters the
+    user gave (they are what made the defaults fail) and the geometry."""
+    shown = ", ".join(f"{k}={show_value(v)}" for k, v in given.items())
+    params = f"with these parameters ({shown})" if shown else "with its default parameters"
+    detail = str(exc) if isinstance(exc, GeometryError) else f"{type(exc).__name__}: {exc}"
+    return f"{what} {params}: {' '.join(detail.split())}"
+
+
+@contextmanager
+def drawing(given: Mapping[str, Any], what: str = DRAWN) -> Iterator[None]:
+    """Turn a kernel :class:`GeometryError` (or a numeric breakdown: an overflow, a division by
+    zero) while drawing into a :class:`UserError` naming the parameters given."""
+    try:
+        yield
+    except UserError:
+        raise
+    except ArithmeticError as exc:  # GeometryError is one
+        raise UserError(cannot_draw(exc, given, what)) from None
 
 
 def _construction(name: str) -> Construction:
@@ -132,19 +254,132 @@ def _construction(name: str) -> Construction:
     return get(name)
 
 
+# -- output ------------------------------------------------------------------------------------
+
+
+class _OutputLost(Exception):
+    """Standard output could not be written (a closed pipe, a full disk)."""
+
+    def __init__(self, exc: OSError) -> None:
+        super().__init__(str(exc))
+        self.exc = exc
+
+
+def emit(text: str) -> None:
+    """Write ``text`` and a newline to standard output, flushed, so that a full disk or a closed
+    pipe is noticed here (and reported in one line by :func:`main`)."""
+    try:
+        sys.stdout.write(text + "\n")
+        sys.stdout.flush()
+    except OSError as exc:
+        raise _OutputLost(exc) from None
+
+
+def _silence_stdout() -> None:
+    """Point the stdout descriptor at /dev/null, so that the interpreter's last flush of what is
+    still buffered cannot fail a second time (see the Python docs on SIGPIPE)."""
+    try:
+        fd = sys.stdout.fileno()
+    except (OSError, ValueError, AttributeError):  # a captured stream has none
+        return
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, fd)
+    os.close(devnull)
+
+
+def _csv_rows(data: Any, prefix: str = "") -> Iterator[tuple[str, str]]:
+    """JSON-ready data flattened to (dotted key, value): lists of 2–3 numbers by X, Y, Z (as the
+    check table names them), other lists by index, ``None`` as an empty cell."""
+    if isinstance(data, Mapping):
+        for k, v in data.items():
+            yield from _csv_rows(v, f"{prefix}.{k}" if prefix else str(k))
+    elif isinstance(data, (list, tuple)):
+        numbers = all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in data)
+        names = "XYZ" if numbers and 2 <= len(data) <= 3 else [str(i) for i in range(len(data))]
+        for name, v in zip(names, data, strict=False):
+            yield from _csv_rows(v, f"{prefix}.{name}" if prefix else name)
+    elif data is None:
+        yield prefix, ""
+    elif isinstance(data, bool):
+        yield prefix, str(data).lower()
+    elif isinstance(data, float):
+        yield prefix, repr(data)
+    else:
+        yield prefix, str(data)
+
+
+def to_csv(data: Any) -> str:
+    """``--format csv``: a ``key,value`` header and one row per value of the JSON output."""
+    import csv
+    import io
+
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    writer.writerow(("key", "value"))
+    writer.writerows(_csv_rows(data))
+    return buf.getvalue().rstrip("\n")
+
+
+def _json(data: Any) -> str:
+    return json.dumps(data, indent=2, ensure_ascii=False)
+
+
+class Progress:
+    """A line on a terminal's stderr while something runs longer than ``after`` seconds: what
+    runs and the seconds so far, updated each second and cleared at the end. Silent when stderr
+    is not a terminal (a log or a pipe wants the result, not a ticker)."""
+
+    def __init__(self, text: str, stream: TextIO | None = None, after: float = PROGRESS_AFTER) -> None:
+        self.text = text
+        self.stream = stream if stream is not None else sys.stderr
+        self.after = after
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+        self.shown = False
+
+    def _run(self) -> None:
+        start = time.monotonic()
+        if self._stop.wait(self.after):
+            return
+        while True:
+            self.stream.write(f"\r{self.text} … {time.monotonic() - start:.0f} s")
+            self.stream.flush()
+            self.shown = True
+            if self._stop.wait(1.0):
+                return
+
+    def __enter__(self) -> Progress:
+        if self.stream.isatty():
+            self._thread = threading.Thread(target=self._run, daemon=True)
+            self._thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join()
+            if self.shown:
+                self.stream.write("\r\x1b[K")
+                self.stream.flush()
+
+
+# -- commands ----------------------------------------------------------------------------------
+
+
 def cmd_list(args: argparse.Namespace) -> int:
     from constructions.registry import all_constructions
     from plates.catalogue import PLATES
 
     table = all_constructions()
     width = max(len(n) for n in [*table, *PLATES])
-    print("constructions (monge params / solve / check / protocol NAME):")
+    lines = ["constructions (monge params / solve / check / protocol NAME):"]
     for name, c in table.items():
         can = [w for w, ok in (("solve", c.solve), ("check", c.draft), ("protocol", c.draft)) if ok]
-        print(f"  {name:<{width}}  {c.description} [{', '.join(can)}]")
-    print("plates (monge build PLATE):")
+        lines.append(f"  {name:<{width}}  {c.description} [{', '.join(can)}]")
+    lines.append("plates (monge build PLATE):")
     for name, plate in PLATES.items():
-        print(f"  {name:<{width}}  {plate.description}")
+        lines.append(f"  {name:<{width}}  {plate.description}")
+    emit("\n".join(lines))
     return 0
 
 
@@ -152,23 +387,26 @@ def cmd_params(args: argparse.Namespace) -> int:
     from drafting.params import describe_table
 
     c = _construction(args.name)
-    print(f"{c.name}: {c.description}")
-    print(describe_table(c.specs))
+    emit(f"{c.name}: {c.description}\n{describe_table(c.specs)}")
     return 0
+
+
+def _formatted(result: Any, fmt: str, table: Callable[[Any], str] | None) -> str:
+    if fmt == "csv":
+        return to_csv(result)
+    if fmt == "json" or table is None:
+        return _json(result)
+    return table(result)
 
 
 def cmd_solve(args: argparse.Namespace) -> int:
     c = _construction(args.name)
     if c.solve is None:
         raise UserError(f"{c.name} has no analytic solution; 'monge check {args.name}' checks its readings")
-    values = resolve_values(c, args)
-    result = c.solve(values)
-    if args.format == "json":
-        print(json.dumps(result, indent=2, ensure_ascii=False))
-    elif c.table is not None:
-        print(c.table(result))
-    else:
-        print(json.dumps(result, indent=2, ensure_ascii=False))
+    values, given = resolve_given(c, args)
+    with drawing(given, "the construction cannot be solved"):
+        result = c.solve(values)
+    emit(_formatted(result, args.format, c.table))
     return 0
 
 
@@ -179,31 +417,55 @@ def _drawable(c: Construction, command: str) -> None:
         )
 
 
+def pencil_sigma(text: str | None) -> float | None:
+    """``--pencil``: a finite number ≥ 0 (sheet mm), or ``None``."""
+    from drafting.params import parse_number
+
+    if text is None:
+        return None
+    sigma = parse_number(text)
+    if sigma is None or not sigma >= 0 or sigma == float("inf"):
+        raise UserError(f"--pencil {text}: the pencil's σ must be a finite number ≥ 0 (sheet mm, e.g. 0.2)")
+    return sigma
+
+
 def cmd_check(args: argparse.Namespace) -> int:
     from constructions.checking import check
 
     c = _construction(args.name)
     _drawable(c, "check")
-    values = resolve_values(c, args)
-    if args.pencil is not None and not args.pencil >= 0:
-        raise UserError(f"--pencil {args.pencil}: the pencil's σ must be ≥ 0 mm")
-    if args.samples < 1:
-        raise UserError(f"--samples {args.samples}: need at least 1 sample")
-    report = check(c, values, pencil=args.pencil, samples=args.samples, seed=args.seed, scale=args.scale)
-    if args.format == "json":
-        print(json.dumps(report.as_json(), indent=2, ensure_ascii=False))
+    sigma = pencil_sigma(args.pencil)
+    noisy = sigma is not None and sigma > 0
+    for option, value in (("--samples", args.samples), ("--seed", args.seed)):
+        if value is not None and not noisy:
+            raise UserError(
+                f"{option} {value}: applies to the pencil Monte Carlo only; give --pencil σ > 0 "
+                f"(e.g. --pencil 0.2 {option} {value}) or leave {option} out"
+            )
+    samples = DEFAULT_SAMPLES if args.samples is None else args.samples
+    if not 1 <= samples <= MAX_SAMPLES:
+        raise UserError(f"--samples {samples}: allowed are 1 to {MAX_SAMPLES} noisy drawings")
+    seed = 0 if args.seed is None else args.seed
+    values, given = resolve_given(c, args)
+    what = f"monge check {c.name}" + (f": {samples} noisy drawings (σ = {sigma:g} mm)" if noisy else "")
+    with drawing(given), Progress(what):
+        report = check(c, values, pencil=sigma, samples=samples, seed=seed, scale=args.scale)
+    if args.format == "table":
+        emit(report.table())
     else:
-        print(report.table())
+        emit(_formatted(report.as_json(), args.format, None))
     return 0
 
 
 def cmd_protocol(args: argparse.Namespace) -> int:
-    from drafting.steps import protocol
+    from plates.build import protocol_text
 
     c = _construction(args.name)
     _drawable(c, "protocol")
-    values = resolve_values(c, args)
-    print(protocol(c.place(values).steps))
+    values, given = resolve_given(c, args)
+    with drawing(given):
+        text = protocol_text(c.place(values).steps)
+    emit(text.removesuffix("\n"))
     return 0
 
 
@@ -223,21 +485,51 @@ COMMANDS = {
 }
 
 
+def _usage_hint(argv: Sequence[str], message: str) -> str:
+    """What a usage error probably means, from the command line as typed."""
+    taken = [argv[i + 1] for i, a in enumerate(argv[:-1]) if a == "--param" and "=" not in argv[i + 1]]
+    if "required: NAME" in message and taken:
+        return f"; --param took {taken[0]!r} as its KEY=VALUE: was that NAME? (--param takes one KEY=VALUE)"
+    if "unrecognized arguments" in message and any("=" in a and not a.startswith("-") for a in argv):
+        return "; --param takes one KEY=VALUE: repeat it for more (--param nu=35 --param phi=70)"
+    return ""
+
+
 def main(argv: Sequence[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except _UsageError as exc:
+        prog = exc.prog
+        print(f"{prog}: {exc.message}{_usage_hint(argv, exc.message)} (see '{prog} --help')", file=sys.stderr)
+        return 2
     try:
         return COMMANDS[args.command](args)
     except UserError as exc:
-        print(f"monge: {exc}", file=sys.stderr)
+        print(f"monge: {' '.join(str(exc).split())}", file=sys.stderr)
         return 2
-    except GeometryError as exc:
-        print(f"monge: the construction cannot be drawn with these parameters: {exc}", file=sys.stderr)
+    except GeometryError as exc:  # not inside a drawing(...) block: no parameters to name
+        print(f"monge: the construction cannot be drawn: {exc}", file=sys.stderr)
         return 2
-    except BrokenPipeError:  # e.g. `monge list | head -1`
-        return 0
+    except (BrokenPipeError, _OutputLost) as exc:
+        _silence_stdout()
+        if isinstance(exc, BrokenPipeError) or isinstance(exc.exc, BrokenPipeError):
+            return 0  # e.g. `monge list | head -1`: the reader has what it wanted
+        print(f"monge: cannot write to standard output: {exc.exc.strerror or exc.exc}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
+        print("monge: interrupted", file=sys.stderr)
         return 130
+    except Exception as exc:
+        if os.environ.get("MONGE_DEBUG"):
+            raise
+        print(
+            f"monge: internal error (a bug in Monge, please report it with the command line): "
+            f"{type(exc).__name__}: {' '.join(str(exc).split())}; MONGE_DEBUG=1 shows the traceback",
+            file=sys.stderr,
+        )
+        return EXIT_BUG
 
 
 if __name__ == "__main__":  # pragma: no cover

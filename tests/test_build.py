@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from drafting.errors import UserError
 from plates.cli import main
 
 
@@ -31,6 +32,9 @@ def test_series_files_and_protocol(tmp_path: Path, capsys: pytest.CaptureFixture
     assert "hashish-shebl-steps.pdf" in names and "hashish-shebl-protocol.txt" in names
     protocol = (tmp_path / "hashish-shebl-protocol.txt").read_text(encoding="utf-8")
     assert protocol.startswith("1. The point O") and "9. The axes x and y" in protocol
+    # one text, one rule: `monge protocol` prints what the step series writes
+    assert main(["protocol", "hashish-shebl"]) == 0
+    assert capsys.readouterr().out == protocol
     # plate k shows steps 1..k: its layers are those of the first k steps
     step3 = (tmp_path / "hashish-shebl-step-3.svg").read_text(encoding="utf-8")
     assert 'data-steps="1,2,3"' in step3
@@ -110,12 +114,41 @@ def test_bad_build_options(
 def test_all_reports_progress_per_plate(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     from plates.catalogue import PLATES
 
-    code, _, err = build(capsys, "--all", "--format", "svg", "--out", str(tmp_path))
+    code, _, err = build(capsys, "--all", "--jobs", "2", "--format", "svg", "--out", str(tmp_path))
     assert code == 0
     lines = err.strip().splitlines()
     assert len(lines) == len(PLATES)
     assert all(re.match(r"\[\d+/\d+\] \S+ \(\d+\.\d\d s\)", line) for line in lines)
+    assert {line.split()[1] for line in lines} == set(PLATES)  # seconds per plate, each once
     assert {p.stem for p in tmp_path.glob("*.svg")} == set(PLATES)
+
+
+def test_jobs_build_the_same_bytes() -> None:
+    """``--jobs N``: each plate built in a worker process from its name, the same files as in one
+    process (a few quick plates, one with a step series)."""
+    from plates.build import Common, _build_all, _plate_def
+    from plates.cli import build_parser
+
+    names = ["demo", "hashish-shebl-fig2", "abdel-messih-fig1"]
+    defs = [_plate_def(n) for n in names]
+    common = Common(None, ("svg",), 150, Path("out"), None)
+    one = build_parser().parse_args(["build", "--all", "--steps"])
+    two = build_parser().parse_args(["build", "--all", "--steps", "--jobs", "2"])
+    sequential = _build_all(defs, one, common)
+    parallel = _build_all(defs, two, common)
+    assert list(parallel) == list(sequential)  # catalogue order
+    assert parallel == sequential
+    assert Path("out/demo-protocol.txt") in parallel
+
+
+def test_jobs_report_a_plate_error_as_one_line(capsys: pytest.CaptureFixture[str]) -> None:
+    from plates.build import Common, _build_all, _plate_def
+    from plates.cli import build_parser
+
+    defs = [_plate_def("hashish-shebl-fig3"), _plate_def("hashish-shebl")]
+    args = build_parser().parse_args(["build", "--all", "--jobs", "2", "--param", "nu=20"])
+    with pytest.raises(UserError, match="share no real generator"):
+        _build_all(defs, args, Common(None, ("svg",), 150, Path("out"), None))
 
 
 def test_zones_flag_draws_grid_reference_zones(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

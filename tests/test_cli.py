@@ -153,7 +153,7 @@ CASES = [
     (["build", "nope"], "unknown plate 'nope'"),
     (["build", "hashish-shebl", "--scale", "1:x"], "scale '1:x'"),
     (["build", "hashish-shebl", "--sheet", "B5"], "sheet 'B5'"),
-    (["solve", "abdel-messih", "--param", "c=0"], "c=0: must be > 0"),
+    (["solve", "abdel-messih", "--param", "c=0"], "c=0: must be > 0 (allowed: ≥ 0.01 cm and ≤ 1000 cm)"),
     (["solve", "abdel-messih", "--param", "h=-1"], "h=-1: must be > 0"),
     (["solve", "abdel-messih", "--param", "n=0"], "n=0: must be > 0"),
     (["solve", "abdel-messih", "--param", "nu=90"], "nu=90"),

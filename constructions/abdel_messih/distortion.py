@@ -29,7 +29,7 @@ from pathlib import Path
 
 from constructions.abdel_messih.params import MAX_RADIUS
 from drafting.errors import ParamError
-from drafting.params import parse_number
+from drafting.params import limit_text, parse_number
 
 DATA = Path(__file__).with_name("data")
 
@@ -221,13 +221,15 @@ def parse(text: str, source: str, key: str = "distortion") -> DistortionTable:
             values.append(v)
         if values[0] * TO_CM[ur] > MAX_DISTANCE_CM:
             raise fail(
-                f"line {no}: radial distance {values[0]:g} {ur} is beyond {MAX_DISTANCE_CM / TO_CM[ur]:g} {ur} "
+                f"line {no}: radial distance {limit_text(values[0])} {ur} is beyond "
+                f"{limit_text(MAX_DISTANCE_CM / TO_CM[ur])} {ur} "
                 f"({MAX_DISTANCE_CM:g} cm, the largest image radius); check the column's unit"
             )
         if abs(values[1]) * TO_CM[ud] > MAX_DISTORTION_CM:
             raise fail(
-                f"line {no}: radial distortion {values[1]:g} {ud} lies outside "
-                f"±{MAX_DISTORTION_CM / TO_CM[ud]:g} {ud} ({MAX_DISTORTION_CM:g} cm); check the column's unit"
+                f"line {no}: radial distortion {limit_text(values[1])} {ud} lies outside "
+                f"±{limit_text(MAX_DISTORTION_CM / TO_CM[ud])} {ud} ({MAX_DISTORTION_CM:g} cm); "
+                "check the column's unit"
             )
         r.append(values[0] * TO_CM[ur])
         dr.append(values[1] * TO_CM[ud])
