@@ -497,7 +497,8 @@ def pierce(
             if crossing <= g.TOL:
                 continue
             # points 1, 2 far off the figure make a drawing that no longer fits the sheet
-            near = (1.0 + (box.outside(ci[0]) + box.outside(cj[0])) / box.size) ** -2
+            off = sum(box.outside(p) for p in (ci[0], ci[1], cj[0], cj[1]))
+            near = (1.0 + off / box.size) ** -2
             score = min(sep / box.size, 1.0) * min(ci[2], cj[2]) * crossing * recall_ok * near
             if best is None or score > best[0]:
                 best = (score, view, i, j)

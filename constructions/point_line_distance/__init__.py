@@ -1,0 +1,31 @@
+"""``point-line-distance``: the distance from a point to a line, by the plane through the point
+perpendicular to the line, its piercing point and the true length."""
+
+from constructions.point_line_distance import params
+from constructions.protocol import Construction, Layout, Result, lazy
+
+POINT_LINE_DISTANCE = Construction(
+    name=params.NAME,
+    description=params.DESCRIPTION,
+    specs=params.SPECS,
+    draft=lazy("constructions.point_line_distance.construction:draft"),
+    solve=lazy("constructions.point_line_distance.analytic:solve"),
+    validate=lazy("constructions.point_line_distance.validate:validate"),
+    layout=Layout(sheet="A3", table_w=112.0),
+    results=(
+        Result("distance", label="|PF|"),
+        Result("F.X", label="X_F"),
+        Result("F.Y", label="Y_F"),
+        Result("F.Z", label="Z_F"),
+    ),
+    sample=lazy("constructions.point_line_distance.sampler:sample"),
+    title="Distance from a point to a line",
+    source="Monge, Géométrie descriptive (1799), §§ 27–28: the plane perpendicular to a line",
+    steps_text=(
+        "Draw the plane ρ through P perpendicular to AB by its horizontal h and frontal f through P.",
+        "Find the point F where AB pierces ρ.",
+        "Find the true length of PF.",
+    ),
+)
+
+CONSTRUCTIONS = (POINT_LINE_DISTANCE,)
