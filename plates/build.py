@@ -270,7 +270,7 @@ def build_one(pdef: PlateDef, args: argparse.Namespace, common: Common) -> dict[
 
     opts = _options(pdef, args, common)
     values, given = _values(pdef, args)
-    with drawing(given, f"plate {pdef.name} cannot be drawn"):
+    with drawing(given, f"plate {pdef.name} cannot be drawn", args.scale):
         return render_files(pdef, make_plate(pdef, values, opts), opts)
 
 

@@ -227,25 +227,27 @@ def show_value(v: Any) -> str:
 DRAWN = "the construction cannot be drawn"
 
 
-def cannot_draw(exc: BaseException, given: Mapping[str, Any], what: str = DRAWN) -> str:
+def cannot_draw(exc: BaseException, given: Mapping[str, Any], what: str = DRAWN, scale: str = "") -> str:
     """The one line for a drafting operation that fails: ``what`` failed, the parameters the
-    user gave (they are what made the defaults fail) and the geometry."""
+    user gave (they are what made the defaults fail), the forced scale if any, the geometry."""
     shown = ", ".join(f"{k}={show_value(v)}" for k, v in given.items())
     params = f"with these parameters ({shown})" if shown else "with its default parameters"
+    at = f" at --scale {scale}" if scale and scale.strip().lower() != "auto" else ""
     detail = str(exc) if isinstance(exc, GeometryError) else f"{type(exc).__name__}: {exc}"
-    return f"{what} {params}: {' '.join(detail.split())}"
+    return f"{what} {params}{at}: {' '.join(detail.split())}"
 
 
 @contextmanager
-def drawing(given: Mapping[str, Any], what: str = DRAWN) -> Iterator[None]:
+def drawing(given: Mapping[str, Any], what: str = DRAWN, scale: str = "") -> Iterator[None]:
     """Turn a kernel :class:`GeometryError` (or a numeric breakdown: an overflow, a division by
-    zero) while drawing into a :class:`UserError` naming the parameters given."""
+    zero) while drawing into a :class:`UserError` naming the parameters given (and ``scale``,
+    the ``--scale`` text, unless auto)."""
     try:
         yield
     except UserError:
         raise
     except ArithmeticError as exc:  # GeometryError is one
-        raise UserError(cannot_draw(exc, given, what)) from None
+        raise UserError(cannot_draw(exc, given, what, scale)) from None
 
 
 def _construction(name: str) -> Construction:
@@ -448,7 +450,7 @@ def cmd_check(args: argparse.Namespace) -> int:
     seed = 0 if args.seed is None else args.seed
     values, given = resolve_given(c, args)
     what = f"monge check {c.name}" + (f": {samples} noisy drawings (σ = {sigma:g} mm)" if noisy else "")
-    with drawing(given), Progress(what):
+    with drawing(given, scale=args.scale), Progress(what):
         report = check(c, values, pencil=sigma, samples=samples, seed=seed, scale=args.scale)
     if args.format == "table":
         emit(report.table())

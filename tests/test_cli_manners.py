@@ -228,6 +228,9 @@ def test_geometry_error_names_the_parameters_given(
     assert code == 2 and "cannot be drawn with its default parameters: lines a and b" in one_line(err)
     code, _, err = run(capsys, command, str(mine), "--param", "k=0", *extra)  # a division by zero
     assert code == 2 and "(k=0): ZeroDivisionError: float division by zero" in one_line(err)
+    if command != "protocol":  # a forced scale is named too
+        code, _, err = run(capsys, command, str(mine), "--scale", "1:2", *extra)
+        assert code == 2 and "with its default parameters at --scale 1:2: lines a" in one_line(err)
     assert not (tmp_path / "out").exists()
 
 
@@ -510,3 +513,57 @@ def test_a_failed_write_removes_the_folders_it_made(
         one_line(err) == f"monge: cannot write {tmp_path / 'a' / 'b' / 'demo.svg'}: No space left on device"
     )
     assert list(tmp_path.iterdir()) == []
+
+
+# -- the CLI end of the other errors: lettering, image size, output files ------------------------------
+
+
+def test_characters_the_lettering_lacks(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = run(
+        capsys, "build", "demo", "--title", "日本 🙂", "--format", "svg", "--out", str(tmp_path / "o")
+    )
+    assert code == 2 and out == ""
+    line = one_line(err)
+    assert "U+65E5" in line and "U+1F642" in line
+    assert not (tmp_path / "o").exists()
+
+
+def test_cyrillic_title_is_drawn(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    code, _, err = run(
+        capsys, "build", "demo", "--title", "Чертёж", "--format", "svg", "--out", str(tmp_path)
+    )
+    assert code == 0 and err == ""
+
+
+def test_an_overlong_title_is_quick(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    t = time.perf_counter()
+    code, _, err = run(
+        capsys, "build", "demo", "--title", "x" * 10_000, "--format", "svg", "--out", str(tmp_path)
+    )
+    assert time.perf_counter() - t < 30
+    assert code == 0 or (code == 2 and one_line(err))
+
+
+def test_a_png_too_large_for_its_sheet(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    import drafting.errors
+
+    if not hasattr(drafting.errors, "ImageSizeError"):  # the PNG size check is another change
+        pytest.skip("drafting.render.png has no size check yet")
+    out = tmp_path / "o"
+    code, _, err = run(
+        capsys, "build", "abdel-messih-map-net", "--format", "png", "--dpi", "1000", "--out", str(out)
+    )
+    assert code == 2
+    line = one_line(err)
+    assert "1000" in line and "A1" in line
+    assert not out.exists()
+
+
+def test_out_is_a_file_in_the_way_of_a_plate(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """``--out`` a folder in which a plate's name is taken by a folder: nothing is written."""
+    (tmp_path / "demo.svg").mkdir()
+    before = tree(tmp_path)
+    code, _, err = run(capsys, "build", "demo", "--format", "svg,pdf", "--out", str(tmp_path))
+    assert code == 2
+    assert "demo.svg" in one_line(err)
+    assert tree(tmp_path) == before
