@@ -69,6 +69,25 @@ class OutputError(UserError, OSError):
         return (type(self), (self.path, self.reason))
 
 
+class ImageSizeError(UserError):
+    """A raster image would be too large at the dpi asked for.
+
+    ``dpi`` the resolution asked for, ``width_px`` × ``height_px`` the image it would give,
+    ``max_dpi`` the largest whole dpi within the limits (``None`` if unknown). The message starts
+    with ``dpi N:`` and names the size, the limit and the largest dpi; it assumes no option name.
+    """
+
+    def __init__(self, dpi: float, width_px: int, height_px: int, max_dpi: int | None, message: str) -> None:
+        self.dpi = dpi
+        self.width_px = width_px
+        self.height_px = height_px
+        self.max_dpi = max_dpi
+        super().__init__(message)
+
+    def __reduce__(self) -> tuple[type[ImageSizeError], tuple[float, int, int, int | None, str]]:
+        return (type(self), (self.dpi, self.width_px, self.height_px, self.max_dpi, str(self)))
+
+
 class GeometryError(MongeError, ArithmeticError):
     """A drafting operation cannot be carried out on the given elements."""
 
