@@ -1,0 +1,35 @@
+"""``cone-section``: a right circular cone with a vertical axis cut by a plane given by its traces —
+the section (ellipse, parabola or hyperbola) in plan and elevation by auxiliary horizontal planes,
+and its true shape by rabatment (:mod:`.construction`; exact solution in :mod:`.analytic`)."""
+
+from constructions.cone_section import params
+from constructions.protocol import Construction, Layout, Result, lazy
+
+CONE_SECTION = Construction(
+    name=params.NAME,
+    description=params.DESCRIPTION,
+    specs=params.SPECS,
+    draft=lazy("constructions.cone_section.construction:draft"),
+    solve=lazy("constructions.cone_section.analytic:solve"),
+    validate=lazy("constructions.cone_section.validate:validate"),
+    table=lazy("constructions.cone_section.analytic:table"),
+    layout=Layout(sheet="A3", table_w=112.0, plan_views=("plan", "aux")),
+    results=(
+        Result("alpha", "deg", label="α"),
+        Result("phi", "deg", label="φ"),
+        Result("a", label="a"),
+        Result("b", label="b"),
+        Result("p", label="p"),
+        Result("centre.X", label="X_O"),
+        Result("centre.Y", label="Y_O"),
+        Result("centre.Z", label="Z_O"),
+        Result("vertex.X", label="X_V"),
+        Result("vertex.Y", label="Y_V"),
+        Result("vertex.Z", label="Z_V"),
+    ),
+    sample=lazy("constructions.cone_section.sampler:sample"),
+    title="Plane section of a cone of revolution",
+    source="Monge, Géométrie descriptive (1799), III; Wellman, Technical Descriptive Geometry (1948)",
+)
+
+CONSTRUCTIONS = (CONE_SECTION,)

@@ -1,0 +1,612 @@
+"""Plane sections of surfaces of revolution with a vertical axis, drafted as the textbooks do.
+
+A plane given by its traces is first shown *edge-on* (:func:`edge_view`): in the elevation when
+it is frontal-projecting (its horizontal trace h ⊥ the ground line), else in an auxiliary
+elevation whose fold is ⊥ h. In that view a horizontal plane — a *level* — is a line parallel to
+the fold. It cuts the surface in a parallel circle, drawn in the plan about the axis with the
+radius taken off the surface's contour (:func:`parallel_circle`), and the cutting plane in a
+horizontal line whose plan is the recall line of the level's point on the edge: the two meet in
+two points of the section, symmetric about the plane of symmetry through the axis ⊥ h
+(:func:`level_points`). The section's true shape follows by rabatment about h
+(:func:`rabat_point`). For a cone, the edge view also tells the section's kind
+(:func:`conic_kind`): the edge meets both contour generators on the apex's one side (ellipse),
+is parallel to one (parabola), or meets one beyond the apex (hyperbola).
+
+Drawing aids: the midpoint of a segment by two compass arcs (:func:`midpoint`), a segment divided
+into equal parts by Thales' construction (:func:`divide`), a circle divided with the protractor
+(:func:`divide_circle`), an ellipse by two conjugate semi-diameters (:func:`ellipse_by_conjugates`),
+its arcs between two points (:func:`ellipse_arcs`), and a French curve through points found one
+by one (:func:`french_curve`, :func:`curve_spans`).
+
+Everything is made of the instruments of :class:`~drafting.instruments.Drafter` and the Monge
+operations of :mod:`drafting.monge`; results are only ever read with the scale or the protractor.
+Sources: G. Monge, *Géométrie descriptive* (1799), nos. 14–22 (the plane by its traces) and
+part III, *Des intersections des surfaces courbes* (sections and intersections by auxiliary
+surfaces); B. L. Wellman, *Technical Descriptive Geometry* (1948), on plane sections.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from drafting import geometry as g
+from drafting.errors import GeometryError, Parallel
+from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline
+from drafting.instruments import Drafter
+from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, Traces, View, aux_view, project, rabat
+from drafting.steps import LineClass
+
+C = LineClass
+
+#: French-curve samples per span between two points found.
+CURVE_SAMPLES = 12
+
+
+class PlaneThroughApex(GeometryError):
+    """The cutting plane passes through the cone's apex: the section degenerates."""
+
+
+# ----------------------------------------------------------------------------------------------
+# a plane by its traces, and the view that shows it edge-on
+
+
+@dataclass(frozen=True, slots=True)
+class GivenPlane:
+    """A plane by its traces through the ground-line point M, with a given point of each trace:
+    H of the horizontal trace (on Z = 0), V of the vertical trace (on X = 0)."""
+
+    traces: Traces
+    M: Proj
+    H: Proj
+    V: Proj
+
+
+def place_plane(
+    d: Drafter,
+    frame: MongeFrame,
+    m_y: float,
+    h_point: tuple[float, float],
+    v_point: tuple[float, float],
+    name: str = "α",
+) -> GivenPlane:
+    """Place a plane given by its traces: M = (0, m_y, 0) where they meet the ground line,
+    H = (X, Y, 0) on the horizontal trace, V = (0, Y, Z) on the vertical trace; the traces
+    h and v are drawn through them (labels ``h_α``, ``v_α`` for ``name`` α)."""
+    M = frame.place(d, (0.0, m_y, 0.0), "M")
+    H = frame.place(d, (h_point[0], h_point[1], 0.0), "H")
+    V = frame.place(d, (0.0, v_point[0], v_point[1]), "V")
+    h = d.ruler(M.plan, H.plan, C.GIVEN, f"h_{name}")
+    v = d.ruler(M.elev, V.elev, C.GIVEN, f"v_{name}")
+    d.note(f"plane {name} by its traces h_{name} = M′H′ and v_{name} = M″V″")
+    return GivenPlane(Traces(h, v), M, H, V)
+
+
+@dataclass(frozen=True, slots=True)
+class EdgeView:
+    """A view in which a plane shows as a line: the elevation (for a frontal-projecting plane) or
+    an auxiliary elevation derived from the plan, its fold ⊥ the plane's horizontal trace.
+
+    ``edge`` is the plane in that view; ``fold_line`` the fold as drawn, a line of that view (the
+    ground line in the elevation). Heights above the fold are the points' Z, as in the elevation."""
+
+    frame: MongeFrame
+    view: View
+    edge: Line
+    fold_line: Line
+
+    @property
+    def is_elevation(self) -> bool:
+        return self.view.name == ELEVATION
+
+    @property
+    def fold(self) -> Line:
+        """The fold, directed so that positive heights lie to its left."""
+        return self.view.fold
+
+    def label(self, name: str) -> str:
+        """A point's label in this view: ``A″`` in the elevation, ``A₁`` in the auxiliary view."""
+        return f"{name}″" if self.is_elevation else f"{name}₁"
+
+
+def is_frontal_projecting(frame: MongeFrame, plane: Traces) -> bool:
+    """Whether the plane is ⊥ the vertical projection plane: its horizontal trace ⊥ the ground line."""
+    ux, uy = plane.h.direction
+    gx, gy = frame.ground_plan.direction
+    return abs(ux * gx + uy * gy) <= g.TOL
+
+
+def edge_view(
+    d: Drafter,
+    frame: MongeFrame,
+    plane: GivenPlane,
+    at: Point | None = None,
+    away_from: Point | None = None,
+    *,
+    name: str = "aux",
+    labels: tuple[str, str] = ("x₁", "α₁"),
+) -> EdgeView:
+    """The view that shows ``plane`` edge-on.
+
+    A frontal-projecting plane is edge-on in the elevation: its vertical trace. Any other plane
+    (not parallel to the ground line) is edge-on in an auxiliary elevation whose fold ⊥ h crosses h
+    at the plan point ``at``, the new view lying on the side of the fold away from ``away_from``
+    (a point of the plan's drawing). The edge is drawn through M₁ (on the fold: M is on h) and V₁.
+    """
+    if is_frontal_projecting(frame, plane.traces):
+        return EdgeView(frame, frame.elevation, plane.traces.v, frame.ground_elev)
+    if at is None or away_from is None:
+        raise GeometryError(
+            "the plane is not frontal-projecting: its auxiliary elevation needs the point of h where its "
+            "fold crosses and a point of the plan's drawing to keep clear of"
+        )
+    h = plane.traces.h
+    perp = d.perpendicular(h, at, C.REFERENCE)
+    q = perp.at(perp.param(at) + 10.0)
+    view = aux_view(name, frame.plan, at, q, away_from)
+    fold_line = d.line_through(at.in_view(name), q.in_view(name), C.REFERENCE, labels[0])
+    d.extend(fold_line, at.in_view(name))
+    ev0 = EdgeView(frame, view, fold_line, fold_line)
+    m1 = to_edge(d, ev0, plane.M)
+    v1 = to_edge(d, ev0, plane.V, ev0.label("V"), C.CONSTRUCTION)
+    edge = d.ruler(m1, v1, C.GIVEN, labels[1])
+    d.note(f"auxiliary elevation {name}: fold {labels[0]} ⊥ h, the plane edge-on as {labels[1]}")
+    return EdgeView(frame, view, edge, fold_line)
+
+
+def to_edge(
+    d: Drafter, ev: EdgeView, P: Proj, label: str | None = None, cls: LineClass = C.CONSTRUCTION
+) -> Point:
+    """A point of space (by its two projections) in the edge view: its elevation, or its
+    projection into the auxiliary view (recall ⊥ the fold, height taken from the elevation)."""
+    if ev.is_elevation:
+        if label:
+            d.mark(P.elev, label, cls)
+        return P.elev
+    p = project(d, ev.view, ev.frame.plan, P.plan, P.elev, label, cls)
+    d.extend(ev.fold_line, g.foot(P.plan.in_view(ev.view.name), ev.fold_line))
+    return p
+
+
+def recall_to_plan(d: Drafter, ev: EdgeView, p: Point) -> Line:
+    """The recall line of an edge-view point, in the plan (⊥ the fold)."""
+    if ev.is_elevation:
+        return ev.frame.recall(d, p)
+    ux, uy = ev.fold.direction
+    q = p.in_view(PLAN)
+    return d.line_through(q, Point(q.x - 10 * uy, q.y + 10 * ux, PLAN), C.RECALL)
+
+
+def height(d: Drafter, ev: EdgeView, p: Point) -> float:
+    """The height (sheet mm, signed) of an edge-view point above the fold, with the divider."""
+    return d._jitter_length(ev.fold.side(p))
+
+
+def at_height(
+    d: Drafter,
+    frame: MongeFrame,
+    p_plan: Point,
+    h_mm: float,
+    label: str | None = None,
+    cls: LineClass | None = None,
+) -> Point:
+    """The elevation of a point known by its plan and its height: on the recall line from the
+    plan, ``h_mm`` above the ground line (laid off with the divider)."""
+    recall = frame.recall(d, p_plan)
+    foot = d.intersect(recall, frame.ground_elev)
+    up = -1.0 if recall.direction[1] > 0 else 1.0  # the sheet's y runs down, heights up
+    return d.lay_off(recall, foot, up * h_mm, label=label, cls=cls)
+
+
+def from_edge(
+    d: Drafter,
+    ev: EdgeView,
+    p: Point,
+    on: Line | Circle,
+    *,
+    nearest_to: Point | None = None,
+    side_of: tuple[Line, Point] | None = None,
+    name: str | None = None,
+    cls: LineClass = C.RESULT,
+) -> Proj:
+    """A point found in the edge view, back in the plan (where its recall line meets ``on``, a plan
+    line or circle; the root by ``nearest_to`` or ``side_of``) and in the elevation (the point
+    itself, or the plan's recall at the height read in the edge view)."""
+    recall = recall_to_plan(d, ev, p)
+    label, mark = (f"{name}′", cls) if name else (None, None)
+    if isinstance(on, Line):
+        p1 = d.intersect(recall, on, label=label, cls=mark)
+    else:
+        p1 = d.intersect(recall, on, nearest_to=nearest_to, side_of=side_of, label=label, cls=mark)
+    if ev.is_elevation:
+        if name:
+            d.mark(p, f"{name}″", cls)
+        return Proj(p1, p)
+    p2 = at_height(d, ev.frame, p1, height(d, ev, p), f"{name}″" if name else None, cls if name else None)
+    return Proj(p1, p2)
+
+
+def elevation_of(
+    d: Drafter, ev: EdgeView, p_edge: Point, p_plan: Point, name: str | None = None, cls: LineClass = C.RESULT
+) -> Point:
+    """The elevation of a point known in the edge view and in the plan."""
+    if ev.is_elevation:
+        if name:
+            d.mark(p_edge, f"{name}″", cls)
+        return p_edge
+    return at_height(
+        d, ev.frame, p_plan, height(d, ev, p_edge), f"{name}″" if name else None, cls if name else None
+    )
+
+
+# ----------------------------------------------------------------------------------------------
+# levels: horizontal auxiliary planes
+
+
+def level(d: Drafter, ev: EdgeView, through: Point, cls: LineClass = C.AUXILIARY) -> Line:
+    """The horizontal plane through an edge-view point: the parallel to the fold."""
+    return d.parallel(ev.fold, through, cls)
+
+
+def parallel_circle(
+    d: Drafter,
+    ev: EdgeView,
+    axis_plan: Point,
+    axis_edge: Line,
+    level_line: Line,
+    contour: Line | Circle,
+    *,
+    side: Point | None = None,
+    cls: LineClass = C.AUXILIARY,
+) -> Circle:
+    """The circle a level cuts from a surface of revolution with a vertical axis, drawn in the
+    plan about the axis: its radius is taken with the compass from the edge view, between the
+    axis and the point where the level meets the contour (a generator line, or a circle: then the
+    root on the side of the axis where ``side`` lies)."""
+    if isinstance(contour, Line):
+        r = d.intersect(level_line, contour)
+    else:
+        if side is None:
+            raise GeometryError("a circular contour needs the side of the axis to take the radius on")
+        r = d.intersect(level_line, contour, side_of=(axis_edge, side))
+    f = d.intersect(level_line, axis_edge)
+    return d.compass(axis_plan, (f, r), cls)
+
+
+def beside(line: Line, sign: float = 1.0) -> Point:
+    """A reference point to the left (sign > 0) or right of ``line``, to choose a root by side."""
+    ux, uy = line.direction
+    return Point(line.p.x + sign * uy, line.p.y - sign * ux, line.view)
+
+
+def level_points(
+    d: Drafter,
+    ev: EdgeView,
+    p: Point,
+    circle: Circle,
+    symmetry: Line,
+    cls: LineClass = C.CONSTRUCTION,
+    names: tuple[str | None, str | None] = (None, None),
+    label_elevation: bool = True,
+) -> tuple[Proj, Proj]:
+    """The two points of a section on the level through the edge-view point ``p``: where the
+    recall of ``p`` meets the level's parallel circle in the plan, left and right of the plan of
+    the plane of symmetry (in that order); their elevations by the height of ``p`` (in the
+    elevation itself both are ``p``: ``label_elevation=False`` leaves them unlabelled there)."""
+    recall = recall_to_plan(d, ev, p)
+    out = []
+    for sign, name in zip((1.0, -1.0), names, strict=True):
+        label = f"{name}′" if name else None
+        p1 = d.intersect(recall, circle, side_of=(symmetry, beside(symmetry, sign)), label=label, cls=cls)
+        p2 = elevation_of(d, ev, p, p1, name if label_elevation else None, cls)
+        out.append(Proj(p1, p2))
+    return out[0], out[1]
+
+
+# ----------------------------------------------------------------------------------------------
+# cones: the kind of a section
+
+
+def conic_kind(ev: EdgeView, contour: tuple[Line, Line], apex: Point, below: Point) -> str:
+    """``"ellipse"``, ``"parabola"`` or ``"hyperbola"``: the section of a cone with a vertical axis
+    by the plane seen edge-on in ``ev``, whose contour generators through the apex are
+    ``contour``; ``below`` is a point of the axis on the nappe of the drawing (e.g. the base's centre).
+
+    The edge meets both generators on that nappe (ellipse: the plane is less steep than the
+    generators), is parallel to one (parabola: as steep), or meets one beyond the apex
+    (hyperbola). Raises :class:`PlaneThroughApex` when the edge passes through the apex.
+    """
+    size = g._scale(apex, below, ev.edge.p)
+    if abs(ev.edge.side(apex)) <= g.TOL * size:
+        raise PlaneThroughApex(
+            f"the cutting plane passes through the apex ({abs(ev.edge.side(apex)):.2e} mm off it in the "
+            "edge view): the section is a point or a pair of generators"
+        )
+    ux, uy = ev.fold.direction
+    apex_level = Line(apex, Point(apex.x + 10 * ux, apex.y + 10 * uy, apex.view))
+    ref = apex_level.side(below)
+    sides = []
+    for gen in contour:
+        try:
+            p = g.intersect_lines(ev.edge, gen)
+        except Parallel:
+            return "parabola"
+        sides.append(apex_level.side(p) * ref > 0)
+    return "ellipse" if sides[0] == sides[1] else "hyperbola"
+
+
+# ----------------------------------------------------------------------------------------------
+# true shape by rabatment about the horizontal trace
+
+
+def rabat_point(
+    d: Drafter,
+    frame: MongeFrame,
+    hinge: Line,
+    P: Proj,
+    label: str | None = None,
+    cls: LineClass = C.CONSTRUCTION,
+    *,
+    far: bool = False,
+    triangle: bool = False,
+) -> Point:
+    """A point of a plane revolved about the plane's horizontal trace into the plan.
+
+    Its height is taken off the elevation with the divider; the true distance from the hinge is
+    the hypotenuse of the right triangle on the perpendicular from the plan point to the hinge
+    (:func:`drafting.monge.rabat`). The revolution brings the plane down on the side of the hinge
+    where the plan points lie, or, with ``far``, on the other side (the plane turned the obtuse
+    way, which keeps the true shape clear of the plan). A point on the trace stays where it is.
+    """
+    if abs(hinge.side(P.plan)) <= g.TOL * g._scale(P.plan, hinge.p):
+        return d.mark(P.plan, label, cls) if label else P.plan
+    dist = abs(d._jitter_length(frame.ground_elev.side(P.elev)))
+    if not far:
+        return rabat(d, hinge, P.plan, dist, label, cls, triangle=triangle)
+    perp = d.perpendicular(hinge, P.plan)
+    f = d.intersect(perp, hinge)
+    leg = d.parallel(hinge, P.plan)
+    t = d.lay_off(leg, P.plan, dist)
+    if triangle:
+        d.segment(f, t, C.CONSTRUCTION)
+    arc = d.compass(f, (f, t), draw=False)
+    other = -1.0 if hinge.side(P.plan) > 0 else 1.0
+    out = d.intersect(perp, arc, side_of=(hinge, beside(hinge, other)), label=label, cls=cls)
+    d.arc_mark(arc, out)
+    d.note(
+        f"{label or 'point'} revolved about the hinge, to its far side: true distance from the right triangle"
+    )
+    return out
+
+
+def rabat_by_edge(
+    d: Drafter,
+    ev: EdgeView,
+    hinge: Line,
+    pivot: Point,
+    p_edge: Point,
+    p_plan: Point,
+    label: str | None = None,
+    cls: LineClass = C.CONSTRUCTION,
+    *,
+    far: bool = False,
+) -> Point:
+    """A point of the plane seen edge-on in ``ev`` revolved about the plane's horizontal trace
+    ``hinge`` into the plan, by the edge view: h shows there as the point ``pivot`` (the edge on
+    the fold), so |pivot p_edge| is the true distance from h. The compass swings it down onto the
+    fold; the recall of that point (∥ h in the plan) meets the perpendicular from the plan point
+    to h in the revolved point — on the side of h where the plan point lies, or, with ``far``, on
+    the other side. A point on the trace stays where it is."""
+    if g.distance(pivot, p_edge) <= g.TOL * g._scale(pivot, p_edge):
+        return d.mark(p_plan, label, cls) if label else p_plan
+    fold = ev.fold_line
+    circle = d.compass(pivot, (pivot, p_edge), draw=False)
+    ahead = fold.param(p_edge) > fold.param(pivot)  # the plan point's side of h, seen along the fold
+    towards = 1.0 if ahead != far else -1.0
+    landing = d.intersect(fold, circle, nearest_to=fold.at(fold.param(pivot) + towards))
+    start = g.heading(pivot, p_edge)
+    sweep = (g.heading(pivot, landing) - start + 180.0) % 360.0 - 180.0
+    d.draw(Arc(pivot, circle.radius, start, sweep), C.CONSTRUCTION)
+    recall = recall_to_plan(d, ev, landing)
+    perp = d.perpendicular(hinge, p_plan)
+    out = d.intersect(recall, perp, label=label, cls=cls)
+    d.note(
+        f"{label or 'point'} revolved about the trace: its distance from it swung onto the fold in the edge view"
+    )
+    return out
+
+
+# ----------------------------------------------------------------------------------------------
+# drawing aids
+
+
+def midpoint(d: Drafter, a: Point, b: Point, label: str | None = None, cls: LineClass | None = None) -> Point:
+    """The midpoint of ab: two arcs of one radius (0.6 |ab|: any opening over half of it) about a
+    and b cross on the perpendicular bisector, which meets ab in the midpoint."""
+    ab = Line(a, b)
+    radius = 0.6 * g.distance(a, b)
+    ca = d.compass(a, radius, draw=False)
+    cb = d.compass(b, radius, draw=False)
+    p = d.intersect(ca, cb, side_of=(ab, beside(ab, 1.0)))
+    q = d.intersect(ca, cb, side_of=(ab, beside(ab, -1.0)))
+    for x in (p, q):
+        d.arc_mark(ca, x)
+        d.arc_mark(cb, x)
+    bisector = d.ruler(p, q)
+    return d.intersect(bisector, ab, label=label, cls=cls)
+
+
+def divide(
+    d: Drafter, a: Point, b: Point, n: int, angle_deg: float = 20.0, side: Point | None = None
+) -> list[Point]:
+    """The n − 1 points dividing ab into n equal parts (Thales): a ray from a (at ``angle_deg``
+    to ab, on the side of ab where ``side`` lies, if given), n equal steps of the divider on it,
+    the last step joined to b, and parallels to that join through the others."""
+    if n < 2:
+        return []
+    ab = d.line_through(a, b)
+    length = g.distance(a, b)
+    if side is not None and Line(a, b).side(side) < 0:
+        angle_deg = -angle_deg  # counter-clockwise turns to the left of a→b
+    ray = d.lay_off_angle(a, b, angle_deg, reach=length)
+    step = length / n  # any opening of the divider will do; this one keeps the figure compact
+    marks = [d.lay_off(ray, a, k * step, cls=C.CONSTRUCTION) for k in range(1, n + 1)]
+    join = d.ruler(marks[-1], b)
+    out = []
+    for m in marks[:-1]:
+        par = d.parallel(join, m)
+        out.append(d.intersect(par, ab))
+    return out
+
+
+def divide_circle(d: Drafter, circle: Circle, start: Point, n: int) -> list[Point]:
+    """``n`` points dividing a circle into equal arcs, from ``start`` (on the circle)
+    counter-clockwise as seen: radii laid off with the protractor, cut with the circle."""
+    center = circle.center
+    out = [start]
+    for k in range(1, n):
+        ray = d.lay_off_angle(center, start, 360.0 * k / n, reach=circle.radius)
+        out.append(d.intersect(ray, circle, nearest_to=ray.q))
+    return out
+
+
+def ellipse_by_conjugates(
+    d: Drafter, o: Point, p: Point, q: Point, cls: LineClass = C.RESULT, label: str | None = None
+) -> Ellipse:
+    """The ellipse with centre ``o`` and conjugate semi-diameters op and oq, drawn (an ellipse
+    template set by two conjugate diameters; the projection of a circle or an ellipse whose
+    diameters project to op and oq)."""
+    g.same_view(o, p, q)
+    e = Ellipse(o, (p.x - o.x, p.y - o.y), (q.x - o.x, q.y - o.y))
+    d.draw(e, cls, label)
+    return e
+
+
+def _param(e: Ellipse, p: Point) -> float:
+    """The parameter t of a point of the ellipse (p = centre + cos t·u + sin t·v)."""
+    (ux, uy), (vx, vy) = e.u, e.v
+    det = ux * vy - uy * vx
+    px, py = p.x - e.center.x, p.y - e.center.y
+    return math.atan2((ux * py - uy * px) / det, (px * vy - py * vx) / det)
+
+
+def _arc(e: Ellipse, t0: float, t1: float) -> tuple[Point, ...]:
+    n = max(8, int(abs(t1 - t0) / (2 * math.pi) * 96))
+    return tuple(e.at(t0 + (t1 - t0) * k / n) for k in range(n + 1))
+
+
+def ellipse_arcs(
+    d: Drafter,
+    e: Ellipse,
+    p: Point,
+    q: Point,
+    keep: Point,
+    cls_keep: LineClass = C.RESULT,
+    cls_other: LineClass = C.HIDDEN,
+    label: str | None = None,
+) -> None:
+    """Draw an ellipse in two arcs split at its points p and q: the arc on the side of line pq
+    where ``keep`` lies in ``cls_keep`` (e.g. the visible part), the other in ``cls_other``."""
+    tp, tq = _param(e, p), _param(e, q)
+    if tq < tp:
+        tq += 2 * math.pi
+    first = _arc(e, tp, tq)
+    second = _arc(e, tq, tp + 2 * math.pi)
+    chord = Line(p, q)
+    first_keeps = chord.side(first[len(first) // 2]) * chord.side(keep) > 0
+    keep_arc, other = (first, second) if first_keeps else (second, first)
+    d.draw(Polyline(keep_arc), cls_keep, label)
+    d.draw(Polyline(other), cls_other)
+
+
+def _catmull_rom(p0: Point, p1: Point, p2: Point, p3: Point, n: int) -> list[Point]:
+    """Samples of the centripetal Catmull–Rom span from p1 to p2 (p1 excluded, p2 included)."""
+
+    def knot(t: float, a: Point, b: Point) -> float:
+        return t + max(math.hypot(b.x - a.x, b.y - a.y), 1e-12) ** 0.5
+
+    t0 = 0.0
+    t1 = knot(t0, p0, p1)
+    t2 = knot(t1, p1, p2)
+    t3 = knot(t2, p2, p3)
+
+    def lerp(
+        a: tuple[float, float], b: tuple[float, float], ta: float, tb: float, t: float
+    ) -> tuple[float, float]:
+        w = (t - ta) / (tb - ta)
+        return (a[0] + w * (b[0] - a[0]), a[1] + w * (b[1] - a[1]))
+
+    pts = [(p.x, p.y) for p in (p0, p1, p2, p3)]
+    out = []
+    for k in range(1, n + 1):
+        t = t1 + (t2 - t1) * k / n
+        a1 = lerp(pts[0], pts[1], t0, t1, t)
+        a2 = lerp(pts[1], pts[2], t1, t2, t)
+        a3 = lerp(pts[2], pts[3], t2, t3, t)
+        b1 = lerp(a1, a2, t0, t2, t)
+        b2 = lerp(a2, a3, t1, t3, t)
+        c = lerp(b1, b2, t1, t2, t)
+        out.append(Point(c[0], c[1], p1.view))
+    out[-1] = p2
+    return out
+
+
+def curve_spans(
+    points: Sequence[Point], closed: bool = False, n: int = CURVE_SAMPLES
+) -> list[tuple[Point, ...]]:
+    """A French curve through ``points`` in order: one sampled span per pair of neighbours
+    (``len(points) − 1`` spans, one more when ``closed``), each from one point to the next."""
+    pts = list(points)
+    if len(pts) < 2:
+        raise GeometryError("a curve needs at least two points")
+    g.same_view(*pts)
+    m = len(pts)
+    spans: list[tuple[Point, ...]] = []
+    count = m if closed else m - 1
+    for i in range(count):
+        p1, p2 = pts[i], pts[(i + 1) % m]
+        if closed:
+            p0, p3 = pts[(i - 1) % m], pts[(i + 2) % m]
+        else:
+            p0 = pts[i - 1] if i > 0 else Point(2 * p1.x - p2.x, 2 * p1.y - p2.y, p1.view)
+            p3 = pts[i + 2] if i + 2 < m else Point(2 * p2.x - p1.x, 2 * p2.y - p1.y, p2.view)
+        if g.distance(p1, p2) == 0:
+            spans.append((p1, p2))
+            continue
+        spans.append((p1, *_catmull_rom(p0, p1, p2, p3, n)))
+    return spans
+
+
+def french_curve(
+    d: Drafter,
+    points: Sequence[Point],
+    cls: LineClass = C.RESULT,
+    label: str | None = None,
+    closed: bool = False,
+    classes: Sequence[LineClass] | None = None,
+) -> None:
+    """Draw a smooth curve through points found one by one (a French curve laid along them).
+
+    ``classes`` gives each span's line class (e.g. visible or hidden), ``len(points) − 1`` of them
+    (one more when ``closed``); runs of one class are drawn as one polyline, the first labelled.
+    """
+    spans = curve_spans(points, closed)
+    kinds = list(classes) if classes is not None else [cls] * len(spans)
+    if len(kinds) != len(spans):
+        raise GeometryError(f"{len(spans)} spans of the curve, {len(kinds)} line classes given")
+    run: list[Point] = []
+    run_cls = kinds[0]
+    labelled = False
+    for span, k in zip(spans, kinds, strict=True):
+        if run and k != run_cls:
+            d.draw(Polyline(tuple(run)), run_cls, None if labelled else label)
+            labelled = True
+            run = []
+        if not run:
+            run = list(span)
+        else:
+            run.extend(span[1:])
+        run_cls = k
+    if run:
+        d.draw(Polyline(tuple(run)), run_cls, None if labelled else label)
