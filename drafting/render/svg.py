@@ -115,7 +115,6 @@ def _nums(vs: Iterable[float]) -> str:
     return " ".join(num(v) for v in vs)
 
 
-
 # --- nodes ---------------------------------------------------------------------------------
 
 
@@ -166,7 +165,9 @@ def _prim(p: Prim, out: list[str], ids: _Ids) -> None:
 
 
 def _heads(heads: Iterable[tuple[m.XY, m.XY, m.XY]]) -> str:
-    return "".join(f"M{num(t[0])},{num(t[1])}L{num(a[0])},{num(a[1])}L{num(b[0])},{num(b[1])}Z" for t, a, b in heads)
+    return "".join(
+        f"M{num(t[0])},{num(t[1])}L{num(a[0])},{num(a[1])}L{num(b[0])},{num(b[1])}Z" for t, a, b in heads
+    )
 
 
 def angle_arc_path(center: tuple[float, float], radius: float, start_deg: float, sweep_deg: float) -> str:
@@ -195,7 +196,7 @@ def _body(n: m.Line | m.Arc | m.Poly, head: str) -> str:
     """A node's tag without its closing ``/>``: ``head`` holds id and data attributes."""
     if isinstance(n, m.Line):
         (x1, y1), (x2, y2) = n.p, n.q
-        return f"<line{head} x1=\"{x1:.3f}\" y1=\"{y1:.3f}\" x2=\"{x2:.3f}\" y2=\"{y2:.3f}\""
+        return f'<line{head} x1="{x1:.3f}" y1="{y1:.3f}" x2="{x2:.3f}" y2="{y2:.3f}"'
     if isinstance(n, m.Arc):
         return f'<path{head} d="{angle_arc_path(n.center, n.r, n.start, n.sweep)}"'
     chain = " ".join(f"{num(x)},{num(y)}" for x, y in n.points)
