@@ -1,0 +1,162 @@
+"""How legible a laid-out plate is, measured: the legibility report of ``monge build --report``.
+
+For a plate and its layout (:func:`drafting.render.scene.layout_plate`):
+
+- ``contacts``: pairs of labels, or of a label and a circled step number, or of two step
+  numbers, closer than :data:`MIN_GAP` mm (boxes; a step number is its circle);
+- ``crossings``: labels whose box is crossed by line work other than their own element and
+  their own leader (other labels' leaders count as line work);
+- ``fill``: the drawing's bounding box (the line work inside the drawing area) as a share of
+  the drawing area, across and down; ``fill_best`` the larger of the two;
+- ``scale``, the plate's, and ``outside``: labelled elements wholly outside the drawing area;
+- ``small_lettering``: labels lettered below 2.5 mm (ISO 3098).
+
+Every figure is a count or a share, so that tests and goals can be stated on them.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+from drafting.labels import _seg_crosses_box, shape_coords
+
+if TYPE_CHECKING:
+    from drafting.plate import Plate
+
+#: The smallest gap (mm) between two labels, or a label and a step number (ISO: letters apart).
+MIN_GAP = 1.0
+#: How far (mm) a crossing line must reach into a label's box to count (a stroke grazing the
+#: box's edge, within the ink's half-width, does not cross the lettering).
+INSET = 0.15
+MARKER_R = 3.0
+
+
+def _box_gap(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> float:
+    """The gap between two boxes (x0, y0, x1, y1); ≤ 0 when they overlap."""
+    dx = max(b[0] - a[2], a[0] - b[2], 0.0)
+    dy = max(b[1] - a[3], a[1] - b[3], 0.0)
+    if dx == 0.0 and dy == 0.0:
+        return -min(a[2] - b[0], b[2] - a[0], a[3] - b[1], b[3] - a[1])
+    return float((dx * dx + dy * dy) ** 0.5)
+
+
+def _circle_box_gap(cx: float, cy: float, r: float, b: tuple[float, float, float, float]) -> float:
+    dx = max(b[0] - cx, 0.0, cx - b[2])
+    dy = max(b[1] - cy, 0.0, cy - b[3])
+    return float((dx * dx + dy * dy) ** 0.5) - r
+
+
+@dataclass(frozen=True, slots=True)
+class Report:
+    plate: str
+    scale: str
+    labels: int
+    contacts: tuple[tuple[str, str, float], ...]
+    crossings: tuple[tuple[str, int], ...]
+    fill: tuple[float, float]
+    outside: tuple[str, ...]
+    small_lettering: tuple[str, ...]
+
+    @property
+    def fill_best(self) -> float:
+        return max(self.fill)
+
+    def as_json(self) -> dict[str, Any]:
+        return {
+            "plate": self.plate,
+            "scale": self.scale,
+            "labels": self.labels,
+            "contacts": len(self.contacts),
+            "contact_pairs": [{"a": a, "b": b, "gap_mm": round(g, 3)} for a, b, g in self.contacts],
+            "crossings": len(self.crossings),
+            "crossed_labels": [{"label": t, "lines": n} for t, n in self.crossings],
+            "fill": [round(v, 3) for v in self.fill],
+            "fill_best": round(self.fill_best, 3),
+            "outside": list(self.outside),
+            "small_lettering": list(self.small_lettering),
+        }
+
+
+def report(plate: Plate, layout: Any) -> Report:
+    """The legibility report of ``plate`` laid out as ``layout`` (see the module docstring)."""
+    area = plate.area
+    elements = [e for s in plate.steps for e in s.elements]
+    labels = list(layout.labels.values())
+    boxes = {
+        lab.id: (lab.bbox[0], lab.bbox[1], lab.bbox[0] + lab.bbox[2], lab.bbox[1] + lab.bbox[3])
+        for lab in labels
+    }
+    names = {lab.id: lab.text for lab in labels}
+    contacts: list[tuple[str, str, float]] = []
+    for i, a in enumerate(labels):
+        for b in labels[i + 1 :]:
+            gap = _box_gap(boxes[a.id], boxes[b.id])
+            if gap < MIN_GAP:
+                contacts.append((a.text, b.text, gap))
+    markers = plate.step_numbers
+    for m in markers:
+        for lab in labels:
+            gap = _circle_box_gap(m.x, m.y, MARKER_R, boxes[lab.id])
+            if gap < MIN_GAP:
+                contacts.append((f"step {m.step}", lab.text, gap))
+    for i, m in enumerate(markers):
+        for other in markers[i + 1 :]:
+            gap = ((m.x - other.x) ** 2 + (m.y - other.y) ** 2) ** 0.5 - 2 * MARKER_R
+            if gap < MIN_GAP:
+                contacts.append((f"step {m.step}", f"step {other.step}", gap))
+    # line work by owner: elements by id, leaders by their label's id
+    owned: list[tuple[str, list[list[tuple[float, float]]]]] = [
+        (e.id, shape_coords(e.shape, area)) for e in elements if e.fill is None
+    ]
+    owned += [(f"leader:{lab.id}", [list(lab.leader)]) for lab in labels if lab.leader]
+    crossings: list[tuple[str, int]] = []
+    for lab in labels:
+        x0, y0, x1, y1 = boxes[lab.id]
+        inner = (x0 + INSET, y0 + INSET, x1 - INSET, y1 - INSET)
+        n = 0
+        for owner, polylines in owned:
+            if owner in (lab.id, f"leader:{lab.id}"):
+                continue
+            if any(
+                _seg_crosses_box(p[0], p[1], q[0], q[1], inner)
+                for pl in polylines
+                for p, q in itertools.pairwise(pl)
+            ):
+                n += 1
+        if n:
+            crossings.append((names[lab.id], n))
+    xs = [
+        p[0]
+        for _, pls in owned
+        for pl in pls
+        for p in pl
+        if area.x <= p[0] <= area.right and area.y <= p[1] <= area.bottom
+    ]
+    ys = [
+        p[1]
+        for _, pls in owned
+        for pl in pls
+        for p in pl
+        if area.x <= p[0] <= area.right and area.y <= p[1] <= area.bottom
+    ]
+    fill = ((max(xs) - min(xs)) / area.w, (max(ys) - min(ys)) / area.h) if xs else (0.0, 0.0)
+    outside = []
+    for e in elements:
+        if not e.label:
+            continue
+        pts = [p for pl in shape_coords(e.shape, area) for p in pl]
+        if pts and not any(area.x <= x <= area.right and area.y <= y <= area.bottom for x, y in pts):
+            outside.append(e.label)
+    small = tuple(lab.text for lab in labels if lab.height < 2.5 - 1e-9)
+    return Report(
+        plate.name,
+        plate.scale.text,
+        len(labels),
+        tuple(contacts),
+        tuple(crossings),
+        fill,
+        tuple(dict.fromkeys(outside)),
+        small,
+    )
