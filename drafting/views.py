@@ -173,6 +173,48 @@ class Chain:
             out.append(p)
         return tuple(out)
 
+    def back(
+        self,
+        d: Drafter,
+        k: int,
+        p: Point,
+        on: Line,
+        label: str | None = None,
+        cls: LineClass = C.RESULT,
+    ) -> Point:
+        """From a point of view ``k`` back to view ``k − 1``, where its recall line (perpendicular
+        to view k's fold) meets the line ``on`` of view k − 1."""
+        if not 1 <= k < len(self.views):
+            raise GeometryError(f"view {k} of a chain of {len(self.views)} views has no view before it")
+        return back(d, self.views[k], p, on, label=label, cls=cls if label else None)
+
+
+def recall_by_height(
+    d: Drafter,
+    frame: MongeFrame,
+    chain: Chain,
+    p_base: Point,
+    p1: Point,
+    label: str | None = None,
+    cls: LineClass = C.CONSTRUCTION,
+) -> Point:
+    """A point's projection in the view paired with the chain's principal view, from its
+    projections in the principal view (``p_base``) and in the first auxiliary view (``p1``): on
+    the recall line from ``p_base``, at the height ``p1`` has above the first fold, transferred
+    with the divider (the inverse of :func:`~drafting.monge.project`). Works where the point's
+    line runs along the recall lines (a profile line), where a recall onto it would not."""
+    if len(chain.views) < 2:
+        raise GeometryError("a recall by height needs a chain with an auxiliary view")
+    v1 = chain.views[1]
+    other = frame.elevation if chain.views[0].name == PLAN else frame.plan
+    recall = frame.recall(d, p_base)
+    foot = d.intersect(recall, other.fold)
+    ahead = recall.at(recall.param(foot) + 1.0)
+    up = 1.0 if other.fold.side(ahead) > other.fold.side(foot) else -1.0
+    height = v1.fold.side(p1)
+    sign = up if height >= 0 else -up
+    return d.divider(p1, g.foot(p1, v1.fold), recall, foot, sign, label=label, cls=cls)
+
 
 def true_length_view(
     d: Drafter,
@@ -545,7 +587,7 @@ def back_through(d: Drafter, chain: Chain, p: Point, on: Sequence[Line], label: 
             f"back_through needs one line per earlier view, got {len(on)} for {len(chain.views) - 1}"
         )
     for k in range(len(chain.views) - 1, 0, -1):
-        p = back(d, chain.views[k], p, on[k - 1], label=label if k == 1 else None, cls=C.CONSTRUCTION)
+        p = chain.back(d, k, p, on[k - 1], label=label if k == 1 else None, cls=C.CONSTRUCTION)
     return p
 
 

@@ -30,6 +30,7 @@ from drafting.views import (
     join,
     pierce,
     point_view,
+    recall_by_height,
     sub,
     true_length_view,
 )
@@ -119,7 +120,12 @@ def test_point_view_shows_the_line_as_a_point_and_other_points_at_their_distance
     assert g.distance(a2, r2) * frame.scale == pytest.approx(dist_to_line(r, a, b), abs=REL * 200)
     labels = {e.label for e in d.step(1, "t").elements if e.label}
     assert {"A₁", "B₁", "A₂ = B₂", "R₁", "R₂"} <= labels
-    _ = r1
+    # and back: R in the other principal view from its base projection and R₁, by the height
+    r_base = R.plan if base == PLAN else R.elev
+    r_other = recall_by_height(d, frame, chain, r_base, r1, label="R*")
+    want = R.elev if base == PLAN else R.plan
+    assert (r_other.x, r_other.y) == pytest.approx((want.x, want.y), abs=REL * 1000)
+    assert r_other.view == want.view
 
 
 @SETTINGS
@@ -277,7 +283,7 @@ def test_pierce_of_a_profile_line_says_so() -> None:
         frame.place(d, p, k) for p, k in (((10, 0, 10), "A"), ((40, 30, 20), "B"), ((5, 50, 40), "C"))
     )
     P, Q = frame.place(d, (20, 10, 30), "P"), frame.place(d, (50, 10, 5), "Q")
-    with pytest.raises(GeometryError, match="the line .to pierce in n. is a profile line"):
+    with pytest.raises(GeometryError, match=r"the line \(to pierce in n\) is a profile line"):
         pierce(d, frame, join(d, P, Q), [join(d, A, B), join(d, A, Cp)], label="n")
 
 

@@ -1,0 +1,36 @@
+"""``skew-lines``: the shortest distance between two skew lines and their common perpendicular,
+by two successive auxiliary views that show one line as a point."""
+
+from constructions.protocol import Construction, Layout, Result, lazy
+from constructions.skew_lines import params
+
+SKEW_LINES = Construction(
+    name=params.NAME,
+    description=params.DESCRIPTION,
+    specs=params.SPECS,
+    draft=lazy("constructions.skew_lines.construction:draft"),
+    solve=lazy("constructions.skew_lines.analytic:solve"),
+    validate=lazy("constructions.skew_lines.validate:validate"),
+    # the auxiliary views derived from the plan move with it when the views are stacked
+    layout=Layout(sheet="A3", table_w=112.0, plan_views=("plan", "plan-1", "plan-2")),
+    results=(
+        Result("distance", label="|MN|"),
+        Result("M.X", label="X_M"),
+        Result("M.Y", label="Y_M"),
+        Result("M.Z", label="Z_M"),
+        Result("N.X", label="X_N"),
+        Result("N.Y", label="Y_N"),
+        Result("N.Z", label="Z_N"),
+    ),
+    sample=lazy("constructions.skew_lines.sampler:sample"),
+    title="Shortest distance between two skew lines",
+    source="Wellman, Technical Descriptive Geometry (1957): the line method, by the point view of a line",
+    steps_text=(
+        "Draw the auxiliary view that shows AB in true length (fold parallel to A′B′).",
+        "Draw the auxiliary view that shows AB as a point (fold perpendicular to A₁B₁).",
+        "Draw the common perpendicular MN in the point view and read its length.",
+        "Carry M and N back to the plan and the elevation.",
+    ),
+)
+
+CONSTRUCTIONS = (SKEW_LINES,)
