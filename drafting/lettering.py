@@ -141,8 +141,14 @@ def _fonts() -> dict[str, dict[str, RawGlyph]]:
     """The glyph file's fonts (read once, on the first glyph drawn)."""
     import json
 
-    with GLYPH_FILE.open("rb") as f:
-        fonts: dict[str, dict[str, RawGlyph]] = json.load(f)["fonts"]
+    try:
+        with GLYPH_FILE.open("rb") as f:
+            fonts: dict[str, dict[str, RawGlyph]] = json.load(f)["fonts"]
+    except FileNotFoundError:
+        raise RuntimeError(
+            f"the lettering's glyph file {GLYPH_FILE} is missing: the installation lacks the package "
+            "data drafting/data/glyphs.json (in a checkout, python tools/make_glyphs.py writes it)"
+        ) from None
     return fonts
 
 

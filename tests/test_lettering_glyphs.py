@@ -79,3 +79,19 @@ def test_lettering_does_not_import_hershey_fonts() -> None:
     imported, seconds = out.stdout.split()
     assert imported == "False"
     assert float(seconds) < 0.5  # the glyph file loads in about a millisecond
+
+
+def test_a_missing_glyph_file_is_named(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(lettering, "GLYPH_FILE", tmp_path / "glyphs.json")
+    lettering._fonts.cache_clear()
+    lettering._lookup.cache_clear()
+    lettering._layout.cache_clear()
+    try:
+        with pytest.raises(RuntimeError, match=r"glyph file .*glyphs\.json is missing"):
+            lettering.text_path("A", 0, 0, 3.5)
+    finally:
+        monkeypatch.undo()
+        lettering._fonts.cache_clear()
+        lettering._lookup.cache_clear()
+        lettering._layout.cache_clear()
+    assert lettering.text_path("A", 0, 0, 3.5)[0]
