@@ -116,6 +116,27 @@ def _svg(doc: m.Doc) -> str:
     return '<svg id="drawing" ' + text[start + 5 :]
 
 
+def _marked(text: str) -> str:
+    """Text with the lettering markup (``X_P₁``, ``x_{12}``) as HTML ``<sub>``/``<sup>``, escaped."""
+    from drafting import lettering
+
+    if "_" not in text:
+        return html.escape(text)
+    out: list[str] = []
+    level = 0
+    for ch, lv in lettering.runs(text):
+        if lv != level:
+            if level:
+                out.append("</sub>" if level < 0 else "</sup>")
+            if lv:
+                out.append("<sub>" if lv < 0 else "<sup>")
+            level = lv
+        out.append(html.escape(ch))
+    if level:
+        out.append("</sub>" if level < 0 else "</sup>")
+    return "".join(out)
+
+
 def _results(tables: tuple[Table, ...]) -> str:
     """The results tables as HTML: a cell read in step k has ``data-read-step="k"`` and its value."""
     out: list[str] = []
@@ -128,9 +149,10 @@ def _results(tables: tuple[Table, ...]) -> str:
             tag = "th" if i == 0 and t.header else "td"
             cells = []
             for j, cell in enumerate(row):
-                text = html.escape(cell)
+                text = _marked(cell)
                 if step > 0 and j == t.read_column:
-                    cells.append(f'<{tag} data-read-step="{step}" data-value="{text}">{text}</{tag}>')
+                    value = html.escape(cell)
+                    cells.append(f'<{tag} data-read-step="{step}" data-value="{value}">{text}</{tag}>')
                 else:
                     cells.append(f"<{tag}>{text}</{tag}>")
             out.append(f"<tr>{''.join(cells)}</tr>")
