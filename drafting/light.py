@@ -21,9 +21,11 @@ as in every course of *ombres* since Leroy, *Traité de géométrie descriptive*
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
+from drafting import geometry as g
+from drafting.errors import GeometryError
 from drafting.geometry import Point
 from drafting.instruments import Drafter
 from drafting.monge import MongeFrame, Proj
@@ -40,16 +42,21 @@ Plane = Literal["H", "V"]
 
 @dataclass(frozen=True, slots=True)
 class Shadow:
-    """The shadow of a point: ``point`` on the plane ``on`` (its two projections), the ray that
-    casts it, and the ray's two traces on the ground line: ``h2`` (the elevation of the trace on
-    H) and ``v1`` (the plan of the trace on V)."""
+    """The shadow of a point: ``point`` on the plane ``on`` (its two projections) and the ray
+    that casts it. A point lying on a plane of projection is its own shadow and has no ray
+    (:func:`lying_on`)."""
 
     point: Proj
     on: Plane
-    ray: SpaceLine
-    h2: Point
-    v1: Point
     name: str
+    ray: SpaceLine | None = None
+    #: the virtual shadow once drawn (:func:`virtual`), so that it is drawn once however often used
+    drawn: dict[str, Proj] = field(default_factory=dict, compare=False, repr=False)
+
+
+def lying_on(P: Proj, on: Plane, name: str) -> Shadow:
+    """The shadow of a point that lies on H (or V): the point itself."""
+    return Shadow(P, on, name)
 
 
 def ray(d: Drafter, P: Proj, cls: LineClass = C.CONSTRUCTION) -> SpaceLine:
@@ -77,19 +84,20 @@ def shadow(
     ``light``: the ray, if already drawn.
     """
     r = light or ray(d, P)
-    h2 = d.intersect(r.elev, frame.ground_elev)
-    v1 = d.intersect(r.plan, frame.ground_plan)
+    # the draughtsman sees where each projection of the ray will meet the ground line, and draws
+    # the ray only to the trace it meets first
+    first_h = g.intersect_lines(r.elev, frame.ground_elev).x <= g.intersect_lines(r.plan, frame.ground_plan).x
     on: Plane
-    if h2.x <= v1.x:  # the horizontal trace comes first (a point on H is its own shadow)
+    if first_h:  # a point on H is its own shadow
+        h2 = d.intersect(r.elev, frame.ground_elev, cls=C.CONSTRUCTION)
         s1 = frame.to_plan(d, h2, r.plan, label=f"{name}ₛ′", cls=cls)
-        d.mark(h2, None, C.CONSTRUCTION)
         point, on = Proj(s1, h2), "H"
     else:
+        v1 = d.intersect(r.plan, frame.ground_plan, cls=C.CONSTRUCTION)
         s2 = frame.to_elev(d, v1, r.elev, label=f"{name}ₛ″", cls=cls)
-        d.mark(v1, None, C.CONSTRUCTION)
         point, on = Proj(v1, s2), "V"
     d.note(f"shadow of {name} on {on}: the trace of its light ray met first")
-    return Shadow(point, on, r, h2, v1, name)
+    return Shadow(point, on, name, r)
 
 
 def virtual(d: Drafter, frame: MongeFrame, s: Shadow, on: Plane) -> Proj:
@@ -97,11 +105,18 @@ def virtual(d: Drafter, frame: MongeFrame, s: Shadow, on: Plane) -> Proj:
     labelled (Aₛ)′ or (Aₛ)″; for ``on`` its real plane, the shadow itself."""
     if on == s.on:
         return s.point
-    if on == "H":
-        p1 = frame.to_plan(d, s.h2, s.ray.plan, label=f"({s.name}ₛ)′", cls=C.CONSTRUCTION)
-        return Proj(p1, s.h2)
-    p2 = frame.to_elev(d, s.v1, s.ray.elev, label=f"({s.name}ₛ)″", cls=C.CONSTRUCTION)
-    return Proj(s.v1, p2)
+    if on in s.drawn:
+        return s.drawn[on]
+    if s.ray is None:
+        raise GeometryError(f"{s.name} lies on {s.on}: it casts no virtual shadow on the other plane")
+    if on == "H":  # the ray's elevation continued to the ground line, recalled onto its plan
+        h2 = d.intersect(s.ray.elev, frame.ground_elev, cls=C.CONSTRUCTION)
+        out = Proj(frame.to_plan(d, h2, s.ray.plan, label=f"({s.name}ₛ)′", cls=C.CONSTRUCTION), h2)
+    else:
+        v1 = d.intersect(s.ray.plan, frame.ground_plan, cls=C.CONSTRUCTION)
+        out = Proj(v1, frame.to_elev(d, v1, s.ray.elev, label=f"({s.name}ₛ)″", cls=C.CONSTRUCTION))
+    s.drawn[on] = out
+    return out
 
 
 @dataclass(frozen=True, slots=True)

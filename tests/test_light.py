@@ -14,8 +14,9 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from drafting import geometry as g
+from drafting.errors import GeometryError
 from drafting.instruments import Drafter
-from drafting.light import LIGHT, shadow, shadow_segment, virtual
+from drafting.light import LIGHT, lying_on, shadow, shadow_segment, virtual
 from drafting.monge import MongeFrame, Proj
 
 REL = 1e-9
@@ -65,9 +66,23 @@ def test_the_shadow_of_a_point_is_where_its_ray_first_meets_h_or_v(frame: MongeF
     other = "V" if on == "H" else "H"
     assert model(frame, virtual(d, frame, s, other)) == pytest.approx(cast(p, other), abs=REL * 200)
     assert virtual(d, frame, s, on) == s.point
-    labels = {e.label for e in d.step(1, "t").elements if e.label}
+    # drawn once, however often it is used
+    again = virtual(d, frame, s, other)
+    assert again == virtual(d, frame, s, other)
+    labels = [e.label for e in d.step(1, "t").elements if e.label]
     assert f"Pₛ{'′' if on == 'H' else '″'}" in labels
-    assert f"(Pₛ){'″' if on == 'H' else '′'}" in labels
+    assert labels.count(f"(Pₛ){'″' if on == 'H' else '′'}") == 1
+
+
+def test_a_point_lying_on_h_casts_no_virtual_shadow() -> None:
+    frame = MongeFrame(200, 150, 150, 1.0)
+    d = Drafter()
+    P = frame.place(d, (20, 10, 0), "P")
+    s = lying_on(P, "H", "P")
+    assert s.point == P and s.on == "H"
+    assert virtual(d, frame, s, "H") == P
+    with pytest.raises(GeometryError, match="P lies on H: it casts no virtual shadow"):
+        virtual(d, frame, s, "V")
 
 
 @SETTINGS

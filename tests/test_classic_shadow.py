@@ -1,0 +1,135 @@
+"""``shadow``: analytic against hand-checkable cases, the drafting against the analytic solution
+(defaults and sampled configurations), the break at the ground line, the hidden edge,
+validation, plate and protocol."""
+
+from __future__ import annotations
+
+import math
+import random
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from constructions.protocol import flat
+from constructions.shadow import SHADOW as C
+from constructions.shadow.analytic import cast, prism, solve
+from drafting.sheet import parse_scale
+from drafting.steps import LineClass
+from plates.cli import main
+
+NAME = "shadow"
+TOL = 1e-9
+
+
+def run(values: dict) -> tuple[tuple, dict[str, float]]:
+    steps, result = C.run(values, C.frame(values))
+    return steps, flat(result)
+
+
+def assert_matches(values: dict) -> None:
+    got, want = run(values)[1], flat(solve(values))
+    assert len(C.results) == 18
+    for r in C.results:
+        assert got[r.key] == pytest.approx(want[r.key], abs=TOL), r.key
+
+
+def test_analytic_shadows_of_single_points() -> None:
+    s, on = cast(np.array([30.0, 0.0, 10.0]))  # nearer H than V: 10 steps down, 30 back
+    assert on == "H" and s == pytest.approx([20, 10, 0])
+    s, on = cast(np.array([10.0, 0.0, 30.0]))
+    assert on == "V" and s == pytest.approx([0, 10, 20])
+
+
+def test_analytic_prism_corners() -> None:
+    c = prism({"K": (20, -60), "a": 30, "theta": 30, "h": 28})
+    assert c["1"] == pytest.approx([20, -60, 0])
+    assert c["2"] == pytest.approx([20 + 15, -60 + 15 * math.sqrt(3), 0])
+    assert c["4"] == pytest.approx([20 + 15 * math.sqrt(3), -60 - 15, 0])
+    assert c["7"] - c["3"] == pytest.approx([0, 0, 28])
+    assert np.linalg.norm(c["3"] - c["1"]) == pytest.approx(30 * math.sqrt(2))
+
+
+def test_analytic_break_of_the_defaults() -> None:
+    r = solve(C.defaults)
+    assert r["on"] == {"A": "V", "B": "H", "5": "V", "6": "H", "7": "H", "8": "H"}
+    assert r["break"][0] == pytest.approx(0) and r["break"][2] == pytest.approx(0)
+
+
+def test_graphical_equals_analytic_at_the_defaults_at_1_to_1() -> None:
+    assert C.place(C.defaults).scale.model_per_mm == 1.0
+    assert_matches(C.defaults)
+
+
+def test_the_shadow_of_ab_breaks_at_the_analytic_point_on_the_ground_line() -> None:
+    frame = C.frame(C.defaults)
+    steps, _ = C.run(C.defaults, frame)
+    (k,) = [e.shape for e in steps[2].elements if e.label == "K"]
+    Y = solve(C.defaults)["break"][1]
+    assert (k.x, k.y) == pytest.approx((frame.x0 + Y / frame.scale, frame.y_plan), abs=1e-9)
+    labels = {e.label for e in steps[2].elements if e.label}
+    assert "(Aₛ)′" in labels  # A's virtual shadow on H, behind V
+
+
+def test_the_back_vertical_edge_is_hidden_in_the_elevation() -> None:
+    steps, _ = run(C.defaults)
+    hidden = [e for e in steps[0].elements if e.cls is LineClass.HIDDEN]
+    assert len(hidden) == 1 and hidden[0].shape.view == "elevation"
+    frame = C.frame(C.defaults)
+    assert hidden[0].shape.p.x == pytest.approx(frame.x0 + C.defaults["K"][1] / frame.scale)  # over 1′
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(0, 2**32 - 1))
+def test_graphical_equals_analytic_on_sampled_configurations(seed: int) -> None:
+    values = C.sample(random.Random(seed))  # type: ignore[misc]
+    C.validate(values)
+    assert_matches(values)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_sampled_configurations_draw_at_1_to_1_on_a3(seed: int) -> None:
+    values = C.sample(random.Random(seed))  # type: ignore[misc]
+    assert C.place(values, scale=parse_scale("1:1")).scale.model_per_mm == 1.0  # else a UserError
+
+
+@pytest.mark.parametrize(
+    ("params", "words"),
+    [
+        (["A=-5,10,45"], "must lie in front of V and above H"),
+        (["B=50,35,-1"], "must lie in front of V and above H"),
+        (["B=15,10,45"], "coincides with A"),
+        (["K=-3,-60"], "puts the prism behind V"),
+        (["theta=90"], "must lie in (0°, 90°)"),
+        (["a=0"], "must be > 0"),
+    ],
+)
+def test_bad_parameters_exit_2_with_one_line(
+    capsys: pytest.CaptureFixture[str], params: list[str], words: str
+) -> None:
+    code = main(["solve", NAME, *(a for p in params for a in ("--param", p))])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert words in err and err.count("\n") == 1
+
+
+def test_build_svg_with_steps_holds_the_labelled_results(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["build", NAME, "--format", "svg", "--steps", "--out", str(tmp_path)]) == 0
+    capsys.readouterr()
+    root = ET.parse(tmp_path / f"{NAME}.svg").getroot()
+    labels = {el.get("data-label") for el in root.iter() if el.get("data-x") is not None}
+    assert {"Aₛ″", "Bₛ′", "5ₛ″", "6ₛ′", "7ₛ′", "8ₛ′", "K"} <= labels
+    assert (tmp_path / f"{NAME}-step-6.svg").is_file()
+
+
+def test_protocol_lists_the_steps_and_readings(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["protocol", NAME]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("1. Given: the segment AB")
+    assert "read: Y_A_s = 25.0000 (with the scale)" in out
+    assert "shadow of AB broken at the ground line in K" in out
