@@ -28,7 +28,7 @@ from drafting.geometry import Point  # noqa: E402
 from drafting.plate import Plate  # noqa: E402
 from drafting.render import dxf  # noqa: E402
 from drafting.render import model as m  # noqa: E402
-from drafting.render.html import figure_doc  # noqa: E402
+from drafting.render.html import document  # noqa: E402
 from drafting.render.scene import layout_plate, scene  # noqa: E402
 from drafting.render.style import COLOURS, rgb  # noqa: E402
 from drafting.render.svg import emit  # noqa: E402
@@ -77,6 +77,11 @@ def test_backend_signature_and_determinism() -> None:
     text = a["hs.dxf"]
     assert isinstance(text, str)
     assert "$TDUPDATE" in text
+    # through the format table, sharing the layout with the other backends of the build
+    from drafting.render import build_outputs
+
+    built = build_outputs(plate("hashish-shebl"), "hs", ["svg", "dxf"], series=True)
+    assert built["hs.dxf"] == text
 
 
 @pytest.mark.parametrize("name", ["hashish-shebl", "abdel-messih-axes", "hashish-shebl-fig4"])
@@ -112,7 +117,7 @@ def test_layers_per_step_and_class(name: str) -> None:
     wanted = {(e.step, e.cls) for s in p.steps for e in s.elements}
     names = {layer.dxf.name for layer in doc.layers}
     step_layers = {n for n in names if re.fullmatch(r"S\d\d-[A-Z]+", n)}
-    doc_m = figure_doc(p)[0] if p.figure is not None else scene(p)
+    doc_m = document(p)[0]
     subs = {
         (sub.step, sub.cls or "labels")
         for lay in doc_m.layers
@@ -137,7 +142,7 @@ def test_dashed_entities_scaled_to_the_sheet() -> None:
     # fig. 4 has hidden lines and an axis at 1.25:1: the dashes have their ISO length on paper
     p = plate("hashish-shebl-fig4")
     doc = read("hashish-shebl-fig4")
-    k = figure_doc(p)[1].model_per_mm
+    k = document(p)[1].model_per_mm
     assert doc.header["$LTSCALE"] == 1.0
     assert doc.header["$PSLTSCALE"] == 0
     seen = set()

@@ -150,6 +150,11 @@ def test_backend_signature_and_determinism() -> None:
     assert list(a) == ["x.html"]
     assert a == player.backend(plate(HS), "x", dpi=72, series=False)
     assert a["x.html"] == page_html(HS)
+    # through the format table, sharing the layout with the other backends of the build
+    from drafting.render import build_outputs
+
+    built = build_outputs(plate(HS), "x", ["svg", "html"], series=True)
+    assert built["x.html"] == a["x.html"]
 
 
 def test_dom_contract() -> None:

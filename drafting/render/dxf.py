@@ -338,29 +338,26 @@ def _new_layer(doc: Drawing, name: str, colour: str, width: float, linetype: str
     layer.rgb = _rgb(colour)
 
 
-def _doc_of(plate: Plate) -> tuple[m.Doc, float, str]:
+def _doc_of(plate: Plate, cache: dict[str, Any] | None) -> tuple[m.Doc, float, str]:
     """The render-model document of ``plate`` (a figure's cropped one), its model units per mm
     and its scale's text."""
-    if plate.figure is not None:
-        from drafting.render.html import figure_doc
+    from drafting.render.html import document
 
-        doc, scale = figure_doc(plate)
-        return doc, scale.model_per_mm, scale.text
-    from drafting.render.scene import scene
-
-    return scene(plate), plate.scale.model_per_mm, plate.scale.text
+    doc, scale = document(plate, cache)
+    return doc, scale.model_per_mm, scale.text
 
 
-def dxf_document(plate: Plate) -> Drawing:
-    """The plate as an ezdxf drawing (see the module docstring); write it with :func:`write_dxf`."""
+def dxf_document(plate: Plate, cache: dict[str, Any] | None = None) -> Drawing:
+    """The plate as an ezdxf drawing (see the module docstring); write it with :func:`write_dxf`.
+    ``cache`` shares the layout with the other backends of a build."""
     with _fixed_metadata():
-        return _build(plate)
+        return _build(plate, cache)
 
 
-def _build(plate: Plate) -> Drawing:
+def _build(plate: Plate, cache: dict[str, Any] | None) -> Drawing:
     import ezdxf
 
-    doc_m, k, scale_text = _doc_of(plate)
+    doc_m, k, scale_text = _doc_of(plate, cache)
     doc = ezdxf.new("R2013", setup=True, units=4)  # setup: the standard linetypes and text styles
     doc.header["$INSUNITS"] = model_unit(scale_text, k)
     doc.header["$MEASUREMENT"] = 1
@@ -425,7 +422,14 @@ def write_dxf(doc: Drawing) -> str:
     return out.getvalue()
 
 
-def backend(plate: Plate, stem: str, *, dpi: float = 150, series: bool = False) -> dict[str, bytes | str]:
+def backend(
+    plate: Plate,
+    stem: str,
+    *,
+    dpi: float = 150,
+    series: bool = False,
+    cache: dict[str, Any] | None = None,
+) -> dict[str, bytes | str]:
     """``STEM.dxf``: the whole plate (a step series is one drawing: its steps are layers)."""
     _ = dpi, series
-    return {f"{stem}.dxf": write_dxf(dxf_document(plate))}
+    return {f"{stem}.dxf": write_dxf(dxf_document(plate, cache))}

@@ -36,56 +36,54 @@ from __future__ import annotations
 
 import html
 from dataclasses import replace
+from typing import Any
 
 from drafting.plate import Plate, Scale, Table
 from drafting.render import model as m
 from drafting.render.style import HIGHLIGHT
 from drafting.steps import protocol
 
-__all__ = ["PACE_MS", "TOGGLES", "backend", "figure_doc", "player_html"]
+__all__ = ["PACE_MS", "TOGGLES", "backend", "document", "player_html"]
 
 PACE_MS = 1500  #: play: one step every 1.5 s
 TOGGLES = ("construction", "auxiliary", "hidden", "recall", "labels")
 
 
-def figure_doc(plate: Plate) -> tuple[m.Doc, Scale]:
-    """The render-model document of a figure (:attr:`Plate.figure`: cropped, without a sheet, as
-    :func:`drafting.render.figure.render_figure` draws it) and the scale it is drawn at."""
-    from drafting import __version__
-    from drafting.render.figure import layout_figure
-    from drafting.render.scene import Ids, step_layer
-    from drafting.render.svg import esc
+def _layout(plate: Plate, cache: dict[str, Any] | None) -> Any:
+    """The plate's layout (a figure's :class:`~drafting.render.figure.FigureLayout`), shared through
+    the build's ``cache`` with the other backends (:mod:`drafting.render.backends`)."""
+    cache = {} if cache is None else cache
+    if "layout" not in cache:
+        if plate.figure is not None:
+            from drafting.render.figure import layout_figure
 
-    fl = layout_figure(plate)
-    p = fl.plate
-    ids = Ids()
-    layers = []
-    for step in p.steps:
-        layer = step_layer(step, p, fl.layout, ids, False, False)
-        layers.append(replace(layer, tail="\n"))
-    projection = p.figure.projection if p.figure is not None else ""
-    root = [
-        'data-figure="true"',
-        f'data-scale="{esc(p.scale.text)}"',
-        f'data-model-per-mm="{esc(repr(p.scale.model_per_mm))}"',
-        f'data-line-width="{p.line_width:g}"',
-        f'data-generator="Monge {__version__}"',
-    ]
-    if p.name:
-        root.append(f'data-plate="{esc(p.name)}"')
-    tb = p.title_block
-    desc = " — ".join(t for t in (tb.construction, tb.source, projection) if t)
-    doc = m.Doc(fl.width, fl.height, tuple(root), tb.title, desc, tuple(layers), figure=True)
-    return doc, p.scale
+            cache["layout"] = layout_figure(plate)
+        else:
+            from drafting.render.scene import layout_plate
+
+            cache["layout"] = layout_plate(plate)
+    return cache["layout"]
 
 
-def _sheet_doc(plate: Plate) -> m.Doc:
+def document(plate: Plate, cache: dict[str, Any] | None = None) -> tuple[m.Doc, Scale]:
+    """The render-model document a backend of the whole plate draws and the scale it is drawn
+    at: a figure's cropped one (:func:`drafting.render.figure.figure_doc`), or the sheet's."""
+    layout = _layout(plate, cache)
+    if plate.figure is not None:
+        from drafting.render.figure import figure_doc
+
+        return figure_doc(plate, layout), layout.plate.scale
+    from drafting.render.scene import scene
+
+    return scene(replace(plate, highlight_step=None), layout), plate.scale
+
+
+def _sheet_doc(plate: Plate, cache: dict[str, Any] | None) -> m.Doc:
     """The plate's document with its sheet's results tables once per step (``g.upto``)."""
-    from drafting.render.scene import layout_plate, scene
+    from drafting.render.scene import scene
 
-    plate = replace(plate, highlight_step=None)
-    layout = layout_plate(plate)
-    doc = scene(plate, layout)
+    doc, _ = document(plate, cache)
+    layout = _layout(plate, cache)
     if not plate.steps or not any(t.row_steps for t in plate.tables):
         return doc
     # the annotations (scale bar, tables, notes) as they stand after each step: no element drawn
@@ -353,9 +351,10 @@ _JS = """
 """
 
 
-def player_html(plate: Plate) -> str:
-    """The step player of ``plate`` as one HTML document (see the module docstring)."""
-    doc = figure_doc(plate)[0] if plate.figure is not None else _sheet_doc(plate)
+def player_html(plate: Plate, cache: dict[str, Any] | None = None) -> str:
+    """The step player of ``plate`` as one HTML document (see the module docstring); ``cache``
+    shares the layout with the other backends of a build."""
+    doc = document(plate, cache)[0] if plate.figure is not None else _sheet_doc(plate, cache)
     steps = plate.steps
     n = len(steps)
     last = steps[-1].number if steps else 0
@@ -421,7 +420,14 @@ def _generator() -> str:
     return f"Monge {__version__}"
 
 
-def backend(plate: Plate, stem: str, *, dpi: float = 150, series: bool = False) -> dict[str, bytes | str]:
+def backend(
+    plate: Plate,
+    stem: str,
+    *,
+    dpi: float = 150,
+    series: bool = False,
+    cache: dict[str, Any] | None = None,
+) -> dict[str, bytes | str]:
     """``STEM.html``: the step player (it holds every step: ``series`` changes nothing)."""
     _ = dpi, series
-    return {f"{stem}.html": player_html(plate)}
+    return {f"{stem}.html": player_html(plate, cache)}
