@@ -14,7 +14,10 @@ which keeps views from overlapping without changing any construction.
 
 Only :meth:`MongeFrame.place` turns model coordinates into sheet points, and it is for *given*
 data. Everything else is drafted with the instruments of :class:`~drafting.instruments.Drafter`,
-and readings with the scale are the only way back to model numbers.
+and readings with the scale are the only way back to model numbers. :meth:`MongeFrame.attach`
+states the frame in the drafter's log — the scale, the two views, and each ground line as the
+line through the given points of the Y axis at Y = 0 and 10 sheet mm from it — so that a checker
+can verify every point placed and every line drawn from the ground lines.
 
 A view is a :class:`View`: a name and a directed fold line; a point's *height* in the view is its
 signed distance to the left of the fold (sheet-counter-clockwise side), measured with the scale.
@@ -30,7 +33,7 @@ from dataclasses import dataclass
 from drafting import geometry as g
 from drafting.errors import GeometryError, Parallel
 from drafting.geometry import Line, Point
-from drafting.instruments import Drafter
+from drafting.instruments import Drafter, Length, Span, mm_of
 from drafting.steps import LineClass
 
 C = LineClass
@@ -106,24 +109,58 @@ class MongeFrame:
     def view(self, name: str) -> View:
         return self.elevation if name == ELEVATION else self.plan
 
+    def ground(self, view: str) -> Line:
+        """The ground line as drawn in ``view`` (:attr:`ground_elev` or :attr:`ground_plan`)."""
+        return self.ground_elev if view == ELEVATION else self.ground_plan
+
+    # -- the frame in the drafter's log --------------------------------------------------------
+
+    def attach(self, d: Drafter) -> None:
+        """State the frame in ``d``'s log, once: the scale (model units per sheet mm), the views
+        (the sheet point of the origin, the sheet vector of one model unit along each axis), and
+        the ground lines, each through the given points ``origin`` (0, 0, 0) and ``Y+`` (0, 10 s,
+        0) — in the plan ``Y-`` (0, −10 s, 0) — as the T-square's reference of its view."""
+        if not d.logging or self in d.attached:
+            return
+        d.attached.add(self)
+        s = self.scale
+        d.declare_scale(s)
+        d.declare_view(ELEVATION, (self.x0, self.y_elev), {"Y": (1 / s, 0.0), "Z": (0.0, -1 / s)})
+        d.declare_view(PLAN, (self.x0, self.y_plan), {"Y": (1 / s, 0.0), "X": (0.0, 1 / s)})
+        d.datum("origin", (0.0, 0.0, 0.0))
+        d.datum("Y+", (0.0, 10.0 * s, 0.0))
+        d.datum("Y-", (0.0, -10.0 * s, 0.0))
+        with d.group("the ground line"):
+            for view, line, end in ((ELEVATION, self.ground_elev, "Y+"), (PLAN, self.ground_plan, "Y-")):
+                o = d.log("place", line.p, (), None, C.REFERENCE, given="origin")
+                y = d.log("place", line.q, (), None, C.REFERENCE, given=end)
+                d.log("line", line, (o, y), None, C.REFERENCE)
+                d.set_reference(view, line)
+
     # -- drawing the frame ---------------------------------------------------------------------
 
     def draw(self, d: Drafter, y_from: float, y_to: float, label: str = "Y") -> None:
         """Draw the ground line(s) from model Y = y_from to y_to, labelled at the right end."""
+        self.attach(d)
         xa, xb = self.x0 + y_from / self.scale, self.x0 + y_to / self.scale
-        d.segment(Point(xa, self.y_elev, ELEVATION), Point(xb, self.y_elev, ELEVATION), C.REFERENCE, label)
-        if self.y_plan != self.y_elev:
-            d.segment(Point(xa, self.y_plan, PLAN), Point(xb, self.y_plan, PLAN), C.REFERENCE, label)
+        views = ((ELEVATION, self.y_elev, self.ground_elev), (PLAN, self.y_plan, self.ground_plan))
+        for view, y, ground in views if self.y_plan != self.y_elev else views[:1]:
+            # how far the ground line is drawn is free: its ends are any points on it
+            a = d.free(Point(xa, y, view), on=ground)
+            b = d.free(Point(xb, y, view), on=ground)
+            d.segment(a, b, C.REFERENCE, label)
         d.note(f"ground line Y drawn, scale 1 sheet mm = {self.scale:g} model units")
 
     # -- given data ------------------------------------------------------------------------------
 
     def place(self, d: Drafter, xyz: tuple[float, float, float], name: str, cls: LineClass = C.GIVEN) -> Proj:
         """Place a *given* point of space by its coordinates: P′ and P″ joined by a recall line."""
+        self.attach(d)
         X, Y, Z = xyz
         s = self.scale
-        p1 = d.place(self.x0 + Y / s, self.y_plan + X / s, PLAN, f"{name}′", cls)
-        p2 = d.place(self.x0 + Y / s, self.y_elev - Z / s, ELEVATION, f"{name}″", cls)
+        d.datum(name, (X, Y, Z))
+        p1 = d.place(self.x0 + Y / s, self.y_plan + X / s, PLAN, f"{name}′", cls, given=name)
+        p2 = d.place(self.x0 + Y / s, self.y_elev - Z / s, ELEVATION, f"{name}″", cls, given=name)
         d.segment(p1.in_view(ELEVATION), p2, C.RECALL)
         d.note(f"{name} = ({X:g}, {Y:g}, {Z:g}) placed as {name}′ and {name}″ with their recall line")
         return Proj(p1, p2)
@@ -132,12 +169,15 @@ class MongeFrame:
 
     def recall(self, d: Drafter, p: Point) -> Line:
         """The recall line through ``p`` (perpendicular to the ground line), in the *other* view."""
+        self.attach(d)
         other = PLAN if p.view == ELEVATION else ELEVATION
         q = p.in_view(other)
         ground = self.ground_plan if other == PLAN else self.ground_elev
         # set square on the ground line: the perpendicular through p, continued into the other view
         ux, uy = ground.direction
-        return d.line_through(q, Point(q.x - 10 * uy, q.y + 10 * ux, other), C.RECALL)
+        return d.line_through(
+            q, Point(q.x - 10 * uy, q.y + 10 * ux, other), C.RECALL, perpendicular_to=ground
+        )
 
     def to_elev(
         self, d: Drafter, p_plan: Point, on: Line, label: str | None = None, cls: LineClass | None = None
@@ -156,6 +196,7 @@ class MongeFrame:
     def read_xyz(self, d: Drafter, name: str, p: Proj, origin: Point) -> tuple[float, float, float]:
         """Read a point's coordinates with the scale: X off the plan ground line, Z off the
         elevation ground line, Y along the ground line from ``origin`` (the mark of Y = 0)."""
+        self.attach(d)
         X = d.read_offset(f"X_{name}", p.plan, self.ground_plan, self.scale)
         Y = d.read_along(f"Y_{name}", origin, p.elev, self.ground_elev, self.scale)
         Z = d.read_offset(f"Z_{name}", p.elev, self.ground_elev, self.scale)
@@ -199,19 +240,23 @@ def project(
     if new.base != base.name:
         raise GeometryError(f"view {new.name} is not derived from {base.name}")
     g.same_view(p_base, new.fold_base.p)
-    h = d._jitter_length(base.fold_base.side(p_prev))
-    fold_in_base = new.fold_base
-    perp = d.perpendicular(fold_in_base, p_base, C.CONSTRUCTION)
-    foot_b = g.intersect_lines(perp, fold_in_base)
-    foot = foot_b.in_view(new.name)
-    recall = Line(foot, perp.at(perp.param(foot_b) + 1.0).in_view(new.name))
-    # positive heights lie to the left of the new fold
-    sign = 1.0 if new.fold.side(recall.q) > 0 else -1.0
-    pt = recall.at(sign * h)
-    pt = d._jitter(pt)
-    if h != 0:
-        d.segment(foot, pt, C.CONSTRUCTION)
-    d.draw(pt, cls, label)
+    with d.group(f"{label or 'a point'} projected into view {new.name}"):
+        h = d._jitter_length(base.fold_base.side(p_prev))  # the divider set on the height
+        opening = d.offset(p_prev, base.fold_base)
+        fold_in_base = new.fold_base
+        perp = d.perpendicular(fold_in_base, p_base, C.CONSTRUCTION)
+        foot_b = g.intersect_lines(perp, fold_in_base)
+        d.log("intersect", foot_b, (perp, fold_in_base))
+        foot = foot_b.in_view(new.name)
+        recall = Line(foot, perp.at(perp.param(foot_b) + 1.0).in_view(new.name))
+        # positive heights lie to the left of the new fold
+        sign = 1.0 if new.fold.side(recall.q) > 0 else -1.0
+        pt = recall.at(sign * h)
+        pt = d._jitter(pt)
+        d.log("lay_off", pt, (perp, foot_b), label, cls, amount=opening)
+        if h != 0:
+            d.segment(foot, pt, C.CONSTRUCTION)
+        d.draw(pt, cls, label)
     d.note(f"{label or 'point'} projected into view {new.name}: height {h:.3f} mm transferred")
     return pt
 
@@ -223,7 +268,7 @@ def back(
     g.same_view(p_new, new.fold.p)
     ux, uy = new.fold.direction
     q = p_new.in_view(on.view)
-    recall = d.line_through(q, Point(q.x - uy, q.y + ux, on.view))
+    recall = d.line_through(q, Point(q.x - uy, q.y + ux, on.view), perpendicular_to=new.fold)
     return d.intersect(recall, on, label=label, cls=cls)
 
 
@@ -245,6 +290,7 @@ def trace_h(d: Drafter, frame: MongeFrame, P: Proj, Q: Proj, label: str | None =
     A vertical line (its plan a point) meets Z = 0 at its plan point, whose elevation is on the
     ground line.
     """
+    frame.attach(d)
     cls = C.CONSTRUCTION if label else None
     if g.isclose(P.plan, Q.plan, g.TOL * g._scale(P.plan, Q.plan)):
         h1 = d.mark(P.plan, label, C.CONSTRUCTION) if label else P.plan
@@ -262,6 +308,7 @@ def trace_v(d: Drafter, frame: MongeFrame, P: Proj, Q: Proj, label: str | None =
     A line perpendicular to the vertical plane (its elevation a point) meets X = 0 at its
     elevation point, whose plan is on the ground line.
     """
+    frame.attach(d)
     cls = C.CONSTRUCTION if label else None
     if g.isclose(P.elev, Q.elev, g.TOL * g._scale(P.elev, Q.elev)):
         v2 = d.mark(P.elev, label, C.CONSTRUCTION) if label else P.elev
@@ -287,19 +334,22 @@ def plane_perpendicular(
     vertical projection plane (X = 0) in a point W of v. Then v ⊥ O″A″ through W″, and h ⊥ O′A′
     through the point M where v meets the ground line.
     """
-    oa1 = Line(O.plan, A.plan)
-    hor1 = d.perpendicular(oa1, A.plan)  # plan of the horizontal line of the plane through A
-    hor2 = d.parallel(frame.ground_elev, A.elev)  # its elevation
-    w1 = d.intersect(hor1, frame.ground_plan)
-    w2 = frame.to_elev(d, w1, hor2)
-    ux, uy = Line(O.elev, A.elev).direction
-    v = d.line_through(w2, w2.moved(-10 * uy, 10 * ux), cls, labels[1])  # set square on O″A″
-    m2 = d.intersect(v, frame.ground_elev)
-    m1 = d.intersect(frame.recall(d, m2), frame.ground_plan)
-    ux, uy = oa1.direction
-    h = d.line_through(m1, m1.moved(-10 * uy, 10 * ux), cls, labels[0])  # set square on O′A′
-    d.extend(h, m1)
-    d.extend(v, w2)
+    frame.attach(d)
+    with d.group("plane through a point perpendicular to a line, by its traces"):
+        oa1 = Line(O.plan, A.plan)
+        hor1 = d.perpendicular(oa1, A.plan)  # plan of the horizontal line of the plane through A
+        hor2 = d.parallel(frame.ground_elev, A.elev)  # its elevation
+        w1 = d.intersect(hor1, frame.ground_plan)
+        w2 = frame.to_elev(d, w1, hor2)
+        oa2 = Line(O.elev, A.elev)
+        ux, uy = oa2.direction
+        v = d.line_through(w2, w2.moved(-10 * uy, 10 * ux), cls, labels[1], perpendicular_to=oa2)
+        m2 = d.intersect(v, frame.ground_elev)
+        m1 = d.intersect(frame.recall(d, m2), frame.ground_plan)
+        ux, uy = oa1.direction
+        h = d.line_through(m1, m1.moved(-10 * uy, 10 * ux), cls, labels[0], perpendicular_to=oa1)
+        d.extend(h, m1)
+        d.extend(v, w2)
     d.note(f"plane through A ⊥ OA by its traces {labels[0]} and {labels[1]}")
     return Traces(h, v)
 
@@ -312,19 +362,21 @@ def line_plane(
     The projecting plane's plan is P′Q′; it cuts the plane in a line through the points where
     P′Q′ meets h (on Z = 0) and the ground line (on X = 0); the elevation of that line meets P″Q″.
     """
-    l1 = d.line_through(P.plan, Q.plan)
-    a1 = d.intersect(l1, plane.h)
-    a2 = d.intersect(frame.recall(d, a1), frame.ground_elev)
-    try:
-        b1 = d.intersect(l1, frame.ground_plan)
-    except Parallel:  # PQ is a frontal line: its projecting plane is parallel to v's plane
-        cut2 = d.parallel(plane.v, a2)
-    else:
-        b2 = frame.to_elev(d, b1, plane.v)
-        cut2 = d.ruler(a2, b2)
-    l2 = d.line_through(P.elev, Q.elev)
-    x2 = d.intersect(cut2, l2, label=f"{label}″" if label else None, cls=cls)
-    x1 = frame.to_plan(d, x2, l1, label=f"{label}′" if label else None, cls=cls)
+    frame.attach(d)
+    with d.group("a line meets a plane, by the projecting plane through the line"):
+        l1 = d.line_through(P.plan, Q.plan)
+        a1 = d.intersect(l1, plane.h)
+        a2 = d.intersect(frame.recall(d, a1), frame.ground_elev)
+        try:
+            b1 = d.intersect(l1, frame.ground_plan)
+        except Parallel:  # PQ is a frontal line: its projecting plane is parallel to v's plane
+            cut2 = d.parallel(plane.v, a2)
+        else:
+            b2 = frame.to_elev(d, b1, plane.v)
+            cut2 = d.ruler(a2, b2)
+        l2 = d.line_through(P.elev, Q.elev)
+        x2 = d.intersect(cut2, l2, label=f"{label}″" if label else None, cls=cls)
+        x1 = frame.to_plan(d, x2, l1, label=f"{label}′" if label else None, cls=cls)
     return Proj(x1, x2)
 
 
@@ -336,7 +388,7 @@ def rabat(
     d: Drafter,
     hinge: Line,
     p_proj: Point,
-    dist_mm: float,
+    dist_mm: Length,
     label: str | None = None,
     cls: LineClass = C.RESULT,
     triangle: bool = True,
@@ -344,28 +396,30 @@ def rabat(
     """Revolve a point of a plane about the plane's trace ``hinge`` into the projection plane.
 
     ``p_proj`` is the point's projection on that projection plane and ``dist_mm`` its distance
-    from it (a length taken with the divider from the other view). The rabatted point lies on the
+    from it: a length taken with the divider from the other view (a :class:`Span`, e.g.
+    :meth:`Drafter.offset`), or given data. The rabatted point lies on the
     perpendicular from ``p_proj`` to the hinge, at the true distance from the hinge: the
     hypotenuse of the right triangle with legs |p_proj F| and ``dist_mm``, drawn on the sheet.
     The point goes to the side of the hinge where ``p_proj`` lies (the acute revolution).
     """
-    perp = d.perpendicular(hinge, p_proj)
-    f = d.intersect(perp, hinge)
-    off = g.distance(f, p_proj)
-    if off <= g.TOL * g._scale(f, p_proj):  # within rounding: the side of the hinge is undetermined
-        raise GeometryError(
-            f"{label or 'the point'} projects onto the hinge {hinge} ({off:.2e} mm off it): its plane is "
-            "perpendicular to the projection plane (or the point lies on the hinge), so the revolution has "
-            "no side; revolve about another trace"
-        )
-    # the right triangle: at p_proj, along the hinge's direction, lay off the distance
-    leg = d.parallel(hinge, p_proj, reach=None)
-    t = d.lay_off(leg, p_proj, abs(dist_mm))
-    if triangle:
-        d.segment(f, t, C.CONSTRUCTION)
-    arc = d.compass(f, (f, t), draw=False)
-    # of the two roots, the one beyond p_proj seen from the hinge (robust under pencil noise)
-    out = d.intersect(perp, arc, nearest_to=p_proj, label=label, cls=cls)
+    with d.group(f"rabatment of {label or 'a point'} about the hinge"):
+        perp = d.perpendicular(hinge, p_proj)
+        f = d.intersect(perp, hinge)
+        off = g.distance(f, p_proj)
+        if off <= g.TOL * g._scale(f, p_proj):  # within rounding: the side of the hinge is undetermined
+            raise GeometryError(
+                f"{label or 'the point'} projects onto the hinge {hinge} ({off:.2e} mm off it): its plane is "
+                "perpendicular to the projection plane (or the point lies on the hinge), so the revolution "
+                "has no side; revolve about another trace"
+            )
+        # the right triangle: at p_proj, along the hinge's direction, lay off the distance
+        leg = d.parallel(hinge, p_proj, reach=None)
+        t = d.lay_off(leg, p_proj, _positive(dist_mm))
+        if triangle:
+            d.segment(f, t, C.CONSTRUCTION)
+        arc = d.compass(f, (f, t), draw=False)
+        # of the two roots, the one beyond p_proj seen from the hinge (robust under pencil noise)
+        out = d.intersect(perp, arc, nearest_to=p_proj, label=label, cls=cls)
     d.note(f"{label or 'point'} revolved about the hinge: true distance from the right triangle")
     return out
 
@@ -385,8 +439,18 @@ def counter_rabat(
     the two rabatted points meets the hinge in a fixed point S; the projection lies on S–known_proj,
     where the perpendicular from the rabatted point to the hinge meets it.
     """
-    joint = d.ruler(known_rab, rabatted)
-    s = d.intersect(joint, hinge)
-    image = d.ruler(s, known_proj)
-    perp = d.perpendicular(hinge, rabatted)
-    return d.intersect(perp, image, label=label, cls=cls)
+    with d.group(f"{label or 'a point'} brought back from the rabatment"):
+        joint = d.ruler(known_rab, rabatted)
+        s = d.intersect(joint, hinge)
+        image = d.ruler(s, known_proj)
+        perp = d.perpendicular(hinge, rabatted)
+        return d.intersect(perp, image, label=label, cls=cls)
+
+
+def _positive(x: Length) -> Length:
+    """A length laid off on the positive side: a number or given data by its absolute value."""
+    if isinstance(x, (Span, tuple)):
+        return x
+    if mm_of(x) >= 0:
+        return x
+    return -x

@@ -2,6 +2,8 @@
 
 Every function here is made only of the instruments of :class:`~drafting.instruments.Drafter`
 and the Monge operations of :mod:`drafting.monge`: no coordinate arithmetic on model numbers.
+Each logs its primitive operations under a group (the drafter's log), so that a checker can
+re-verify them. Labels are the caller's: the kernel draws unlabelled points unless told a name.
 
 - :func:`sphere`, :func:`vertical_cone`, :func:`frontal_cone`, :func:`cylinder` draw outlines;
 - :func:`cones_by_sphere`: the common generator of a cone with a vertical axis and a cone with an
@@ -21,7 +23,7 @@ from dataclasses import dataclass
 from drafting import geometry as g
 from drafting.errors import GeometryError, NoIntersection, Parallel, Tangent, UserError
 from drafting.geometry import Circle, Line, Point
-from drafting.instruments import Drafter
+from drafting.instruments import Angle, Drafter, GivenValue, Length, Span, deg_of, mm_of
 from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, View, aux_view, back, project, rabat
 from drafting.steps import LineClass
 
@@ -32,15 +34,20 @@ class NoCommonGenerator(UserError, GeometryError):
     """Two cones with a common vertex share no real generator."""
 
 
+def _neg(x: Angle) -> Angle:
+    return -x if isinstance(x, (float, int, GivenValue)) else (x[1], x[0])
+
+
 # ----------------------------------------------------------------------------------------------
 # outlines
 
 
-def sphere(d: Drafter, O: Proj, radius_mm: float, cls: LineClass = C.AUXILIARY) -> tuple[Circle, Circle]:
+def sphere(d: Drafter, O: Proj, radius_mm: Length, cls: LineClass = C.AUXILIARY) -> tuple[Circle, Circle]:
     """A sphere about O by its outlines: a circle of the same radius in each view."""
-    c1 = d.compass(O.plan, radius_mm, cls)
-    c2 = d.compass(O.elev, radius_mm, cls)
-    d.note(f"sphere about O of radius {radius_mm:.3f} mm drawn by its outlines")
+    with d.group("sphere by its outlines"):
+        c1 = d.compass(O.plan, radius_mm, cls)
+        c2 = d.compass(O.elev, radius_mm, cls)
+    d.note(f"sphere about O of radius {mm_of(radius_mm):.3f} mm drawn by its outlines")
     return c1, c2
 
 
@@ -48,7 +55,7 @@ def _generator(
     d: Drafter,
     apex: Point,
     axis_to: Point,
-    angle_deg: float,
+    angle_deg: Angle,
     length_mm: float,
     cls: LineClass,
     label: str | None = None,
@@ -60,7 +67,7 @@ def _generator(
 def vertical_cone(
     d: Drafter,
     O: Proj,
-    nu_deg: float,
+    nu_deg: Angle,
     length_mm: float,
     up: bool = True,
     cls: LineClass = C.AUXILIARY,
@@ -69,16 +76,18 @@ def vertical_cone(
     """A cone of revolution with a vertical axis through O and semi-vertex angle ν: its two
     contour generators in the elevation, laid off with the protractor from the axis."""
     axis_to = O.elev.moved(0, -10 if up else 10)
-    l1 = _generator(d, O.elev, axis_to, nu_deg, length_mm, cls, label)
-    l2 = _generator(d, O.elev, axis_to, -nu_deg, length_mm, cls)
-    d.note(f"cone with vertical axis through O, semi-vertex angle {nu_deg:g}°: contour generators")
+    with d.group("cone with a vertical axis by its contour generators"):
+        _axis(d, O.elev, axis_to, perpendicular=True)
+        l1 = _generator(d, O.elev, axis_to, nu_deg, length_mm, cls, label)
+        l2 = _generator(d, O.elev, axis_to, _neg(nu_deg), length_mm, cls)
+    d.note(f"cone with vertical axis through O, semi-vertex angle {deg_of(nu_deg):g}°: contour generators")
     return l1, l2
 
 
 def frontal_cone(
     d: Drafter,
     O: Proj,
-    phi_deg: float,
+    phi_deg: Angle,
     length_mm: float,
     toward_minus_y: bool = True,
     cls: LineClass = C.AUXILIARY,
@@ -87,17 +96,33 @@ def frontal_cone(
     """A cone of revolution whose axis through O is parallel to Y, semi-vertex angle φ: its two
     contour generators in the elevation."""
     axis_to = O.elev.moved(-10 if toward_minus_y else 10, 0)
-    l1 = _generator(d, O.elev, axis_to, phi_deg, length_mm, cls, label)
-    l2 = _generator(d, O.elev, axis_to, -phi_deg, length_mm, cls)
-    d.note(f"cone with axis through O parallel to Y, semi-vertex angle {phi_deg:g}°: contour generators")
+    with d.group("cone with an axis parallel to the ground line by its contour generators"):
+        _axis(d, O.elev, axis_to, perpendicular=False)
+        l1 = _generator(d, O.elev, axis_to, phi_deg, length_mm, cls, label)
+        l2 = _generator(d, O.elev, axis_to, _neg(phi_deg), length_mm, cls)
+    d.note(
+        f"cone with axis through O parallel to Y, semi-vertex angle {deg_of(phi_deg):g}°: contour generators"
+    )
     return l1, l2
+
+
+def _axis(d: Drafter, through: Point, to: Point, *, perpendicular: bool) -> None:
+    """Log the line from ``through`` towards ``to`` set with the set square on the view's
+    reference (its ground line): the axis the protractor is set on. Not drawn; the protractor's
+    own σ_angle stands for the error of setting it."""
+    ref = d.reference(through.view)
+    axis = Line(through, to)
+    if ref is None:
+        d.log("line", axis, (through, to))
+    else:
+        d.log("perpendicular" if perpendicular else "parallel", axis, (ref, through))
 
 
 def offset_line(
     d: Drafter,
     line: Line,
     through: Point,
-    dist_mm: float,
+    dist_mm: Length,
     side: float,
     cls: LineClass,
     label: str | None = None,
@@ -105,12 +130,16 @@ def offset_line(
 ) -> Line:
     """The parallel to ``line`` at ``dist_mm``, on its left (side > 0) or right: a perpendicular
     at ``through`` (a point of the line), the distance laid off on it, and the parallel."""
-    perp = d.perpendicular(line, through)
-    ahead = perp.at(perp.param(through) + 1.0)
-    towards_left = line.side(ahead) > line.side(through)
-    sign = 1.0 if towards_left == (side > 0) else -1.0
-    p = d.lay_off(perp, through, sign * dist_mm)
-    return d.parallel(line, p, cls, label, reach=reach)
+    with d.group("parallel at a distance"):
+        perp = d.perpendicular(line, through)
+        ahead = perp.at(perp.param(through) + 1.0)
+        towards_left = line.side(ahead) > line.side(through)
+        sign = 1.0 if towards_left == (side > 0) else -1.0
+        if isinstance(dist_mm, (Span, tuple)):
+            p = d.lay_off(perp, through, dist_mm, sign=sign)
+        else:
+            p = d.lay_off(perp, through, -dist_mm if sign < 0 else dist_mm)
+        return d.parallel(line, p, cls, label, reach=reach)
 
 
 def cylinder(
@@ -118,22 +147,26 @@ def cylinder(
     axis: tuple[Line, Line],
     from_: Proj,
     to: Proj,
-    r_mm: float,
+    r_mm: Length,
     cls: LineClass = C.AUXILIARY,
     label: str | None = None,
 ) -> dict[str, tuple[Line, Line]]:
     """A cylinder of revolution of any axis by its contour generators: in each view the two lines
     parallel to the axis' projection at the radius, drawn from ``from_`` to ``to``."""
     out: dict[str, tuple[Line, Line]] = {}
-    for view, ax, a, b in ((PLAN, axis[0], from_.plan, to.plan), (ELEVATION, axis[1], from_.elev, to.elev)):
-        end = d.perpendicular(ax, b)
-        pair = []
-        for k, side in enumerate((1.0, -1.0)):
-            gen = offset_line(d, ax, a, r_mm, side, cls, label if (k == 0 and view == ELEVATION) else None)
-            d.extend(gen, d.intersect(gen, end))
-            pair.append(gen)
-        out[view] = (pair[0], pair[1])
-    d.note(f"cylinder of radius {r_mm:.3f} mm about the axis: contour generators in both views")
+    with d.group("cylinder by its contour generators"):
+        views = ((PLAN, axis[0], from_.plan, to.plan), (ELEVATION, axis[1], from_.elev, to.elev))
+        for view, ax, a, b in views:
+            end = d.perpendicular(ax, b)
+            pair = []
+            for k, side in enumerate((1.0, -1.0)):
+                gen = offset_line(
+                    d, ax, a, r_mm, side, cls, label if (k == 0 and view == ELEVATION) else None
+                )
+                d.extend(gen, d.intersect(gen, end))
+                pair.append(gen)
+            out[view] = (pair[0], pair[1])
+    d.note(f"cylinder of radius {mm_of(r_mm):.3f} mm about the axis: contour generators in both views")
     return out
 
 
@@ -146,59 +179,70 @@ class ConesCut:
     """The common generator OD of two cones, and the construction lines that found it."""
 
     D: Proj
-    gen1: Line  #: Γ1's contour generator used (elevation)
-    gen2: Line  #: Γ2's contour generator used (elevation)
+    gen1: Line  #: the first cone's contour generator used (elevation)
+    gen2: Line  #: the second cone's contour generator used (elevation)
 
 
 def cones_by_sphere(
     d: Drafter,
     frame: MongeFrame,
     O: Proj,
-    nu_deg: float,
-    phi_deg: float,
-    radius_mm: float,
+    nu_deg: Angle,
+    phi_deg: Angle,
+    radius_mm: Length,
     *,
-    labels: tuple[str, str] = ("Γ1", "Γ2"),
-    point: str = "D",
+    labels: tuple[str | None, str | None] = (None, None),
+    point: str | None = None,
     cls: LineClass = C.CONSTRUCTION,
 ) -> ConesCut:
-    """The common generator of Γ1 (axis the vertical through O, semi-vertex angle ν) and Γ2 (axis
-    through O parallel to Y, semi-vertex angle φ), on the side Z > Z_O, Y < Y_O, X < X_O.
+    """The common generator of two cones with vertex O — the first with the vertical through O
+    as axis and semi-vertex angle ν, the second with its axis through O parallel to Y and
+    semi-vertex angle φ — on the side Z > Z_O, Y < Y_O, X < X_O.
 
-    An auxiliary sphere of radius R about O cuts Γ1 in a horizontal circle and Γ2 in a circle of a
-    plane Y = const; both are edge-on in the elevation, so they cross in D″. In the plan, Γ1's
-    circle is a circle about O′ of radius R·sin ν (taken from the elevation with the divider) and
-    the recall line from D″ meets it in D′ (two roots: the one with X < X_O is taken).
-    Raises :class:`NoCommonGenerator` when ν + φ < 90°.
+    An auxiliary sphere of radius R about O cuts the first cone in a horizontal circle and the
+    second in a circle of a plane Y = const; both are edge-on in the elevation, so they cross in
+    D″. In the plan, the first circle is a circle about O′ of radius R·sin ν (taken from the
+    elevation with the divider) and the recall line from D″ meets it in D′ (two roots: the one
+    with X < X_O is taken). ``labels`` name the cones' contour generators, ``point`` the point D
+    (its projections get ′ and ″); unlabelled by default. Raises :class:`NoCommonGenerator` when
+    ν + φ < 90°.
     """
-    # only the sphere's contour in the elevation is used: the plan outline would be clutter
-    s2 = d.compass(O.elev, radius_mm, C.AUXILIARY)
-    d.note(f"auxiliary sphere about O of radius {radius_mm:.3f} mm (its contour in the elevation)")
-    g1, _g1b = vertical_cone(d, O, nu_deg, 1.15 * radius_mm, label=labels[0])
-    g2, _g2b = frontal_cone(d, O, phi_deg, 1.15 * radius_mm, label=labels[1])
-    # Γ1's contour generator meets the sphere's contour at height R cos ν: the edge view of circle 1
-    e1 = d.intersect(g1, s2, side_of=(_horizontal(O.elev), O.elev.moved(0, -1)))
-    circle1 = d.parallel(frame.ground_elev, e1)
-    # Γ2's contour generator meets it at Y = −R cos φ: the edge view of circle 2 is a recall line
-    e2 = d.intersect(g2, s2, side_of=(_vertical(O.elev), O.elev.moved(-1, 0)))
-    circle2 = d.perpendicular(frame.ground_elev, e2)
-    D2 = d.intersect(circle1, circle2, label=f"{point}″")
-    # plan: circle 1 in true shape about O′, radius from the elevation (|e1 to the axis|)
-    axis2 = _vertical(O.elev)
-    r1 = d.foot(e1, axis2)
-    c1 = d.compass(O.plan, (r1, e1))
-    recall = frame.recall(d, D2)
-    minus_x = O.plan.moved(0, -1)  # the side X < X_O of the horizontal through O′
-    try:
-        D1 = d.intersect(recall, c1, side_of=(_horizontal(O.plan), minus_x), label=f"{point}′")
-    except Tangent:  # ν + φ = 90°: the generator lies in the plane X = X_O
-        D1 = d.intersect(recall, _horizontal(O.plan), label=f"{point}′")
-    except NoIntersection:
-        raise NoCommonGenerator(
-            f"cones Γ1 (ν = {nu_deg:g}°) and Γ2 (φ = {phi_deg:g}°) share no real generator: "
-            f"ν + φ = {nu_deg + phi_deg:g}° < 90°; choose ν + φ ≥ 90°"
-        ) from None
-    d.note("common generator OD of Γ1 and Γ2 by an auxiliary sphere about O")
+    frame.attach(d)
+    with d.group("common generator of two cones by an auxiliary sphere about their vertex"):
+        # only the sphere's contour in the elevation is used: the plan outline would be clutter
+        s2 = d.compass(O.elev, radius_mm, C.AUXILIARY)
+        d.note(f"auxiliary sphere about O of radius {mm_of(radius_mm):.3f} mm (its contour in the elevation)")
+        g1, _g1b = vertical_cone(d, O, nu_deg, 1.15 * mm_of(radius_mm), label=labels[0])
+        g2, _g2b = frontal_cone(d, O, phi_deg, 1.15 * mm_of(radius_mm), label=labels[1])
+        # the first cone's contour generator meets the sphere's contour at height R cos ν: the edge
+        # view of circle 1
+        e1 = d.intersect(g1, s2, side_of=(_horizontal(O.elev), O.elev.moved(0, -1)))
+        circle1 = d.parallel(frame.ground_elev, e1)
+        # the second's meets it at Y = −R cos φ: the edge view of circle 2 is a recall line
+        e2 = d.intersect(g2, s2, side_of=(_vertical(O.elev), O.elev.moved(-1, 0)))
+        circle2 = d.perpendicular(frame.ground_elev, e2)
+        D2 = d.intersect(circle1, circle2, label=f"{point}″" if point else None)
+        # plan: circle 1 in true shape about O′, radius from the elevation (|e1 to the axis|)
+        axis2 = d.line_through(O.elev, O.elev.moved(0, -10), perpendicular_to=frame.ground_elev, draw=False)
+        r1 = d.foot(e1, axis2)
+        c1 = d.compass(O.plan, (r1, e1))
+        recall = frame.recall(d, D2)
+        minus_x = O.plan.moved(0, -1)  # the side X < X_O of the horizontal through O′
+        try:
+            D1 = d.intersect(
+                recall, c1, side_of=(_horizontal(O.plan), minus_x), label=f"{point}′" if point else None
+            )
+        except Tangent:  # ν + φ = 90°: the generator lies in the plane X = X_O
+            level = d.line_through(O.plan, O.plan.moved(10, 0), parallel_to=frame.ground_plan, draw=False)
+            D1 = d.intersect(recall, level, label=f"{point}′" if point else None)
+        except NoIntersection:
+            nu, phi = deg_of(nu_deg), deg_of(phi_deg)
+            first, second = labels[0] or "the first cone", labels[1] or "the second cone"
+            raise NoCommonGenerator(
+                f"cones {first} (semi-vertex angle {nu:g}°) and {second} ({phi:g}°) share no real "
+                f"generator: {nu:g}° + {phi:g}° = {nu + phi:g}° < 90°; choose angles whose sum is ≥ 90°"
+            ) from None
+    d.note("common generator OD of the two cones by an auxiliary sphere about O")
     return ConesCut(Proj(D1, D2), g1, g2)
 
 
@@ -216,9 +260,23 @@ def _horizontal(p: Point) -> Line:
 
 def height_difference(d: Drafter, P: Point, Q: Point) -> float:
     """|ΔZ| between two elevation points in sheet mm: the distance from Q″ to the horizontal
-    through P″, taken with the divider."""
+    through P″, taken with the divider — as a bare number, which a protocol checker cannot
+    trace; :func:`height_span` gives the opening itself."""
     hor = Line(P, P.moved(10, 0))
     return abs(d._jitter_length(hor.side(Q)))
+
+
+def height_span(d: Drafter, P: Point, Q: Point) -> Span:
+    """The divider set on |ΔZ| between two elevation points: from Q″ to its foot on the
+    horizontal through P″ (the T-square's line, not drawn)."""
+    hor = Line(P, P.moved(10, 0))
+    mm = abs(hor.side(Q))
+    if not d.logging:
+        return Span(Q, Q, mm)
+    ref = d.reference(P.view)
+    d.log("parallel", hor, (ref, P)) if ref is not None else d.log("line", hor, (P, hor.q))
+    span = d.offset(Q, hor)
+    return Span(span.a, span.b, mm)
 
 
 def true_length(
@@ -236,24 +294,36 @@ def true_length(
 
     Returns the true length in sheet mm; with ``read`` it is also read with the scale as ``name``.
     """
-    dz = height_difference(d, P.elev, Q.elev)
-    if g.distance(P.plan, Q.plan) == 0:
-        length = dz
+    return true_length_span(d, frame, P, Q, name, read=read, draw=draw, label=label).mm
+
+
+def true_length_span(
+    d: Drafter,
+    frame: MongeFrame,
+    P: Proj,
+    Q: Proj,
+    name: str,
+    *,
+    read: bool = True,
+    draw: bool = True,
+    label: str | None = None,
+) -> Span:
+    """:func:`true_length`, as the opening between the ends of the hypotenuse (for the divider)."""
+    frame.attach(d)
+    with d.group("true length by the right triangle"):
+        dz = height_span(d, P.elev, Q.elev)
+        if g.distance(P.plan, Q.plan) == 0:
+            if read:
+                d.read_length(name, P.elev, Q.elev, frame.scale)
+            return Span(P.elev, Q.elev, dz.mm)
+        base = Line(P.plan, Q.plan)
+        perp = d.perpendicular(base, Q.plan, draw=draw)
+        t = d.lay_off(perp, Q.plan, dz)
+        if draw:
+            d.segment(P.plan, t, C.CONSTRUCTION, label)
         if read:
-            d.read_length(name, P.elev, Q.elev, frame.scale)
-        return length
-    base = Line(P.plan, Q.plan)
-    perp = (
-        d.perpendicular(base, Q.plan)
-        if draw
-        else Line(Q.plan, Q.plan.moved(-base.direction[1], base.direction[0]))
-    )
-    t = d.lay_off(perp, Q.plan, dz) if draw else perp.at(perp.param(Q.plan) + dz)
-    if draw:
-        d.segment(P.plan, t, C.CONSTRUCTION, label)
-    if read:
-        d.read_length(name, P.plan, t, frame.scale)
-    return g.distance(P.plan, t)
+            d.read_length(name, P.plan, t, frame.scale)
+        return Span(P.plan, t, g.distance(P.plan, t))
 
 
 def true_triangle(
@@ -264,24 +334,26 @@ def true_triangle(
     Q: Proj,
     at: Point,
     toward: Point,
-    labels: tuple[str, str, str] = ("(V)", "(P)", "(Q)"),
+    labels: tuple[str | None, str | None, str | None] = ("(V)", "(P)", "(Q)"),
 ) -> tuple[Point, Point, Point]:
-    """The true shape of triangle VPQ drawn at ``at`` (the image of V), VP along ``toward``:
-    three true lengths, then Q by two compass arcs (on the left of V→P)."""
-    vp = true_length(d, frame, V, P, "", read=False)
-    vq = true_length(d, frame, V, Q, "", read=False)
-    pq = true_length(d, frame, P, Q, "", read=False)
-    v = d.mark(at, labels[0], C.CONSTRUCTION)
-    base = d.ruler(v, toward)
-    p = d.lay_off(base, v, vp, labels[1], C.CONSTRUCTION)
-    q = _third(d, v, p, vq, pq, base)
-    d.mark(q, labels[2], C.CONSTRUCTION)
-    d.segment(v, q, C.CONSTRUCTION)
-    d.segment(p, q, C.CONSTRUCTION)
+    """The true shape of triangle VPQ drawn at ``at`` (the image of V), VP along ``toward`` (both
+    free: anywhere on the sheet): three true lengths, then Q by two compass arcs (on the left of
+    V→P). ``labels`` name the three points of the true shape."""
+    with d.group("true shape of a triangle"):
+        vp = true_length_span(d, frame, V, P, "", read=False)
+        vq = true_length_span(d, frame, V, Q, "", read=False)
+        pq = true_length_span(d, frame, P, Q, "", read=False)
+        v = d.free(at, label=labels[0], cls=C.CONSTRUCTION, draw=True)
+        base = d.ruler(v, d.free(toward))
+        p = d.lay_off(base, v, vp, labels[1], C.CONSTRUCTION)
+        q = _third(d, v, p, vq, pq, base)
+        d.mark(q, labels[2], C.CONSTRUCTION)
+        d.segment(v, q, C.CONSTRUCTION)
+        d.segment(p, q, C.CONSTRUCTION)
     return v, p, q
 
 
-def _third(d: Drafter, v: Point, p: Point, vq: float, pq: float, base: Line) -> Point:
+def _third(d: Drafter, v: Point, p: Point, vq: Length, pq: Length, base: Line) -> Point:
     left = Point(v.x + base.direction[1], v.y - base.direction[0], v.view)
     return d.intersect(d.compass(v, vq), d.compass(p, pq), side_of=(base, left))
 
@@ -332,12 +404,13 @@ def line_cylinder_by_plane(
     O: Proj,
     D: Proj,
     P: Proj,
-    r_mm: float,
+    r_mm: Length,
     *,
-    names: tuple[str, str] = ("P₁", "A"),
+    names: tuple[str | None, str | None] = (None, None),
     cls: LineClass = C.RESULT,
-    rab: str = "[{}]",
+    rab: str | None = None,
     label_p1: bool = True,
+    hinge_point: str | None = None,
 ) -> CylinderCut:
     """Line OP ∩ the cylinder of radius r about the axis OD, by the auxiliary plane through OP
     parallel to the axis — which, since OP and the axis both pass through O, is the plane ODP.
@@ -347,6 +420,10 @@ def line_cylinder_by_plane(
     and (P₁) is where O(P), produced beyond O, meets the one on the far side from (P). (A) is the foot
     of (P₁) on O(D). Both are brought back by the perpendicular to the hinge (the affinity of the
     rabatment has its axis through O), then into the elevation by their recall lines.
+
+    ``names`` label the cut point and its foot in the plan and the elevation (with ′ and ″),
+    ``rab`` (a format such as ``"[{}]"``) the rabatted points D, P and those two, and
+    ``hinge_point`` the point of the hinge found in the elevation; all unlabelled by default.
     """
     if _on(P.plan, O.plan, D.plan) and _on(P.elev, O.elev, D.elev):
         raise Parallel(
@@ -357,37 +434,44 @@ def line_cylinder_by_plane(
         raise GeometryError(
             "the plan of OP is a point (P on the vertical through O): revolve about another line"
         )
-    # the horizontal through O of the plane ODP: where the horizontal through O″ meets D″P″
-    hor2 = d.parallel(frame.ground_elev, O.elev)
-    dp2 = d.ruler(D.elev, P.elev)
-    dp1 = d.ruler(D.plan, P.plan)
-    K2 = d.intersect(hor2, dp2, label="K″", cls=C.CONSTRUCTION)
-    K1 = frame.to_plan(d, K2, dp1, label="K′", cls=C.CONSTRUCTION)
-    hinge = d.ruler(O.plan, K1, C.AXIS)
-    # revolve D and P about the hinge: their heights above O taken from the elevation
-    rD = _rabat(d, hinge, D.plan, height_difference(d, O.elev, D.elev), rab.format("D"))
-    rP = _rabat(d, hinge, P.plan, height_difference(d, O.elev, P.elev), rab.format("P"))
-    axis = d.ruler(O.plan, rD, C.AXIS)
-    ray = d.ruler(rP, O.plan)
-    far = -1.0 if axis.side(rP) > 0 else 1.0  # the generator on the side away from (P)
-    gen = offset_line(d, axis, O.plan, r_mm, far, C.AUXILIARY)
-    rP1 = d.intersect(ray, gen, label=rab.format(names[0]), cls=C.CONSTRUCTION)
-    if ray.param(rP1) < ray.param(O.plan):  # Line rP→O: beyond O means past O
-        raise GeometryError("the generator meets OP before O: P lies behind the camera")
-    rA = d.foot(rP1, axis, label=rab.format(names[1]))
-    c_mm = g.distance(O.plan, rA)
-    # back to the plan and the elevation
-    op1 = d.line_through(O.plan, P.plan)
-    od1 = d.line_through(O.plan, D.plan)
-    P1p = d.intersect(d.perpendicular(hinge, rP1), op1, label=f"{names[0]}′" if label_p1 else None, cls=cls)
-    A1p = d.intersect(d.perpendicular(hinge, rA), od1, label=f"{names[1]}′", cls=cls)
-    op2 = d.line_through(O.elev, P.elev)
-    od2 = d.line_through(O.elev, D.elev)
-    P1e = frame.to_elev(d, P1p, op2, label=f"{names[0]}″" if label_p1 else None, cls=cls)
-    A1e = frame.to_elev(d, A1p, od2, label=f"{names[1]}″", cls=cls)
+    frame.attach(d)
+
+    def lab(name: str | None, fmt: str | None = "{}′") -> str | None:
+        return fmt.format(name) if name and fmt else None
+
+    first, foot = names
+    with d.group("a line through a point of the axis meets a cylinder, by the plane through both"):
+        # the horizontal through O of the plane ODP: where the horizontal through O″ meets D″P″
+        hor2 = d.parallel(frame.ground_elev, O.elev)
+        dp2 = d.ruler(D.elev, P.elev)
+        dp1 = d.ruler(D.plan, P.plan)
+        K2 = d.intersect(hor2, dp2, label=lab(hinge_point, "{}″"), cls=C.CONSTRUCTION)
+        K1 = frame.to_plan(d, K2, dp1, label=lab(hinge_point), cls=C.CONSTRUCTION)
+        hinge = d.ruler(O.plan, K1, C.AXIS)
+        # revolve D and P about the hinge: their heights above O taken from the elevation
+        rD = _rabat(d, hinge, D.plan, height_span(d, O.elev, D.elev), lab("D", rab))
+        rP = _rabat(d, hinge, P.plan, height_span(d, O.elev, P.elev), lab("P", rab))
+        axis = d.ruler(O.plan, rD, C.AXIS)
+        ray = d.ruler(rP, O.plan)
+        far = -1.0 if axis.side(rP) > 0 else 1.0  # the generator on the side away from (P)
+        gen = offset_line(d, axis, O.plan, r_mm, far, C.AUXILIARY)
+        rP1 = d.intersect(ray, gen, label=lab(first, rab), cls=C.CONSTRUCTION)
+        if ray.param(rP1) < ray.param(O.plan):  # Line rP→O: beyond O means past O
+            raise GeometryError("the generator meets OP before O: P lies behind the camera")
+        rA = d.foot(rP1, axis, label=lab(foot, rab))
+        c_mm = g.distance(O.plan, rA)
+        # back to the plan and the elevation
+        op1 = d.line_through(O.plan, P.plan)
+        od1 = d.line_through(O.plan, D.plan)
+        P1p = d.intersect(d.perpendicular(hinge, rP1), op1, label=lab(first) if label_p1 else None, cls=cls)
+        A1p = d.intersect(d.perpendicular(hinge, rA), od1, label=lab(foot), cls=cls)
+        op2 = d.line_through(O.elev, P.elev)
+        od2 = d.line_through(O.elev, D.elev)
+        P1e = frame.to_elev(d, P1p, op2, label=lab(first, "{}″") if label_p1 else None, cls=cls)
+        A1e = frame.to_elev(d, A1p, od2, label=lab(foot, "{}″"), cls=cls)
     hd = g.heading(O.plan, rD) - g.heading(O.plan, rP1)
     alpha = abs((hd + 180.0) % 360.0 - 180.0)
-    d.note("ε ∩ OP by the auxiliary plane through OP parallel to the axis, shown in true size")
+    d.note("the line meets the cylinder: the auxiliary plane through it parallel to the axis, in true size")
     return CylinderCut(
         Proj(P1p, P1e), Proj(A1p, A1e), {"(D)": rD, "(P)": rP, "(P1)": rP1, "(A)": rA}, hinge, c_mm, alpha
     )
@@ -401,7 +485,7 @@ def _on(p: Point, a: Point, b: Point) -> bool:
     return abs(Line(a, b).side(p)) <= tol
 
 
-def _rabat(d: Drafter, hinge: Line, p: Point, dist: float, label: str) -> Point:
+def _rabat(d: Drafter, hinge: Line, p: Point, dist: Length, label: str | None) -> Point:
     return rabat(d, hinge, p, dist, label, C.CONSTRUCTION)
 
 
@@ -412,7 +496,7 @@ def line_cylinder_by_point_view(
     D: Proj,
     P: Proj,
     Q: Proj,
-    r_mm: float,
+    r_mm: Length,
     *,
     offset_mm: float = 30.0,
 ) -> tuple[Proj, Proj]:
@@ -420,14 +504,23 @@ def line_cylinder_by_point_view(
     the axis: an auxiliary view with its fold parallel to O′D′ shows the axis in true length, a
     second with its fold perpendicular to that shows it as a point and the cylinder as a circle.
     The line's projection there meets the circle; the two points go back view by view.
-    Returns both roots, ordered along P→Q.
+    Returns both roots, ordered along P→Q. The fold lines are free: anywhere, of their direction.
     """
+    frame.attach(d)
+    with d.group("a line meets a cylinder, by the point view of its axis"):
+        return _by_point_view(d, frame, O, D, P, Q, r_mm, offset_mm)
+
+
+def _by_point_view(
+    d: Drafter, frame: MongeFrame, O: Proj, D: Proj, P: Proj, Q: Proj, r_mm: Length, offset_mm: float
+) -> tuple[Proj, Proj]:
     base: View = frame.plan
     # first fold: parallel to O′D′, offset_mm away from the plan's points
     od1 = Line(O.plan, D.plan)
     away = -1.0 if od1.side(P.plan) > 0 else 1.0
-    f1a = _offset_point(od1, O.plan, offset_mm, away)
+    f1a = d.free(_offset_point(od1, O.plan, offset_mm, away))
     f1b = Point(f1a.x + od1.direction[0] * 10, f1a.y + od1.direction[1] * 10, PLAN)
+    d.line_through(f1a, f1b, parallel_to=od1, draw=False)
     v1 = aux_view("aux1", base, f1a, f1b, away_from=O.plan)
     O_1 = project(d, v1, base, O.plan, O.elev, "O₁")
     D_1 = project(d, v1, base, D.plan, D.elev, "D₁")
@@ -435,8 +528,9 @@ def line_cylinder_by_point_view(
     Q_1 = project(d, v1, base, Q.plan, Q.elev, "Q₁")
     # second fold: perpendicular to O₁D₁, beyond D₁
     ax1 = Line(O_1, D_1)
-    f2a = ax1.at(ax1.param(D_1) + offset_mm)
+    f2a = d.free(ax1.at(ax1.param(D_1) + offset_mm), on=ax1)
     f2b = Point(f2a.x - ax1.direction[1] * 10, f2a.y + ax1.direction[0] * 10, "aux1")
+    d.line_through(f2a, f2b, perpendicular_to=ax1, draw=False)
     v2 = aux_view("aux2", v1, f2a, f2b, away_from=O_1)
     O_2 = project(d, v2, v1, O_1, O.plan, "O₂")
     P_2 = project(d, v2, v1, P_1, P.plan, "P₂")
@@ -448,13 +542,14 @@ def line_cylinder_by_point_view(
             "or lies on it"
         )
     circle = d.compass(O_2, r_mm, C.AUXILIARY)
-    roots = g.intersect_line_circle(Line(P_2, Q_2), circle)
+    pq2 = d.line_through(P_2, Q_2, draw=False)
+    roots = g.intersect_line_circle(pq2, circle)
     out = []
     pq1 = d.line_through(P_1, Q_1)
     pq_plan = d.line_through(P.plan, Q.plan)
     pq_elev = d.line_through(P.elev, Q.elev)
-    for r2 in roots:
-        d.mark(r2, None, C.CONSTRUCTION)
+    for root in roots:
+        r2 = d.intersect(pq2, circle, nearest_to=root, cls=C.CONSTRUCTION)
         r1 = back(d, v2, r2, pq1)
         rp = back(d, v1, r1, pq_plan)
         re = frame.to_elev(d, rp, pq_elev)

@@ -166,11 +166,32 @@ def test_nine_steps_with_the_papers_labels() -> None:
 
 
 def test_results_are_readings_not_copies() -> None:
+    """Each result is a reading, and each reading a measure of drawn elements: re-measured from
+    the elements it names it gives its value (the full check of every element: test_protocol_verify)."""
     steps, gr = solve(Given(C, NU, N, 6.0, theta=40.0), construction.SCRATCH)
     r = readings(steps)
+    ops = {o.id: o.shape for s in steps for o in s.log}
+    cm = construction.SCRATCH.scale / 10.0
     for k in ("yA1", "yA2", "yM", "yM_image", "xB_image", "a", "b"):
         assert r[k].instrument == "scale" and gr[k] == r[k].value
-    assert r["theta_image"].instrument == "protractor" and gr["theta_image_deg"] == r["theta_image"].value
+        shapes = [ops[i] for i in r[k].of]
+        if r[k].measure == "distance":
+            remeasured = math.dist((shapes[0].x, shapes[0].y), (shapes[1].x, shapes[1].y)) * cm
+        else:
+            p, axis, origin = shapes
+            remeasured = (axis.param(p) - axis.param(origin)) * cm
+        assert remeasured == pytest.approx(r[k].value, abs=1e-9), k
+    raw = r["theta_image (protractor)"]
+    assert raw.instrument == "protractor" and raw.measure == "angle" and len(raw.of) == 2
+    l1, l2 = (ops[i] for i in raw.of)
+    sweep = (
+        math.degrees(
+            math.atan2(-l2.direction[1], l2.direction[0]) - math.atan2(-l1.direction[1], l1.direction[0])
+        )
+        + 180
+    ) % 360 - 180
+    assert sweep == pytest.approx(raw.value, abs=1e-9)
+    assert gr["theta_image_deg"] == pytest.approx(-raw.value % 360.0, abs=1e-12)  # clockwise as seen
 
 
 # -- rays, eq. (5) ----------------------------------------------------------------------------------------
@@ -239,8 +260,8 @@ def test_image_ray_step_drafts_the_map_ray() -> None:
     steps, gr = solve(Given(C, NU, N, 6.0, theta_image=40.0), construction.SCRATCH)
     assert [s.number for s in steps] == list(range(1, 10))
     assert {"θ′", "(R′)", "R′", "R″", "R", "θ"} <= set(steps[-1].labelled())
-    r = readings(steps)
-    assert r["theta_map"].instrument == "protractor" and gr["theta_map_deg"] == r["theta_map"].value
+    raw = readings(steps)["theta_map (protractor)"]
+    assert raw.instrument == "protractor" and gr["theta_map_deg"] == pytest.approx(-raw.value, abs=1e-12)
     assert gr["theta_map_deg"] == pytest.approx(_eq5_map(40.0, NU), abs=1e-9)
     assert "theta_image_deg" not in gr
     steps, gr = solve(Given(C, NU, N, 6.0, theta=40.0, theta_image=40.0), construction.SCRATCH)

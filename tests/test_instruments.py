@@ -227,12 +227,19 @@ def test_scale_readings_apply_the_views_scale() -> None:
     assert d.read_offset("h_up", Point(4, -3), line, 2.0) == pytest.approx(6.0)
     assert d.read_offset("h_down", Point(4, 3), line, 2.0) == pytest.approx(-6.0)
     assert d.read_along("t", Point(2, 5), Point(9, -7), line, 3.0) == pytest.approx(21.0)
-    assert d.record("sum", 1.5, "mm", "scale") == 1.5
+    assert not hasattr(d, "record")  # no number gets into the readings without being measured
     step = d.step(1, "t")
-    got = {r.name: (r.value, r.unit, r.instrument) for r in step.readings}
-    assert got["ab"] == (pytest.approx(12.5), "m", "scale")
-    assert got["h_up"][0] == pytest.approx(6.0) and got["sum"] == (1.5, "mm", "scale")
+    got = {r.name: (r.value, r.unit, r.instrument, r.measure) for r in step.readings}
+    assert got["ab"] == (pytest.approx(12.5), "m", "scale", "distance")
+    assert got["h_up"][0] == pytest.approx(6.0) and got["t"][3] == "coordinate"
     assert step.ops == ()  # readings are listed from the readings, not as operations
+    # each reading names what it measured: the two points; the point, the axis line, the origin
+    ops = {o.id: o for o in step.log}
+    r = {x.name: x for x in step.readings}
+    assert [ops[i].shape for i in r["ab"].of] == [a, b]
+    p, axis, origin = (ops[i].shape for i in r["h_up"].of)
+    assert p == Point(4, -3) and isinstance(axis, Line) and origin == Point(4.0, 0.0)
+    assert axis.param(p) - axis.param(origin) == pytest.approx(6.0 / 2.0)  # the left side is +
 
 
 # ----------------------------------------------------------------------------------------------
@@ -288,9 +295,9 @@ def test_steps_close_in_order() -> None:
 
 def test_readings_by_name_keep_the_last_one() -> None:
     d = Drafter()
-    d.record("c", 1.0, "", "scale")
+    d.read_length("c", Point(0, 0), Point(1, 0), 1.0)
     d.step(1, "a")
-    d.record("c", 2.0, "", "scale")
+    d.read_length("c", Point(0, 0), Point(2, 0), 1.0)
     d.step(2, "b")
     assert readings(d.steps)["c"].value == 2.0 and readings(d.steps)["c"].step == 2
 

@@ -149,7 +149,7 @@ def test_cones_by_sphere_find_the_common_generator(
     direction = np.array([-math.sqrt(math.sin(n) ** 2 - math.cos(f) ** 2), -math.cos(f), math.cos(n)])
     d = Drafter()
     O = frame.place(d, xyz(o), "O")
-    cut = cones_by_sphere(d, frame, O, nu, phi, radius_mm)
+    cut = cones_by_sphere(d, frame, O, nu, phi, radius_mm, labels=("Γ1", "Γ2"), point="D")
     got = model(frame, cut.D)
     # D lies on the auxiliary sphere, on the common generator
     assert_close(got, o + radius_mm * frame.scale * direction, radius_mm * frame.scale)
@@ -157,6 +157,18 @@ def test_cones_by_sphere_find_the_common_generator(
     assert angle_between(got - o, np.array([0, 1.0, 0])) == pytest.approx(180 - phi, abs=1e-7)
     labels = {e.label for e in d.step(1, "cones").elements}
     assert {"D′", "D″", "Γ1", "Γ2"} <= labels
+
+
+def test_the_kernel_labels_nothing_it_is_not_told_to() -> None:
+    """No paper's labels as defaults: unlabelled cones, cut points and rabatted points."""
+    frame = MongeFrame(200, 150, 170, 1.0)
+    d = Drafter()
+    O = frame.place(d, (0.0, 0.0, 45.0), "O")
+    cut = cones_by_sphere(d, frame, O, 60.0, 40.0, 30.0)
+    P = frame.place(d, (40.0, 30.0, 42.5), "P")
+    line_cylinder_by_plane(d, frame, O, cut.D, P, 8.0)
+    labels = {e.label for e in d.step(1, "t").elements} - {None}
+    assert labels == {"O′", "O″", "P′", "P″"}
 
 
 @pytest.mark.parametrize("nu", [30.0, 45.0, 60.0])
@@ -175,10 +187,13 @@ def test_cones_by_sphere_raise_no_common_generator_below_90(nu: float, phi: floa
     d = Drafter()
     O = frame.place(d, (0.0, 0.0, 45.0), "O")
     message = (
-        f"cones Γ1 (ν = {nu:g}°) and Γ2 (φ = {phi:g}°) share no real generator: ν + φ = {nu + phi:g}° < 90°"
+        f"cones Γ1 (semi-vertex angle {nu:g}°) and Γ2 ({phi:g}°) share no real generator: "
+        f"{nu:g}° + {phi:g}° = {nu + phi:g}° < 90°; choose angles whose sum is ≥ 90°"
     )
     with pytest.raises(NoCommonGenerator, match=re.escape(message)):
-        cones_by_sphere(d, frame, O, nu, phi, 25.0)
+        cones_by_sphere(d, frame, O, nu, phi, 25.0, labels=("Γ1", "Γ2"))
+    with pytest.raises(NoCommonGenerator, match=r"^cones the first cone .* and the second cone"):
+        cones_by_sphere(d, frame, O, nu, phi, 25.0)  # unnamed: the message still names them
     assert issubclass(NoCommonGenerator, GeometryError)
 
 
@@ -304,7 +319,7 @@ def test_line_cylinder_by_plane_raises_for_a_vertical_auxiliary_plane() -> None:
     with pytest.raises(
         GeometryError, match=r"\[D\] projects onto the hinge .* perpendicular to the projection plane"
     ):
-        line_cylinder_by_plane(d, frame, O, D, P, 10.0)
+        line_cylinder_by_plane(d, frame, O, D, P, 10.0, rab="[{}]")
 
 
 def roots_numpy(o: Vec, a: Vec, p: Vec, q: Vec, r: float) -> tuple[Vec, Vec]:

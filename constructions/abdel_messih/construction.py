@@ -43,8 +43,8 @@ from typing import Any
 from constructions.abdel_messih import distortion
 from drafting import geometry as g
 from drafting.errors import Parallel, ParamError
-from drafting.geometry import Arc, Circle, Ellipse, Line, Point
-from drafting.instruments import EXACT, Drafter, Pencil
+from drafting.geometry import Circle, Ellipse, Line, Point
+from drafting.instruments import EXACT, Drafter, GivenValue, Pencil, Span
 from drafting.monge import MongeFrame
 from drafting.steps import LineClass, Step, readings
 
@@ -132,7 +132,7 @@ class Setup:
 def _recall(d: Drafter, p: Point, view: str) -> Line:
     """The recall line through ``p`` into ``view``: perpendicular to the ground line (vertical)."""
     q = p.in_view(view)
-    return d.line_through(q, Point(q.x, q.y - 10.0, view), C.RECALL)
+    return d.line_through(q, Point(q.x, q.y - 10.0, view), C.RECALL, perpendicular_to=d.reference(view))
 
 
 def _along(line: Line, at: Point, mm: float) -> Point:
@@ -144,28 +144,67 @@ def setup(d: Drafter, given: Given, frame: MongeFrame) -> Setup:
     """Step 1: the side view, the picture plane and the map's y axis (see :data:`TEXTS`)."""
     cm = frame.scale / 10.0
     nc = given.n * given.c
-    N2 = d.place(frame.x0, frame.y_elev, SIDE, "N″", C.GIVEN)
-    N = d.place(frame.x0, frame.y_plan, MAP, "N", C.GIVEN)
-    ground = d.line_through(N2, N2.moved(10.0, 0.0), C.REFERENCE, "π₁")
-    yaxis = d.line_through(N, N.moved(10.0, 0.0), C.AXIS, "y")
+    _declare(d, given, frame, cm)
+    N2 = d.place(frame.x0, frame.y_elev, SIDE, "N″", C.GIVEN, given="N")
+    N = d.place(frame.x0, frame.y_plan, MAP, "N", C.GIVEN, given="N")
+    # the ground line and the map's y axis: through N″ (N) and the given point 10 mm along +y
+    ground = d.reference_line(N2, _y_plus(d, N2), C.REFERENCE, "π₁")
+    yaxis = d.reference_line(N, _y_plus(d, N), C.AXIS, "y")
     # O stands n·c above N″ (given): laid off on the vertical through N″ with the scale
-    vertical = d.line_through(N2, N2.moved(0.0, -10.0), C.AXIS, "z")
-    O = d.lay_off(vertical, N2, nc / cm, "O", C.GIVEN)
+    vertical = d.line_through(N2, N2.moved(0.0, -10.0), C.AXIS, "z", perpendicular_to=ground)
+    O = d.lay_off(vertical, N2, GivenValue(nc / cm, "n*c"), "O", C.GIVEN)
     # the camera axis at the nadir distance ν from the vertical O N″, towards +y (protractor)
-    axis = d.lay_off_angle(O, N2, given.nu, C.GIVEN, reach=10.0)
+    axis = d.lay_off_angle(O, N2, GivenValue(given.nu, "nu"), C.GIVEN, reach=10.0)
     H2 = d.intersect(axis, ground, label="H″", cls=C.CONSTRUCTION)
-    H1 = d.lay_off(axis, O, given.c / cm, "H′", C.GIVEN)
+    H1 = d.lay_off(axis, O, GivenValue(given.c / cm, "c"), "H′", C.GIVEN)
     # the trace y′ ⊥ the axis through H′ (set square), directed to the side of +y: the image of
     # the ground's y axis
     stub = d.perpendicular(axis, H1, C.GIVEN)
     ux, uy = stub.direction
     sign = 1.0 if ux > 0 else -1.0
-    trace = d.line_through(H1, H1.moved(10.0 * sign * ux, 10.0 * sign * uy), C.GIVEN, "y′")
+    trace = d.line_through(H1, H1.moved(10.0 * sign * ux, 10.0 * sign * uy), C.GIVEN, "y′", parallel_to=stub)
     for end in (-1.0, 1.0):  # the picture plane, drawn a quarter of c either side of H′
         d.extend(trace, _along(trace, H1, end * 0.25 * given.c / cm))
     H = d.intersect(_recall(d, H2, MAP), yaxis, label="H", cls=C.CONSTRUCTION)
     d.note(f"O laid off {nc:g} cm above N″; the axis at ν = {given.nu:g}°; H′ at c = {given.c:g} cm from O")
     return Setup(N2, N, O, ground, yaxis, axis, H2, H, H1, trace, cm)
+
+
+def _declare(d: Drafter, given: Given, frame: MongeFrame, cm: float) -> None:
+    """State the frame and the given data in the drafter's log: cm per sheet mm, the side view
+    (y right, z up) and the map (y right, x down) about N, and the given numbers."""
+    d.declare_scale(cm, "cm")
+    d.declare_view(SIDE, (frame.x0, frame.y_elev), {"Y": (1 / cm, 0.0), "Z": (0.0, -1 / cm)})
+    d.declare_view(MAP, (frame.x0, frame.y_plan), {"Y": (1 / cm, 0.0), "X": (0.0, 1 / cm)})
+    d.datum("N", (0.0, 0.0, 0.0))
+    d.datum("Y+", (0.0, 10.0 * cm, 0.0))
+    data: dict[str, float | None] = {"c": given.c, "nu": given.nu, "n": given.n, "r": given.r, "dr": given.dr}
+    data |= {"theta": given.theta, "theta_image": given.theta_image}
+    for name, value in data.items():
+        if value is not None:
+            d.datum(name, value)
+
+
+def _y_plus(d: Drafter, at: Point) -> Point:
+    """The given point Y+ (10 sheet mm along +y from N), where the ground line is set: logged,
+    not drawn, and exact — the ground line is the reference of the drawing."""
+    q = at.moved(10.0, 0.0)
+    d.log("place", q, (), given="Y+")
+    return q
+
+
+def _ray(d: Drafter, at: Point, along: Line, q: Point | None = None) -> Point:
+    """The point ``q`` (default: 10 mm from ``at``, a point of ``along``, towards ``along.q``):
+    the protractor's zero ray at ``at``, logged as the parallel to ``along`` through ``at``."""
+    q = _along(along, at, 10.0) if q is None else q
+    d.log("parallel", Line(at, q), (along, at))
+    return q
+
+
+def _clockwise(raw: float, near: float) -> float:
+    """A protractor reading (counter-clockwise as seen) as the clockwise angle within 180° of ``near``."""
+    value = -raw
+    return value + 360.0 * round((near - value) / 360.0)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -184,11 +223,23 @@ def _plus_x_map(at: Point) -> Line:
     return Line(at, at.moved(0.0, 10.0))
 
 
+def _x_line(d: Drafter, su: Setup, at: Point) -> Line:
+    """:func:`_plus_x` set with the set square on y′ (not drawn)."""
+    line = _plus_x(su, at)
+    return d.line_through(line.p, line.q, perpendicular_to=su.trace, draw=False)
+
+
+def _x_line_map(d: Drafter, su: Setup, at: Point) -> Line:
+    """:func:`_plus_x_map` set with the set square on the y axis (not drawn)."""
+    line = _plus_x_map(at)
+    return d.line_through(line.p, line.q, perpendicular_to=su.yaxis, draw=False)
+
+
 def _similar(d: Drafter, O: Point, near: Point, far: Point, a: Point, b: Point) -> Point:
     """Similar triangles on the ray O → near → far: |ab| laid off perpendicular to the ray at
     ``near`` gives T; O T meets the perpendicular at ``far`` in U, and |far U| = |ab|·|O far|/|O near|.
     Returns U."""
-    ray = Line(O, far)
+    ray = Line(O, far)  # a ruler's line through two drawn points
     p_near = d.perpendicular(ray, near)
     T = d.divider(a, b, on=p_near, start=near)
     OT = d.ruler(O, T)
@@ -221,7 +272,7 @@ def to_image(d: Drafter, su: Setup, R: Point, name: str = "") -> tuple[Point, Po
     U = _similar(d, su.O, R2, R1, F, R)
     sign = 1.0 if su.yaxis.side(R) < 0 else -1.0  # +x lies below the y axis (right of +y)
     chord = d.perpendicular(su.trace, R1)
-    Rr = d.divider(R1, U, on=_plus_x(su, R1), start=R1, sign=sign, label=lab(f"({name}′)"), cls=C.RESULT)
+    Rr = d.divider(R1, U, on=_x_line(d, su, R1), start=R1, sign=sign, label=lab(f"({name}′)"), cls=C.RESULT)
     d.extend(chord, Rr)
     return R1, Rr
 
@@ -245,7 +296,7 @@ def to_map(d: Drafter, su: Setup, Pr: Point, name: str = "") -> Point:
     U = _similar(d, su.O, P1, P2, P1, Pr)
     sign = 1.0 if _plus_x(su, P1).param(Pr) > 0 else -1.0
     xpar = d.perpendicular(su.yaxis, F)
-    P = d.divider(P2, U, on=_plus_x_map(F), start=F, sign=sign, label=name or None, cls=C.RESULT)
+    P = d.divider(P2, U, on=_x_line_map(d, su, F), start=F, sign=sign, label=name or None, cls=C.RESULT)
     d.extend(xpar, P)
     return P
 
@@ -274,10 +325,10 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     yield d.step(1, TEXTS[1])
 
     # -- step 2: (k′) about H′; A₁′ and A₂′ on y′ ------------------------------------------------------
-    r_end = d.lay_off(su.trace, su.H1, given.r / cm)
+    r_end = d.lay_off(su.trace, su.H1, GivenValue(given.r / cm, "r"))
     k1 = d.compass(su.H1, (su.H1, r_end), C.GIVEN, "(k′)")
     if given.dr:  # §IV: the ellipse of the displaced circle k′ is that of (e′), radius r′ − Δr′
-        e_end = d.lay_off(su.trace, r_end, -given.dr / cm)
+        e_end = d.lay_off(su.trace, r_end, GivenValue(-given.dr / cm, "dr"))
         k1 = d.compass(su.H1, (su.H1, e_end), C.GIVEN, "(e′)")
     far = 2.0 * k1.radius
     A1p = d.intersect(su.trace, k1, nearest_to=_along(su.trace, su.H1, -far), label="A₁′", cls=C.GIVEN)
@@ -291,7 +342,9 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     d.read_along("yA1", su.N, A1, su.yaxis, cm, "cm")
     ray2 = d.ruler(su.O, A2p)
     # whether O A₂′ descends to the ground: its angle below the horizontal through O
-    depression = -d.read_angle("depression_A2", su.O, su.O.moved(10.0, 0.0), A2p, arc_mm=6.0)
+    depression = -d.read_angle(
+        "depression_A2", su.O, _ray(d, su.O, su.ground, su.O.moved(10.0, 0.0)), A2p, arc_mm=6.0
+    )
     kind = meets_ground(su, A2p)
     number = 4
     if kind != "ellipse":
@@ -304,9 +357,14 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
         yield d.step(3, TEXTS[3])
 
         # -- step 4: M by the perpendicular bisector of A₁A₂ -------------------------------------------
-        opening = 0.7 * g.distance(A1, A2)  # any opening over half |A₁A₂|
-        c1 = d.compass(A1, opening, draw=False)
-        c2 = d.compass(A2, opening, draw=False)
+        # any opening over half |A₁A₂|: to a point chosen freely on the y axis
+        opening = 0.7 * g.distance(A1, A2)
+        F = d.free(
+            _along(su.yaxis, A1, opening if su.yaxis.param(A2) > su.yaxis.param(A1) else -opening),
+            on=su.yaxis,
+        )
+        c1 = d.compass(A1, Span(A1, F, opening), draw=False)
+        c2 = d.compass(A2, Span(A1, F, opening), draw=False)
         X1 = d.intersect(c1, c2, side_of=(su.yaxis, _along(_plus_x_map(A1), A1, -10.0)))
         X2 = d.intersect(c1, c2, side_of=(su.yaxis, _along(_plus_x_map(A1), A1, 10.0)))
         for circle in (c1, c2):  # the short arcs a draughtsman swings
@@ -334,7 +392,7 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
         # -- step 7: B by similar triangles on the ray O M″ -----------------------------------------------
         U = _similar(d, su.O, M1, M2, M1, Br)
         xpar = d.perpendicular(su.yaxis, M, C.CONSTRUCTION)
-        B = d.divider(M2, U, on=_plus_x_map(M), start=M, label="B", cls=C.RESULT)
+        B = d.divider(M2, U, on=_x_line_map(d, su, M), start=M, label="B", cls=C.RESULT)
         d.extend(xpar, B)
         d.read_length("xB", M, B, cm, "cm")
         yield d.step(7, TEXTS[7])
@@ -362,7 +420,7 @@ def _arc_through(d: Drafter, circle: Circle, p: Point, half_mm: float = 6.0) -> 
     """Draw a short arc of ``circle`` centred on its point ``p`` (about 2·half_mm long)."""
     mid = g.heading(circle.center, p)
     half = math.degrees(min(half_mm / circle.radius, 0.5))
-    d.draw(Arc(circle.center, circle.radius, mid - half, 2 * half), C.CONSTRUCTION)
+    d.arc(circle, mid - half, 2 * half, C.CONSTRUCTION)
 
 
 def ellipse_from_axes(
@@ -370,9 +428,7 @@ def ellipse_from_axes(
 ) -> Ellipse:
     """Draw the ellipse with centre M through the ends A and B of two conjugate semi-diameters
     (here the semi-axes), as an ellipsograph set to |MA| and |MB| draws it."""
-    g.same_view(M, A, B)
-    e = Ellipse(M, (A.x - M.x, A.y - M.y), (B.x - M.x, B.y - M.y))
-    d.draw(e, cls, label)
+    e = d.ellipse(M, A, B, cls, label)
     d.note(f"ellipse {label or ''} drawn about M through the axis ends".replace("  ", " "))
     return e
 
@@ -387,18 +443,16 @@ def ray_image(d: Drafter, su: Setup, theta: float, name: str, *, label: bool = F
     recorded as ``name`` (degrees).
     """
     H = su.H
-    ray = d.lay_off_angle(
-        H, _along(su.yaxis, H, 10.0), -theta, C.GIVEN if label else C.CONSTRUCTION, "θ" if label else None
-    )
-    rho = 0.5 * g.distance(su.N2, su.O)
-    R = d.lay_off(ray, H, rho, "R" if label else None, C.CONSTRUCTION)
+    angle = GivenValue(-theta, "-theta") if label else GivenValue(-theta, f"-({theta!r})")
+    cls = C.GIVEN if label else C.CONSTRUCTION
+    ray = d.lay_off_angle(H, _ray(d, H, su.yaxis), angle, cls, "θ" if label else None)
+    rho = 0.5 * g.distance(su.N2, su.O)  # R: any point of the ray (see above)
+    R = d.lay_off(ray, H, rho, "R" if label else None, C.CONSTRUCTION, free=True)
     _, Rr = to_image(d, su, R, "R" if label else "")
     d.ruler(su.H1, Rr, C.RESULT, "θ′" if label else None)
     arc = min(12.0, 0.5 * g.distance(su.H1, Rr))
-    raw = d.read_angle(f"{name} (protractor)", su.H1, _along(su.trace, su.H1, 10.0), Rr, arc_mm=arc)
-    value = -raw  # clockwise as seen is positive
-    value += 360.0 * round((theta - value) / 360.0)
-    return d.record(name, value, "deg", "protractor")
+    raw = d.read_angle(f"{name} (protractor)", su.H1, _ray(d, su.H1, su.trace), Rr, arc_mm=arc)
+    return _clockwise(raw, theta)  # clockwise as seen is positive
 
 
 def horizon_mm(su: Setup) -> float:
@@ -432,16 +486,15 @@ def ray_map(
     H1 = su.H1
     lab = bool(letter)
     cls = C.GIVEN if lab else C.CONSTRUCTION
-    ray = d.lay_off_angle(H1, _along(su.trace, H1, 10.0), -theta_image, cls, "θ′" if lab and rays else None)
-    rho = 0.5 * min(g.distance(su.O, H1), horizon_mm(su))
-    Rr = d.lay_off(ray, H1, rho, f"({letter}′)" if lab else None, C.CONSTRUCTION)
+    angle = GivenValue(-theta_image, "-theta_image" if lab else f"-({theta_image!r})")
+    ray = d.lay_off_angle(H1, _ray(d, H1, su.trace), angle, cls, "θ′" if lab and rays else None)
+    rho = 0.5 * min(g.distance(su.O, H1), horizon_mm(su))  # (R′): any point of the ray well inside
+    Rr = d.lay_off(ray, H1, rho, f"({letter}′)" if lab else None, C.CONSTRUCTION, free=True)
     R = to_map(d, su, Rr, letter)
     d.ruler(su.H, R, C.RESULT, "θ" if lab and rays else None)
     arc = min(12.0, 0.5 * g.distance(su.H, R))
-    raw = d.read_angle(f"{name} (protractor)", su.H, _along(su.yaxis, su.H, 10.0), R, arc_mm=arc)
-    value = -raw  # clockwise as seen is positive
-    value += 360.0 * round((theta_image - value) / 360.0)
-    return d.record(name, value, "deg", "protractor")
+    raw = d.read_angle(f"{name} (protractor)", su.H, _ray(d, su.H, su.yaxis), R, arc_mm=arc)
+    return _clockwise(raw, theta_image)  # clockwise as seen is positive
 
 
 # ----------------------------------------------------------------------------------------------
@@ -476,9 +529,9 @@ def solve(
     for k in KEYS:
         out[k] = r.get(k)
     if given.theta is not None:
-        out["theta_image_deg"] = r["theta_image"]
+        out["theta_image_deg"] = _clockwise(r["theta_image (protractor)"], given.theta)
     if given.theta_image is not None:
-        out["theta_map_deg"] = r["theta_map"]
+        out["theta_map_deg"] = _clockwise(r["theta_map (protractor)"], given.theta_image)
     return done, out
 
 

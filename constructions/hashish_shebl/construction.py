@@ -1,9 +1,11 @@
 """Hashish & Shebl (1989), §3.2 and Fig. 5: the graphical solution in nine steps.
 
 Every step is drafted with the kernel's instruments on the sheet; the given data (O, P, ν, φ and
-the image coordinates x, y) are the only things placed by number. The results — c, P₁, (x₁, y₁)
-and θ — are *read* on the sheet with the scale and the protractor. This module never imports
-:mod:`constructions.hashish_shebl.analytic` (a test walks the imports).
+the image coordinates x, y) are the only things placed or laid off by number, and each is
+declared as given data in the drafter's log (``origin``, ``O``, ``P``, ``nu``, ``phi``, ``Z0``,
+``x``, ``y``), so that the JSON protocol can be re-checked from them. The results — c, P₁,
+(x₁, y₁) and θ — are *read* on the sheet with the scale and the protractor. This module never
+imports :mod:`constructions.hashish_shebl.analytic` (a test walks the imports).
 
 Labels follow the paper: O′, O″, P′, P″, A′, A″, P₁′, P₁″, h_ρ, v_ρ, (A), (P₁), (B), x₁, y₁, x, y, θ.
 The auxiliary plane of step 5, shown in true size by rabatment, has its points in brackets:
@@ -18,10 +20,16 @@ from dataclasses import dataclass
 
 from drafting import geometry as g
 from drafting.geometry import Line, Point
-from drafting.instruments import EXACT, Drafter, Pencil
+from drafting.instruments import EXACT, Drafter, GivenValue, Pencil, Span
 from drafting.monge import ELEVATION, MongeFrame, line_plane, plane_perpendicular, rabat
 from drafting.steps import LineClass, Step, readings
-from drafting.surfaces import cones_by_sphere, cylinder, line_cylinder_by_plane, true_length
+from drafting.surfaces import (
+    NoCommonGenerator,
+    cones_by_sphere,
+    cylinder,
+    line_cylinder_by_plane,
+    true_length,
+)
 
 C = LineClass
 
@@ -39,6 +47,8 @@ TEXTS = {
     "x₁, y₁ and c read with the scale.",
     9: "The axes x and y drawn from the given (x, y); the swing θ read with the protractor.",
 }
+#: the readings of the distance between P₁ of step 7 and P₁ of step 5, in the plan and the elevation
+GAP = ("P1 gap plan", "P1 gap elevation")
 
 
 @dataclass(frozen=True, slots=True)
@@ -64,10 +74,13 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     s = frame.scale
     Y0 = given.P[1]
     ys = [0.0, Y0]
+    x, y = given.xy
+    for name, value in (("nu", given.nu), ("phi", given.phi), ("Z0", given.Z0), ("x", x), ("y", y)):
+        d.datum(name, value)
 
     # -- step 1: O′ and O″ -------------------------------------------------------------------
     frame.draw(d, min(ys) - 0.9 * given.Z0, max(ys) + 0.3 * given.Z0)
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE)  # the mark of Y = 0
+    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
     O = frame.place(d, (0.0, 0.0, given.Z0), "O")
     z_axis = d.ruler(origin, O.elev, C.AXIS, "Z")
     yield d.step(1, TEXTS[1])
@@ -76,8 +89,15 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     # the auxiliary sphere's radius: any opening will do, but a small sphere makes the recall line
     # meet Γ1's circle at a glancing angle and K (step 5) ill-conditioned; 0.75·Z0 also keeps D″
     # clear of A″ and (A), which lie on O″A″ too
-    R = 0.75 * given.Z0 / s
-    cut = cones_by_sphere(d, frame, O, given.nu, given.phi, R)
+    R = GivenValue(0.75 * given.Z0 / s, "0.75*Z0")
+    nu, phi = GivenValue(given.nu, "nu"), GivenValue(given.phi, "phi")
+    try:
+        cut = cones_by_sphere(d, frame, O, nu, phi, R, labels=("Γ1", "Γ2"), point="D")
+    except NoCommonGenerator:  # in the paper's words
+        raise NoCommonGenerator(
+            f"cones Γ1 (ν = {given.nu:g}°) and Γ2 (φ = {given.phi:g}°) share no real generator: "
+            f"ν + φ = {given.nu + given.phi:g}° < 90°; choose ν + φ ≥ 90°"
+        ) from None
     D = cut.D
     axis2 = d.ruler(O.elev, D.elev, C.RESULT)
     axis1 = d.ruler(O.plan, D.plan, C.RESULT)
@@ -91,28 +111,29 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
 
     # -- step 4: the cylinder ε of radius r about the axis --------------------------------------------
     # r = √(x² + y²) by the right triangle with legs |x| and |y|, drawn beside the elevation
-    x, y = given.xy
-    corner = d.place(
-        frame.x0 + (min(ys) - 0.8 * given.Z0) / s,
-        frame.y_elev - 0.15 * given.Z0 / s,
-        ELEVATION,
-        None,
-        C.CONSTRUCTION,
+    # (the triangle's corner is any point beside the elevation: a free point)
+    at = ELEVATION
+    corner = d.free(
+        Point(frame.x0 + (min(ys) - 0.8 * given.Z0) / s, frame.y_elev - 0.15 * given.Z0 / s, at),
+        cls=C.CONSTRUCTION,
+        draw=True,
     )
-    leg1 = d.ruler(corner, corner.moved(10, 0))
-    t1 = d.lay_off(leg1, corner, abs(x) / s, cls=C.CONSTRUCTION)
+    leg1 = d.ruler(corner, corner.moved(10, 0), parallel_to=frame.ground_elev)
+    t1 = d.lay_off(leg1, corner, GivenValue(abs(x) / s, "abs(x)"), cls=C.CONSTRUCTION)
     leg2 = d.perpendicular(leg1, t1)
     up = -1.0 if leg2.direction[1] > 0 else 1.0  # lay |y| off upwards, away from the plan
-    t2 = d.lay_off(leg2, t1, up * abs(y) / s, cls=C.CONSTRUCTION)
+    t2 = d.lay_off(leg2, t1, GivenValue(up * abs(y) / s, "abs(y)"), cls=C.CONSTRUCTION)
     d.segment(corner, t2, C.CONSTRUCTION, "r")
-    r_mm = g.distance(corner, t2)
+    r_mm = Span(corner, t2, g.distance(corner, t2))  # the compass opening r, taken off the triangle
     eps = cylinder(d, (axis1, axis2), O, D, r_mm, label="ε")
     _ = eps
     yield d.step(4, TEXTS[4])
 
     # -- step 5: ε ∩ OP by the auxiliary plane through OP parallel to the axis ----------------------
     # P₁ is labelled where step 7 finds it again; here its bracketed true-size position [P₁]
-    cut5 = line_cylinder_by_plane(d, frame, O, D, P, r_mm, cls=C.RESULT, label_p1=False)
+    cut5 = line_cylinder_by_plane(
+        d, frame, O, D, P, r_mm, names=("P₁", "A"), cls=C.RESULT, rab="[{}]", label_p1=False, hinge_point="K"
+    )
     A = cut5.A
     d.extend(axis1, A.plan)
     d.extend(axis2, A.elev)
@@ -127,14 +148,16 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     d.extend(op1, P1.plan)
     d.extend(op2, P1.elev)
     gap = max(g.distance(P1.plan, cut5.P1.plan), g.distance(P1.elev, cut5.P1.elev))
-    d.record("P1 steps 5/7 gap [mm]", gap, "mm", "scale")
+    # the check of the paper's step 5 against step 7: how far apart the two P₁ are, read with the scale
+    d.read_length(GAP[0], P1.plan, cut5.P1.plan, s)
+    d.read_length(GAP[1], P1.elev, cut5.P1.elev, s)
     d.note(f"P₁ of step 7 coincides with P₁ of step 5 within {gap:.2e} mm")
     frame.read_xyz(d, "P1", P1, origin)
     yield d.step(7, TEXTS[7])
 
     # -- step 8: ρ revolved about v_ρ into the YZ plane ----------------------------------------------------
-    xa_mm = abs(frame.ground_plan.side(A.plan))  # distance of A from the YZ plane, with the divider
-    xp_mm = abs(frame.ground_plan.side(P1.plan))
+    xa_mm = d.offset(A.plan, frame.ground_plan)  # distance of A from the YZ plane, with the divider
+    xp_mm = d.offset(P1.plan, frame.ground_plan)
     rA = rabat(d, rho.v, A.elev, xa_mm, "(A)")
     rP1 = rabat(d, rho.v, P1.elev, xp_mm, "(P₁)")
     B = d.intersect(rho.v, z_axis, label="(B)", cls=C.RESULT)  # B on the Z axis stays put: (B) = B″
@@ -142,8 +165,10 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     x1_line = d.perpendicular(y1, rA, C.RESULT)
     # x₁ = u × y₁: seen from +X (the elevation) it points clockwise from y₁
     ux, uy = y1.direction
-    x1_dir = Line(rA, Point(rA.x - uy * 10, rA.y + ux * 10, ELEVATION))
-    x1_plus = d.lay_off(x1_dir, rA, 12.0, "x₁", C.RESULT)
+    x1_dir = d.line_through(
+        rA, Point(rA.x - uy * 10, rA.y + ux * 10, ELEVATION), perpendicular_to=y1, draw=False
+    )
+    x1_plus = d.lay_off(x1_dir, rA, 12.0, "x₁", C.RESULT, free=True)  # the arrow end: anywhere on x₁
     d.extend(x1_line, x1_plus)
     d.foot(rP1, y1)
     d.foot(rP1, x1_line)
@@ -169,13 +194,16 @@ def _x_axis(d: Drafter, a: Point, p1: Point, x_mm: float, y_mm: float) -> Point:
     r_mm = abs(complex(x_mm, y_mm))
     if abs(y_mm) <= 1e-9 * r_mm:  # (P₁) on the x axis
         xdir = Line(a, p1) if x_mm > 0 else Line(p1, a)
-        q = d.lay_off(xdir, a, 12.0, "x", C.RESULT)
+        q = d.lay_off(xdir, a, 12.0, "x", C.RESULT, free=True)
         d.ruler(a, q, C.RESULT)
         return q
     if abs(x_mm) <= 1e-9 * r_mm:  # (P₁) on the y axis
         ydir = Line(a, p1) if y_mm > 0 else Line(p1, a)
         ux, uy = ydir.direction
-        q = d.lay_off(Line(a, Point(a.x - uy * 10, a.y + ux * 10, a.view)), a, 12.0, "x", C.RESULT)
+        xdir = d.line_through(
+            a, Point(a.x - uy * 10, a.y + ux * 10, a.view), perpendicular_to=ydir, draw=False
+        )
+        q = d.lay_off(xdir, a, 12.0, "x", C.RESULT, free=True)
         d.ruler(a, q, C.RESULT)
         return q
     # Q: at |x| from (A) and |y| from (P₁); the two arcs cross at the right angle AQP₁, so the
@@ -183,18 +211,23 @@ def _x_axis(d: Drafter, a: Point, p1: Point, x_mm: float, y_mm: float) -> Point:
     ap = Line(a, p1)
     left = Point(a.x + ap.direction[1], a.y - ap.direction[0], a.view)
     right = Point(2 * a.x - left.x, 2 * a.y - left.y, a.view)
-    arc_a = d.compass(a, abs(x_mm), draw=False)
-    arc_p = d.compass(p1, abs(y_mm), draw=False)
+    arc_a = d.compass(a, GivenValue(abs(x_mm), "abs(x)"), draw=False)
+    arc_p = d.compass(p1, GivenValue(abs(y_mm), "abs(y)"), draw=False)
     q = d.intersect(arc_a, arc_p, side_of=(ap, right if x_mm * y_mm > 0 else left))
     d.arc_mark(arc_a, q)
     d.arc_mark(arc_p, q)
     xaxis = d.ruler(a, q, C.RESULT) if x_mm > 0 else d.ruler(q, a, C.RESULT)
-    plus = d.lay_off(Line(a, q) if x_mm > 0 else Line(q, a), a, max(abs(x_mm), 12.0), "x", C.RESULT)
+    # the arrow ends of the axes: anywhere on them
+    plus = d.lay_off(
+        Line(a, q) if x_mm > 0 else Line(q, a), a, max(abs(x_mm), 12.0), "x", C.RESULT, free=True
+    )
     d.extend(xaxis, plus)
     d.segment(q, p1, C.CONSTRUCTION)
     yaxis = d.perpendicular(xaxis, a, C.RESULT)
-    ux, uy = Line(a, plus).direction
-    y_plus = d.lay_off(Line(a, Point(a.x + uy * 10, a.y - ux * 10, a.view)), a, 12.0, "y", C.RESULT)
+    ax = Line(a, plus)
+    ux, uy = ax.direction
+    ydir = d.line_through(a, Point(a.x + uy * 10, a.y - ux * 10, a.view), perpendicular_to=ax, draw=False)
+    y_plus = d.lay_off(ydir, a, 12.0, "y", C.RESULT, free=True)
     d.extend(yaxis, y_plus)
     return plus
 
@@ -212,7 +245,7 @@ def solve(
         "y1": r["y1"],
         "theta_deg": r["theta"],
         "B_Z": r["Z_B"],
-        "gap_mm": r["P1 steps 5/7 gap [mm]"],
+        "gap_mm": max(r[GAP[0]], r[GAP[1]]) / frame.scale,
     }
     return done, result
 
