@@ -31,7 +31,7 @@ from drafting import geometry as g
 from drafting.errors import GeometryError, Parallel
 from drafting.geometry import Line, Point, Segment
 from drafting.instruments import Drafter
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, View, back
+from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, View
 from drafting.steps import LineClass
 
 C = LineClass
@@ -122,10 +122,11 @@ def pierce(
     vertical plane; ``"elevation"``: the plane perpendicular to V); by default the plan, unless
     DE is perpendicular to V. A line that shows as a point in that view (a vertical line in the
     plan) is cut by the projecting plane through it and the triangle's vertex farthest from that
-    point along the ground line. A profile line (both projections perpendicular to the ground line) cannot be carried
-    between the views by recall lines. Of the triangle's edges the two whose cut points lie farthest apart in the
-    other view are used (labelled ``marks``). Raises :class:`Parallel` when DE is parallel to
-    the face's plane, naming both.
+    point along the ground line. A profile line (both projections perpendicular to the ground
+    line) cannot be carried between the views by recall lines. Of the triangle's edges the two
+    cut nearest their ends (best: within them) are used, provided their cut points lie apart;
+    they are labelled ``marks``. Nothing is drawn along DE itself (the caller draws it, seen and
+    hidden). Raises :class:`Parallel` when DE is parallel to the face's plane.
     """
     if len(face) != 3:
         raise GeometryError(f"pierce() needs a triangle, got {len(face)} vertices")
@@ -146,14 +147,14 @@ def pierce(
         ground = frame.view(via).fold
         far = max(verts, key=lambda v: abs(ground.param(v.seen) - ground.param(dw.seen)))
         lw_drawn = d.ruler(dw.seen, far.seen, C.CONSTRUCTION)
-    else:
-        lw_drawn = d.line_through(dw.seen, ew.seen)
+    else:  # the ruler laid along the line's projection: the line itself is not drawn here
+        lw_drawn = Line(dw.seen, ew.seen)
     lw = lw_drawn
     size = g._scale(D.plan, D.elev, E.plan, E.elev, *(v.seen for v in verts))
     # the cut points on the edges' other projections, looked up first to choose the pair; an edge
     # parallel to the projecting plane (its projection parallel to the line's) gives the cut's
     # direction instead
-    cuts: list[tuple[int, Point]] = []
+    cuts: list[tuple[int, Point, float]] = []  # (edge, cut point in the other view, how far off the edge)
     along: list[int] = []
     for i in range(3):
         a, b = verts[i], verts[(i + 1) % 3]
@@ -167,9 +168,18 @@ def pierce(
             xo = g.intersect_lines(_recall_line(frame, lw.at(c[0])), Line(a.base, b.base))
         except Parallel:  # the edge runs along the recall lines: it cannot carry the point
             continue
-        cuts.append((i, xo))
-    pairs = [(g.distance(p, q), i, j) for k, (i, p) in enumerate(cuts) for j, q in cuts[k + 1 :]]
-    gap, i, j = max(pairs, default=(0.0, -1, -1))
+        cuts.append((i, xo, max(0.0, -c[1], c[1] - 1.0)))
+    # the pair of cut points on the edges themselves (the least produced), if they lie apart
+    span = max(g.distance(v.base, u.base) for v in verts for u in verts)
+    pairs = [
+        (p[2] + q[2], -g.distance(p[1], q[1]), p[0], q[0])
+        for k, p in enumerate(cuts)
+        for q in cuts[k + 1 :]
+        if g.distance(p[1], q[1]) > 0.05 * span
+    ]
+    best = min(pairs, default=None)
+    gap = 0.0 if best is None else -best[1]
+    i, j = (-1, -1) if best is None else (best[2], best[3])
 
     def cut_point(k: int, mark: str) -> Point:
         a, b = verts[k], verts[(k + 1) % 3]
@@ -183,7 +193,7 @@ def pierce(
             cls=C.CONSTRUCTION,
         )
 
-    if gap > 1e-6 * size:
+    if gap > 0:
         cut = d.ruler(cut_point(i, marks[0]), cut_point(j, marks[1]), C.CONSTRUCTION)
     elif cuts and along:  # through the one cut point, parallel to the edge parallel to the plane
         a, b = verts[along[0]], verts[(along[0] + 1) % 3]
@@ -193,7 +203,7 @@ def pierce(
             f"the line is parallel to the plane of the triangle (its projecting plane in the {via} cuts "
             "the triangle in no line): they have no common point"
         )
-    lo = d.line_through(dw.base, ew.base)
+    lo = Line(dw.base, ew.base)
     try:
         io = d.intersect(cut, lo, label=f"{label}{_prime(other)}", cls=cls)
     except Parallel:
@@ -226,14 +236,28 @@ def _prime(view: str) -> str:
 # visibility
 
 
+def _carry(d: Drafter, view: View, at: Point, base: tuple[Point, Point]) -> Point:
+    """Where the recall line of ``at`` meets the base projection of a line (two points of it;
+    a line seen as a point there is met at that point). The line itself is not drawn."""
+    p, q = base
+    if g.distance(p, q) <= g.TOL * g._scale(p, q):
+        return p
+    # the recall line of ``at``, perpendicular to the view's fold, drawn on into the base view
+    ux, uy = view.fold.direction
+    start = at.in_view(p.view)
+    recall = d.line_through(start, Point(start.x - uy, start.y + ux, p.view), C.RECALL)
+    return d.intersect(recall, Line(p, q))
+
+
 def in_front(d: Drafter, view: View, at: Point, line: tuple[Point, Point], edge: tuple[Point, Point]) -> bool:
     """At the apparent crossing ``at`` of a line and an edge in ``view``, whether the line is
     nearer the viewer: the recall line of the crossing meets the line's and the edge's base
     projections (``line``, ``edge``: two points of each in the base view), and the one higher
-    above the base view's fold is in front. Raises :class:`GeometryError` when the two are at one
+    above the base view's fold is in front. Nothing is drawn along the line or the edge, only
+    the recall line. Raises :class:`GeometryError` when the two are at one
     depth there (they meet in space) or a base projection runs along the recall line."""
-    on_line = back(d, view, at, d.line_through(*line))
-    on_edge = back(d, view, at, d.line_through(*edge))
+    on_line = _carry(d, view, at, line)
+    on_edge = _carry(d, view, at, edge)
     depth_line = view.fold_base.side(on_line)
     depth_edge = view.fold_base.side(on_edge)
     if abs(depth_line - depth_edge) <= g.TOL * g._scale(on_line, on_edge):
@@ -260,25 +284,32 @@ def portions(
     face's plane, or ``None`` when the segment PQ does not meet the plane. A part outside the
     face's projection is seen; a part over it is seen where PQ is in front of the plane there:
     decided once on each side of the piercing point by :func:`in_front` at a crossing of PQ's
-    projection with an edge's (produced if need be), the one farthest from the piercing point
-    that can be carried. Without ``pierce_at`` the crossing must lie on PQ; when PQ lies over
+    projection with an edge's (produced if need be: the crossing that needs the least of it,
+    and that can be carried). Without ``pierce_at`` the crossing must lie on PQ; when PQ lies over
     the face without crossing an edge, :class:`NeedsPiercing` is raised.
     """
     p, q = P.seen, Q.seen
+    if g.distance(p, q) <= g.TOL * g._scale(p, q):
+        raise GeometryError(
+            f"the segment shows as a point {p} in view {view.name}: it has no parts to see or hide"
+        )
     line = Line(p, q)
     length = line.param(q)
     poly = [v.seen for v in face]
     n = len(face)
     breaks = [0.0, length]
-    crossings: list[tuple[float, bool, int]] = []  # every crossing with an edge's line: (t, on both, edge)
+    # every crossing with an edge's line: (t, how far the segment and the edge must be produced
+    # to reach it (mm), the edge)
+    crossings: list[tuple[float, float, int]] = []
     for i in range(n):
         c = _crossing(line, poly[i], poly[(i + 1) % n])
         if c is None:
             continue
         t, s = c
-        drawn = 0.0 <= t <= length and 0.0 <= s <= 1.0
-        crossings.append((t, drawn, i))
-        if drawn and 0.0 < t < length:
+        edge = g.distance(poly[i], poly[(i + 1) % n])
+        produced = max(0.0, -t, t - length) + edge * max(0.0, -s, s - 1.0)
+        crossings.append((t, produced, i))
+        if produced == 0.0 and 0.0 < t < length:
             breaks.append(t)
     t_pierce: float | None = None
     if pierce_at is not None:
@@ -296,11 +327,13 @@ def portions(
             here = [c for c in crossings if -tol <= c[0] <= length + tol]
         else:  # the line produced is on one side of the plane all the way to the piercing point
             here = [c for c in crossings if (c[0] - t_pierce) * side > tol]
-        # crossings on the drawn segments first; then the farthest from the piercing point, where
-        # the depths differ most
-        ref = t_pierce if t_pierce is not None else 0.5 * length
-        here.sort(key=lambda c: (not c[1], -abs(c[0] - ref)))
-        for _t, _drawn, i in here:
+        # the crossing that needs the lines produced least, not right at the piercing point
+        # (where the depths hardly differ)
+        if t_pierce is not None:
+            clear = [c for c in here if abs(c[0] - t_pierce) > 0.02 * length]
+            here = clear or here
+        here.sort(key=lambda c: (c[1], -abs(c[0] - (t_pierce if t_pierce is not None else 0.5 * length))))
+        for _t, _produced, i in here:
             a, b = face[i], face[(i + 1) % n]
             at = d.intersect(line, Line(a.seen, b.seen), cls=C.CONSTRUCTION)
             try:
