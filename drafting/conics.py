@@ -418,6 +418,78 @@ def rabat_by_edge(
 
 
 # ----------------------------------------------------------------------------------------------
+# a section being drafted
+
+
+@dataclass(frozen=True, slots=True)
+class Revolution:
+    """A surface of revolution with a vertical axis, as drawn: its axis in the plan (a point) and
+    in the edge view, and a meridian contour in the edge view — a contour generator (a cone), or
+    the meridian circle (a sphere; ``side``: a point on the side of the axis to take radii on)."""
+
+    axis_plan: Point
+    axis_edge: Line
+    contour: Line | Circle
+    side: Point | None = None
+
+
+class Section:
+    """A plane section of a :class:`Revolution` being drafted, point by point.
+
+    It holds the drafter, the edge view, the surface, the plane's horizontal trace (the hinge of
+    the rabatment) and the plan of the plane of symmetry (⊥ the trace through the axis), and
+    remembers where each point found lies in the edge view, for the rabatment.
+    """
+
+    def __init__(
+        self, d: Drafter, ev: EdgeView, surface: Revolution, hinge: Line, symmetry: Line, far: bool = True
+    ) -> None:
+        self.d, self.ev, self.surface, self.hinge, self.symmetry, self.far = (
+            d,
+            ev,
+            surface,
+            hinge,
+            symmetry,
+            far,
+        )
+        self.edge_of: dict[Proj, Point] = {}
+        self._pivot: Point | None = None
+
+    @property
+    def frame(self) -> MongeFrame:
+        return self.ev.frame
+
+    def found(self, p: Point, name: str, cls: LineClass = C.RESULT) -> Proj:
+        """A point found in the edge view, on the plane of symmetry (labelled there when the edge
+        view is an auxiliary one), brought into the plan and the elevation."""
+        if not self.ev.is_elevation:
+            self.d.mark(p, f"{name}₁", cls)
+        P = from_edge(self.d, self.ev, p, self.symmetry, name=name, cls=cls)
+        self.edge_of[P] = p
+        return P
+
+    def on_level(
+        self, p: Point, cls: LineClass = C.CONSTRUCTION, names: tuple[str | None, str | None] = (None, None)
+    ) -> tuple[Proj, Proj]:
+        """The section's two points on the level through the edge point ``p`` (left, right)."""
+        d, ev, s = self.d, self.ev, self.surface
+        lvl = level(d, ev, p)
+        circle = parallel_circle(d, ev, s.axis_plan, s.axis_edge, lvl, s.contour, side=s.side)
+        pair = level_points(d, ev, p, circle, self.symmetry, cls, names, label_elevation=not ev.is_elevation)
+        for P in pair:
+            self.edge_of[P] = p
+        return pair
+
+    def rabat(self, P: Proj, label: str | None = None, cls: LineClass = C.CONSTRUCTION) -> Point:
+        """P revolved about the trace by the edge view (:func:`rabat_by_edge`)."""
+        d, ev = self.d, self.ev
+        if self._pivot is None:
+            self._pivot = d.intersect(ev.edge, ev.fold_line)
+        p_edge = P.elev if ev.is_elevation else self.edge_of.get(P) or to_edge(d, ev, P)
+        return rabat_by_edge(d, ev, self.hinge, self._pivot, p_edge, P.plan, label, cls, far=self.far)
+
+
+# ----------------------------------------------------------------------------------------------
 # drawing aids
 
 
@@ -472,14 +544,21 @@ def divide_circle(d: Drafter, circle: Circle, start: Point, n: int) -> list[Poin
 
 
 def ellipse_by_conjugates(
-    d: Drafter, o: Point, p: Point, q: Point, cls: LineClass = C.RESULT, label: str | None = None
+    d: Drafter,
+    o: Point,
+    p: Point,
+    q: Point,
+    cls: LineClass = C.RESULT,
+    label: str | None = None,
+    draw: bool = True,
 ) -> Ellipse:
-    """The ellipse with centre ``o`` and conjugate semi-diameters op and oq, drawn (an ellipse
-    template set by two conjugate diameters; the projection of a circle or an ellipse whose
-    diameters project to op and oq)."""
+    """The ellipse with centre ``o`` and conjugate semi-diameters op and oq (an ellipse template set
+    by two conjugate diameters: the projection of a circle or an ellipse whose conjugate diameters
+    project to op and oq), drawn unless ``draw`` is false (e.g. to be drawn in arcs)."""
     g.same_view(o, p, q)
     e = Ellipse(o, (p.x - o.x, p.y - o.y), (q.x - o.x, q.y - o.y))
-    d.draw(e, cls, label)
+    if draw:
+        d.draw(e, cls, label)
     return e
 
 

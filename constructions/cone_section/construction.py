@@ -30,6 +30,8 @@ from drafting import geometry as g
 from drafting.conics import (
     EdgeView,
     GivenPlane,
+    Revolution,
+    Section,
     beside,
     conic_kind,
     divide,
@@ -37,14 +39,9 @@ from drafting.conics import (
     ellipse_arcs,
     ellipse_by_conjugates,
     french_curve,
-    from_edge,
     is_frontal_projecting,
-    level,
-    level_points,
     midpoint,
-    parallel_circle,
     place_plane,
-    rabat_by_edge,
     recall_to_plan,
     to_edge,
 )
@@ -102,43 +99,13 @@ class Cone:
     G: tuple[Point, Point]  #: the contour generators' base points in the edge view
 
 
-class Sheet:
-    """The drafting state shared by the steps: the drafter, the frame, the edge view."""
+class Sheet(Section):
+    """The section of the cone being drafted, with the cone and the plane as drawn."""
 
-    def __init__(self, d: Drafter, frame: MongeFrame, ev: EdgeView, cone: Cone, plane: GivenPlane, sym: Line):
-        self.d, self.frame, self.ev, self.cone, self.plane, self.sym = d, frame, ev, cone, plane, sym
-        self.pivot: Point | None = None
-        self.edge_of: dict[Proj, Point] = {}  #: the section's points in the edge view
-
-    def found(self, p: Point, name: str) -> Proj:
-        """A point found in the edge view (labelled there if it is an auxiliary view), brought
-        into the plan on the plane of symmetry and into the elevation."""
-        if not self.ev.is_elevation:
-            self.d.mark(p, f"{name}₁", C.RESULT)
-        P = from_edge(self.d, self.ev, p, self.sym, name=name)
-        self.edge_of[P] = p
-        return P
-
-    def on_level(
-        self, p: Point, cls: LineClass = C.CONSTRUCTION, names: tuple[str | None, str | None] = (None, None)
-    ) -> tuple[Proj, Proj]:
-        """The section's two points on the level through the edge point ``p``."""
-        d, ev, cone = self.d, self.ev, self.cone
-        lvl = level(d, ev, p)
-        circle = parallel_circle(d, ev, cone.S.plan, cone.axis, lvl, cone.contour[0])
-        pair = level_points(d, ev, p, circle, self.sym, cls, names, label_elevation=not ev.is_elevation)
-        for P in pair:
-            self.edge_of[P] = p
-        return pair
-
-    def rabat(self, P: Proj, label: str | None = None, cls: LineClass = C.CONSTRUCTION) -> Point:
-        """P revolved about h_α to the far side of h_α, clear of the plan: its distance from h_α
-        swung onto the fold about the edge's foot in the edge view."""
-        d, ev = self.d, self.ev
-        if self.pivot is None:
-            self.pivot = d.intersect(ev.edge, ev.fold_line)
-        p_edge = P.elev if ev.is_elevation else self.edge_of.get(P) or to_edge(d, ev, P)
-        return rabat_by_edge(d, ev, self.plane.traces.h, self.pivot, p_edge, P.plan, label, cls, far=True)
+    def __init__(self, d: Drafter, ev: EdgeView, cone: Cone, plane: GivenPlane, sym: Line) -> None:
+        surface = Revolution(cone.S.plan, cone.axis, cone.contour[0])
+        super().__init__(d, ev, surface, plane.traces.h, sym, far=True)
+        self.cone, self.plane, self.sym = cone, plane, sym
 
 
 def _given(
@@ -301,7 +268,7 @@ def draft(
     h = plane.traces.h
     sym = d.perpendicular(h, S.plan, C.AXIS)  # the plane of symmetry through the axis, ⊥ h_α
     ev, cone = _edge(d, frame, G, plane, S, base, foot, gs, gens, sym)
-    sh = Sheet(d, frame, ev, cone, plane, sym)
+    sh = Sheet(d, ev, cone, plane, sym)
     done.append(
         d.step(
             2,

@@ -1,0 +1,28 @@
+"""``sphere-section``: a sphere cut by a plane given by its traces — the circle in plan and
+elevation (ellipses, dashed where hidden) by auxiliary horizontal planes, and in true size by
+rabatment (:mod:`.construction`; exact solution in :mod:`.analytic`)."""
+
+from constructions.protocol import Construction, Layout, Result, lazy
+from constructions.sphere_section import params
+
+SPHERE_SECTION = Construction(
+    name=params.NAME,
+    description=params.DESCRIPTION,
+    specs=params.SPECS,
+    draft=lazy("constructions.sphere_section.construction:draft"),
+    solve=lazy("constructions.sphere_section.analytic:solve"),
+    validate=lazy("constructions.sphere_section.validate:validate"),
+    table=lazy("constructions.sphere_section.analytic:table"),
+    layout=Layout(sheet="A3", table_w=112.0, plan_views=("plan", "aux")),
+    results=(
+        Result("radius", label="ρ"),
+        Result("centre.X", label="X_K"),
+        Result("centre.Y", label="Y_K"),
+        Result("centre.Z", label="Z_K"),
+    ),
+    sample=lazy("constructions.sphere_section.sampler:sample"),
+    title="Plane section of a sphere",
+    source="Monge, Géométrie descriptive (1799), III; Wellman, Technical Descriptive Geometry (1948)",
+)
+
+CONSTRUCTIONS = (SPHERE_SECTION,)
