@@ -34,7 +34,10 @@ from drafting.sheet import PREFERRED, Scale, Sheet, TitleBlock, parse_scale
 from drafting.steps import Step
 from plates.catalogue import PLATES, PlateDef, generic_def, plate
 
-FORMATS = ("svg", "pdf", "png")
+#: what ``--format`` takes: every backend of the render model (:data:`drafting.render.BACKENDS`)
+FORMATS = ("svg", "pdf", "png", "html", "dxf")
+#: the formats a step series has a file per step in (HTML and DXF hold every step in one file)
+SERIES_FORMATS = ("svg", "pdf", "png")
 #: the most processes ``--jobs`` starts
 MAX_JOBS = 64
 
@@ -62,6 +65,7 @@ class Options:
     institution: str = ""
     date: str | None = None
     width: float | None = None  #: --width of a figure, in mm
+    report: bool = False  #: --report: PLATE-report.json, the legibility report
 
 
 def parse_formats(text: str) -> tuple[str, ...]:
@@ -115,14 +119,35 @@ def render_files(pdef: PlateDef, p: Plate, opts: Options) -> dict[Path, bytes | 
     files: dict[Path, bytes | str] = {}
     for name, data in build_outputs(p, pdef.name, opts.formats, dpi=opts.dpi).items():
         files[opts.out / name] = data
-    if opts.steps and pdef.series and p.steps:
-        series = build_outputs(p, pdef.name, opts.formats, dpi=opts.dpi, series=True)
+    series_formats = [f for f in opts.formats if f in SERIES_FORMATS]
+    if opts.steps and pdef.series and p.steps and series_formats:
+        series = build_outputs(p, pdef.name, series_formats, dpi=opts.dpi, series=True)
         for name, data in series.items():
             if name == f"{pdef.name}.pdf":
                 name = f"{pdef.name}-steps.pdf"
             files[opts.out / name] = data
         files[opts.out / f"{pdef.name}-protocol.txt"] = protocol_text(p.steps)
+    if opts.report:
+        files[opts.out / f"{pdef.name}-report.json"] = legibility_json(p)
     return files
+
+
+def legibility_json(p: Plate) -> str:
+    """``--report``: the legibility report of the plate (:mod:`drafting.legibility`) as JSON."""
+    import json
+
+    from drafting.legibility import report
+
+    if p.figure is not None:
+        from drafting.render.figure import layout_figure
+
+        fl = layout_figure(p)
+        data = report(fl.plate, fl.layout).as_json()
+    else:
+        from drafting.render.scene import layout_plate
+
+        data = report(p, layout_plate(p)).as_json()
+    return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
 
 
 # -- the output folder -------------------------------------------------------------------------
@@ -261,6 +286,7 @@ def _options(pdef: PlateDef, args: argparse.Namespace, common: Common) -> Option
         args.institution or "",
         args.date,
         common.width,
+        bool(getattr(args, "report", False)),
     )
 
 

@@ -168,7 +168,14 @@ def build_parser() -> argparse.ArgumentParser:
         default="auto",
         help="auto (largest ISO 5455 scale that fits), 1:N or N:1; not with --width",
     )
-    p.add_argument("--format", default="svg,pdf,png", help="comma list of svg, pdf, png (default all three)")
+    p.add_argument(
+        "--format",
+        default="svg,pdf,png",
+        help="comma list of svg, pdf, png, html (step player), dxf (CAD) (default svg,pdf,png)",
+    )
+    p.add_argument(
+        "--report", action="store_true", help="also write PLATE-report.json, the plate's legibility report"
+    )
     p.add_argument("--dpi", type=whole_number, default=150, help="PNG resolution (default 150)")
     p.add_argument("--out", default="plates/out", metavar="DIR", help="output folder (default plates/out)")
     p.add_argument(
@@ -184,6 +191,10 @@ def build_parser() -> argparse.ArgumentParser:
         "--width", default=None, help="figure width for pictorial figures, e.g. 120mm; not with --scale"
     )
     _add_params(p)
+
+    from plates.worksheet_cli import add_parsers
+
+    add_parsers(sub, whole_number)
     return parser
 
 
@@ -477,8 +488,22 @@ def cmd_build(args: argparse.Namespace) -> int:
     return build_command(args)
 
 
+def cmd_worksheet(args: argparse.Namespace) -> int:
+    from plates.worksheet_cli import cmd_worksheet as run
+
+    return run(args)
+
+
+def cmd_grade(args: argparse.Namespace) -> int:
+    from plates.worksheet_cli import cmd_grade as run
+
+    return run(args)
+
+
 COMMANDS = {
     "list": cmd_list,
+    "worksheet": cmd_worksheet,
+    "grade": cmd_grade,
     "params": cmd_params,
     "solve": cmd_solve,
     "check": cmd_check,

@@ -34,6 +34,7 @@ from xml.sax.saxutils import escape
 
 from constructions.protocol import Construction, flat
 from drafting.errors import GeometryError, UserError
+from drafting.render import model as m
 
 SHARE = 0.5  #: the largest pencil half-width a well-conditioned variant allows, as a share
 FLOOR_MM = 5.0  #: … of at least this many sheet mm for lengths and coordinates
@@ -201,12 +202,37 @@ def _frozen(values: Mapping[str, Any]) -> tuple[Any, ...]:
     return tuple(sorted((k, tuple(v) if isinstance(v, (list, tuple)) else v) for k, v in values.items()))
 
 
-def _job(args: tuple[str, Student, int, str, str, float]) -> Variant:
+@dataclass(frozen=True, slots=True)
+class Pages:
+    """A variant with its two pages drawn (render-model documents): the sheet and the key."""
+
+    variant: Variant
+    sheet: m.Doc
+    key: m.Doc
+
+
+Task = tuple[str, Student, int, str, str, float, "str | None"]
+
+
+def _pages(c: Construction, v: Variant, seed: int, sheet: Any, title: str | None) -> Pages:
+    from drafting.render.scene import scene
+
+    return Pages(
+        v,
+        scene(worksheet_plate(c, v, seed, sheet, title)),
+        scene(key_plate(c, v, seed, sheet, title), merge_strokes=True),
+    )
+
+
+def _job(task: Task) -> Pages:
+    """One student's variant of one construction and its two pages (a worker of ``--jobs``)."""
     from constructions.registry import get
     from drafting.sheet import Sheet
 
-    name, student, seed, size, orientation, sigma = args
-    return make_variant(get(name), student, seed, Sheet(size, orientation), sigma)  # type: ignore[arg-type]
+    name, student, seed, size, orientation, sigma, title = task
+    c = get(name)
+    sheet = Sheet(size, orientation)  # type: ignore[arg-type]
+    return _pages(c, make_variant(c, student, seed, sheet, sigma), seed, sheet, title)
 
 
 def _repeats(seen: set[tuple[Any, ...]]) -> Callable[[dict[str, Any]], bool]:
@@ -221,16 +247,22 @@ def variants(
     sigma: float,
     jobs: int = 1,
     progress: Callable[[int, int], None] | None = None,
-) -> list[Variant]:
-    """Every student's variant of every construction, in list order; distinct per construction."""
-    tasks = [(c.name, s, seed, sheet.size, sheet.orientation, sigma) for c in constructions for s in students]
-    out: list[Variant] = []
+    title: str | None = None,
+) -> list[Pages]:
+    """Every student's variant of every construction with its pages, in list order (students
+    within constructions); distinct per construction."""
+    tasks: list[Task] = [
+        (c.name, s, seed, sheet.size, sheet.orientation, sigma, title)
+        for c in constructions
+        for s in students
+    ]
+    out: list[Pages] = []
     if jobs > 1 and len(tasks) > 1:
         from concurrent.futures import ProcessPoolExecutor
 
         with ProcessPoolExecutor(max_workers=jobs) as pool:
-            for i, v in enumerate(pool.map(_job, tasks, chunksize=4), 1):
-                out.append(v)
+            for i, pages in enumerate(pool.map(_job, tasks, chunksize=2), 1):
+                out.append(pages)
                 if progress:
                     progress(i, len(tasks))
     else:
@@ -241,11 +273,14 @@ def variants(
     # distinct: a later student whose values repeat an earlier one's draws again, on its own
     by_c: dict[str, set[tuple[Any, ...]]] = {}
     cs = {c.name: c for c in constructions}
-    for i, v in enumerate(out):
+    for i, pages in enumerate(out):
+        v = pages.variant
         seen = by_c.setdefault(v.construction, set())
         if _frozen(v.values) in seen:
-            out[i] = make_variant(cs[v.construction], v.student, seed, sheet, sigma, _repeats(seen))
-        seen.add(_frozen(out[i].values))
+            c = cs[v.construction]
+            again = make_variant(c, v.student, seed, sheet, sigma, _repeats(seen))
+            out[i] = _pages(c, again, seed, sheet, title)
+        seen.add(_frozen(out[i].variant.values))
     return out
 
 
@@ -439,16 +474,17 @@ def build_worksheets(
     """The four files (``worksheets.pdf``, ``key.pdf``, ``answers.csv``, ``quiz.xml``) in memory."""
     from constructions.registry import get
     from drafting.render.pdf import docs_to_pdf
-    from drafting.render.scene import scene
 
     cs = [get(n) for n in names]
     for c in cs:
         if c.sample is None or c.solve is None or not c.results:
             raise UserError(f"{c.name} has no sampler, analytic solution and results: no worksheets for it")
-    vs = variants(cs, students, seed, sheet, careful_sigma() if sigma is None else sigma, jobs, progress)
-    by = {c.name: c for c in cs}
-    sheets = [scene(worksheet_plate(by[v.construction], v, seed, sheet, title)) for v in vs]
-    keys = [scene(key_plate(by[v.construction], v, seed, sheet, title), merge_strokes=True) for v in vs]
+    done = variants(
+        cs, students, seed, sheet, careful_sigma() if sigma is None else sigma, jobs, progress, title
+    )
+    vs = [p.variant for p in done]
+    sheets = [p.sheet for p in done]
+    keys = [p.key for p in done]
     files: dict[str, bytes | str] = {
         "worksheets.pdf": docs_to_pdf(sheets, title=title or "Worksheets", subject=f"seed {seed}"),
         "key.pdf": docs_to_pdf(keys, title=(title or "Worksheets") + ": answer key", subject=f"seed {seed}"),

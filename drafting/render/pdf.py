@@ -265,8 +265,10 @@ def docs_to_pdf(
     """One PDF, a page per render-model document, each page the size of its document (mm)."""
     if not docs:
         raise ValueError("a PDF needs at least one page")
+    from reportlab import rl_config
     from reportlab.pdfgen.canvas import Canvas
 
+    rl_config.useA85 = 0  # compressed streams as binary: ASCII85 would only make them larger and slower
     buf = io.BytesIO()
     first = docs[0]
     c = Canvas(

@@ -1,0 +1,89 @@
+"""The ``monge worksheet`` and ``monge grade`` commands (see :mod:`plates.worksheet`)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from drafting.errors import UserError
+
+SHEETS = ("A4", "A3")
+
+
+def add_parsers(sub: argparse._SubParsersAction[Any], whole_number: Callable[[str], int]) -> None:
+    p = sub.add_parser("worksheet", help="a variant per student: worksheets, the answer key, a Moodle quiz")
+    p.add_argument("names", metavar="NAME[,NAME…]", help="constructions with a sampler (see 'monge list')")
+    who = p.add_mutually_exclusive_group(required=True)
+    who.add_argument("--variants", type=whole_number, metavar="N", help="variants numbered 1…N")
+    who.add_argument("--students", metavar="FILE.csv", help="a class list with a header 'id' (and 'name')")
+    p.add_argument("--seed", type=whole_number, required=True, metavar="S", help="the set's seed (print it)")
+    p.add_argument("--sheet", type=str.upper, choices=SHEETS, default="A3", help="A4 or A3 (default A3)")
+    p.add_argument(
+        "--orientation",
+        type=str.lower,
+        choices=("landscape", "portrait"),
+        default="landscape",
+        help="sheet orientation (default landscape)",
+    )
+    p.add_argument(
+        "--pencil",
+        type=float,
+        metavar="MM",
+        help="σ of the draughtsman for the tolerances (default: careful)",
+    )
+    p.add_argument("--jobs", type=whole_number, default=1, metavar="N", help="processes (default 1)")
+    p.add_argument("--out", default="worksheets", metavar="DIR", help="output folder (default worksheets)")
+    p.add_argument("--title", default=None, help="title in the title blocks")
+
+    p = sub.add_parser("grade", help="grade submitted answers against a worksheet set's answers.csv")
+    p.add_argument("answers", metavar="DIR/answers.csv", help="the answers.csv that monge worksheet wrote")
+    p.add_argument("submissions", metavar="SUBMISSIONS.csv", help="columns student,quantity,value")
+    p.add_argument(
+        "--format", type=str.lower, choices=("table", "csv"), default="table", help="output (default table)"
+    )
+
+
+def cmd_worksheet(args: argparse.Namespace) -> int:
+    from drafting.sheet import Sheet
+    from plates import worksheet as ws
+    from plates.build import check_out, write
+    from plates.cli import emit
+
+    names = [n.strip() for n in args.names.split(",") if n.strip()]
+    if not names:
+        raise UserError(f"worksheet {args.names!r}: name at least one construction, e.g. hashish-shebl")
+    if args.pencil is not None and not (args.pencil > 0 and args.pencil < 5):
+        raise UserError(f"--pencil {args.pencil}: the pencil's σ must lie in (0, 5) sheet mm, e.g. 0.2")
+    if not 1 <= args.jobs <= 64:
+        raise UserError(f"--jobs {args.jobs}: allowed are 1 to 64")
+    students = ws.read_students(args.students) if args.students else ws.numbered(args.variants)
+    out = check_out(args.out)
+    sheet = Sheet(args.sheet, args.orientation)
+    t = time.perf_counter()
+    files, vs = ws.build_worksheets(
+        names, students, args.seed, sheet, args.pencil, args.jobs, args.title, ws.progress_printer("variants")
+    )
+    write({Path(out) / name: data for name, data in files.items()})
+    for name in files:
+        emit(str(Path(out) / name))
+    rejected = sum(v.rejected for v in vs)
+    print(
+        f"monge: {len(vs)} variants ({len(students)} students × {len(names)} constructions), "
+        f"{rejected} drawn configurations rejected (not at 1:1 on {sheet.size}, ill-conditioned or a repeat), "
+        f"{time.perf_counter() - t:.1f} s",
+        file=sys.stderr,
+    )
+    return 0
+
+
+def cmd_grade(args: argparse.Namespace) -> int:
+    from plates import worksheet as ws
+    from plates.cli import emit
+
+    marks = ws.grade(args.answers, args.submissions)
+    emit(ws.grade_csv(marks).rstrip("\n") if args.format == "csv" else ws.grade_table(marks))
+    return 0
