@@ -25,8 +25,8 @@ from __future__ import annotations
 
 from drafting import geometry as g
 from drafting.errors import GeometryError
-from drafting.geometry import Arc, Line, Point
-from drafting.instruments import Drafter
+from drafting.geometry import Line, Point
+from drafting.instruments import Angle, Drafter, deg_of
 from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj
 from drafting.steps import LineClass
 
@@ -48,7 +48,7 @@ def revolve(
     axis: Point,
     P: Proj,
     *,
-    angle_deg: float | None = None,
+    angle_deg: Angle | None = None,
     onto: Line | None = None,
     near: Point | None = None,
     label: str | None = None,
@@ -58,12 +58,13 @@ def revolve(
     is a plan point, an axis perpendicular to V when it is an elevation point.
 
     Exactly one of ``angle_deg`` (the turn, sheet-counter-clockwise in the axis' view, laid off
-    with the protractor) and ``onto`` (a line of the axis' view the point is turned onto; of the
-    two points where the circle of P meets it, the one nearest ``near``, by default nearest P's
-    projection: the smaller turn) must be given. In the axis' view the point moves on the circle
-    about ``axis`` through its projection (drawn as the arc it sweeps); in the other view on the
-    parallel to the ground line through its projection, where the recall line of the new
-    position meets it. ``label`` (e.g. ``"(B)"``) labels both new projections (``(B)′``,
+    with the protractor: given data, or the angle between two drawn lines) and ``onto`` (a line
+    of the axis' view the point is turned onto; of the two points where the circle of P meets
+    it, the one nearest ``near``, by default nearest P's projection: the smaller turn) must be
+    given. In the axis' view the point moves on the circle about ``axis`` through its projection
+    (drawn as the arc it sweeps); in the other view on the parallel to the ground line through
+    its projection, where the recall line of the new position meets it. ``label`` (e.g.
+    ``"(B)"``) labels both new projections (``(B)′``,
     ``(B)″``). Returns the revolved point.
     """
     if (angle_deg is None) == (onto is None):
@@ -79,26 +80,27 @@ def revolve(
             d.mark(seen, f"{label}{_prime(view)}", cls)
             d.mark(far, f"{label}{_prime(other)}", cls)
         return P
-    circle = d.compass(axis, (axis, seen), draw=False)
-    if angle_deg is not None:
-        ray = d.lay_off_angle(axis, seen, angle_deg, C.CONSTRUCTION, reach=circle.radius)
-        new = d.intersect(ray, circle, nearest_to=ray.q)
-    else:
-        assert onto is not None
-        g.same_view(onto.p, axis)
-        new = d.intersect(onto, circle, nearest_to=near if near is not None else seen)
-    start = g.heading(axis, seen)
-    sweep = (g.heading(axis, new) - start + 180.0) % 360.0 - 180.0
-    if abs(sweep) > 1e-12:
-        d.draw(Arc(axis, circle.radius, start, sweep), C.CONSTRUCTION)
-    ground = frame.ground_elev if other == ELEVATION else frame.ground_plan
-    path = d.parallel(ground, far)  # the edge view of the circle's plane
-    new_far = d.intersect(frame.recall(d, new), path)
-    if label:
-        d.mark(new, f"{label}{_prime(view)}", cls)
-        d.mark(new_far, f"{label}{_prime(other)}", cls)
-    turn = f"by {angle_deg:g}°" if angle_deg is not None else "onto the given line"
     kind = "vertical axis" if view == PLAN else "axis perpendicular to V"
+    with d.group(f"revolution of {label or 'a point'} about the {kind}"):
+        circle = d.compass(axis, (axis, seen), draw=False)
+        if angle_deg is not None:
+            ray = d.lay_off_angle(axis, seen, angle_deg, C.CONSTRUCTION, reach=circle.radius)
+            new = d.intersect(ray, circle, nearest_to=ray.q)
+        else:
+            assert onto is not None
+            g.same_view(onto.p, axis)
+            new = d.intersect(onto, circle, nearest_to=near if near is not None else seen)
+        start = g.heading(axis, seen)
+        sweep = (g.heading(axis, new) - start + 180.0) % 360.0 - 180.0
+        if abs(sweep) > 1e-12:
+            d.arc(circle, start, sweep, C.CONSTRUCTION)
+        ground = frame.ground_elev if other == ELEVATION else frame.ground_plan
+        path = d.parallel(ground, far)  # the edge view of the circle's plane
+        new_far = d.intersect(frame.recall(d, new), path)
+        if label:
+            d.mark(new, f"{label}{_prime(view)}", cls)
+            d.mark(new_far, f"{label}{_prime(other)}", cls)
+    turn = f"by {deg_of(angle_deg):g}°" if angle_deg is not None else "onto the given line"
     d.note(
         f"{label or 'point'} revolved about the {kind} {turn}: circle in the {view}, parallel in the {other}"
     )
@@ -141,7 +143,7 @@ def read_inclination(
     sign = 1.0 if ref.param(q) >= ref.param(p) else -1.0  # which way along ref q lies
     length = max(reach_mm, arc_mm + 3.0)
     base = ref if ref.side(p) == 0 else d.parallel(ref, p)  # p off the reference line: its parallel
-    r = d.lay_off(base, p, sign * length)
+    r = d.lay_off(base, p, sign * length, free=True)  # any point of the parallel on q's side
     sweep = (g.heading(p, q) - g.heading(p, r) + 180.0) % 360.0 - 180.0
     if sweep >= 0:
         return d.read_angle(name, p, r, q, arc_mm=arc_mm)

@@ -128,6 +128,21 @@ def pierce(
     they are labelled ``marks``. Nothing is drawn along DE itself (the caller draws it, seen and
     hidden). Raises :class:`Parallel` when DE is parallel to the face's plane.
     """
+    with d.group(f"{label}: a line meets the plane of a triangle, by a projecting plane"):
+        return _pierce(d, frame, D, E, face, label, marks, cls, via)
+
+
+def _pierce(
+    d: Drafter,
+    frame: MongeFrame,
+    D: Proj,
+    E: Proj,
+    face: Sequence[Proj],
+    label: str,
+    marks: tuple[str, str],
+    cls: LineClass,
+    via: str | None,
+) -> Proj:
     if len(face) != 3:
         raise GeometryError(f"pierce() needs a triangle, got {len(face)} vertices")
     if via is None:  # the plan, unless the line is perpendicular to V (its elevation a point)
@@ -245,7 +260,9 @@ def _carry(d: Drafter, view: View, at: Point, base: tuple[Point, Point]) -> Poin
     # the recall line of ``at``, perpendicular to the view's fold, drawn on into the base view
     ux, uy = view.fold.direction
     start = at.in_view(p.view)
-    recall = d.line_through(start, Point(start.x - uy, start.y + ux, p.view), C.RECALL)
+    recall = d.line_through(
+        start, Point(start.x - uy, start.y + ux, p.view), C.RECALL, perpendicular_to=view.fold
+    )
     return d.intersect(recall, Line(p, q))
 
 
@@ -288,6 +305,13 @@ def portions(
     and that can be carried). Without ``pierce_at`` the crossing must lie on PQ; when PQ lies over
     the face without crossing an edge, :class:`NeedsPiercing` is raised.
     """
+    with d.group(f"visibility of a line against a face in view {view.name}"):
+        return _portions(d, view, P, Q, face, pierce_at)
+
+
+def _portions(
+    d: Drafter, view: View, P: Seen, Q: Seen, face: Sequence[Seen], pierce_at: Point | None
+) -> tuple[Portion, ...]:
     p, q = P.seen, Q.seen
     if g.distance(p, q) <= g.TOL * g._scale(p, q):
         raise GeometryError(

@@ -205,3 +205,17 @@ def test_protocol(capsys: pytest.CaptureFixture[str]) -> None:
     code, out, _ = run_cli(capsys, "protocol", NAME)
     assert code == 0
     assert "read: X_I" in out and "projecting plane" in out
+
+
+def test_the_protocol_log_is_checkable() -> None:
+    """Every element is made by an instrument from logged inputs: none handed over
+    (``unlogged``), no length or angle a bare number."""
+    from constructions.protocol_json import protocol_json
+
+    doc = protocol_json(C, C.defaults)
+    bad = [
+        e["id"]
+        for e in doc["elements"]
+        if e["op"] == "unlogged" or any("number" in (e.get(k) or {}) for k in ("radius", "length", "angle"))
+    ]
+    assert not bad

@@ -158,3 +158,17 @@ def test_protocol(capsys: pytest.CaptureFixture[str]) -> None:
     assert code == 0
     assert "1. The segment AB" in out
     assert "read: alpha_deg" in out and "with the protractor" in out
+
+
+def test_the_protocol_log_is_checkable() -> None:
+    """Every element is made by an instrument from logged inputs: none handed over
+    (``unlogged``), no length or angle a bare number."""
+    from constructions.protocol_json import protocol_json
+
+    doc = protocol_json(C, C.defaults)
+    bad = [
+        e["id"]
+        for e in doc["elements"]
+        if e["op"] == "unlogged" or any("number" in (e.get(k) or {}) for k in ("radius", "length", "angle"))
+    ]
+    assert not bad

@@ -22,7 +22,7 @@ LINE_TRACES = Construction(
     ),
     sample=lazy("constructions.line_traces.sampler:sample"),
     title="Traces of a line",
-    source="Monge, Géométrie descriptive (1799): the traces of a line on the projection planes",
+    source="Monge, Géométrie descriptive (1799)",
     steps_text=(
         "Draw the plan and the elevation of the line AB.",
         "Find its horizontal trace H and its vertical trace V; read their coordinates.",

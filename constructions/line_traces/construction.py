@@ -11,7 +11,8 @@ trace V, whose plan V′ lies on the ground line:
 4. the traces' coordinates read with the scale;
 5. the traces cut the line into parts in different quadrants (I: in front of V and above H, II:
    behind V and above H, III: behind and below, IV: in front and below). A point of each part
-   (beyond the traces, and the midpoint of the traces by the compass) shows where the part lies:
+   (chosen freely beyond the traces; between them a given point, or one chosen freely) shows
+   where the part lies:
    its plan in front of or behind the ground line, its elevation above or below it, read off
    with the scale. The part in the first quadrant is drawn continuous, the others dashed, as
    textbooks do.
@@ -50,36 +51,21 @@ TEXTS = {
 
 
 def _extend_ground(d: Drafter, frame: MongeFrame, span: list[float], x: float) -> None:
-    """Draw the ground line(s) on to sheet x (and 10 mm beyond) where not drawn yet."""
+    """Draw the ground line(s) on to sheet x (and 10 mm beyond) where not drawn yet; how far a
+    ground line is drawn is free (its ends are any points of it)."""
     lo, hi = span
     if x - 10.0 < lo:
-        new, old = x - 10.0, lo
-        span[0] = new
+        a, b = x - 10.0, lo
+        span[0] = a
     elif x + 10.0 > hi:
-        new, old = hi, x + 10.0
-        span[1] = old
+        a, b = hi, x + 10.0
+        span[1] = b
     else:
         return
-    for y, view in ((frame.y_elev, ELEVATION), (frame.y_plan, PLAN)):
-        d.segment(Point(new, y, view), Point(old, y, view), C.REFERENCE)
-        if frame.y_plan == frame.y_elev:
-            break
-
-
-def _midpoint(d: Drafter, p: Point, q: Point, on: Line) -> Point:
-    """The midpoint of pq on the line ``on``, by the perpendicular bisector: two compass arcs of
-    one radius (a little over half of pq, to keep the arcs' crossings near the line) about p and
-    q cross in two points, whose join meets ``on`` in the midpoint."""
-    r = 0.6 * g.distance(p, q)
-    c1 = d.compass(p, r, draw=False)
-    c2 = d.compass(q, r, draw=False)
-    roots = g.intersect_circles(c1, c2)  # the two crossings of the arcs, as seen on the sheet
-    x1 = d.intersect(c1, c2, nearest_to=roots[0])
-    x2 = d.intersect(c1, c2, nearest_to=roots[1])
-    for x in (x1, x2):
-        d.arc_mark(c1, x)
-        d.arc_mark(c2, x)
-    return d.intersect(d.ruler(x1, x2), on)
+    for view in (ELEVATION, PLAN) if frame.y_plan != frame.y_elev else (ELEVATION,):
+        ground = frame.ground(view)
+        y = ground.p.y
+        d.segment(d.free(Point(a, y, view), on=ground), d.free(Point(b, y, view), on=ground), C.REFERENCE)
 
 
 def draft(
@@ -96,7 +82,7 @@ def draft(
     steps: list[Step] = []
 
     # -- 1: the given points ------------------------------------------------------------------
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE)  # the mark of Y = 0
+    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
     A = frame.place(d, A_, "A")  # type: ignore[arg-type]
     B = frame.place(d, B_, "B")  # type: ignore[arg-type]
     steps.append(d.step(1, TEXTS[1]))
@@ -124,8 +110,9 @@ def draft(
     for view, line, pick in ((PLAN, l1, lambda P: P.plan), (ELEVATION, l2, lambda P: P.elev)):
         # which way along this view's line runs from the first point to the last
         t_sign = 1.0 if line.param(pick(last)) > line.param(pick(first)) else -1.0
-        E1 = d.lay_off(line, pick(first), -t_sign * REACH / s)
-        E2 = d.lay_off(line, pick(last), t_sign * REACH / s)
+        # a point of each outer part, chosen freely beyond the outermost point or trace
+        E1 = d.lay_off(line, pick(first), -t_sign * REACH / s, free=True)
+        E2 = d.lay_off(line, pick(last), t_sign * REACH / s, free=True)
         _extend_ground(d, frame, span, E1.x)
         _extend_ground(d, frame, span, E2.x)
         T = [pick(P) for P in traces]
@@ -134,7 +121,11 @@ def draft(
             continue
         t0, t1 = sorted(line.param(p) for p in T)
         between = [pick(P) for P in (A, B) if t0 < line.param(pick(P)) < t1]
-        mid = between[0] if between else _midpoint(d, T[0], T[1], line)
+        if between:  # a given point of the part between the traces
+            mid = between[0]
+        else:  # a point of it chosen freely, about halfway
+            toward = 1.0 if line.param(T[1]) > line.param(T[0]) else -1.0
+            mid = d.lay_off(line, T[0], toward * 0.5 * g.distance(T[0], T[1]), free=True)
         parts[view], probes[view] = [E1, *T, E2], [E1, mid, E2]
     quadrants = []
     for k, (p1, p2) in enumerate(zip(probes[PLAN], probes[ELEVATION], strict=True), 1):

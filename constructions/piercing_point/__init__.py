@@ -16,7 +16,7 @@ PIERCING_POINT = Construction(
     results=(Result("I.X", label="X_I"), Result("I.Y", label="Y_I"), Result("I.Z", label="Z_I")),
     sample=lazy("constructions.piercing_point.sampler:sample"),
     title="Piercing point of a line and a plane",
-    source="Monge, Géométrie descriptive (1799): intersection of a line and a plane",
+    source="Monge, Géométrie descriptive (1799)",
     steps_text=(
         "Draw the triangle ABC and the points D, E of the line in plan and elevation.",
         "Find where DE pierces the plane ABC with the vertical plane through DE; read its coordinates.",

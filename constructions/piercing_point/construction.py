@@ -25,7 +25,6 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from drafting import geometry as g
-from drafting.geometry import Point
 from drafting.instruments import EXACT, Drafter, Pencil
 from drafting.monge import ELEVATION, MongeFrame, Proj, View
 from drafting.steps import LineClass, Step
@@ -110,4 +109,4 @@ def draft(
     return tuple(steps), {"I": [X, Y, Z]}
 
 
-__all__ = ["Point", "draft", "line_seen", "triangle"]
+__all__ = ["draft", "line_seen", "triangle"]

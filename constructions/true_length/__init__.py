@@ -21,7 +21,7 @@ TRUE_LENGTH = Construction(
     ),
     sample=lazy("constructions.true_length.sampler:sample"),
     title="True length and inclinations of a segment",
-    source="Monge, Géométrie descriptive (1799): revolution and change of projection plane",
+    source="Monge, Géométrie descriptive (1799)",
     steps_text=(
         "Draw the plan and the elevation of the segment AB.",
         "Revolve AB about the vertical through A until it is frontal; read its true length and α.",

@@ -26,7 +26,6 @@ from drafting.instruments import EXACT, Drafter, Pencil
 from drafting.monge import MongeFrame, aux_view, project
 from drafting.revolution import make_frontal, read_inclination
 from drafting.steps import LineClass, Step
-from drafting.surfaces import offset_line
 
 C = LineClass
 
@@ -80,13 +79,19 @@ def draft(
     # the fold on the side of A″B″ away from the ground line, where there is room (the plan lies
     # beyond the ground line): the side opposite the ground-line point under A″
     side = -1.0 if ab2.side(g.foot(A.elev, frame.ground_elev)) > 0 else 1.0
-    fold = offset_line(d, ab2, A.elev, FOLD_GAP / s, side, C.REFERENCE)
+    # the fold: any parallel to A″B″ will do (here FOLD_GAP from it): the perpendicular at A″, a
+    # point of it chosen freely, the parallel through that point
+    normal = d.perpendicular(ab2, A.elev)
+    ahead = 1.0 if ab2.side(normal.at(normal.param(A.elev) + 1.0)) > 0 else -1.0  # normal's way: left?
+    F = d.lay_off(normal, A.elev, side * ahead * FOLD_GAP / s, free=True)
+    fold = d.parallel(ab2, F, C.REFERENCE)
     new = aux_view("aux", frame.elevation, fold.p, fold.q, away_from=A.elev)
     A1 = project(d, new, frame.elevation, A.elev, A.plan, "A₁", C.CONSTRUCTION)
     B1 = project(d, new, frame.elevation, B.elev, B.plan, "B₁", C.CONSTRUCTION)
     # the fold drawn along the whole auxiliary view, from the recall line of A to that of B
     ta, tb = sorted((fold.param(A.elev), fold.param(B.elev)))
-    d.segment(fold.at(ta - 8.0), fold.at(tb + 8.0), C.REFERENCE, "V/1")
+    ends = (d.free(fold.at(t), on=fold) for t in (ta - 8.0, tb + 8.0))  # how far it is drawn is free
+    d.segment(*ends, C.REFERENCE, "V/1")
     steps.append(d.step(4, TEXTS[4]))
 
     # -- 5: the true length and β ----------------------------------------------------------------------
