@@ -163,12 +163,10 @@ def test_protocol(capsys: pytest.CaptureFixture[str]) -> None:
 def test_the_protocol_log_is_checkable() -> None:
     """Every element is made by an instrument from logged inputs: none handed over
     (``unlogged``), no length or angle a bare number."""
-    from constructions.protocol_json import protocol_json
-
-    doc = protocol_json(C, C.defaults)
+    steps, _ = C.run(C.defaults, C.frame(C.defaults))
+    ops = [op for s in steps for op in s.log]
+    assert ops
     bad = [
-        e["id"]
-        for e in doc["elements"]
-        if e["op"] == "unlogged" or any("number" in (e.get(k) or {}) for k in ("radius", "length", "angle"))
+        op.id for op in ops if op.op == "unlogged" or (op.amount is not None and op.amount.number is not None)
     ]
     assert not bad
