@@ -567,3 +567,16 @@ def test_out_is_a_file_in_the_way_of_a_plate(tmp_path: Path, capsys: pytest.Capt
     assert code == 2
     assert "demo.svg" in one_line(err)
     assert tree(tmp_path) == before
+
+
+def test_map_net_notes_and_title_block_name_one_scale(tmp_path: Path) -> None:
+    """At ν = 89° the map net is drawn smaller than n·c/h: the notes name the scale it is drawn at."""
+    import re
+
+    from plates.cli import main
+
+    assert main(["build", "abdel-messih-map-net", "--param", "nu=89", "--format", "svg", "--out", str(tmp_path)]) == 0
+    svg = (tmp_path / "abdel-messih-map-net.svg").read_text(encoding="utf-8")
+    scale = re.search(r'data-scale="([^"]+)"', svg).group(1)  # type: ignore[union-attr]
+    note = re.search(r'aria-label="(Map scale [^"]+)"', svg).group(1)  # type: ignore[union-attr]
+    assert note.startswith(f"Map scale {scale}:") and "n·c/h = 1:10000" in note

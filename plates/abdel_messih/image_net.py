@@ -60,7 +60,7 @@ def build_image_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, t
         scale = largest_fitting(side, side, room_w, room_h)
     if overlay and scale.model_per_mm != 1.0:
         raise UserError(
-            f"the overlay is 1:1 and its {side:.0f} mm frame does not fit a {sheet.size} "
+            f"the overlay is 1:1 and its {side:.0f} mm frame does not fit an {sheet.size} "
             f"{sheet.orientation} sheet; use --sheet A3 --orientation portrait or larger"
         )
     if side / scale.model_per_mm > room_w + 1e-9 or side / scale.model_per_mm > room_h + 1e-9:

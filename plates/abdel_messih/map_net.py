@@ -149,8 +149,12 @@ def _map_notes(
     values: dict[str, Any], net: MapNetData, N: float, k: float, outside: list[float]
 ) -> list[str]:
     c, nu, n = values["c"], values["nu"], values["n"]
+    given = f"(c = {c:g} cm, ν = {nu:g}°, n = {n:g})"
+    paper = terrain_scale(N, 1.0).text
     lines = [
-        f"Map scale {terrain_scale(N, 1.0).text} = n·c/h (c = {c:g} cm, ν = {nu:g}°, n = {n:g});",
+        f"Map scale {paper} = n·c/h {given};"
+        if k == 1.0  # the one number the title block prints too
+        else f"Map scale {terrain_scale(N, k).text}: n·c/h = {paper} {given}, drawn {k:g}× smaller;",
         f"map cm of the paper's second equations: 1 map cm = {10.0 / k:g} mm.",
         "Each ellipse placed from its axes, drafted by steps i)–v).",
     ]
