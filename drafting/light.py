@@ -27,7 +27,7 @@ from typing import Literal
 from drafting import geometry as g
 from drafting.errors import GeometryError
 from drafting.geometry import Point
-from drafting.instruments import Drafter
+from drafting.instruments import Drafter, GivenValue
 from drafting.monge import MongeFrame, Proj
 from drafting.steps import LineClass
 from drafting.views import SpaceLine
@@ -36,6 +36,10 @@ C = LineClass
 
 #: The conventional light's direction in model coordinates (X, Y, Z), not normalised.
 LIGHT: tuple[float, float, float] = (-1.0, 1.0, -1.0)
+
+#: The 45° of the light's projections with the ground line: the set square's angle, part of the
+#: problem's data (the convention), not a number the construction found.
+ANGLE = GivenValue(45.0, "45")
 
 Plane = Literal["H", "V"]
 
@@ -59,12 +63,15 @@ def lying_on(P: Proj, on: Plane, name: str) -> Shadow:
     return Shadow(P, on, name)
 
 
-def ray(d: Drafter, P: Proj, cls: LineClass = C.CONSTRUCTION) -> SpaceLine:
-    """The light ray through P: the 45° set square on the ground line, through P′ (rising to the
-    right) and through P″ (descending to the right)."""
-    plan = d.lay_off_angle(P.plan, P.plan.moved(10, 0), 45.0, cls, reach=10.0)
-    elev = d.lay_off_angle(P.elev, P.elev.moved(10, 0), -45.0, cls, reach=10.0)
-    return SpaceLine(plan, elev)
+def ray(d: Drafter, frame: MongeFrame, P: Proj, cls: LineClass = C.CONSTRUCTION) -> SpaceLine:
+    """The light ray through P: the 45° set square on the ground line's direction, through P′
+    (rising to the right) and through P″ (descending to the right)."""
+    lines = []
+    for p, ground, angle in ((P.plan, frame.ground_plan, ANGLE), (P.elev, frame.ground_elev, -ANGLE)):
+        # the set square slides on the T-square, which lies along the ground line, pointing right
+        along = d.line_through(p, p.moved(10, 0), parallel_to=ground, draw=False)
+        lines.append(d.lay_off_angle(p, along.q, angle, cls, reach=10.0))
+    return SpaceLine(lines[0], lines[1])
 
 
 def shadow(
@@ -83,7 +90,7 @@ def shadow(
     is found on the recall line: on H, h′ on the ray's plan; on V, v″ on the ray's elevation.
     ``light``: the ray, if already drawn.
     """
-    r = light or ray(d, P)
+    r = light or ray(d, frame, P)
     # the draughtsman sees where each projection of the ray will meet the ground line, and draws
     # the ray only to the trace it meets first
     first_h = g.intersect_lines(r.elev, frame.ground_elev).x <= g.intersect_lines(r.plan, frame.ground_plan).x

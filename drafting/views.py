@@ -60,10 +60,30 @@ def _sin(a: Line, b: Line) -> float:
 # fold lines
 
 
-def _fold(d: Drafter, name: str, base: View, p: Point, q: Point, away_from: Point, label: str | None) -> View:
-    view = aux_view(name, base, p, q, away_from)
-    # drawn as the view's own fold line, so that every recall line projected later extends it
-    d.ruler(view.fold_base.p, view.fold_base.q, C.REFERENCE, label)
+def _fold(
+    d: Drafter,
+    name: str,
+    base: View,
+    ref: Line,
+    at: Point,
+    away_from: Point,
+    label: str | None,
+    perpendicular: bool,
+    length_mm: float,
+) -> View:
+    """The fold of a new view: the set-square line through the freely chosen point ``at``, parallel
+    (or perpendicular) to ``ref``. It is drawn directed with ``away_from`` on its left — the way
+    :func:`~drafting.monge.aux_view` directs the fold it projects from — so that every recall line
+    projected later extends the drawn line."""
+    square = d.perpendicular if perpendicular else d.parallel
+    for r in (ref, Line(ref.q, ref.p)):
+        ux, uy = r.direction
+        dx, dy = (-uy, ux) if perpendicular else (ux, uy)
+        if Line(at, at.moved(dx, dy)).side(away_from) > 0:
+            break
+    # drawn ``length_mm`` on from the chosen point, so that its label finds room beside it
+    fold = square(r, at, C.REFERENCE, label, reach=at.moved(length_mm * dx, length_mm * dy))
+    view = aux_view(name, base, fold.q, fold.p, away_from)
     d.note(f"fold line {label or name} between views {base.name} and {name}")
     return view
 
@@ -82,17 +102,16 @@ def fold_parallel(
 ) -> View:
     """A new view whose fold is drawn parallel to the line ab of ``base`` (set square on ab).
 
-    The fold lies on the side of ab away from ``away_from`` and ``gap_mm`` beyond the farthest of
-    ``clear_of`` on that side (at least ``gap_mm`` from ab): where the fold is drawn changes no
-    result, only where the new view lands on the sheet.
+    The fold goes through a point chosen freely on the side of ab away from ``away_from``,
+    ``gap_mm`` beyond the farthest of ``clear_of`` on that side (at least ``gap_mm`` from ab):
+    where the fold is drawn changes no result, only where the new view lands on the sheet.
     """
     line = Line(a, b)
     side = -1.0 if line.side(away_from) > 0 else 1.0
     reach = max([0.0, *(side * line.side(p) for p in clear_of)]) + gap_mm
     lx, ly = _left(line)
-    f1 = a.moved(side * reach * lx, side * reach * ly)
-    f2 = f1.moved(10 * line.direction[0], 10 * line.direction[1])
-    return _fold(d, name, base, f1, f2, away_from, label)
+    at = d.free(a.moved(side * reach * lx, side * reach * ly))
+    return _fold(d, name, base, line, at, away_from, label, perpendicular=False, length_mm=g.distance(a, b))
 
 
 def fold_perpendicular(
@@ -106,13 +125,13 @@ def fold_perpendicular(
     gap_mm: float = 12.0,
     label: str | None = None,
 ) -> View:
-    """A new view whose fold is drawn perpendicular to the line ab of ``base``, beyond b (seen
-    from a), ``gap_mm`` past the farthest of ``clear_of`` (and of b) along a→b."""
+    """A new view whose fold is drawn perpendicular to the line ab of ``base``, through a point
+    chosen freely on ab beyond b (seen from a), ``gap_mm`` past the farthest of ``clear_of`` (and
+    of b) along a→b."""
     line = Line(a, b)
     t = max(line.param(p) for p in (b, *clear_of)) + gap_mm
-    f1 = line.at(t)
-    lx, ly = _left(line)
-    return _fold(d, name, base, f1, f1.moved(10 * lx, 10 * ly), a, label)
+    at = d.free(line.at(t), on=line)
+    return _fold(d, name, base, line, at, a, label, perpendicular=True, length_mm=20.0)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -213,7 +232,8 @@ def recall_by_height(
     up = 1.0 if other.fold.side(ahead) > other.fold.side(foot) else -1.0
     height = v1.fold.side(p1)
     sign = up if height >= 0 else -up
-    return d.divider(p1, g.foot(p1, v1.fold), recall, foot, sign, label=label, cls=cls)
+    opening = d.offset(p1, v1.fold)  # the divider set on p₁'s height above the fold
+    return d.lay_off(recall, foot, opening, label=label, cls=cls, sign=sign)
 
 
 def true_length_view(
@@ -598,7 +618,7 @@ def set_square(d: Drafter, line: Line, through: Point, label: str = "") -> Line:
     g.same_view(line.p, through)
     ux, uy = line.direction
     d.note(f"{label or 'a line'}: the perpendicular to the line through the point (set square)")
-    return Line(through, through.moved(-10 * uy, 10 * ux))
+    return d.line_through(through, through.moved(-10 * uy, 10 * ux), perpendicular_to=line, draw=False)
 
 
 def draw_beyond(
@@ -609,17 +629,18 @@ def draw_beyond(
     cls: LineClass = C.CONSTRUCTION,
     label: str | None = None,
 ) -> None:
-    """Draw the line pq outside the segment pq as far as the points ``reach`` (feet on the line):
-    the construction part of a line whose segment pq is drawn otherwise."""
+    """Draw the line pq outside the segment pq on to the farthest of the points ``reach`` (points
+    of the line) on either side: the construction part of a line whose segment pq is drawn
+    otherwise."""
     line = Line(p, q)
     end = line.param(q)
-    lo = min([0.0, *(line.param(r) for r in reach)])
-    hi = max([end, *(line.param(r) for r in reach)])
-    if lo < 0:
-        d.segment(line.at(lo), p, cls, label)
+    before = [r for r in reach if line.param(r) < 0]
+    after = [r for r in reach if line.param(r) > end]
+    if before:
+        d.segment(min(before, key=line.param), p, cls, label)
         label = None
-    if hi > end:
-        d.segment(q, line.at(hi), cls, label)
+    if after:
+        d.segment(q, max(after, key=line.param), cls, label)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -652,23 +673,22 @@ def segment_past(
         return ((p, q, False),)
     pq = Line(p, q)
     length = pq.param(q)
-    cuts = [0.0, length]
+    cuts: list[tuple[float, Point]] = [(0.0, p), (length, q)]
     for k in range(len(face)):
         a, b = face[k], face[(k + 1) % len(face)]
         edge = Line(a, b)
         if _sin(pq, edge) <= g.TOL:
             continue
-        x = g.intersect_lines(pq, edge)
+        x = g.intersect_lines(pq, edge)  # where the draughtsman sees pq cross the side
         t, u = pq.param(x), edge.param(x)
         if 0 < t < length and 0 <= u <= edge.param(b):
-            d.intersect(pq, edge)  # the crossing, found with the ruler on the face's side
-            cuts.append(t)
-    cuts.sort()
+            x = d.intersect(pq, edge)  # the crossing, found with the ruler on the face's side
+            cuts.append((pq.param(x), x))
+    cuts.sort(key=lambda c: c[0])
     pieces = []
-    for t0, t1 in pairwise(cuts):
+    for (t0, a), (t1, b) in pairwise(cuts):
         if t1 - t0 <= g.TOL * max(1.0, length):
             continue
-        a, b = pq.at(t0) if t0 > 0 else p, pq.at(t1) if t1 < length else q
         pieces.append((a, b, _inside(pq.at((t0 + t1) / 2), face)))
     visible = [pc for pc in pieces if not pc[2]]
     longest = max(visible, key=lambda pc: g.distance(pc[0], pc[1])) if visible else None

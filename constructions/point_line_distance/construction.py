@@ -51,7 +51,7 @@ def steps(values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT) 
 
     # -- step 1: the given line and point ----------------------------------------------------------
     frame.draw(d, min(ys) - 15, max(ys) + 15)
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE)  # the mark of Y = 0
+    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
     A, B, P = (frame.place(d, pts[k], k) for k in "ABP")
     d.segment(A.plan, B.plan, C.GIVEN)
     d.segment(A.elev, B.elev, C.GIVEN)

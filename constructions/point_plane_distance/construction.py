@@ -61,7 +61,7 @@ def steps(values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT) 
 
     # -- step 1: the given plane and point --------------------------------------------------------
     frame.draw(d, min(ys) - 15, max(ys) + 15)
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE)  # the mark of Y = 0
+    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
     A, B, C_, P = (frame.place(d, pts[k], k) for k in "ABCP")
     for U, W in ((A, B), (B, C_), (C_, A)):
         d.segment(U.plan, W.plan, C.GIVEN)

@@ -28,7 +28,7 @@ from itertools import pairwise
 from typing import Any
 
 from drafting.geometry import Point
-from drafting.instruments import EXACT, Drafter, Pencil
+from drafting.instruments import EXACT, Drafter, GivenValue, Pencil
 from drafting.light import Shadow, lying_on, ray, shadow, shadow_segment
 from drafting.monge import ELEVATION, MongeFrame, Proj
 from drafting.steps import LineClass, Step, readings
@@ -53,17 +53,18 @@ def _xyz(v: Any) -> tuple[float, float, float]:
     return (float(v[0]), float(v[1]), float(v[2]))
 
 
-def base_square(d: Drafter, frame: MongeFrame, one: Proj, a_mm: float, theta: float) -> list[Point]:
+def base_square(d: Drafter, frame: MongeFrame, one: Proj, a_mm: GivenValue, theta: GivenValue) -> list[Point]:
     """The plan of the square 1234 from 1′: the edge 1′2′ at θ below the ground line's direction
     (protractor), a laid off on it; 4′ on the set square's perpendicular at 1′, on the viewer's
     side (right of 1′→2′); 3′ where the parallel to 1′2′ through 4′ meets the perpendicular at 2′."""
     p1 = one.plan
-    edge = d.lay_off_angle(p1, p1.moved(10, 0), -theta, C.CONSTRUCTION)
+    along = d.line_through(p1, p1.moved(10, 0), parallel_to=frame.ground_plan, draw=False)
+    edge = d.lay_off_angle(p1, along.q, theta, C.CONSTRUCTION)
     p2 = d.lay_off(edge, p1, a_mm)
     at1 = d.perpendicular(edge, p1)
     ahead = at1.at(at1.param(p1) + 1.0)
     sign = 1.0 if edge.side(ahead) < 0 else -1.0  # right of 1′→2′ on the sheet: towards the viewer
-    p4 = d.lay_off(at1, p1, sign * a_mm)
+    p4 = d.lay_off(at1, p1, a_mm, sign=sign)
     p3 = d.intersect(d.parallel(edge, p4), d.perpendicular(edge, p2))
     return [p1, p2, p3, p4]
 
@@ -75,23 +76,24 @@ def steps(values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT) 
     A_, B_ = _xyz(values["A"]), _xyz(values["B"])
     K = (float(values["K"][0]), float(values["K"][1]), 0.0)
     a, h, theta = float(values["a"]), float(values["h"]), float(values["theta"])
+    for name, value in (("a", a), ("h", h), ("theta", theta)):
+        d.datum(name, value)
 
     # -- step 1: the segment and the prism --------------------------------------------------------------
     # the ground line reaches past the farthest shadow (each falls min(X, Z) to the right)
     reach = [p[1] + min(p[0], p[2]) for p in (A_, B_)] + [K[1] + 1.5 * a + h]
     frame.draw(d, min(A_[1], B_[1], K[1] - a) - 5, max(reach) + 5)
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE)  # the mark of Y = 0
+    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
     A, B = frame.place(d, A_, "A"), frame.place(d, B_, "B")
     d.segment(A.plan, B.plan, C.GIVEN)
     d.segment(A.elev, B.elev, C.GIVEN)
     one = frame.place(d, K, "1")
-    plan = base_square(d, frame, one, a / s, theta)
+    plan = base_square(d, frame, one, GivenValue(a / s, "a"), -GivenValue(theta, "theta"))
     base = [one] + [Proj(p, frame.to_elev(d, p, frame.ground_elev)) for p in plan[1:]]
     # the top at the height h: laid off on the recall line of 1, then the parallel to the ground line
     up = frame.recall(d, one.plan)
-    top_line = d.parallel(
-        frame.ground_elev, d.lay_off(up, one.elev, -h / s if up.direction[1] > 0 else h / s)
-    )
+    height = d.lay_off(up, one.elev, GivenValue(h / s, "h"), sign=-1.0 if up.direction[1] > 0 else 1.0)
+    top_line = d.parallel(frame.ground_elev, height)
     top = [Proj(P.plan, frame.to_elev(d, P.plan, top_line)) for P in base]
     for k in range(4):
         if k:  # 1′ is labelled where it was placed; the top's plan 5′ … 8′ falls on 1′ … 4′
@@ -119,7 +121,7 @@ def steps(values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT) 
     yield d.step(3, TEXTS[3])
 
     # -- step 4: the shadows of the top corners --------------------------------------------------------------------
-    rays = [ray(d, P) for P in top]
+    rays = [ray(d, frame, P) for P in top]
     casts = [shadow(d, frame, P, str(k + 5), light=r) for k, (P, r) in enumerate(zip(top, rays, strict=True))]
     yield d.step(4, TEXTS[4])
 

@@ -85,7 +85,7 @@ def steps(values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT) 
 
     # -- step 1: the given lines ----------------------------------------------------------------------
     frame.draw(d, min(ys) - 15, max(ys) + 15)
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE)  # the mark of Y = 0
+    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
     A, B, Cp, D = (frame.place(d, pts[k], k) for k in "ABCD")
     for U, W in ((A, B), (Cp, D)):
         for u, w in ((U.plan, W.plan), (U.elev, W.elev)):
