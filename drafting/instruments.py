@@ -37,8 +37,8 @@ from __future__ import annotations
 
 import math
 import random
-from collections.abc import Iterator, Mapping, Sequence
-from contextlib import contextmanager
+from collections.abc import Mapping, Sequence
+from contextlib import AbstractContextManager, nullcontext
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -177,7 +177,8 @@ class Drafter:
         # drawn extent of each ruled line: line -> (t_min, t_max, class, view)
         self._extent: dict[tuple[float, float, float, float, str], tuple[float, float, LineClass]] = {}
         self._undrawn: dict[tuple[float, float, float, float, str], tuple[LineClass, str | None]] = {}
-        self._noisy_lines: dict[tuple[Any, ...], Line] = {}
+        self._noisy_lines: dict[tuple[float, ...], Line] = {}
+        self._pool: list[float] = []
         # the protocol log
         self._log: list[Op] = []
         self._at: dict[str, int] = {}  # id -> index in self._log, for the current step
@@ -186,6 +187,7 @@ class Drafter:
         self._given: dict[str, Any] = {}
         self._given_step: list[tuple[str, Any]] = []
         self._views_step: list[ViewAxes] = []
+        self._views: dict[str, ViewAxes] = {}
         self._scale_step: tuple[float, str] | None = None
         self._pid: dict[tuple[float, float], str] = {}
         self._pt: dict[str, Point] = {}
@@ -253,14 +255,9 @@ class Drafter:
         self._noisy = self._noise and (steps is None or self._number in steps)
         return s
 
-    @contextmanager
-    def group(self, text: str) -> Iterator[None]:
+    def group(self, text: str) -> AbstractContextManager[None]:
         """Log the operations made inside as parts of the compound operation ``text``."""
-        self._groups.append(text)
-        try:
-            yield
-        finally:
-            self._groups.pop()
+        return _Group(self._groups, text) if self._logging else _NO_GROUP
 
     # -- declarations: given data, views, scale ------------------------------------------------
 
@@ -278,8 +275,9 @@ class Drafter:
     ) -> None:
         """Declare a view: the sheet point of the model origin, and the sheet vector (mm) of one
         model unit along each coordinate the view shows."""
-        if self._logging:
-            self._views_step.append(ViewAxes(name, origin, tuple(axes.items())))
+        if self._logging and name not in self._views:
+            self._views[name] = ViewAxes(name, origin, tuple(axes.items()))
+            self._views_step.append(self._views[name])
 
     def declare_scale(self, model_per_mm: float, unit: str = "") -> None:
         """Declare the drawing's scale: model units (named ``unit``) per sheet mm; the scale's
@@ -418,38 +416,65 @@ class Drafter:
     # ------------------------------------------------------------------------------------------
     # the pencil
 
+    def _normal(self) -> float:
+        """A standard normal deviate (Box–Muller on the seeded generator, drawn 64 at a time)."""
+        try:
+            return self._pool.pop()
+        except IndexError:
+            rnd, log, sqrt, cos, sin, tau = (
+                self._rng.random,
+                math.log,
+                math.sqrt,
+                math.cos,
+                math.sin,
+                math.tau,
+            )
+            pool = []
+            for _ in range(32):
+                a, r = tau * rnd(), sqrt(-2.0 * log(1.0 - rnd()))
+                pool.append(r * cos(a))
+                pool.append(r * sin(a))
+            self._pool = pool
+            return pool.pop()
+
     def _jitter(self, p: Point) -> Point:
-        if not self._noisy or self.pencil.sigma_mm == 0:
-            return p
         s = self.pencil.sigma_mm
-        return Point(p.x + self._rng.gauss(0.0, s), p.y + self._rng.gauss(0.0, s), p.view)
+        if not self._noisy or s == 0:
+            return p
+        return Point(p.x + s * self._normal(), p.y + s * self._normal(), p.view)
 
     def _jitter_angle(self, deg: float) -> float:
         if not self._noisy or self.pencil.sigma_deg == 0:
             return deg
-        return deg + self._rng.gauss(0.0, self.pencil.sigma_deg)
+        return deg + self.pencil.sigma_deg * self._normal()
 
     def _jitter_length(self, mm: float) -> float:
         if not self._noisy or self.pencil.sigma_mm == 0:
             return mm
-        return mm + self._rng.gauss(0.0, self.pencil.sigma_mm)
+        return mm + self.pencil.sigma_mm * self._normal()
 
     def _ruler_line(self, p: Point, q: Point) -> Line:
         """The ruler's edge through p and q: each point missed by σ across the edge."""
-        line = Line(p, q)
         s = self.pencil.sigma_mm
         if not self._noisy or s == 0:
-            return line
-        key = ("line", p, q)
-        if key in self._noisy_lines:
-            return self._noisy_lines[key]
-        back = self._noisy_lines.get(("line", q, p))
+            return Line(p, q)
+        key = (p.x, p.y, q.x, q.y)
+        noisy = self._noisy_lines.get(key)
+        if noisy is not None:
+            return noisy
+        back = self._noisy_lines.get((q.x, q.y, p.x, p.y))
         if back is not None:  # the same line, drawn once: used in the other direction
             noisy = Line(back.q, back.p)
         else:
-            nx, ny = line.direction[1], -line.direction[0]
-            e1, e2 = self._rng.gauss(0.0, s), self._rng.gauss(0.0, s)
-            noisy = Line(p.moved(nx * e1, ny * e1), q.moved(nx * e2, ny * e2))
+            g.same_view(p, q)
+            dx, dy = q.x - p.x, q.y - p.y
+            n = math.hypot(dx, dy)
+            if n == 0:
+                raise GeometryError(f"a line needs two distinct points, got {p} twice")
+            nx, ny = dy / n, -dx / n
+            e1, e2 = s * self._normal(), s * self._normal()
+            view = p.view
+            noisy = Line(Point(p.x + nx * e1, p.y + ny * e1, view), Point(q.x + nx * e2, q.y + ny * e2, view))
         self._noisy_lines[key] = noisy
         return noisy
 
@@ -458,18 +483,21 @@ class Drafter:
         and σ off the point (the same line, once drawn, is used again as drawn)."""
         if not self._noisy:
             return Line(through, Point(through.x + dx, through.y + dy, through.view))
-        key = ("square", through, dx, dy)
-        if key in self._noisy_lines:
-            return self._noisy_lines[key]
+        key = (through.x, through.y, dx, dy, 0.0)
+        noisy = self._noisy_lines.get(key)
+        if noisy is not None:
+            return noisy
         sd, s = self.pencil.sigma_deg, self.pencil.sigma_mm
+        x, y = through.x, through.y
         if sd:
-            a = math.radians(self._rng.gauss(0.0, sd))
+            a = math.radians(sd * self._normal())
             ca, sa = math.cos(a), math.sin(a)
             dx, dy = ca * dx - sa * dy, sa * dx + ca * dy
         if s:
-            e, n = self._rng.gauss(0.0, s), math.hypot(dx, dy)
-            through = through.moved(-dy / n * e, dx / n * e)
-        noisy = Line(through, Point(through.x + dx, through.y + dy, through.view))
+            e = s * self._normal() / math.hypot(dx, dy)
+            x, y = x - dy * e, y + dx * e
+        view = through.view
+        noisy = Line(Point(x, y, view), Point(x + dx, y + dy, view))
         self._noisy_lines[key] = noisy
         return noisy
 
@@ -488,13 +516,30 @@ class Drafter:
         draw: bool = True,
     ) -> Point:
         """Place a *given* point by its sheet coordinates (mm): the only way to place by number.
-        ``given`` names the datum (:meth:`datum`) the point is the projection of."""
+        ``given`` names the datum (:meth:`datum`) the point is the projection of (by default the
+        declared datum whose projection in ``view`` it is, if any)."""
         p = self._jitter(Point(x, y, view))
         if draw:
             self.draw(p, cls, label)
         if self._logging:
-            self._record("place", p, (), label, cls, given=given)
+            self._record("place", p, (), label, cls, given=given or self._datum_at(Point(x, y, view)))
         return p
+
+    def _datum_at(self, p: Point) -> str | None:
+        """The declared given point whose projection in p's view is p."""
+        view = self._views.get(p.view)
+        if view is None:
+            return None
+        tol = 1e-9 * g._scale(p)
+        for name, v in self._given.items():
+            if isinstance(v, tuple) and len(v) == 3:
+                x, y = view.origin
+                for coord, (ax, ay) in view.axes:
+                    k = "XYZ".index(coord)
+                    x, y = x + v[k] * ax, y + v[k] * ay
+                if abs(x - p.x) <= tol and abs(y - p.y) <= tol:
+                    return name
+        return None
 
     def free(
         self,
@@ -973,6 +1018,22 @@ class Drafter:
         pl = Polyline(points)
         self.draw(pl, cls, label)
         return pl
+
+
+class _Group(AbstractContextManager[None]):
+    __slots__ = ("stack", "text")
+
+    def __init__(self, stack: list[str], text: str) -> None:
+        self.stack, self.text = stack, text
+
+    def __enter__(self) -> None:
+        self.stack.append(self.text)
+
+    def __exit__(self, *exc: object) -> None:
+        self.stack.pop()
+
+
+_NO_GROUP: AbstractContextManager[None] = nullcontext()
 
 
 def _cell(x: float, y: float) -> tuple[int, int]:

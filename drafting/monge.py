@@ -28,7 +28,7 @@ the recall line perpendicular to the fold, at the height the point has in the vi
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from drafting import geometry as g
 from drafting.errors import GeometryError, Parallel
@@ -81,22 +81,26 @@ class MongeFrame:
     y_elev: float
     y_plan: float
     scale: float
+    _grounds: tuple[Line, Line] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if not self.scale > 0:
             raise GeometryError(f"a frame needs a scale > 0, got {self.scale}")
+        elev = Line(Point(self.x0, self.y_elev, ELEVATION), Point(self.x0 + 10, self.y_elev, ELEVATION))
+        plan = Line(Point(self.x0, self.y_plan, PLAN), Point(self.x0 - 10, self.y_plan, PLAN))
+        object.__setattr__(self, "_grounds", (elev, plan))
 
     # -- the two ground lines, as directed folds --------------------------------------------
 
     @property
     def ground_elev(self) -> Line:
         """The ground line in the elevation, directed +Y (Z is to its left, i.e. up)."""
-        return Line(Point(self.x0, self.y_elev, ELEVATION), Point(self.x0 + 10, self.y_elev, ELEVATION))
+        return self._grounds[0]
 
     @property
     def ground_plan(self) -> Line:
         """The ground line in the plan, directed −Y (X is to its left, i.e. down)."""
-        return Line(Point(self.x0, self.y_plan, PLAN), Point(self.x0 - 10, self.y_plan, PLAN))
+        return self._grounds[1]
 
     @property
     def elevation(self) -> View:

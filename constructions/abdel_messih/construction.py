@@ -390,10 +390,7 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
         yield d.step(6, TEXTS[6])
 
         # -- step 7: B by similar triangles on the ray O M″ -----------------------------------------------
-        U = _similar(d, su.O, M1, M2, M1, Br)
-        xpar = d.perpendicular(su.yaxis, M, C.CONSTRUCTION)
-        B = d.divider(M2, U, on=_x_line_map(d, su, M), start=M, label="B", cls=C.RESULT)
-        d.extend(xpar, B)
+        B = minor_axis_end(d, su, M, M1, M2, Br)
         d.read_length("xB", M, B, cm, "cm")
         yield d.step(7, TEXTS[7])
 
@@ -414,6 +411,16 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
         letter = "R" if given.theta is None else "S"  # the labels of step 9 are R's
         ray_map(d, su, given.theta_image, "theta_map", letter=letter, rays=given.theta is None)
         yield d.step(number, TEXTS[10].format(p=letter))
+
+
+def minor_axis_end(d: Drafter, su: Setup, M: Point, M1: Point, M2: Point, Br: Point) -> Point:
+    """Step v): B, the map point of (B′), at x_B = x′_B′·|OM″|/|OM′| from M parallel to x, by
+    similar triangles on the ray O M″."""
+    U = _similar(d, su.O, M1, M2, M1, Br)
+    xpar = d.perpendicular(su.yaxis, M, C.CONSTRUCTION)
+    B = d.divider(M2, U, on=_x_line_map(d, su, M), start=M, label="B", cls=C.RESULT)
+    d.extend(xpar, B)
+    return B
 
 
 def _arc_through(d: Drafter, circle: Circle, p: Point, half_mm: float = 6.0) -> None:
