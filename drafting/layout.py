@@ -103,12 +103,18 @@ Run = Callable[[MongeFrame], tuple[tuple[Step, ...], object]]
 
 
 def place_monge(
-    run: Run, area: Rect, scale: Scale | None, plan_views: Sequence[str] = (PLAN,), fit_points: bool = False
+    run: Run,
+    area: Rect,
+    scale: Scale | None,
+    plan_views: Sequence[str] = (PLAN,),
+    fit_points: bool = False,
+    margin: float = LABEL_MARGIN,
 ) -> Placed:
     """Run the construction on a frame that fits ``area``; see the module docstring.
 
     ``plan_views``: views that move with the plan (the rest move with the elevation). A forced
     ``scale`` at which the drawing does not fit raises :class:`UserError` naming the scale that fits.
+    ``margin``: the room (mm) kept for labels on every side of the fitted drawing.
     ``fit_points``: fit the points and circles only, and cut the lines at the area's edge — for a
     construction whose auxiliary lines (a plane's traces, say) may run far beyond its points:
     the intersections are found on the whole lines, the sheet shows the part that fits.
@@ -131,8 +137,8 @@ def place_monge(
     else:
         model_h = width.h
         gap = 0.0
-    room_w = area.w - 2 * LABEL_MARGIN
-    room_h = area.h - 2 * LABEL_MARGIN - gap
+    room_w = area.w - 2 * margin
+    room_h = area.h - 2 * margin - gap
     if scale is None:
         scale = choose_scale(width.w, model_h, room_w, room_h)
     else:
@@ -141,8 +147,8 @@ def place_monge(
             raise UserError(fit.message(scale, room_w, room_h))
     s = scale.model_per_mm
     drawn_w, drawn_h = width.w / s, model_h / s + gap
-    left = area.x + LABEL_MARGIN + (room_w - drawn_w) / 2
-    top = area.y + LABEL_MARGIN + (room_h + gap - drawn_h) / 2
+    left = area.x + margin + (room_w - drawn_w) / 2
+    top = area.y + margin + (room_h + gap - drawn_h) / 2
     x0 = left - width.x0 / s
     if stacked:
         assert up is not None and lo is not None
@@ -152,11 +158,21 @@ def place_monge(
         y_elev = y_plan = top - width.y0 / s
     frame = MongeFrame(x0, y_elev, y_plan, s)
     steps, result = run(frame)
+    split = y_elev + up.y1 / s + gap / 2 if stacked and up is not None else 0.0
+    if stacked:
+        # marks laid off by sheet mm (not model units) scale differently from the trial drawing:
+        # where they now reach into the gap between the views, move the plan down by as much
+        final_boxes = extents((e for st in steps for e in st.elements), points_only=fit_points)
+        up_f = _union([b for v, b in final_boxes.items() if v not in plan_views])
+        lo_f = _union([b for v, b in final_boxes.items() if v in plan_views])
+        if up_f is not None and lo_f is not None and up_f.y1 > split - 1e-9:
+            y_plan += up_f.y1 - (lo_f.y0 - gap)
+            frame = MongeFrame(x0, y_elev, y_plan, s)
+            steps, result = run(frame)
+            split = up_f.y1 + gap / 2
     if fit_points:
         regions = {}
         if stacked:  # each view keeps to its side of the gap; recall lines cross it
-            assert up is not None
-            split = y_elev + up.y1 / s + gap / 2
             upper_r = Rect(area.x, area.y, area.w, split - area.y)
             lower_r = Rect(area.x, split, area.w, area.bottom - split)
             regions = {v: (lower_r if v in plan_views else upper_r) for v in boxes}
@@ -268,3 +284,78 @@ def monge_views(
         ViewInfo(names[0], (frame.x0, frame.y_elev), (f"{h}:+x", f"{v}:-y"), frame.y_elev),
         ViewInfo(names[1], (frame.x0, frame.y_plan), (f"{h}:+x", f"{d}:+y"), frame.y_plan),
     )
+
+
+@dataclass(frozen=True, slots=True)
+class Arrangement:
+    """Where a drawing and its results table go on a sheet: the drawing's area, the table's
+    top-left corner, the scale bar's slot (x, y, the most mm it may take; ``None``: the sheet's
+    default) and the room kept for labels around the fitted drawing."""
+
+    name: str
+    draw: Rect
+    table_at: tuple[float, float]
+    bar: tuple[float, float, float] | None = None
+    margin: float = LABEL_MARGIN
+
+
+def arrangements(sheet: Sheet, table_w: float, table_h: float) -> list[Arrangement]:
+    """The arrangements of drawing and table worth trying on ``sheet``, in order of preference:
+
+    - ``tall``: :func:`tall_drawing_area` (on a wide landscape sheet the drawing the full height
+      beside the title block, the table above it; else the table in a column at the right);
+    - ``column``: the drawing the full height of the frame at the left of the title block, the
+      table, and the scale bar under it, at the top right above the title block (when they fit);
+    - ``…-tight``: each with half the room kept for labels, for a drawing just too large for it
+      (labels may still stand in the rest of the sheet: the room only keeps them near).
+
+    :func:`best_arrangement` drafts on each and takes the one that gives the largest scale.
+    """
+    f = sheet.frame
+    tb = title_block_rect(sheet)
+    draw, at = tall_drawing_area(sheet, table_w)
+    out = [Arrangement("tall", draw, at), Arrangement("tall-tight", draw, at, margin=LABEL_MARGIN / 2)]
+    right_x = f.right - AREA_INSET - table_w
+    room_above_tb = tb.y - AREA_INSET - (f.y + AREA_INSET)
+    # the full frame height at the left: only beside the title block, never over it
+    left_w = min(right_x, tb.x) - AREA_INSET - (f.x + AREA_INSET)
+    if table_h + SCALE_BAR_STRIP + 6.0 <= room_above_tb and left_w > 40.0:
+        area = Rect(f.x + AREA_INSET, f.y + AREA_INSET, left_w, f.h - 2 * AREA_INSET)
+        bar = (right_x, f.y + AREA_INSET + table_h + 10.0, table_w - 20.0)
+        out.append(Arrangement("column", area, (right_x, f.y + AREA_INSET), bar))
+        out.append(
+            Arrangement("column-tight", area, (right_x, f.y + AREA_INSET), bar, margin=LABEL_MARGIN / 2)
+        )
+    return out
+
+
+def best_arrangement(
+    run: Run,
+    sheet: Sheet,
+    table_w: float,
+    table_h: float,
+    scale: Scale | None,
+    plan_views: Sequence[str] = (PLAN,),
+    fit_points: bool = False,
+) -> tuple[Arrangement, Placed]:
+    """The arrangement (:func:`arrangements`) at which the drawing comes out largest, and the
+    drawing placed on it; a forced ``scale`` takes the first arrangement it fits. An arrangement
+    that leaves a labelled line wholly outside the drawing loses to one that keeps them all,
+    whatever their scales: the scale is lowered before a line is declared outside."""
+    tried: list[tuple[Arrangement, Placed]] = []
+    first_error: UserError | None = None
+    for arr in arrangements(sheet, table_w, table_h):
+        try:
+            placed = place_monge(run, arr.draw, scale, plan_views, fit_points, margin=arr.margin)
+        except UserError as exc:
+            first_error = first_error or exc
+            continue
+        if scale is not None:
+            return arr, placed
+        tried.append((arr, placed))
+    if not tried:
+        assert first_error is not None
+        raise first_error
+    keeping = [t for t in tried if not t[1].outside] or tried
+    best = min(t[1].scale.model_per_mm for t in keeping)
+    return next(t for t in keeping if t[1].scale.model_per_mm == best)

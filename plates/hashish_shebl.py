@@ -11,37 +11,46 @@ from __future__ import annotations
 from typing import Any
 
 from constructions.hashish_shebl import construction as hs
-from drafting.layout import monge_views, place_monge, step_markers, tall_drawing_area
+from drafting.layout import best_arrangement, monge_views, step_markers
 from drafting.monge import MongeFrame
 from drafting.plate import Plate, Table
 from drafting.sheet import (
     Scale,
+    ScaleBar,
     Sheet,
     TitleBlock,
     default_scale_bar,
+    round_length,
 )
 from drafting.steps import Step
 
 SOURCE = "Hashish & Shebl (1989), Alexandria Eng. J., §3.2, Fig. 5"
 #: the step whose reading fills each row of the results table (header, c, x₁, y₁, P₁ ×3, θ, data)
 ROW_STEPS = (0, 8, 8, 8, 7, 7, 7, 9, 0, 0, 0)
-TABLE_W = 112.0  #: room (mm) kept at the right of the drawing area for the results table
 
 #: the element whose label each circled step number stands near
 MARKER_AT = {1: "O″", 2: "D″", 3: "P″", 4: "ε", 5: "[P₁]", 6: "v_ρ", 7: "P₁″", 8: "(B)", 9: "x"}
 
 
 def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: TitleBlock) -> Plate:
-    """The full plate for parameters ``values`` (keys of ``monge solve hashish-shebl``)."""
+    """The full plate for parameters ``values`` (keys of ``monge solve hashish-shebl``).
+
+    The drawing and the results table are arranged (:func:`drafting.layout.best_arrangement`)
+    so that the drawing comes out at the largest ISO 5455 scale the sheet allows."""
+    from drafting.render.scene import table_size
+
     given = hs.Given.from_values(values)
-    draw, table_at = tall_drawing_area(sheet, TABLE_W)
 
     def run(frame: MongeFrame) -> tuple[tuple[Step, ...], object]:
         return hs.solve(given, frame)
 
-    placed = place_monge(run, draw, scale, fit_points=True)
+    rows = _rows(values, hs.solve(given, MongeFrame(0.0, 0.0, 0.0, 1.0))[1])  # the table's size
+    probe = Table("Results read on the sheet", rows, height=2.5)
+    tw, th, _ = table_size(probe)
+    arr, placed = best_arrangement(run, sheet, tw + 4.0, th, scale, fit_points=True)
     graphical: dict[str, Any] = placed.result  # type: ignore[assignment]
     frame = placed.frame
+    table_at = arr.table_at
     table = Table(
         "Results read on the sheet",
         _rows(values, graphical),
@@ -50,17 +59,22 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
         id="results",
         row_steps=ROW_STEPS,
     )
+    bar = default_scale_bar(sheet, placed.scale)
+    if arr.bar is not None:
+        x, y, room = arr.bar
+        bar = ScaleBar(round_length(placed.scale, min(100.0, room)), x, y, bar.unit)
+    steps = placed.steps
     return Plate(
         sheet=sheet,
         title_block=title,
         scale=placed.scale,
-        steps=placed.steps,
+        steps=steps,
         views=monge_views(frame),
         tables=(table,),
         notes=_clip_notes(placed.outside),
         notes_at=(table_at[0], table_at[1] + 8.0 + 5.6 * (len(table.rows) + 1)) if placed.outside else None,
-        scale_bar=default_scale_bar(sheet, placed.scale),
-        step_numbers=step_markers(placed.steps, MARKER_AT, draw),
+        scale_bar=bar,
+        step_numbers=step_markers(steps, MARKER_AT, arr.draw),
         name="hashish-shebl",
     )
 
