@@ -134,6 +134,18 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("protocol", help="the construction protocol: what each step drew")
     p.add_argument("name", metavar="NAME", help=NAME_HELP)
     _add_params(p)
+    p.add_argument(
+        "--format",
+        type=str.lower,
+        choices=("text", "json"),
+        default="text",
+        help="text (the steps in words) or json (the checkable protocol: every primitive operation)",
+    )
+    p.add_argument(
+        "--scale",
+        default="auto",
+        help="auto (the plate's, default), 1:N or N:1 (a scratch sheet at that scale)",
+    )
 
     p = sub.add_parser("build", help="build plates to SVG, PDF and PNG")
     p.add_argument(
@@ -476,6 +488,19 @@ def cmd_protocol(args: argparse.Namespace) -> int:
     c = _construction(args.name)
     _drawable(c, "protocol")
     values, given = resolve_given(c, args)
+    if args.format == "json":
+        from constructions.protocol_json import protocol_json
+        from drafting.sheet import parse_scale
+
+        scale = parse_scale(args.scale)
+        with drawing(given, scale=args.scale):
+            data = protocol_json(c, values, scale)
+        emit(json.dumps(data, indent=1, ensure_ascii=False))
+        return 0
+    if args.scale.lower() != "auto":
+        raise UserError(
+            f"--scale {args.scale}: the text protocol is the plate's; use --format json for a scale"
+        )
     with drawing(given):
         text = protocol_text(c.place(values).steps)
     emit(text.removesuffix("\n"))
