@@ -350,7 +350,9 @@ def test_pencil_monte_carlo() -> None:
     assert p is not None and p["samples"] == 20 and set(p["stats"]) == {f"{r}" for r in range(1, 10)}
     st6 = p["stats"]["6"]["a"]
     assert st6["std"] > 0 and abs(st6["mean"] - st6["analytic"]) < 0.5
-    assert "pencil Monte Carlo" in rep.table()
+    assert abs(st6["exact_minus_analytic"]) < 1e-9 and st6["half95"] > 0 and st6["unit"] == "cm"
+    text = rep.table()
+    assert "pencil Monte Carlo" in text and "spoilt" in text and "exact−an" in text
 
 
 def test_protocol_text() -> None:

@@ -207,3 +207,88 @@ def test_free_points_move_only_with_free_mm() -> None:
     assert p.y == 0.0 and 3.0 <= p.x <= 7.0 and p != Point(5, 0, "plan")
     assert q != Point(5, 5, "plan") and abs(q.x - 5) <= 2 and abs(q.y - 5) <= 2
     assert d.place(1.0, 2.0, "plan") == Point(1.0, 2.0, "plan")  # given data stay where they are
+
+
+# ----------------------------------------------------------------------------------------------
+# the check tells a teacher something
+
+ILL = {"nu": 75.0, "phi": 30.0, "P": (10.0, -20.0, 5.0), "Z0": 60.0, "xy": (-3.0, 7.0)}
+
+
+def test_the_budget_names_step_5_as_the_main_source_of_thetas_spread() -> None:
+    from constructions import checking
+    from constructions.hashish_shebl import check as hs_check
+
+    b = checking.budget(hs_check.study(HS.defaults), samples=200, seed=1)
+    assert b.steps == tuple(range(1, 10)) and b.main_step("theta_deg") == 5
+    assert sum(b.share("theta_deg", n) for n in b.steps) == pytest.approx(1.0)
+    # noise in one step at a time adds up to the noise everywhere (small, independent errors)
+    assert 0.7 < sum(b.variance["theta_deg"].values()) / b.total["theta_deg"] < 1.5
+    assert b.share("theta_deg", 3) < 0.05  # placing P: hardly matters
+    assert "main source" in b.table() and set(b.as_json()["share"]) == set(b.variance)
+
+
+def test_the_target_is_the_smallest_scale_that_meets_it_and_the_smallest_sheet() -> None:
+    from constructions import checking
+    from constructions.hashish_shebl import check as hs_check
+
+    st = hs_check.study(HS.defaults)
+    loose = checking.target(st, checking.parse_targets("c=3,theta=15", st), samples=150)
+    assert loose.scale == "1:1" and loose.sheet is not None and loose.sheet.startswith("A")
+    tried = dict(loose.tried)
+    assert set(tried) == {"1:2", "1:1"}  # 1:1 met it, the next smaller drawing did not
+    assert tried["1:2"]["c"] > 3 or tried["1:2"]["theta_deg"] > 15
+    tight = checking.target(st, checking.parse_targets("c=0.05,theta=0.25", st), samples=150)
+    assert tight.scale is None and "no ISO 5455 scale meets the targets on a sheet up to A0" in tight.table()
+    with pytest.raises(checking.UserError, match="target 'q=1'"):
+        checking.parse_targets("q=1", st)
+    with pytest.raises(checking.UserError, match="finite number > 0"):
+        checking.parse_targets("c=-1", st)
+
+
+def test_an_ill_conditioned_configuration_warns_in_one_line() -> None:
+    from constructions.hashish_shebl import check as hs_check
+
+    text = hs_check.warning({**HS.defaults, **ILL})
+    assert text is not None and "\n" not in text
+    assert text.startswith("warning: hashish-shebl is ill-conditioned at ")
+    assert "c = 0.153 ± " in text and "α = 88.8°" in text and "σ = 0.1 mm" in text
+    assert hs_check.warning(dict(HS.defaults)) is None
+    assert "--" not in text  # it speaks of geometry, not of command-line flags
+
+
+def test_the_monte_carlo_limits_its_samples_and_reports_progress() -> None:
+    from constructions import checking
+
+    def draw(p: Pencil) -> dict[str, float]:
+        return {"x": Drafter(p)._jitter_length(1.0)}
+
+    with pytest.raises(checking.UserError, match="choose 1 to 100000"):
+        checking.monte_carlo(draw, 0.1, checking.MAX_SAMPLES + 1, 0)
+    seen: list[tuple[int, int]] = []
+    spread = checking.monte_carlo(draw, 0.1, 120, 0, progress=lambda k, n: seen.append((k, n)))
+    assert seen == [(50, 120), (100, 120), (120, 120)] and len(spread.runs["x"]) == 120
+
+
+def test_a_spoilt_drawing_is_counted_not_averaged() -> None:
+    from constructions import checking
+    from drafting.errors import NoIntersection
+
+    def draw(p: Pencil) -> dict[str, float]:
+        if p.seed % 4 == 0:
+            raise NoIntersection("the arc no longer cuts its line")
+        return {"x": 1.0}
+
+    spread = checking.monte_carlo(draw, 0.1, 40, 0)
+    assert spread.failed == 10 and len(spread.runs["x"]) == 30
+    with pytest.raises(checking.UserError, match="every one of 4 noisy drawings was spoilt"):
+        checking.monte_carlo(lambda p: draw(Pencil(seed=0)), 0.1, 4, 0)
+
+
+def test_noisy_redrawings_keep_no_drawing_and_read_the_same_with_the_log_on() -> None:
+    values = dict(HS.defaults)
+    frame = HS.frame(values)
+    quiet = HS.run(values, frame, Pencil.careful(5, log=False))
+    loud = HS.run(values, frame, Pencil.careful(5))
+    assert all(s.elements == () and s.log == () for s in quiet[0])
+    assert quiet[1] == loud[1]  # the log draws no random numbers

@@ -217,8 +217,13 @@ def test_pencil_monte_carlo_is_seeded_and_centred() -> None:
     assert abs(st_c["mean"] - a["analytic"]["c"]) < 4 * st_c["std"] / math.sqrt(n)
     lo, hi = st_c["ci95"]
     assert lo < a["analytic"]["c"] < hi
-    assert st_c["paper_graphical_inside"] is True
+    assert st_c["half95"] == pytest.approx((hi - lo) / 2)
+    assert abs(st_c["exact_minus_analytic"]) < 1e-9
+    # the paper's graphical value placed in the spread: a z-score, not a yes/no that cannot fail
+    assert st_c["paper_z"] == pytest.approx((24.9 - st_c["mean"]) / st_c["std"])
     assert set(a["pencil"]["stats"]) == {"c", "P1.X", "P1.Y", "P1.Z", "x1", "y1", "theta_deg"}
+    assert a["pencil"]["params"]["P"] == [40.0, 30.0, 42.5] and a["pencil"]["units"]["theta_deg"] == "deg"
+    assert "spoilt" in a["pencil"]["spoilt"]
 
 
 def test_pencil_spread_shrinks_with_a_larger_drawing() -> None:

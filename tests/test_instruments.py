@@ -20,7 +20,7 @@ from hypothesis import strategies as st
 from drafting import geometry as g
 from drafting.errors import GeometryError, NoIntersection
 from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Segment
-from drafting.instruments import EXACT, OVERRUN, Drafter, Pencil
+from drafting.instruments import CAREFUL_SIGMA_MM, EXACT, OVERRUN, Drafter, GivenValue, Pencil, angle_sigma
 from drafting.steps import LineClass, Step, elements, protocol, readings
 
 C = LineClass
@@ -425,3 +425,81 @@ def test_the_spread_is_proportional_to_sigma_across_sigmas() -> None:
     # hence the spread, is exactly proportional to σ
     assert errors[0.4] == pytest.approx([4 * e for e in errors[0.1]], rel=1e-9, abs=1e-12)
     assert statistics.stdev(errors[0.1]) == pytest.approx(2.0 * math.sqrt(2) * 0.1, rel=0.08)
+
+
+def test_every_hand_movement_is_noisy_and_nothing_is_with_sigma_zero() -> None:
+    """Placing, every ruler and set-square line (parallels, perpendiculars, recall lines), every
+    compass opening and divider transfer, every reading: each is perturbed by the pencil."""
+    from drafting.monge import MongeFrame
+
+    def moves(pencil: Pencil) -> dict[str, object]:
+        d = Drafter(pencil)
+        frame = MongeFrame(100.0, 100.0, 120.0, 1.0)
+        P = frame.place(d, (10.0, 20.0, 30.0), "P")
+        ref = frame.ground_elev
+        a, b = Point(0, 0, "elevation"), Point(40, -10, "elevation")
+        return {
+            "place": P.elev,
+            "free": d.free(Point(50, 50, "elevation")),
+            "ruler": d.ruler(a, b),
+            "parallel": d.parallel(ref, b).direction,
+            "perpendicular": d.perpendicular(ref, b).direction,
+            "recall": frame.recall(d, P.elev).direction,
+            "set square": d.line_through(a, a.moved(0, -10), perpendicular_to=ref).direction,
+            "compass": d.compass(a, (a, b)).radius,
+            "divider": d.divider(a, b, ref, ref.p),
+            "lay off": d.lay_off(ref, ref.p, GivenValue(12.0, "12")),
+            "angle": d.lay_off_angle(a, b, GivenValue(30.0, "30")).direction,
+            "length read": d.read_length("l", a, b, 1.0),
+            "angle read": d.read_angle("t", a, b, Point(0, -10, "elevation")),
+        }
+
+    exact, careful = moves(EXACT), moves(Pencil.careful(7))
+    assert moves(Pencil(0.0, 0.0, seed=7)) == exact
+    assert [k for k in exact if exact[k] == careful[k]] == []
+
+
+def test_the_careful_draughtsman() -> None:
+    """σ = 0.1 mm (half a thin line, what the eye resolves at reading distance); σ_angle is the
+    same 0.1 mm on a 50 mm protractor."""
+    assert CAREFUL_SIGMA_MM == 0.1 and angle_sigma(0.1) == pytest.approx(math.degrees(0.1 / 50))
+    p = Pencil.careful(seed=4)
+    assert (p.sigma_mm, p.sigma_deg, p.seed) == (0.1, angle_sigma(0.1), 4) and not p.exact
+
+
+def test_noise_in_chosen_steps_only() -> None:
+    def run(pencil: Pencil) -> tuple[float, float]:
+        d = Drafter(pencil)
+        a = d.place(0, 0, "plan")
+        d.step(1, "a")
+        b = d.place(30, 0, "plan")
+        d.step(2, "b")
+        return a.x, b.x
+
+    assert run(Pencil(0.2, 0.0, 3, steps=frozenset({2})))[0] == 0.0
+    assert run(Pencil(0.2, 0.0, 3, steps=frozenset({2})))[1] != 30.0
+    assert run(Pencil(0.2, 0.0, 3, steps=frozenset({1})))[1] == 30.0
+
+
+def test_the_log_names_inputs_groups_and_amounts() -> None:
+    d = Drafter()
+    a = d.place(0, 0, "plan", "A")
+    line = d.ruler(a, d.free(Point(10, 0, "plan")))
+    with d.group("a compound operation"):
+        c = d.compass(a, GivenValue(5.0, "r"))
+        x = d.intersect(line, c, nearest_to=Point(9, 0, "plan"), label="X")
+    y = d.divider(a, x, line, x)
+    step = d.step(1, "t")
+    ops = {o.id: o for o in step.log}
+    by_shape = {o.shape: o for o in step.log}
+    inter = by_shape[x]
+    assert inter.op == "intersect" and inter.label == "X" and inter.group == "a compound operation"
+    assert [ops[i].op for i in inter.inputs] == ["line", "circle"]
+    circle = ops[inter.inputs[1]]
+    assert circle.amount is not None and circle.amount.given == "r" and ops[circle.inputs[0]].shape == a
+    lay = by_shape[y]
+    assert lay.op == "lay_off" and lay.amount is not None and lay.amount.between == (by_shape[a].id, inter.id)
+    # a raw value handed to an instrument is logged as unlogged
+    d.read_length("raw", a, Point(3, 4, "plan"), 1.0)
+    raw = d.step(2, "raw")
+    assert [o.op for o in raw.log] == ["unlogged"] and raw.readings[0].of[1] == raw.log[0].id

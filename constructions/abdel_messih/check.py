@@ -18,9 +18,11 @@ image ray θ′ of ``image_rays`` (θ drafted against θ of eq. 5, tan θ = cos 
 drafting the graphical values agree with the analytic ones to about 1e-13 (tested to 1e-9).
 
 ``--pencil σ``: the axis construction re-drawn ``samples`` times per radius with the kernel's
-pencil model (σ mm for every point marked and length transferred, σ_deg = σ / 50 mm in radians
-for every angle laid off or read), at the drawing scale of the axes plate (``--scale``); mean,
-standard deviation and 95 % interval of y_M, a and b.
+pencil model (every hand movement noisy: σ mm for points and lengths, σ_angle = σ / 50 mm in
+radians for directions and angles; :mod:`constructions.checking`), at the drawing scale of the
+axes plate (``--scale``); per radius the exact graphical value minus the analytic one, mean,
+standard deviation and 95 % interval of y_M, a and b. :func:`study` is the axes plate's drawing
+(the middle radius and its ray) for the error budget, the target scale and the warning.
 
 This module compares the paths, so it imports both; the graphical path itself never imports
 the analytic one.
@@ -34,11 +36,12 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from constructions.abdel_messih import analytic, construction, solver
+from constructions.checking import SPOILT, Study, conditioning, pencil_report
+from constructions.protocol import flat
 from drafting.errors import GeometryError, UserError
 from drafting.instruments import Pencil
 from drafting.monge import MongeFrame
-from drafting.sheet import parse_scale
-from drafting.spread import summary
+from drafting.sheet import Scale, Sheet, parse_scale
 from drafting.steps import protocol
 
 #: the quantities compared per radius (map cm, image cm)
@@ -159,16 +162,20 @@ class Report:
             p = self.pencil
             lines.append("")
             lines.append(
-                f"pencil Monte Carlo: σ = {p['sigma_mm']} mm, σ_angle = {p['sigma_deg']:.3f}°, "
-                f"{p['samples']} samples per radius, seed {p['seed']}, scale {p['scale']}"
+                f"pencil Monte Carlo: {p['samples']} noisy drawings per radius at {p['scale']}, "
+                f"σ = {p['sigma_mm']:g} mm, σ_angle = {p['sigma_deg']:.3f}°, seed {p['seed']}; map and image cm"
             )
-            lines.append(f"{'r′':>6}{'':>3}{'mean':>11}{'std':>10}{'95% from':>11}{'to':>10}{'analytic':>11}")
+            lines.append(f"  {p['failed']} spoilt ({SPOILT.partition(': ')[2]})")
+            lines.append(
+                f"{'r′':>6}{'':>4}{'exact−an':>10}{'mean':>11}{'std':>10}{'95% from':>11}{'to':>10}{'±':>9}{'analytic':>11}"
+            )
             for r_key, stats in p["stats"].items():
                 for k, st in stats.items():
                     lo, hi = st["ci95"]
+                    d = st.get("exact_minus_analytic")
                     lines.append(
-                        f"{r_key:>6}{k:>3}{st['mean']:>11.4f}{st['std']:>10.4f}{lo:>11.4f}{hi:>10.4f}"
-                        f"{st['analytic']:>11.4f}"
+                        f"{r_key:>6}{k:>4}{'–' if d is None else f'{d:.1e}':>10}{st['mean']:>11.4f}{st['std']:>10.4f}"
+                        f"{lo:>11.4f}{hi:>10.4f}{st['half95']:>9.4f}{st['analytic']:>11.4f}"
                     )
         return "\n".join(lines)
 
@@ -254,48 +261,111 @@ def monte_carlo(
     seed: int,
     scale_text: str | None,
 ) -> dict[str, Any]:
-    """The axis construction re-drawn ``samples`` times per radius with the pencil."""
-    from constructions.checking import monte_carlo as draw_many
-    from constructions.checking import scale_text as ratio
-    from constructions.checking import sigma_deg
-
+    """The axis construction re-drawn ``samples`` times per radius with the pencil: per radius
+    the teacher's statistics of y_M, a and b (:func:`constructions.checking.pencil_report`)."""
     c, nu, n = float(values["c"]), float(values["nu"]), float(values["n"])
     frame = frame_for(values, scale_text)
     stats: dict[str, Any] = {}
     failed = 0
+    report: dict[str, Any] = {}
     for e in an["ellipses"]:
         if e["conic"] != "ellipse":
             continue
         r, rc = e["r_image"], e["r_corrected"]
         given = construction.Given(c, nu, n, r, r - rc)
 
-        def draw(pencil: Pencil, given: construction.Given = given) -> dict[str, float]:
-            res = construction.solve(given, frame, pencil)[1]
-            if res["conic"] != "ellipse":  # the noisy drawing lost the ellipse: spoilt
-                raise GeometryError("the noisy drawing's conic is not an ellipse")
-            return {k: float(res[k]) for k in ("yM", "a", "b")}  # type: ignore[arg-type]
+        def draw(frame: MongeFrame, pencil: Pencil, given: construction.Given = given) -> dict[str, float]:
+            return _ellipse(construction.solve(given, frame, pencil)[1])
 
+        st = Study(
+            f"r′ = {r:g} cm",
+            values,
+            draw,
+            lambda scale: frame,
+            ("yM", "a", "b"),
+            {"yM": "cm", "a": "cm", "b": "cm"},
+            {k: e[k] for k in ("yM", "a", "b")},
+        )
         try:
-            spread = draw_many(draw, sigma_mm, samples, seed)
+            report = pencil_report(st, sigma_mm, samples, seed, frame)
         except UserError:
             raise UserError(
-                f"--pencil {sigma_mm}: every noisy drawing of r' = {r:g} failed; use a smaller σ"
+                f"σ = {sigma_mm} mm: every noisy drawing of r′ = {r:g} was spoilt; use a smaller σ"
             ) from None
-        failed += spread.failed
-        stats[f"{r:g}"] = {k: _stats(xs, e[k]) for k, xs in spread.runs.items()}
+        failed += report["failed"]
+        stats[f"{r:g}"] = report["stats"]
     return {
-        "sigma_mm": sigma_mm,
-        "sigma_deg": sigma_deg(sigma_mm),
-        "samples": samples,
+        **{k: v for k, v in report.items() if k not in ("construction", "stats")},
         "failed": failed,
-        "seed": seed,
-        "scale": ratio(frame),
         "stats": stats,
     }
 
 
-def _stats(xs: list[float], analytic_value: float) -> dict[str, Any]:
-    return {**summary(xs), "analytic": analytic_value}
+def _ellipse(res: Mapping[str, Any]) -> dict[str, float]:
+    if res["conic"] != "ellipse":  # the noisy drawing lost the ellipse: spoilt
+        raise GeometryError("the noisy drawing's conic is not an ellipse")
+    return {k: float(res[k]) for k in ("yM", "a", "b")}
+
+
+#: the results of the axes plate's drawing whose spread tells that it is ill-conditioned
+CONDITION_LIMITS = {
+    "a": ("rel", 0.05),
+    "b": ("rel", 0.05),
+    "theta_map_deg": ("abs", 2.0),
+    "theta_image_deg": ("abs", 2.0),
+}
+RAYS = {"theta_map_deg", "theta_image_deg"}
+
+
+def study(values: Mapping[str, Any]) -> Study:
+    """The axes plate's drawing for the Monte Carlo: the middle radius and the ray nearest 45°
+    (:func:`construction.plate_given`), its results in cm and degrees against the analytic ones."""
+    from constructions.abdel_messih import ABDEL_MESSIH
+
+    vals = dict(values)
+    given = construction.plate_given(vals)
+    e = analytic.axes_map(given.c, math.radians(given.nu), given.n, given.r - given.dr)
+    keys = [k for k in construction.KEYS if getattr(e, k) is not None]
+    an: dict[str, float] = {k: float(getattr(e, k)) for k in keys}
+    if given.theta is not None:
+        an["theta_image_deg"] = math.degrees(
+            analytic.eq5_image_angle(math.radians(given.theta), math.radians(given.nu))
+        )
+    if given.theta_image is not None:
+        an["theta_map_deg"] = eq5_map_angle(given.theta_image, given.nu)
+
+    def draw(frame: MongeFrame, pencil: Pencil) -> dict[str, float]:
+        res = construction.solve(given, frame, pencil)[1]
+        if res["conic"] != e.conic:
+            raise GeometryError(f"the noisy drawing's conic is a {res['conic']}, not a {e.conic}")
+        return flat(res, list(an))
+
+    def fits(scale: Scale, sheet: Sheet) -> bool:
+        try:
+            ABDEL_MESSIH.place(vals, sheet, scale)
+        except UserError:
+            return False
+        return True
+
+    done = construction.solve(given, ABDEL_MESSIH.frame(vals, Scale(1.0, "1:1")))[0]
+    return Study(
+        ABDEL_MESSIH.name,
+        vals,
+        draw,
+        lambda scale: ABDEL_MESSIH.frame(vals, scale),
+        tuple(an),
+        {k: "deg" if k in RAYS else "cm" for k in an},
+        an,
+        steps=tuple(s.number for s in done),
+        fits=fits,
+        limits={k: v for k, v in CONDITION_LIMITS.items() if k in an},
+        labels={**NAMES, "theta_map_deg": "θ", "theta_image_deg": "θ′"},
+    )
+
+
+def warning(values: Mapping[str, Any]) -> str | None:
+    """One line when the axes plate's drawing is ill-conditioned for a careful pencil, else ``None``."""
+    return conditioning(study(values))
 
 
 def protocol_text(values: Mapping[str, Any]) -> str:

@@ -1,13 +1,14 @@
 """``monge check hashish-shebl``: the graphical solution, read on the sheet, against the analytic
-one and the paper's printed values; and a pencil Monte Carlo of the drawing.
+one and the paper's printed values; a pencil Monte Carlo of the drawing, its error budget by
+step, the scale a target precision needs, and a warning for ill-conditioned configurations.
 
 This module compares the two paths, so it imports both; the graphical path itself
 (:mod:`constructions.hashish_shebl.construction`) never imports the analytic one.
 
-The pencil model (``--pencil σ``): every point the draughtsman marks is displaced by a Gaussian
-of σ mm in x and y, every length read or transferred by σ mm, and every angle laid off or read
-by σ_deg = σ / 50 mm in radians (a protractor of 50 mm radius read to the same σ). Samples are
-drawn with seeds ``seed, seed + 1, …``.
+The pencil model is the kernel's (:mod:`drafting.instruments`, :mod:`constructions.checking`):
+every hand movement is noisy, σ mm for points and lengths, σ_angle = σ / 50 mm in radians for
+directions and angles. For the paper's own example the paper's graphical values (§3.3) are
+placed in the spread of careful drawings as z-scores.
 """
 
 from __future__ import annotations
@@ -16,11 +17,13 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from constructions.checking import Budget, Study, conditioning, pencil_lines, pencil_report
+from constructions.checking import budget as error_budget
 from constructions.hashish_shebl import construction, solver
-from drafting.instruments import EXACT, Pencil
+from drafting.errors import UserError
+from drafting.instruments import CAREFUL_SIGMA_MM, EXACT, Pencil
 from drafting.monge import MongeFrame
-from drafting.sheet import parse_scale
-from drafting.spread import summary
+from drafting.sheet import Scale, Sheet, parse_scale
 from drafting.steps import protocol
 
 KEYS = ("c", "P1", "x1", "y1", "theta_deg")
@@ -58,6 +61,11 @@ def graphical(values: Mapping[str, Any], scale_text: str = "1:1", pencil: Pencil
     return construction.solve(given, frame_for(scale_text, values), pencil)[1]
 
 
+#: the results whose spread tells that a configuration is ill-conditioned: c (relative) and θ
+CONDITION_LIMITS = {"c": ("rel", 0.2), "theta_deg": ("abs", 20.0)}
+LABELS = {"c": "c", "P1.X": "X_P₁", "P1.Y": "Y_P₁", "P1.Z": "Z_P₁", "x1": "x₁", "y1": "y₁", "theta_deg": "θ"}
+
+
 @dataclass(frozen=True, slots=True)
 class Report:
     analytic: dict[str, Any]
@@ -87,19 +95,47 @@ class Report:
                 row += f"{pa[k]:>11.3f}{pg[k]:>11.3f}{pg[k] - an[k]:>13.3f}"
             lines.append(row)
         if self.pencil:
-            p = self.pencil
-            lines.append("")
-            lines.append(
-                f"pencil Monte Carlo: σ = {p['sigma_mm']} mm, σ_angle = {p['sigma_deg']:.3f}°, "
-                f"{p['samples']} samples ({p['failed']} spoilt), seed {p['seed']}, scale {p['scale']}"
-            )
-            lines.append(f"{'':<10}{'mean':>12}{'std':>10}{'95% from':>12}{'to':>10}  paper gr. inside")
-            for k, st in p["stats"].items():
-                inside = st.get("paper_graphical_inside")
-                mark = "–" if inside is None else ("yes" if inside else "no")
-                lo, hi = st["ci95"]
-                lines.append(f"{k:<10}{st['mean']:>12.4f}{st['std']:>10.4f}{lo:>12.4f}{hi:>10.4f}  {mark}")
+            lines += ["", *pencil_lines(self.pencil)]
         return "\n".join(lines)
+
+
+def study(values: Mapping[str, Any]) -> Study:
+    """The Monte Carlo's view of the nine steps for ``values``: the flat results, the analytic
+    values, the paper's graphical ones (its example only), the limits of a well-conditioned
+    drawing and, for the warning, the angle α between the camera axis and OP (c = r cot α)."""
+    from constructions.hashish_shebl import HASHISH_SHEBL
+
+    vals = dict(values)
+    given = construction.Given.from_values(vals)
+    an = solver.solve(vals)
+    paper = an.get("paper")
+
+    def draw(frame: MongeFrame, pencil: Pencil) -> dict[str, float]:
+        return _flat(construction.solve(given, frame, pencil)[1])
+
+    def fits(scale: Scale, sheet: Sheet) -> bool:
+        try:
+            HASHISH_SHEBL.place(vals, sheet, scale)
+        except UserError:
+            return False
+        return True
+
+    keys = tuple(_flat(_pick(an)))
+    return Study(
+        HASHISH_SHEBL.name,
+        vals,
+        draw,
+        lambda scale: HASHISH_SHEBL.frame(vals, scale),
+        keys,
+        {k: "deg" if k == "theta_deg" else "" for k in keys},
+        _flat(_pick(an)),
+        _flat(_pick(paper["graphical"])) if paper else None,
+        steps=tuple(range(1, 10)),
+        fits=fits,
+        limits=CONDITION_LIMITS,
+        context=f"α = {an['alpha_deg']:.1f}° between the camera axis and OP (c = r·cot α)",
+        labels=LABELS,
+    )
 
 
 def check(
@@ -130,35 +166,29 @@ def monte_carlo(
     samples: int,
     seed: int,
     scale_text: str,
-    paper: Mapping[str, Any] | None,
+    paper: Mapping[str, Any] | None = None,
 ) -> dict[str, Any]:
-    """Re-draw the construction ``samples`` times with the pencil; statistics of each result."""
-    from constructions.checking import monte_carlo as draw_many
-    from constructions.checking import scale_text as ratio
-    from constructions.checking import sigma_deg
+    """Re-draw the construction ``samples`` times with the pencil: the teacher's statistics of
+    each result (:func:`constructions.checking.pencil_report`)."""
+    st = study(values)
+    return pencil_report(st, sigma_mm, samples, seed, frame_for(scale_text, values))
 
-    given = construction.Given.from_values(dict(values))
-    frame = frame_for(scale_text, values)
-    spread = draw_many(lambda p: _flat(construction.solve(given, frame, p)[1]), sigma_mm, samples, seed)
-    runs, failed = spread.runs, spread.failed
-    ref = _flat(paper["graphical"]) if paper else {}
-    stats: dict[str, Any] = {}
-    for k, xs in runs.items():
-        entry: dict[str, Any] = summary(xs)
-        lo, hi = entry["ci95"]
-        if k in ref:
-            entry["paper_graphical"] = ref[k]
-            entry["paper_graphical_inside"] = lo <= ref[k] <= hi
-        stats[k] = entry
-    return {
-        "sigma_mm": sigma_mm,
-        "sigma_deg": sigma_deg(sigma_mm),
-        "samples": samples,
-        "failed": failed,
-        "seed": seed,
-        "scale": ratio(frame),
-        "stats": stats,
-    }
+
+def budget(
+    values: Mapping[str, Any],
+    sigma_mm: float = CAREFUL_SIGMA_MM,
+    samples: int = 1000,
+    seed: int = 0,
+    scale_text: str = "auto",
+) -> Budget:
+    """Each of the nine steps' share of each result's variance (:func:`constructions.checking.budget`)."""
+    return error_budget(study(values), sigma_mm, samples, seed, frame_for(scale_text, values))
+
+
+def warning(values: Mapping[str, Any]) -> str | None:
+    """One line when the drawing at its plate scale is ill-conditioned for a careful pencil
+    (c spread beyond 20 % or θ beyond 20°, 95 %), else ``None``; for the CLI and the plate's note."""
+    return conditioning(study(values))
 
 
 def protocol_text(values: Mapping[str, Any]) -> str:
