@@ -133,3 +133,17 @@ def test_protocol_lists_the_steps_and_readings(capsys: pytest.CaptureFixture[str
     assert out.startswith("1. Given: the segment AB")
     assert "read: Y_A_s = 25.0000 (with the scale)" in out
     assert "shadow of AB broken at the ground line in K" in out
+
+
+@pytest.mark.parametrize("seed", [None, 0, 1, 2])
+def test_the_protocol_log_is_checkable(seed: int | None) -> None:
+    """Every element is made by an instrument from logged inputs: none handed over
+    (``unlogged``), no length or angle a bare number; at the defaults and at sampled values."""
+    values = C.defaults if seed is None else C.sample(random.Random(seed))  # type: ignore[misc]
+    steps, _ = C.run(values, C.frame(values))
+    ops = [op for s in steps for op in s.log]
+    assert ops
+    bad = [
+        op.id for op in ops if op.op == "unlogged" or (op.amount is not None and op.amount.number is not None)
+    ]
+    assert not bad
