@@ -33,8 +33,8 @@ from dataclasses import dataclass
 
 from drafting import geometry as g
 from drafting.errors import GeometryError, Parallel
-from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline
-from drafting.instruments import Drafter
+from drafting.geometry import Circle, Ellipse, Line, Point, Polyline
+from drafting.instruments import Drafter, GivenValue, Span
 from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, Traces, View, aux_view, project, rabat
 from drafting.steps import LineClass
 
@@ -143,7 +143,7 @@ def edge_view(
         )
     h = plane.traces.h
     perp = d.perpendicular(h, at, C.REFERENCE)
-    q = perp.at(perp.param(at) + 10.0)
+    q = d.free(perp.at(perp.param(at) + 10.0), on=perp)  # the fold's second point: anywhere on it
     view = aux_view(name, frame.plan, at, q, away_from)
     fold_line = d.line_through(at.in_view(name), q.in_view(name), C.REFERENCE, labels[0])
     d.extend(fold_line, at.in_view(name))
@@ -175,28 +175,31 @@ def recall_to_plan(d: Drafter, ev: EdgeView, p: Point) -> Line:
         return ev.frame.recall(d, p)
     ux, uy = ev.fold.direction
     q = p.in_view(PLAN)
-    return d.line_through(q, Point(q.x - 10 * uy, q.y + 10 * ux, PLAN), C.RECALL)
+    fold = Line(ev.fold_line.p.in_view(PLAN), ev.fold_line.q.in_view(PLAN))
+    return d.line_through(q, Point(q.x - 10 * uy, q.y + 10 * ux, PLAN), C.RECALL, perpendicular_to=fold)
 
 
-def height(d: Drafter, ev: EdgeView, p: Point) -> float:
-    """The height (sheet mm, signed) of an edge-view point above the fold, with the divider."""
-    return d._jitter_length(ev.fold.side(p))
+def height(d: Drafter, ev: EdgeView, p: Point) -> tuple[Span, float]:
+    """The height of an edge-view point above the fold: the divider's opening from the point to
+    the fold, and its sign (+1 above the fold, −1 below)."""
+    return d.offset(p, ev.fold), 1.0 if ev.fold.side(p) >= 0 else -1.0
 
 
 def at_height(
     d: Drafter,
     frame: MongeFrame,
     p_plan: Point,
-    h_mm: float,
+    h: tuple[Span, float],
     label: str | None = None,
     cls: LineClass | None = None,
 ) -> Point:
-    """The elevation of a point known by its plan and its height: on the recall line from the
-    plan, ``h_mm`` above the ground line (laid off with the divider)."""
+    """The elevation of a point known by its plan and its height (:func:`height`): on the recall
+    line from the plan, the height laid off above the ground line with the divider."""
     recall = frame.recall(d, p_plan)
     foot = d.intersect(recall, frame.ground_elev)
     up = -1.0 if recall.direction[1] > 0 else 1.0  # the sheet's y runs down, heights up
-    return d.lay_off(recall, foot, up * h_mm, label=label, cls=cls)
+    span, sign = h
+    return d.lay_off(recall, foot, span, label=label, cls=cls, sign=up * sign)
 
 
 def from_edge(
@@ -361,7 +364,7 @@ def rabat_point(
     """
     if abs(hinge.side(P.plan)) <= g.TOL * g._scale(P.plan, hinge.p):
         return d.mark(P.plan, label, cls) if label else P.plan
-    dist = abs(d._jitter_length(frame.ground_elev.side(P.elev)))
+    dist = d.offset(P.elev, frame.ground_elev)
     if not far:
         return rabat(d, hinge, P.plan, dist, label, cls, triangle=triangle)
     perp = d.perpendicular(hinge, P.plan)
@@ -407,7 +410,7 @@ def rabat_by_edge(
     landing = d.intersect(fold, circle, nearest_to=fold.at(fold.param(pivot) + towards))
     start = g.heading(pivot, p_edge)
     sweep = (g.heading(pivot, landing) - start + 180.0) % 360.0 - 180.0
-    d.draw(Arc(pivot, circle.radius, start, sweep), C.CONSTRUCTION)
+    d.arc(circle, start, sweep, C.CONSTRUCTION)
     recall = recall_to_plan(d, ev, landing)
     perp = d.perpendicular(hinge, p_plan)
     out = d.intersect(recall, perp, label=label, cls=cls)
@@ -494,12 +497,13 @@ class Section:
 
 
 def midpoint(d: Drafter, a: Point, b: Point, label: str | None = None, cls: LineClass | None = None) -> Point:
-    """The midpoint of ab: two arcs of one radius (0.6 |ab|: any opening over half of it) about a
-    and b cross on the perpendicular bisector, which meets ab in the midpoint."""
-    ab = Line(a, b)
-    radius = 0.6 * g.distance(a, b)
-    ca = d.compass(a, radius, draw=False)
-    cb = d.compass(b, radius, draw=False)
+    """The midpoint of ab: two arcs of one opening (any over half of |ab|: here to a point taken
+    freely at 0.6 |ab| along it) about a and b cross on the perpendicular bisector, which meets ab
+    in the midpoint."""
+    ab = d.line_through(a, b)
+    f = d.free(ab.at(0.6 * g.distance(a, b)), on=ab)
+    ca = d.compass(a, (a, f), draw=False)
+    cb = d.compass(b, (a, f), draw=False)
     p = d.intersect(ca, cb, side_of=(ab, beside(ab, 1.0)))
     q = d.intersect(ca, cb, side_of=(ab, beside(ab, -1.0)))
     for x in (p, q):
@@ -521,9 +525,14 @@ def divide(
     length = g.distance(a, b)
     if side is not None and Line(a, b).side(side) < 0:
         angle_deg = -angle_deg  # counter-clockwise turns to the left of a→b
-    ray = d.lay_off_angle(a, b, angle_deg, reach=length)
-    step = length / n  # any opening of the divider will do; this one keeps the figure compact
-    marks = [d.lay_off(ray, a, k * step, cls=C.CONSTRUCTION) for k in range(1, n + 1)]
+    # the ray in any direction: through a point taken freely, ``angle_deg`` off ab
+    t = math.radians(g.heading(a, b) + angle_deg)
+    ray = d.ruler(a, d.free(Point(a.x + length * math.cos(t), a.y - length * math.sin(t), a.view)))
+    # any opening of the divider will do (this one keeps the figure compact), stepped n times
+    first = d.lay_off(ray, a, length / n, cls=C.CONSTRUCTION, free=True)
+    marks = [first]
+    for _ in range(1, n):
+        marks.append(d.lay_off(ray, marks[-1], (a, first), cls=C.CONSTRUCTION))
     join = d.ruler(marks[-1], b)
     out = []
     for m in marks[:-1]:
@@ -538,7 +547,8 @@ def divide_circle(d: Drafter, circle: Circle, start: Point, n: int) -> list[Poin
     center = circle.center
     out = [start]
     for k in range(1, n):
-        ray = d.lay_off_angle(center, start, 360.0 * k / n, reach=circle.radius)
+        angle = GivenValue(360.0 * k / n, f"360*{k}/{n}")  # the method's angles: n equal parts
+        ray = d.lay_off_angle(center, start, angle, reach=circle.radius)
         out.append(d.intersect(ray, circle, nearest_to=ray.q))
     return out
 
@@ -556,10 +566,9 @@ def ellipse_by_conjugates(
     by two conjugate diameters: the projection of a circle or an ellipse whose conjugate diameters
     project to op and oq), drawn unless ``draw`` is false (e.g. to be drawn in arcs)."""
     g.same_view(o, p, q)
-    e = Ellipse(o, (p.x - o.x, p.y - o.y), (q.x - o.x, q.y - o.y))
     if draw:
-        d.draw(e, cls, label)
-    return e
+        return d.ellipse(o, p, q, cls, label)
+    return Ellipse(o, (p.x - o.x, p.y - o.y), (q.x - o.x, q.y - o.y))
 
 
 def _param(e: Ellipse, p: Point) -> float:

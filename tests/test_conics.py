@@ -116,7 +116,8 @@ def test_edge_view_shows_the_plane_as_a_line_at_true_heights(
     p = to_edge(d, ev, P)
     size = 200.0
     assert abs(ev.edge.side(p)) <= REL * size
-    assert height(d, ev, p) * frame.scale == pytest.approx(P3[2], abs=REL * size)
+    span, sign = height(d, ev, p)
+    assert sign * span.mm * frame.scale == pytest.approx(P3[2], abs=REL * size)
     # and back: the recall to a line through P′ ⊥ h, the elevation by the height
     h = plane.traces.h
     through = Line(P.plan, Point(P.plan.x - h.direction[1], P.plan.y + h.direction[0], "plan"))

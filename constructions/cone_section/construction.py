@@ -47,7 +47,7 @@ from drafting.conics import (
 )
 from drafting.errors import Parallel
 from drafting.geometry import Circle, Ellipse, Line, Point
-from drafting.instruments import EXACT, Drafter, Pencil
+from drafting.instruments import EXACT, Drafter, GivenValue, Pencil
 from drafting.monge import ELEVATION, MongeFrame, Proj
 from drafting.steps import LineClass, Step, readings
 
@@ -111,13 +111,13 @@ class Sheet(Section):
 def _given(
     d: Drafter, frame: MongeFrame, G: Given
 ) -> tuple[Proj, Circle, Point, tuple[Point, Point], tuple[Line, Line]]:
-    s = frame.scale
+    r = GivenValue(G.r / frame.scale, "r")
     S = frame.place(d, G.S, "S")
-    base = d.compass(S.plan, G.r / s, C.GIVEN)
+    base = d.compass(S.plan, r, C.GIVEN)
     foot = d.intersect(frame.recall(d, S.plan), frame.ground_elev)
     d.ruler(S.elev, foot, C.AXIS)
-    g1 = d.lay_off(frame.ground_elev, foot, -G.r / s)
-    g2 = d.lay_off(frame.ground_elev, foot, G.r / s)
+    g1 = d.lay_off(frame.ground_elev, foot, r, sign=-1.0)
+    g2 = d.lay_off(frame.ground_elev, foot, r)
     d.segment(g1, g2, C.GIVEN)
     gen1 = d.ruler(g1, S.elev, C.GIVEN)
     gen2 = d.ruler(g2, S.elev, C.GIVEN)
@@ -143,12 +143,13 @@ def _edge(
     h = plane.traces.h
     F = d.intersect(sym, h)
     away = 1.0 if h.direction[1] > 0 else -1.0  # along h, away from the ground line
-    at = d.lay_off(h, F, away * (G.r / frame.scale + FOLD_GAP_MM))
+    at = d.lay_off(h, F, away * (G.r / frame.scale + FOLD_GAP_MM), free=True)  # anywhere clear of the base
     ev = edge_view(d, frame, plane, at, S.plan)
     S1 = to_edge(d, ev, S, "S₁", C.GIVEN)
     O1 = to_edge(d, ev, Proj(S.plan, foot))
-    G1 = d.lay_off(ev.fold_line, O1, -G.r / frame.scale)
-    G2 = d.lay_off(ev.fold_line, O1, G.r / frame.scale)
+    r = GivenValue(G.r / frame.scale, "r")
+    G1 = d.lay_off(ev.fold_line, O1, r, sign=-1.0)
+    G2 = d.lay_off(ev.fold_line, O1, r)
     d.segment(G1, G2, C.AUXILIARY)
     c1 = d.ruler(G1, S1, C.AUXILIARY)
     c2 = d.ruler(G2, S1, C.AUXILIARY)
@@ -156,15 +157,13 @@ def _edge(
     return ev, Cone(S, base, gens, S1, O1, (c1, c2), axis, (G1, G2))
 
 
-def _angles(d: Drafter, ev: EdgeView, cone: Cone) -> None:
-    """α and φ read with the protractor in the edge view: the edge and a contour generator
-    against the fold."""
+def _angles(d: Drafter, ev: EdgeView, cone: Cone, p: Point) -> None:
+    """α and φ read with the protractor in the edge view: the edge against the fold (at the point
+    where α meets the base plane, towards the foot of ``p``, a point of the edge above the fold),
+    and a contour generator against the fold at its foot."""
     m1 = d.intersect(ev.edge, ev.fold_line)
-    up = ev.edge.at(ev.edge.param(m1) + 10.0)
-    if ev.fold.side(up) < 0:
-        up = ev.edge.at(ev.edge.param(m1) - 10.0)
-    along = 1.0 if ev.fold.param(up) > ev.fold.param(m1) else -1.0
-    d.read_angle("alpha", m1, ev.fold.at(ev.fold.param(m1) + along * 10.0), up, arc_mm=10.0)
+    foot = d.foot(p, ev.fold_line)
+    d.read_angle("alpha", m1, foot, p, arc_mm=10.0)
     d.read_angle("phi", cone.G[1], cone.foot, cone.apex, arc_mm=7.0)
 
 
@@ -247,10 +246,11 @@ def draft(
     """The construction protocol's ``draft``: the six steps for parameter values."""
     G = Given.from_values(values)
     d = Drafter(pencil)
+    d.datum("r", G.r)
     s = frame.scale
     ys = [0.0, G.S[1] - G.r, G.S[1] + G.r, G.m, G.H[1], G.V[0]]
     frame.draw(d, min(ys) - 0.2 * G.r, max(ys) + 0.2 * G.r)
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE)  # the mark of Y = 0
+    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
     done: list[Step] = []
 
     # -- 1: the given data -------------------------------------------------------------------
@@ -281,7 +281,6 @@ def draft(
 
     # -- 3: the kind and the vertices ------------------------------------------------------------
     kind = conic_kind(ev, cone.contour, cone.apex, cone.foot)
-    _angles(d, ev, cone)
     result: dict[str, Any] = {"kind": kind}
     if kind == "ellipse":
         A1 = d.intersect(ev.edge, cone.contour[0])
@@ -305,6 +304,7 @@ def draft(
         W1 = d.intersect(ev.edge, upper[0])
         V = sh.found(V1, "A")
         W = sh.found(W1, "B")
+    _angles(d, ev, cone, A1 if kind == "ellipse" else V1)
     done.append(
         d.step(
             3,

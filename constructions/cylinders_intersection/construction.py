@@ -31,7 +31,7 @@ from drafting import geometry as g
 from drafting.conics import divide_circle, french_curve
 from drafting.errors import NoIntersection, Tangent
 from drafting.geometry import Line, Point
-from drafting.instruments import EXACT, Drafter, Pencil
+from drafting.instruments import EXACT, Drafter, GivenValue, Pencil, Span
 from drafting.monge import ELEVATION, MongeFrame, Proj, View, aux_view, back, project
 from drafting.steps import LineClass, Step, readings
 
@@ -99,20 +99,21 @@ class Drawing:
     def given(self) -> None:
         d, frame, G = self.d, self.frame, self.G
         s = frame.scale
+        r1, r2 = GivenValue(G.r1 / s, "r1"), GivenValue(G.r2 / s, "r2")
         (x1, y1), (x2, z2) = G.O1, G.O2  # the given data, placed
         self.O = frame.place(d, (x1, y1, 0.0), "O")
         self.T = frame.place(d, (x1, y1, G.h1), "T")
         self.E = frame.place(d, (x2, G.Y2[0], z2), "E")
         self.F = frame.place(d, (x2, G.Y2[1], z2), "F")
         # ①: its circle in the plan; in the elevation its base, top and contour generators
-        self.c1 = d.compass(self.O.plan, G.r1 / s, C.GIVEN)
+        self.c1 = d.compass(self.O.plan, r1, C.GIVEN)
         d.ruler(self.O.elev, self.T.elev, C.AXIS)
         gl = frame.ground_elev
-        self.G1 = d.lay_off(gl, self.O.elev, -G.r1 / s)
-        self.G2 = d.lay_off(gl, self.O.elev, G.r1 / s)
+        self.G1 = d.lay_off(gl, self.O.elev, r1, sign=-1.0)
+        self.G2 = d.lay_off(gl, self.O.elev, r1)
         top = d.parallel(gl, self.T.elev)
-        self.T1 = d.lay_off(top, self.T.elev, -G.r1 / s)
-        self.T2 = d.lay_off(top, self.T.elev, G.r1 / s)
+        self.T1 = d.lay_off(top, self.T.elev, r1, sign=-1.0)
+        self.T2 = d.lay_off(top, self.T.elev, r1)
         d.segment(self.G1, self.G2, C.GIVEN)
         d.segment(self.T1, self.T2, C.GIVEN)
         # the contours are drawn in pieces at the end (step 5): here only the ruler's position
@@ -125,11 +126,11 @@ class Drawing:
             pf = d.perpendicular(axis, F)  # directed as pe: both ⊥ the one axis
             self.gen2[view] = []
             for sign in (1.0, -1.0):
-                a = d.lay_off(pe, E, sign * G.r2 / s)
-                b = d.lay_off(pf, F, sign * G.r2 / s)
+                a = d.lay_off(pe, E, r2, sign=sign)
+                b = d.lay_off(pf, F, r2, sign=sign)
                 self.gen2[view].append(Contour(Line(a, b), a, b, 1 if a.y < E.y else -1))
             for P, perp in ((E, pe), (F, pf)):
-                d.segment(d.lay_off(perp, P, G.r2 / s), d.lay_off(perp, P, -G.r2 / s), C.GIVEN)
+                d.segment(d.lay_off(perp, P, r2), d.lay_off(perp, P, r2, sign=-1.0), C.GIVEN)
 
     def profile_view(self) -> None:
         """The profile view: its fold ⊥ the ground line beyond the elevation, depths X off the plan."""
@@ -138,21 +139,21 @@ class Drawing:
         gl = frame.ground_elev
         right = max(self.F.elev, self.G2, key=lambda p: gl.param(p))
         foot = d.intersect(frame.recall(d, self.F.plan), gl) if right is self.F.elev else right
-        f0 = d.lay_off(gl, foot, FOLD_GAP_MM)
+        f0 = d.lay_off(gl, foot, FOLD_GAP_MM, free=True)  # anywhere clear of the elevation
         fold = d.perpendicular(gl, f0, C.REFERENCE)
-        up = fold.at(fold.param(f0) + 10.0)
+        up = d.free(fold.at(fold.param(f0) + 10.0), on=fold)
         self.prof: View = aux_view("profile", frame.elevation, f0, up, self.O.elev)
         self.fold_drawn = d.line_through(f0.in_view("profile"), up.in_view("profile"), C.REFERENCE, "x₃")
         d.extend(self.fold_drawn, f0.in_view("profile"))
         p = self.prof
         self.E3 = project(d, p, frame.elevation, self.E.elev, self.E.plan, "E‴", C.GIVEN)
-        self.c2 = d.compass(self.E3, G.r2 / s, C.GIVEN)
+        self.c2 = d.compass(self.E3, GivenValue(G.r2 / s, "r2"), C.GIVEN)
         self.axis3 = d.perpendicular(p.fold, self.E3, C.AXIS)  # the profile's horizontal through ②'s axis
         O3 = project(d, p, frame.elevation, self.O.elev, self.O.plan)
         T3 = project(d, p, frame.elevation, self.T.elev, self.T.plan)
         base3 = d.perpendicular(p.fold, O3, C.REFERENCE)
         for sign in (1.0, -1.0):
-            a = d.lay_off(base3, O3, sign * G.r1 / s)
+            a = d.lay_off(base3, O3, GivenValue(G.r1 / s, "r1"), sign=sign)
             b = d.intersect(d.parallel(p.fold, a, C.AUXILIARY), d.perpendicular(p.fold, T3, C.AUXILIARY))
             d.segment(a, b, C.AUXILIARY)
         d.extend(self.fold_drawn, self.E3)
@@ -160,26 +161,26 @@ class Drawing:
 
     # -- the planes ------------------------------------------------------------------------------
 
-    def plane_at(self, depth: float, name: str | None = None) -> Plane:
-        """The frontal plane at ``depth`` (sheet mm in front of V): its trace in the plan, ∥ the
-        ground line, and its edge in the profile view, ∥ the fold, both laid off with the divider."""
+    def plane_at(self, depth: GivenValue | Span, name: str | None = None) -> Plane:
+        """The frontal plane at ``depth`` in front of V (given data, or a divider's opening taken
+        in a view): its trace in the plan, ∥ the ground line, and its edge in the profile view,
+        ∥ the fold, the depth laid off in each."""
         d, frame = self.d, self.frame
         recall = frame.recall(d, self.O.elev)  # the plan's recall of ①'s axis
         gfoot = d.intersect(recall, frame.ground_plan)
         down = 1.0 if recall.direction[1] > 0 else -1.0  # X runs down the plan
-        p1 = d.lay_off(recall, gfoot, down * depth)
+        p1 = d.lay_off(recall, gfoot, depth, sign=down)
         trace = d.parallel(frame.ground_plan, p1, C.AUXILIARY)
         f3 = d.intersect(self.axis3, self.prof.fold)
         towards = 1.0 if self.axis3.param(self.E3) > self.axis3.param(f3) else -1.0
-        p3 = d.lay_off(self.axis3, f3, towards * depth)
+        p3 = d.lay_off(self.axis3, f3, depth, sign=towards)
         edge = d.parallel(self.prof.fold, p3, C.AUXILIARY)
-        return Plane(depth, trace, edge, name=name)
+        return Plane(frame.ground_plan.side(p1), trace, edge, name=name)
 
     def plane_through_profile(self, p3: Point) -> Plane:
         """The frontal plane through a point of the profile view: its edge ∥ the fold, its depth
         taken with the divider and laid off in the plan."""
-        depth = self.d._jitter_length(self.prof.fold.side(p3))
-        return self.plane_at(depth)
+        return self.plane_at(self.d.offset(p3, self.prof.fold))
 
     def cut(self, plane: Plane) -> bool:
         """The plane's roots on both circles (a single one where it touches, at the foot of the
@@ -303,10 +304,12 @@ def draft(
     """The construction protocol's ``draft``: the five steps for parameter values."""
     G = Given.from_values(values)
     d = Drafter(pencil)
+    for name, value in (("r1", G.r1), ("r2", G.r2), ("planes", G.planes)):
+        d.datum(name, value)
     s = frame.scale
     ys = [0.0, G.Y2[0], G.Y2[1], G.O1[1] - G.r1, G.O1[1] + G.r1]
     frame.draw(d, min(ys) - 5 * s, max(ys) + 5 * s)
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE)  # the mark of Y = 0
+    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
     done: list[Step] = []
     w = Drawing(d, frame, G)
 
@@ -339,13 +342,15 @@ def draft(
             planes.append(w.plane_through_profile(p3))
     x1_mm = frame.ground_plan.side(w.O.plan)
     x2_mm = frame.ground_plan.side(w.E.plan)
-    planes.append(w.plane_at(d._jitter_length(x1_mm)))  # through ①'s axis: its frontal contour
+    planes.append(w.plane_at(d.offset(w.O.plan, frame.ground_plan)))  # through ①'s axis: its frontal contour
     recall1 = frame.recall(d, w.O.elev)
     diameter = d.parallel(frame.ground_plan, w.O.plan, C.AXIS)
     for sign in (1.0, -1.0):  # ①'s limiting planes, tangent to its circle
         t = d.intersect(recall1, w.c1, side_of=(diameter, w.O.plan.moved(0.0, sign)))
-        planes.append(w.plane_at(d._jitter_length(frame.ground_plan.side(t))))
-    listed = [w.plane_at(c / s, name=f"P{k}") for k, c in enumerate(G.planes, 1)]
+        planes.append(w.plane_at(d.offset(t, frame.ground_plan)))
+    listed = [
+        w.plane_at(GivenValue(c / s, f"planes[{k - 1}]"), name=f"P{k}") for k, c in enumerate(G.planes, 1)
+    ]
     kept: list[Plane] = []
     for p in sorted(planes + listed, key=lambda q: q.depth):
         if kept and abs(p.depth - kept[-1].depth) <= SAME_PLANE * max(1.0, p.depth):

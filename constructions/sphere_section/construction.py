@@ -44,7 +44,7 @@ from drafting.conics import (
 )
 from drafting.errors import NoIntersection, Tangent
 from drafting.geometry import Circle, Ellipse, Line, Point
-from drafting.instruments import EXACT, Drafter, Pencil
+from drafting.instruments import EXACT, Drafter, GivenValue, Pencil
 from drafting.monge import ELEVATION, MongeFrame, Proj
 from drafting.steps import LineClass, Step, readings
 
@@ -77,13 +77,13 @@ def _edge(
     d: Drafter, frame: MongeFrame, G: Given, plane: GivenPlane, O: Proj, outline2: Circle, sym: Line
 ) -> tuple[EdgeView, Point, Circle]:
     """The edge view, O in it and the sphere's contour there."""
-    R = G.R / frame.scale
+    R = GivenValue(G.R / frame.scale, "R")
     if is_frontal_projecting(frame, plane.traces):
         return edge_view(d, frame, plane), O.elev, outline2
     h = plane.traces.h
     F = d.intersect(sym, h)
     away = 1.0 if h.direction[1] > 0 else -1.0  # along h, away from the ground line
-    at = d.lay_off(h, F, away * (R + FOLD_GAP_MM))
+    at = d.lay_off(h, F, away * (R.value + FOLD_GAP_MM), free=True)  # anywhere clear of the sphere
     ev = edge_view(d, frame, plane, at, O.plan)
     O1 = to_edge(d, ev, O, "O₁", C.GIVEN)
     return ev, O1, d.compass(O1, R, C.AUXILIARY)
@@ -100,16 +100,18 @@ def draft(
     """The construction protocol's ``draft``: the six steps for parameter values."""
     G = Given.from_values(values)
     d = Drafter(pencil)
+    d.datum("R", G.R)
     s = frame.scale
     ys = [0.0, G.O[1] - G.R, G.O[1] + G.R, G.m, G.H[1], G.V[0]]
     frame.draw(d, min(ys) - 0.2 * G.R, max(ys) + 0.2 * G.R)
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE)  # the mark of Y = 0
+    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
     done: list[Step] = []
 
     # -- 1: the given data -------------------------------------------------------------------
     O = frame.place(d, G.O, "O")
-    outline1 = d.compass(O.plan, G.R / s, C.GIVEN)
-    outline2 = d.compass(O.elev, G.R / s, C.GIVEN)
+    R = GivenValue(G.R / s, "R")
+    outline1 = d.compass(O.plan, R, C.GIVEN)
+    outline2 = d.compass(O.elev, R, C.GIVEN)
     plane = place_plane(d, frame, G.m, G.H, G.V)
     done.append(
         d.step(
