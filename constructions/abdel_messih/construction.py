@@ -1,36 +1,25 @@
 """Abdel-Messih, §III: the axes of the ellipse k and the rays of eq. (5), drafted on the sheet.
 
-The graphical path of the paper's nets. Everything is drafted with the kernel's instruments; the
-given data — the height n·c of O (the map-scale form of §III), the nadir distance ν, the camera
-constant c, the radius r′ of the circle k′ (and its distortion Δr′, §IV), a map ray angle θ or
-an image ray angle θ′ — are the only things placed or laid off by number. Every result is *read*
-on the sheet with the scale or the protractor. This module never imports
+The graphical path of the paper's nets, drafted with the kernel's instruments. The given data —
+the height n·c of O (the map-scale form of §III), the nadir distance ν, the camera constant c,
+the radius r′ of k′ (and its distortion Δr′, §IV), a map ray angle θ or an image ray angle θ′ —
+are declared in the drafter's log and are the only things placed or laid off by number; every
+result is *read* with the scale or the protractor. This module never imports
 :mod:`constructions.abdel_messih.analytic` nor the solver (a test walks the imports).
 
-The drawing (sheet x to the right is the ground y axis):
+The drawing (sheet x to the right is the ground y axis): the **side view** (z–y plane) with the
+ground line, the nadir N″, O at n·c above it, the camera axis at ν from the vertical and the
+picture plane's trace y′ through the principal point H′ at c from O (in the map-scale form the
+angles, all the construction uses, are those of the true figure); the **picture plane revolved
+about y′** into the drawing — the circle (k′) about H′, the chord through M′ parallel to x′ and
+its end (B′), revolved points in brackets, +x′ turned clockwise from +y′ as +x from +y in the
+map; the **map** below, sharing the sheet x of every y: the y axis through N, A₁, A₂, the centre
+M, the minor-axis end B and the ellipse k. The rays of eq. (5) are drafted both ways: a map ray θ
+to its image (:func:`ray_image`), and — the paper's direction — an image ray θ′ to its map ray
+(:func:`ray_map`). Labels are the paper's; a ground point's side view carries ″ (A₁″ …).
 
-- the **side view**, the z–y plane: the ground line with the nadir N″, the centre of projection
-  O at height n·c above it, the camera axis at ν from the vertical, the picture plane (a
-  positive, normal to the axis at distance c from O) seen edge-on as its trace y′ through the
-  principal point H′. In the map-scale form the image is at 1:1 and the ground at the map
-  scale n·c/h, so O stands n·c map cm above N while H′ is c image cm from O: the angles, which
-  are all the construction uses, are those of the true figure;
-- the **picture plane revolved about y′** into the drawing: the circle (k′) about H′, the chord
-  through M′ parallel to x′ and its end (B′). Points on the hinge y′ (A₁′, A₂′, M′, H′) stay put;
-  revolved points are in brackets. +x′ is revolved to the side of the camera axis, so that from
-  +y′ to +x′ the sheet turns clockwise, as from +y to +x in the map;
-- the **map** below, sharing the sheet x of every y (recall lines): the y axis through N, A₁,
-  A₂, the centre M, the minor-axis end B and the ellipse k.
-
-The rays of eq. (5) are drafted both ways: a map ray θ through H to its image through H′
-(:func:`ray_image`), and — the paper's direction, the image net being the one chosen — an image
-ray θ′ through H′ to the map ray through H (:func:`ray_map`), each through the same side view.
-
-Labels: the paper's A₁′, A₂′, M′, H′, B′ for the image, A₁, A₂, M, B, H, N for the map; the
-side view of a ground point carries ″ (A₁″ …), as the elevation does in Monge's notation.
-
-Model lengths are cm; the frame (:class:`~drafting.monge.MongeFrame`) counts model *mm* per sheet
-mm like every frame of the project, so 1:1 draws 1 cm as 10 mm; readings are returned in cm.
+Model lengths are cm; the frame counts model *mm* per sheet mm like every frame of the project,
+so 1:1 draws 1 cm as 10 mm; readings are in cm.
 """
 
 from __future__ import annotations
@@ -89,15 +78,11 @@ NON_ELLIPSE = (
 
 @dataclass(frozen=True, slots=True)
 class Given:
-    """The given data, lengths in cm: c, ν (degrees), n; the radius r′ of k′ and Δr′.
-
-    ``dr`` is the radial distortion Δr′(r′) already multiplied by any exaggeration factor (given
-    data from a calibration table): the ellipse is built for the radius r′ − Δr′ (§IV).
-    ``theta`` is a map ray angle (degrees, at H from the y axis towards x) whose image ray is
-    drafted, ``theta_image`` an image ray angle (degrees, at H′ from the y′ axis towards x′) whose
-    map ray is drafted; each ``None`` for no such ray. They follow step 8 (or step 3 for a
-    parabola or hyperbola), the map → image ray first.
-    """
+    """The given data, lengths in cm: c, ν (degrees), n; the radius r′ of k′ and ``dr``, the
+    distortion Δr′(r′) times any exaggeration (from a calibration table; the ellipse is built for
+    r′ − Δr′, §IV); ``theta`` a map ray angle (at H from +y towards +x) whose image ray is drafted,
+    ``theta_image`` an image ray angle (at H′ from +y′ towards +x′) whose map ray is drafted
+    (``None``: no such ray), after step 8 (step 3 for a parabola or hyperbola), θ first."""
 
     c: float
     nu: float
@@ -123,10 +108,6 @@ class Setup:
     H1: Point  #: H′, the principal point (on the hinge y′)
     trace: Line  #: y′, the trace of the picture plane, directed +y′
     cm: float  #: model cm per sheet mm
-
-    def mm(self, cm: float) -> float:
-        """Sheet mm for a model length in cm."""
-        return cm / self.cm
 
 
 def _recall(d: Drafter, p: Point, view: str) -> Line:
@@ -171,31 +152,26 @@ def setup(d: Drafter, given: Given, frame: MongeFrame) -> Setup:
 
 
 def _declare(d: Drafter, given: Given, frame: MongeFrame, cm: float) -> None:
-    """State the frame and the given data in the drafter's log: cm per sheet mm, the side view
-    (y right, z up) and the map (y right, x down) about N, and the given numbers."""
+    """Declare cm per sheet mm, the side view (y right, z up), the map (y right, x down), the data."""
     d.declare_scale(cm, "cm")
     d.declare_view(SIDE, (frame.x0, frame.y_elev), {"Y": (1 / cm, 0.0), "Z": (0.0, -1 / cm)})
     d.declare_view(MAP, (frame.x0, frame.y_plan), {"Y": (1 / cm, 0.0), "X": (0.0, 1 / cm)})
     d.datum("N", (0.0, 0.0, 0.0))
     d.datum("Y+", (0.0, 10.0 * cm, 0.0))
-    data: dict[str, float | None] = {"c": given.c, "nu": given.nu, "n": given.n, "r": given.r, "dr": given.dr}
-    data |= {"theta": given.theta, "theta_image": given.theta_image}
-    for name, value in data.items():
-        if value is not None:
-            d.datum(name, value)
+    for name in ("c", "nu", "n", "r", "dr", "theta", "theta_image"):
+        if getattr(given, name) is not None:
+            d.datum(name, getattr(given, name))
 
 
 def _y_plus(d: Drafter, at: Point) -> Point:
-    """The given point Y+ (10 sheet mm along +y from N), where the ground line is set: logged,
-    not drawn, and exact — the ground line is the reference of the drawing."""
+    """The given point Y+ (10 mm along +y from N) that sets the ground line: logged, not drawn, exact."""
     q = at.moved(10.0, 0.0)
     d.log("place", q, (), given="Y+")
     return q
 
 
 def _ray(d: Drafter, at: Point, along: Line, q: Point | None = None) -> Point:
-    """The point ``q`` (default: 10 mm from ``at``, a point of ``along``, towards ``along.q``):
-    the protractor's zero ray at ``at``, logged as the parallel to ``along`` through ``at``."""
+    """The protractor's zero ray at ``at`` to ``q`` (default 10 mm along ``along``), logged; q."""
     q = _along(along, at, 10.0) if q is None else q
     d.log("parallel", Line(at, q), (along, at))
     return q
@@ -203,36 +179,26 @@ def _ray(d: Drafter, at: Point, along: Line, q: Point | None = None) -> Point:
 
 def _clockwise(raw: float, near: float) -> float:
     """A protractor reading (counter-clockwise as seen) as the clockwise angle within 180° of ``near``."""
-    value = -raw
-    return value + 360.0 * round((near - value) / 360.0)
+    return -raw + 360.0 * round((near + raw) / 360.0)
 
 
 # ----------------------------------------------------------------------------------------------
 # the two point maps: map → image and image → map, through the side view
 
 
-def _plus_x(su: Setup, at: Point) -> Line:
-    """The parallel to x′ through a point of y′ in the revolved picture plane, directed +x′."""
+def _plus_x(su: Setup, at: Point, d: Drafter | None = None) -> Line:
+    """The parallel to x′ through a point of y′ in the revolved picture plane, directed +x′
+    (with ``d``: set with the set square on y′, not drawn)."""
     ux, uy = su.trace.direction
     # +x′: clockwise (as seen) from +y′, i.e. (−uy, ux) on a y-down sheet
-    return Line(at, at.moved(-10.0 * uy, 10.0 * ux))
-
-
-def _plus_x_map(at: Point) -> Line:
-    """The parallel to x through a point of the map, directed +x (down the sheet, right of +y)."""
-    return Line(at, at.moved(0.0, 10.0))
-
-
-def _x_line(d: Drafter, su: Setup, at: Point) -> Line:
-    """:func:`_plus_x` set with the set square on y′ (not drawn)."""
-    line = _plus_x(su, at)
-    return d.line_through(line.p, line.q, perpendicular_to=su.trace, draw=False)
+    q = at.moved(-10.0 * uy, 10.0 * ux)
+    return Line(at, q) if d is None else d.line_through(at, q, perpendicular_to=su.trace, draw=False)
 
 
 def _x_line_map(d: Drafter, su: Setup, at: Point) -> Line:
-    """:func:`_plus_x_map` set with the set square on the y axis (not drawn)."""
-    line = _plus_x_map(at)
-    return d.line_through(line.p, line.q, perpendicular_to=su.yaxis, draw=False)
+    """The parallel to x through a point of the map, directed +x (down the sheet, right of +y),
+    set with the set square on the y axis (not drawn)."""
+    return d.line_through(at, at.moved(0.0, 10.0), perpendicular_to=su.yaxis, draw=False)
 
 
 def _similar(d: Drafter, O: Point, near: Point, far: Point, a: Point, b: Point) -> Point:
@@ -248,17 +214,14 @@ def _similar(d: Drafter, O: Point, near: Point, far: Point, a: Point, b: Point) 
 
 
 def _zero(su: Setup, a: Point, b: Point) -> bool:
-    """Whether two marked points coincide (an offset of nothing: no triangle to draw)."""
-    return g.distance(a, b) <= 1e-12 * su.mm(1.0)
+    """Whether two marked points coincide (no offset: no triangle to draw)."""
+    return g.distance(a, b) <= 1e-12 / su.cm
 
 
 def to_image(d: Drafter, su: Setup, R: Point, name: str = "") -> tuple[Point, Point]:
-    """The image of a map point R: returns (R′ on y′, (R′) in the revolved picture plane).
-
-    R recalled to the ground line gives R″; the ray O R″ meets y′ in R′. The offset x of R
-    from the y axis becomes x′ = x·|OR′|/|OR″| by similar triangles on the ray, laid off from R′
-    parallel to x′ on the same side. ``name`` labels R″, R′ and (R′) (none if empty).
-    """
+    """The image of a map point R: (R′ on y′, (R′) in the revolved picture plane). R recalled to
+    the ground line gives R″; the ray O R″ meets y′ in R′; x′ = x·|OR′|/|OR″| by similar triangles,
+    laid off from R′ parallel to x′. ``name`` labels R″, R′ and (R′) (none if empty)."""
 
     def lab(text: str) -> str | None:
         return text if name else None
@@ -272,19 +235,16 @@ def to_image(d: Drafter, su: Setup, R: Point, name: str = "") -> tuple[Point, Po
     U = _similar(d, su.O, R2, R1, F, R)
     sign = 1.0 if su.yaxis.side(R) < 0 else -1.0  # +x lies below the y axis (right of +y)
     chord = d.perpendicular(su.trace, R1)
-    Rr = d.divider(R1, U, on=_x_line(d, su, R1), start=R1, sign=sign, label=lab(f"({name}′)"), cls=C.RESULT)
+    Rr = d.divider(R1, U, on=_plus_x(su, R1, d), start=R1, sign=sign, label=lab(f"({name}′)"), cls=C.RESULT)
     d.extend(chord, Rr)
     return R1, Rr
 
 
 def to_map(d: Drafter, su: Setup, Pr: Point, name: str = "") -> Point:
-    """The map point of a point (P′) of the revolved picture plane (its ray must reach the ground).
-
-    Its foot P′ on y′; the ray O P′ meets the ground in P″, recalled to the map's y axis (F);
-    x = x′·|OP″|/|OP′| by similar triangles, laid off from F parallel to x, on the side of +x
-    when (P′) lies on the side of +x′. ``name`` labels the map point P, and P′ and P″ with its
-    primes (none if empty).
-    """
+    """The map point of a point (P′) of the revolved picture plane (its ray must reach the
+    ground): its foot P′ on y′; the ray O P′ meets the ground in P″, recalled to the y axis (F);
+    x = x′·|OP″|/|OP′| by similar triangles, laid off from F parallel to x on the side of (P′).
+    ``name`` labels P, P′ and P″ (none if empty)."""
     P1 = d.foot(Pr, su.trace)
     if name and not _zero(su, P1, Pr):
         d.mark(P1, f"{name}′", C.CONSTRUCTION)
@@ -342,9 +302,8 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     d.read_along("yA1", su.N, A1, su.yaxis, cm, "cm")
     ray2 = d.ruler(su.O, A2p)
     # whether O A₂′ descends to the ground: its angle below the horizontal through O
-    depression = -d.read_angle(
-        "depression_A2", su.O, _ray(d, su.O, su.ground, su.O.moved(10.0, 0.0)), A2p, arc_mm=6.0
-    )
+    level = _ray(d, su.O, su.ground, su.O.moved(10.0, 0.0))
+    depression = -d.read_angle("depression_A2", su.O, level, A2p, arc_mm=6.0)
     kind = meets_ground(su, A2p)
     number = 4
     if kind != "ellipse":
@@ -359,14 +318,11 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
         # -- step 4: M by the perpendicular bisector of A₁A₂ -------------------------------------------
         # any opening over half |A₁A₂|: to a point chosen freely on the y axis
         opening = 0.7 * g.distance(A1, A2)
-        F = d.free(
-            _along(su.yaxis, A1, opening if su.yaxis.param(A2) > su.yaxis.param(A1) else -opening),
-            on=su.yaxis,
-        )
+        F = d.free(A1.moved(0.7 * (A2.x - A1.x), 0.7 * (A2.y - A1.y)), on=su.yaxis)
         c1 = d.compass(A1, Span(A1, F, opening), draw=False)
         c2 = d.compass(A2, Span(A1, F, opening), draw=False)
-        X1 = d.intersect(c1, c2, side_of=(su.yaxis, _along(_plus_x_map(A1), A1, -10.0)))
-        X2 = d.intersect(c1, c2, side_of=(su.yaxis, _along(_plus_x_map(A1), A1, 10.0)))
+        X1 = d.intersect(c1, c2, side_of=(su.yaxis, A1.moved(0.0, -10.0)))
+        X2 = d.intersect(c1, c2, side_of=(su.yaxis, A1.moved(0.0, 10.0)))
         for circle in (c1, c2):  # the short arcs a draughtsman swings
             for X in (X1, X2):
                 _arc_through(d, circle, X)
@@ -414,8 +370,7 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
 
 
 def minor_axis_end(d: Drafter, su: Setup, M: Point, M1: Point, M2: Point, Br: Point) -> Point:
-    """Step v): B, the map point of (B′), at x_B = x′_B′·|OM″|/|OM′| from M parallel to x, by
-    similar triangles on the ray O M″."""
+    """Step v): B at x_B = x′_B′·|OM″|/|OM′| from M parallel to x (similar triangles on O M″)."""
     U = _similar(d, su.O, M1, M2, M1, Br)
     xpar = d.perpendicular(su.yaxis, M, C.CONSTRUCTION)
     B = d.divider(M2, U, on=_x_line_map(d, su, M), start=M, label="B", cls=C.RESULT)
@@ -441,14 +396,10 @@ def ellipse_from_axes(
 
 
 def ray_image(d: Drafter, su: Setup, theta: float, name: str, *, label: bool = False) -> float:
-    """Draft the image of the map ray through H at ``theta`` (degrees, from +y towards +x); read θ′.
-
-    R is laid off on the ray at half the height of O (ρ = n·c/2) from H: inside the map and well
-    clear of the vanishing line, which is n·c/(sin ν cos ν) ≥ 2·n·c from H. (R′) is its image
-    (:func:`to_image`); θ′ is the angle at H′ from +y′ to (R′), read with the protractor,
-    clockwise as seen (the sense from +y to +x), and stated within 180° of θ. The reading is
-    recorded as ``name`` (degrees).
-    """
+    """Draft the image of the map ray through H at ``theta`` (degrees, from +y towards +x) and
+    return θ′: the protractor's reading ``name (protractor)`` at H′ from +y′ to (R′), clockwise as
+    seen, within 180° of θ. R, any point of the ray, is taken at ρ = n·c/2 from H: inside the map,
+    clear of the vanishing line (n·c/(sin ν cos ν) ≥ 2·n·c from H); (R′) is its image."""
     H = su.H
     angle = GivenValue(-theta, "-theta") if label else GivenValue(-theta, f"-({theta!r})")
     cls = C.GIVEN if label else C.CONSTRUCTION
@@ -463,9 +414,8 @@ def ray_image(d: Drafter, su: Setup, theta: float, name: str, *, label: bool = F
 
 
 def horizon_mm(su: Setup) -> float:
-    """|H′V′| in sheet mm: V′, where the horizontal through O meets y′, is the image of the
-    ground's points at infinity ahead (y′ = c·cot ν). Only points of the picture plane below
-    the parallel to x′ through V′ map to the ground in front of O."""
+    """|H′V′| in sheet mm: V′ (the horizontal through O meets y′, y′ = c·cot ν) images the
+    ground's points at infinity ahead; only points below it map to the ground in front of O."""
     level = Line(su.O, su.O.moved(10.0, 0.0))
     try:
         V = g.intersect_lines(level, su.trace)
@@ -477,19 +427,12 @@ def horizon_mm(su: Setup) -> float:
 def ray_map(
     d: Drafter, su: Setup, theta_image: float, name: str, *, letter: str = "", rays: bool = True
 ) -> float:
-    """Draft the map ray through H for the image ray through H′ at ``theta_image`` (degrees, from
-    +y′ towards +x′, clockwise as seen); read θ. The reverse of :func:`ray_image`.
-
-    The image ray is laid off at H′ in the revolved picture plane with the protractor. (R′) is
-    laid off on it at ρ′ = ½·min(c, c·cot ν) from H′ (in the picture, well below its horizon
-    V′ at c·cot ν, so that every direction of the ray maps to the ground in front of O); its map
-    point R is found by :func:`to_map`: the foot R′ on y′ — where the parallel to x′ through
-    (R′) meets y′ —, the ray O R′ to the ground (R″), recalled to the map's y axis, and
-    x = x′·|OR″|/|OR′| by similar triangles. θ is the angle at H from +y to R, read with the
-    protractor, clockwise as seen (the sense from +y to +x), stated within 180° of θ′; it is
-    recorded as ``name`` (degrees). ``letter`` names the points (unlabelled if empty);
-    ``rays`` labels the image ray θ′ and the map ray θ when ``letter`` is given.
-    """
+    """Draft the map ray through H for the image ray through H′ at ``theta_image`` (degrees,
+    +y′ towards +x′, clockwise as seen) and return θ, the reverse of :func:`ray_image`: the
+    protractor's reading ``name (protractor)`` at H from +y to R, within 180° of θ′. (R′), any
+    point of the image ray well below the picture's horizon, is taken at ρ′ = ½·min(c, c·cot ν)
+    from H′; R is its map point (:func:`to_map`). ``letter`` names the points (none if empty);
+    ``rays`` labels the rays θ′ and θ when ``letter`` is given."""
     H1 = su.H1
     lab = bool(letter)
     cls = C.GIVEN if lab else C.CONSTRUCTION
@@ -511,9 +454,8 @@ KEYS = ("yA1", "yA2", "yM", "yM_image", "xB_image", "xB", "a", "b")
 
 
 def conic_of(depression_deg: float, ellipse: bool) -> str:
-    """The conic k from step 3: an ellipse when A₂ was found; else, from the depression of the
-    ray O A₂′ read there, a parabola when it runs parallel to the ground (within the kernel's
-    tolerance on the sine, :data:`drafting.geometry.TOL`), a hyperbola when it rises."""
+    """The conic k from step 3: an ellipse when A₂ was found; else, by the depression of O A₂′
+    read there, a parabola when it runs parallel to the ground (|sin| ≤ TOL), else a hyperbola."""
     if ellipse:
         return "ellipse"
     return "parabola" if abs(math.sin(math.radians(depression_deg))) <= g.TOL else "hyperbola"
@@ -522,13 +464,10 @@ def conic_of(depression_deg: float, ellipse: bool) -> str:
 def solve(
     given: Given, frame: MongeFrame, pencil: Pencil = EXACT
 ) -> tuple[tuple[Step, ...], dict[str, object]]:
-    """Draft the steps; return them and the results read on the sheet (cm; θ′ in degrees).
-
-    Keys: ``conic`` (:func:`conic_of`), ``depression_A2_deg`` (the angle of the ray O A₂′ below
-    the horizontal), :data:`KEYS` (for a parabola or hyperbola only ``yA1`` is read, the others
-    are ``None``), ``theta_image_deg`` when a map ray θ was drafted to the image and
-    ``theta_map_deg`` when an image ray θ′ was drafted to the map.
-    """
+    """Draft the steps; return them and the results read on the sheet (cm, degrees): ``conic``
+    (:func:`conic_of`), ``depression_A2_deg`` (the ray O A₂′ below the horizontal), :data:`KEYS`
+    (for a parabola or hyperbola only ``yA1``, the others ``None``), ``theta_image_deg`` for a map
+    ray θ and ``theta_map_deg`` for an image ray θ′ (the protractor's readings, clockwise)."""
     done = tuple(steps(given, frame, pencil))
     r = {k: v.value for k, v in readings(done).items()}
     out: dict[str, object] = {"conic": conic_of(r["depression_A2"], "yA2" in r)}
@@ -542,9 +481,9 @@ def solve(
     return done, out
 
 
-#: A sheet for drafting off the plates (the check, the dense nets): 1:1, the side view above
-#: the map on its own y axis.
+#: A sheet for drafting off the plates (the check, the dense nets): 1:1, the map on its own y axis.
 SCRATCH = MongeFrame(100.0, 150.0, 300.0, 1.0)
+Floats = Sequence[float]
 
 
 def axes(given: Given, pencil: Pencil = EXACT, frame: MongeFrame = SCRATCH) -> dict[str, object]:
@@ -553,12 +492,7 @@ def axes(given: Given, pencil: Pencil = EXACT, frame: MongeFrame = SCRATCH) -> d
 
 
 def image_angles(
-    c: float,
-    nu: float,
-    n: float,
-    thetas: Sequence[float],
-    pencil: Pencil = EXACT,
-    frame: MongeFrame = SCRATCH,
+    c: float, nu: float, n: float, thetas: Floats, pencil: Pencil = EXACT, frame: MongeFrame = SCRATCH
 ) -> list[float]:
     """θ′ (degrees) for each map ray θ, each drafted and read on one scratch sheet (:func:`ray_image`)."""
     d = Drafter(pencil)
@@ -567,12 +501,7 @@ def image_angles(
 
 
 def map_angles(
-    c: float,
-    nu: float,
-    n: float,
-    thetas_image: Sequence[float],
-    pencil: Pencil = EXACT,
-    frame: MongeFrame = SCRATCH,
+    c: float, nu: float, n: float, thetas_image: Floats, pencil: Pencil = EXACT, frame: MongeFrame = SCRATCH
 ) -> list[float]:
     """θ (degrees) for each image ray θ′, each drafted and read on one scratch sheet (:func:`ray_map`)."""
     d = Drafter(pencil)
@@ -618,24 +547,18 @@ EVERY_10 = tuple(float(10 * i) for i in range(36))
 
 @dataclass(frozen=True, slots=True)
 class RayPencil:
-    """The pencil of rays the plates draw: which one is given, and its angles (degrees).
-
-    ``given == "image"``: the image rays θ′ (``image_rays``) are given — a regular pencil about
-    H′, as the paper chooses the net — and each map ray is drafted from its image ray
-    (:func:`ray_map`). ``given == "map"``: the map rays θ (``rays``) are given and each image ray
-    is drafted from its map ray (:func:`ray_image`).
-    """
+    """The pencil of rays the plates draw: ``given`` ``"image"`` (the image rays θ′, a regular
+    pencil about H′ as the paper's net, each drafted to the map by :func:`ray_map`) or ``"map"``
+    (the map rays θ, each drafted to the image by :func:`ray_image`), and its angles (degrees)."""
 
     given: str
     angles: tuple[float, ...]
 
 
 def ray_pencil(values: Mapping[str, Any]) -> RayPencil:
-    """The rule for ``rays`` and ``image_rays`` on the plates: the image pencil ``image_rays``
-    (default θ′ = 0°, 10°, …, 350°) is given, unless ``rays`` (the map angles θ of ``monge
-    solve``) is set to anything but its default — then the map pencil is given. Setting both is
-    an error. A value missing from ``values`` (parameters resolved with the solver's specs,
-    which have no ``image_rays``) counts as its default."""
+    """The plates' rule: the image pencil ``image_rays`` (default 0°, 10°, …, 350°) is given,
+    unless ``rays`` (the map angles θ) is set to anything but its default; not both. A key missing
+    from ``values`` (the solver's specs have no ``image_rays``) counts as its default."""
     rays = tuple(float(t) for t in values.get("rays", EVERY_10))
     image = tuple(float(t) for t in values.get("image_rays", EVERY_10))
     if rays != EVERY_10:
@@ -650,9 +573,8 @@ def ray_pencil(values: Mapping[str, Any]) -> RayPencil:
 
 
 def plate_given(values: Mapping[str, Any]) -> Given:
-    """The circle and the ray the axes plate draws from the net's parameters: the middle one of
-    ``radii`` (with its distortion) and the ray nearest 45° of the given pencil
-    (:func:`ray_pencil`): an image ray θ′ drafted to the map, or a map ray θ drafted to the image."""
+    """What the axes plate draws for the net's parameters: the middle one of ``radii`` (with its
+    distortion) and the ray nearest 45° of the given pencil (:func:`ray_pencil`)."""
     radii = [float(r) for r in values["radii"]]
     r = radii[len(radii) // 2]
     pencil = ray_pencil(values)
