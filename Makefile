@@ -22,7 +22,8 @@ plates: $(STAMP)
 	$(BIN)/monge build --all --format svg,pdf,png --out plates/out
 
 gallery: $(STAMP)
-	$(BIN)/monge build --all --format png --dpi 40 --out plates/gallery
+	$(BIN)/monge build --all --jobs 2 --format png --dpi 40 --out plates/gallery
+	$(BIN)/python tools/worksheet_preview.py plates/gallery 40
 
 bench: $(STAMP)
 	for b in benchmarks/bench_*.py; do $(BIN)/python $$b; done
