@@ -92,7 +92,9 @@ def inside(p: Point, polygon: Sequence[Point]) -> bool:
 
 def _crossing(line: Line, a: Point, b: Point) -> tuple[float, float] | None:
     """Where ``line`` crosses the segment ab: (its parameter on the line, the fraction along ab),
-    or None when they are parallel."""
+    or None when they are parallel or the edge is seen as a point."""
+    if g.distance(a, b) <= g.TOL * g._scale(a, b):
+        return None
     try:
         x = g.intersect_lines(line, Line(a, b))
     except Parallel:
@@ -112,7 +114,7 @@ def pierce(
     E: Proj,
     face: Sequence[Proj],
     *,
-    label: str = "I",
+    label: str | None = "I",
     marks: tuple[str, str] = ("1", "2"),
     cls: LineClass = C.RESULT,
     via: str | None = None,
@@ -120,15 +122,16 @@ def pierce(
     """Line DE ∩ the plane of the triangle ``face``, by the projecting plane through DE (see the
     module docstring). ``via``: the view in which the projecting plane is edge-on (``"plan"``: the
     vertical plane; ``"elevation"``: the plane perpendicular to V); by default the plan, unless
-    DE is perpendicular to V. A line that shows as a point in that view (a vertical line in the
+    DE is perpendicular to V or the plane perpendicular to V cuts the triangle's edges themselves
+    where the vertical one cuts them produced. A line that shows as a point in that view (a vertical line in the
     plan) is cut by the projecting plane through it and the triangle's vertex farthest from that
     point along the ground line. A profile line (both projections perpendicular to the ground
     line) cannot be carried between the views by recall lines. Of the triangle's edges the two
     cut nearest their ends (best: within them) are used, provided their cut points lie apart;
-    they are labelled ``marks``. Nothing is drawn along DE itself (the caller draws it, seen and
-    hidden). Raises :class:`Parallel` when DE is parallel to the face's plane.
+    they are labelled ``marks``. Nothing is drawn along DE itself nor along the triangle's edges
+    (the caller draws them, seen and hidden), only their parts produced beyond their ends. Raises :class:`Parallel` when DE is parallel to the face's plane.
     """
-    with d.group(f"{label}: a line meets the plane of a triangle, by a projecting plane"):
+    with d.group(f"{label or 'a point'}: a line meets the plane of a triangle, by a projecting plane"):
         return _pierce(d, frame, D, E, face, label, marks, cls, via)
 
 
@@ -138,15 +141,15 @@ def _pierce(
     D: Proj,
     E: Proj,
     face: Sequence[Proj],
-    label: str,
+    label: str | None,
     marks: tuple[str, str],
     cls: LineClass,
     via: str | None,
 ) -> Proj:
     if len(face) != 3:
         raise GeometryError(f"pierce() needs a triangle, got {len(face)} vertices")
-    if via is None:  # the plan, unless the line is perpendicular to V (its elevation a point)
-        via = ELEVATION if g.distance(D.elev, E.elev) <= g.TOL * g._scale(D.elev, E.elev) else PLAN
+    if via is None:
+        via = _choose_view(frame, D, E, face)
     other = ELEVATION if via == PLAN else PLAN
     w = [seen_in(frame.view(via), P) for P in (D, E, *face)]
     dw, ew, verts = w[0], w[1], w[2:]
@@ -165,11 +168,60 @@ def _pierce(
     else:  # the ruler laid along the line's projection: the line itself is not drawn here
         lw_drawn = Line(dw.seen, ew.seen)
     lw = lw_drawn
-    size = g._scale(D.plan, D.elev, E.plan, E.elev, *(v.seen for v in verts))
-    # the cut points on the edges' other projections, looked up first to choose the pair; an edge
-    # parallel to the projecting plane (its projection parallel to the line's) gives the cut's
-    # direction instead
-    cuts: list[tuple[int, Point, float]] = []  # (edge, cut point in the other view, how far off the edge)
+    cuts, along = _lookup_cuts(frame, lw, verts)
+    best = _best_pair(cuts, verts)
+    gap = 0.0 if best is None else -best[1]
+    i, j = (-1, -1) if best is None else (best[2], best[3])
+
+    def cut_point(k: int, mark: str) -> Point:
+        # the edges are the caller's to draw (seen and hidden): the ruler is only laid along them,
+        # and an edge is drawn produced, thin, where a cut point lies beyond its ends
+        a, b = verts[k], verts[(k + 1) % 3]
+        xw = d.intersect(lw_drawn, Line(a.seen, b.seen), label=f"{mark}{_prime(via)}", cls=C.CONSTRUCTION)
+        _produce(d, a.seen, b.seen, xw)
+        xo = d.intersect(
+            frame.recall(d, xw), Line(a.base, b.base), label=f"{mark}{_prime(other)}", cls=C.CONSTRUCTION
+        )
+        _produce(d, a.base, b.base, xo)
+        return xo
+
+    if gap > 0:
+        cut = d.ruler(cut_point(i, marks[0]), cut_point(j, marks[1]), C.CONSTRUCTION)
+    elif cuts and along:  # through the one cut point, parallel to the edge parallel to the plane
+        a, b = verts[along[0]], verts[(along[0] + 1) % 3]
+        cut = d.parallel(Line(a.base, b.base), cut_point(cuts[0][0], marks[0]), C.CONSTRUCTION)
+    else:
+        raise Parallel(
+            f"the line is parallel to the plane of the triangle (its projecting plane in the {via} cuts "
+            "the triangle in no line): they have no common point"
+        )
+    lo = Line(dw.base, ew.base)
+    try:
+        io = d.intersect(cut, lo, label=_named(label, other), cls=cls)
+    except Parallel:
+        raise Parallel(
+            f"the line ({dw.base}–{ew.base} in the {other}) is parallel to the plane of the triangle: the "
+            f"cut {marks[0]}{marks[1]} of its projecting plane runs parallel to it; they have no common point"
+        ) from None
+    if point_view:  # the line's projection in the edge-on view is the point itself
+        iw = d.mark(dw.seen, _named(label, via), cls)
+    else:
+        iw = d.intersect(frame.recall(d, io), lw_drawn, label=_named(label, via), cls=cls)
+    d.note(
+        f"{label or 'a point'}: line ∩ plane of the triangle by the projecting plane through the line ({via} edge-on)"
+    )
+    return Proj(iw, io) if via == PLAN else Proj(io, iw)
+
+
+def _lookup_cuts(
+    frame: MongeFrame, lw: Line, verts: Sequence[Seen]
+) -> tuple[list[tuple[int, Point, float]], list[int]]:
+    """The cut points of the projecting plane along ``lw`` with the triangle's edges, looked up
+    (nothing drawn) to choose the pair: for each edge that carries one, (edge, the cut point in
+    the other view, how far off the edge in edge lengths); and the edges parallel to the plane
+    (their projection parallel to ``lw``), which give the cut's direction instead."""
+    size = g._scale(lw.p, lw.q, *(v.seen for v in verts))
+    cuts: list[tuple[int, Point, float]] = []
     along: list[int] = []
     for i in range(3):
         a, b = verts[i], verts[(i + 1) % 3]
@@ -184,7 +236,14 @@ def _pierce(
         except Parallel:  # the edge runs along the recall lines: it cannot carry the point
             continue
         cuts.append((i, xo, max(0.0, -c[1], c[1] - 1.0)))
-    # the pair of cut points on the edges themselves (the least produced), if they lie apart
+    return cuts, along
+
+
+def _best_pair(
+    cuts: Sequence[tuple[int, Point, float]], verts: Sequence[Seen]
+) -> tuple[float, float, int, int] | None:
+    """The pair of cut points on the edges themselves (the least produced), among those that lie
+    apart: (how far produced, −their distance, edge, edge), or None."""
     span = max(g.distance(v.base, u.base) for v in verts for u in verts)
     pairs = [
         (p[2] + q[2], -g.distance(p[1], q[1]), p[0], q[0])
@@ -192,46 +251,35 @@ def _pierce(
         for q in cuts[k + 1 :]
         if g.distance(p[1], q[1]) > 0.05 * span
     ]
-    best = min(pairs, default=None)
-    gap = 0.0 if best is None else -best[1]
-    i, j = (-1, -1) if best is None else (best[2], best[3])
+    return min(pairs, default=None)
 
-    def cut_point(k: int, mark: str) -> Point:
-        a, b = verts[k], verts[(k + 1) % 3]
-        xw = d.intersect(
-            lw_drawn, d.line_through(a.seen, b.seen), label=f"{mark}{_prime(via)}", cls=C.CONSTRUCTION
-        )
-        return d.intersect(
-            frame.recall(d, xw),
-            d.line_through(a.base, b.base),
-            label=f"{mark}{_prime(other)}",
-            cls=C.CONSTRUCTION,
-        )
 
-    if gap > 0:
-        cut = d.ruler(cut_point(i, marks[0]), cut_point(j, marks[1]), C.CONSTRUCTION)
-    elif cuts and along:  # through the one cut point, parallel to the edge parallel to the plane
-        a, b = verts[along[0]], verts[(along[0] + 1) % 3]
-        cut = d.parallel(Line(a.base, b.base), cut_point(cuts[0][0], marks[0]), C.CONSTRUCTION)
-    else:
-        raise Parallel(
-            f"the line is parallel to the plane of the triangle (its projecting plane in the {via} cuts "
-            "the triangle in no line): they have no common point"
-        )
-    lo = Line(dw.base, ew.base)
-    try:
-        io = d.intersect(cut, lo, label=f"{label}{_prime(other)}", cls=cls)
-    except Parallel:
-        raise Parallel(
-            f"the line ({dw.base}–{ew.base} in the {other}) is parallel to the plane of the triangle: the "
-            f"cut {marks[0]}{marks[1]} of its projecting plane runs parallel to it; they have no common point"
-        ) from None
-    if point_view:  # the line's projection in the edge-on view is the point itself
-        iw = d.mark(dw.seen, f"{label}{_prime(via)}", cls)
-    else:
-        iw = d.intersect(frame.recall(d, io), lw_drawn, label=f"{label}{_prime(via)}", cls=cls)
-    d.note(f"{label}: line ∩ plane of the triangle by the projecting plane through the line ({via} edge-on)")
-    return Proj(iw, io) if via == PLAN else Proj(io, iw)
+def _choose_view(frame: MongeFrame, D: Proj, E: Proj, face: Sequence[Proj]) -> str:
+    """The view in which to take the projecting plane edge-on: the one where the line shows as a
+    point (a projecting line: any plane through it will do), else the one whose cut points lie
+    on the edges themselves rather than on edges produced far (the plan on a tie)."""
+    if g.distance(D.elev, E.elev) <= g.TOL * g._scale(D.elev, E.elev):
+        return ELEVATION
+    if g.distance(D.plan, E.plan) <= g.TOL * g._scale(D.plan, E.plan):
+        return PLAN
+    score = {}
+    for name in (PLAN, ELEVATION):
+        view = frame.view(name)
+        dw, ew = seen_in(view, D), seen_in(view, E)
+        cuts, along = _lookup_cuts(frame, Line(dw.seen, ew.seen), [seen_in(view, P) for P in face])
+        best = _best_pair(cuts, [seen_in(view, P) for P in face])
+        score[name] = best[0] if best is not None else (1e9 if not (cuts and along) else 0.0)
+    return PLAN if score[PLAN] <= score[ELEVATION] else ELEVATION
+
+
+def _produce(d: Drafter, a: Point, b: Point, x: Point) -> None:
+    """Draw segment ab produced thin from its nearer end to x, if x lies beyond it."""
+    ab = Line(a, b)
+    t = ab.param(x)
+    if t < 0:
+        d.segment(x, a, C.CONSTRUCTION)
+    elif t > ab.param(b):
+        d.segment(b, x, C.CONSTRUCTION)
 
 
 def _recall_line(frame: MongeFrame, p: Point) -> Line:
@@ -245,6 +293,10 @@ def _recall_line(frame: MongeFrame, p: Point) -> Line:
 
 def _prime(view: str) -> str:
     return "′" if view == PLAN else "″"
+
+
+def _named(label: str | None, view: str) -> str | None:
+    return f"{label}{_prime(view)}" if label else None
 
 
 # ----------------------------------------------------------------------------------------------
@@ -301,8 +353,9 @@ def portions(
     face's plane, or ``None`` when the segment PQ does not meet the plane. A part outside the
     face's projection is seen; a part over it is seen where PQ is in front of the plane there:
     decided once on each side of the piercing point by :func:`in_front` at a crossing of PQ's
-    projection with an edge's (produced if need be: the crossing that needs the least of it,
-    and that can be carried). Without ``pierce_at`` the crossing must lie on PQ; when PQ lies over
+    projection with an edge's; where there is none on that side, at an end of PQ over the face
+    against the line of the face through it and a vertex; failing that, at a crossing with an
+    edge produced (the one that needs the least of it). Without ``pierce_at`` the crossing must lie on PQ; when PQ lies over
     the face without crossing an edge, :class:`NeedsPiercing` is raised.
     """
     with d.group(f"visibility of a line against a face in view {view.name}"):
@@ -321,7 +374,7 @@ def _portions(
     length = line.param(q)
     poly = [v.seen for v in face]
     n = len(face)
-    breaks = [0.0, length]
+    breaks: dict[float, Point] = {0.0: p, length: q}  # the break points, by their place on PQ
     # every crossing with an edge's line: (t, how far the segment and the edge must be produced
     # to reach it (mm), the edge)
     crossings: list[tuple[float, float, int]] = []
@@ -333,22 +386,24 @@ def _portions(
         edge = g.distance(poly[i], poly[(i + 1) % n])
         produced = max(0.0, -t, t - length) + edge * max(0.0, -s, s - 1.0)
         crossings.append((t, produced, i))
-        if produced == 0.0 and 0.0 < t < length:
-            breaks.append(t)
+        if produced == 0.0 and 0.0 < t < length:  # where the dashes may begin: seen on the sheet
+            breaks[t] = d.intersect(line, Line(poly[i], poly[(i + 1) % n]))
     t_pierce: float | None = None
     if pierce_at is not None:
         t_pierce = line.param(pierce_at)
         if 0.0 < t_pierce < length:
-            breaks.append(t_pierce)
-    breaks.sort()
+            breaks[t_pierce] = pierce_at
     decided: dict[int, bool] = {}  # side of the piercing point (−1, +1; 0 without one) → in front
     tol = g.TOL * max(1.0, abs(length))
 
-    def front(side: int) -> bool:
+    def front(side: int, ends: tuple[Point, Point]) -> bool:
         if side in decided:
             return decided[side]
-        if t_pierce is None:  # no piercing point on PQ: any crossing on PQ itself tells
-            here = [c for c in crossings if -tol <= c[0] <= length + tol]
+        if t_pierce is None:  # no piercing point on PQ: a crossing on PQ itself tells; one on the
+            # face's edges too, if there is one (PQ may pierce the plane outside the face, beyond it)
+            here = [c for c in crossings if c[1] == 0.0] or [
+                c for c in crossings if -tol <= c[0] <= length + tol
+            ]
         else:  # the line produced is on one side of the plane all the way to the piercing point
             here = [c for c in crossings if (c[0] - t_pierce) * side > tol]
         # the crossing that needs the lines produced least, not right at the piercing point
@@ -357,9 +412,28 @@ def _portions(
             clear = [c for c in here if abs(c[0] - t_pierce) > 0.02 * length]
             here = clear or here
         here.sort(key=lambda c: (c[1], -abs(c[0] - (t_pierce if t_pierce is not None else 0.5 * length))))
-        for _t, _produced, i in here:
+        drawn, produced = [c for c in here if c[1] == 0.0], [c for c in here if c[1] > 0.0]
+        for _t, _produced, i in drawn:
             a, b = face[i], face[(i + 1) % n]
             at = d.intersect(line, Line(a.seen, b.seen), cls=C.CONSTRUCTION)
+            try:
+                decided[side] = in_front(d, view, at, (P.base, Q.base), (a.base, b.base))
+            except GeometryError:
+                continue
+            return decided[side]
+        # no crossing on the drawn lines: an end of PQ over the face, against the line of the face
+        # through it and a vertex
+        for end in (p, q):
+            if any(g.isclose(end, e) for e in ends) and inside(end, poly):
+                try:
+                    decided[side] = _above_face(d, view, end, (P.base, Q.base), face)
+                except GeometryError:
+                    continue
+                return decided[side]
+        for _t, _produced, i in produced:
+            a, b = face[i], face[(i + 1) % n]
+            at = d.intersect(line, Line(a.seen, b.seen), cls=C.CONSTRUCTION)
+            _produce(d, a.seen, b.seen, at)
             try:
                 decided[side] = in_front(d, view, at, (P.base, Q.base), (a.base, b.base))
             except GeometryError:
@@ -376,17 +450,48 @@ def _portions(
         )
 
     out: list[Portion] = []
-    for t0, t1 in pairwise(breaks):
+    for t0, t1 in pairwise(sorted(breaks)):
         if t1 - t0 <= tol:
             continue
         mid = line.at(0.5 * (t0 + t1))
-        seg = Segment(line.at(t0), line.at(t1))
+        seg = Segment(breaks[t0], breaks[t1])
         if not inside(mid, poly):
             out.append(Portion(seg, True))
             continue
         side = 0 if t_pierce is None else (1 if 0.5 * (t0 + t1) > t_pierce else -1)
-        out.append(Portion(seg, front(side)))
+        out.append(Portion(seg, front(side, (breaks[t0], breaks[t1]))))
     return tuple(out)
+
+
+def _above_face(d: Drafter, view: View, k: Point, line: tuple[Point, Point], face: Sequence[Seen]) -> bool:
+    """Whether the line is nearer the viewer than the face at the point ``k`` of its projection,
+    which lies over the face: the line of the face through k and a vertex (the farthest from k
+    whose opposite edge can carry a point by a recall line) meets the opposite edge in W;
+    recalled into the base view, W and the vertex give that line there, and the recall line of
+    k meets it and the line's base projection — the one higher above the base view's fold is in
+    front."""
+    n = len(face)
+    for i in sorted(range(n), key=lambda j: -g.distance(face[j].seen, k)):
+        v, a, b = face[i], face[(i + 1) % n], face[(i + 2) % n]
+        if g.distance(a.base, b.base) <= g.TOL * g._scale(a.base, b.base):
+            continue
+        ux, uy = view.fold.direction
+        ab = Line(a.base, b.base)
+        if abs(ab.direction[0] * ux + ab.direction[1] * uy) <= 1e-9:  # the edge runs along the recall lines
+            continue
+        w = d.intersect(Line(v.seen, k), Line(a.seen, b.seen), cls=C.CONSTRUCTION)
+        d.segment(v.seen, w, C.CONSTRUCTION)
+        w_base = _carry(d, view, w, (a.base, b.base))
+        d.segment(v.base, w_base, C.CONSTRUCTION)
+        on_line = _carry(d, view, k, line)
+        on_face = _carry(d, view, k, (v.base, w_base))
+        depth_line, depth_face = view.fold_base.side(on_line), view.fold_base.side(on_face)
+        if abs(depth_line - depth_face) <= g.TOL * g._scale(on_line, on_face):
+            raise GeometryError(
+                f"the line meets the face's plane at {k} in view {view.name}: neither is in front"
+            )
+        return depth_line > depth_face
+    raise GeometryError(f"no edge of the face in view {view.name} can carry a point by a recall line")
 
 
 def merged(parts: Sequence[Portion]) -> tuple[Portion, ...]:

@@ -348,3 +348,32 @@ def test_in_front_refuses_a_crossing_where_the_two_meet_in_space() -> None:
     E2 = frame.place(d, (10.0, 40.0, 90.0), "E")
     at2 = g.intersect_lines(Line(A.plan, B.plan), Line(D.plan, E2.plan))
     assert in_front(d, frame.plan, at2, (D.elev, E2.elev), (A.elev, B.elev))
+
+
+def test_a_segment_wholly_over_the_face_is_decided_at_its_ends_by_a_line_of_the_face(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """D′E′ lies inside the triangle's plan and crosses no edge: each side of the piercing point
+    is decided at D or E against the line of the face through it and a vertex (nothing produced;
+    the vertex whose opposite edge is a profile line, AB, is passed over)."""
+    import drafting.visibility as visibility
+
+    def no_crossing_test(*args: object) -> bool:
+        raise AssertionError("decided at a crossing with an edge produced")
+
+    monkeypatch.setattr(visibility, "in_front", no_crossing_test)
+    frame = MongeFrame(200.0, 150.0, 150.0, 1.0)
+    d = Drafter()
+    A, B, C = (frame.place(d, v, k) for v, k in (((0, 0, 0), "A"), ((80, 0, 40), "B"), ((0, 80, 40), "C")))
+    D, E = (
+        frame.place(d, (20.0, 20.0, 40.0), "D"),
+        frame.place(d, (30.0, 25.0, 10.0), "E"),
+    )  # D above, E below
+    face = [seen_in(frame.plan, P) for P in (A, B, C)]
+    I = pierce(d, frame, D, E, (A, B, C))
+    assert model(frame, I) == pytest.approx([20 + 10 * 20 / 37.5, 20 + 5 * 20 / 37.5, 40 - 30 * 20 / 37.5])
+    parts = portions(d, frame.plan, seen_in(frame.plan, D), seen_in(frame.plan, E), face, I.plan)
+    assert [p.visible for p in parts] == [True, False]  # seen from above: D's part above the plane
+    drawn = d.step(1, "x").elements
+    box = max(max(abs(e.shape.x - 200), abs(e.shape.y - 150)) for e in drawn if isinstance(e.shape, Point))
+    assert box <= 80.0 + 1e-9  # no edge produced beyond the triangle

@@ -26,7 +26,7 @@ from typing import Any
 
 from drafting import geometry as g
 from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.monge import ELEVATION, MongeFrame, Proj, View
+from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, View
 from drafting.steps import LineClass, Step
 from drafting.visibility import draw_portions, pierce, portions, seen_in
 
@@ -55,11 +55,19 @@ def triangle(d: Drafter, pts: Sequence[Proj], cls: LineClass = C.GIVEN) -> None:
 
 
 def line_seen(
-    d: Drafter, view: View, D: Proj, E: Proj, face: Sequence[Proj], I: Proj | None, label: str | None = None
+    d: Drafter,
+    view: View,
+    D: Proj,
+    E: Proj,
+    face: Sequence[Proj],
+    I: Proj | None,
+    label: str | None = None,
+    *,
+    produce: bool = True,
 ) -> None:
     """Draw segment DE in ``view`` in its parts seen and hidden by the face; where the piercing
-    point I lies beyond D or E, the line is produced to it thin. A segment seen as a point (DE
-    perpendicular to the view) is marked."""
+    point I lies beyond D or E, the line is produced to it thin (with ``produce``). A segment
+    seen as a point (DE perpendicular to the view) is marked."""
     Ds, Es = seen_in(view, D), seen_in(view, E)
     if g.distance(Ds.seen, Es.seen) <= g.TOL * g._scale(Ds.seen, Es.seen):
         d.mark(Ds.seen, label, C.GIVEN)
@@ -67,7 +75,7 @@ def line_seen(
     at = None if I is None else seen_in(view, I).seen
     parts = portions(d, view, Ds, Es, [seen_in(view, P) for P in face], at)
     draw_portions(d, parts, C.GIVEN, C.HIDDEN, label)
-    if at is not None:
+    if at is not None and produce:
         line = g.Line(Ds.seen, Es.seen)
         t = line.param(at)
         if t < 0:
@@ -94,7 +102,10 @@ def draft(
     steps.append(d.step(1, TEXTS[1]))
 
     # -- 2: the piercing point by the vertical projecting plane ---------------------------------------
-    I = pierce(d, frame, D, E, face, label="I")
+    # the vertical projecting plane, as the textbook does (the plane perpendicular to V for a
+    # line perpendicular to V, whose plan is then a profile line)
+    via = ELEVATION if D.elev == E.elev else PLAN
+    I = pierce(d, frame, D, E, face, label="I", via=via)
     steps.append(d.step(2, TEXTS[2]))
 
     # -- 3: its coordinates ---------------------------------------------------------------------------

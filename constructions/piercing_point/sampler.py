@@ -17,25 +17,37 @@ def _good_triangle(A: tuple[float, ...], B: tuple[float, ...], C: tuple[float, .
     """Sides ≥ 35, angles ≥ 25°, in plan and elevation too (no view sees it nearly edge-on)."""
     for drop in (None, 2, 0):  # in space, in the plan (no Z), in the elevation (no X)
         P = [tuple(0.0 if k == drop else v[k] for k in range(3)) for v in (A, B, C)]
+        sides = [norm(sub(P[(i + 1) % 3], P[i])) for i in range(3)]  # type: ignore[arg-type]
+        if min(sides) < (35 if drop is None else 20):
+            return False
         for i in range(3):
             a, b, c = P[i], P[(i + 1) % 3], P[(i + 2) % 3]
             u, v = sub(b, a), sub(c, a)  # type: ignore[arg-type]
-            if norm(u) < (35 if drop is None else 20):
-                return False
             sin = norm(cross(u, v)) / (norm(u) * norm(v))
             if math.degrees(math.asin(min(1.0, sin))) < (25 if drop is None else 15):
                 return False
     return True
 
 
+def _profile_edge(*pts: tuple[float, float, float]) -> bool:
+    """Whether an edge of the polygon runs within 12° of a profile plane (Y = const): recall lines
+    could not carry its points between the views."""
+    for k in range(len(pts)):
+        e = sub(pts[(k + 1) % len(pts)], pts[k])
+        if abs(e[1]) < math.sin(math.radians(12)) * norm(e):
+            return True
+    return False
+
+
 def sample(rng: random.Random) -> dict[str, Any]:
-    """A triangle in the first quadrant (X 5–60, Y 0–110, Z 5–70) seen well in both views, and a
+    """A triangle in the first quadrant (X 5–60, Y 0–110, Z 5–70) seen well in both views, its
+    edges 12° or more off the profile planes, and a
     line DE of length ≥ 50 at 20° or more to its plane, 15° or more off the profile planes,
     piercing the plane inside the triangle (barycentric coordinates ≥ 0.1) between D and E
     (0.2 ≤ t ≤ 0.8): the drawing fits A3 at 1:1."""
     while True:
         A, B, C = _point(rng), _point(rng), _point(rng)
-        if not _good_triangle(A, B, C):
+        if not _good_triangle(A, B, C) or _profile_edge(A, B, C):
             continue
         n = triangle_normal(A, B, C)
         D, E = _point(rng), _point(rng)
