@@ -122,7 +122,9 @@ def test_clip_circle_agrees_with_shapely(cx: float, cy: float, r: float) -> None
     pieces = clip_circle(center, r, RECT)
     want = shapely.LineString(_arc_coords(Circle(center, r))).intersection(BOX)
     got = sum(r * 2 * math.pi if isinstance(p, Circle) else r * math.radians(p.sweep_deg) for p in pieces)
-    assert got == pytest.approx(want.length, rel=1e-5, abs=1e-3)
+    # the reference is a 4000-gon: where it crosses an edge at a grazing angle its crossing lies up
+    # to sagitta / tan(angle) from the circle's (1.3e-3 mm for r = 116.66 grazing y = 80 at 1.5°)
+    assert got == pytest.approx(want.length, rel=1e-5, abs=5e-3)
     for piece in pieces:
         assert piece.center == center and piece.radius == r
         if isinstance(piece, Circle):
