@@ -3,8 +3,8 @@ pencil Monte Carlo shared by every construction, and what it tells a teacher.
 
 **The pencil** (:class:`drafting.instruments.Pencil`): every hand movement is noisy — a point
 marked lands σ mm off in x and y, a ruler misses each of its two points by σ across the edge, a
-set-square line (a parallel, a perpendicular, a recall line) is σ_angle off in direction and σ
-off its point, a compass opening or a divider transfer is σ off in length, an angle laid off or
+set-square line (a parallel, a perpendicular, a recall line) is σ_angle off in direction, a
+compass opening or a divider transfer is σ off in length, an angle laid off or
 read is σ_angle off, a length read with the scale σ off. σ_angle = σ / 50 mm in radians (the
 same σ on the arc of a protractor of 50 mm radius, :func:`drafting.instruments.angle_sigma`).
 The careful draughtsman's σ is :data:`drafting.instruments.CAREFUL_SIGMA_MM` = 0.1 mm: half a

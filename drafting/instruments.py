@@ -20,7 +20,7 @@ elements: there is no way to record a number that was not measured. Compound ope
 - a point marked (placed, chosen freely, pricked off after a lay-off, taken at an intersection)
   lands σ mm off in x and in y;
 - a ruler laid through two points misses each by σ mm across the edge; a set-square line
-  (parallel, perpendicular, recall line) is σ_angle off in direction and σ mm off its point;
+  (parallel, perpendicular, recall line) is σ_angle off in direction;
 - every compass opening and divider transfer is σ mm off in length;
 - an angle laid off with the protractor is σ_angle off, a reading σ mm (scale) or σ_angle
   (protractor) off.
@@ -92,6 +92,8 @@ class Pencil:
 
 
 EXACT = Pencil()
+
+_RAD = math.pi / 180.0
 
 #: How far (mm) a drawn line runs past the points that define it.
 OVERRUN = 4.0
@@ -233,6 +235,14 @@ class Drafter:
         """Close step ``number``: everything drawn and read since the last step belongs to it."""
         if number != self._number:
             raise ValueError(f"step {number} closed while step {self._number} is open")
+        if not self._logging:  # the readings only
+            s = Step(number, text, readings=tuple(self._readings))
+            self._steps.append(s)
+            self._number += 1
+            self._readings, self._ops = [], []
+            steps = self.pencil.steps
+            self._noisy = self._noise and (steps is None or self._number in steps)
+            return s
         scale = self._scale_step
         s = Step(
             number,
@@ -416,32 +426,26 @@ class Drafter:
     # ------------------------------------------------------------------------------------------
     # the pencil
 
+    def _refill(self) -> list[float]:
+        """32 more standard normal deviates (Box–Muller on the seeded generator)."""
+        rnd, log, sqrt, cos, sin, tau = self._rng.random, math.log, math.sqrt, math.cos, math.sin, math.tau
+        pool = self._pool
+        for _ in range(16):
+            a, r = tau * rnd(), sqrt(-2.0 * log(1.0 - rnd()))
+            pool.append(r * cos(a))
+            pool.append(r * sin(a))
+        return pool
+
     def _normal(self) -> float:
-        """A standard normal deviate (Box–Muller on the seeded generator, drawn 64 at a time)."""
-        try:
-            return self._pool.pop()
-        except IndexError:
-            rnd, log, sqrt, cos, sin, tau = (
-                self._rng.random,
-                math.log,
-                math.sqrt,
-                math.cos,
-                math.sin,
-                math.tau,
-            )
-            pool = []
-            for _ in range(32):
-                a, r = tau * rnd(), sqrt(-2.0 * log(1.0 - rnd()))
-                pool.append(r * cos(a))
-                pool.append(r * sin(a))
-            self._pool = pool
-            return pool.pop()
+        """A standard normal deviate."""
+        return (self._pool or self._refill()).pop()
 
     def _jitter(self, p: Point) -> Point:
         s = self.pencil.sigma_mm
         if not self._noisy or s == 0:
             return p
-        return Point(p.x + s * self._normal(), p.y + s * self._normal(), p.view)
+        pool = self._pool if len(self._pool) > 1 else self._refill()
+        return Point(p.x + s * pool.pop(), p.y + s * pool.pop(), p.view)
 
     def _jitter_angle(self, deg: float) -> float:
         if not self._noisy or self.pencil.sigma_deg == 0:
@@ -479,27 +483,13 @@ class Drafter:
         return noisy
 
     def _set_square(self, through: Point, dx: float, dy: float) -> Line:
-        """The set square's line through ``through`` along (dx, dy): σ_angle off in direction
-        and σ off the point (the same line, once drawn, is used again as drawn)."""
-        if not self._noisy:
-            return Line(through, Point(through.x + dx, through.y + dy, through.view))
-        key = (through.x, through.y, dx, dy, 0.0)
-        noisy = self._noisy_lines.get(key)
-        if noisy is not None:
-            return noisy
-        sd, s = self.pencil.sigma_deg, self.pencil.sigma_mm
-        x, y = through.x, through.y
-        if sd:
-            a = math.radians(sd * self._normal())
-            ca, sa = math.cos(a), math.sin(a)
-            dx, dy = ca * dx - sa * dy, sa * dx + ca * dy
-        if s:
-            e = s * self._normal() / math.hypot(dx, dy)
-            x, y = x - dy * e, y + dx * e
-        view = through.view
-        noisy = Line(Point(x, y, view), Point(x + dx, y + dy, view))
-        self._noisy_lines[key] = noisy
-        return noisy
+        """The set square's line through ``through`` along (dx, dy), σ_angle off in direction (a
+        rotation to first order: σ_angle ≪ 1 rad)."""
+        sd = self.pencil.sigma_deg
+        if self._noisy and sd:
+            a = _RAD * sd * self._normal()
+            dx, dy = dx - a * dy, dy + a * dx
+        return Line(through, Point(through.x + dx, through.y + dy, through.view))
 
     # ------------------------------------------------------------------------------------------
     # given data and free points
@@ -631,7 +621,7 @@ class Drafter:
         line = self._made(p, q, parallel_to, perpendicular_to)
         if self._logging:
             self._log_line(line, p, q, parallel_to, perpendicular_to, cls, label)
-        return self._rule(line, 0.0, line.param(q), cls, label)
+        return self._rule(line, 0.0, line.param(q), cls, label) if self._logging else line
 
     def line_through(
         self,
@@ -866,10 +856,10 @@ class Drafter:
             mm = mm_of(length_mm)
         t = on.param(start) + sign * mm
         p = self._jitter(on.at(t))
-        self.extend(on, p)
-        if label or cls:
-            self.draw(p, cls or C.CONSTRUCTION, label)
         if self._logging:
+            self.extend(on, p)
+            if label or cls:
+                self.draw(p, cls or C.CONSTRUCTION, label)
             kind = cls or C.CONSTRUCTION
             if free:
                 self._record("free", p, (self.id_of(on),), label, kind)
@@ -953,7 +943,7 @@ class Drafter:
             amount, extra = self._amount(angle_deg)
             ref = self.id_of(Line(vertex, from_point), oriented=True)
             self._record("lay_off_angle", line, (self.id_of(vertex), ref, *extra), label, cls, amount=amount)
-        return self._rule(line, 0.0, line.param(q), cls, label)
+        return self._rule(line, 0.0, line.param(q), cls, label) if self._logging else line
 
     def _ray(self, vertex: Point, p: Point) -> str:
         try:

@@ -146,6 +146,8 @@ class MongeFrame:
     def draw(self, d: Drafter, y_from: float, y_to: float, label: str = "Y") -> None:
         """Draw the ground line(s) from model Y = y_from to y_to, labelled at the right end."""
         self.attach(d)
+        if not d.logging:  # the ground line is the frame: nothing to draw, nothing to read
+            return
         xa, xb = self.x0 + y_from / self.scale, self.x0 + y_to / self.scale
         views = ((ELEVATION, self.y_elev, self.ground_elev), (PLAN, self.y_plan, self.ground_plan))
         for view, y, ground in views if self.y_plan != self.y_elev else views[:1]:
@@ -153,7 +155,8 @@ class MongeFrame:
             a = d.free(Point(xa, y, view), on=ground)
             b = d.free(Point(xb, y, view), on=ground)
             d.segment(a, b, C.REFERENCE, label)
-        d.note(f"ground line Y drawn, scale 1 sheet mm = {self.scale:g} model units")
+        if d.logging:  # the protocol's words: formatted only when the log is kept
+            d.note(f"ground line Y drawn, scale 1 sheet mm = {self.scale:g} model units")
 
     # -- given data ------------------------------------------------------------------------------
 
@@ -166,7 +169,8 @@ class MongeFrame:
         p1 = d.place(self.x0 + Y / s, self.y_plan + X / s, PLAN, f"{name}′", cls, given=name)
         p2 = d.place(self.x0 + Y / s, self.y_elev - Z / s, ELEVATION, f"{name}″", cls, given=name)
         d.segment(p1.in_view(ELEVATION), p2, C.RECALL)
-        d.note(f"{name} = ({X:g}, {Y:g}, {Z:g}) placed as {name}′ and {name}″ with their recall line")
+        if d.logging:
+            d.note(f"{name} = ({X:g}, {Y:g}, {Z:g}) placed as {name}′ and {name}″ with their recall line")
         return Proj(p1, p2)
 
     # -- recall lines ----------------------------------------------------------------------------
@@ -261,7 +265,8 @@ def project(
         if h != 0:
             d.segment(foot, pt, C.CONSTRUCTION)
         d.draw(pt, cls, label)
-    d.note(f"{label or 'point'} projected into view {new.name}: height {h:.3f} mm transferred")
+    if d.logging:
+        d.note(f"{label or 'point'} projected into view {new.name}: height {h:.3f} mm transferred")
     return pt
 
 
@@ -354,7 +359,8 @@ def plane_perpendicular(
         h = d.line_through(m1, m1.moved(-10 * uy, 10 * ux), cls, labels[0], perpendicular_to=oa1)
         d.extend(h, m1)
         d.extend(v, w2)
-    d.note(f"plane through A ⊥ OA by its traces {labels[0]} and {labels[1]}")
+    if d.logging:
+        d.note(f"plane through A ⊥ OA by its traces {labels[0]} and {labels[1]}")
     return Traces(h, v)
 
 
@@ -424,7 +430,8 @@ def rabat(
         arc = d.compass(f, (f, t), draw=False)
         # of the two roots, the one beyond p_proj seen from the hinge (robust under pencil noise)
         out = d.intersect(perp, arc, nearest_to=p_proj, label=label, cls=cls)
-    d.note(f"{label or 'point'} revolved about the hinge: true distance from the right triangle")
+    if d.logging:
+        d.note(f"{label or 'point'} revolved about the hinge: true distance from the right triangle")
     return out
 
 

@@ -47,7 +47,8 @@ def sphere(d: Drafter, O: Proj, radius_mm: Length, cls: LineClass = C.AUXILIARY)
     with d.group("sphere by its outlines"):
         c1 = d.compass(O.plan, radius_mm, cls)
         c2 = d.compass(O.elev, radius_mm, cls)
-    d.note(f"sphere about O of radius {mm_of(radius_mm):.3f} mm drawn by its outlines")
+    if d.logging:  # the protocol's words: formatted only when the log is kept
+        d.note(f"sphere about O of radius {mm_of(radius_mm):.3f} mm drawn by its outlines")
     return c1, c2
 
 
@@ -80,7 +81,10 @@ def vertical_cone(
         _axis(d, O.elev, axis_to, perpendicular=True)
         l1 = _generator(d, O.elev, axis_to, nu_deg, length_mm, cls, label)
         l2 = _generator(d, O.elev, axis_to, _neg(nu_deg), length_mm, cls)
-    d.note(f"cone with vertical axis through O, semi-vertex angle {deg_of(nu_deg):g}°: contour generators")
+    if d.logging:
+        d.note(
+            f"cone with vertical axis through O, semi-vertex angle {deg_of(nu_deg):g}°: contour generators"
+        )
     return l1, l2
 
 
@@ -166,7 +170,8 @@ def cylinder(
                 d.extend(gen, d.intersect(gen, end))
                 pair.append(gen)
             out[view] = (pair[0], pair[1])
-    d.note(f"cylinder of radius {mm_of(r_mm):.3f} mm about the axis: contour generators in both views")
+    if d.logging:
+        d.note(f"cylinder of radius {mm_of(r_mm):.3f} mm about the axis: contour generators in both views")
     return out
 
 
@@ -211,9 +216,17 @@ def cones_by_sphere(
     with d.group("common generator of two cones by an auxiliary sphere about their vertex"):
         # only the sphere's contour in the elevation is used: the plan outline would be clutter
         s2 = d.compass(O.elev, radius_mm, C.AUXILIARY)
-        d.note(f"auxiliary sphere about O of radius {mm_of(radius_mm):.3f} mm (its contour in the elevation)")
-        g1, _g1b = vertical_cone(d, O, nu_deg, 1.15 * mm_of(radius_mm), label=labels[0])
-        g2, _g2b = frontal_cone(d, O, phi_deg, 1.15 * mm_of(radius_mm), label=labels[1])
+        if d.logging:
+            d.note(
+                f"auxiliary sphere about O of radius {mm_of(radius_mm):.3f} mm (its contour in the elevation)"
+            )
+        reach = 1.15 * mm_of(radius_mm)
+        if d.logging:  # both contour generators of each cone, for the drawing
+            g1 = vertical_cone(d, O, nu_deg, reach, label=labels[0])[0]
+            g2 = frontal_cone(d, O, phi_deg, reach, label=labels[1])[0]
+        else:  # only the one the construction uses
+            g1 = _generator(d, O.elev, O.elev.moved(0, -10), nu_deg, reach, C.AUXILIARY)
+            g2 = _generator(d, O.elev, O.elev.moved(-10, 0), phi_deg, reach, C.AUXILIARY)
         # the first cone's contour generator meets the sphere's contour at height R cos ν: the edge
         # view of circle 1
         e1 = d.intersect(g1, s2, side_of=(_horizontal(O.elev), O.elev.moved(0, -1)))

@@ -285,10 +285,12 @@ def test_a_spoilt_drawing_is_counted_not_averaged() -> None:
         checking.monte_carlo(lambda p: draw(Pencil(seed=0)), 0.1, 4, 0)
 
 
-def test_noisy_redrawings_keep_no_drawing_and_read_the_same_with_the_log_on() -> None:
+def test_noisy_redrawings_keep_no_drawing() -> None:
+    """The Monte Carlo's drawings keep neither the drawing nor the log (nor draw what no reading
+    uses), and a seed draws the same drawing every time."""
     values = dict(HS.defaults)
     frame = HS.frame(values)
     quiet = HS.run(values, frame, Pencil.careful(5, log=False))
-    loud = HS.run(values, frame, Pencil.careful(5))
     assert all(s.elements == () and s.log == () for s in quiet[0])
-    assert quiet[1] == loud[1]  # the log draws no random numbers
+    assert quiet[1] == HS.run(values, frame, Pencil.careful(5, log=False))[1]
+    assert quiet[1] != HS.run(values, frame, Pencil.careful(6, log=False))[1]

@@ -388,11 +388,7 @@ SAMPLED = [name for name, c in DRAWN.items() if c.sample is not None]
 #: constructions of other modules that do not verify yet, and why: each an expected failure
 #: (strict: one that verifies fails the run, so that it is taken off this list)
 PENDING = {
-    "demo": "places M″, M′ and two trace points without given data; lays off bare numbers",
-    "cone-section": "lays off and swings bare numbers (the cutting plane's construction)",
-    "cylinders-intersection": "lays off bare lengths and angles (the profile view's divisions)",
-    "sphere-section": "lays off bare lengths and radii",
-    "plane-intersection": "hands the instruments points it did not make",
+    "demo": "places M″, M′ and two trace points without given data; revolves by bare heights",
 }
 
 

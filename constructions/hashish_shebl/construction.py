@@ -99,8 +99,9 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
             f"ν + φ = {given.nu + given.phi:g}° < 90°; choose ν + φ ≥ 90°"
         ) from None
     D = cut.D
-    axis2 = d.ruler(O.elev, D.elev, C.RESULT)
-    axis1 = d.ruler(O.plan, D.plan, C.RESULT)
+    if d.logging:  # the camera axis, drawn: the construction goes on from D
+        axis2 = d.ruler(O.elev, D.elev, C.RESULT)
+        axis1 = d.ruler(O.plan, D.plan, C.RESULT)
     yield d.step(2, TEXTS[2])
 
     # -- step 3: P′, P″ and the line OP -------------------------------------------------------------
@@ -125,8 +126,8 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     t2 = d.lay_off(leg2, t1, GivenValue(up * abs(y) / s, "abs(y)"), cls=C.CONSTRUCTION)
     d.segment(corner, t2, C.CONSTRUCTION, "r")
     r_mm = Span(corner, t2, g.distance(corner, t2))  # the compass opening r, taken off the triangle
-    eps = cylinder(d, (axis1, axis2), O, D, r_mm, label="ε")
-    _ = eps
+    if d.logging:  # ε by its contour generators: drawn, not used by any reading
+        cylinder(d, (axis1, axis2), O, D, r_mm, label="ε")
     yield d.step(4, TEXTS[4])
 
     # -- step 5: ε ∩ OP by the auxiliary plane through OP parallel to the axis ----------------------
@@ -135,8 +136,9 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
         d, frame, O, D, P, r_mm, names=("P₁", "A"), cls=C.RESULT, rab="[{}]", label_p1=False, hinge_point="K"
     )
     A = cut5.A
-    d.extend(axis1, A.plan)
-    d.extend(axis2, A.elev)
+    if d.logging:
+        d.extend(axis1, A.plan)
+        d.extend(axis2, A.elev)
     yield d.step(5, TEXTS[5])
 
     # -- step 6: ρ ⊥ OA through A by its traces ----------------------------------------------------------
@@ -151,7 +153,8 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     # the check of the paper's step 5 against step 7: how far apart the two P₁ are, read with the scale
     d.read_length(GAP[0], P1.plan, cut5.P1.plan, s)
     d.read_length(GAP[1], P1.elev, cut5.P1.elev, s)
-    d.note(f"P₁ of step 7 coincides with P₁ of step 5 within {gap:.2e} mm")
+    if d.logging:  # the protocol's words: formatted only when the log is kept
+        d.note(f"P₁ of step 7 coincides with P₁ of step 5 within {gap:.2e} mm")
     frame.read_xyz(d, "P1", P1, origin)
     yield d.step(7, TEXTS[7])
 
@@ -170,8 +173,9 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     )
     x1_plus = d.lay_off(x1_dir, rA, 12.0, "x₁", C.RESULT, free=True)  # the arrow end: anywhere on x₁
     d.extend(x1_line, x1_plus)
-    d.foot(rP1, y1)
-    d.foot(rP1, x1_line)
+    if d.logging:  # the feet, for the drawing: the scale reads along the axes
+        d.foot(rP1, y1)
+        d.foot(rP1, x1_line)
     d.read_along("x1", rA, rP1, x1_dir, s)
     d.read_along("y1", rA, rP1, y1, s)
     true_length(d, frame, O, A, "c")
@@ -222,6 +226,8 @@ def _x_axis(d: Drafter, a: Point, p1: Point, x_mm: float, y_mm: float) -> Point:
         Line(a, q) if x_mm > 0 else Line(q, a), a, max(abs(x_mm), 12.0), "x", C.RESULT, free=True
     )
     d.extend(xaxis, plus)
+    if not d.logging:  # the y axis and the foot's leg are drawn, not read
+        return plus
     d.segment(q, p1, C.CONSTRUCTION)
     yaxis = d.perpendicular(xaxis, a, C.RESULT)
     ax = Line(a, plus)
