@@ -39,13 +39,13 @@ import math
 import random
 from collections.abc import Mapping, Sequence
 from contextlib import AbstractContextManager, nullcontext
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Any
 
 from drafting import geometry as g
 from drafting.errors import GeometryError
 from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Segment, Shape
-from drafting.steps import Amount, Element, LineClass, Op, Reading, Step, ViewAxes
+from drafting.steps import Amount, Element, LineClass, OpLog, Reading, Step
 
 C = LineClass
 
@@ -154,10 +154,6 @@ def _sweep(h1: float, h2: float) -> float:
     return 180.0 if sweep == -180.0 else sweep
 
 
-def _key(line: Line) -> tuple[float, float, float, float]:
-    return (line.p.x, line.p.y, line.q.x, line.q.y)
-
-
 class Drafter:
     """Carries out drafting operations and keeps the log of steps.
 
@@ -181,27 +177,9 @@ class Drafter:
         self._undrawn: dict[tuple[float, float, float, float, str], tuple[LineClass, str | None]] = {}
         self._noisy_lines: dict[tuple[float, ...], Line] = {}
         self._pool: list[float] = []
-        # the protocol log
-        self._log: list[Op] = []
-        self._at: dict[str, int] = {}  # id -> index in self._log, for the current step
-        self._k = 0
-        self._groups: list[str] = []
-        self._given: dict[str, Any] = {}
-        self._given_step: list[tuple[str, Any]] = []
-        self._views_step: list[ViewAxes] = []
-        self._views: dict[str, ViewAxes] = {}
-        self._scale_step: tuple[float, str] | None = None
-        self._pid: dict[tuple[float, float], str] = {}
-        self._pt: dict[str, Point] = {}
-        self._grid: dict[tuple[int, int], list[str]] = {}
-        self._lid: dict[tuple[float, float, float, float], str] = {}
-        self._ln: dict[str, Line] = {}
-        self._cid: dict[tuple[float, float, float], str] = {}
-        self._eid: dict[tuple[float, ...], str] = {}
-        self._radius: dict[str, tuple[Amount, tuple[str, ...]]] = {}
+        self._book = OpLog()  # the protocol log and its registry of ids
         self._refs: dict[str, Line] = {}
         self.attached: set[object] = set()  #: frames whose reference lines are logged
-        self.model_per_mm: float | None = None  #: as declared (:meth:`declare_scale`)
 
     # ------------------------------------------------------------------------------------------
     # the log
@@ -218,7 +196,12 @@ class Drafter:
     @property
     def given(self) -> dict[str, Any]:
         """The given data declared so far, by name."""
-        return dict(self._given)
+        return dict(self._book.given)
+
+    @property
+    def model_per_mm(self) -> float | None:
+        """The drawing's scale as declared (:meth:`declare_scale`)."""
+        return self._book.model_per_mm
 
     def draw(self, shape: Shape, cls: LineClass = C.CONSTRUCTION, label: str | None = None) -> Shape:
         """Record a drawn shape in the current step (the drawing only: the log is not touched)."""
@@ -235,49 +218,37 @@ class Drafter:
         """Close step ``number``: everything drawn and read since the last step belongs to it."""
         if number != self._number:
             raise ValueError(f"step {number} closed while step {self._number} is open")
-        if not self._logging:  # the readings only
+        if self._logging:
+            s = Step(
+                number,
+                text,
+                tuple(self._elements),
+                tuple(self._readings),
+                tuple(self._ops),
+                **self._book.close(),
+            )
+            self._elements = []
+        else:  # the readings only
             s = Step(number, text, readings=tuple(self._readings))
-            self._steps.append(s)
-            self._number += 1
-            self._readings, self._ops = [], []
-            steps = self.pencil.steps
-            self._noisy = self._noise and (steps is None or self._number in steps)
-            return s
-        scale = self._scale_step
-        s = Step(
-            number,
-            text,
-            tuple(self._elements),
-            tuple(self._readings),
-            tuple(self._ops),
-            tuple(self._log),
-            tuple(self._given_step),
-            tuple(self._views_step),
-            scale[0] if scale else None,
-            scale[1] if scale else None,
-        )
+            self._book.number += 1
         self._steps.append(s)
         self._number += 1
-        self._elements, self._readings, self._ops, self._log = [], [], [], []
-        self._given_step, self._views_step, self._scale_step = [], [], None
-        self._at, self._k = {}, 0
+        self._readings, self._ops = [], []
         steps = self.pencil.steps
         self._noisy = self._noise and (steps is None or self._number in steps)
         return s
 
     def group(self, text: str) -> AbstractContextManager[None]:
         """Log the operations made inside as parts of the compound operation ``text``."""
-        return _Group(self._groups, text) if self._logging else _NO_GROUP
+        return _Group(self._book.groups, text) if self._logging else _NO_GROUP
 
     # -- declarations: given data, views, scale ------------------------------------------------
 
     def datum(self, name: str, value: Any) -> Any:
         """Declare a given datum: a point of space as (X, Y, Z), a length in model units, an angle
         in degrees. Returns ``value``."""
-        if self._logging and name not in self._given:
-            v = tuple(float(t) for t in value) if isinstance(value, (tuple, list)) else float(value)
-            self._given[name] = v
-            self._given_step.append((name, v))
+        if self._logging:
+            self._book.datum(name, value)
         return value
 
     def declare_view(
@@ -285,16 +256,13 @@ class Drafter:
     ) -> None:
         """Declare a view: the sheet point of the model origin, and the sheet vector (mm) of one
         model unit along each coordinate the view shows."""
-        if self._logging and name not in self._views:
-            self._views[name] = ViewAxes(name, origin, tuple(axes.items()))
-            self._views_step.append(self._views[name])
+        if self._logging:
+            self._book.declare_view(name, origin, axes)
 
     def declare_scale(self, model_per_mm: float, unit: str = "") -> None:
         """Declare the drawing's scale: model units (named ``unit``) per sheet mm; the scale's
         readings are in these units."""
-        if self.model_per_mm is None:
-            self.model_per_mm = model_per_mm
-            self._scale_step = (model_per_mm, unit)
+        self._book.declare_scale(model_per_mm, unit)
 
     def set_reference(self, view: str, line: Line) -> None:
         """Name the line of ``view`` that the T-square runs along (its ground or fold line)."""
@@ -325,85 +293,11 @@ class Drafter:
             return ""
         ids = tuple(x if isinstance(x, str) else self.id_of(x) for x in inputs)
         how, extra = self._amount(amount) if amount is not None else (None, ())
-        return self._record(op, shape, (*ids, *extra), label, cls, given=given, amount=how)
-
-    def _record(
-        self,
-        op: str,
-        shape: Shape,
-        inputs: tuple[str, ...],
-        label: str | None,
-        cls: LineClass,
-        *,
-        given: str | None = None,
-        amount: Amount | None = None,
-    ) -> str:
-        self._k += 1
-        eid = f"e{self._number}.{self._k}"
-        group = " › ".join(self._groups) or None
-        self._at[eid] = len(self._log)
-        self._log.append(Op(eid, self._number, op, inputs, shape, label, cls, group, given, amount))
-        self._register(shape, eid)
-        return eid
-
-    def _register(self, shape: Shape, eid: str) -> None:
-        if isinstance(shape, Point):
-            self._pid[(shape.x, shape.y)] = eid
-            self._pt[eid] = shape
-            self._grid.setdefault(_cell(shape.x, shape.y), []).append(eid)
-        elif isinstance(shape, Line):
-            self._lid[_key(shape)] = eid
-            self._ln[eid] = shape
-        elif isinstance(shape, Circle):
-            self._cid[(shape.center.x, shape.center.y, shape.radius)] = eid
-        elif isinstance(shape, Ellipse):
-            self._eid[(shape.center.x, shape.center.y, *shape.u, *shape.v)] = eid
+        return self._book.record(op, shape, (*ids, *extra), label, cls, given=given, amount=how)
 
     def id_of(self, x: Shape, *, oriented: bool = False) -> str:
-        """The id of the logged operation whose result is ``x``: by value, else (a line through two
-        logged points) logged now as the ruler's line, else a logged element it coincides with
-        (a line ``oriented`` the same way); else it is logged as ``unlogged``, which every
-        checker rejects."""
-        if isinstance(x, Point):
-            eid = self._pid.get((x.x, x.y)) or self._near_point(x)
-        elif isinstance(x, Line):
-            eid = self._lid.get(_key(x))
-            if eid is None and not oriented:
-                eid = self._lid.get((x.q.x, x.q.y, x.p.x, x.p.y))
-            if eid is None:
-                a, b = self._pid.get((x.p.x, x.p.y)), self._pid.get((x.q.x, x.q.y))
-                if a and b:
-                    return self._record("line", x, (a, b), None, C.CONSTRUCTION)
-                eid = self._near_line(x, oriented)
-        elif isinstance(x, Circle):
-            eid = self._cid.get((x.center.x, x.center.y, x.radius))
-        elif isinstance(x, Ellipse):
-            eid = self._eid.get((x.center.x, x.center.y, *x.u, *x.v))
-        else:
-            eid = None
-        return eid or self._record("unlogged", x, (), None, C.CONSTRUCTION)
-
-    def _near_point(self, p: Point) -> str | None:
-        tol = 1e-9 * g._scale(p)
-        i, j = _cell(p.x, p.y)
-        for di in (-1, 0, 1):
-            for dj in (-1, 0, 1):
-                for eid in self._grid.get((i + di, j + dj), ()):
-                    q = self._pt[eid]
-                    if abs(q.x - p.x) <= tol and abs(q.y - p.y) <= tol:
-                        return eid
-        return None
-
-    def _near_line(self, line: Line, oriented: bool) -> str | None:
-        tol = 1e-9 * g._scale(line.p, line.q)
-        ux, uy = line.direction
-        for eid, other in reversed(self._ln.items()):
-            vx, vy = other.direction
-            if abs(ux * vy - uy * vx) > 1e-12 or (oriented and ux * vx + uy * vy < 0):
-                continue
-            if abs(other.side(line.p)) <= tol and abs(other.side(line.q)) <= tol:
-                return eid
-        return None
+        """The id of the logged operation whose result is ``x`` (:meth:`OpLog.id_of`)."""
+        return self._book.id_of(x, oriented=oriented)
 
     def _amount(self, x: Length | Angle) -> tuple[Amount, tuple[str, ...]]:
         """The log's account of a length or an angle, and the ids it adds to the inputs."""
@@ -416,12 +310,6 @@ class Drafter:
             ids = (self.id_of(x[0], oriented=oriented), self.id_of(x[1], oriented=oriented))
             return Amount(between=ids), ids
         return Amount(number=float(x)), ()
-
-    def _label(self, eid: str, label: str | None, cls: LineClass | None) -> None:
-        """Name a point found earlier in this step (:meth:`mark`)."""
-        i = self._at.get(eid)
-        if i is not None and label and self._log[i].label is None:
-            self._log[i] = replace(self._log[i], label=label, cls=cls or self._log[i].cls)
 
     # ------------------------------------------------------------------------------------------
     # the pencil
@@ -512,24 +400,10 @@ class Drafter:
         if draw:
             self.draw(p, cls, label)
         if self._logging:
-            self._record("place", p, (), label, cls, given=given or self._datum_at(Point(x, y, view)))
+            self._book.record(
+                "place", p, (), label, cls, given=given or self._book.datum_at(Point(x, y, view))
+            )
         return p
-
-    def _datum_at(self, p: Point) -> str | None:
-        """The declared given point whose projection in p's view is p."""
-        view = self._views.get(p.view)
-        if view is None:
-            return None
-        tol = 1e-9 * g._scale(p)
-        for name, v in self._given.items():
-            if isinstance(v, tuple) and len(v) == 3:
-                x, y = view.origin
-                for coord, (ax, ay) in view.axes:
-                    k = "XYZ".index(coord)
-                    x, y = x + v[k] * ax, y + v[k] * ay
-                if abs(x - p.x) <= tol and abs(y - p.y) <= tol:
-                    return name
-        return None
 
     def free(
         self,
@@ -550,14 +424,14 @@ class Drafter:
         if draw:
             self.draw(p, cls, label)
         if self._logging:
-            self._record("free", p, (self.id_of(on),) if on is not None else (), label, cls)
+            self._book.record("free", p, (self.id_of(on),) if on is not None else (), label, cls)
         return p
 
     def mark(self, p: Point, label: str | None = None, cls: LineClass = C.RESULT) -> Point:
         """Mark (and label) a point already found; draws nothing else."""
         self.draw(p, cls, label)
         if self._logging and label:
-            self._label(self.id_of(p), label, cls)
+            self._book.relabel(self.id_of(p), label, cls)
         return p
 
     # ------------------------------------------------------------------------------------------
@@ -594,16 +468,18 @@ class Drafter:
         cls: LineClass,
         label: str | None,
     ) -> None:
-        eid = self._lid.get(_key(line))
+        eid = self._book.line(line)
         if eid is not None:  # drawn before: the same line
-            self._label(eid, label, cls)
+            self._book.relabel(eid, label, cls)
             return
         if parallel_to is not None:
-            self._record("parallel", line, (self.id_of(parallel_to), self.id_of(p)), label, cls)
+            self._book.record("parallel", line, (self.id_of(parallel_to), self.id_of(p)), label, cls)
         elif perpendicular_to is not None:
-            self._record("perpendicular", line, (self.id_of(perpendicular_to), self.id_of(p)), label, cls)
+            self._book.record(
+                "perpendicular", line, (self.id_of(perpendicular_to), self.id_of(p)), label, cls
+            )
         else:
-            self._record("line", line, (self.id_of(p), self.id_of(q)), label, cls)
+            self._book.record("line", line, (self.id_of(p), self.id_of(q)), label, cls)
 
     def ruler(
         self,
@@ -673,7 +549,7 @@ class Drafter:
         seg = Segment(p, q)
         if self._logging:
             self.draw(seg, cls, label)
-            self._record("segment", seg, (self.id_of(p), self.id_of(q)), label, cls)
+            self._book.record("segment", seg, (self.id_of(p), self.id_of(q)), label, cls)
         return seg
 
     def extend(self, line: Line, to: Point, cls: LineClass | None = None) -> None:
@@ -714,11 +590,11 @@ class Drafter:
         g.same_view(line.p, through)
         new = self._set_square(through, dx, dy)
         if self._logging:
-            eid = self._lid.get(_key(new))
+            eid = self._book.line(new)
             if eid is None:
-                self._record(op, new, (self.id_of(line), self.id_of(through)), label, cls)
+                self._book.record(op, new, (self.id_of(line), self.id_of(through)), label, cls)
             else:
-                self._label(eid, label, cls)
+                self._book.relabel(eid, label, cls)
             if draw:
                 self._rule(new, 0.0, new.param(reach) if reach is not None else 0.0, cls, label)
         return new
@@ -770,13 +646,13 @@ class Drafter:
         with self.group("distance of a point from a line"):
             ux, uy = line.direction
             perp = Line(p, Point(p.x - 10 * uy, p.y + 10 * ux, p.view))
-            pid = self._lid.get(_key(perp))
+            pid = self._book.line(perp)
             if pid is None:
-                pid = self._record(
+                pid = self._book.record(
                     "perpendicular", perp, (self.id_of(line), self.id_of(p)), None, C.CONSTRUCTION
                 )
             foot = g.intersect_lines(perp, line)
-            self._record("intersect", foot, (pid, self.id_of(line)), None, C.CONSTRUCTION)
+            self._book.record("intersect", foot, (pid, self.id_of(line)), None, C.CONSTRUCTION)
         return Span(foot, p, mm)
 
     # ------------------------------------------------------------------------------------------
@@ -798,8 +674,8 @@ class Drafter:
             self.draw(circle, cls, label)
         if self._logging:
             amount, extra = self._amount(radius)
-            eid = self._record("circle", circle, (self.id_of(center), *extra), label, cls, amount=amount)
-            self._radius[eid] = (amount, extra)
+            eid = self._book.record("circle", circle, (self.id_of(center), *extra), label, cls, amount=amount)
+            self._book.radius[eid] = (amount, extra)
         return circle
 
     def arc(self, circle: Circle, start_deg: float, sweep_deg: float, cls: LineClass = C.CONSTRUCTION) -> Arc:
@@ -809,8 +685,8 @@ class Drafter:
         if self._logging:
             self.draw(arc, cls)
             cid = self.id_of(circle)
-            amount, extra = self._radius.get(cid, (Amount(number=circle.radius), ()))
-            self._record("arc", arc, (self.id_of(circle.center), *extra), None, cls, amount=amount)
+            amount, extra = self._book.radius.get(cid, (Amount(number=circle.radius), ()))
+            self._book.record("arc", arc, (self.id_of(circle.center), *extra), None, cls, amount=amount)
         return arc
 
     def arc_mark(
@@ -862,10 +738,10 @@ class Drafter:
                 self.draw(p, cls or C.CONSTRUCTION, label)
             kind = cls or C.CONSTRUCTION
             if free:
-                self._record("free", p, (self.id_of(on),), label, kind)
+                self._book.record("free", p, (self.id_of(on),), label, kind)
             else:
                 amount, extra = self._amount(length_mm)
-                self._record(
+                self._book.record(
                     "lay_off", p, (self.id_of(on), self.id_of(start), *extra), label, kind, amount=amount
                 )
         return p
@@ -907,7 +783,7 @@ class Drafter:
             if label or cls:
                 self.draw(p, cls or C.CONSTRUCTION, label)
             ids = (self.id_of(first), self.id_of(second))
-            self._record("intersect", p, ids, label, cls or C.CONSTRUCTION)
+            self._book.record("intersect", p, ids, label, cls or C.CONSTRUCTION)
         return p
 
     def ellipse(
@@ -919,7 +795,7 @@ class Drafter:
         e = Ellipse(center, (a.x - center.x, a.y - center.y), (b.x - center.x, b.y - center.y))
         if self._logging:
             self.draw(e, cls, label)
-            self._record("ellipse", e, (self.id_of(center), self.id_of(a), self.id_of(b)), label, cls)
+            self._book.record("ellipse", e, (self.id_of(center), self.id_of(a), self.id_of(b)), label, cls)
         return e
 
     # ------------------------------------------------------------------------------------------
@@ -942,7 +818,9 @@ class Drafter:
         if self._logging:
             amount, extra = self._amount(angle_deg)
             ref = self.id_of(Line(vertex, from_point), oriented=True)
-            self._record("lay_off_angle", line, (self.id_of(vertex), ref, *extra), label, cls, amount=amount)
+            self._book.record(
+                "lay_off_angle", line, (self.id_of(vertex), ref, *extra), label, cls, amount=amount
+            )
         return self._rule(line, 0.0, line.param(q), cls, label) if self._logging else line
 
     def _ray(self, vertex: Point, p: Point) -> str:
@@ -983,13 +861,13 @@ class Drafter:
             with self.group(f"reading {name}"):
                 ux, uy = line.direction
                 axis = Line(p, Point(p.x + 10 * uy, p.y - 10 * ux, p.view))  # towards the left
-                aid = self._lid.get(_key(axis), "")
+                aid = self._book.line(axis) or ""
                 if not aid:
-                    aid = self._record(
+                    aid = self._book.record(
                         "perpendicular", axis, (self.id_of(line), self.id_of(p)), None, C.CONSTRUCTION
                     )
                 foot = g.intersect_lines(axis, line)
-                fid = self._record("intersect", foot, (aid, self.id_of(line)), None, C.CONSTRUCTION)
+                fid = self._book.record("intersect", foot, (aid, self.id_of(line)), None, C.CONSTRUCTION)
             of = (self.id_of(p), aid, fid)
         self._readings.append(Reading(name, value, unit, "scale", self._number, "coordinate", of))
         return value
@@ -1024,7 +902,3 @@ class _Group(AbstractContextManager[None]):
 
 
 _NO_GROUP: AbstractContextManager[None] = nullcontext()
-
-
-def _cell(x: float, y: float) -> tuple[int, int]:
-    return (math.floor(x * 1e6), math.floor(y * 1e6))
