@@ -476,7 +476,18 @@ def _f(v: float) -> str:
     return "0" if s in ("-0", "") else s
 
 
-def text_path(
+@dataclass(frozen=True, slots=True)
+class Placed:
+    """Lettering placed on the sheet: the strokes in glyph units (see :func:`_layout`), drawn at
+    ``origin + unit · (px, py)`` (mm), and the ink box (x, y, w, h) including the stroke width."""
+
+    strokes: tuple[Stroke, ...]
+    origin: tuple[float, float]
+    unit: float
+    bbox: tuple[float, float, float, float]
+
+
+def place(
     text: str,
     x: float,
     y: float,
@@ -484,24 +495,21 @@ def text_path(
     anchor: Anchor = "start",
     *,
     allow_small: bool = False,
-) -> tuple[str, tuple[float, float, float, float]]:
-    """The SVG path data of ``text`` lettered at cap height ``height_mm``, and its ink box.
+) -> Placed:
+    """``text`` lettered at cap height ``height_mm`` with (x, y) at ``anchor``.
 
     ``anchor`` says what (x, y) is. ``"start"``, ``"middle"``, ``"end"``: a point on the base line
     at the start, middle or end of the advance (as SVG's ``text-anchor``). A compass point
     (``"nw"``, ``"n"``, ``"ne"``, ``"w"``, ``"c"``, ``"e"``, ``"sw"``, ``"s"``, ``"se"``): that point
-    of the ink box, so that ``anchor="c"`` centres the drawn strokes on (x, y).
-
-    Returns ``(d, (bx, by, bw, bh))``: ``d`` to be stroked with width :func:`stroke_width`, round
-    caps and joins, no fill; the box covers every stroke including its half-width. Text with no
-    ink (spaces) gives ``""`` and a zero-size box at the anchor.
+    of the ink box, so that ``anchor="c"`` centres the drawn strokes on (x, y). Text with no ink
+    (spaces) has no strokes and a zero-size box at the anchor.
     """
     _check_height(height_mm, allow_small)
     (strokes, adv), ink = _layout(text)
     h = height_mm
     half = stroke_width(h) / 2
     if ink is None:
-        return "", (round(x, 3), round(y, 3), 0.0, 0.0)
+        return Placed((), (x, y), h, (round(x, 3), round(y, 3), 0.0, 0.0))
     ix0, iy0, ix1, iy1 = ink[0] * h - half, ink[1] * h - half, ink[2] * h + half, ink[3] * h + half
     if anchor in ("start", "middle", "end"):
         ox = x - {"start": 0.0, "middle": adv * h / 2, "end": adv * h}[anchor]
@@ -513,13 +521,35 @@ def text_path(
         fy = 0.0 if "n" in anchor else 1.0 if "s" in anchor else 0.5
         ox = x - (ix0 + fx * (ix1 - ix0))
         oy = y - (iy0 + fy * (iy1 - iy0))
+    bx, by = round(ox + ix0, 3), round(oy + iy0, 3)
+    box = (bx, by, round(round(ox + ix1, 3) - bx, 3), round(round(oy + iy1, 3) - by, 3))
+    return Placed(strokes, (ox, oy), h, box)
+
+
+def text_path(
+    text: str,
+    x: float,
+    y: float,
+    height_mm: float,
+    anchor: Anchor = "start",
+    *,
+    allow_small: bool = False,
+) -> tuple[str, tuple[float, float, float, float]]:
+    """The SVG path data of ``text`` lettered at cap height ``height_mm``, and its ink box.
+
+    (x, y) and ``anchor`` as for :func:`place`. Returns ``(d, (bx, by, bw, bh))``: ``d`` to be
+    stroked with width :func:`stroke_width`, round caps and joins, no fill; the box covers every
+    stroke including its half-width. Text with no ink (spaces) gives ``""`` and a zero-size box.
+    """
+    pl = place(text, x, y, height_mm, anchor, allow_small=allow_small)
+    ox, oy = pl.origin
+    h = pl.unit
     parts: list[str] = []
-    for st in strokes:
+    for st in pl.strokes:
         (px, py), rest = st[0], st[1:]
         parts.append(f"M{_f(ox + px * h)},{_f(oy + py * h)}")
         if not rest:
             parts.append("h0")  # a dot: a zero-length stroke drawn by its round caps
         for qx, qy in rest:
             parts.append(f"L{_f(ox + qx * h)},{_f(oy + qy * h)}")
-    bx, by = round(ox + ix0, 3), round(oy + iy0, 3)
-    return "".join(parts), (bx, by, round(round(ox + ix1, 3) - bx, 3), round(round(oy + iy1, 3) - by, 3))
+    return "".join(parts), pl.bbox

@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import io
 import math
-import re
 from collections.abc import Iterable, Sequence
 from typing import Any
 
@@ -32,24 +31,8 @@ from drafting.sheet import Box, Group, Lettering, Stroke
 
 CREATOR = f"Monge {__version__}"
 PT_PER_MM = 72.0 / 25.4
-_CMD = re.compile(r"([MLh])(-?[0-9.]+)(?:,(-?[0-9.]+))?")
 #: sub- and superscripts, which the standard fonts lack, searchable as plain characters (P₁ → P1)
 _PLAIN = str.maketrans("₀₁₂₃₄₅₆₇₈₉₊₋ₐₑₒₓₕₖₗₘₙₚₛₜ⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻ⁿ", "0123456789+-aeoxhklmnpst0123456789+-n")
-
-
-def _letter_path(p: Any, d: str) -> None:
-    """Lettering path data (``M x,y`` ``L x,y`` ``h0``, as :func:`lettering.text_path` writes it)."""
-    x = y = 0.0
-    for cmd, a, b in _CMD.findall(d):
-        if cmd == "M":
-            x, y = float(a), float(b)
-            p.moveTo(x, y)
-        elif cmd == "L":
-            x, y = float(a), float(b)
-            p.lineTo(x, y)
-        else:  # h0: a dot, drawn by the round caps of a zero-length stroke
-            x += float(a)
-            p.lineTo(x, y)
 
 
 class _Painter:
@@ -96,18 +79,21 @@ class _Painter:
     def letters(
         self, text: str, x: float, y: float, h: float, anchor: Any, allow_small: bool = False
     ) -> None:
-        d, box = lettering.text_path(text, x, y, h, anchor, allow_small=allow_small)
-        if not d:
+        pl = lettering.place(text, x, y, h, anchor, allow_small=allow_small)
+        if not pl.strokes:
             return
-        c = self.c
-        c.saveState()
-        c.setLineWidth(lettering.stroke_width(h))
-        c.setDash([], 0)
-        p = c.beginPath()
-        _letter_path(p, d)
-        self._stroke(p)
-        c.restoreState()
-        bx, by, _bw, bh = box
+        (ox, oy), u = pl.origin, pl.unit
+        ops = [f"q {lettering.stroke_width(h):.4f} w [] 0 d"]
+        for st in pl.strokes:
+            (px, py), rest = st[0], st[1:]
+            ops.append(f"{ox + px * u:.3f} {oy + py * u:.3f} m")
+            if not rest:  # a dot: a zero-length stroke drawn by its round caps
+                ops.append(f"{ox + px * u:.3f} {oy + py * u:.3f} l")
+            for qx, qy in rest:
+                ops.append(f"{ox + qx * u:.3f} {oy + qy * u:.3f} l")
+        ops.append("S Q")
+        self.c.addLiteral("\n".join(ops))
+        bx, by, _bw, bh = pl.bbox
         self.text(text, bx, by + bh, h)
 
     # -- nodes -------------------------------------------------------------------------------
@@ -178,11 +164,9 @@ class _Painter:
             self._stroke(p)
             c.restoreState()
         elif isinstance(n, m.Merged):
-            p = c.beginPath()
-            for a, b in n.segments:
-                p.moveTo(*a)
-                p.lineTo(*b)
-            self._stroke(p)
+            c.addLiteral(
+                "\n".join(f"{a[0]:.3f} {a[1]:.3f} m {b[0]:.3f} {b[1]:.3f} l" for a, b in n.segments) + "\nS"
+            )
         elif isinstance(n, m.Label):
             c.saveState()
             self._stroke_state(n.colour, None, ())
@@ -210,8 +194,9 @@ class _Painter:
         c = self.c
         p = c.beginPath()
         if isinstance(n, m.Line):
-            p.moveTo(*n.p)
-            p.lineTo(*n.q)
+            (x1, y1), (x2, y2) = n.p, n.q
+            self.c.addLiteral(f"{x1:.3f} {y1:.3f} m {x2:.3f} {y2:.3f} l S")
+            return
         elif isinstance(n, m.Arc):
             # sheet-counter-clockwise angles (y up) are clockwise in the y-down user space
             cx, cy = n.center
