@@ -603,8 +603,6 @@ def conditioning(
     """One line when the drawing at its plate scale is ill-conditioned: a careful pencil spreads
     a result beyond its limit (:attr:`Study.limits`), or spoils more than a tenth of the drawings;
     ``None`` otherwise. The line states the spread a careful pencil gives."""
-    if not study.limits:
-        return None
     frame = study.frame_at(None)
     exact = study.draw(frame, EXACT)
     try:
