@@ -11,7 +11,6 @@ from __future__ import annotations
 import math
 import re
 import stat
-import tomllib
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -225,6 +224,8 @@ def read_toml(path: str | Path) -> dict[str, Any]:
     Only a regular file of at most :data:`MAX_TOML_BYTES` is read (not ``/dev/zero``, a FIFO or
     a folder); a UTF-8 byte-order mark is skipped. A syntax error names its line and column.
     """
+    import tomllib  # 12 ms: only when a parameter file is read
+
     p = Path(path)
     where = f"--params {path}"
     if not str(path):

@@ -326,7 +326,7 @@ def element_node(e: Element, eid: str, area: Rect, thin: float, colour: str) -> 
 
 
 def label_node(lab: PlacedLabel, lid: str, colour: str) -> m.Label:
-    _, bbox = lettering.text_path(lab.text, lab.x, lab.y, lab.height, "c")
+    bbox = lettering.place(lab.text, lab.x, lab.y, lab.height, "c").bbox
     w = lettering.stroke_width(lab.height) if lab.height < 5 else 0.25
     return m.Label(lid, lab.id, lab.text, lab.x, lab.y, lab.height, bbox, lab.leader, w, colour)
 

@@ -8,7 +8,6 @@ from typing import Any
 
 from constructions.abdel_messih import construction as cn
 from constructions.abdel_messih import solver
-from constructions.abdel_messih.check import eq5_map_angle
 from drafting.geometry import Circle, Ellipse, Point, Segment
 from drafting.layout import monge_views, place_monge, tall_drawing_area
 from drafting.monge import MongeFrame
@@ -97,7 +96,7 @@ def _axes_rows(given: cn.Given, gr: dict[str, Any], an: dict[str, Any]) -> tuple
             (
                 f"θ (θ′ = {given.theta_image:g}°)",
                 fmt(gr["theta_map_deg"], 3) + "°",
-                fmt(eq5_map_angle(given.theta_image, given.nu), 3) + "°",
+                fmt(_eq5_map_angle(given.theta_image, given.nu), 3) + "°",
             )
         )
     rows.append(("conic", str(gr["conic"]), str(e["conic"])))
@@ -131,3 +130,11 @@ def _anchor(shape: object) -> Point | None:
     if isinstance(shape, Ellipse):
         return shape.at(-math.pi / 4)
     return None
+
+
+def _eq5_map_angle(theta_image: float, nu: float) -> float:
+    from constructions.abdel_messih.check import (
+        eq5_map_angle,  # the check module: only for a ray given in the image
+    )
+
+    return eq5_map_angle(theta_image, nu)
