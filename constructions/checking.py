@@ -598,12 +598,16 @@ def target(
 
 
 def conditioning(
-    study: Study, sigma_mm: float = CAREFUL_SIGMA_MM, samples: int = CONDITION_SAMPLES, seed: int = 0
+    study: Study,
+    sigma_mm: float = CAREFUL_SIGMA_MM,
+    samples: int = CONDITION_SAMPLES,
+    seed: int = 0,
+    frame: MongeFrame | None = None,
 ) -> str | None:
-    """One line when the drawing at its plate scale is ill-conditioned: a careful pencil spreads
-    a result beyond its limit (:attr:`Study.limits`), or spoils more than a tenth of the drawings;
-    ``None`` otherwise. The line states the spread a careful pencil gives."""
-    frame = study.frame_at(None)
+    """One line when the drawing at ``frame``'s scale (default: the plate's) is ill-conditioned:
+    a careful pencil spreads a result beyond its limit (:attr:`Study.limits`), or spoils more than
+    a tenth of the drawings; ``None`` otherwise. The line states the spread a careful pencil gives."""
+    frame = frame if frame is not None else study.frame_at(None)
     exact = study.draw(frame, EXACT)
     try:
         spread = study.spread(sigma_mm, samples, seed, frame)

@@ -363,9 +363,9 @@ def study(values: Mapping[str, Any]) -> Study:
     )
 
 
-def warning(values: Mapping[str, Any]) -> str | None:
+def warning(values: Mapping[str, Any], frame: MongeFrame | None = None) -> str | None:
     """One line when the axes plate's drawing is ill-conditioned for a careful pencil, else ``None``."""
-    return conditioning(study(values))
+    return conditioning(study(values), frame=frame)
 
 
 def protocol_text(values: Mapping[str, Any]) -> str:

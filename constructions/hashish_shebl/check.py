@@ -185,10 +185,11 @@ def budget(
     return error_budget(study(values), sigma_mm, samples, seed, frame_for(scale_text, values))
 
 
-def warning(values: Mapping[str, Any]) -> str | None:
-    """One line when the drawing at its plate scale is ill-conditioned for a careful pencil
-    (c spread beyond 20 % or θ beyond 20°, 95 %), else ``None``; for the CLI and the plate's note."""
-    return conditioning(study(values))
+def warning(values: Mapping[str, Any], frame: MongeFrame | None = None) -> str | None:
+    """One line when the drawing at its plate scale (or ``frame``'s) is ill-conditioned for a
+    careful pencil (c spread beyond 20 % or θ beyond 20°, 95 %, or a tenth of the drawings
+    spoilt), else ``None``: for the CLI's stderr and the plate's note."""
+    return conditioning(study(values), frame=frame)
 
 
 def protocol_text(values: Mapping[str, Any]) -> str:
