@@ -100,6 +100,8 @@ class Placed:
 
 
 Run = Callable[[MongeFrame], tuple[tuple[Step, ...], object]]
+#: the frame a construction is first drafted on to learn its extent: origin at the sheet's, 1:1
+TRIAL_FRAME = MongeFrame(0.0, 0.0, 0.0, 1.0)
 
 
 def place_monge(
@@ -109,6 +111,8 @@ def place_monge(
     plan_views: Sequence[str] = (PLAN,),
     fit_points: bool = False,
     margin: float = LABEL_MARGIN,
+    trial: tuple[Step, ...] | None = None,
+    fit_only: bool = False,
 ) -> Placed:
     """Run the construction on a frame that fits ``area``; see the module docstring.
 
@@ -118,8 +122,10 @@ def place_monge(
     ``fit_points``: fit the points and circles only, and cut the lines at the area's edge — for a
     construction whose auxiliary lines (a plane's traces, say) may run far beyond its points:
     the intersections are found on the whole lines, the sheet shows the part that fits.
+    ``trial``: the steps drafted on :data:`TRIAL_FRAME` when already made (they set the extent).
+    ``fit_only``: only find the scale (the result holds no steps), without drafting again.
     """
-    trial_steps, _ = run(MongeFrame(0.0, 0.0, 0.0, 1.0))
+    trial_steps = trial if trial is not None else run(TRIAL_FRAME)[0]
     boxes = extents((e for s in trial_steps for e in s.elements), points_only=fit_points)
     upper = [b for v, b in boxes.items() if v not in plan_views]
     lower = [b for v, b in boxes.items() if v in plan_views]
@@ -146,6 +152,8 @@ def place_monge(
         if not fit.fits:
             raise UserError(fit.message(scale, room_w, room_h))
     s = scale.model_per_mm
+    if fit_only:
+        return Placed(TRIAL_FRAME, scale, (), None, Rect(0.0, 0.0, 0.0, 0.0))
     drawn_w, drawn_h = width.w / s, model_h / s + gap
     left = area.x + margin + (room_w - drawn_w) / 2
     top = area.y + margin + (room_h + gap - drawn_h) / 2
@@ -341,21 +349,29 @@ def best_arrangement(
     """The arrangement (:func:`arrangements`) at which the drawing comes out largest, and the
     drawing placed on it; a forced ``scale`` takes the first arrangement it fits. An arrangement
     that leaves a labelled line wholly outside the drawing loses to one that keeps them all,
-    whatever their scales: the scale is lowered before a line is declared outside."""
-    tried: list[tuple[Arrangement, Placed]] = []
+    whatever their scales: the scale is lowered before a line is declared outside. The scales are
+    found from one trial drawing; the construction is drafted again only on the arrangements
+    tried in that order."""
+    trial = run(TRIAL_FRAME)[0]
+    fits: list[tuple[float, int, Arrangement]] = []
     first_error: UserError | None = None
-    for arr in arrangements(sheet, table_w, table_h):
+    for k, arr in enumerate(arrangements(sheet, table_w, table_h)):
         try:
-            placed = place_monge(run, arr.draw, scale, plan_views, fit_points, margin=arr.margin)
+            fit = place_monge(run, arr.draw, scale, plan_views, fit_points, arr.margin, trial, fit_only=True)
         except UserError as exc:
             first_error = first_error or exc
             continue
-        if scale is not None:
-            return arr, placed
-        tried.append((arr, placed))
-    if not tried:
+        fits.append((fit.scale.model_per_mm, k, arr))
+    if not fits:
         assert first_error is not None
         raise first_error
-    keeping = [t for t in tried if not t[1].outside] or tried
-    best = min(t[1].scale.model_per_mm for t in keeping)
-    return next(t for t in keeping if t[1].scale.model_per_mm == best)
+    # the largest scale first (a forced scale: the first arrangement it fits), by preference
+    order = [arr for _, _, arr in (sorted(fits) if scale is None else fits)]
+    placed_first: tuple[Arrangement, Placed] | None = None
+    for arr in order:
+        placed = place_monge(run, arr.draw, scale, plan_views, fit_points, arr.margin, trial)
+        if not placed.outside:
+            return arr, placed
+        placed_first = placed_first or (arr, placed)
+    assert placed_first is not None
+    return placed_first
