@@ -90,8 +90,8 @@ def draft(
     B1 = project(d, new, frame.elevation, B.elev, B.plan, "B₁", C.CONSTRUCTION)
     # the fold drawn along the whole auxiliary view, from the recall line of A to that of B
     ta, tb = sorted((fold.param(A.elev), fold.param(B.elev)))
-    ends = (d.free(fold.at(t), on=fold) for t in (ta - 8.0, tb + 8.0))  # how far it is drawn is free
-    d.segment(*ends, C.REFERENCE, "V/1")
+    # how far it is drawn is free: its ends are any points of it
+    d.segment(d.free(fold.at(ta - 8.0), on=fold), d.free(fold.at(tb + 8.0), on=fold), C.REFERENCE, "V/1")
     steps.append(d.step(4, TEXTS[4]))
 
     # -- 5: the true length and β ----------------------------------------------------------------------
