@@ -353,9 +353,10 @@ def portions(
     face's plane, or ``None`` when the segment PQ does not meet the plane. A part outside the
     face's projection is seen; a part over it is seen where PQ is in front of the plane there:
     decided once on each side of the piercing point by :func:`in_front` at a crossing of PQ's
-    projection with an edge's; where there is none on that side, at an end of PQ over the face
-    against the line of the face through it and a vertex; failing that, at a crossing with an
-    edge produced (the one that needs the least of it). Without ``pierce_at`` the crossing must lie on PQ; when PQ lies over
+    projection with an edge's; where there is none on that side (or none can be carried), at an
+    end of PQ over the face, or a point of the part chosen freely, against the line of the face
+    through it and a vertex; failing that, at a crossing with an edge produced (the one that
+    needs the least of it). Without ``pierce_at`` the crossing must lie on PQ; when PQ lies over
     the face without crossing an edge, :class:`NeedsPiercing` is raised.
     """
     with d.group(f"visibility of a line against a face in view {view.name}"):
@@ -421,15 +422,18 @@ def _portions(
             except GeometryError:
                 continue
             return decided[side]
-        # no crossing on the drawn lines: an end of PQ over the face, against the line of the face
-        # through it and a vertex
-        for end in (p, q):
-            if any(g.isclose(end, e) for e in ends) and inside(end, poly):
-                try:
-                    decided[side] = _above_face(d, view, end, (P.base, Q.base), face)
-                except GeometryError:
-                    continue
-                return decided[side]
+        # no crossing on the drawn lines that can be carried: an end of PQ over the face, or else a
+        # point of the part chosen freely (about its middle), against the line of the face through
+        # it and a vertex
+        tests = [end for end in (p, q) if any(g.isclose(end, e) for e in ends) and inside(end, poly)]
+        if not tests and g.distance(*ends) > tol:
+            tests.append(d.lay_off(Line(*ends), ends[0], 0.5 * g.distance(*ends), free=True))
+        for k in tests:
+            try:
+                decided[side] = _above_face(d, view, k, (P.base, Q.base), face)
+            except GeometryError:
+                continue
+            return decided[side]
         for _t, _produced, i in produced:
             a, b = face[i], face[(i + 1) % n]
             at = d.intersect(line, Line(a.seen, b.seen), cls=C.CONSTRUCTION)

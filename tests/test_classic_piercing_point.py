@@ -217,3 +217,16 @@ def test_the_protocol_log_is_checkable() -> None:
         op.id for op in ops if op.op == "unlogged" or (op.amount is not None and op.amount.number is not None)
     ]
     assert not bad
+
+
+def test_a_triangle_with_a_profile_edge() -> None:
+    """CA lies in a profile plane (Y_A = Y_C): no recall line carries a point of it, so where DE
+    crosses it the visibility is decided at a point of the part against a line of the face."""
+    values = {
+        "A": (25.3, 91.8, 60.8),
+        "B": (22.2, 56.0, 8.0),
+        "C": (47.1, 91.8, 17.3),
+        "D": (33.7, 48.7, 13.8),
+        "E": (21.7, 96.3, 44.5),
+    }
+    assert compare(values) >= 1
