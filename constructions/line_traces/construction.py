@@ -12,9 +12,9 @@ trace V, whose plan V′ lies on the ground line:
 5. the traces cut the line into parts in different quadrants (I: in front of V and above H, II:
    behind V and above H, III: behind and below, IV: in front and below). A point of each part
    (chosen freely beyond the traces; between them a given point, or one chosen freely) shows
-   where the part lies:
-   its plan in front of or behind the ground line, its elevation above or below it, read off
-   with the scale. The part in the first quadrant is drawn continuous, the others dashed, as
+   where the part lies, as seen on the sheet: its plan in front of or behind the ground line,
+   its elevation above or below it (a side, not a measure: nothing is read). The part in the
+   first quadrant is drawn continuous, the others dashed, as
    textbooks do.
 
 This module never imports :mod:`.analytic`.
@@ -127,11 +127,13 @@ def draft(
             toward = 1.0 if line.param(T[1]) > line.param(T[0]) else -1.0
             mid = d.lay_off(line, T[0], toward * 0.5 * g.distance(T[0], T[1]), free=True)
         parts[view], probes[view] = [E1, *T, E2], [E1, mid, E2]
+    # which side of the ground line a part lies on is seen, not measured: nothing is read (the
+    # points looked at are free, and a reading of them would depend on where they were taken)
     quadrants = []
-    for k, (p1, p2) in enumerate(zip(probes[PLAN], probes[ELEVATION], strict=True), 1):
-        x = d.read_offset(f"X_{k}", p1, frame.ground_plan, s)
-        z = d.read_offset(f"Z_{k}", p2, frame.ground_elev, s)
-        quadrants.append(QUADRANTS[(1 if x > 0 else -1, 1 if z > 0 else -1)])
+    for p1, p2 in zip(probes[PLAN], probes[ELEVATION], strict=True):
+        in_front = frame.ground_plan.side(p1) > 0  # the plan below the ground line: X > 0
+        above = frame.ground_elev.side(p2) > 0  # the elevation above it: Z > 0
+        quadrants.append(QUADRANTS[(1 if in_front else -1, 1 if above else -1)])
     for view in (PLAN, ELEVATION):
         for (p, q), quadrant in zip(pairwise(parts[view]), quadrants, strict=True):
             d.segment(p, q, C.GIVEN if quadrant == "I" else C.HIDDEN, quadrant if view == ELEVATION else None)
