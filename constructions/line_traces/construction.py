@@ -5,17 +5,17 @@ Monge, *Géométrie descriptive* (1799): a line meets the horizontal plane H in 
 trace H, whose elevation H″ lies on the ground line, and the vertical plane V in its vertical
 trace V, whose plan V′ lies on the ground line:
 
-1. the line AB by its projections A′B′ and A″B″;
-2. A″B″ meets the ground line in H″; the recall line of H″ meets A′B′ in H′;
-3. A′B′ meets the ground line in V′; the recall line of V′ meets A″B″ in V″;
-4. the traces' coordinates read with the scale;
-5. the traces cut the line into parts in different quadrants (I: in front of V and above H, II:
+1. the line by two of its points A and B, in plan and elevation;
+2. the ruler laid along A″B″ meets the ground line in H″, whose recall line meets A′B′ in H′;
+   along A′B′ it meets the ground line in V′, whose recall line meets A″B″ in V″;
+3. the traces cut the line into parts in different quadrants (I: in front of V and above H, II:
    behind V and above H, III: behind and below, IV: in front and below). A point of each part
    (chosen freely beyond the traces; between them a given point, or one chosen freely) shows
    where the part lies, as seen on the sheet: its plan in front of or behind the ground line,
    its elevation above or below it (a side, not a measure: nothing is read). The part in the
-   first quadrant is drawn continuous, the others dashed, as
-   textbooks do.
+   first quadrant is drawn continuous, the others dashed, as textbooks do; the line is drawn
+   only here, in its parts (a thin line drawn first would show through the dashes);
+4. the traces' coordinates read with the scale.
 
 This module never imports :mod:`.analytic`.
 """
