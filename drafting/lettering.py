@@ -46,6 +46,7 @@ heights raise :class:`ValueError` unless ``allow_small=True``.
 from __future__ import annotations
 
 import unicodedata
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -553,3 +554,20 @@ def text_path(
         for qx, qy in rest:
             parts.append(f"L{_f(ox + qx * h)},{_f(oy + qy * h)}")
     return "".join(parts), pl.bbox
+
+
+def wrap(lines: Sequence[str], width_mm: float, height: float = 3.5, indent: str = "  ") -> list[str]:
+    """Lines broken at spaces so that each is at most ``width_mm`` long lettered at ``height``;
+    a continued line starts with ``indent``. A single word longer than the width stays whole."""
+    out: list[str] = []
+    for line in lines:
+        cur = ""
+        for w in line.split(" "):
+            trial = f"{cur} {w}" if cur else w
+            if cur and advance(trial, height) > width_mm:
+                out.append(cur)
+                cur = indent + w
+            else:
+                cur = trial
+        out.append(cur)
+    return out

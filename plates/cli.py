@@ -129,6 +129,16 @@ def build_parser() -> argparse.ArgumentParser:
         "--seed", type=whole_number, metavar="S", help="seed of the pencil noise (default 0; needs --pencil)"
     )
     p.add_argument("--scale", default="auto", help="drawing scale: auto (the plate's, default), 1:N or N:1")
+    p.add_argument(
+        "--budget",
+        action="store_true",
+        help="each step's share of each result's variance (pencil in one step at a time)",
+    )
+    p.add_argument(
+        "--target",
+        metavar="NAME=HALF,…",
+        help="the smallest ISO 5455 scale and ISO sheet at which the 95 %% half-widths meet these, e.g. c=0.05,theta=0.25",
+    )
     _add_format(p)
 
     p = sub.add_parser("protocol", help="the construction protocol: what each step drew")
@@ -461,8 +471,9 @@ def cmd_check(args: argparse.Namespace) -> int:
     _drawable(c, "check")
     sigma = pencil_sigma(args.pencil)
     noisy = sigma is not None and sigma > 0
+    studies = bool(args.budget or args.target)
     for option, value in (("--samples", args.samples), ("--seed", args.seed)):
-        if value is not None and not noisy:
+        if value is not None and not noisy and not studies:
             raise UserError(
                 f"{option} {value}: applies to the pencil Monte Carlo only; give --pencil σ > 0 "
                 f"(e.g. --pencil 0.2 {option} {value}) or leave {option} out"
@@ -473,12 +484,33 @@ def cmd_check(args: argparse.Namespace) -> int:
     seed = 0 if args.seed is None else args.seed
     values, given = resolve_given(c, args)
     what = f"monge check {c.name}" + (f": {samples} noisy drawings (σ = {sigma:g} mm)" if noisy else "")
+    from constructions import checking
+    from drafting.sheet import parse_scale
+
     with drawing(given, scale=args.scale), Progress(what):
         report = check(c, values, pencil=sigma, samples=samples, seed=seed, scale=args.scale)
+        extra: list[Any] = []
+        st = checking.study(c, values)
+        at = st.frame_at(parse_scale(args.scale))
+        sig = sigma if sigma is not None and noisy else checking.CAREFUL_SIGMA_MM
+        if args.budget:
+            extra.append(
+                checking.budget(st, sig, samples, seed, at, progress=checking.StderrProgress("error budget"))
+            )
+        if args.target:
+            extra.append(
+                checking.target(st, checking.parse_targets(args.target, st), sig, min(samples, 400), seed)
+            )
+        warning = checking.conditioning(st, frame=at)
     if args.format == "table":
-        emit(report.table())
+        emit("\n\n".join([report.table(), *(x.table() for x in extra)]))
+    elif extra:
+        data = {"check": report.as_json(), **{type(x).__name__.lower(): x.as_json() for x in extra}}
+        emit(_formatted(data, args.format, None))
     else:
         emit(_formatted(report.as_json(), args.format, None))
+    if warning:
+        print(f"monge: {warning}", file=sys.stderr)  # exit 0: the drawing is possible, just rough
     return 0
 
 

@@ -64,6 +64,7 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
         x, y, room = arr.bar
         bar = ScaleBar(round_length(placed.scale, min(100.0, room)), x, y, bar.unit)
     steps = placed.steps
+    notes = _clip_notes(placed.outside) + _conditioning_note(values, placed.frame)
     return Plate(
         sheet=sheet,
         title_block=title,
@@ -71,8 +72,8 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
         steps=steps,
         views=monge_views(frame),
         tables=(table,),
-        notes=_clip_notes(placed.outside),
-        notes_at=(table_at[0], table_at[1] + 8.0 + 5.6 * (len(table.rows) + 1)) if placed.outside else None,
+        notes=notes,
+        notes_at=(table_at[0], table_at[1] + 8.0 + 5.6 * (len(table.rows) + 1)) if notes else None,
         scale_bar=bar,
         step_numbers=step_markers(steps, MARKER_AT, arr.draw),
         name="hashish-shebl",
@@ -127,3 +128,20 @@ def _clip_notes(outside: tuple[str, ...]) -> tuple[str, ...]:
         "scale (its intersections are found on the",
         "whole line); lines are cut at the edge.",
     )
+
+
+#: noisy drawings behind the plate's conditioning note (the CLI's check uses more)
+NOTE_SAMPLES = 60
+
+
+def _conditioning_note(values: dict[str, Any], frame: MongeFrame) -> tuple[str, ...]:
+    """The ill-conditioning warning (:func:`constructions.checking.conditioning`) as a note,
+    wrapped to the results table's width."""
+    from constructions import checking
+    from constructions.hashish_shebl import HASHISH_SHEBL
+    from drafting.lettering import wrap
+
+    line = checking.conditioning(checking.study(HASHISH_SHEBL, values), samples=NOTE_SAMPLES, frame=frame)
+    if not line:
+        return ()
+    return tuple(wrap([line.removeprefix("warning: ")], 100.0, 3.5))

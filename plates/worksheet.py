@@ -363,23 +363,11 @@ def worksheet_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: s
 
 
 def _task(c: Construction) -> list[str]:
-    from drafting.lettering import advance
+    from drafting.lettering import wrap
 
-    words = list(c.steps_text) or [c.description + "."]
+    words = [*(c.steps_text or [c.description + "."])]
     words.append("Read " + ", ".join(r.label or r.key for r in c.results) + " on the sheet.")
-    lines: list[str] = []
-    for text in words:  # wrapped to 90 mm of 2.5 mm lettering
-        line = ""
-        for w in text.split():
-            trial = f"{line} {w}".strip()
-            if line and advance(trial, 2.5) > 90.0:
-                lines.append(line)
-                line = w
-            else:
-                line = trial
-        if line:
-            lines.append(line)
-    return lines
+    return wrap(words, 90.0, 2.5, indent="")  # 90 mm of 2.5 mm lettering
 
 
 def key_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: str | None) -> Any:

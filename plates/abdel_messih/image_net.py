@@ -8,6 +8,7 @@ from dataclasses import replace
 from typing import Any
 
 from constructions.abdel_messih.nets import FORMAT, IMAGE, NET_LABEL_H, NetRays, draft_image_net, frame_half
+from drafting import lettering
 from drafting.errors import UserError
 from drafting.instruments import Drafter
 from drafting.plate import Plate, Table, ViewInfo
@@ -20,7 +21,6 @@ from plates.abdel_messih.shared import (
     outside_note,
     radii_note,
     ray_table,
-    wrap,
 )
 
 
@@ -87,7 +87,7 @@ def build_image_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, t
         *radii_note(radii, len(images)),
         *crowded_note(net.crowded),
     ]
-    notes = wrap(notes, area.right - notes_x - 2.0)
+    notes = lettering.wrap(notes, area.right - notes_x - 2.0)
     plate_scale = cm_scale(scale)
     return Plate(
         sheet=sheet,

@@ -15,6 +15,7 @@ from constructions.abdel_messih.nets import (
     draft_map_net,
     map_net_data,
 )
+from drafting import lettering
 from drafting.errors import UserError
 from drafting.instruments import Drafter
 from drafting.plate import Plate, Table, ViewInfo
@@ -30,7 +31,6 @@ from plates.abdel_messih.shared import (
     pencil_text,
     radii_note,
     ray_table,
-    wrap,
 )
 
 PLOT_COLUMN = 190.0  #: width (mm) of the column beside the map net: plot, table, notes
@@ -109,7 +109,7 @@ def build_map_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, tit
             tables.append(ray_table(rays, (col_x, y_tab)))
             y_tab += table_size(tables[-1])[1] + 10.0
         notes_at = (col_x, y_tab)
-        notes = wrap(notes, area.right - col_x - 2.0)
+        notes = lettering.wrap(notes, area.right - col_x - 2.0)
     plate_scale = terrain_scale(N, k)
     return Plate(
         sheet=sheet,

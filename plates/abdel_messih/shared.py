@@ -112,22 +112,3 @@ def outside_note(outside: Sequence[float]) -> list[str]:
         return []
     rs = ", ".join(f"{r:g}" for r in outside)
     return [f"r′ = {rs} cm: outside the photograph frame, not drawn."]
-
-
-def wrap(lines: Sequence[str], width_mm: float, height: float = 3.5) -> list[str]:
-    """Notes broken at spaces so that each line is at most ``width_mm`` long at ``height``."""
-    from drafting import lettering
-
-    out: list[str] = []
-    for line in lines:
-        words = line.split(" ")
-        cur = ""
-        for w in words:
-            trial = f"{cur} {w}" if cur else w
-            if cur and lettering.advance(trial, height) > width_mm:
-                out.append(cur)
-                cur = "  " + w
-            else:
-                cur = trial
-        out.append(cur)
-    return out
