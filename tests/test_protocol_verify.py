@@ -387,9 +387,7 @@ DRAWN = {name: c for name, c in builtin().items() if c.draft is not None}
 SAMPLED = [name for name, c in DRAWN.items() if c.sample is not None]
 #: constructions of other modules that do not verify yet, and why: each an expected failure
 #: (strict: one that verifies fails the run, so that it is taken off this list)
-PENDING = {
-    "demo": "places M″, M′ and two trace points without given data; revolves by bare heights",
-}
+PENDING: dict[str, str] = {}  # constructions known not to verify yet, with the reason (none now)
 
 
 def _names(names: list[str]) -> list[Any]:

@@ -16,7 +16,7 @@ from typing import Any
 from drafting.instruments import EXACT, Drafter, Pencil
 from drafting.monge import ELEVATION, PLAN, MongeFrame, Traces, line_plane, rabat
 from drafting.steps import LineClass, Step, readings
-from drafting.surfaces import height_difference, true_length
+from drafting.surfaces import height_span, true_length
 
 C = LineClass
 A = (10.0, -40.0, 30.0)
@@ -36,6 +36,8 @@ def steps(frame: MongeFrame, pencil: Pencil = EXACT) -> tuple[tuple[Step, ...], 
     pb = frame.place(d, B, "B")
     d.ruler(pa.plan, pb.plan, C.GIVEN)
     d.ruler(pa.elev, pb.elev, C.GIVEN)
+    for name, xyz in (("M", (0.0, M_Y, 0.0)), ("H", H), ("V", V)):
+        d.datum(name, xyz)  # the plane α: the meeting point M of its traces and a point of each
     m2 = d.place(frame.x0 + M_Y / s, frame.y_elev, ELEVATION, "M″")
     m1 = d.place(frame.x0 + M_Y / s, frame.y_plan, PLAN, "M′")
     h1 = d.place(frame.x0 + H[1] / s, frame.y_plan + H[0] / s, PLAN)
@@ -55,9 +57,9 @@ def steps(frame: MongeFrame, pencil: Pencil = EXACT) -> tuple[tuple[Step, ...], 
 
     v1 = d.intersect(frame.recall(d, v2), frame.ground_plan, label="V′", cls=C.CONSTRUCTION)
     d.mark(v2, "V″", C.GIVEN)
-    rv = rabat(d, h, v1, height_difference(d, origin, v2), "(V)")
+    rv = rabat(d, h, v1, height_span(d, origin, v2), "(V)")
     d.ruler(m1, rv, C.RESULT, "(v_α)")
-    ri = rabat(d, h, pi.plan, height_difference(d, origin, pi.elev), "(I)")
+    ri = rabat(d, h, pi.plan, height_span(d, origin, pi.elev), "(I)")
     d.read_length("(M)(I)", m1, ri, s)
     yield_.append(
         d.step(4, "α revolved about h_α into the horizontal plane: (V), the revolved trace (v_α) and (I).")
