@@ -829,12 +829,15 @@ class Drafter:
         except GeometryError:  # p on the vertex: no ray to set the protractor on
             return self.id_of(p)
 
-    def read_angle(self, name: str, vertex: Point, p: Point, q: Point, *, arc_mm: float = 8.0) -> float:
+    def read_angle(
+        self, name: str, vertex: Point, p: Point, q: Point, *, arc_mm: float = 8.0, label: str | None = None
+    ) -> float:
         """Read the angle from ray vertex→p to ray vertex→q with the protractor, signed
-        (counter-clockwise as seen on the sheet positive), in (−180°, 180°]."""
+        (counter-clockwise as seen on the sheet positive), in (−180°, 180°]; ``label`` names the
+        drawn angle arc on the sheet (e.g. ``"θ"``)."""
         h1, h2 = g.heading(vertex, p), g.heading(vertex, q)
         sweep = _sweep(h1, h2)
-        self.draw(Arc(vertex, arc_mm, h1, sweep), C.DIMENSION)
+        self.draw(Arc(vertex, arc_mm, h1, sweep), C.DIMENSION, label)
         value = self._jitter_angle(sweep)
         of = (self._ray(vertex, p), self._ray(vertex, q)) if self._logging else ()
         self._readings.append(Reading(name, value, "deg", "protractor", self._number, "angle", of))

@@ -184,7 +184,7 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
 
     # -- step 9: the x and y axes from the given (x, y), and θ ---------------------------------------------
     x_plus = _x_axis(d, rA, rP1, x / s, y / s)
-    d.read_angle("theta", rA, x1_plus, x_plus, arc_mm=10.0)
+    d.read_angle("theta", rA, x1_plus, x_plus, arc_mm=10.0, label="θ")  # the result, named at its arc
     yield d.step(9, TEXTS[9])
 
 
