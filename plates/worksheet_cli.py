@@ -81,9 +81,9 @@ def cmd_worksheet(args: argparse.Namespace) -> int:
 
 
 def cmd_grade(args: argparse.Namespace) -> int:
-    from plates import worksheet as ws
+    from plates import grading
     from plates.cli import emit
 
-    marks = ws.grade(args.answers, args.submissions)
-    emit(ws.grade_csv(marks).rstrip("\n") if args.format == "csv" else ws.grade_table(marks))
+    marks = grading.grade(args.answers, args.submissions)
+    emit(grading.grade_csv(marks).rstrip("\n") if args.format == "csv" else grading.grade_table(marks))
     return 0

@@ -11,6 +11,7 @@ import pytest
 
 from drafting.errors import UserError
 from drafting.sheet import Sheet
+from plates import grading
 from plates import worksheet as ws
 
 A3 = Sheet("A3", "landscape")
@@ -91,18 +92,18 @@ def test_grading_a_submission(tmp_path: Path, four: tuple[dict[str, bytes | str]
         f"s2,{b.quantity},{b.value + 2 * b.tolerance + 1}\n",
         encoding="utf-8",
     )
-    marks = ws.grade(answers, sub)
+    marks = grading.grade(answers, sub)
     assert [m.ok for m in marks] == [True, False]
     assert marks[1].off == pytest.approx(2 * b.tolerance + 1)
-    table = ws.grade_table(marks)
+    table = grading.grade_table(marks)
     assert "within tolerance" in table and "off by +" in table
     bad = tmp_path / "bad.csv"
     bad.write_text("student,quantity,value\ns9,c,1\n", encoding="utf-8")
     with pytest.raises(UserError, match="unknown student 's9'"):
-        ws.grade(answers, bad)
+        grading.grade(answers, bad)
     bad.write_text("student,quantity,value\ns1,zz,1\n", encoding="utf-8")
     with pytest.raises(UserError, match="no quantity 'zz'"):
-        ws.grade(answers, bad)
+        grading.grade(answers, bad)
 
 
 @pytest.mark.parametrize(
