@@ -43,15 +43,29 @@ def result_rows(
         unit = "°" if r.unit == "deg" else ""
         row = (r.label or r.key, _num(gr[r.key]) + unit)
         rows.append((*row, _num(an[r.key]) + unit if r.key in an else "–") if an else row)
+    full = c.solve(values) if c.solve is not None else {}
+    for k, v in graphical.items():  # results in words (a line's quadrants): read, not measured
+        if isinstance(v, (list, tuple)) and v and all(isinstance(x, str) for x in v):
+            row = (k, ", ".join(v))
+            other = full.get(k)
+            rows.append((*row, ", ".join(other) if isinstance(other, (list, tuple)) else "") if an else row)
     for s in c.specs:
         row = (s.key, _given(values[s.key]))
         rows.append((*row, "") if an else row)
     return tuple(rows)
 
 
-def _reading_steps(steps: tuple[Step, ...], keys: list[str], n_given: int) -> tuple[int, ...]:
+def _reading_steps(steps: tuple[Step, ...], keys: list[str], n_rest: int) -> tuple[int, ...]:
+    """Per row, the step whose reading fills it: a result ``P.X`` is read as ``X_P`` (or ``P``);
+    a result derived from readings (an area) fills in with the last reading of the steps."""
     taken = {r.name: s.number for s in steps for r in s.readings}
-    return (0, *(taken.get(k.partition(".")[0], 0) for k in keys), *([0] * n_given))
+    last = max(taken.values(), default=0)
+
+    def step_of(key: str) -> int:
+        name, _, axis = key.partition(".")
+        return taken.get(f"{axis}_{name}") or taken.get(key) or taken.get(name) or last
+
+    return (0, *(step_of(k) for k in keys), *([0] * n_rest))
 
 
 def _anchors(steps: tuple[Step, ...]) -> dict[int, str]:
@@ -74,7 +88,7 @@ def build(
     graphical: Mapping[str, Any] = placed.result  # type: ignore[assignment]
     rows = result_rows(c, values, graphical)
     keys = [r.key for r in c.results if r.key in flat(graphical)]
-    row_steps = _reading_steps(placed.steps, keys, len(c.specs))
+    row_steps = _reading_steps(placed.steps, keys, len(rows) - 1 - len(keys))
     at: tuple[float, float] | str = tall_drawing_area(sheet, c.layout.table_w)[1] if c.layout.tall else "auto"
     table = Table(
         "Results read on the sheet",
