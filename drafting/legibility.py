@@ -6,8 +6,9 @@ For a plate and its layout (:func:`drafting.render.scene.layout_plate`):
   numbers, closer than :data:`MIN_GAP` mm (boxes; a step number is its circle);
 - ``crossings``: labels whose box is crossed by line work other than their own element and
   their own leader (other labels' leaders count as line work);
-- ``fill``: the drawing's bounding box (the line work inside the drawing area) as a share of
-  the drawing area, across and down; ``fill_best`` the larger of the two;
+- ``fill``: the drawing's bounding box (its line work inside its room: the part of the drawing
+  area it was fitted into, :attr:`Plate.room`) as a share of that room, across and down;
+  ``fill_best`` the larger of the two;
 - ``scale``, the plate's, and ``outside``: labelled elements wholly outside the drawing area;
 - ``small_lettering``: labels lettered below 2.5 mm (ISO 3098).
 

@@ -144,6 +144,8 @@ class Plate:
     name: str = ""
     transparent: bool = False  #: PNG without the white background (a net printed on film)
     figure: Figure | None = None  #: a pictorial figure without a sheet (see :class:`Figure`)
+    #: the part of the drawing area the drawing was fitted into (beside its table); ``None``: all
+    room: Rect | None = None
 
     @property
     def area(self) -> Rect:

@@ -108,4 +108,5 @@ def build(
         scale_bar=default_scale_bar(sheet, placed.scale),
         step_numbers=step_markers(placed.steps, _anchors(placed.steps), room),
         name=c.name,
+        room=room,
     )

@@ -77,6 +77,7 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
         scale_bar=bar,
         step_numbers=step_markers(steps, MARKER_AT, arr.draw),
         name="hashish-shebl",
+        room=arr.draw,
     )
 
 

@@ -181,7 +181,7 @@ def _centring_keep_out(sheet: Sheet) -> list[Rect]:
 
 
 def _marker_rect(x: float, y: float) -> Rect:
-    r = _MARKER_R + 0.5
+    r = _MARKER_R + 1.05  # ≥ 1 mm between a step number and any label (ISO 3098 spacing)
     return Rect(x - r, y - r, 2 * r, 2 * r)
 
 
