@@ -1,0 +1,63 @@
+"""The legibility report (drafting/legibility.py): what it measures, and the catalogue's plates
+held to it — no two labels (or a label and a step number) closer than 1 mm, no label crossed by
+line work other than its own element and leader, the drawing filling at least half its room."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from drafting.legibility import report
+from drafting.render.scene import layout_plate
+from drafting.sheet import Sheet, TitleBlock
+from plates.catalogue import PLATES
+from plates.cli import main
+
+SHEET_PLATES = sorted(n for n, p in PLATES.items() if p.sheet)
+
+
+def _plate(name: str) -> Any:
+    pdef = PLATES[name]
+    c = pdef.construction
+    sheet = Sheet(pdef.sheet, pdef.orientation)  # type: ignore[arg-type]
+    return pdef.load()(c.defaults if c else {}, sheet, None, TitleBlock("t"))
+
+
+@pytest.mark.parametrize("name", SHEET_PLATES)
+def test_catalogue_plate_is_legible(name: str) -> None:
+    p = _plate(name)
+    r = report(p, layout_plate(p))
+    assert r.labels > 0
+    assert not r.contacts, r.contacts
+    assert not r.crossings, r.crossings
+    assert not r.small_lettering
+    assert r.fill_best >= 0.5, r.fill
+
+
+def test_the_report_sees_a_label_on_a_line() -> None:
+    """The report can fail: a label moved onto another element's line is counted."""
+    from dataclasses import replace
+
+    p = _plate("demo")
+    layout = layout_plate(p)
+    labels = dict(layout.labels)
+    lab = labels["s1-e1"] if "s1-e1" in labels else next(iter(labels.values()))
+    other = next(
+        e for s in p.steps for e in s.elements if type(e.shape).__name__ == "Segment" and e.id != lab.id
+    )
+    mx, my = (other.shape.p.x + other.shape.q.x) / 2, (other.shape.p.y + other.shape.q.y) / 2
+    w, h = lab.bbox[2], lab.bbox[3]
+    moved = replace(lab, x=mx, y=my, bbox=(mx - w / 2, my - h / 2, w, h), leader=None)
+    labels[lab.id] = moved
+    r = report(p, replace(layout, labels=labels))
+    assert r.crossings
+
+
+def test_build_report_writes_json(tmp_path: Path) -> None:
+    assert main(["build", "demo", "--format", "svg", "--report", "--out", str(tmp_path)]) == 0
+    data = json.loads((tmp_path / "demo-report.json").read_text(encoding="utf-8"))
+    assert data["plate"] == "demo" and data["scale"] == "1:1"
+    assert {"contacts", "crossings", "fill", "fill_best", "outside", "labels"} <= set(data)
