@@ -250,7 +250,37 @@ def test_check_fit() -> None:
     bad = check_fit(300, 200, 380, 222, Scale(0.5, "2:1"))
     assert not bad.fits and bad.would_fit.text == "1:1"
     msg = bad.message(Scale(0.5, "2:1"), 380, 222)
-    assert "2:1" in msg and "--scale 1:1" in msg and "600.0 x 400.0" in msg
+    assert "2:1" in msg and "600.0 x 400.0" in msg and "380.0 x 222.0" in msg
+    assert "use a scale of 1:1 or smaller (or the automatic scale)" in msg
+    assert "--" not in msg  # the kernel speaks of values; the command line names its own flags
+
+
+@pytest.mark.parametrize(
+    ("module", "names"),
+    [
+        (
+            "paper",
+            "SIZES FILING_MARGIN MARGIN FRAME_WIDTH Orientation Rect Sheet Stroke Box Lettering Group Prim",
+        ),
+        ("scale", "Scale number_text PREFERRED choose_scale parse_scale Fit check_fit"),
+        (
+            "title_block",
+            "TITLE_BLOCK_MAX_WIDTH CAPTION_H VALUE_H TITLE_H TitleBlock title_block_rect title_block",
+        ),
+    ],
+)
+def test_split_modules_are_reexported_by_sheet(module: str, names: str) -> None:
+    """drafting.sheet re-exports each name of the modules it was split into (same object)."""
+    import importlib
+
+    from drafting import sheet
+
+    mod = importlib.import_module(f"drafting.{module}")
+    own = {n for n, v in vars(mod).items() if getattr(v, "__module__", None) == mod.__name__ and n[0] != "_"}
+    assert own <= set(names.split())  # a new class or function there is listed here too
+    for name in names.split():
+        assert getattr(sheet, name) is getattr(mod, name), f"drafting.{module}.{name}"
+    assert set(sheet.__all__) <= set(vars(sheet))
 
 
 # --- scale bar -----------------------------------------------------------------------------

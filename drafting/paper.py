@@ -1,0 +1,191 @@
+"""The sheet's values: ISO 216 sizes, the ISO 5457 frame, rectangles, and the drawing primitives.
+
+- Sizes: ISO 216 A0–A4, portrait or landscape (:class:`Sheet`).
+- Border and frame: ISO 5457. The frame line is 0.7 mm, 20 mm from the left (filing) edge and
+  10 mm from the others (:attr:`Sheet.frame`).
+- :class:`Rect`: an axis-aligned rectangle (also a bounding box) in sheet mm, y down.
+- The primitives sheet furniture is returned as (:class:`Stroke`, :class:`Box`,
+  :class:`Lettering` grouped in :class:`Group`), in sheet millimetres with y down; the renderers
+  draw them.
+
+:mod:`drafting.sheet` re-exports every public name here.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from drafting import lettering
+from drafting.errors import UserError
+
+#: ISO 216 sizes (short side, long side) in mm.
+SIZES: dict[str, tuple[float, float]] = {
+    "A0": (841.0, 1189.0),
+    "A1": (594.0, 841.0),
+    "A2": (420.0, 594.0),
+    "A3": (297.0, 420.0),
+    "A4": (210.0, 297.0),
+}
+FILING_MARGIN = 20.0  #: ISO 5457: left border, for filing
+MARGIN = 10.0  #: ISO 5457: the other borders
+FRAME_WIDTH = 0.7  #: ISO 5457: frame and centring marks
+
+Orientation = Literal["landscape", "portrait"]
+
+
+@dataclass(frozen=True, slots=True)
+class Rect:
+    """An axis-aligned rectangle in sheet mm (y down): top-left corner, width, height.
+
+    Also a bounding box: :meth:`from_bounds`, the bounds ``x0 … x1``, ``y0 … y1`` and :meth:`union`.
+    """
+
+    x: float
+    y: float
+    w: float
+    h: float
+
+    @classmethod
+    def from_bounds(cls, x0: float, y0: float, x1: float, y1: float) -> Rect:
+        """The rectangle from ``x0`` to ``x1`` across and ``y0`` to ``y1`` down."""
+        return cls(x0, y0, x1 - x0, y1 - y0)
+
+    @property
+    def right(self) -> float:
+        return self.x + self.w
+
+    @property
+    def bottom(self) -> float:
+        return self.y + self.h
+
+    @property
+    def x0(self) -> float:
+        return self.x
+
+    @property
+    def y0(self) -> float:
+        return self.y
+
+    @property
+    def x1(self) -> float:
+        return self.right
+
+    @property
+    def y1(self) -> float:
+        return self.bottom
+
+    def union(self, other: Rect) -> Rect:
+        """The smallest rectangle holding both."""
+        return Rect.from_bounds(
+            min(self.x, other.x),
+            min(self.y, other.y),
+            max(self.right, other.right),
+            max(self.bottom, other.bottom),
+        )
+
+    def contains(self, other: Rect, tol: float = 1e-9) -> bool:
+        return (
+            other.x >= self.x - tol
+            and other.y >= self.y - tol
+            and other.right <= self.right + tol
+            and other.bottom <= self.bottom + tol
+        )
+
+    def intersects(self, other: Rect) -> bool:
+        """Whether the interiors overlap (touching edges do not count)."""
+        return (
+            self.x < other.right and other.x < self.right and self.y < other.bottom and other.y < self.bottom
+        )
+
+    def inset(self, d: float) -> Rect:
+        return Rect(self.x + d, self.y + d, self.w - 2 * d, self.h - 2 * d)
+
+    def astuple(self) -> tuple[float, float, float, float]:
+        return (self.x, self.y, self.w, self.h)
+
+
+@dataclass(frozen=True, slots=True)
+class Sheet:
+    """An ISO 216 sheet: ``size`` A0–A4, ``orientation``, optional grid reference ``zones``."""
+
+    size: str = "A3"
+    orientation: Orientation = "landscape"
+    zones: bool = False
+
+    def __post_init__(self) -> None:
+        if self.size not in SIZES:
+            raise UserError(f"sheet {self.size!r}: allowed sizes are {', '.join(SIZES)}")
+        if self.orientation not in ("landscape", "portrait"):
+            raise UserError(f"orientation {self.orientation!r}: allowed are landscape, portrait")
+
+    @property
+    def width(self) -> float:
+        short, long = SIZES[self.size]
+        return long if self.orientation == "landscape" else short
+
+    @property
+    def height(self) -> float:
+        short, long = SIZES[self.size]
+        return short if self.orientation == "landscape" else long
+
+    @property
+    def frame(self) -> Rect:
+        """The ISO 5457 frame: 20 mm from the left edge, 10 mm from the others."""
+        return Rect(FILING_MARGIN, MARGIN, self.width - FILING_MARGIN - MARGIN, self.height - 2 * MARGIN)
+
+    @property
+    def compact(self) -> bool:
+        """A4 sheets use the compact title block."""
+        return self.size == "A4"
+
+
+# --- primitives the SVG writer draws ------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True)
+class Stroke:
+    """A stroked polyline (closed with ``closed``), ``width`` mm, with an optional dash pattern."""
+
+    points: tuple[tuple[float, float], ...]
+    width: float
+    closed: bool = False
+    dash: tuple[float, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class Box:
+    """A rectangle: filled black when ``fill``, outlined when ``stroke_width`` > 0."""
+
+    x: float
+    y: float
+    w: float
+    h: float
+    stroke_width: float = 0.0
+    fill: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class Lettering:
+    """Text to be lettered (see :func:`drafting.lettering.text_path` for ``anchor``)."""
+
+    text: str
+    x: float
+    y: float
+    height: float
+    anchor: lettering.Anchor = "start"
+    allow_small: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class Group:
+    """Primitives under one SVG group with a stable ``id`` and a ``cls`` (the class attribute)."""
+
+    id: str
+    cls: str
+    items: tuple[Stroke | Box | Lettering | Group, ...]
+    attrs: tuple[tuple[str, str], ...] = ()
+    label: str = ""  #: an accessible name (aria-label and <title>)
+
+
+Prim = Stroke | Box | Lettering | Group
