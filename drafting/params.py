@@ -1,7 +1,7 @@
 """Typed parameters of a construction: parsing from the command line and from TOML, validation.
 
 A construction declares its parameters as a tuple of :class:`Spec`. :func:`resolve` merges the
-defaults, a TOML table (``--params FILE.toml``) and ``--param KEY=VALUE`` overrides, in that order,
+defaults, a TOML table (a parameter file) and ``KEY=VALUE`` assignments, in that order,
 and returns a plain ``dict`` of typed values. Every failure is a :class:`~drafting.errors.ParamError`
 (or :class:`~drafting.errors.UserError`) naming the key, the value and what is allowed.
 """
@@ -207,7 +207,7 @@ def parse_assignments(items: Iterable[str]) -> dict[str, str]:
     for item in items:
         key, sep, value = item.partition("=")
         if not sep or not key.strip():
-            raise UserError(f"--param {item!r}: expected KEY=VALUE, e.g. --param nu=60")
+            raise UserError(f"parameter assignment {item!r}: expected KEY=VALUE, e.g. nu=60")
         out[key.strip()] = value.strip()
     return out
 
@@ -227,9 +227,9 @@ def read_toml(path: str | Path) -> dict[str, Any]:
     import tomllib  # 12 ms: only when a parameter file is read
 
     p = Path(path)
-    where = f"--params {path}"
+    where = f"parameter file {path}"
     if not str(path):
-        raise UserError("--params '': give the path of a TOML file")
+        raise UserError("parameter file '': give the path of a TOML file")
     try:
         st = p.stat()
         if not stat.S_ISREG(st.st_mode):

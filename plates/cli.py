@@ -462,6 +462,28 @@ COMMANDS = {
 }
 
 
+#: the kernel speaks of values; the command line names its options for them
+_CLI_WORDS = (
+    ("use a scale of ", "use --scale "),
+    ("(or the automatic scale)", "(or --scale auto)"),
+    ("parameter file ", "--params "),
+    ("parameter assignment ", "--param "),
+    ("expected KEY=VALUE, e.g. nu=60", "expected KEY=VALUE, e.g. --param nu=60"),
+    ("figure width ", "--width "),
+    (
+        "a figure width applies to figures drawn without a sheet",
+        "--width applies to figures built without --sheet",
+    ),
+)
+
+
+def cli_words(message: str) -> str:
+    """A kernel message in the command line's words (its options named)."""
+    for kernel, cli in _CLI_WORDS:
+        message = message.replace(kernel, cli)
+    return message
+
+
 def _usage_hint(argv: Sequence[str], message: str) -> str:
     """What a usage error probably means, from the command line as typed."""
     taken = [argv[i + 1] for i, a in enumerate(argv[:-1]) if a == "--param" and "=" not in argv[i + 1]]
@@ -484,7 +506,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return COMMANDS[args.command](args)
     except UserError as exc:
-        print(f"monge: {' '.join(str(exc).split())}", file=sys.stderr)
+        print(f"monge: {cli_words(' '.join(str(exc).split()))}", file=sys.stderr)
         return 2
     except GeometryError as exc:  # not inside a drawing(...) block: no parameters to name
         print(f"monge: the construction cannot be drawn: {exc}", file=sys.stderr)

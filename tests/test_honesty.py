@@ -108,10 +108,17 @@ def test_theta_by_eq27_recorded_as_a_protractor_reading_fails(
         return p1  # nothing drawn
 
     def recorded(
-        self: Drafter, name: str, vertex: Point, p: Point, q: Point, *, arc_mm: float = 8.0
+        self: Drafter,
+        name: str,
+        vertex: Point,
+        p: Point,
+        q: Point,
+        *,
+        arc_mm: float = 8.0,
+        label: str | None = None,
     ) -> float:
         if name != "theta":
-            return read_angle(self, name, vertex, p, q, arc_mm=arc_mm)
+            return read_angle(self, name, vertex, p, q, arc_mm=arc_mm, label=label)
         of = ()
         if borrowed:
             step8 = self.steps[-1].log

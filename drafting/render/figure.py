@@ -48,10 +48,10 @@ def parse_width(text: str) -> float:
     """
     m = _WIDTH_RE.fullmatch(text)
     if not m:
-        raise UserError(f"--width {text!r}: give a length such as 120mm, 12cm or 4.7in")
+        raise UserError(f"figure width {text!r}: give a length such as 120mm, 12cm or 4.7in")
     mm = float(m.group(1)) * _PER_UNIT[m.group(2) or "mm"]
     if not 20.0 <= mm <= 1000.0:
-        raise UserError(f"--width {text!r}: a figure must be 20 mm to 1000 mm wide")
+        raise UserError(f"figure width {text!r}: a figure must be 20 mm to 1000 mm wide")
     return mm
 
 
@@ -59,7 +59,7 @@ def with_width(plate: Plate, width_mm: float) -> Plate:
     """The figure ``plate`` set to be ``width_mm`` wide; a plate on a sheet has no width to set."""
     if plate.figure is None:
         raise UserError(
-            f"--width applies to figures built without --sheet; {plate.name or 'this plate'} is a plate on a sheet"
+            f"a figure width applies to figures drawn without a sheet; {plate.name or 'this plate'} is a plate on a sheet"
         )
     return replace(plate, figure=replace(plate.figure, width_mm=float(width_mm)))
 
