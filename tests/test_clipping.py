@@ -92,6 +92,8 @@ def test_clip_line_and_ray_agree_with_shapely(x0: float, y0: float, x1: float, y
         assert want.is_empty or want.length < 1e-9
         return
     assert got.length == pytest.approx(want.length, abs=1e-7)
+    if want.is_empty or want.length < 1e-9:  # a corner grazed: shapely's distance to nothing is NaN
+        return
     assert (got.q.x - got.p.x) * ux + (got.q.y - got.p.y) * uy > 0  # directed as the line
     for end in (got.p, got.q):
         assert want.distance(shapely.Point(end.x, end.y)) <= 1e-7
