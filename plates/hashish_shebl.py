@@ -131,8 +131,8 @@ def _clip_notes(outside: tuple[str, ...]) -> tuple[str, ...]:
     )
 
 
-#: noisy drawings behind the plate's conditioning note (the CLI's check uses more)
-NOTE_SAMPLES = 60
+#: noisy drawings behind the plate's conditioning note: a screen (the CLI's check uses 200)
+NOTE_SAMPLES = 30
 
 
 def _conditioning_note(values: dict[str, Any], frame: MongeFrame) -> tuple[str, ...]:
