@@ -148,6 +148,18 @@ class Construction:
         a = drawing_area(sheet)
         return Rect(a.x, a.y, a.w - self.layout.table_w, a.h)
 
+    def fits(self, values: Values, scale: str = "1:1", sheet: Sheet | None = None) -> bool:
+        """Whether the whole construction (its auxiliary views too) draws on ``sheet`` (default:
+        the layout's) at ``scale``: what a sampler asks of the values it draws."""
+        from drafting.errors import GeometryError, UserError
+        from drafting.sheet import parse_scale
+
+        try:
+            self.place(values, sheet, parse_scale(scale))
+        except (UserError, GeometryError):
+            return False
+        return True
+
     def frame(self, values: Values, scale: Scale | None = None) -> MongeFrame:
         """The frame of ``monge check`` and ``monge protocol``: the plate's at ``None`` (auto), a
         scratch frame at a forced scale."""

@@ -25,6 +25,7 @@ from drafting import geometry as g
 from drafting.instruments import EXACT, Drafter, Pencil
 from drafting.monge import ELEVATION, PLAN, MongeFrame
 from drafting.steps import LineClass, Step, readings
+from drafting.vec3 import vec3
 from drafting.views import Chain, fold_parallel, fold_perpendicular
 
 C = LineClass
@@ -41,14 +42,10 @@ TEXTS = {
 }
 
 
-def _xyz(v: Any) -> tuple[float, float, float]:
-    return (float(v[0]), float(v[1]), float(v[2]))
-
-
 def steps(values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[Step]:
     """Draft the four steps on ``frame``; yields each :class:`Step` as it is closed."""
     d = Drafter(pencil)
-    pts = {k: _xyz(values[k]) for k in "ABCD"}
+    pts = {k: vec3(values[k]) for k in "ABCD"}
     ys = [p[1] for p in pts.values()]
 
     # -- step 1: the given faces -------------------------------------------------------------------------

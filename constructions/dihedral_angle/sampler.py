@@ -47,11 +47,5 @@ def sample(rng: random.Random) -> dict[str, Any]:
 def fits(values: dict[str, Any]) -> bool:
     """Whether the whole construction (its auxiliary views too) draws at 1:1 on A3."""
     from constructions.dihedral_angle import DIHEDRAL_ANGLE
-    from drafting.errors import UserError
-    from drafting.sheet import parse_scale
 
-    try:
-        DIHEDRAL_ANGLE.place(values, scale=parse_scale("1:1"))
-    except UserError:
-        return False
-    return True
+    return DIHEDRAL_ANGLE.fits(values)

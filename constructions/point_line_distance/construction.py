@@ -24,6 +24,7 @@ from drafting.instruments import EXACT, Drafter, Pencil
 from drafting.monge import ELEVATION, MongeFrame
 from drafting.steps import LineClass, Step, readings
 from drafting.surfaces import true_length
+from drafting.vec3 import vec3
 from drafting.views import SpaceLine, join, pierce
 
 C = LineClass
@@ -39,14 +40,10 @@ TEXTS = {
 }
 
 
-def _xyz(v: Any) -> tuple[float, float, float]:
-    return (float(v[0]), float(v[1]), float(v[2]))
-
-
 def steps(values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[Step]:
     """Draft the four steps on ``frame``; yields each :class:`Step` as it is closed."""
     d = Drafter(pencil)
-    pts = {k: _xyz(values[k]) for k in "ABP"}
+    pts = {k: vec3(values[k]) for k in "ABP"}
     ys = [p[1] for p in pts.values()]
 
     # -- step 1: the given line and point ----------------------------------------------------------

@@ -32,6 +32,7 @@ from drafting.instruments import EXACT, Drafter, GivenValue, Pencil
 from drafting.light import Shadow, lying_on, ray, shadow, shadow_segment
 from drafting.monge import ELEVATION, MongeFrame, Proj
 from drafting.steps import LineClass, Step, readings
+from drafting.vec3 import vec3
 
 C = LineClass
 
@@ -47,10 +48,6 @@ TEXTS = {
     "and unlit faces; with the top edges of the unlit faces their shadows bound the shadow.",
     6: "The shadow points read with the scale.",
 }
-
-
-def _xyz(v: Any) -> tuple[float, float, float]:
-    return (float(v[0]), float(v[1]), float(v[2]))
 
 
 def base_square(d: Drafter, frame: MongeFrame, one: Proj, a_mm: GivenValue, theta: GivenValue) -> list[Point]:
@@ -73,7 +70,7 @@ def steps(values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT) 
     """Draft the six steps on ``frame``; yields each :class:`Step` as it is closed."""
     d = Drafter(pencil)
     s = frame.scale
-    A_, B_ = _xyz(values["A"]), _xyz(values["B"])
+    A_, B_ = vec3(values["A"]), vec3(values["B"])
     K = (float(values["K"][0]), float(values["K"][1]), 0.0)
     a, h, theta = float(values["a"]), float(values["h"]), float(values["theta"])
     for name, value in (("a", a), ("h", h), ("theta", theta)):

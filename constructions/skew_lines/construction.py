@@ -29,6 +29,7 @@ from drafting.geometry import Line
 from drafting.instruments import EXACT, Drafter, Pencil
 from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj
 from drafting.steps import LineClass, Step, readings
+from drafting.vec3 import vec3
 from drafting.views import (
     Chain,
     fold_parallel,
@@ -54,10 +55,6 @@ TEXTS = {
 }
 
 
-def _xyz(v: Any) -> tuple[float, float, float]:
-    return (float(v[0]), float(v[1]), float(v[2]))
-
-
 def _cos(a: Line, b: Line) -> float:
     (ax, ay), (bx, by) = a.direction, b.direction
     return abs(ax * bx + ay * by)
@@ -80,7 +77,7 @@ def base_view(A: Proj, B: Proj, Cp: Proj, D: Proj) -> str:
 def steps(values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[Step]:
     """Draft the six steps on ``frame``; yields each :class:`Step` as it is closed."""
     d = Drafter(pencil)
-    pts = {k: _xyz(values[k]) for k in "ABCD"}
+    pts = {k: vec3(values[k]) for k in "ABCD"}
     ys = [p[1] for p in pts.values()]
 
     # -- step 1: the given lines ----------------------------------------------------------------------

@@ -76,11 +76,5 @@ def sample(rng: random.Random) -> dict[str, Any]:
 def fits(values: dict[str, Any]) -> bool:
     """Whether the whole construction (its auxiliary views too) draws at 1:1 on A3."""
     from constructions.skew_lines import SKEW_LINES
-    from drafting.errors import UserError
-    from drafting.sheet import parse_scale
 
-    try:
-        SKEW_LINES.place(values, scale=parse_scale("1:1"))
-    except UserError:
-        return False
-    return True
+    return SKEW_LINES.fits(values)
