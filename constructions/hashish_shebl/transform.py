@@ -21,8 +21,7 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-from constructions.hashish_shebl import analytic
-from constructions.hashish_shebl import params
+from constructions.hashish_shebl import analytic, params
 from constructions.hashish_shebl.params import DEFAULT_P
 from constructions.hashish_shebl.solver import check_cones, format_table
 from drafting.errors import GeometryError, Parallel, ParamError
