@@ -575,7 +575,10 @@ def test_map_net_notes_and_title_block_name_one_scale(tmp_path: Path) -> None:
 
     from plates.cli import main
 
-    assert main(["build", "abdel-messih-map-net", "--param", "nu=89", "--format", "svg", "--out", str(tmp_path)]) == 0
+    assert (
+        main(["build", "abdel-messih-map-net", "--param", "nu=89", "--format", "svg", "--out", str(tmp_path)])
+        == 0
+    )
     svg = (tmp_path / "abdel-messih-map-net.svg").read_text(encoding="utf-8")
     scale = re.search(r'data-scale="([^"]+)"', svg).group(1)  # type: ignore[union-attr]
     note = re.search(r'aria-label="(Map scale [^"]+)"', svg).group(1)  # type: ignore[union-attr]
