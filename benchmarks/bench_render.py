@@ -21,7 +21,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from drafting.render.pdf import render_pdf, svg_to_pdf  # noqa: E402
+from drafting.render.pdf import render_pdf  # noqa: E402
 from drafting.render.sample import sample_plate, stress_plate  # noqa: E402
 from drafting.render.svg import layout_plate, render_svg  # noqa: E402
 
@@ -69,9 +69,12 @@ def main() -> None:
     render_svg(plate)  # warm the glyph caches
     rows.append(("sample A3 plate → SVG (in-process, warm)", best(lambda: render_svg(plate), 20)))
     rows.append(("  of which layout (labels, tables)", best(lambda: layout_plate(plate), 20)))
-    svg = render_svg(plate)
-    svg_to_pdf(svg)
-    rows.append(("sample A3 plate SVG → PDF (in-process)", best(lambda: svg_to_pdf(svg), 5)))
+    render_pdf(plate)
+    rows.append(("sample A3 plate → PDF (in-process)", best(lambda: render_pdf(plate), 5)))
+    from drafting.render.png import svg_to_png
+
+    a3 = render_svg(plate, merge_strokes=True)
+    rows.append(("sample A3 plate → PNG at 150 dpi (in-process)", best(lambda: svg_to_png(a3, 150), 3)))
     batch = [sample_plate(scale_text=t) for t in ("1:5", "1:2", "1:3.852", "1:10", "2:1")] * 4
     t = time.perf_counter()
     for p in batch:
@@ -94,14 +97,6 @@ def main() -> None:
             best(lambda: render_pdf(sp20), 3),
         )
     )
-    stress = render_svg(sp20)
-    rows.append(
-        (
-            "stress plate, 20,000 segments: its SVG → PDF, one element each",
-            best(lambda: svg_to_pdf(stress), 1),
-        )
-    )
-
     width = max(len(r[0]) for r in rows)
     for name, dt in rows:
         print(f"{name:<{width}}  {dt * 1000:8.1f} ms")
