@@ -33,7 +33,7 @@ from drafting.sheet import Sheet, TitleBlock  # noqa: E402
 from plates.abdel_messih import SPECS, build_map_net  # noqa: E402
 
 SIZES = ((90, 25), (180, 50), (270, 75), (360, 100))
-GOAL_SVG, GOAL_PDF = 0.3, 1.0
+GOAL_SVG, GOAL_PDF = 0.3, 0.5  #: s past start-up, the drafting included
 
 
 def best(fn: Callable[[], object], repeat: int = 5) -> float:
