@@ -1,9 +1,8 @@
 """The draughtsman and his instruments: ruler, set square, compass, divider, protractor, scale.
 
-A :class:`Drafter` carries out drafting operations on sheet elements and records what each one
-drew (an :class:`~drafting.steps.Element` with its line class and label) and read (a
-:class:`~drafting.steps.Reading`). ``Drafter.step(number, text)`` closes a step: the elements and
-readings recorded since the previous step become one :class:`~drafting.steps.Step`.
+A :class:`Drafter` carries out drafting operations on sheet elements and records, step by step,
+what each one drew and read in its :class:`~drafting.logbook.Logbook` (``Drafter.step(number,
+text)`` closes a step).
 
 **The log.** Beside the drawing, every operation is logged as a primitive
 :class:`~drafting.steps.Op` with the ids of the operations whose results it took as inputs, so
@@ -15,146 +14,74 @@ rejected by the checker. Readings are made only by the scale and the protractor,
 elements: there is no way to record a number that was not measured. Compound operations
 (:mod:`drafting.monge`, :mod:`drafting.surfaces`) log their primitives under a :meth:`group`.
 
-**The pencil** (:class:`Pencil`) puts seeded Gaussian noise on every hand movement:
-
-- a point marked (placed, chosen freely, pricked off after a lay-off, taken at an intersection)
-  lands σ mm off in x and in y;
-- a ruler laid through two points misses each by σ mm across the edge; a set-square line
-  (parallel, perpendicular, recall line) is σ_angle off in direction;
-- every compass opening and divider transfer is σ mm off in length;
-- an angle laid off with the protractor is σ_angle off, a reading σ mm (scale) or σ_angle
-  (protractor) off.
-
-``σ = σ_angle = 0`` is exact: the drawing is then the same, bit for bit, as with no pencil.
-:data:`CAREFUL_SIGMA_MM` is the careful draughtsman's σ; σ_angle follows from it by
-:func:`angle_sigma` (the same 0.1 mm on a protractor of :data:`PROTRACTOR_RADIUS_MM`).
+**The pencil** (:class:`Pencil`, :mod:`drafting.pencil`) puts seeded Gaussian noise on every hand
+movement: a point marked, a ruler or set square laid, a compass or divider opened, an angle laid
+off, a reading taken. ``σ = σ_angle = 0`` is exact: the drawing is then the same, bit for bit, as
+with no pencil.
 
 Given data may be placed by coordinates (:meth:`Drafter.place`); everything else is found with
 the instruments. Nothing here knows of 3D space: :mod:`drafting.monge` builds on these operations.
+The pencil's and the amounts' names (``__all__``: :class:`Pencil`, :class:`Span` …) import from here.
 """
 
 from __future__ import annotations
 
+import inspect
 import math
-import random
-from collections.abc import Mapping, Sequence
-from contextlib import AbstractContextManager, nullcontext
-from dataclasses import dataclass
-from typing import Any
+from collections.abc import Callable
+from typing import Concatenate, ParamSpec, TypeVar
 
 from drafting import geometry as g
 from drafting.errors import GeometryError
-from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Segment, Shape
-from drafting.steps import Amount, Element, LineClass, OpLog, Reading, Step
+from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Segment
+from drafting.logbook import Angle, GivenValue, Length, Logbook, Span, deg_of, mm_of, sweep
+from drafting.pencil import CAREFUL_SIGMA_MM, EXACT, PROTRACTOR_RADIUS_MM, Hand, Pencil, angle_sigma
+from drafting.steps import Amount, LineClass, Reading, Step
+
+__all__ = [
+    "CAREFUL_SIGMA_MM",
+    "EXACT",
+    "OVERRUN",
+    "PROTRACTOR_RADIUS_MM",
+    "Angle",
+    "Drafter",
+    "GivenValue",
+    "Length",
+    "Pencil",
+    "Span",
+    "angle_sigma",
+    "deg_of",
+    "mm_of",
+]
 
 C = LineClass
-
-#: The careful draughtsman's σ (mm): a point, a compass needle, a divider point or the scale's
-#: edge set within 0.1 mm — about half the width of an ISO 128 thin line (0.25 mm), and what
-#: the eye resolves at reading distance (one minute of arc at 350 mm is 0.10 mm).
-CAREFUL_SIGMA_MM = 0.1
-#: The radius (mm) on which angles are set and read: a protractor's scale, or a set square's
-#: edge aligned along its length.
-PROTRACTOR_RADIUS_MM = 50.0
-
-
-def angle_sigma(sigma_mm: float) -> float:
-    """σ_angle (degrees) for a pencil of σ mm: the same σ on the arc of the protractor."""
-    return math.degrees(sigma_mm / PROTRACTOR_RADIUS_MM)
-
-
-@dataclass(frozen=True, slots=True)
-class Pencil:
-    """Seeded drawing noise: σ in sheet mm for points and lengths, in degrees for angles.
-
-    ``steps``: noise only while these steps are drawn (``None``: in all), so that a step's share
-    of a result's spread can be found. ``free_mm``: every freely chosen point (:meth:`Drafter.free`)
-    moved by up to this much (along its line, if it is taken on one), the rest exact unless σ > 0:
-    the readings must not change. ``log``: keep the drawing and the protocol log (off for Monte
-    Carlo re-drawings, which need only the readings).
-    """
-
-    sigma_mm: float = 0.0
-    sigma_deg: float = 0.0
-    seed: int = 0
-    steps: frozenset[int] | None = None
-    free_mm: float = 0.0
-    log: bool = True
-
-    @property
-    def exact(self) -> bool:
-        return self.sigma_mm == 0 and self.sigma_deg == 0 and self.free_mm == 0
-
-    @classmethod
-    def careful(cls, seed: int = 0, sigma_mm: float = CAREFUL_SIGMA_MM, **kw: Any) -> Pencil:
-        """A careful draughtsman's pencil (:data:`CAREFUL_SIGMA_MM`, σ_angle by :func:`angle_sigma`)."""
-        return cls(sigma_mm, angle_sigma(sigma_mm), seed, **kw)
-
-
-EXACT = Pencil()
-
-_RAD = math.pi / 180.0
 
 #: How far (mm) a drawn line runs past the points that define it.
 OVERRUN = 4.0
 
-
-@dataclass(frozen=True, slots=True)
-class GivenValue:
-    """A length (sheet mm) or an angle (degrees) taken from the given data: ``value`` as laid off,
-    ``expr`` the arithmetic expression of given names it stands for, in model units or degrees
-    (``"0.75*Z0"``, ``"abs(x)"``, ``"-nu"``)."""
-
-    value: float
-    expr: str
-
-    def __neg__(self) -> GivenValue:
-        return GivenValue(-self.value, f"-({self.expr})" if not self.expr.isidentifier() else f"-{self.expr}")
+_P = ParamSpec("_P")
+_S = TypeVar("_S")
+_R = TypeVar("_R")
 
 
-@dataclass(frozen=True, slots=True)
-class Span:
-    """A compass or divider opening between two drawn points; ``mm`` its length as set (their
-    distance, computed where the opening was taken)."""
+def _with_op(
+    op: str, f: Callable[Concatenate[_S, str, _P], _R], doc: str
+) -> Callable[Concatenate[_S, _P], _R]:
+    """The method ``f`` with its ``op`` (the argument after ``self``) fixed: one signature for
+    the operations of an instrument that differ only in their kind."""
 
-    a: Point
-    b: Point
-    mm: float
+    def method(self: _S, /, *args: _P.args, **kwargs: _P.kwargs) -> _R:
+        return f(self, op, *args, **kwargs)
 
-
-#: a length: a bare number (unjustified), given data, or an opening between two drawn points
-Length = float | GivenValue | Span | tuple[Point, Point]
-#: an angle: a bare number (unjustified), given data, or the angle between two drawn lines
-Angle = float | GivenValue | tuple[Line, Line]
-
-
-def mm_of(x: Length) -> float:
-    """The number of sheet mm a length stands for."""
-    if isinstance(x, GivenValue):
-        return x.value
-    if isinstance(x, Span):
-        return x.mm
-    if isinstance(x, tuple):
-        return g.distance(*x)
-    return float(x)
+    sig = inspect.signature(f)
+    this, _, *rest = sig.parameters.values()
+    method.__signature__ = sig.replace(parameters=[this, *rest])  # type: ignore[attr-defined]
+    method.__name__, method.__doc__ = op, doc
+    method.__qualname__ = f"{f.__qualname__.rpartition('.')[0]}.{op}"
+    return method
 
 
-def deg_of(x: Angle) -> float:
-    """The number of degrees an angle stands for (between two lines: from the first's direction
-    to the second's, counter-clockwise as seen, in (−180°, 180°])."""
-    if isinstance(x, GivenValue):
-        return x.value
-    if isinstance(x, tuple):
-        return _sweep(g.heading(x[0].p, x[0].q), g.heading(x[1].p, x[1].q))
-    return float(x)
-
-
-def _sweep(h1: float, h2: float) -> float:
-    sweep = (h2 - h1 + 180.0) % 360.0 - 180.0
-    return 180.0 if sweep == -180.0 else sweep
-
-
-class Drafter:
+class Drafter(Logbook):
     """Carries out drafting operations and keeps the log of steps.
 
     Every operation returns the geometric value it found; what it *drew* is recorded with a line
@@ -162,222 +89,21 @@ class Drafter:
     """
 
     def __init__(self, pencil: Pencil = EXACT) -> None:
+        super().__init__(pencil.log)
         self.pencil = pencil
-        self._rng = random.Random(pencil.seed)
-        self._noise = pencil.sigma_mm != 0 or pencil.sigma_deg != 0
-        self._noisy = self._noise and (pencil.steps is None or 1 in pencil.steps)
-        self._logging = pencil.log
-        self._number = 1
-        self._elements: list[Element] = []
-        self._readings: list[Reading] = []
-        self._ops: list[str] = []
-        self._steps: list[Step] = []
+        self._hand = hand = Hand(pencil)
+        # the pencil's noise, also for the compound operations (drafting.monge, drafting.surfaces)
+        self._jitter, self._jitter_angle, self._jitter_length = hand.point, hand.angle, hand.length
         # drawn extent of each ruled line: line -> (t_min, t_max, class, view)
         self._extent: dict[tuple[float, float, float, float, str], tuple[float, float, LineClass]] = {}
         self._undrawn: dict[tuple[float, float, float, float, str], tuple[LineClass, str | None]] = {}
-        self._noisy_lines: dict[tuple[float, ...], Line] = {}
-        self._pool: list[float] = []
-        self._book = OpLog()  # the protocol log and its registry of ids
-        self._refs: dict[str, Line] = {}
-        self.attached: set[object] = set()  #: frames whose reference lines are logged
-
-    # ------------------------------------------------------------------------------------------
-    # the log
-
-    @property
-    def steps(self) -> tuple[Step, ...]:
-        return tuple(self._steps)
-
-    @property
-    def logging(self) -> bool:
-        """Whether the drawing and the protocol are recorded (off for Monte Carlo re-drawings)."""
-        return self._logging
-
-    @property
-    def given(self) -> dict[str, Any]:
-        """The given data declared so far, by name."""
-        return dict(self._book.given)
-
-    @property
-    def model_per_mm(self) -> float | None:
-        """The drawing's scale as declared (:meth:`declare_scale`)."""
-        return self._book.model_per_mm
-
-    def draw(self, shape: Shape, cls: LineClass = C.CONSTRUCTION, label: str | None = None) -> Shape:
-        """Record a drawn shape in the current step (the drawing only: the log is not touched)."""
-        if self._logging:
-            eid = f"s{self._number}-e{len(self._elements) + 1}"
-            self._elements.append(Element(shape, cls, self._number, eid, label))
-        return shape
-
-    def note(self, op: str) -> None:
-        """Add a line to the construction protocol of the current step."""
-        self._ops.append(op)
 
     def step(self, number: int, text: str) -> Step:
-        """Close step ``number``: everything drawn and read since the last step belongs to it."""
-        if number != self._number:
-            raise ValueError(f"step {number} closed while step {self._number} is open")
-        if self._logging:
-            s = Step(
-                number,
-                text,
-                tuple(self._elements),
-                tuple(self._readings),
-                tuple(self._ops),
-                **self._book.close(),
-            )
-            self._elements = []
-        else:  # the readings only
-            s = Step(number, text, readings=tuple(self._readings))
-            self._book.number += 1
-        self._steps.append(s)
-        self._number += 1
-        self._readings, self._ops = [], []
-        steps = self.pencil.steps
-        self._noisy = self._noise and (steps is None or self._number in steps)
+        """Close step ``number`` (:meth:`Logbook.step`); the pencil draws the next one with noise
+        or not, as its ``steps`` say."""
+        s = super().step(number, text)
+        self._hand.begin(self._number)
         return s
-
-    def group(self, text: str) -> AbstractContextManager[None]:
-        """Log the operations made inside as parts of the compound operation ``text``."""
-        return _Group(self._book.groups, text) if self._logging else _NO_GROUP
-
-    # -- declarations: given data, views, scale ------------------------------------------------
-
-    def datum(self, name: str, value: Any) -> Any:
-        """Declare a given datum: a point of space as (X, Y, Z), a length in model units, an angle
-        in degrees. Returns ``value``."""
-        if self._logging:
-            self._book.datum(name, value)
-        return value
-
-    def declare_view(
-        self, name: str, origin: tuple[float, float], axes: Mapping[str, tuple[float, float]]
-    ) -> None:
-        """Declare a view: the sheet point of the model origin, and the sheet vector (mm) of one
-        model unit along each coordinate the view shows."""
-        if self._logging:
-            self._book.declare_view(name, origin, axes)
-
-    def declare_scale(self, model_per_mm: float, unit: str = "") -> None:
-        """Declare the drawing's scale: model units (named ``unit``) per sheet mm; the scale's
-        readings are in these units."""
-        self._book.declare_scale(model_per_mm, unit)
-
-    def set_reference(self, view: str, line: Line) -> None:
-        """Name the line of ``view`` that the T-square runs along (its ground or fold line)."""
-        self._refs.setdefault(view, line)
-
-    def reference(self, view: str) -> Line | None:
-        """The line the T-square runs along in ``view`` (:meth:`set_reference`), if any."""
-        return self._refs.get(view)
-
-    # -- recording operations ------------------------------------------------------------------
-
-    def log(
-        self,
-        op: str,
-        shape: Shape,
-        inputs: Sequence[Shape | str],
-        label: str | None = None,
-        cls: LineClass = C.CONSTRUCTION,
-        *,
-        given: str | None = None,
-        amount: Length | Angle | None = None,
-    ) -> str:
-        """Log a primitive operation whose result ``shape`` was found from ``inputs`` (shapes,
-        looked up by value, or ids) and, for a circle, an arc or a lay-off, ``amount``. For
-        compound operations of the kernel, which compute a result the way an instrument does and
-        state here how; the checker re-verifies the claim."""
-        if not self._logging:
-            return ""
-        ids = tuple(x if isinstance(x, str) else self.id_of(x) for x in inputs)
-        how, extra = self._amount(amount) if amount is not None else (None, ())
-        return self._book.record(op, shape, (*ids, *extra), label, cls, given=given, amount=how)
-
-    def id_of(self, x: Shape, *, oriented: bool = False) -> str:
-        """The id of the logged operation whose result is ``x`` (:meth:`OpLog.id_of`)."""
-        return self._book.id_of(x, oriented=oriented)
-
-    def _amount(self, x: Length | Angle) -> tuple[Amount, tuple[str, ...]]:
-        """The log's account of a length or an angle, and the ids it adds to the inputs."""
-        if isinstance(x, GivenValue):
-            return Amount(given=x.expr), ()
-        if isinstance(x, Span):
-            x = (x.a, x.b)
-        if isinstance(x, tuple):
-            oriented = isinstance(x[0], Line)  # an angle between two lines: their directions count
-            ids = (self.id_of(x[0], oriented=oriented), self.id_of(x[1], oriented=oriented))
-            return Amount(between=ids), ids
-        return Amount(number=float(x)), ()
-
-    # ------------------------------------------------------------------------------------------
-    # the pencil
-
-    def _refill(self) -> list[float]:
-        """32 more standard normal deviates (Box–Muller on the seeded generator)."""
-        rnd, log, sqrt, cos, sin, tau = self._rng.random, math.log, math.sqrt, math.cos, math.sin, math.tau
-        pool = self._pool
-        for _ in range(16):
-            a, r = tau * rnd(), sqrt(-2.0 * log(1.0 - rnd()))
-            pool.append(r * cos(a))
-            pool.append(r * sin(a))
-        return pool
-
-    def _normal(self) -> float:
-        """A standard normal deviate."""
-        return (self._pool or self._refill()).pop()
-
-    def _jitter(self, p: Point) -> Point:
-        s = self.pencil.sigma_mm
-        if not self._noisy or s == 0:
-            return p
-        pool = self._pool if len(self._pool) > 1 else self._refill()
-        return Point(p.x + s * pool.pop(), p.y + s * pool.pop(), p.view)
-
-    def _jitter_angle(self, deg: float) -> float:
-        if not self._noisy or self.pencil.sigma_deg == 0:
-            return deg
-        return deg + self.pencil.sigma_deg * self._normal()
-
-    def _jitter_length(self, mm: float) -> float:
-        if not self._noisy or self.pencil.sigma_mm == 0:
-            return mm
-        return mm + self.pencil.sigma_mm * self._normal()
-
-    def _ruler_line(self, p: Point, q: Point) -> Line:
-        """The ruler's edge through p and q: each point missed by σ across the edge."""
-        s = self.pencil.sigma_mm
-        if not self._noisy or s == 0:
-            return Line(p, q)
-        key = (p.x, p.y, q.x, q.y)
-        noisy = self._noisy_lines.get(key)
-        if noisy is not None:
-            return noisy
-        back = self._noisy_lines.get((q.x, q.y, p.x, p.y))
-        if back is not None:  # the same line, drawn once: used in the other direction
-            noisy = Line(back.q, back.p)
-        else:
-            g.same_view(p, q)
-            dx, dy = q.x - p.x, q.y - p.y
-            n = math.hypot(dx, dy)
-            if n == 0:
-                raise GeometryError(f"a line needs two distinct points, got {p} twice")
-            nx, ny = dy / n, -dx / n
-            e1, e2 = s * self._normal(), s * self._normal()
-            view = p.view
-            noisy = Line(Point(p.x + nx * e1, p.y + ny * e1, view), Point(q.x + nx * e2, q.y + ny * e2, view))
-        self._noisy_lines[key] = noisy
-        return noisy
-
-    def _set_square(self, through: Point, dx: float, dy: float) -> Line:
-        """The set square's line through ``through`` along (dx, dy), σ_angle off in direction (a
-        rotation to first order: σ_angle ≪ 1 rad)."""
-        sd = self.pencil.sigma_deg
-        if self._noisy and sd:
-            a = _RAD * sd * self._normal()
-            dx, dy = dx - a * dy, dy + a * dx
-        return Line(through, Point(through.x + dx, through.y + dy, through.view))
 
     # ------------------------------------------------------------------------------------------
     # given data and free points
@@ -416,11 +142,7 @@ class Drafter:
     ) -> Point:
         """A point chosen freely — anywhere, or anywhere ``on`` a line (the corner of a helper
         triangle, the end of a ground line): the readings must not depend on where."""
-        f = self.pencil.free_mm
-        if f:
-            u = self._rng.uniform(-f, f)
-            p = on.at(on.param(p) + u) if on is not None else p.moved(u, self._rng.uniform(-f, f))
-        p = self._jitter(p)
+        p = self._hand.free(p, on)
         if draw:
             self.draw(p, cls, label)
         if self._logging:
@@ -453,10 +175,10 @@ class Drafter:
         perpendicular_to: Line | None,
     ) -> Line:
         if parallel_to is None and perpendicular_to is None:
-            return self._ruler_line(p, q)
-        if not self._noisy:
+            return self._hand.ruler_line(p, q)
+        if not self._hand.noisy:
             return Line(p, q)
-        return self._set_square(p, q.x - p.x, q.y - p.y)
+        return self._hand.set_square(p, q.x - p.x, q.y - p.y)
 
     def _log_line(
         self,
@@ -575,20 +297,25 @@ class Drafter:
             hi = t + OVERRUN
         self._extent[key] = (lo, hi, cls)
 
-    def _square(
+    def _set_square(
         self,
         op: str,
         line: Line,
         through: Point,
-        dx: float,
-        dy: float,
-        cls: LineClass,
-        label: str | None,
-        reach: Point | None,
-        draw: bool,
+        cls: LineClass = C.CONSTRUCTION,
+        label: str | None = None,
+        reach: Point | None = None,
+        *,
+        draw: bool = True,
     ) -> Line:
+        """The set square laid on ``line`` and slid to ``through`` (drawn from there on to
+        ``reach``, if given): along ``line`` (``op`` ``"parallel"``) or turned a right angle
+        (``"perpendicular"``, drawn on to its foot)."""
         g.same_view(line.p, through)
-        new = self._set_square(through, dx, dy)
+        ux, uy = line.direction
+        across = op == "perpendicular"
+        dx, dy = (-10 * uy, 10 * ux) if across else (10 * ux, 10 * uy)
+        new = self._hand.set_square(through, dx, dy)
         if self._logging:
             eid = self._book.line(new)
             if eid is None:
@@ -597,40 +324,20 @@ class Drafter:
                 self._book.relabel(eid, label, cls)
             if draw:
                 self._rule(new, 0.0, new.param(reach) if reach is not None else 0.0, cls, label)
+                if across:
+                    foot = g.intersect_lines(new, line)
+                    self.extend(new, foot)
+                    self.extend(line, foot)
         return new
 
-    def parallel(
-        self,
-        line: Line,
-        through: Point,
-        cls: LineClass = C.CONSTRUCTION,
-        label: str | None = None,
-        reach: Point | None = None,
-        *,
-        draw: bool = True,
-    ) -> Line:
-        """The parallel to ``line`` through a point (set square sliding on the ruler)."""
-        ux, uy = line.direction
-        return self._square("parallel", line, through, 10 * ux, 10 * uy, cls, label, reach, draw)
-
-    def perpendicular(
-        self,
-        line: Line,
-        through: Point,
-        cls: LineClass = C.CONSTRUCTION,
-        label: str | None = None,
-        reach: Point | None = None,
-        *,
-        draw: bool = True,
-    ) -> Line:
-        """The perpendicular to ``line`` through a point (set square), drawn through the foot."""
-        ux, uy = line.direction
-        perp = self._square("perpendicular", line, through, -10 * uy, 10 * ux, cls, label, reach, draw)
-        if draw and self._logging:
-            foot = g.intersect_lines(perp, line)
-            self.extend(perp, foot)
-            self.extend(line, foot)
-        return perp
+    parallel = _with_op(
+        "parallel", _set_square, "The parallel to ``line`` through a point (set square sliding on the ruler)."
+    )
+    perpendicular = _with_op(
+        "perpendicular",
+        _set_square,
+        "The perpendicular to ``line`` through a point (set square), drawn through the foot.",
+    )
 
     def foot(self, p: Point, line: Line, cls: LineClass = C.CONSTRUCTION, label: str | None = None) -> Point:
         """Drop the perpendicular from ``p`` to ``line`` and mark its foot."""
@@ -836,9 +543,9 @@ class Drafter:
         (counter-clockwise as seen on the sheet positive), in (−180°, 180°]; ``label`` names the
         drawn angle arc on the sheet (e.g. ``"θ"``)."""
         h1, h2 = g.heading(vertex, p), g.heading(vertex, q)
-        sweep = _sweep(h1, h2)
-        self.draw(Arc(vertex, arc_mm, h1, sweep), C.DIMENSION, label)
-        value = self._jitter_angle(sweep)
+        turn = sweep(h1, h2)
+        self.draw(Arc(vertex, arc_mm, h1, turn), C.DIMENSION, label)
+        value = self._jitter_angle(turn)
         of = (self._ray(vertex, p), self._ray(vertex, q)) if self._logging else ()
         self._readings.append(Reading(name, value, "deg", "protractor", self._number, "angle", of))
         return value
@@ -889,19 +596,3 @@ class Drafter:
         pl = Polyline(points)
         self.draw(pl, cls, label)
         return pl
-
-
-class _Group(AbstractContextManager[None]):
-    __slots__ = ("stack", "text")
-
-    def __init__(self, stack: list[str], text: str) -> None:
-        self.stack, self.text = stack, text
-
-    def __enter__(self) -> None:
-        self.stack.append(self.text)
-
-    def __exit__(self, *exc: object) -> None:
-        self.stack.pop()
-
-
-_NO_GROUP: AbstractContextManager[None] = nullcontext()
