@@ -148,6 +148,34 @@ def edge_view(
     return EdgeView(frame, view, edge, fold_line)
 
 
+def edge_view_clear_of(
+    d: Drafter, frame: MongeFrame, plane: GivenPlane, axis: Point, symmetry: Line, reach_mm: float
+) -> EdgeView:
+    """The view that shows ``plane`` edge-on (:func:`edge_view`) beside a surface of revolution
+    whose vertical axis stands at the plan point ``axis``: for a plane that is not
+    frontal-projecting, the auxiliary fold crosses h at a point taken freely ``reach_mm`` along h
+    from where the plan of the plane of symmetry (``symmetry``, ⊥ h through the axis) meets it,
+    away from the ground line — with ``reach_mm`` over the surface's plan radius, clear of it —
+    and the new view lies on the side of the fold away from the axis."""
+    if is_frontal_projecting(frame, plane.traces):
+        return edge_view(d, frame, plane)
+    h = plane.traces.h
+    F = d.intersect(symmetry, h)
+    away = 1.0 if h.direction[1] > 0 else -1.0  # along h, away from the ground line
+    at = d.lay_off(h, F, away * reach_mm, free=True)
+    return edge_view(d, frame, plane, at, axis)
+
+
+def frontal_line(d: Drafter, frame: MongeFrame, plane: GivenPlane, frontal_plan: Line) -> Line:
+    """The elevation of the frontal line of ``plane`` in the frontal plane whose plan is
+    ``frontal_plan`` (a line ∥ the ground line): through the point N on the ground line recalled
+    from where ``frontal_plan`` meets h, parallel to v (the frontals of a plane are parallel to
+    its vertical trace)."""
+    N1 = d.intersect(frontal_plan, plane.traces.h)
+    N2 = d.intersect(frame.recall(d, N1), frame.ground_elev)
+    return d.parallel(plane.traces.v, N2)
+
+
 def to_edge(
     d: Drafter, ev: EdgeView, P: Proj, label: str | None = None, cls: LineClass = C.CONSTRUCTION
 ) -> Point:

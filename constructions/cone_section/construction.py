@@ -26,35 +26,38 @@ from dataclasses import dataclass
 from itertools import pairwise
 from typing import Any
 
+from constructions.revolution_section import Given, begin, edge_words, points_on_levels
 from drafting import geometry as g
-from drafting.conics import (
+from drafting.conics import divide, ellipse_arcs, ellipse_by_conjugates, french_curve, midpoint
+from drafting.errors import Parallel
+from drafting.geometry import Circle, Ellipse, Line, Point
+from drafting.instruments import EXACT, Drafter, GivenValue, Pencil
+from drafting.monge import MongeFrame, Proj
+from drafting.sections import (
     EdgeView,
     GivenPlane,
     Revolution,
     Section,
     beside,
     conic_kind,
-    divide,
-    edge_view,
-    ellipse_arcs,
-    ellipse_by_conjugates,
-    french_curve,
-    is_frontal_projecting,
-    midpoint,
+    edge_view_clear_of,
+    frontal_line,
     place_plane,
     recall_to_plan,
     to_edge,
 )
-from drafting.errors import Parallel
-from drafting.geometry import Circle, Ellipse, Line, Point
-from drafting.instruments import EXACT, Drafter, GivenValue, Pencil
-from drafting.monge import ELEVATION, MongeFrame, Proj
 from drafting.steps import LineClass, Step, readings
 
 C = LineClass
 
 #: gap (sheet mm) between the base circle and the auxiliary fold
 FOLD_GAP_MM = 12.0
+
+#: step 1's words
+GIVEN_WORDS = (
+    "Given: the cone of apex S (S′, S″) on the base circle of radius r in the horizontal plane, "
+    "its contour generators in the elevation; the plane α by its traces h_α and v_α."
+)
 
 KIND_WORDS = {
     "ellipse": "α is less steep than the generators (α < φ): it cuts every generator and the section "
@@ -64,25 +67,6 @@ KIND_WORDS = {
     "hyperbola": "α is steeper than the generators (α > φ): it meets one contour generator beyond the "
     "apex and the section is a hyperbola; its vertices A (on the cone) and B (on the other nappe)",
 }
-
-
-@dataclass(frozen=True, slots=True)
-class Given:
-    """The given data: apex S, base radius r, the plane's M, H, V, and the number of levels."""
-
-    S: tuple[float, float, float]
-    r: float
-    m: float
-    H: tuple[float, float]
-    V: tuple[float, float]
-    levels: int
-
-    @classmethod
-    def from_values(cls, v: Mapping[str, Any]) -> Given:
-        S = tuple(float(t) for t in v["S"])
-        H = tuple(float(t) for t in v["H"])
-        V = tuple(float(t) for t in v["V"])
-        return cls(S, float(v["r"]), float(v["M"]), H, V, int(v["levels"]))  # type: ignore[arg-type]
 
 
 @dataclass(frozen=True, slots=True)
@@ -111,8 +95,8 @@ class Sheet(Section):
 def _given(
     d: Drafter, frame: MongeFrame, G: Given
 ) -> tuple[Proj, Circle, Point, tuple[Point, Point], tuple[Line, Line]]:
-    r = GivenValue(G.r / frame.scale, "r")
-    S = frame.place(d, G.S, "S")
+    r = GivenValue(G.radius / frame.scale, "r")
+    S = frame.place(d, G.point, "S")
     base = d.compass(S.plan, r, C.GIVEN)
     foot = d.intersect(frame.recall(d, S.plan), frame.ground_elev)
     d.ruler(S.elev, foot, C.AXIS)
@@ -136,18 +120,12 @@ def _edge(
     gens: tuple[Line, Line],
     sym: Line,
 ) -> tuple[EdgeView, Cone]:
-    if is_frontal_projecting(frame, plane.traces):
-        ev = edge_view(d, frame, plane)
-        axis = Line(S.elev, foot)
-        return ev, Cone(S, base, gens, S.elev, foot, gens, axis, gs)
-    h = plane.traces.h
-    F = d.intersect(sym, h)
-    away = 1.0 if h.direction[1] > 0 else -1.0  # along h, away from the ground line
-    at = d.lay_off(h, F, away * (G.r / frame.scale + FOLD_GAP_MM), free=True)  # anywhere clear of the base
-    ev = edge_view(d, frame, plane, at, S.plan)
+    ev = edge_view_clear_of(d, frame, plane, S.plan, sym, G.radius / frame.scale + FOLD_GAP_MM)
+    if ev.is_elevation:
+        return ev, Cone(S, base, gens, S.elev, foot, gens, Line(S.elev, foot), gs)
     S1 = to_edge(d, ev, S, "S₁", C.GIVEN)
     O1 = to_edge(d, ev, Proj(S.plan, foot))
-    r = GivenValue(G.r / frame.scale, "r")
+    r = GivenValue(G.radius / frame.scale, "r")
     G1 = d.lay_off(ev.fold_line, O1, r, sign=-1.0)
     G2 = d.lay_off(ev.fold_line, O1, r)
     d.segment(G1, G2, C.AUXILIARY)
@@ -172,9 +150,7 @@ def _contour_points(sh: Sheet, fr: Line) -> list[Proj]:
     plane through the axis): the frontal line of α in that plane — its plan ``fr``, its elevation
     ∥ v_α through the point N on h_α — meets them; only crossings between base and apex count."""
     d, frame, plane, cone = sh.d, sh.frame, sh.plane, sh.cone
-    N1 = d.intersect(fr, plane.traces.h)
-    N2 = d.intersect(frame.recall(d, N1), frame.ground_elev)
-    fl = d.parallel(plane.traces.v, N2)
+    fl = frontal_line(d, frame, plane, fr)
     top = frame.ground_elev.side(cone.S.elev)
     out = []
     for gen in cone.contour2:
@@ -244,40 +220,22 @@ def draft(
     values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT
 ) -> tuple[tuple[Step, ...], dict[str, Any]]:
     """The construction protocol's ``draft``: the six steps for parameter values."""
-    G = Given.from_values(values)
-    d = Drafter(pencil)
-    d.datum("r", G.r)
+    G, d, origin = begin(values, frame, pencil, "S", "r")
     s = frame.scale
-    ys = [0.0, G.S[1] - G.r, G.S[1] + G.r, G.m, G.H[1], G.V[0]]
-    frame.draw(d, min(ys) - 0.2 * G.r, max(ys) + 0.2 * G.r)
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
     done: list[Step] = []
 
     # -- 1: the given data -------------------------------------------------------------------
     S, base, foot, gs, gens = _given(d, frame, G)
     plane = place_plane(d, frame, G.m, G.H, G.V)
-    done.append(
-        d.step(
-            1,
-            "Given: the cone of apex S (S′, S″) on the base circle of radius r in the horizontal plane, "
-            "its contour generators in the elevation; the plane α by its traces h_α and v_α.",
-        )
-    )
+    done.append(d.step(1, GIVEN_WORDS))
 
     # -- 2: α edge-on ----------------------------------------------------------------------------
     h = plane.traces.h
     sym = d.perpendicular(h, S.plan, C.AXIS)  # the plane of symmetry through the axis, ⊥ h_α
     ev, cone = _edge(d, frame, G, plane, S, base, foot, gs, gens, sym)
     sh = Sheet(d, ev, cone, plane, sym)
-    done.append(
-        d.step(
-            2,
-            "α is frontal-projecting (h_α ⊥ the ground line): the elevation shows it edge-on as v_α."
-            if ev.is_elevation
-            else "An auxiliary elevation with its fold x₁ ⊥ h_α shows α edge-on as α₁; the cone keeps its "
-            "vertical axis there: S₁, the base on x₁ and the contour generators.",
-        )
-    )
+    there = "; the cone keeps its vertical axis there: S₁, the base on x₁ and the contour generators."
+    done.append(d.step(2, edge_words(ev, there)))
 
     # -- 3: the kind and the vertices ------------------------------------------------------------
     kind = conic_kind(ev, cone.contour, cone.apex, cone.foot)
@@ -328,10 +286,7 @@ def draft(
             )
         )
         # -- 5: points on levels; the section in both views --------------------------------------
-        on_levels: list[Proj] = []
-        for p in divide(d, A1, B1, G.levels, side=cone.apex):
-            if not g.isclose(p, O1, 1e-6):
-                on_levels.extend(sh.on_level(p))
+        on_levels = points_on_levels(sh, A1, B1, G.levels, cone.apex, O1)
         ellipse_by_conjugates(d, O.plan, A.plan, Cp.plan, C.RESULT)
         if ev.is_elevation:
             d.segment(A.elev, B.elev, C.RESULT)

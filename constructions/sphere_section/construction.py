@@ -23,29 +23,27 @@ Only drafting operations on the sheet; the results are read. This module never i
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
 from typing import Any
 
+from constructions.revolution_section import Given, begin, edge_words, points_on_levels
 from drafting import geometry as g
-from drafting.conics import (
+from drafting.conics import ellipse_arcs, ellipse_by_conjugates
+from drafting.errors import NoIntersection, Tangent
+from drafting.geometry import Circle, Ellipse, Line, Point
+from drafting.instruments import EXACT, Drafter, GivenValue, Pencil
+from drafting.monge import MongeFrame, Proj
+from drafting.sections import (
     EdgeView,
     GivenPlane,
     Revolution,
     Section,
-    divide,
-    edge_view,
-    ellipse_arcs,
-    ellipse_by_conjugates,
-    is_frontal_projecting,
+    edge_view_clear_of,
+    frontal_line,
     level,
     level_points,
     place_plane,
     to_edge,
 )
-from drafting.errors import NoIntersection, Tangent
-from drafting.geometry import Circle, Ellipse, Line, Point
-from drafting.instruments import EXACT, Drafter, GivenValue, Pencil
-from drafting.monge import ELEVATION, MongeFrame, Proj
 from drafting.steps import LineClass, Step, readings
 
 C = LineClass
@@ -53,38 +51,21 @@ C = LineClass
 #: gap (sheet mm) between the sphere's plan outline and the auxiliary fold
 FOLD_GAP_MM = 12.0
 
-
-@dataclass(frozen=True, slots=True)
-class Given:
-    """The given data: centre O, radius R, the plane's M, H, V, and the number of levels."""
-
-    O: tuple[float, float, float]
-    R: float
-    m: float
-    H: tuple[float, float]
-    V: tuple[float, float]
-    levels: int
-
-    @classmethod
-    def from_values(cls, v: Mapping[str, Any]) -> Given:
-        O = tuple(float(t) for t in v["O"])
-        H = tuple(float(t) for t in v["H"])
-        V = tuple(float(t) for t in v["V"])
-        return cls(O, float(v["R"]), float(v["M"]), H, V, int(v["levels"]))  # type: ignore[arg-type]
+#: step 1's words
+GIVEN_WORDS = (
+    "Given: the sphere of centre O and radius R by its outlines, circles about O′ and O″; the plane α "
+    "by its traces h_α and v_α."
+)
 
 
 def _edge(
     d: Drafter, frame: MongeFrame, G: Given, plane: GivenPlane, O: Proj, outline2: Circle, sym: Line
 ) -> tuple[EdgeView, Point, Circle]:
     """The edge view, O in it and the sphere's contour there."""
-    R = GivenValue(G.R / frame.scale, "R")
-    if is_frontal_projecting(frame, plane.traces):
-        return edge_view(d, frame, plane), O.elev, outline2
-    h = plane.traces.h
-    F = d.intersect(sym, h)
-    away = 1.0 if h.direction[1] > 0 else -1.0  # along h, away from the ground line
-    at = d.lay_off(h, F, away * (R.value + FOLD_GAP_MM), free=True)  # anywhere clear of the sphere
-    ev = edge_view(d, frame, plane, at, O.plan)
+    R = GivenValue(G.radius / frame.scale, "R")
+    ev = edge_view_clear_of(d, frame, plane, O.plan, sym, R.value + FOLD_GAP_MM)
+    if ev.is_elevation:
+        return ev, O.elev, outline2
     O1 = to_edge(d, ev, O, "O₁", C.GIVEN)
     return ev, O1, d.compass(O1, R, C.AUXILIARY)
 
@@ -98,28 +79,17 @@ def draft(
     values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT
 ) -> tuple[tuple[Step, ...], dict[str, Any]]:
     """The construction protocol's ``draft``: the six steps for parameter values."""
-    G = Given.from_values(values)
-    d = Drafter(pencil)
-    d.datum("R", G.R)
+    G, d, origin = begin(values, frame, pencil, "O", "R")
     s = frame.scale
-    ys = [0.0, G.O[1] - G.R, G.O[1] + G.R, G.m, G.H[1], G.V[0]]
-    frame.draw(d, min(ys) - 0.2 * G.R, max(ys) + 0.2 * G.R)
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
     done: list[Step] = []
 
     # -- 1: the given data -------------------------------------------------------------------
-    O = frame.place(d, G.O, "O")
-    R = GivenValue(G.R / s, "R")
+    O = frame.place(d, G.point, "O")
+    R = GivenValue(G.radius / s, "R")
     outline1 = d.compass(O.plan, R, C.GIVEN)
     outline2 = d.compass(O.elev, R, C.GIVEN)
     plane = place_plane(d, frame, G.m, G.H, G.V)
-    done.append(
-        d.step(
-            1,
-            "Given: the sphere of centre O and radius R by its outlines, circles about O′ and O″; the plane α "
-            "by its traces h_α and v_α.",
-        )
-    )
+    done.append(d.step(1, GIVEN_WORDS))
 
     # -- 2: α edge-on ----------------------------------------------------------------------------
     h = plane.traces.h
@@ -128,15 +98,7 @@ def draft(
     axis = _axis(d, ev, O1)
     side = O1.moved(ev.fold.direction[0], ev.fold.direction[1])  # the half of the meridian taken
     sec = Section(d, ev, Revolution(O.plan, axis, contour, side), h, sym, far=True)
-    done.append(
-        d.step(
-            2,
-            "α is frontal-projecting (h_α ⊥ the ground line): the elevation shows it edge-on as v_α."
-            if ev.is_elevation
-            else "An auxiliary elevation with its fold x₁ ⊥ h_α shows α edge-on as α₁, and the sphere by its "
-            "contour, a circle of radius R about O₁.",
-        )
-    )
+    done.append(d.step(2, edge_words(ev, ", and the sphere by its contour, a circle of radius R about O₁.")))
 
     # -- 3: the diameter AB and the centre K -------------------------------------------------------
     lower = ev.fold.side(ev.edge.q) < ev.fold.side(ev.edge.p)  # the edge's direction runs down
@@ -165,10 +127,7 @@ def draft(
     )
 
     # -- 5: points on levels; the projections of the circle -----------------------------------------
-    on_levels: list[Proj] = []
-    for p in divide(d, A1, B1, G.levels, side=O1):
-        if not g.isclose(p, K1, 1e-6):
-            on_levels.extend(sec.on_level(p))
+    on_levels = points_on_levels(sec, A1, B1, G.levels, O1, K1)
     e1 = ellipse_by_conjugates(d, K.plan, A.plan, Cp.plan, draw=False)
     _plan_visibility(sec, e1, O1, A1, B1, A, B, outline1)
     if ev.is_elevation:
@@ -246,9 +205,7 @@ def _elevation_visibility(
     d, frame = sec.d, sec.frame
     fr = d.parallel(frame.ground_plan, O.plan, C.AXIS)  # the frontal plane through O, in the plan
     front = max(pts, key=lambda P: fr.side(P.plan))
-    N1 = d.intersect(fr, plane.traces.h)
-    N2 = d.intersect(frame.recall(d, N1), frame.ground_elev)
-    fl = d.parallel(plane.traces.v, N2)  # the frontal line of α in that plane
+    fl = frontal_line(d, frame, plane, fr)  # the frontal line of α in that plane
     try:
         roots = g.intersect_line_circle(fl, outline)
     except (Tangent, NoIntersection):
