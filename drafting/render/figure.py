@@ -27,7 +27,7 @@ from drafting.labels import Obstacles, PlacedLabel, place_labels, request_for, s
 from drafting.pictorial import extent, transform_steps, translate_label
 from drafting.plate import Figure, Plate
 from drafting.render import model as m
-from drafting.render.scene import Ids, Layout, step_layer
+from drafting.render.scene import Ids, Placement, step_layer
 from drafting.render.svg import emit, esc, num
 from drafting.sheet import Rect, Scale, parse_scale
 from drafting.steps import Step
@@ -73,7 +73,7 @@ class FigureLayout:
     ``height``, with its labels placed (``layout``)."""
 
     plate: Plate
-    layout: Layout
+    layout: Placement
     width: float
     height: float
 
@@ -154,7 +154,7 @@ def layout_figure(plate: Plate) -> FigureLayout:
         scale = Scale(plate.scale.model_per_mm / k, _scale_text(n))
     width, height = round(width, 3), round(height, 3)
     out = replace(plate, steps=moved, scale=scale, drawing_area=Rect(0.0, 0.0, width, height))
-    return FigureLayout(out, Layout(labels, (), None, ()), width, height)
+    return FigureLayout(out, Placement(labels, (), None, ()), width, height)
 
 
 # --- SVG -----------------------------------------------------------------------------------

@@ -1,7 +1,7 @@
 """The render model: a plate laid out once into positioned primitives, which every backend draws.
 
 :func:`drafting.render.scene.scene` turns a :class:`~drafting.plate.Plate` and its
-:class:`~drafting.render.scene.Layout` into a :class:`Doc`: a tree of :class:`Layer` groups (the
+:class:`~drafting.render.scene.Placement` into a :class:`Doc`: a tree of :class:`Layer` groups (the
 sheet, one per step with one per line class and one for labels, the annotations) holding
 primitives in sheet millimetres (y down): marks (points), lines, circles, arcs, ellipses,
 polylines and filled areas, readings (a body with arrowheads), merged strokes, labels and step

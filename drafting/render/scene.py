@@ -89,7 +89,7 @@ def _f3(v: float) -> str:
 
 
 @dataclass(frozen=True, slots=True)
-class Layout:
+class Placement:
     """Positions computed for a plate, shared by every page of a step series."""
 
     labels: dict[str, PlacedLabel]
@@ -188,7 +188,7 @@ def _marker_rect(x: float, y: float) -> Rect:
 _MARKER_R = 3.0
 
 
-def layout_plate(plate: Plate) -> Layout:
+def layout_plate(plate: Plate) -> Placement:
     """Place tables, notes and labels for ``plate`` (all its steps)."""
     area = plate.area
     sheet = plate.sheet
@@ -234,7 +234,7 @@ def layout_plate(plate: Plate) -> Layout:
     obstacles.keep_out = tuple(keep)
     frame_box = sheet.frame.inset(1.0)
     placed = place_labels(requests, obstacles, frame_box) if requests else []
-    return Layout({p.id: p for p in placed}, tuple(tables), notes, tuple(keep))
+    return Placement({p.id: p for p in placed}, tuple(tables), notes, tuple(keep))
 
 
 def _check_finite(e: Element) -> None:
@@ -336,7 +336,9 @@ def _short(text: str, n: int = 60) -> str:
     return text if len(text) <= n else text[: n - 1].rstrip() + "…"
 
 
-def step_layer(step: Step, plate: Plate, layout: Layout, ids: Ids, highlighted: bool, merge: bool) -> m.Layer:
+def step_layer(
+    step: Step, plate: Plate, layout: Placement, ids: Ids, highlighted: bool, merge: bool
+) -> m.Layer:
     """A step's layer: a sub-layer per line class (in draw order), then its labels and numbers."""
     area = plate.area
     lw = plate.line_width
@@ -483,7 +485,7 @@ def _attr(text: str) -> str:
     return esc(text)
 
 
-def scene(plate: Plate, layout: Layout | None = None, *, merge_strokes: bool = False) -> m.Doc:
+def scene(plate: Plate, layout: Placement | None = None, *, merge_strokes: bool = False) -> m.Doc:
     """The plate as a render-model document; ``layout`` defaults to :func:`layout_plate`.
 
     ``merge_strokes``: the unlabelled segments of each step and line class as one

@@ -45,7 +45,7 @@ from drafting import lettering
 from drafting.plate import Plate
 from drafting.render import model as m
 from drafting.render.scene import Ids as _Ids
-from drafting.render.scene import Layout, layout_plate, scene, step_layer, table_size
+from drafting.render.scene import Placement, layout_plate, scene, step_layer, table_size
 from drafting.render.style import (
     ARROW_LENGTH,
     CLASS_ORDER,
@@ -69,7 +69,7 @@ __all__ = [
     "LABEL_COLOUR",
     "SVG_NS",
     "WIDE_CLASSES",
-    "Layout",
+    "Placement",
     "dash_array",
     "emit",
     "esc",
@@ -317,7 +317,7 @@ def emit(doc: m.Doc) -> str:
     return "".join(out)
 
 
-def render_svg(plate: Plate, layout: Layout | None = None, *, merge_strokes: bool = False) -> str:
+def render_svg(plate: Plate, layout: Placement | None = None, *, merge_strokes: bool = False) -> str:
     """The plate as an SVG document (a ``str``); ``layout`` defaults to :func:`layout_plate`.
 
     ``merge_strokes``: draw the unlabelled segments of each step and line class as one path
@@ -341,7 +341,7 @@ def render_series(plate: Plate, *, merge_strokes: bool = False) -> list[str]:
 
 
 def _step_layer(
-    step: Step, plate: Plate, layout: Layout, ids: _Ids, out: list[str], highlighted: bool, merge: bool
+    step: Step, plate: Plate, layout: Placement, ids: _Ids, out: list[str], highlighted: bool, merge: bool
 ) -> None:
     """One step's layer written into ``out`` (the figures' writer uses it)."""
     _layer(step_layer(step, plate, layout, ids, highlighted, merge), out, ids)
