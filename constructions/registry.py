@@ -117,6 +117,24 @@ def from_file(name: str) -> Construction:
     return next(iter(found.values()))
 
 
+def _by_package_name(name: str) -> Construction | None:
+    """The construction ``name`` from the package of the same name (``true-length`` in
+    ``constructions.true_length``) without importing the others, when there is one."""
+    module = name.replace("-", "_")
+    if not module.isidentifier() or _BUILTIN is not None:
+        return _BUILTIN.get(name) if _BUILTIN is not None else None
+    try:
+        found = importlib.util.find_spec(f"constructions.{module}")
+    except (ImportError, ValueError):
+        return None
+    if found is None:
+        return None
+    for c in getattr(importlib.import_module(f"constructions.{module}"), "CONSTRUCTIONS", ()):
+        if isinstance(c, Construction) and c.name == name:
+            return c
+    return None
+
+
 def all_constructions() -> dict[str, Construction]:
     """Built-in and installed constructions, by name."""
     table = dict(builtin())
@@ -131,6 +149,9 @@ def get(name: str) -> Construction:
     """The construction called ``name``, or defined in the file ``name``; a clear error if none."""
     if is_file_name(name):
         return from_file(name)
+    quick = _by_package_name(name)
+    if quick is not None:
+        return quick
     table = builtin()
     if name in table:
         return table[name]
