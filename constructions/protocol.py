@@ -69,6 +69,24 @@ class Result:
     label: str = ""  #: as printed on the plate (``"x₁"``); empty: the key
 
 
+def point_results(*names: str) -> tuple[Result, ...]:
+    """The coordinates of points read as results: ``P.X``, ``P.Y``, ``P.Z`` labelled X_P, Y_P, Z_P."""
+    return tuple(Result(f"{n}.{a}", label=f"{a}_{n}") for n in names for a in "XYZ")
+
+
+def rejection_sample(
+    rng: random.Random,
+    draw: Callable[[random.Random], dict[str, Any] | None],
+    keep: Callable[[dict[str, Any]], bool],
+) -> dict[str, Any]:
+    """Values drawn by ``draw(rng)`` (``None``: ill-conditioned) until ``keep(values)`` holds: the
+    loop of a sampler that rejects and draws again."""
+    while True:
+        values = draw(rng)
+        if values is not None and keep(values):
+            return values
+
+
 @dataclass(frozen=True, slots=True)
 class Layout:
     """How a construction is drawn on a sheet: the default sheet, the room kept beside the

@@ -28,6 +28,7 @@ the recall line perpendicular to the fold, at the height the point has in the vi
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from drafting import geometry as g
@@ -465,3 +466,15 @@ def _positive(x: Length) -> Length:
     if mm_of(x) >= 0:
         return x
     return -x
+
+
+def place_given(
+    d: Drafter, frame: MongeFrame, points: Mapping[str, tuple[float, float, float]], margin: float = 15.0
+) -> tuple[Point, dict[str, Proj]]:
+    """The ground line drawn ``margin`` model units past the given points' Y range, the mark of
+    Y = 0 placed (the datum ``origin``), and each given point placed by name, in order: the first
+    step of a construction on given points. Returns the origin mark and the projections."""
+    ys = [p[1] for p in points.values()]
+    frame.draw(d, min(ys) - margin, max(ys) + margin)
+    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
+    return origin, {k: frame.place(d, xyz, k) for k, xyz in points.items()}

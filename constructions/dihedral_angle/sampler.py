@@ -33,15 +33,17 @@ def conditioned(A: np.ndarray, B: np.ndarray, C: np.ndarray, D: np.ndarray) -> b
     return 20 <= angle <= 160
 
 
+def _draw(rng: random.Random) -> dict[str, Any] | None:
+    A, B, C, D = (_point(rng) for _ in range(4))
+    ok = conditioned(*(np.array(p) for p in (A, B, C, D)))
+    return {"A": A, "B": B, "C": C, "D": D} if ok else None
+
+
 def sample(rng: random.Random) -> dict[str, Any]:
     """Valid values: A, B, C, D (see the module docstring); rejects and redraws internally."""
-    while True:
-        A, B, C, D = (_point(rng) for _ in range(4))
-        if not conditioned(*(np.array(p) for p in (A, B, C, D))):
-            continue
-        values = {"A": A, "B": B, "C": C, "D": D}
-        if fits(values):
-            return values
+    from constructions.protocol import rejection_sample
+
+    return rejection_sample(rng, _draw, fits)
 
 
 def fits(values: dict[str, Any]) -> bool:

@@ -2,7 +2,7 @@
 quadrants it passes through (:mod:`.construction`), against the exact values (:mod:`.analytic`)."""
 
 from constructions.line_traces import params
-from constructions.protocol import Construction, Layout, Result, lazy
+from constructions.protocol import Construction, Layout, lazy, point_results
 
 LINE_TRACES = Construction(
     name=params.NAME,
@@ -12,14 +12,7 @@ LINE_TRACES = Construction(
     solve=lazy("constructions.line_traces.analytic:solve"),
     validate=lazy("constructions.line_traces.validate:validate"),
     layout=Layout(sheet="A3", table_w=112.0),
-    results=(
-        Result("H.X", label="X_H"),
-        Result("H.Y", label="Y_H"),
-        Result("H.Z", label="Z_H"),
-        Result("V.X", label="X_V"),
-        Result("V.Y", label="Y_V"),
-        Result("V.Z", label="Z_V"),
-    ),
+    results=point_results("H", "V"),
     sample=lazy("constructions.line_traces.sampler:sample"),
     title="Traces of a line",
     source="Monge, Géométrie descriptive (1799)",

@@ -3,7 +3,7 @@ edges pierce the other triangle, and the visibility of the edges (:mod:`.constru
 the exact points (:mod:`.analytic`)."""
 
 from constructions.plane_intersection import params
-from constructions.protocol import Construction, Layout, Result, lazy
+from constructions.protocol import Construction, Layout, lazy, point_results
 
 PLANE_INTERSECTION = Construction(
     name=params.NAME,
@@ -13,14 +13,7 @@ PLANE_INTERSECTION = Construction(
     solve=lazy("constructions.plane_intersection.analytic:solve"),
     validate=lazy("constructions.plane_intersection.validate:validate"),
     layout=Layout(sheet="A3", table_w=112.0),
-    results=(
-        Result("M.X", label="X_M"),
-        Result("M.Y", label="Y_M"),
-        Result("M.Z", label="Z_M"),
-        Result("N.X", label="X_N"),
-        Result("N.Y", label="Y_N"),
-        Result("N.Z", label="Z_N"),
-    ),
+    results=point_results("M", "N"),
     sample=lazy("constructions.plane_intersection.sampler:sample"),
     title="Intersection of two triangles",
     source="Monge, Géométrie descriptive (1799)",

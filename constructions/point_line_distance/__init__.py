@@ -2,7 +2,7 @@
 perpendicular to the line, its piercing point and the true length."""
 
 from constructions.point_line_distance import params
-from constructions.protocol import Construction, Layout, Result, lazy
+from constructions.protocol import Construction, Layout, Result, lazy, point_results
 
 POINT_LINE_DISTANCE = Construction(
     name=params.NAME,
@@ -14,9 +14,7 @@ POINT_LINE_DISTANCE = Construction(
     layout=Layout(sheet="A3", table_w=112.0),
     results=(
         Result("distance", label="|PF|"),
-        Result("F.X", label="X_F"),
-        Result("F.Y", label="Y_F"),
-        Result("F.Z", label="Z_F"),
+        *point_results("F"),
     ),
     sample=lazy("constructions.point_line_distance.sampler:sample"),
     title="Distance from a point to a line",

@@ -21,7 +21,7 @@ from collections.abc import Iterator, Mapping
 from typing import Any
 
 from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.monge import ELEVATION, MongeFrame
+from drafting.monge import MongeFrame, place_given
 from drafting.steps import LineClass, Step, readings
 from drafting.surfaces import true_length
 from drafting.vec3 import vec3
@@ -43,13 +43,10 @@ TEXTS = {
 def steps(values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[Step]:
     """Draft the four steps on ``frame``; yields each :class:`Step` as it is closed."""
     d = Drafter(pencil)
-    pts = {k: vec3(values[k]) for k in "ABP"}
-    ys = [p[1] for p in pts.values()]
 
     # -- step 1: the given line and point ----------------------------------------------------------
-    frame.draw(d, min(ys) - 15, max(ys) + 15)
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
-    A, B, P = (frame.place(d, pts[k], k) for k in "ABP")
+    origin, given = place_given(d, frame, {k: vec3(values[k]) for k in "ABP"})
+    A, B, P = given.values()
     d.segment(A.plan, B.plan, C.GIVEN)
     d.segment(A.elev, B.elev, C.GIVEN)
     ab = join(d, A, B)

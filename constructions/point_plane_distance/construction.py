@@ -22,7 +22,7 @@ from collections.abc import Iterator, Mapping
 from typing import Any
 
 from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.monge import ELEVATION, PLAN, MongeFrame
+from drafting.monge import PLAN, MongeFrame, place_given
 from drafting.steps import LineClass, Step, readings
 from drafting.surfaces import true_length
 from drafting.vec3 import vec3
@@ -53,13 +53,10 @@ TEXTS = {
 def steps(values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[Step]:
     """Draft the five steps on ``frame``; yields each :class:`Step` as it is closed."""
     d = Drafter(pencil)
-    pts = {k: vec3(values[k]) for k in "ABCP"}
-    ys = [p[1] for p in pts.values()]
 
     # -- step 1: the given plane and point --------------------------------------------------------
-    frame.draw(d, min(ys) - 15, max(ys) + 15)
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
-    A, B, C_, P = (frame.place(d, pts[k], k) for k in "ABCP")
+    origin, given = place_given(d, frame, {k: vec3(values[k]) for k in "ABCP"})
+    A, B, C_, P = given.values()
     for U, W in ((A, B), (B, C_), (C_, A)):
         d.segment(U.plan, W.plan, C.GIVEN)
         d.segment(U.elev, W.elev, C.GIVEN)

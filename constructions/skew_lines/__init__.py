@@ -1,7 +1,7 @@
 """``skew-lines``: the shortest distance between two skew lines and their common perpendicular,
 by two successive auxiliary views that show one line as a point."""
 
-from constructions.protocol import Construction, Layout, Result, lazy
+from constructions.protocol import Construction, Layout, Result, lazy, point_results
 from constructions.skew_lines import params
 
 SKEW_LINES = Construction(
@@ -15,12 +15,7 @@ SKEW_LINES = Construction(
     layout=Layout(sheet="A3", table_w=112.0, plan_views=("plan", "plan-1", "plan-2")),
     results=(
         Result("distance", label="|MN|"),
-        Result("M.X", label="X_M"),
-        Result("M.Y", label="Y_M"),
-        Result("M.Z", label="Z_M"),
-        Result("N.X", label="X_N"),
-        Result("N.Y", label="Y_N"),
-        Result("N.Z", label="Z_N"),
+        *point_results("M", "N"),
     ),
     sample=lazy("constructions.skew_lines.sampler:sample"),
     title="Shortest distance between two skew lines",
