@@ -40,14 +40,9 @@ def _draw(rng: random.Random) -> dict[str, Any] | None:
 
 
 def sample(rng: random.Random) -> dict[str, Any]:
-    """Valid values: A, B, C, D (see the module docstring); rejects and redraws internally."""
+    """Valid values: A, B, C, D (see the module docstring) whose whole construction, auxiliary
+    views too, draws at 1:1 on A3; rejects and redraws internally."""
+    from constructions.dihedral_angle import DIHEDRAL_ANGLE
     from constructions.protocol import rejection_sample
 
-    return rejection_sample(rng, _draw, fits)
-
-
-def fits(values: dict[str, Any]) -> bool:
-    """Whether the whole construction (its auxiliary views too) draws at 1:1 on A3."""
-    from constructions.dihedral_angle import DIHEDRAL_ANGLE
-
-    return DIHEDRAL_ANGLE.fits(values)
+    return rejection_sample(rng, _draw, DIHEDRAL_ANGLE.fits)

@@ -83,5 +83,10 @@ def draft(
 ) -> tuple[tuple[Step, ...], dict[str, Any]]:
     """The construction protocol's ``draft``: the steps and the results read on the sheet."""
     done = tuple(steps(values, frame, pencil))
+    return done, distance_and_foot(done)
+
+
+def distance_and_foot(done: tuple[Step, ...]) -> dict[str, Any]:
+    """The results read on the sheet: the true distance |PF| and the foot F (point–plane too)."""
     r = {k: v.value for k, v in readings(done).items()}
-    return done, {"distance": r["distance"], "F": [r["X_F"], r["Y_F"], r["Z_F"]]}
+    return {"distance": r["distance"], "F": [r["X_F"], r["Y_F"], r["Z_F"]]}

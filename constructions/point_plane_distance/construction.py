@@ -21,9 +21,10 @@ from __future__ import annotations
 from collections.abc import Iterator, Mapping
 from typing import Any
 
+from constructions.point_line_distance.construction import distance_and_foot
 from drafting.instruments import EXACT, Drafter, Pencil
 from drafting.monge import PLAN, MongeFrame, place_given
-from drafting.steps import LineClass, Step, readings
+from drafting.steps import LineClass, Step
 from drafting.surfaces import true_length
 from drafting.vec3 import vec3
 from drafting.views import (
@@ -101,5 +102,4 @@ def draft(
 ) -> tuple[tuple[Step, ...], dict[str, Any]]:
     """The construction protocol's ``draft``: the steps and the results read on the sheet."""
     done = tuple(steps(values, frame, pencil))
-    r = {k: v.value for k, v in readings(done).items()}
-    return done, {"distance": r["distance"], "F": [r["X_F"], r["Y_F"], r["Z_F"]]}
+    return done, distance_and_foot(done)

@@ -69,14 +69,9 @@ def _draw(rng: random.Random) -> dict[str, Any] | None:
 
 
 def sample(rng: random.Random) -> dict[str, Any]:
-    """Valid values: A, B, C, D (see the module docstring); rejects and redraws internally."""
+    """Valid values: A, B, C, D (see the module docstring) whose whole construction, auxiliary
+    views too, draws at 1:1 on A3; rejects and redraws internally."""
     from constructions.protocol import rejection_sample
-
-    return rejection_sample(rng, _draw, fits)
-
-
-def fits(values: dict[str, Any]) -> bool:
-    """Whether the whole construction (its auxiliary views too) draws at 1:1 on A3."""
     from constructions.skew_lines import SKEW_LINES
 
-    return SKEW_LINES.fits(values)
+    return rejection_sample(rng, _draw, SKEW_LINES.fits)
