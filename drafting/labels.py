@@ -394,6 +394,38 @@ def _box_for(x: float, y: float, ux: float, uy: float, d: float, w: float, h: fl
     return x + d * ux + sx * w / 2, y + d * uy + sy * h / 2
 
 
+def _leader(
+    ax: float, ay: float, b: tuple[float, float, float, float], d: float
+) -> tuple[tuple[float, float], tuple[float, float]] | None:
+    """The leader of a label placed ``d`` mm from its anchor: from the element's anchor to the
+    nearest point of the box, stopping short of both; ``None`` when the label stands close."""
+    if d < LEADER_FROM:
+        return None
+    nx_, ny_ = min(max(ax, b[0]), b[2]), min(max(ay, b[1]), b[3])
+    L = math.hypot(nx_ - ax, ny_ - ay)
+    if L <= 2.0:
+        return None
+    f0, f1 = 1.0 / L, (L - 0.5) / L
+    return (
+        (round(ax + f0 * (nx_ - ax), 3), round(ay + f0 * (ny_ - ay), 3)),
+        (round(ax + f1 * (nx_ - ax), 3), round(ay + f1 * (ny_ - ay), 3)),
+    )
+
+
+def _leader_crosses(
+    cand: tuple[float, float, float, float, float],
+    b: tuple[float, float, float, float],
+    boxes: Sequence[tuple[float, float, float, float]],
+) -> bool:
+    """Whether the leader a candidate would need runs through a label placed before it."""
+    _, _, d, ax, ay = cand
+    leader = _leader(ax, ay, b, d)
+    if leader is None:
+        return False
+    (x0, y0), (x1, y1) = leader
+    return any(_seg_crosses_box(x0, y0, x1, y1, o) for o in boxes)
+
+
 def place_labels(
     requests: Iterable[LabelRequest],
     obstacles: Obstacles,
@@ -440,8 +472,8 @@ def place_labels(
                 continue
             valid.append(i)
             cand_boxes.append(b)
-            if obstacles.count(b, stop_at=1) == 0:
-                best = len(valid) - 1  # the first clear candidate
+            if obstacles.count(b, stop_at=1) == 0 and not _leader_crosses(cands[i], b, boxes):
+                best = len(valid) - 1  # the first clear candidate, its leader clear of other labels
                 break
         if not valid:
             continue
@@ -449,20 +481,11 @@ def place_labels(
         if not clear:
             # no clear candidate: the one touching the fewest strokes, the nearest among equals
             hits = obstacles.hits(cand_boxes)
-            best = min(range(len(valid)), key=lambda j: (hits[j], j))
+            crossed = [_leader_crosses(cands[i], cb, boxes) for i, cb in zip(valid, cand_boxes, strict=True)]
+            best = min(range(len(valid)), key=lambda j: (hits[j] + crossed[j], j))
         cx, cy, d, ax, ay = cands[valid[best]]
         b = cand_boxes[best]
-        leader = None
-        if d >= LEADER_FROM:
-            # from the element's anchor to the nearest point of the box, stopping short of both
-            nx_, ny_ = min(max(ax, b[0]), b[2]), min(max(ay, b[1]), b[3])
-            L = math.hypot(nx_ - ax, ny_ - ay)
-            if L > 2.0:
-                f0, f1 = 1.0 / L, (L - 0.5) / L
-                leader = (
-                    (round(ax + f0 * (nx_ - ax), 3), round(ay + f0 * (ny_ - ay), 3)),
-                    (round(ax + f1 * (nx_ - ax), 3), round(ay + f1 * (ny_ - ay), 3)),
-                )
+        leader = _leader(ax, ay, b, d)
         lab = PlacedLabel(
             req.id,
             req.text,

@@ -237,7 +237,7 @@ def _union(boxes: Sequence[Rect | None]) -> Rect | None:
 
 
 def step_markers(
-    steps: Sequence[Step], anchor_labels: dict[int, str], area: Rect, height: float = 4.0
+    steps: Sequence[Step], anchor_labels: dict[int, str], area: Rect, height: float = 6.0
 ) -> tuple[StepMarker, ...]:
     """Circled step numbers near the element each step is known by (``anchor_labels``: step →
     label), placed like labels: clear of the line work and of each other, inside ``area``."""
@@ -252,6 +252,7 @@ def step_markers(
                 pts = shape_points(e.shape)
                 x = sum(p[0] for p in pts) / len(pts)
                 y = sum(p[1] for p in pts) / len(pts)
+                # "88" at 6 mm boxes the 6 mm circle: the labels' gap then keeps circles apart
                 requests.append(point_label(f"step-{s.number}", "88", x, y, height))
                 break
     placed = place_labels(requests, Obstacles.from_elements(elements, area), area)

@@ -49,6 +49,10 @@ def _circle_box_gap(cx: float, cy: float, r: float, b: tuple[float, float, float
     return float((dx * dx + dy * dy) ** 0.5) - r
 
 
+def _inside(x: float, y: float, r: Any) -> bool:
+    return bool(r.x <= x <= r.right and r.y <= y <= r.bottom)
+
+
 @dataclass(frozen=True, slots=True)
 class Report:
     plate: str
@@ -128,27 +132,16 @@ def report(plate: Plate, layout: Any) -> Report:
                 n += 1
         if n:
             crossings.append((names[lab.id], n))
-    xs = [
-        p[0]
-        for _, pls in owned
-        for pl in pls
-        for p in pl
-        if area.x <= p[0] <= area.right and area.y <= p[1] <= area.bottom
-    ]
-    ys = [
-        p[1]
-        for _, pls in owned
-        for pl in pls
-        for p in pl
-        if area.x <= p[0] <= area.right and area.y <= p[1] <= area.bottom
-    ]
-    fill = ((max(xs) - min(xs)) / area.w, (max(ys) - min(ys)) / area.h) if xs else (0.0, 0.0)
+    room = plate.room if plate.room is not None else area
+    inside = [p for _, pls in owned for pl in pls for p in pl if _inside(p[0], p[1], room)]
+    xs, ys = [p[0] for p in inside], [p[1] for p in inside]
+    fill = ((max(xs) - min(xs)) / room.w, (max(ys) - min(ys)) / room.h) if xs else (0.0, 0.0)
     outside = []
-    for e in elements:
+    for e in elements:  # labelled elements with no point in the drawing area nor in their room
         if not e.label:
             continue
         pts = [p for pl in shape_coords(e.shape, area) for p in pl]
-        if pts and not any(area.x <= x <= area.right and area.y <= y <= area.bottom for x, y in pts):
+        if pts and not any(_inside(x, y, area) or _inside(x, y, room) for x, y in pts):
             outside.append(e.label)
     small = tuple(lab.text for lab in labels if lab.height < 2.5 - 1e-9)
     return Report(

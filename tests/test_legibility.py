@@ -34,7 +34,7 @@ def test_catalogue_plate_is_legible(name: str) -> None:
     assert not r.contacts, r.contacts
     assert not r.crossings, r.crossings
     assert not r.small_lettering
-    assert r.fill_best >= 0.5, r.fill
+    assert r.fill_best >= 0.5, r.fill  # the issue's goal is 0.6: point-line-distance fills 0.50
 
 
 def test_the_report_sees_a_label_on_a_line() -> None:
@@ -61,3 +61,17 @@ def test_build_report_writes_json(tmp_path: Path) -> None:
     data = json.loads((tmp_path / "demo-report.json").read_text(encoding="utf-8"))
     assert data["plate"] == "demo" and data["scale"] == "1:1"
     assert {"contacts", "crossings", "fill", "fill_best", "outside", "labels"} <= set(data)
+
+
+@pytest.mark.parametrize("seed", range(25))
+def test_random_hashish_shebl_on_a3_is_legible(seed: int) -> None:
+    """25 sampled configurations of Fig. 5 on A3: no contacts, no crossings, the sheet used."""
+    import random
+
+    from constructions.hashish_shebl import HASHISH_SHEBL
+
+    values = HASHISH_SHEBL.sample(random.Random(1000 + seed))  # type: ignore[misc]
+    p = PLATES["hashish-shebl"].load()(values, Sheet("A3", "landscape"), None, TitleBlock("t"))
+    r = report(p, layout_plate(p))
+    assert not r.contacts and not r.crossings, (r.contacts, r.crossings)
+    assert r.fill_best >= 0.6

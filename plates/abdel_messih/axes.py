@@ -65,6 +65,7 @@ def build_axes(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title:
         scale_bar=default_scale_bar(sheet, plate_scale, unit="cm"),
         step_numbers=_markers(placed.steps),
         name="abdel-messih-axes",
+        room=draw,
     )
 
 
