@@ -341,3 +341,24 @@ def test_model_space_renders_like_the_svg() -> None:
     fewer = _ink(_reference(p, upto=len(p.steps) - 1))
     assert changed_share(got, fewer) > TOLERANCE
     assert changed_share(got, fewer) > 2 * share  # measured: 0.44 % and 1.2 %
+
+
+def test_dxf_bytes_identical_across_hash_seeds(tmp_path: Path) -> None:
+    """ezdxf adds its CLASS records from a set: the writer orders them, so the hash seed of the
+    process does not change the file."""
+    import os
+    import subprocess
+    import sys
+
+    outs = []
+    for seed in ("1", "999"):
+        out = tmp_path / seed
+        env = dict(os.environ, PYTHONHASHSEED=seed)
+        subprocess.run(
+            [sys.executable, "-m", "plates", "build", "demo", "--format", "dxf", "--out", str(out)],
+            check=True,
+            env=env,
+            capture_output=True,
+        )
+        outs.append((out / "demo.dxf").read_bytes())
+    assert outs[0] == outs[1]

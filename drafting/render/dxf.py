@@ -417,6 +417,12 @@ def _step_sublayer(doc: Drawing, w: _Writer, sub: m.Layer, thin: float) -> None:
 def write_dxf(doc: Drawing) -> str:
     """The drawing as DXF text (UTF-8 for R2013), with ezdxf's fixed metadata."""
     out = io.StringIO()
+    # ezdxf adds its required CLASS records from a set, in an order that follows the hash seed:
+    # add them now, in a fixed order, so that the same plate gives the same bytes in any process
+    doc.classes.add_required_classes(doc.dxfversion)
+    ordered = sorted(doc.classes.classes.items(), key=lambda kv: tuple(str(k) for k in kv[0]))
+    doc.classes.classes.clear()
+    doc.classes.classes.update(ordered)
     with _fixed_metadata():
         doc.write(out)
     return out.getvalue()
