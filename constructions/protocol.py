@@ -87,6 +87,24 @@ def rejection_sample(
             return values
 
 
+def sample_points(
+    rng: random.Random,
+    names: str,
+    point: Callable[[random.Random], tuple[float, float, float]],
+    conditioned: Callable[..., bool],
+    keep: Callable[[dict[str, Any]], bool],
+) -> dict[str, Any]:
+    """Given points named by the letters of ``names``, each drawn by ``point(rng)``, until
+    ``conditioned(*points as numpy vectors)`` and ``keep(values)`` hold."""
+    import numpy as np
+
+    def draw(rng: random.Random) -> dict[str, Any] | None:
+        pts = [point(rng) for _ in names]
+        return dict(zip(names, pts, strict=True)) if conditioned(*(np.array(p) for p in pts)) else None
+
+    return rejection_sample(rng, draw, keep)
+
+
 @dataclass(frozen=True, slots=True)
 class Layout:
     """How a construction is drawn on a sheet: the default sheet, the room kept beside the

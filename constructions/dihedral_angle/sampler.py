@@ -33,16 +33,9 @@ def conditioned(A: np.ndarray, B: np.ndarray, C: np.ndarray, D: np.ndarray) -> b
     return 20 <= angle <= 160
 
 
-def _draw(rng: random.Random) -> dict[str, Any] | None:
-    A, B, C, D = (_point(rng) for _ in range(4))
-    ok = conditioned(*(np.array(p) for p in (A, B, C, D)))
-    return {"A": A, "B": B, "C": C, "D": D} if ok else None
-
-
 def sample(rng: random.Random) -> dict[str, Any]:
-    """Valid values: A, B, C, D (see the module docstring) whose whole construction, auxiliary
-    views too, draws at 1:1 on A3; rejects and redraws internally."""
+    """Valid values A, B, C, D (see the module docstring): redrawn until they are."""
     from constructions.dihedral_angle import DIHEDRAL_ANGLE
-    from constructions.protocol import rejection_sample
+    from constructions.protocol import sample_points
 
-    return rejection_sample(rng, _draw, DIHEDRAL_ANGLE.fits)
+    return sample_points(rng, "ABCD", _point, conditioned, DIHEDRAL_ANGLE.fits)

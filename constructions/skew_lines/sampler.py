@@ -62,16 +62,9 @@ def conditioned(A: np.ndarray, B: np.ndarray, C: np.ndarray, D: np.ndarray) -> b
     return _sin(np.array([1.0, 0.0]), w1) >= sin10
 
 
-def _draw(rng: random.Random) -> dict[str, Any] | None:
-    A, B, C, D = (_point(rng) for _ in range(4))
-    ok = conditioned(*(np.array(p) for p in (A, B, C, D)))
-    return {"A": A, "B": B, "C": C, "D": D} if ok else None
-
-
 def sample(rng: random.Random) -> dict[str, Any]:
-    """Valid values: A, B, C, D (see the module docstring) whose whole construction, auxiliary
-    views too, draws at 1:1 on A3; rejects and redraws internally."""
-    from constructions.protocol import rejection_sample
+    """Valid values A, B, C, D (see the module docstring): redrawn until they are."""
+    from constructions.protocol import sample_points
     from constructions.skew_lines import SKEW_LINES
 
-    return rejection_sample(rng, _draw, SKEW_LINES.fits)
+    return sample_points(rng, "ABCD", _point, conditioned, SKEW_LINES.fits)
