@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+from classic_support import unchecked_operations
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -211,12 +212,7 @@ def test_the_protocol_log_is_checkable() -> None:
     """Every element is made by an instrument from logged inputs: none handed over
     (``unlogged``), no length or angle a bare number."""
     steps, _ = C.run(C.defaults, C.frame(C.defaults))
-    ops = [op for s in steps for op in s.log]
-    assert ops
-    bad = [
-        op.id for op in ops if op.op == "unlogged" or (op.amount is not None and op.amount.number is not None)
-    ]
-    assert not bad
+    assert not unchecked_operations(steps)
 
 
 def test_a_triangle_with_a_profile_edge() -> None:

@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+from classic_support import unchecked_operations
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -172,12 +173,7 @@ def test_only_two_piercing_constructions_are_drawn_at_the_defaults() -> None:
 
 def test_the_protocol_log_is_checkable() -> None:
     steps, _ = C.run(C.defaults, C.frame(C.defaults))
-    ops = [op for s in steps for op in s.log]
-    assert ops
-    bad = [
-        op.id for op in ops if op.op == "unlogged" or (op.amount is not None and op.amount.number is not None)
-    ]
-    assert not bad
+    assert not unchecked_operations(steps)
 
 
 # -- validation ------------------------------------------------------------------------------

@@ -9,6 +9,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
+from classic_support import assert_one_line_error, unchecked_operations
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -91,10 +92,7 @@ def test_the_part_of_pf_under_the_plane_is_hidden_in_the_plan() -> None:
 def test_degenerate_parameters_exit_2_with_one_line(
     capsys: pytest.CaptureFixture[str], params: list[str], words: str
 ) -> None:
-    code = main(["solve", NAME, *(a for p in params for a in ("--param", p))])
-    err = capsys.readouterr().err
-    assert code == 2
-    assert words in err and err.count("\n") == 1
+    assert_one_line_error(capsys, NAME, params, words)
 
 
 def test_build_svg_with_steps_holds_the_labelled_results(
@@ -122,9 +120,4 @@ def test_the_protocol_log_is_checkable(seed: int | None) -> None:
     (``unlogged``), no length or angle a bare number; at the defaults and at sampled values."""
     values = C.defaults if seed is None else C.sample(random.Random(seed))  # type: ignore[misc]
     steps, _ = C.run(values, C.frame(values))
-    ops = [op for s in steps for op in s.log]
-    assert ops
-    bad = [
-        op.id for op in ops if op.op == "unlogged" or (op.amount is not None and op.amount.number is not None)
-    ]
-    assert not bad
+    assert not unchecked_operations(steps)
