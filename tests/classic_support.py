@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import xml.etree.ElementTree as ET
+from collections.abc import Callable, Mapping, Sequence
+from pathlib import Path
+from typing import Any
 
 import pytest
 
+from constructions.protocol import Construction, flat
 from drafting.steps import Step
 from plates.cli import main
 
@@ -28,3 +32,20 @@ def assert_one_line_error(
     err = capsys.readouterr().err
     assert code == 2
     assert words in err and err.count("\n") == 1
+
+
+def assert_results_match(
+    c: Construction, solve: Callable[..., Any], values: Mapping[str, Any], tol: float
+) -> None:
+    """Every result of ``c`` read on the plate's frame (exact drafting) equals the analytic one."""
+    got, want = flat(c.run(values, c.frame(values))[1]), flat(solve(values))
+    for r in c.results:
+        assert got[r.key] == pytest.approx(want[r.key], abs=tol), r.key
+
+
+def built_point_labels(tmp_path: Path, capsys: pytest.CaptureFixture[str], name: str) -> set[str | None]:
+    """``monge build NAME --format svg --steps``; the labels of the labelled points of its plate."""
+    assert main(["build", name, "--format", "svg", "--steps", "--out", str(tmp_path)]) == 0
+    capsys.readouterr()
+    root = ET.parse(tmp_path / f"{name}.svg").getroot()
+    return {el.get("data-label") for el in root.iter() if el.get("data-x") is not None}

@@ -5,11 +5,15 @@ from __future__ import annotations
 
 import math
 import random
-import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
-from classic_support import assert_one_line_error, unchecked_operations
+from classic_support import (
+    assert_one_line_error,
+    assert_results_match,
+    built_point_labels,
+    unchecked_operations,
+)
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -29,9 +33,7 @@ def graphical(values: dict) -> dict[str, float]:
 
 
 def assert_matches(values: dict) -> None:
-    got, want = graphical(values), flat(solve(values))
-    for r in C.results:
-        assert got[r.key] == pytest.approx(want[r.key], abs=TOL), r.key
+    assert_results_match(C, solve, values, TOL)
 
 
 def test_analytic_on_the_plane_x_plus_y_plus_z_equals_30() -> None:
@@ -98,10 +100,7 @@ def test_degenerate_parameters_exit_2_with_one_line(
 def test_build_svg_with_steps_holds_the_labelled_results(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    assert main(["build", NAME, "--format", "svg", "--steps", "--out", str(tmp_path)]) == 0
-    capsys.readouterr()
-    root = ET.parse(tmp_path / f"{NAME}.svg").getroot()
-    labels = {el.get("data-label") for el in root.iter() if el.get("data-x") is not None}
+    labels = built_point_labels(tmp_path, capsys, NAME)
     assert {"F′", "F″", "P′", "P″", "1′", "2″"} <= labels
     assert (tmp_path / f"{NAME}-step-5.svg").is_file()
 

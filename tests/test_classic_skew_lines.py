@@ -4,11 +4,15 @@ solution (defaults, both base views, sampled configurations), validation, plate 
 from __future__ import annotations
 
 import random
-import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
-from classic_support import assert_one_line_error, unchecked_operations
+from classic_support import (
+    assert_one_line_error,
+    assert_results_match,
+    built_point_labels,
+    unchecked_operations,
+)
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -34,9 +38,7 @@ def run(values: dict) -> tuple[tuple, dict[str, float]]:
 
 
 def assert_matches(values: dict) -> None:
-    got, want = run(values)[1], flat(solve(values))
-    for r in C.results:
-        assert got[r.key] == pytest.approx(want[r.key], abs=TOL), r.key
+    assert_results_match(C, solve, values, TOL)
 
 
 def test_analytic_a_line_along_y_and_a_vertical() -> None:
@@ -110,10 +112,7 @@ def test_degenerate_parameters_exit_2_with_one_line(
 def test_build_svg_with_steps_holds_the_labelled_results(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    assert main(["build", NAME, "--format", "svg", "--steps", "--out", str(tmp_path)]) == 0
-    capsys.readouterr()
-    root = ET.parse(tmp_path / f"{NAME}.svg").getroot()
-    labels = {el.get("data-label") for el in root.iter() if el.get("data-x") is not None}
+    labels = built_point_labels(tmp_path, capsys, NAME)
     assert {"M′", "M″", "N′", "N″", "N₂", "A₂ = B₂"} <= labels
     assert (tmp_path / f"{NAME}-step-6.svg").is_file()
 
