@@ -346,14 +346,16 @@ def best_arrangement(
     scale: Scale | None,
     plan_views: Sequence[str] = (PLAN,),
     fit_points: bool = False,
+    trial: tuple[Step, ...] | None = None,
 ) -> tuple[Arrangement, Placed]:
     """The arrangement (:func:`arrangements`) at which the drawing comes out largest, and the
     drawing placed on it; a forced ``scale`` takes the first arrangement it fits. An arrangement
     that leaves a labelled line wholly outside the drawing loses to one that keeps them all,
     whatever their scales: the scale is lowered before a line is declared outside. The scales are
     found from one trial drawing; the construction is drafted again only on the arrangements
-    tried in that order."""
-    trial = run(TRIAL_FRAME)[0]
+    tried in that order. ``trial``: the steps drafted on :data:`TRIAL_FRAME`, when already made."""
+    if trial is None:
+        trial = run(TRIAL_FRAME)[0]
     fits: list[tuple[float, int, Arrangement]] = []
     first_error: UserError | None = None
     for k, arr in enumerate(arrangements(sheet, table_w, table_h)):

@@ -35,7 +35,8 @@ def result_rows(
 ) -> tuple[tuple[str, ...], ...]:
     """The results table's rows: a header, one row per result, then the given data."""
     gr = flat(graphical)
-    an = flat(c.solve(values)) if c.solve is not None else {}
+    full = c.solve(values) if c.solve is not None else {}
+    an = flat(full)
     keys = [r for r in c.results if r.key in gr] if c.results else []
     header: tuple[str, ...] = ("", "graphical", "analytic") if an else ("", "graphical")
     rows: list[tuple[str, ...]] = [header]
@@ -43,7 +44,6 @@ def result_rows(
         unit = "°" if r.unit == "deg" else ""
         row = (r.label or r.key, _num(gr[r.key]) + unit)
         rows.append((*row, _num(an[r.key]) + unit if r.key in an else "–") if an else row)
-    full = c.solve(values) if c.solve is not None else {}
     for k, v in graphical.items():  # results in words (a line's quadrants): read, not measured
         if isinstance(v, (list, tuple)) and v and all(isinstance(x, str) for x in v):
             row = (k, ", ".join(v))

@@ -11,7 +11,7 @@ from __future__ import annotations
 from typing import Any
 
 from constructions.hashish_shebl import construction as hs
-from drafting.layout import best_arrangement, monge_views, step_markers
+from drafting.layout import TRIAL_FRAME, best_arrangement, monge_views, step_markers
 from drafting.monge import MongeFrame
 from drafting.plate import Plate, Table
 from drafting.sheet import (
@@ -44,10 +44,11 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
     def run(frame: MongeFrame) -> tuple[tuple[Step, ...], object]:
         return hs.solve(given, frame)
 
-    rows = _rows(values, hs.solve(given, MongeFrame(0.0, 0.0, 0.0, 1.0))[1])  # the table's size
+    trial_steps, trial_result = hs.solve(given, TRIAL_FRAME)  # sizes the table, fits the drawing
+    rows = _rows(values, trial_result)
     probe = Table("Results read on the sheet", rows, height=2.5)
     tw, th, _ = table_size(probe)
-    arr, placed = best_arrangement(run, sheet, tw + 4.0, th, scale, fit_points=True)
+    arr, placed = best_arrangement(run, sheet, tw + 4.0, th, scale, fit_points=True, trial=trial_steps)
     graphical: dict[str, Any] = placed.result  # type: ignore[assignment]
     frame = placed.frame
     table_at = arr.table_at
