@@ -191,13 +191,12 @@ class _Painter:
             self.prim(n)
 
     def _body(self, n: m.Line | m.Arc | m.Poly) -> None:
-        c = self.c
-        p = c.beginPath()
-        if isinstance(n, m.Line):
+        if isinstance(n, m.Line):  # the commonest node: raw operators, no path object
             (x1, y1), (x2, y2) = n.p, n.q
             self.c.addLiteral(f"{x1:.3f} {y1:.3f} m {x2:.3f} {y2:.3f} l S")
             return
-        elif isinstance(n, m.Arc):
+        p = self.c.beginPath()
+        if isinstance(n, m.Arc):
             # sheet-counter-clockwise angles (y up) are clockwise in the y-down user space
             cx, cy = n.center
             a0 = math.radians(n.start)
