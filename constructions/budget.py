@@ -9,13 +9,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
 from typing import Any
 
 from constructions.montecarlo import Progress, Study, scale_text
 from drafting.errors import UserError
 from drafting.instruments import CAREFUL_SIGMA_MM, EXACT
 from drafting.monge import MongeFrame
+from drafting.record import field, record
 from drafting.sheet import PREFERRED, SIZES, Scale, Sheet
 from drafting.spread import summary
 
@@ -38,7 +38,7 @@ CONDITION_SAMPLES = 200
 # the error budget
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Budget:
     """Each step's share of each result's variance: the variance with noise in that step only,
     over the sum of those variances; ``total`` the variance with noise everywhere (the shares
@@ -122,7 +122,7 @@ def _var(xs: Sequence[float]) -> float:
 # the scale a target needs
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Target:
     """The smallest ISO 5455 scale at which every 95 % half-width meets its target, and the
     smallest ISO sheet that holds the drawing at that scale (``None``: none up to A0)."""

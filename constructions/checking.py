@@ -19,7 +19,6 @@ numbers carried along).
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
 from typing import Any
 
 from constructions.budget import (
@@ -48,6 +47,7 @@ from constructions.protocol import Construction, flat
 from drafting.errors import UserError as UserError  # re-exported: callers catch checking.UserError
 from drafting.instruments import CAREFUL_SIGMA_MM, EXACT, PROTRACTOR_RADIUS_MM, Pencil
 from drafting.monge import MongeFrame
+from drafting.record import record
 from drafting.sheet import parse_scale
 from drafting.spread import summary
 
@@ -179,7 +179,7 @@ def _show(v: Any) -> str:
 # the generic check
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Report:
     """The generic check's report (see the module docstring)."""
 

@@ -23,13 +23,13 @@ from __future__ import annotations
 import sys
 import time
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
 from typing import Any
 
 from constructions.protocol import Construction, flat
 from drafting.errors import GeometryError, UserError
 from drafting.instruments import Pencil, angle_sigma
 from drafting.monge import MongeFrame
+from drafting.record import field, record
 from drafting.sheet import Scale, Sheet
 
 __all__ = [
@@ -80,7 +80,7 @@ class StderrProgress:
         self.shown = done < total
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Spread:
     """The results of ``samples`` noisy drawings: values by key, and how many were spoilt (an
     intersection lost, a circle that no longer meets a line: the drawing cannot be finished)."""
@@ -132,7 +132,7 @@ def monte_carlo(
 # a study: what the Monte Carlo needs to know of a construction
 
 
-@dataclass(frozen=True)
+@record
 class Study:
     """A construction's results as the Monte Carlo sees them.
 

@@ -18,10 +18,10 @@ from __future__ import annotations
 import importlib
 import random
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from drafting.params import Spec
+from drafting.record import field, record
 
 if TYPE_CHECKING:  # the kernel's drafting modules are imported when a construction is drawn
     from drafting.instruments import Pencil
@@ -56,7 +56,7 @@ def no_check(values: Values) -> None:
     """The default ``validate``: the parameter specs' own ranges suffice."""
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Result:
     """A quantity read on the sheet and compared with the analytic solution.
 
@@ -105,7 +105,7 @@ def sample_points(
     return rejection_sample(rng, draw, keep)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Layout:
     """How a construction is drawn on a sheet: the default sheet, the room kept beside the
     drawing for the results table, which views move with the plan, and whether only the points
@@ -126,7 +126,7 @@ class Layout:
         return sheet if sheet is not None else Sheet(self.sheet, self.orientation)  # type: ignore[arg-type]
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Construction:
     """One construction; see the module docstring.
 

@@ -17,7 +17,6 @@ from __future__ import annotations
 import importlib
 import importlib.util
 import os
-import pkgutil
 import sys
 from collections.abc import Iterable
 from pathlib import Path
@@ -40,6 +39,22 @@ def _add(table: dict[str, Construction], items: Iterable[Any], source: str) -> N
         table[c.name] = c
 
 
+def _packages(path: Iterable[str]) -> list[str]:
+    """The names of the packages (folders with an ``__init__.py``) in ``path``, sorted: what
+    ``pkgutil.iter_modules`` lists as packages, without the 5 ms its import of ``inspect`` costs."""
+    names = set()
+    for folder in path:
+        with os.scandir(folder) as entries:
+            for e in entries:
+                if (
+                    e.is_dir()
+                    and e.name.isidentifier()
+                    and os.path.isfile(os.path.join(e.path, "__init__.py"))
+                ):
+                    names.add(e.name)
+    return sorted(names)
+
+
 def builtin() -> dict[str, Construction]:
     """The constructions of the packages in :mod:`constructions`, by name, in package order."""
     global _BUILTIN
@@ -47,11 +62,9 @@ def builtin() -> dict[str, Construction]:
         import constructions
 
         table: dict[str, Construction] = {}
-        for info in sorted(pkgutil.iter_modules(constructions.__path__), key=lambda m: m.name):
-            if not info.ispkg:
-                continue
-            module = importlib.import_module(f"constructions.{info.name}")
-            _add(table, getattr(module, "CONSTRUCTIONS", ()), f"constructions.{info.name}")
+        for name in _packages(constructions.__path__):
+            module = importlib.import_module(f"constructions.{name}")
+            _add(table, getattr(module, "CONSTRUCTIONS", ()), f"constructions.{name}")
         _BUILTIN = table
     return _BUILTIN
 

@@ -10,7 +10,6 @@ no analytic module is imported.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
 from typing import Any
 
 from drafting import geometry as g
@@ -18,6 +17,7 @@ from drafting.conics import divide
 from drafting.geometry import Point
 from drafting.instruments import Drafter, Pencil
 from drafting.monge import ELEVATION, MongeFrame, Proj
+from drafting.record import record
 from drafting.sections import EdgeView, Section
 from drafting.steps import LineClass
 
@@ -28,7 +28,7 @@ def _floats(v: Any) -> tuple[float, ...]:
     return tuple(float(t) for t in v)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Given:
     """The given data: ``point`` on the axis (the cone's apex S, the sphere's centre O) and
     ``radius`` (the cone's base radius r, the sphere's radius R); the plane α by M = (0, m, 0)

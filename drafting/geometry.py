@@ -19,15 +19,15 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
 
 from drafting.errors import GeometryError, NoIntersection, Parallel, Tangent, ViewMismatch
+from drafting.record import field, record
 
 #: Relative tolerance for tangency and parallelism decisions (relative to the elements' size).
 TOL = 1e-9
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Point:
     """A point on the sheet, in the view ``view``."""
 
@@ -46,7 +46,7 @@ class Point:
         return Point(self.x, self.y, view)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Line:
     """The infinite straight line through two distinct points of one view."""
 
@@ -92,7 +92,7 @@ class Line:
         return f"line through {self.p} and {self.q}"
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Ray:
     """A half-line from ``origin`` through ``through``."""
 
@@ -111,7 +111,7 @@ class Ray:
         return Line(self.origin, self.through)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Segment:
     """The segment between two points of one view."""
 
@@ -138,7 +138,7 @@ class Segment:
         return Point((self.p.x + self.q.x) / 2, (self.p.y + self.q.y) / 2, self.view)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Circle:
     """A circle by its centre and radius (mm)."""
 
@@ -161,7 +161,7 @@ class Circle:
         )
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Arc:
     """An arc of a circle from ``start_deg`` sweeping ``sweep_deg`` (sheet-counter-clockwise if > 0)."""
 
@@ -179,7 +179,7 @@ class Arc:
         return Circle(self.center, self.radius)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Ellipse:
     """An ellipse by its centre and two conjugate semi-diameters (vectors in sheet mm).
 
@@ -227,7 +227,7 @@ class Ellipse:
         return a, b, math.degrees(math.atan2(-p[1], p[0]))
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Polyline:
     """An open (or, with ``closed``, closed) chain of points of one view."""
 

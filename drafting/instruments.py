@@ -26,10 +26,7 @@ The pencil's and the amounts' names (``__all__``: :class:`Pencil`, :class:`Span`
 
 from __future__ import annotations
 
-import inspect
 import math
-from collections.abc import Callable
-from typing import Concatenate, ParamSpec, TypeVar
 
 from drafting import geometry as g
 from drafting.errors import GeometryError
@@ -58,27 +55,6 @@ C = LineClass
 
 #: How far (mm) a drawn line runs past the points that define it.
 OVERRUN = 4.0
-
-_P = ParamSpec("_P")
-_S = TypeVar("_S")
-_R = TypeVar("_R")
-
-
-def _with_op(
-    op: str, f: Callable[Concatenate[_S, str, _P], _R], doc: str
-) -> Callable[Concatenate[_S, _P], _R]:
-    """The method ``f`` with its ``op`` (the argument after ``self``) fixed: one signature for
-    the operations of an instrument that differ only in their kind."""
-
-    def method(self: _S, /, *args: _P.args, **kwargs: _P.kwargs) -> _R:
-        return f(self, op, *args, **kwargs)
-
-    sig = inspect.signature(f)
-    this, _, *rest = sig.parameters.values()
-    method.__signature__ = sig.replace(parameters=[this, *rest])  # type: ignore[attr-defined]
-    method.__name__, method.__doc__ = op, doc
-    method.__qualname__ = f"{f.__qualname__.rpartition('.')[0]}.{op}"
-    return method
 
 
 class Drafter(Logbook):
@@ -330,14 +306,31 @@ class Drafter(Logbook):
                     self.extend(line, foot)
         return new
 
-    parallel = _with_op(
-        "parallel", _set_square, "The parallel to ``line`` through a point (set square sliding on the ruler)."
-    )
-    perpendicular = _with_op(
-        "perpendicular",
-        _set_square,
-        "The perpendicular to ``line`` through a point (set square), drawn through the foot.",
-    )
+    def parallel(
+        self,
+        line: Line,
+        through: Point,
+        cls: LineClass = C.CONSTRUCTION,
+        label: str | None = None,
+        reach: Point | None = None,
+        *,
+        draw: bool = True,
+    ) -> Line:
+        """The parallel to ``line`` through a point (set square sliding on the ruler)."""
+        return self._set_square("parallel", line, through, cls, label, reach, draw=draw)
+
+    def perpendicular(
+        self,
+        line: Line,
+        through: Point,
+        cls: LineClass = C.CONSTRUCTION,
+        label: str | None = None,
+        reach: Point | None = None,
+        *,
+        draw: bool = True,
+    ) -> Line:
+        """The perpendicular to ``line`` through a point (set square), drawn through the foot."""
+        return self._set_square("perpendicular", line, through, cls, label, reach, draw=draw)
 
     def foot(self, p: Point, line: Line, cls: LineClass = C.CONSTRUCTION, label: str | None = None) -> Point:
         """Drop the perpendicular from ``p`` to ``line`` and mark its foot."""

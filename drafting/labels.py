@@ -27,12 +27,12 @@ import itertools
 import math
 import re
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
 from typing import TYPE_CHECKING, Literal
 
 from drafting import lettering
 from drafting.clipping import clip_line as clip_line  # re-exported: drafting.render.svg imports it here
 from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment, Shape
+from drafting.record import record
 from drafting.sheet import Rect
 
 if TYPE_CHECKING:
@@ -61,7 +61,7 @@ _SIXTEEN = _COMPASS + tuple(
 Kind = Literal["point", "line", "circle"]
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class LabelRequest:
     """A label to place: its text and where it may go.
 
@@ -76,7 +76,7 @@ class LabelRequest:
     height: float = 3.5
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class PlacedLabel:
     """Where a label went: the centre of its ink box, the box (x, y, w, h), an optional leader."""
 

@@ -13,13 +13,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass, replace
 
 from drafting.clipping import clip_segment
 from drafting.errors import UserError
 from drafting.geometry import Arc, Circle, Ellipse, Point, Polyline, Segment
 from drafting.monge import PLAN, MongeFrame
 from drafting.plate import StepMarker, ViewInfo
+from drafting.record import record, replace
 from drafting.sheet import (
     AREA_INSET,
     SCALE_BAR_STRIP,
@@ -86,7 +86,7 @@ def extents(
     return out
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Placed:
     """The construction drafted on its final frame."""
 
@@ -193,7 +193,7 @@ def place_monge(
     return Placed(frame, scale, steps, result, final, cut, outside)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Clipped:
     """Steps whose segments were cut at the drawing's edge, and the labelled lines affected."""
 
@@ -295,7 +295,7 @@ def monge_views(
     )
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Arrangement:
     """Where a drawing and its results table go on a sheet: the drawing's area, the table's
     top-left corner, the scale bar's slot (x, y, the most mm it may take; ``None``: the sheet's

@@ -18,10 +18,10 @@ Every figure is a count or a share, so that tests and goals can be stated on the
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from drafting.labels import _seg_crosses_box, shape_coords
+from drafting.record import record
 
 if TYPE_CHECKING:
     from drafting.plate import Plate
@@ -53,7 +53,7 @@ def _inside(x: float, y: float, r: Any) -> bool:
     return bool(r.x <= x <= r.right and r.y <= y <= r.bottom)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Report:
     plate: str
     scale: str

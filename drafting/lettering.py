@@ -47,12 +47,12 @@ from __future__ import annotations
 
 import unicodedata
 from collections.abc import Sequence
-from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 from typing import Literal
 
 from drafting.errors import LetteringError
+from drafting.record import record
 
 #: The smallest lettering height (mm) on a plate: ISO 3098's smallest nominal height.
 MIN_HEIGHT_MM = 2.5
@@ -70,7 +70,7 @@ Anchor = Literal["start", "middle", "end", "nw", "n", "ne", "w", "c", "e", "sw",
 Stroke = tuple[tuple[float, float], ...]
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Glyph:
     """One glyph in units of the cap height: origin at the left of the advance, on the base line."""
 
@@ -477,7 +477,7 @@ def _f(v: float) -> str:
     return "0" if s in ("-0", "") else s
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Placed:
     """Lettering placed on the sheet: the strokes in glyph units (see :func:`_layout`), drawn at
     ``origin + unit · (px, py)`` (mm), and the ink box (x, y, w, h) including the stroke width."""

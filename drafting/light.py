@@ -21,7 +21,6 @@ as in every course of *ombres* since Leroy, *Traité de géométrie descriptive*
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from typing import Literal
 
 from drafting import geometry as g
@@ -29,6 +28,7 @@ from drafting.errors import GeometryError
 from drafting.geometry import Point
 from drafting.instruments import Drafter, GivenValue
 from drafting.monge import MongeFrame, Proj
+from drafting.record import field, record
 from drafting.steps import LineClass
 from drafting.views import SpaceLine
 
@@ -44,7 +44,7 @@ ANGLE = GivenValue(45.0, "45")
 Plane = Literal["H", "V"]
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Shadow:
     """The shadow of a point: ``point`` on the plane ``on`` (its two projections) and the ray
     that casts it. A point lying on a plane of projection is its own shadow and has no ray
@@ -126,7 +126,7 @@ def virtual(d: Drafter, frame: MongeFrame, s: Shadow, on: Plane) -> Proj:
     return out
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class SegmentShadow:
     """The shadow of a segment: its pieces on H (in the plan) and on V (in the elevation), each
     as the two end points, and the break point K on the ground line (``None`` if unbroken)."""

@@ -15,17 +15,17 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from contextlib import AbstractContextManager, nullcontext
-from dataclasses import dataclass
 from typing import Any
 
 from drafting import geometry as g
 from drafting.geometry import Line, Point, Shape
+from drafting.record import record
 from drafting.steps import Amount, Element, LineClass, OpLog, Reading, Step
 
 C = LineClass
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class GivenValue:
     """A length (sheet mm) or an angle (degrees) taken from the given data: ``value`` as laid off,
     ``expr`` the arithmetic expression of given names it stands for, in model units or degrees
@@ -38,7 +38,7 @@ class GivenValue:
         return GivenValue(-self.value, f"-({self.expr})" if not self.expr.isidentifier() else f"-{self.expr}")
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Span:
     """A compass or divider opening between two drawn points; ``mm`` its length as set (their
     distance, computed where the opening was taken)."""

@@ -29,12 +29,12 @@ the recall line perpendicular to the fold, at the height the point has in the vi
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
 
 from drafting import geometry as g
 from drafting.errors import GeometryError, Parallel
 from drafting.geometry import Line, Point
 from drafting.instruments import Drafter, Length, Span, mm_of
+from drafting.record import field, record
 from drafting.steps import LineClass
 
 C = LineClass
@@ -42,7 +42,7 @@ PLAN = "plan"
 ELEVATION = "elevation"
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Proj:
     """A point of space by its two projections: P′ in the plan, P″ in the elevation."""
 
@@ -54,7 +54,7 @@ class Proj:
             raise GeometryError(f"a projected point needs a plan and an elevation point, got {self}")
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class View:
     """A projection plane as drawn: its name, its fold line with the base view, and its scale.
 
@@ -70,7 +70,7 @@ class View:
     scale: float
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class MongeFrame:
     """The placement of the two principal views on the sheet.
 
@@ -286,7 +286,7 @@ def back(
 # traces and planes
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Traces:
     """A plane by its traces: ``h`` in the plan (on XY), ``v`` in the elevation (on YZ)."""
 

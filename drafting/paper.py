@@ -13,11 +13,11 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Literal
 
 from drafting import lettering
 from drafting.errors import UserError
+from drafting.record import record
 
 #: ISO 216 sizes (short side, long side) in mm.
 SIZES: dict[str, tuple[float, float]] = {
@@ -34,7 +34,7 @@ FRAME_WIDTH = 0.7  #: ISO 5457: frame and centring marks
 Orientation = Literal["landscape", "portrait"]
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Rect:
     """An axis-aligned rectangle in sheet mm (y down): top-left corner, width, height.
 
@@ -105,7 +105,7 @@ class Rect:
         return (self.x, self.y, self.w, self.h)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Sheet:
     """An ISO 216 sheet: ``size`` A0–A4, ``orientation``, optional grid reference ``zones``."""
 
@@ -143,7 +143,7 @@ class Sheet:
 # --- primitives the SVG writer draws ------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Stroke:
     """A stroked polyline (closed with ``closed``), ``width`` mm, with an optional dash pattern."""
 
@@ -153,7 +153,7 @@ class Stroke:
     dash: tuple[float, ...] = ()
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Box:
     """A rectangle: filled black when ``fill``, outlined when ``stroke_width`` > 0."""
 
@@ -165,7 +165,7 @@ class Box:
     fill: bool = False
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Lettering:
     """Text to be lettered (see :func:`drafting.lettering.text_path` for ``anchor``)."""
 
@@ -177,7 +177,7 @@ class Lettering:
     allow_small: bool = False
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Group:
     """Primitives under one SVG group with a stable ``id`` and a ``cls`` (the class attribute)."""
 

@@ -12,16 +12,16 @@ import math
 import re
 import stat
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
 from drafting.errors import ParamError, UserError
+from drafting.record import record
 
 Kind = Literal["float", "vector", "floats", "int", "bool", "str", "path"]
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Spec:
     """One parameter: its key, kind, default and an optional range check.
 

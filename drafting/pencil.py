@@ -21,12 +21,12 @@ from __future__ import annotations
 
 import math
 import random
-from dataclasses import dataclass
 from typing import Any
 
 from drafting import geometry as g
 from drafting.errors import GeometryError
 from drafting.geometry import Line, Point
+from drafting.record import record
 
 #: The careful draughtsman's σ (mm): a point, a compass needle, a divider point or the scale's
 #: edge set within 0.1 mm — about half the width of an ISO 128 thin line (0.25 mm), and what
@@ -44,7 +44,7 @@ def angle_sigma(sigma_mm: float) -> float:
     return math.degrees(sigma_mm / PROTRACTOR_RADIUS_MM)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Pencil:
     """Seeded drawing noise: σ in sheet mm for points and lengths, in degrees for angles.
 

@@ -20,7 +20,6 @@ piercing point; Wellman, *Technical Descriptive Geometry* (1957), on visibility.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
 from itertools import combinations, pairwise
 
 from drafting import geometry as g
@@ -28,6 +27,7 @@ from drafting.errors import GeometryError, Parallel
 from drafting.geometry import Line, Point
 from drafting.instruments import Drafter
 from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj
+from drafting.record import record
 from drafting.steps import LineClass
 
 C = LineClass
@@ -45,7 +45,7 @@ def _sin(a: Line, b: Line) -> float:
 # lines in space and the principal lines of a plane
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class SpaceLine:
     """A line of space by its two projections: ``plan`` and ``elev`` (neither a point)."""
 
@@ -73,7 +73,7 @@ def join(
     )
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Principal:
     """A horizontal (or frontal) line of a plane: through the vertex ``at`` and the point
     ``other`` where it meets the opposite side, by its projections ``line``."""
@@ -182,7 +182,7 @@ def _candidate(through: Line, line: SpaceLine, view: str) -> tuple[Point, Point,
     return p, q, s1 * s2
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class _Box:
     """The sheet box around some points (both views together: they share the sheet)."""
 
@@ -205,7 +205,7 @@ class _Box:
         return float(dx + dy)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Piercing:
     """Where a line meets a plane: ``point``, and the projecting plane used — ``view`` is the
     view in which it is edge-on (its trace there is the line's projection) and ``marks`` the

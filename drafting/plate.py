@@ -23,9 +23,9 @@ bar and the circled step numbers. Nothing here draws or measures; the renderers 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
 from typing import Literal
 
+from drafting.record import record, replace
 from drafting.sheet import Rect, Scale, ScaleBar, Sheet, TitleBlock, drawing_area
 from drafting.steps import Step
 
@@ -43,7 +43,7 @@ __all__ = [
 ]
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class ViewInfo:
     """A view's placement: its ``origin`` on the sheet (mm), its axes, its ground line's y.
 
@@ -58,7 +58,7 @@ class ViewInfo:
     ground_line_y: float | None = None
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Table:
     """A small text table printed in the drawing area.
 
@@ -89,7 +89,7 @@ class Table:
         return replace(self, rows=rows)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Figure:
     """A plate that is a pictorial figure (:mod:`drafting.render.figure`): no sheet furniture,
     cropped to its line work and labels plus ``margin`` mm.
@@ -105,7 +105,7 @@ class Figure:
     margin: float = 1.5
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class StepMarker:
     """A circled step number drawn at (x, y) on the sheet, in that step's layer."""
 
@@ -114,7 +114,7 @@ class StepMarker:
     y: float
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Plate:
     """One printable plate.
 

@@ -14,12 +14,12 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass
 
 from drafting.errors import UserError
+from drafting.record import record
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Scale:
     """A drawing scale: ``model_per_mm`` model units per sheet millimetre, and its ratio text.
 
@@ -109,7 +109,7 @@ def parse_scale(text: str) -> Scale | None:
     return Scale(b / a, f"{number_text(a)}:{number_text(b)}")
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Fit:
     """Whether an extent fits an area at a scale, its drawn size, and the scale that would fit."""
 

@@ -25,13 +25,12 @@ surfaces); B. L. Wellman, *Technical Descriptive Geometry* (1948), on plane sect
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from drafting import geometry as g
 from drafting.errors import GeometryError, Parallel
 from drafting.geometry import Circle, Line, Point
 from drafting.instruments import Drafter, Span
 from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, Traces, View, aux_view, project, rabat
+from drafting.record import record
 from drafting.steps import LineClass
 
 C = LineClass
@@ -45,7 +44,7 @@ class PlaneThroughApex(GeometryError):
 # a plane by its traces, and the view that shows it edge-on
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class GivenPlane:
     """A plane by its traces through the ground-line point M, with a given point of each trace:
     H of the horizontal trace (on Z = 0), V of the vertical trace (on X = 0)."""
@@ -76,7 +75,7 @@ def place_plane(
     return GivenPlane(Traces(h, v), M, H, V)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class EdgeView:
     """A view in which a plane shows as a line: the elevation (for a frontal-projecting plane) or
     an auxiliary elevation derived from the plan, its fold ⊥ the plane's horizontal trace.
@@ -445,7 +444,7 @@ def rabat_by_edge(
 # a section being drafted
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Revolution:
     """A surface of revolution with a vertical axis, as drawn: its axis in the plan (a point) and
     in the edge view, and a meridian contour in the edge view — a contour generator (a cone), or

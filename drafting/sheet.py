@@ -24,7 +24,6 @@ from __future__ import annotations
 
 import itertools
 import math
-from dataclasses import dataclass
 
 from drafting import lettering
 from drafting.paper import (
@@ -41,6 +40,7 @@ from drafting.paper import (
     Sheet,
     Stroke,
 )
+from drafting.record import record
 from drafting.scale import PREFERRED, Fit, Scale, check_fit, choose_scale, number_text, parse_scale
 from drafting.title_block import (
     CAPTION_H,
@@ -151,7 +151,7 @@ def scale_bar_slot(sheet: Sheet) -> tuple[float, float, float]:
     return f.x + 10.0, tb.y - AREA_INSET - SCALE_BAR_H - 3.0, f.w - 60.0
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class ScaleBar:
     """A scale bar: ``model_length`` in model units (named ``unit``, "" for none), at (x, y).
 

@@ -14,12 +14,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass, field, replace
 from enum import Enum
 from typing import Any
 
 from drafting import geometry as g
 from drafting.geometry import Circle, Ellipse, Line, Point, Shape
+from drafting.record import field, record, replace
 
 
 class LineClass(Enum):
@@ -36,7 +36,7 @@ class LineClass(Enum):
     REFERENCE = "reference"  #: ground lines and fold lines: thin continuous
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Element:
     """One drawn thing: a shape, its class, an optional label, the step that drew it.
 
@@ -55,7 +55,7 @@ class Element:
     fill: str | None = None
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Amount:
     """How an operation got a length or an angle: from the given data (``given``: an arithmetic
     expression of given names, in model units or degrees), as a compass, divider or protractor
@@ -67,7 +67,7 @@ class Amount:
     number: float | None = None
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Op:
     """One primitive drafting operation: what the checkable protocol lists as an element.
 
@@ -92,7 +92,7 @@ class Op:
     amount: Amount | None = None
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class ViewAxes:
     """A view as the protocol states it: the sheet point of the model origin, and for each model
     coordinate it shows (``"X"``, ``"Y"``, ``"Z"``) the sheet vector (mm) of one model unit."""
@@ -102,7 +102,7 @@ class ViewAxes:
     axes: tuple[tuple[str, tuple[float, float]], ...]
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Reading:
     """A measurement taken on the sheet with an instrument, in model units or degrees.
 
@@ -120,7 +120,7 @@ class Reading:
     of: tuple[str, ...] = ()
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Step:
     """One step of a construction: its number, the paper's words, what it drew and read."""
 

@@ -18,13 +18,12 @@ re-verify them. Labels are the caller's: the kernel draws unlabelled points unle
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 from drafting import geometry as g
 from drafting.errors import GeometryError, NoIntersection, Parallel, Tangent, UserError
 from drafting.geometry import Circle, Line, Point
 from drafting.instruments import Angle, Drafter, GivenValue, Length, Span, deg_of, mm_of
 from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, View, aux_view, back, project, rabat
+from drafting.record import record
 from drafting.steps import LineClass
 
 C = LineClass
@@ -179,7 +178,7 @@ def cylinder(
 # cone ∩ cone by an auxiliary sphere
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class ConesCut:
     """The common generator OD of two cones, and the construction lines that found it."""
 
@@ -394,7 +393,7 @@ def point_line_distance(
 # line ∩ cylinder
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class CylinderCut:
     """Where a line through the axis point O meets a cylinder of revolution about OD.
 

@@ -10,10 +10,10 @@ for its field is lettered smaller, then cut with an ellipsis (:func:`_fit_line`)
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 from drafting import lettering
 from drafting.paper import FRAME_WIDTH, Box, Group, Lettering, Prim, Rect, Sheet, Stroke
+from drafting.record import record
 
 TITLE_BLOCK_MAX_WIDTH = 180.0  #: ISO 7200
 CAPTION_H = 2.5
@@ -21,7 +21,7 @@ VALUE_H = 3.5
 TITLE_H = 5.0
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class TitleBlock:
     """The ISO 7200 title block's fields. ``date`` is printed only when given (never a clock).
 

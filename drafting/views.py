@@ -24,7 +24,6 @@ length and point view of a line, edge view and true size of a plane).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
 from itertools import pairwise
 
 from drafting import geometry as g
@@ -45,6 +44,7 @@ from drafting.piercing import (
     segment_past,
     set_square,
 )
+from drafting.record import record
 from drafting.steps import LineClass
 
 __all__ = [
@@ -167,7 +167,7 @@ def fold_perpendicular(
 # chains of views
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Chain:
     """A principal view (plan or elevation) and the auxiliary views derived from it in turn:
     ``views[k]`` is derived from ``views[k − 1]``."""

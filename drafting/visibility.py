@@ -24,7 +24,6 @@ the base view (Z for the plan, X for the elevation).
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
 from itertools import pairwise
 
 from drafting import geometry as g
@@ -32,6 +31,7 @@ from drafting.errors import GeometryError, Parallel
 from drafting.geometry import Line, Point, Segment
 from drafting.instruments import Drafter
 from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, View
+from drafting.record import record
 from drafting.steps import LineClass
 
 C = LineClass
@@ -41,7 +41,7 @@ class NeedsPiercing(GeometryError):
     """The visibility of a segment over a face cannot be decided without its piercing point."""
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Seen:
     """A point of space as drawn in a view (``seen``) and in that view's base view (``base``)."""
 
@@ -58,7 +58,7 @@ def seen_in(view: View, P: Proj) -> Seen:
     raise GeometryError(f"view {view.name} is not a principal view; give its points as Seen")
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Portion:
     """A part of a line's projection between two consecutive break points, and whether it is seen."""
 

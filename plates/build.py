@@ -24,12 +24,12 @@ import stat
 import sys
 import time
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 from drafting.errors import MongeError, UserError
 from drafting.plate import Plate
+from drafting.record import record
 from drafting.sheet import PREFERRED, Scale, Sheet, TitleBlock, parse_scale
 from drafting.steps import Step
 from plates.catalogue import PLATES, PlateDef, generic_def, plate
@@ -52,7 +52,7 @@ _NOT_DRAWN_WHY = (
 )
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Options:
     sheet: Sheet | None  #: None: a figure (a catalogue entry with sheet "") built without a sheet
     scale: Scale | None
@@ -247,7 +247,7 @@ def _plate_def(name: str) -> PlateDef:
     return generic_def(c)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Common:
     """The options every plate of a run shares."""
 

@@ -9,7 +9,6 @@ from __future__ import annotations
 import functools
 import importlib
 from collections.abc import Callable
-from dataclasses import dataclass
 from typing import Any
 
 from constructions.abdel_messih import ABDEL_MESSIH
@@ -17,9 +16,10 @@ from constructions.hashish_shebl import HASHISH_SHEBL, TRANSFORM
 from constructions.monge_demo import DEMO
 from constructions.protocol import Construction
 from drafting.errors import UserError
+from drafting.record import record
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class PlateDef:
     """One plate: its name, a line about it, the construction whose parameters it takes, the
     builder (``module:function``), the default sheet and whether it has a step series."""

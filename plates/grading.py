@@ -7,15 +7,15 @@ import csv
 import io
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
 
 from drafting.errors import UserError
+from drafting.record import record
 
 MAX_CSV_BYTES = 16 << 20
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Mark:
     student: str
     quantity: str

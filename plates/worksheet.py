@@ -27,13 +27,13 @@ import math
 import random
 import sys
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 from xml.sax.saxutils import escape
 
 from constructions.protocol import Construction, flat
 from drafting.errors import GeometryError, UserError
+from drafting.record import record, replace
 from drafting.render import model as m
 
 SHARE = 0.5  #: the largest pencil half-width a well-conditioned variant allows, as a share
@@ -46,7 +46,7 @@ MAX_CSV_BYTES = 1 << 20
 DEFAULT_SIGMA_MM = 0.2  #: the careful draughtsman's pencil when the kernel names none
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Student:
     id: str
     name: str = ""
@@ -56,7 +56,7 @@ class Student:
         return f"{self.name} ({self.id})" if self.name else self.id
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Answer:
     quantity: str
     label: str
@@ -65,7 +65,7 @@ class Answer:
     unit: str  #: "" model units, "deg" degrees
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Variant:
     student: Student
     construction: str
@@ -202,7 +202,7 @@ def _frozen(values: Mapping[str, Any]) -> tuple[Any, ...]:
     return tuple(sorted((k, tuple(v) if isinstance(v, (list, tuple)) else v) for k, v in values.items()))
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Pages:
     """A variant with its two pages drawn (render-model documents): the sheet and the key."""
 

@@ -15,13 +15,14 @@ from __future__ import annotations
 
 import io
 import re
-from dataclasses import replace
 from functools import cache
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
+
+from drafting.record import replace
 
 ezdxf = pytest.importorskip("ezdxf", reason="ezdxf is not installed: pip install -e '.[dev]'")
 

@@ -23,10 +23,11 @@ import json
 import shutil
 import subprocess
 import sys
-from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
+
+from drafting.record import record
 
 ROOT = Path(__file__).resolve().parents[1]
 PROJECT = ("drafting", "constructions", "plates")
@@ -59,7 +60,7 @@ def all_modules(root: Path) -> list[str]:
     )
 
 
-@dataclass(frozen=True)
+@record
 class Ref:
     """A reference from a module: the name referred to, the line, and whether it is an import
     (run when the module runs, or when its function does) or a lazy string reference."""

@@ -39,7 +39,7 @@ def test_catalogue_plate_is_legible(name: str) -> None:
 
 def test_the_report_sees_a_label_on_a_line() -> None:
     """The report can fail: a label moved onto another element's line is counted."""
-    from dataclasses import replace
+    from drafting.record import replace
 
     p = _plate("demo")
     layout = layout_plate(p)

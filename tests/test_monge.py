@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 
 import numpy as np
 import pytest
@@ -41,6 +40,7 @@ from drafting.monge import (
     trace_h,
     trace_v,
 )
+from drafting.record import record
 from drafting.surfaces import true_length
 
 REL = 1e-9
@@ -117,7 +117,7 @@ def unit(v: Vec) -> Vec:
 # strategies
 
 
-@dataclass(frozen=True)
+@record
 class Config:
     frame: MongeFrame
     size: float  #: the model size L: coordinates lie in [−L, L]

@@ -10,7 +10,6 @@ import re
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
-from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -18,6 +17,7 @@ import pytest
 from drafting.geometry import Circle, Line, Point, Segment
 from drafting.output import write_all, write_atomic
 from drafting.plate import Plate, ViewInfo
+from drafting.record import replace
 from drafting.render import build_outputs, write_plate
 from drafting.render.sample import sample_plate
 from drafting.render.svg import dash_array, layout_plate, render_series, render_svg, weight

@@ -22,8 +22,9 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 from typing import TYPE_CHECKING, Literal
+
+from drafting.record import record
 
 if TYPE_CHECKING:
     import numpy as np
@@ -87,7 +88,7 @@ def conic_type(c: float, nu: float, r: float, rel_tol: float = PARABOLA_TOL) -> 
     return "ellipse" if d > 0 else "hyperbola"
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class EllipseAxes:
     """The results of steps i)–v) for a circle k′ of radius ``r`` (cm).
 
@@ -160,7 +161,7 @@ def map_scale_denominator(c: float, h: float, n: float) -> float:
 Vec3 = tuple[float, float, float]
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class PictureFrame:
     """O, the principal point H′, the unit camera axis and the image axes x̂′, ŷ′ (3D, ground cm)."""
 
@@ -229,7 +230,7 @@ def project_circle_to_map(
     return ground * (n * c / h)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class FittedConic:
     """A conic A x² + B xy + C y² + D x + E y + F = 0 fitted to points, and its centre and axes.
 

@@ -32,7 +32,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, field
 from typing import Any
 
 from constructions.abdel_messih import analytic, construction, solver
@@ -41,6 +40,7 @@ from constructions.protocol import flat
 from drafting.errors import GeometryError, UserError
 from drafting.instruments import Pencil
 from drafting.monge import MongeFrame
+from drafting.record import field, record
 from drafting.sheet import Scale, Sheet, parse_scale
 from drafting.steps import protocol
 
@@ -81,7 +81,7 @@ def brute_force(values: Mapping[str, Any], r: float) -> dict[str, Any]:
     return out
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Report:
     """The check's results: per radius and per ray (map → image in ``rays``, image → map in
     ``image_rays``), and the pencil statistics if asked for."""

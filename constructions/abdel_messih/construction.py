@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterator, Mapping, Sequence
-from dataclasses import dataclass
 from typing import Any
 
 from constructions.abdel_messih import distortion
@@ -35,6 +34,7 @@ from drafting.errors import Parallel, ParamError
 from drafting.geometry import Circle, Ellipse, Line, Point
 from drafting.instruments import EXACT, Drafter, GivenValue, Pencil, Span
 from drafting.monge import MongeFrame
+from drafting.record import record
 from drafting.steps import LineClass, Step, readings
 
 C = LineClass
@@ -76,7 +76,7 @@ NON_ELLIPSE = (
 )
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Given:
     """The given data, lengths in cm: c, ν (degrees), n; the radius r′ of k′ and ``dr``, the
     distortion Δr′(r′) times any exaggeration (from a calibration table; the ellipse is built for
@@ -93,7 +93,7 @@ class Given:
     theta_image: float | None = None
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Setup:
     """What step 1 draws: the side view, the picture plane's trace and the map's y axis."""
 
@@ -545,7 +545,7 @@ def corrected(values: Mapping[str, Any], r: float) -> float:
 EVERY_10 = tuple(float(10 * i) for i in range(36))
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class RayPencil:
     """The pencil of rays the plates draw: ``given`` ``"image"`` (the image rays θ′, a regular
     pencil about H′ as the paper's net, each drafted to the map by :func:`ray_map`) or ``"map"``

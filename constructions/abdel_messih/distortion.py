@@ -24,12 +24,12 @@ import itertools
 import math
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
 
 from constructions.abdel_messih.params import MAX_RADIUS
 from drafting.errors import ParamError
 from drafting.params import limit_text, parse_number
+from drafting.record import record
 
 DATA = Path(__file__).with_name("data")
 
@@ -53,7 +53,7 @@ _COLUMN = re.compile(r"^radial[ _]?(distance|distortion)\s*[_ (\[]\s*(cm|mm|um|�
 # --- monotone cubic interpolation ---------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Pchip:
     """A monotone piecewise-cubic Hermite interpolant through (xs, ys) with slopes ds."""
 
@@ -123,7 +123,7 @@ def _end_slope(h0: float, h1: float, d0: float, d1: float) -> float:
 # --- distortion tables --------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class DistortionTable:
     """A radial distortion table in cm: ``r`` the radial distances, ``dr`` the distortions Δr′.
 

@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from functools import cached_property
 from typing import Any
 
@@ -30,6 +29,7 @@ from drafting.clipping import clip_circle, clip_ellipse, polygon_edges, ray_exit
 from drafting.geometry import Ellipse, Line, Point, Polyline, intersect_line_ellipse
 from drafting.geometry import distance as g_distance
 from drafting.instruments import Drafter
+from drafting.record import record
 from drafting.sheet import Rect
 from drafting.steps import LineClass
 
@@ -139,7 +139,7 @@ def radius_labels(radii: Sequence[float], rays: int) -> set[int]:
 # --- the image net ---------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class ImageNet:
     """The image net as drafted: where its frame lies on the sheet, and what could not be shown."""
 
@@ -252,7 +252,7 @@ def distortion_table(values: Mapping[str, Any]) -> dist.DistortionTable | None:
     return None if name is None else dist.load(name)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class MapNetData:
     """The map net's data, in map cm, every length drafted and read on a scratch sheet."""
 
@@ -329,7 +329,7 @@ def conic_arc(c: float, nu: float, n: float, r: float, top: float) -> list[list[
 # --- the map net, drafted ------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class MapNet:
     """The map net as drafted: N on the sheet, and what could not be shown."""
 

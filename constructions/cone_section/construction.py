@@ -22,7 +22,6 @@ the sheet; the results are read. This module never imports
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
 from itertools import pairwise
 from typing import Any
 
@@ -33,6 +32,7 @@ from drafting.errors import Parallel
 from drafting.geometry import Circle, Ellipse, Line, Point
 from drafting.instruments import EXACT, Drafter, GivenValue, Pencil
 from drafting.monge import MongeFrame, Proj
+from drafting.record import record
 from drafting.sections import (
     EdgeView,
     GivenPlane,
@@ -69,7 +69,7 @@ KIND_WORDS = {
 }
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Cone:
     """The cone as drawn: in plan, elevation and the edge view."""
 

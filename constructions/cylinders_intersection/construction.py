@@ -33,6 +33,7 @@ from drafting.errors import NoIntersection, Tangent
 from drafting.geometry import Line, Point
 from drafting.instruments import EXACT, Drafter, GivenValue, Pencil, Span
 from drafting.monge import ELEVATION, MongeFrame, Proj, View, aux_view, back, project
+from drafting.record import record
 from drafting.steps import LineClass, Step, readings
 
 C = LineClass
@@ -43,7 +44,7 @@ FOLD_GAP_MM = 10.0
 SAME_PLANE = 1e-7
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Given:
     O1: tuple[float, float]
     r1: float
@@ -232,7 +233,7 @@ class Drawing:
         return P
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Contour:
     """A contour generator of ② as drawn: its line, its ends over E and F, and the sign of its
     side of the axis (in the elevation: +1 above, Z > Z₂)."""

@@ -40,10 +40,10 @@ nothing measurable.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from typing import Literal
 
 from drafting.errors import NoIntersection, Parallel
+from drafting.record import record
 from drafting.vec3 import Vec2, Vec3, add, cross, dot, mul, norm, sub, unit, vec3
 
 # Relative tolerance below which a length counts as zero (a point on the camera axis, a ray
@@ -301,7 +301,7 @@ def eq27_theta(x: float, y: float, x1: float, y1: float) -> float:
 # --- the two solutions of the orientation problem -------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Solution:
     """The solution of the orientation problem of §3 (lengths in the paper's unit, angles in degrees).
 
@@ -448,7 +448,7 @@ def depth_and_offset(nu_deg: float, phi_deg: float, P: Vec3, Z0: float) -> tuple
     return H, norm(sub(d, mul(H, a))), norm(d)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class RejectedRoots:
     """The two answers the solution discards (see the module docstring).
 
@@ -477,7 +477,7 @@ def rejected_roots(nu_deg: float, phi_deg: float, P: Vec3, Z0: float, xy: Vec2) 
 # --- §2.4 equations of transformation, forward and back ----------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Transformed:
     """A terrain point P on π and its image: P1 in space, (x1, y1) and (x, y) in ρ."""
 

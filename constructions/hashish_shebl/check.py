@@ -14,7 +14,6 @@ placed in the spread of careful drawings as z-scores.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
 from typing import Any
 
 from constructions.checking import Budget, Study, conditioning, pencil_lines, pencil_report
@@ -23,6 +22,7 @@ from constructions.hashish_shebl import construction, solver
 from drafting.errors import UserError
 from drafting.instruments import CAREFUL_SIGMA_MM, EXACT, Pencil
 from drafting.monge import MongeFrame
+from drafting.record import record
 from drafting.sheet import Scale, Sheet, parse_scale
 from drafting.steps import protocol
 
@@ -66,7 +66,7 @@ CONDITION_LIMITS = {"c": ("rel", 0.2), "theta_deg": ("abs", 20.0)}
 LABELS = {"c": "c", "P1.X": "X_P₁", "P1.Y": "Y_P₁", "P1.Z": "Z_P₁", "x1": "x₁", "y1": "y₁", "theta_deg": "θ"}
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Report:
     analytic: dict[str, Any]
     graphical: dict[str, Any]

@@ -16,12 +16,12 @@ The paper's step 5 says the cylinder–line intersection "gives point A"; it giv
 from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass
 
 from drafting import geometry as g
 from drafting.geometry import Line, Point
 from drafting.instruments import EXACT, Drafter, GivenValue, Pencil, Span
 from drafting.monge import ELEVATION, MongeFrame, line_plane, plane_perpendicular, rabat
+from drafting.record import record
 from drafting.steps import LineClass, Step, readings
 from drafting.surfaces import (
     NoCommonGenerator,
@@ -51,7 +51,7 @@ TEXTS = {
 GAP = ("P1 gap plan", "P1 gap elevation")
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Given:
     """The given data of §3.2: ν, φ (degrees), P, Z0, and the image coordinates (x, y) of P₁."""
 

@@ -10,18 +10,18 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from drafting.errors import GeometryError
 from drafting.geometry import Ellipse
+from drafting.record import record
 from drafting.vec3 import Vec2, Vec3, add, cross, dot, mul, norm, perpendicular, sub, unit, vec3
 
 if TYPE_CHECKING:
     from drafting.pictorial.projection import Pictorial
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Ellipse3:
     """A planar ellipse in space, ``center + cos t·u + sin t·v``; a circle when u ⊥ v, |u| = |v|.
 

@@ -33,17 +33,17 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
 
 from drafting.errors import GeometryError
 from drafting.geometry import Point
+from drafting.record import field, record
 from drafting.vec3 import Vec2, Vec3, cross, dot, norm, unit
 
 #: The view tag of every sheet value a pictorial projection makes.
 VIEW = "pictorial"
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Pictorial:
     """A parallel projection: ``ex``, ``ey``, ``ez`` are the images of X̂, Ŷ, Ẑ (sheet units per
     model unit, sheet y **up**). ``name`` describes it (for the figure's metadata)."""

@@ -23,7 +23,6 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 from typing import Any, Literal
 
 from drafting.errors import GeometryError
@@ -32,6 +31,7 @@ from drafting.pictorial.conics import Ellipse3, tangent_params
 from drafting.pictorial.occluders import Cylinder, Face, Occluder
 from drafting.pictorial.paint import paint
 from drafting.pictorial.projection import Pictorial
+from drafting.record import record
 from drafting.steps import Element, LineClass, Step
 from drafting.vec3 import Vec3, add, dot, lerp, mul, norm, sub, unit, vec3
 
@@ -43,7 +43,7 @@ CURVE_CHORDS = 192
 ARROW_TIP = 0.07
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class _Item:
     kind: Literal["point", "chain", "arrow", "curve", "fill"]
     points: tuple[Vec3, ...]

@@ -4,10 +4,10 @@ placed labels moved, and the extent of a drawing's line work."""
 from __future__ import annotations
 
 from collections.abc import Iterable
-from dataclasses import replace
 from typing import TYPE_CHECKING
 
 from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment, Shape
+from drafting.record import replace
 from drafting.steps import Step
 
 if TYPE_CHECKING:

@@ -19,13 +19,13 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, replace
 
 from drafting import __version__
 from drafting.errors import UserError
 from drafting.labels import Obstacles, PlacedLabel, place_labels, request_for, shape_coords
 from drafting.pictorial import extent, transform_steps, translate_label
 from drafting.plate import Figure, Plate
+from drafting.record import record, replace
 from drafting.render import model as m
 from drafting.render.scene import Ids, Placement, step_layer
 from drafting.render.svg import emit, esc, num
@@ -67,7 +67,7 @@ def with_width(plate: Plate, width_mm: float) -> Plate:
 # --- layout --------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class FigureLayout:
     """A figure ready to draw: ``plate`` moved (and scaled) so that its box is 0 0 ``width``
     ``height``, with its labels placed (``layout``)."""

@@ -35,10 +35,10 @@ The DOM contract (tests rely on it; see the README)
 from __future__ import annotations
 
 import html
-from dataclasses import replace
 from typing import Any
 
 from drafting.plate import Plate, Scale, Table
+from drafting.record import replace
 from drafting.render import model as m
 from drafting.render.style import HIGHLIGHT
 from drafting.steps import protocol

@@ -13,8 +13,7 @@ re-measures with. Backends (:mod:`.svg`, :mod:`.pdf`, :mod:`.dxf`, :mod:`.html`)
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
+from drafting.record import record
 from drafting.sheet import Box, Group, Lettering, Stroke
 
 __all__ = [
@@ -42,7 +41,7 @@ XY = tuple[float, float]
 Meta = tuple[tuple[str, str], ...]  #: ordered ``data-*`` attributes (name, text)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Style:
     """A layer's stroke: colour (``#rrggbb``), width in mm, dash pattern in mm (empty: solid)."""
 
@@ -51,7 +50,7 @@ class Style:
     dash: tuple[float, ...] = ()
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Mark:
     """A point: a small cross, ringed when ``ring`` (a result)."""
 
@@ -63,7 +62,7 @@ class Mark:
     width: float
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Line:
     """A straight segment from ``p`` to ``q``."""
 
@@ -73,7 +72,7 @@ class Line:
     q: XY
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Circle:
     id: str
     meta: Meta
@@ -81,7 +80,7 @@ class Circle:
     r: float
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Arc:
     """An arc from ``start`` degrees, ``sweep`` degrees sheet-counter-clockwise (y down)."""
 
@@ -93,7 +92,7 @@ class Arc:
     sweep: float
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Ellipse:
     """An ellipse by its semi-axes ``rx``, ``ry`` and the angle (degrees, counter-clockwise on
     the sheet) of its ``rx`` axis."""
@@ -106,7 +105,7 @@ class Ellipse:
     angle: float
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Poly:
     """A polyline, a closed polygon, or (``fill``) a filled area without stroke."""
 
@@ -117,7 +116,7 @@ class Poly:
     fill: str | None = None
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Reading:
     """A reading drawn as a dimension: its body (without id) and closed filled arrowheads
     (triangles: tip, then the two base corners) in the layer's colour."""
@@ -129,7 +128,7 @@ class Reading:
     colour: str
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Merged:
     """Many unlabelled segments of one layer as one path (fast to rasterise)."""
 
@@ -137,7 +136,7 @@ class Merged:
     segments: tuple[tuple[XY, XY], ...]
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Label:
     """A label: lettering centred on (x, y) at cap height ``height``, with its ink box and an
     optional leader line to its element."""
@@ -154,7 +153,7 @@ class Label:
     colour: str
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Marker:
     """A circled step number."""
 
@@ -172,7 +171,7 @@ Node = (
 )
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Layer:
     """A group of nodes: ``attrs`` are its identifying attributes in order (id, class, data-*,
     Inkscape layer name), ``style`` its stroke for what it holds; ``kind`` says what it is
@@ -188,7 +187,7 @@ class Layer:
     tail: str = ""  #: text written after the group (a newline between top-level layers)
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Doc:
     """The whole plate: page size in mm, the root's attributes (``data-*``), title, description."""
 

@@ -20,7 +20,6 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Sequence
-from dataclasses import dataclass
 
 from drafting import lettering
 from drafting.clipping import clip_line
@@ -34,6 +33,7 @@ from drafting.labels import (
     shape_coords,
 )
 from drafting.plate import Plate, Table
+from drafting.record import record
 from drafting.render import model as m
 from drafting.render.style import (
     ARROW_HALF_ANGLE,
@@ -88,7 +88,7 @@ def _f3(v: float) -> str:
 # --- layout: labels, tables, notes ---------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Placement:
     """Positions computed for a plate, shared by every page of a step series."""
 

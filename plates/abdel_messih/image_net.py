@@ -4,7 +4,6 @@ with its rays table and notes."""
 
 from __future__ import annotations
 
-from dataclasses import replace
 from typing import Any
 
 from constructions.abdel_messih.nets import FORMAT, IMAGE, NET_LABEL_H, NetRays, draft_image_net, frame_half
@@ -12,6 +11,7 @@ from drafting import lettering
 from drafting.errors import UserError
 from drafting.instruments import Drafter
 from drafting.plate import Plate, Table, ViewInfo
+from drafting.record import replace
 from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar, drawing_area
 from plates.abdel_messih.shared import (
     NET_MARGIN,

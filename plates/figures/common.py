@@ -9,10 +9,10 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import replace
 
 from drafting.pictorial import Pictorial, extent, transform_steps
 from drafting.plate import Figure, Plate
+from drafting.record import replace
 from drafting.sheet import Scale, Sheet, TitleBlock, choose_scale, default_scale_bar, drawing_area
 from drafting.steps import Step
 
