@@ -46,6 +46,17 @@ def main(argv: list[str]) -> int:
         del argv[argv.index("--runs") : argv.index("--runs") + 2]
     peer = Path(argv[0]) if argv else PEER
     pdflatex = shutil.which("pdflatex")
+    # as installed (the Makefile compiles the bytecode): a module edited since is not timed compiling
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "compileall",
+            "-q",
+            *(str(ROOT / p) for p in ("drafting", "constructions", "plates")),
+        ],
+        check=True,
+    )
     with tempfile.TemporaryDirectory() as tmp:
         rows: list[tuple[str, list[float]]] = []
         tex = None

@@ -56,10 +56,12 @@ class Line:
     direction: tuple[float, float] = field(init=False, compare=False, repr=False)
 
     def __post_init__(self) -> None:
-        same_view(self.p, self.q)
-        dx, dy = self.q.x - self.p.x, self.q.y - self.p.y
+        p, q = self.p, self.q
+        if p.view != q.view:
+            same_view(p, q)
+        dx, dy = q.x - p.x, q.y - p.y
         if dx == 0 and dy == 0:
-            raise GeometryError(f"a line needs two distinct points, got {self.p} twice")
+            raise GeometryError(f"a line needs two distinct points, got {p} twice")
         n = math.hypot(dx, dy)
         object.__setattr__(self, "direction", (dx / n, dy / n))
 
@@ -75,18 +77,21 @@ class Line:
     def at(self, t: float) -> Point:
         """The point at signed distance ``t`` (mm) from p towards q."""
         ux, uy = self.direction
-        return Point(self.p.x + t * ux, self.p.y + t * uy, self.view)
+        p = self.p
+        return Point(p.x + t * ux, p.y + t * uy, p.view)
 
     def param(self, pt: Point) -> float:
         """Signed distance (mm) from p to the foot of ``pt`` on this line, positive towards q."""
         ux, uy = self.direction
-        return (pt.x - self.p.x) * ux + (pt.y - self.p.y) * uy
+        p = self.p
+        return (pt.x - p.x) * ux + (pt.y - p.y) * uy
 
     def side(self, pt: Point) -> float:
         """Signed distance of ``pt`` from the line: positive to the left of p→q as seen on the sheet."""
         ux, uy = self.direction
+        p = self.p
         # left of (ux, uy) seen on a y-down sheet is (uy, -ux)
-        return (pt.x - self.p.x) * uy - (pt.y - self.p.y) * ux
+        return (pt.x - p.x) * uy - (pt.y - p.y) * ux
 
     def __str__(self) -> str:
         return f"line through {self.p} and {self.q}"
@@ -100,7 +105,8 @@ class Ray:
     through: Point
 
     def __post_init__(self) -> None:
-        same_view(self.origin, self.through)
+        if self.origin.view != self.through.view:
+            same_view(self.origin, self.through)
 
     @property
     def view(self) -> str:
@@ -119,7 +125,8 @@ class Segment:
     q: Point
 
     def __post_init__(self) -> None:
-        same_view(self.p, self.q)
+        if self.p.view != self.q.view:
+            same_view(self.p, self.q)
 
     @property
     def view(self) -> str:

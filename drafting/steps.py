@@ -180,7 +180,7 @@ class OpLog:
         """Append an operation to the open step; returns its id (``e<step>.<k>``)."""
         self._k += 1
         eid = f"e{self.number}.{self._k}"
-        group = " › ".join(self.groups) or None
+        group = (" › ".join(self.groups) or None) if self.groups else None
         self._at[eid] = len(self.ops)
         self.ops.append(Op(eid, self.number, op, inputs, shape, label, cls, group, given, amount))
         if isinstance(shape, Point):
