@@ -8,34 +8,45 @@ book's column keeps 0.5/0.25 mm lines and legible labels); its ``data-scale`` th
 scale it was drawn at.
 
 Labels are placed with :mod:`drafting.labels` under the plates' rules (the same candidates, the
-same clearances, the same lettering), inside a frame 40 mm around the line work; the figure's
-box then includes them. Elements and labels are drawn by :mod:`drafting.render.svg`'s own
-element and label writers, one Inkscape layer per step, so a figure's SVG reads like a plate's:
-``class="label"`` groups with ``data-text`` and ``data-bbox``, labelled points with ``data-x``,
-``data-y``. The root carries ``data-figure="true"`` and ``data-projection``.
+same gap between labels, the same lettering), inside a frame 40 mm around the line work; the
+figure's box then includes them. A figure keeps its labels twice as far from line work as a
+plate (:data:`FIGURE_CLEARANCE`) and off the result points' rings, its own point's too: its
+2.5 mm lettering, set in a column, reads as touching a line closer than that.
+
+Elements and labels are drawn by :mod:`drafting.render.svg`'s own element and label writers, one
+Inkscape layer per step, so a figure's SVG reads like a plate's: ``class="label"`` groups with
+``data-text`` and ``data-bbox``, labelled points with ``data-x``, ``data-y``. The root carries
+``data-figure="true"`` and ``data-projection``.
 """
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Iterable, Sequence
 
 from drafting import __version__
 from drafting.errors import UserError
+from drafting.geometry import Point
 from drafting.labels import Obstacles, PlacedLabel, place_labels, request_for, shape_coords
 from drafting.pictorial import extent, transform_steps, translate_label
 from drafting.plate import Figure, Plate
 from drafting.record import record, replace
 from drafting.render import model as m
 from drafting.render.scene import Ids, Placement, step_layer
+from drafting.render.style import RESULT_RING
 from drafting.render.svg import emit, esc, num
 from drafting.sheet import Rect, Scale, parse_scale
-from drafting.steps import Step
+from drafting.steps import LineClass, Step
 
 #: Room (mm) around the line work where labels may go.
 LABEL_ROOM = 40.0
 #: Room (mm) kept around the line work's sampled extent for stroke widths, point rings, arrowheads.
 INK_PAD = 1.0
+#: Clearance (mm) between a figure's label box and its line work, beyond the strokes' half-width:
+#: twice the plates' (:data:`drafting.labels.CLEARANCE`). A figure's 2.5 mm lettering set in a
+#: column at 150 dpi reads as touching a line 0.4 mm away (issue 13: "P₁ on the cylinder").
+FIGURE_CLEARANCE = 0.8
 
 _WIDTH_RE = re.compile(r"\s*([0-9]+(?:\.[0-9]*)?|\.[0-9]+)\s*(mm|cm|in)?\s*")
 _PER_UNIT = {"mm": 1.0, "cm": 10.0, "in": 25.4}
@@ -78,10 +89,20 @@ class FigureLayout:
     height: float
 
 
+def _ring(x: float, y: float) -> list[tuple[float, float]]:
+    """The ring drawn around a result point, as a polyline (a 24-gon outside the circle)."""
+    r = RESULT_RING / math.cos(math.pi / 24)
+    return [
+        (x + r * math.cos(2 * math.pi * i / 24), y + r * math.sin(2 * math.pi * i / 24)) for i in range(25)
+    ]
+
+
 def _place(
-    steps: Sequence[Step], label_height: float
+    steps: Sequence[Step], label_height: float, line_width: float
 ) -> tuple[list[PlacedLabel], tuple[float, float, float, float]]:
-    """Labels placed around the line work, and the box (x0, y0, x1, y1) of line work and labels."""
+    """Labels placed around the line work (:data:`FIGURE_CLEARANCE` clear of the strokes of
+    ``line_width`` and of the result points' rings), and the box (x0, y0, x1, y1) of line work and
+    labels."""
     x0, y0, x1, y1 = extent(steps)
     frame = Rect(x0 - LABEL_ROOM, y0 - LABEL_ROOM, x1 - x0 + 2 * LABEL_ROOM, y1 - y0 + 2 * LABEL_ROOM)
     elements = [e for s in steps for e in s.elements]
@@ -89,7 +110,10 @@ def _place(
     lines: list[Sequence[tuple[float, float]]] = []
     for e in elements:
         lines.extend(shape_coords(e.shape, frame))
-    placed = place_labels(requests, Obstacles(lines), frame) if requests else []
+        if isinstance(e.shape, Point) and e.cls is LineClass.RESULT:
+            lines.append(_ring(e.shape.x, e.shape.y))  # the result point's ring, its own label's too
+    obstacles = Obstacles(lines, reach=line_width / 2 + FIGURE_CLEARANCE)
+    placed = place_labels(requests, obstacles, frame) if requests else []
     bx0, by0, bx1, by1 = x0 - INK_PAD, y0 - INK_PAD, x1 + INK_PAD, y1 + INK_PAD
     for lab in placed:
         x, y, w, h = lab.bbox
@@ -113,7 +137,7 @@ def layout_figure(plate: Plate) -> FigureLayout:
         k: float,
     ) -> tuple[float, tuple[Step, ...], list[PlacedLabel], tuple[float, float, float, float]]:
         steps = plate.steps if k == 1.0 else transform_steps(plate.steps, k)
-        placed, box = _place(steps, h)
+        placed, box = _place(steps, h, plate.line_width)
         return box[2] - box[0] + 2 * margin, steps, placed, box
 
     k = 1.0

@@ -26,6 +26,8 @@ C = LineClass
 #: a, b of the terrain plane π drawn when the transform solver's a = b = 0 (see :mod:`plates.figures`)
 TERRAIN_AB = (0.5, 0.5)
 HS_SOURCE = "Hashish & Shebl (1989), Alexandria Eng. J."
+#: Fig. 3: how far the y₁ arrow runs on beyond B, in half-formats F (room for both labels)
+Y1_BEYOND_B = 0.3
 
 
 def _terrain(values: dict[str, Any]) -> tuple[float, float]:
@@ -208,11 +210,14 @@ def build_hs_fig3(
         return (dot(d, ex), dot(d, ey))
 
     r = sol.r
-    (xb, yb), (xp, yp) = coords(B), coords(P1)
+    xp, yp = coords(P1)
     F = 1.3 * max(r, abs(xp), abs(yp))  # the photograph's half-format: P₁ on it, A at its centre
+    AB = norm(sub(B, A))
+    tip = add(A, mul(AB + Y1_BEYOND_B * F, y1))  # the y₁ arrow's tip: B's label and y₁'s apart
+    xt, yt = coords(tip)
     m = 0.2 * F
-    xlo, xhi = min(-F, xb) - m, max(F, xb) + m
-    ylo, yhi = -F - m, max(F, yb) + m
+    xlo, xhi = min(-F, xt) - m, max(F, xt) + m
+    ylo, yhi = min(-F, yt) - m, max(F, yt) + m
     s.face([at(xlo, ylo), at(xhi, ylo), at(xhi, yhi), at(xlo, yhi)], C.GIVEN, "ρ", shade=SHADE)
     s.polyline([at(-F, -F), at(F, -F), at(F, F), at(-F, F)], C.GIVEN, closed=True)
     tick = 0.08 * F
@@ -229,8 +234,7 @@ def build_hs_fig3(
     s.arrow(at(0.0, -F), at(0.0, F + 0.12 * F), "y")
     s.point(A, "A")
     s.step("The ordinary image axes x, y: the lines joining the fiducial marks, through A.")
-    AB = norm(sub(B, A))
-    s.arrow(add(A, mul(-0.8 * F, y1)), add(A, mul(AB + 0.12 * F, y1)), "y₁")
+    s.arrow(add(A, mul(-0.8 * F, y1)), tip, "y₁")
     s.arrow(add(A, mul(-0.8 * F, x1)), add(A, mul(0.95 * F, x1)), "x₁")
     s.point(B, "B")
     s.arc(A, ey, y1, 0.55 * r, C.CONSTRUCTION, "θ")
