@@ -282,8 +282,12 @@ def seg_box_distance_le(
     r2 = r * r
     if _point_box_d2(ax, ay, b) <= r2 or _point_box_d2(bx, by, b) <= r2:
         return True
-    corners = ((b[0], b[1]), (b[2], b[1]), (b[0], b[3]), (b[2], b[3]))
-    return any(_point_seg_d2(cx, cy, ax, ay, bx, by) <= r2 for cx, cy in corners)
+    return (  # a corner of the box within r of the segment
+        _point_seg_d2(b[0], b[1], ax, ay, bx, by) <= r2
+        or _point_seg_d2(b[2], b[1], ax, ay, bx, by) <= r2
+        or _point_seg_d2(b[0], b[3], ax, ay, bx, by) <= r2
+        or _point_seg_d2(b[2], b[3], ax, ay, bx, by) <= r2
+    )
 
 
 class Obstacles:
@@ -305,6 +309,7 @@ class Obstacles:
         self.keep_out = tuple(keep_out)
         self.reach = reach
         self._segs: list[tuple[float, float, float, float]] = []
+        self._boxes: list[tuple[float, float, float, float]] = []  # each segment's (x0, y0, x1, y1)
         self._grid: dict[tuple[int, int], list[int]] = {}
         self._pending: list[Sequence[tuple[float, float]]] = list(polylines)
 
@@ -323,12 +328,13 @@ class Obstacles:
 
     def _index(self) -> None:
         polylines, self._pending = self._pending, []
-        grid, segs, c = self._grid, self._segs, CELL
+        grid, segs, boxes, c = self._grid, self._segs, self._boxes, CELL
         half = c / 2
         for pl in polylines:
             for (ax, ay), (bx, by) in itertools.pairwise(pl):
                 k = len(segs)
                 segs.append((ax, ay, bx, by))
+                boxes.append((min(ax, bx), min(ay, by), max(ax, bx), max(ay, by)))
                 n = max(1, math.ceil(math.hypot(bx - ax, by - ay) / half))
                 cells = {
                     (math.floor((ax + (bx - ax) * i / n) / c), math.floor((ay + (by - ay) * i / n) / c))
@@ -357,8 +363,12 @@ class Obstacles:
         With ``stop_at`` > 0, counting stops there (``count(b, 1) == 0`` asks "is b clear?").
         """
         n = 0
-        segs, r = self._segs, self.reach
+        segs, boxes, r = self._segs, self._boxes, self.reach
+        x0, y0, x1, y1 = box[0] - r, box[1] - r, box[2] + r, box[3] + r
         for k in self._near(box):  # the count does not depend on the order
+            sx0, sy0, sx1, sy1 = boxes[k]
+            if sx0 > x1 or sx1 < x0 or sy0 > y1 or sy1 < y0:
+                continue  # the first, cheapest test of seg_box_distance_le, without the call
             ax, ay, bx, by = segs[k]
             if seg_box_distance_le(ax, ay, bx, by, box, r):
                 n += 1
