@@ -15,10 +15,12 @@ from plates.catalogue import PLATES
 pdfium = pytest.importorskip("pypdfium2", reason="pypdfium2 (dev extra) rasterises the PDF")
 
 DPI = 100
-#: the share of the sheet's pixels inked (grey < 160) in one rendering with no ink within one
-#: pixel in the other: the PDF rendered by pdfium against the SVG rendered by cairosvg. The one
-#: pixel of slack absorbs the renderers' different anti-aliasing of hairlines and lettering.
-TOLERANCE = 1e-4
+#: the share of the sheet's pixels inked (grey < 160) in one rendering with not even a trace of
+#: ink (grey < 224) within one pixel in the other: the PDF rendered by pdfium against the SVG
+#: rendered by cairosvg. The pixel of slack and the faint trace absorb the renderers' different
+#: anti-aliasing: a grey hairline on a pixel row comes out dark in one and light in the other.
+TOLERANCE = 1e-5  # every catalogue plate: 0; one 53 mm axis line missing: 3.4e-5
+INK, TRACE = 160, 224
 
 
 def _dilate(mask: np.ndarray) -> np.ndarray:
@@ -31,8 +33,8 @@ def _dilate(mask: np.ndarray) -> np.ndarray:
 
 
 def changed_share(a: np.ndarray, b: np.ndarray) -> float:
-    ia, ib = a < 160, b < 160
-    return float((ia & ~_dilate(ib) | ib & ~_dilate(ia)).mean())
+    """The share of pixels inked in one image where the other has no trace of ink near."""
+    return float((((a < INK) & ~_dilate(b < TRACE)) | ((b < INK) & ~_dilate(a < TRACE))).mean())
 
 
 def _plate(name: str) -> Any:
@@ -51,11 +53,12 @@ def _grey_pdf(data: bytes) -> np.ndarray:
 def _grey_png(data: bytes, size: tuple[int, int]) -> np.ndarray:
     from PIL import Image
 
-    img = Image.open(io.BytesIO(data)).convert("L").resize(size)
+    img = Image.open(io.BytesIO(data)).convert("RGBA")  # a film overlay is transparent: on white
+    img = Image.alpha_composite(Image.new("RGBA", img.size, "white"), img).convert("L").resize(size)
     return np.asarray(img, dtype=np.int16)
 
 
-@pytest.mark.parametrize("name", ["hashish-shebl", "demo", "abdel-messih-axes", "hashish-shebl-fig4"])
+@pytest.mark.parametrize("name", list(PLATES))
 def test_pdf_pixels_match_the_svg(name: str) -> None:
     from drafting.render import build_outputs
 
@@ -77,7 +80,21 @@ def test_pdf_misses_a_line_that_the_svg_has() -> None:
     a = _grey_pdf(build_outputs(short, "a", ("pdf",))["a.pdf"])  # type: ignore[arg-type]
     png = build_outputs(full, "b", ("png",), dpi=DPI)["b.png"]
     b = _grey_png(png, (a.shape[1], a.shape[0]))  # type: ignore[arg-type]
-    assert changed_share(a, b) > 3 * TOLERANCE  # a step missing: 6e-4 at 100 dpi
+    assert changed_share(a, b) > 3 * TOLERANCE  # a step missing: 6.5e-4 at 100 dpi
+
+
+def test_pdf_misses_one_line_that_the_svg_has() -> None:
+    """The comparison sees a single line gone: the first step's chain-dotted axis (53 mm)."""
+    from drafting.record import replace
+    from drafting.render import build_outputs
+
+    full = _plate("hashish-shebl")
+    first = full.steps[0]
+    axis = next(i for i, e in enumerate(first.elements) if e.cls.name == "AXIS")
+    one = replace(first, elements=first.elements[:axis] + first.elements[axis + 1 :])
+    a = _grey_pdf(build_outputs(replace(full, steps=(one, *full.steps[1:])), "a", ("pdf",))["a.pdf"])  # type: ignore[arg-type]
+    b = _grey_png(build_outputs(full, "b", ("png",), dpi=DPI)["b.png"], (a.shape[1], a.shape[0]))  # type: ignore[arg-type]
+    assert changed_share(a, b) > 2 * TOLERANCE
 
 
 def test_pdf_text_is_searchable() -> None:
