@@ -106,7 +106,7 @@ def test_protocol_lists_the_steps_and_readings(capsys: pytest.CaptureFixture[str
     assert main(["protocol", NAME]) == 0
     out = capsys.readouterr().out
     assert out.startswith("1. Given: the line AB")
-    assert "read: distance = 42.4877 (with the scale)" in out
+    assert "read: distance = 59.4828 (with the scale)" in out  # the analytic |PF| of the defaults
     assert "4. PF, the perpendicular" in out
 
 
