@@ -11,6 +11,12 @@ Options mean what they say or are refused: ``--steps`` needs a plate with a step
 ``--zones`` a sheet, ``--scale`` and ``--width`` are two ways of sizing a figure (give one), and a
 parameter a plate does not draw (:data:`NOT_DRAWN`) is refused. With ``--all`` each plate takes
 the options that apply to it.
+
+``--sheet auto`` (:func:`choose_sheet`) builds the plate on the ISO sheets of
+:func:`auto_sheets`, smallest first, and keeps the first on which it comes out at its full scale
+(1:1) or larger with every labelled element on the drawing; with ``--scale``, the first that
+holds the drawing at that scale. When no sheet up to A0 does, it is a user error that names the
+best sheet and scale found and the options that draw it.
 """
 
 from __future__ import annotations
@@ -29,8 +35,8 @@ from typing import Any
 
 from drafting.errors import MongeError, UserError
 from drafting.plate import Plate
-from drafting.record import record
-from drafting.sheet import PREFERRED, Scale, Sheet, TitleBlock, parse_scale
+from drafting.record import record, replace
+from drafting.sheet import PREFERRED, SIZES, Scale, Sheet, TitleBlock, parse_scale
 from drafting.steps import Step
 from plates.catalogue import PLATES, PlateDef, generic_def, plate
 
@@ -40,6 +46,10 @@ FORMATS = ("svg", "pdf", "png", "html", "dxf")
 SERIES_FORMATS = ("svg", "pdf", "png")
 #: the most processes ``--jobs`` starts
 MAX_JOBS = 64
+#: ``--sheet auto`` (the CLI upper-cases keywords)
+AUTO = "AUTO"
+#: the ISO 216 sizes ``--sheet auto`` tries, smallest first
+AUTO_SIZES = ("A4", "A3", "A2", "A1", "A0")
 
 #: parameters a plate takes (its construction's) but does not draw: the image net is the
 #: photograph's own net, which distortion does not change (it corrects the map: §IV)
@@ -66,6 +76,7 @@ class Options:
     date: str | None = None
     width: float | None = None  #: --width of a figure, in mm
     report: bool = False  #: --report: PLATE-report.json, the legibility report
+    auto: bool = False  #: --sheet auto: ``sheet`` is a first candidate; :func:`choose_sheet` picks one
 
 
 def parse_formats(text: str) -> tuple[str, ...]:
@@ -108,11 +119,14 @@ def protocol_text(steps: tuple[Step, ...] | list[Step]) -> str:
     return protocol(steps) + "\n"
 
 
-def render_files(pdef: PlateDef, p: Plate, opts: Options) -> dict[Path, bytes | str]:
+def render_files(
+    pdef: PlateDef, p: Plate, opts: Options, choice: SheetChoice | None = None
+) -> dict[Path, bytes | str]:
     """Every output file of one plate, in memory, keyed by path.
 
     ``PLATE.svg|pdf|png``; with ``--steps`` also ``PLATE-step-K.svg|png`` per step, the series as
     one multi-page ``PLATE-steps.pdf``, and the construction protocol ``PLATE-protocol.txt``.
+    ``choice``: how ``--sheet auto`` chose the sheet (the report says so).
     """
     from drafting.render import build_outputs
 
@@ -128,12 +142,13 @@ def render_files(pdef: PlateDef, p: Plate, opts: Options) -> dict[Path, bytes | 
             files[opts.out / name] = data
         files[opts.out / f"{pdef.name}-protocol.txt"] = protocol_text(p.steps)
     if opts.report:
-        files[opts.out / f"{pdef.name}-report.json"] = legibility_json(p)
+        files[opts.out / f"{pdef.name}-report.json"] = legibility_json(p, choice)
     return files
 
 
-def legibility_json(p: Plate) -> str:
-    """``--report``: the legibility report of the plate (:mod:`drafting.legibility`) as JSON."""
+def legibility_json(p: Plate, choice: SheetChoice | None = None) -> str:
+    """``--report``: the legibility report of the plate (:mod:`drafting.legibility`) as JSON;
+    with ``--sheet auto`` also ``sheet``: the sheet chosen and every sheet tried before it."""
     import json
 
     from drafting.legibility import report
@@ -147,7 +162,230 @@ def legibility_json(p: Plate) -> str:
         from drafting.render.scene import layout_plate
 
         data = report(p, layout_plate(p)).as_json()
+    if choice is not None:
+        data["sheet"] = choice.as_json()
     return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
+
+
+# -- --sheet auto ------------------------------------------------------------------------------
+
+
+def sheet_text(sheet: Sheet) -> str:
+    """``A3 landscape``."""
+    return f"{sheet.size} {sheet.orientation}"
+
+
+def auto_sheets(first: str, only: str | None = None, zones: bool = False) -> tuple[Sheet, ...]:
+    """The sheets ``--sheet auto`` tries, in order: A4, A3, A2, A1, A0, each in the plate's own
+    orientation ``first`` and then in the other (``only``: ``--orientation``, that one alone).
+
+    The plate's orientation comes first so that a plate keeps the arrangement it was designed
+    for when both fit (the papers' plates are landscape but the image net, portrait)."""
+    other = "portrait" if first == "landscape" else "landscape"
+    orientations = (only,) if only else (first, other)
+    return tuple(
+        Sheet(size, o, zones=zones)  # type: ignore[arg-type]
+        for size in AUTO_SIZES
+        for o in orientations
+    )
+
+
+def full_scale(pdef: PlateDef, values: Mapping[str, Any]) -> Scale:
+    """The scale ``--sheet auto`` wants a plate at, or larger: 1:1, the scale of the model (the
+    Abdel-Messih plates' image cm too); for the map net its full scale 1 : h/(n·c), the map cm at
+    10 mm (its ``--scale`` is a terrain scale)."""
+    if pdef.builder == "plates.abdel_messih:build_map_net":
+        from constructions.abdel_messih.analytic import map_scale_denominator
+        from plates.abdel_messih.map_net import terrain_scale
+
+        n_c = map_scale_denominator(float(values["c"]), float(values["h"]), float(values["n"]))
+        return terrain_scale(n_c, 1.0)
+    return Scale(1.0, "1:1")
+
+
+def _ratio(scale: Scale) -> float:
+    """Model units per sheet mm as the scale's text states them (1:2 → 2): the Abdel-Messih
+    plates' scales are in model cm per mm, their text in mm."""
+    parsed = parse_scale(scale.text)
+    return parsed.model_per_mm if parsed is not None else scale.model_per_mm
+
+
+def _at_least(scale: Scale, full: Scale) -> bool:
+    """``scale`` is ``full`` or an enlargement of it."""
+    return _ratio(scale) <= _ratio(full) * (1 + 1e-9)
+
+
+@record
+class Trial:
+    """One sheet ``--sheet auto`` tried: the scale the plate came out at (``""``: it was not
+    drawn, ``error`` says why) and the labelled elements it left outside the drawing."""
+
+    sheet: Sheet
+    scale: str
+    outside: tuple[str, ...] = ()
+    error: str = ""
+    holds: bool = False
+
+    def as_json(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"sheet": sheet_text(self.sheet), "scale": self.scale, "holds": self.holds}
+        if self.outside:
+            out["outside"] = list(self.outside)
+        if self.error:
+            out["error"] = self.error
+        return out
+
+    def short(self) -> str:
+        """``A4 portrait 1:2``, ``A4 portrait 1:1 with h_ρ outside``, ``A4 portrait: does not fit``."""
+        if not self.scale:
+            return f"{sheet_text(self.sheet)}: does not fit"
+        outside = f" with {', '.join(self.outside)} outside" if self.outside else ""
+        return f"{sheet_text(self.sheet)} {self.scale}{outside}"
+
+
+@record
+class SheetChoice:
+    """What ``--sheet auto`` chose: the sheet, the plate built on it, every sheet tried (the
+    chosen one last) and the scale it wanted (``forced``: ``--scale``)."""
+
+    sheet: Sheet
+    plate: Plate
+    tried: tuple[Trial, ...]
+    wanted: str
+    forced: bool
+
+    def as_json(self) -> dict[str, Any]:
+        return {
+            "size": self.sheet.size,
+            "orientation": self.sheet.orientation,
+            "chosen_by": "--sheet auto",
+            "wanted": ("" if self.forced else "at least ") + self.wanted,
+            "tried": [t.as_json() for t in self.tried],
+        }
+
+    def note(self) -> str:
+        """``A3 landscape at 1:1 (A4 landscape 1:2, A4 portrait 1:2)``."""
+        before = self.tried[:-1]
+        listed = ", ".join(t.short() for t in before)
+        if len(before) > 2 and not any(t.scale for t in before):
+            listed = f"it does not fit the {len(before)} sheets before"
+        return f"{sheet_text(self.sheet)} at {self.plate.scale.text}" + (f" ({listed})" if listed else "")
+
+
+def _drafted_labels(pdef: PlateDef, values: Mapping[str, Any]) -> frozenset[str] | None:
+    """The labels of the construction drafted once on the trial frame, for a construction whose
+    layout fits its points and cuts its lines at the drawing's edge (``fit_points``,
+    :func:`drafting.layout.clip_steps`): a labelled line wholly outside the drawing is dropped
+    from the plate, so a label drafted here and absent from the plate is outside. ``None`` for
+    the other plates, whose every element stays on the plate."""
+    c = pdef.construction
+    if c is None or c.draft is None or not c.layout.fit_points:
+        return None
+    from drafting.instruments import EXACT
+    from drafting.layout import TRIAL_FRAME
+
+    steps, _ = c.draft(dict(values), TRIAL_FRAME, EXACT)
+    return frozenset(e.label for s in steps for e in s.elements if e.label)
+
+
+@record
+class _Unlabelled:
+    """A layout without labels: the legibility report's ``outside`` reads the plate's elements
+    only, so the sheets tried need not place their labels (the chosen one is laid out when it
+    is rendered)."""
+
+    labels: dict[str, Any]
+
+
+def _outside(p: Plate, drafted: frozenset[str] | None) -> tuple[str, ...]:
+    """The labelled elements the plate does not show on its drawing: dropped at the drawing's
+    edge (see :func:`_drafted_labels`) or, in the legibility report, wholly outside it."""
+    shown = {e.label for s in p.steps for e in s.elements if e.label}
+    dropped = sorted(drafted - shown) if drafted is not None else []
+    if dropped:
+        return tuple(dropped)
+    from drafting.legibility import report
+
+    return report(p, _Unlabelled({})).outside
+
+
+def _try(
+    pdef: PlateDef, values: dict[str, Any], opts: Options, full: Scale, drafted: frozenset[str] | None
+) -> tuple[Plate | None, Trial]:
+    """The plate built on ``opts.sheet`` and whether it holds: at ``opts.scale`` (forced) or at
+    ``full`` or larger, every labelled element on the drawing."""
+    assert opts.sheet is not None
+    try:
+        p = make_plate(pdef, values, opts)
+    except UserError as exc:  # it does not fit this sheet (at the forced scale)
+        return None, Trial(opts.sheet, "", error=" ".join(str(exc).split()))
+    if opts.scale is None and not _at_least(p.scale, full):
+        return p, Trial(opts.sheet, p.scale.text)  # too small: no need to look for what is outside
+    outside = _outside(p, drafted)
+    return p, Trial(opts.sheet, p.scale.text, outside, holds=not outside)
+
+
+def choose_sheet(pdef: PlateDef, values: dict[str, Any], opts: Options, only: str | None) -> SheetChoice:
+    """``--sheet auto``: the first sheet of :func:`auto_sheets` on which the plate holds (see
+    :func:`_try`). A sheet on which the plate comes out enlarged but with a labelled element
+    outside is tried again at each smaller ISO 5455 scale down to the full one, before the next
+    sheet: the scale is lowered before an element is declared outside.
+
+    Each sheet is a build of the plate in memory (nothing is rendered); the construction is
+    drafted once more on the trial frame for the labels of a ``fit_points`` layout. Raises
+    :class:`UserError` when no sheet up to A0 holds it, naming the best sheet and scale found."""
+    assert opts.sheet is not None
+    full = opts.scale or full_scale(pdef, values)
+    drafted = _drafted_labels(pdef, values)
+    tried: list[Trial] = []
+    for sheet in auto_sheets(opts.sheet.orientation, only, opts.sheet.zones):
+        at = replace(opts, sheet=sheet)
+        p, trial = _try(pdef, values, at, full, drafted)
+        tried.append(trial)
+        if p is not None and trial.outside and opts.scale is None and _ratio(p.scale) < _ratio(full):
+            lower = [t for m, t in PREFERRED if _ratio(p.scale) < m <= _ratio(full) * (1 + 1e-9)]
+            for text in lower:
+                p, trial = _try(pdef, values, replace(at, scale=parse_scale(text)), full, drafted)
+                tried.append(trial)
+                if trial.holds:
+                    break
+        if p is not None and trial.holds:
+            return SheetChoice(sheet, p, tuple(tried), full.text, opts.scale is not None)
+    raise UserError(_none_holds(pdef, tried, full, opts.scale is not None, only))
+
+
+def _none_holds(pdef: PlateDef, tried: list[Trial], full: Scale, forced: bool, only: str | None) -> str:
+    """The one line when no sheet holds the plate: the best that was found, and what draws it."""
+    sheets = f"no ISO sheet up to A0{f' in {only}' if only else ''}"
+    if forced:
+        last = tried[-1]
+        why = last.error or (
+            f"{', '.join(last.outside)} outside the drawing; give a smaller --scale or leave --scale out"
+        )
+        return (
+            f"--sheet auto --scale {full.text}: {sheets} holds {pdef.name} at {full.text}; "
+            f"on {sheet_text(last.sheet)}: {why}"
+        )
+    drawn = [t for t in tried if t.scale]
+    if not drawn:
+        return (
+            f"--sheet auto: {sheets} holds {pdef.name}; on {sheet_text(tried[-1].sheet)}: {tried[-1].error}"
+        )
+    clean = [t for t in drawn if not t.outside]
+    best = min(clean or drawn, key=lambda t: _ratio(parse_scale(t.scale) or full))
+    # the first of the largest scale: the smallest sheet that draws it
+    best = next(t for t in clean or drawn if t.scale == best.scale)
+    cut = any(t.outside for t in drawn)
+    on = " with every labelled element on the drawing" if cut else ""
+    sheet = f"--sheet {best.sheet.size} --orientation {best.sheet.orientation}"
+    fix = (
+        f"give --sheet auto --scale {best.scale} (the smallest sheet at {best.scale}) or {sheet}"
+        if not best.outside
+        else f"give {sheet} (a note names what is outside)"
+    )
+    return (
+        f"--sheet auto: {sheets} holds {pdef.name} at {full.text} or larger{on}; "
+        f"the best is {best.short()}: {fix}"
+    )
 
 
 # -- the output folder -------------------------------------------------------------------------
@@ -259,8 +497,15 @@ class Common:
 
 
 def _options(pdef: PlateDef, args: argparse.Namespace, common: Common) -> Options:
-    size = args.sheet or pdef.sheet  # "" in the catalogue: a figure, without a sheet
     single = not args.all
+    auto = args.sheet == AUTO and bool(pdef.sheet)
+    if args.sheet == AUTO and not pdef.sheet and single:
+        raise UserError(
+            f"--sheet auto: {pdef.name} is a figure, built without a sheet; leave --sheet out "
+            "(--width 120mm sizes it) or name a sheet, e.g. --sheet A4"
+        )
+    # "" in the catalogue: a figure, without a sheet (also with --all --sheet auto)
+    size = pdef.sheet if args.sheet == AUTO else (args.sheet or pdef.sheet)
     if single and common.width is not None and size:
         raise UserError(
             f"--width applies to figures built without --sheet; {pdef.name!r} is drawn on a sheet"
@@ -287,33 +532,44 @@ def _options(pdef: PlateDef, args: argparse.Namespace, common: Common) -> Option
         args.date,
         common.width,
         bool(getattr(args, "report", False)),
+        auto,
     )
 
 
 def build_one(pdef: PlateDef, args: argparse.Namespace, common: Common) -> dict[Path, bytes | str]:
     """One plate's files, in memory; a drafting failure names the parameters given."""
+    return _build_one(pdef, args, common)[0]
+
+
+def _build_one(
+    pdef: PlateDef, args: argparse.Namespace, common: Common
+) -> tuple[dict[Path, bytes | str], str]:
+    """:func:`build_one`, and with ``--sheet auto`` the line saying which sheet it chose."""
     from plates.cli import drawing
 
     opts = _options(pdef, args, common)
     values, given = _values(pdef, args)
     with drawing(given, f"plate {pdef.name} cannot be drawn", args.scale):
-        return render_files(pdef, make_plate(pdef, values, opts), opts)
+        if not opts.auto:
+            return render_files(pdef, make_plate(pdef, values, opts), opts), ""
+        choice = choose_sheet(pdef, values, opts, args.orientation)
+        return render_files(pdef, choice.plate, replace(opts, sheet=choice.sheet), choice), choice.note()
 
 
 def _job(name: str, args: argparse.Namespace, common: Common) -> tuple[str, Any, float]:
-    """A ``--jobs`` worker: ``("ok", files, seconds)`` or ``("error", message, seconds)``.
+    """A ``--jobs`` worker: ``("ok", (files, note), seconds)`` or ``("error", message, seconds)``.
 
     Errors come back as their one-line message: Monge's errors carry their own arguments and do
     not survive pickling as themselves."""
     t = time.perf_counter()
     try:
-        files = build_one(_plate_def(name), args, common)
+        built = _build_one(_plate_def(name), args, common)
     except (MongeError, ArithmeticError) as exc:
         message = str(exc) if isinstance(exc, UserError) else f"plate {name}: {exc}"
         return "error", message, time.perf_counter() - t
     except Exception as exc:
         return "bug", f"plate {name}: {type(exc).__name__}: {exc}", time.perf_counter() - t
-    return "ok", files, time.perf_counter() - t
+    return "ok", built, time.perf_counter() - t
 
 
 def _is_iso(scale: Scale) -> bool:
@@ -334,6 +590,11 @@ def build_command(args: argparse.Namespace) -> int:
         raise UserError(f"--jobs {args.jobs}: allowed are 1 to {MAX_JOBS} processes")
     if args.jobs > 1 and not args.all:
         raise UserError(f"--jobs {args.jobs}: applies to --all (one plate is built in one process)")
+    if args.sheet is not None and args.sheet != AUTO and args.sheet not in SIZES:
+        raise UserError(
+            f"--sheet {args.sheet!r}: allowed sizes are {', '.join(SIZES)}, or auto "
+            "(the smallest that holds the plate at 1:1)"
+        )
     scale = parse_scale(args.scale)
     width = None
     if args.width is not None:
@@ -348,6 +609,13 @@ def build_command(args: argparse.Namespace) -> int:
     names = list(PLATES) if args.all else [args.plate]
     defs = [_plate_def(n) for n in names]
     common = Common(scale, formats, args.dpi, out, width)
+    figures = [d.name for d in defs if not d.sheet]
+    if args.all and args.sheet == AUTO and figures:
+        print(
+            f"monge: note: --sheet auto: the {len(figures)} figures ({figures[0]} …) have no sheet and "
+            "are built without one (--sheet A4 puts them on a sheet)",
+            file=sys.stderr,
+        )
     built = _build_all(defs, args, common)
     if scale is not None and not _is_iso(scale):
         print(
@@ -369,13 +637,15 @@ def _build_all(defs: list[PlateDef], args: argparse.Namespace, common: Common) -
     if args.jobs == 1:
         for i, pdef in enumerate(defs):
             t = time.perf_counter()
-            results[i] = build_one(pdef, args, common)
+            results[i], note = _build_one(pdef, args, common)
             if args.all:
-                _progress(i + 1, len(defs), pdef.name, time.perf_counter() - t, tty)
+                _progress(i + 1, len(defs), pdef.name, time.perf_counter() - t, tty, note)
+            elif note:
+                print(f"monge: --sheet auto: {pdef.name} on {note}", file=sys.stderr)
     else:
-        for done, (i, files, seconds) in enumerate(_parallel(defs, args, common), 1):
+        for done, (i, (files, note), seconds) in enumerate(_parallel(defs, args, common), 1):
             results[i] = files
-            _progress(done, len(defs), defs[i].name, seconds, tty)
+            _progress(done, len(defs), defs[i].name, seconds, tty, note)
     built: dict[Path, bytes | str] = {}
     for i in range(len(defs)):
         built.update(results[i])
@@ -384,8 +654,8 @@ def _build_all(defs: list[PlateDef], args: argparse.Namespace, common: Common) -
 
 def _parallel(
     defs: list[PlateDef], args: argparse.Namespace, common: Common
-) -> Iterator[tuple[int, dict[Path, bytes | str], float]]:
-    """``(index, files, seconds)`` per plate as the worker processes finish them."""
+) -> Iterator[tuple[int, tuple[dict[Path, bytes | str], str], float]]:
+    """``(index, (files, note), seconds)`` per plate as the worker processes finish them."""
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
@@ -407,13 +677,17 @@ def _parallel(
             raise
 
 
-def _progress(i: int, n: int, name: str, seconds: float, tty: bool) -> None:
+def _progress(i: int, n: int, name: str, seconds: float, tty: bool, note: str = "") -> None:
+    """One plate done; ``note``: the sheet ``--sheet auto`` chose (on a terminal, the sheet and
+    scale only: the bar is one line)."""
     if tty:
         width = 30
         done = int(width * i / n)
         bar = "#" * done + "." * (width - done)
         end = "\n" if i == n else ""
-        sys.stderr.write(f"\r[{bar}] {i}/{n} {name:<24} {seconds:.2f} s{end}")
+        on = f" on {note.split(' (')[0]}" if note else ""
+        sys.stderr.write(f"\r[{bar}] {i}/{n} {name:<24} {seconds:.2f} s{on:<28}{end}")
     else:
-        sys.stderr.write(f"[{i}/{n}] {name} ({seconds:.2f} s)\n")
+        on = f": on {note}" if note else ""
+        sys.stderr.write(f"[{i}/{n}] {name} ({seconds:.2f} s){on}\n")
     sys.stderr.flush()

@@ -7,8 +7,8 @@ Monge itself with exit status 70 (``MONGE_DEBUG=1`` shows its traceback). Comman
 what they need, so that ``monge --help`` and ``monge solve`` start fast (no svgwrite, no
 cairosvg).
 
-Option values that are keywords (``--format SVG``, ``--sheet a4``, ``--orientation Portrait``,
-``--scale AUTO``) are read case-insensitively; names (of constructions, plates, parameters) are
+Option values that are keywords (``--format SVG``, ``--sheet a4``, ``--sheet Auto``,
+``--orientation Portrait``, ``--scale AUTO``) are read case-insensitively; names (of constructions, plates, parameters) are
 exact.
 """
 
@@ -172,7 +172,14 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="N",
         help="with --all: build in N processes (the same files as one; default 1)",
     )
-    p.add_argument("--sheet", type=str.upper, default=None, help="ISO sheet A4–A0 (default: the plate's)")
+    p.add_argument(
+        "--sheet",
+        type=str.upper,
+        default=None,
+        help="ISO sheet A4–A0, or auto: the smallest that holds the plate at 1:1 or larger (with "
+        "--scale: at that scale), A4 to A0, each in the plate's orientation first, then the other "
+        "(--orientation: that one only); not for figures (default: the plate's)",
+    )
     p.add_argument(
         "--orientation",
         type=str.lower,
