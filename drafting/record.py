@@ -26,7 +26,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from operator import attrgetter
-from typing import Any, TypeVar, dataclass_transform, overload
+from typing import Any, ClassVar, TypeVar, dataclass_transform, overload
 
 __all__ = ["FrozenInstanceError", "field", "fields", "record", "replace"]
 
@@ -94,7 +94,7 @@ def field(
 def _is_classvar(annotation: Any) -> bool:
     if isinstance(annotation, str):
         return annotation.startswith(("ClassVar", "typing.ClassVar"))
-    return getattr(annotation, "__origin__", None) is not None and "ClassVar" in repr(annotation)
+    return annotation is ClassVar or getattr(annotation, "__origin__", None) is ClassVar
 
 
 def _fields_of(cls: type) -> tuple[Field, ...]:
@@ -184,10 +184,10 @@ def _methods(cls: type, fs: tuple[Field, ...]) -> dict[str, Any]:
         raise FrozenInstanceError(f"cannot delete field {name!r}")
 
     def __getstate__(self: Any) -> tuple[Any, ...]:
-        return tuple(getattr(self, n) for n in names if hasattr(self, n))
+        return tuple(getattr(self, n) for n in names)  # an unset field raises, as with dataclasses
 
     def __setstate__(self: Any, state: tuple[Any, ...]) -> None:
-        for n, v in zip(names, state, strict=False):
+        for n, v in zip(names, state, strict=True):
             object.__setattr__(self, n, v)
 
     return {
@@ -219,6 +219,7 @@ def record(cls: type[T]) -> type[T]:
     body["__slots__"] = tuple(f.name for f in fs)
     body["__match_args__"] = tuple(f.name for f in fs if f.init)
     body["__record_fields__"] = fs
+    body["__qualname__"] = cls.__qualname__  # a class nested in a class or a function keeps its path
     meta: Any = type(cls)
     new: type[T] = meta(cls.__name__, cls.__bases__, body)
     if "__init__" not in own:

@@ -316,12 +316,6 @@ def test_classvar_objects_are_not_fields_either() -> None:
     assert C(5).x == 5
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="record bug: a bare ClassVar annotation object (no [..], in a module without the "
-    "__future__ import) is taken for a field — _is_classvar only tests objects with __origin__ — "
-    "so it gets a slot, its class value 2 is lost, and it joins __init__; dataclasses skips it",
-)
 def test_a_bare_classvar_object_is_not_a_field() -> None:
     dc = _without_future_annotations(dataclasses.dataclass(frozen=True, slots=True))
     assert [f.name for f in dataclasses.fields(dc)] == ["x"]  # the reference
@@ -506,13 +500,6 @@ class Gap:
     c: int = 3
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=AssertionError,
-    reason="record bug: __getstate__ skips unset fields and __setstate__ zips the rest onto the "
-    "field names in order, so with b unset, c's value lands in b and c is lost; dataclasses "
-    "raises AttributeError instead of shifting",
-)
 def test_copying_with_an_unset_field_does_not_shift_the_values() -> None:
     g = Gap(1)
     try:
@@ -614,14 +601,6 @@ class Outer:
         v: int
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="record bug: record() rebuilds the class from dict(cls.__dict__), which has no "
-    "__qualname__ (type() keeps it out of the dict), so a nested or local class gets its bare "
-    "name: repr is 'Inner(v=1)' where dataclasses writes 'Outer.Inner(v=1)', and pickle cannot "
-    "find the class ('attribute lookup Inner on test_record failed'); fix: "
-    "body['__qualname__'] = cls.__qualname__",
-)
 def test_a_nested_class_keeps_its_qualified_name() -> None:
     assert Outer.Inner.__qualname__ == "Outer.Inner"
     assert repr(Outer.Inner(1)) == "Outer.Inner(v=1)"
@@ -745,26 +724,12 @@ def _imports_dataclasses(path: Path) -> bool:
     return False
 
 
-#: project modules still importing ``dataclasses`` (see the xfail test below)
-STILL_ON_DATACLASSES = {"constructions/cylinders_intersection/construction.py"}
-
-
 def _on_dataclasses() -> set[str]:
     files = _project_files()
     assert len(files) > 50 and ROOT / "drafting" / "record.py" in files
     return {p.relative_to(ROOT).as_posix() for p in files if _imports_dataclasses(p)}
 
 
-def test_no_other_project_module_imports_dataclasses() -> None:
-    assert _on_dataclasses() <= STILL_ON_DATACLASSES
-
-
-@pytest.mark.xfail(
-    strict=True,
-    reason="constructions/cylinders_intersection/construction.py still uses a mutable "
-    "@dataclass (Plane), so `monge build cylinders-intersection` (and `--all`) imports "
-    "dataclasses, inspect, ast and dis (about 7 ms cold)",
-)
 def test_no_project_module_imports_dataclasses() -> None:
     assert _on_dataclasses() == set()
 

@@ -24,7 +24,6 @@ Only drafting operations on the sheet; the results are read. This module never i
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
 from typing import Any
 
 from drafting import geometry as g
@@ -33,7 +32,7 @@ from drafting.errors import NoIntersection, Tangent
 from drafting.geometry import Line, Point
 from drafting.instruments import EXACT, Drafter, GivenValue, Pencil, Span
 from drafting.monge import ELEVATION, MongeFrame, Proj, View, aux_view, back, project
-from drafting.record import record
+from drafting.record import field, record
 from drafting.steps import LineClass, Step, readings
 
 C = LineClass
@@ -73,7 +72,7 @@ class Given:
         )
 
 
-@dataclass
+@record
 class Plane:
     """An auxiliary frontal plane: its depth (sheet mm, taken with the divider), its trace in the
     plan and its edge in the profile view, and the roots it gave: the plan points on ①'s circle
