@@ -40,6 +40,10 @@ if TYPE_CHECKING:
 
 #: Ring distances (mm) from the element at which candidates are tried.
 RINGS = (1.2, 2.0, 3.0, 4.5, 6.5, 9.0, 12.0, 16.0, 21.0, 27.0, 35.0, 45.0)
+#: Further rings, tried only for a label none of whose :data:`RINGS` candidates is clear, in
+#: sixteen directions from each of its anchors (a line's or an arc's too, not only square to
+#: it): in a crowded drawing a label is led in from where there is room rather than set on a line.
+FAR_RINGS = (6.5, 9.0, 12.0, 16.0, 21.0, 27.0, 35.0, 45.0, 55.0, 70.0, 90.0)
 #: Beyond this distance (mm) a leader line joins the label to its element.
 LEADER_FROM = 6.0
 #: Clearance (mm) between a label's box and line work (beyond the strokes' half-width).
@@ -461,29 +465,34 @@ def place_labels(
         if w == 0:
             continue
         cands: list[tuple[float, float, float, float, float]] = []  # cx, cy, ring distance, ax, ay
-        for ring, d in enumerate(RINGS):
-            for ax, ay, nx, ny in req.anchors:
-                for ux, uy in _directions(nx, ny, ring):
-                    cx, cy = _box_for(ax, ay, ux, uy, d, w, h)
-                    cands.append((cx, cy, d, ax, ay))
         valid: list[int] = []
         cand_boxes: list[tuple[float, float, float, float]] = []
         best = -1
-        for i, (cx, cy, _, _, _) in enumerate(cands):
-            b = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
-            if b[0] < frame.x or b[1] < frame.y or b[2] > frame.right or b[3] > frame.bottom:
-                continue
-            if any(b[0] < k[2] and k[0] < b[2] and b[1] < k[3] and k[1] < b[3] for k in keep):
-                continue
-            if any(
-                b[0] - gap < o[2] and o[0] < b[2] + gap and b[1] - gap < o[3] and o[1] < b[3] + gap
-                for o in boxes
-            ):
-                continue
-            valid.append(i)
-            cand_boxes.append(b)
-            if obstacles.count(b, stop_at=1) == 0 and not _leader_crosses(cands[i], b, boxes):
-                best = len(valid) - 1  # the first clear candidate, its leader clear of other labels
+        for rings, far in ((RINGS, False), (FAR_RINGS, True)):
+            start = len(cands)
+            for ring, d in enumerate(rings):
+                for ax, ay, nx, ny in req.anchors:
+                    for ux, uy in _SIXTEEN if far else _directions(nx, ny, ring):
+                        cx, cy = _box_for(ax, ay, ux, uy, d, w, h)
+                        cands.append((cx, cy, d, ax, ay))
+            for i in range(start, len(cands)):
+                cx, cy = cands[i][0], cands[i][1]
+                b = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
+                if b[0] < frame.x or b[1] < frame.y or b[2] > frame.right or b[3] > frame.bottom:
+                    continue
+                if any(b[0] < k[2] and k[0] < b[2] and b[1] < k[3] and k[1] < b[3] for k in keep):
+                    continue
+                if any(
+                    b[0] - gap < o[2] and o[0] < b[2] + gap and b[1] - gap < o[3] and o[1] < b[3] + gap
+                    for o in boxes
+                ):
+                    continue
+                valid.append(i)
+                cand_boxes.append(b)
+                if obstacles.count(b, stop_at=1) == 0 and not _leader_crosses(cands[i], b, boxes):
+                    best = len(valid) - 1  # the first clear candidate, its leader clear of other labels
+                    break
+            if best >= 0:
                 break
         if not valid:
             continue

@@ -11,16 +11,19 @@ from __future__ import annotations
 from typing import Any
 
 from constructions.hashish_shebl import construction as hs
-from drafting.layout import TRIAL_FRAME, best_arrangement, monge_views, step_markers
+from drafting.layout import TRIAL_FRAME, FreePlacement, monge_views, place_free, step_markers
 from drafting.monge import MongeFrame
 from drafting.plate import Plate, Table
 from drafting.sheet import (
+    AREA_INSET,
+    SCALE_BAR_STRIP,
+    Rect,
     Scale,
     ScaleBar,
     Sheet,
     TitleBlock,
-    default_scale_bar,
     round_length,
+    scale_bar_extent,
 )
 from drafting.steps import Step
 
@@ -35,8 +38,10 @@ MARKER_AT = {1: "O″", 2: "D″", 3: "P″", 4: "ε", 5: "[P₁]", 6: "v_ρ", 7
 def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: TitleBlock) -> Plate:
     """The full plate for parameters ``values`` (keys of ``monge solve hashish-shebl``).
 
-    The drawing and the results table are arranged (:func:`drafting.layout.best_arrangement`)
-    so that the drawing comes out at the largest ISO 5455 scale the sheet allows."""
+    The drawing is fitted into the frame less the title block and the results table
+    (:func:`drafting.layout.place_free`): at the largest ISO 5455 scale at which its points,
+    circles and a piece of every labelled line fit, centred in the room it has; the table, the
+    scale bar and the notes stand together in a corner of the frame."""
     from drafting.render.scene import table_size
 
     given = hs.Given.from_values(values)
@@ -44,28 +49,31 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
     def run(frame: MongeFrame) -> tuple[tuple[Step, ...], object]:
         return hs.solve(given, frame)
 
-    trial_steps, trial_result = hs.solve(given, TRIAL_FRAME)  # sizes the table, fits the drawing
-    rows = _rows(values, trial_result)
-    probe = Table("Results read on the sheet", rows, height=2.5)
-    tw, th, _ = table_size(probe)
-    arr, placed = best_arrangement(run, sheet, tw + 4.0, th, scale, fit_points=True, trial=trial_steps)
+    trial_steps = hs.solve(given, TRIAL_FRAME)[0]  # fits the drawing
+    fp = place_free(run, sheet, TABLE_W, TABLE_H, scale, trial=trial_steps)
+    placed = fp.placed
     graphical: dict[str, Any] = placed.result  # type: ignore[assignment]
     frame = placed.frame
-    table_at = arr.table_at
+    rows = _rows(values, graphical)
+    tw = table_size(Table("Results read on the sheet", rows, height=2.5))[0]
+    table_at = (fp.table_at[0] + TABLE_W - tw, fp.table_at[1])  # at the right of its room
     table = Table(
         "Results read on the sheet",
-        _rows(values, graphical),
+        rows,
         at=table_at,
         height=2.5,
         id="results",
         row_steps=ROW_STEPS,
     )
-    bar = default_scale_bar(sheet, placed.scale)
-    if arr.bar is not None:
-        x, y, room = arr.bar
-        bar = ScaleBar(round_length(placed.scale, min(100.0, room)), x, y, bar.unit)
+    x, y, room = fp.bar
+    bar = ScaleBar(round_length(placed.scale, min(100.0, room)), x, y)
     steps = placed.steps
-    notes = _clip_notes(placed.outside) + _conditioning_note(values, placed.frame)
+    width = max(tw, TABLE_W)
+    notes = _wrapped(_clip_notes(placed.outside), width) + _conditioning_note(values, frame, width)
+    area = sheet.frame.inset(AREA_INSET)
+    keep = (*fp.keep_out, scale_bar_extent(bar, placed.scale))
+    notes_at = _notes_at(notes, steps, sheet, fp, keep) if notes else None
+    markers = step_markers(steps, MARKER_AT, area, keep_out=_marker_keep_out(keep, notes, notes_at))
     return Plate(
         sheet=sheet,
         title_block=title,
@@ -74,12 +82,72 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
         views=monge_views(frame),
         tables=(table,),
         notes=notes,
-        notes_at=(table_at[0], table_at[1] + 8.0 + 5.6 * (len(table.rows) + 1)) if notes else None,
+        notes_at=notes_at,
         scale_bar=bar,
-        step_numbers=step_markers(steps, MARKER_AT, arr.draw),
+        step_numbers=markers,
         name="hashish-shebl",
-        room=arr.draw,
+        drawing_area=fp.clip,
+        room=fp.room,
     )
+
+
+#: The room (mm) kept for the results table, at a corner of the frame: the paper's example's
+#: table (the widest: it has the paper's column) lettered at 2.5 mm. The drawing's frame depends
+#: on the values, the sheet and the scale only, so that ``monge protocol`` and ``monge check``
+#: (:meth:`constructions.protocol.Construction.place`) draft on the plate's frame.
+TABLE_W, TABLE_H = 88.0, 61.0
+#: mm between the scale bar's strip and the notes under it
+NOTE_GAP = 3.0
+
+
+def _notes_at(
+    notes: tuple[str, ...], steps: tuple[Step, ...], sheet: Sheet, fp: FreePlacement, keep: tuple[Rect, ...]
+) -> tuple[float, float]:
+    """Where the notes go: under the table and scale bar, else in another corner of the frame,
+    the first place clear of the line work (else the one crossing the fewest strokes)."""
+    from drafting.labels import Obstacles
+    from drafting.render.scene import notes_size
+
+    w, h = notes_size(notes)
+    f = sheet.frame.inset(AREA_INSET)
+    tb = fp.keep_out[0]
+    x = fp.table_at[0] + TABLE_W - w if fp.table_at[0] + TABLE_W / 2 > f.x + f.w / 2 else fp.table_at[0]
+    under = fp.table_at[1] + TABLE_H + SCALE_BAR_STRIP + NOTE_GAP
+    above = fp.table_at[1] - NOTE_GAP - h
+    cands = [
+        (x, under),
+        (x, above),
+        (f.right - w, f.y),
+        (f.x, f.y),
+        (f.x, f.bottom - h),
+        (f.right - w, tb.y - h),
+    ]
+    rects = [Rect(cx, cy, w, h) for cx, cy in cands]
+    ok = [r for r in rects if f.contains(r) and not any(r.intersects(k) for k in keep)]
+    if not ok:
+        return cands[0]
+    obstacles = Obstacles.from_elements((e for s in steps for e in s.elements), fp.clip)
+    hits = obstacles.hits([(r.x - 1, r.y - 1, r.right + 1, r.bottom + 1) for r in ok])
+    best = min(range(len(ok)), key=lambda i: (hits[i], i))
+    return ok[best].x, ok[best].y
+
+
+def _marker_keep_out(
+    keep: tuple[Rect, ...], notes: tuple[str, ...], at: tuple[float, float] | None
+) -> tuple[Rect, ...]:
+    """The step numbers keep out of the title block, the table, the scale bar and the notes."""
+    from drafting.render.scene import notes_size
+
+    if not notes or at is None:
+        return keep
+    w, h = notes_size(notes)
+    return (*keep, Rect(at[0] - 1.0, at[1] - 1.0, w + 2.0, h + 2.0))
+
+
+def _wrapped(lines: tuple[str, ...], width: float) -> tuple[str, ...]:
+    from drafting.lettering import wrap
+
+    return tuple(wrap([" ".join(lines)], width, 3.5)) if lines else ()
 
 
 def _rows(values: dict[str, Any], gr: dict[str, Any]) -> tuple[tuple[str, ...], ...]:
@@ -126,8 +194,7 @@ def _clip_notes(outside: tuple[str, ...]) -> tuple[str, ...]:
         return ()
     names = ", ".join(dict.fromkeys(outside))
     return (
-        f"{names}: wholly outside the drawing at this",
-        "scale (its intersections are found on the",
+        f"{names}: wholly outside the drawing at this scale (its intersections are found on the "
         "whole line); lines are cut at the edge.",
     )
 
@@ -136,9 +203,9 @@ def _clip_notes(outside: tuple[str, ...]) -> tuple[str, ...]:
 NOTE_SAMPLES = 30
 
 
-def _conditioning_note(values: dict[str, Any], frame: MongeFrame) -> tuple[str, ...]:
+def _conditioning_note(values: dict[str, Any], frame: MongeFrame, width: float) -> tuple[str, ...]:
     """The ill-conditioning warning (:func:`constructions.checking.conditioning`) as a note,
-    wrapped to the results table's width."""
+    wrapped to ``width`` (the results table's)."""
     from constructions import checking
     from constructions.hashish_shebl import HASHISH_SHEBL
     from drafting.lettering import wrap
@@ -146,4 +213,4 @@ def _conditioning_note(values: dict[str, Any], frame: MongeFrame) -> tuple[str, 
     line = checking.conditioning(checking.study(HASHISH_SHEBL, values), samples=NOTE_SAMPLES, frame=frame)
     if not line:
         return ()
-    return tuple(wrap([line.removeprefix("warning: ")], 100.0, 3.5))
+    return tuple(wrap([line.removeprefix("warning: ")], width, 3.5))
