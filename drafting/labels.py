@@ -431,7 +431,8 @@ def _leader_crosses(
     b: tuple[float, float, float, float],
     boxes: Sequence[tuple[float, float, float, float]],
 ) -> bool:
-    """Whether the leader a candidate would need runs through a label placed before it."""
+    """Whether the leader a candidate would need runs through one of ``boxes`` (the labels
+    placed before it, the step numbers and the other keep-out rectangles)."""
     _, _, d, ax, ay = cand
     leader = _leader(ax, ay, b, d)
     if leader is None:
@@ -468,6 +469,7 @@ def place_labels(
         valid: list[int] = []
         cand_boxes: list[tuple[float, float, float, float]] = []
         best = -1
+        boxes_keep = boxes + keep  # a leader runs through no label, step number, table …
         for rings, far in ((RINGS, False), (FAR_RINGS, True)):
             start = len(cands)
             for ring, d in enumerate(rings):
@@ -489,7 +491,7 @@ def place_labels(
                     continue
                 valid.append(i)
                 cand_boxes.append(b)
-                if obstacles.count(b, stop_at=1) == 0 and not _leader_crosses(cands[i], b, boxes):
+                if obstacles.count(b, stop_at=1) == 0 and not _leader_crosses(cands[i], b, boxes_keep):
                     best = len(valid) - 1  # the first clear candidate, its leader clear of other labels
                     break
             if best >= 0:
@@ -500,7 +502,9 @@ def place_labels(
         if not clear:
             # no clear candidate: the one touching the fewest strokes, the nearest among equals
             hits = obstacles.hits(cand_boxes)
-            crossed = [_leader_crosses(cands[i], cb, boxes) for i, cb in zip(valid, cand_boxes, strict=True)]
+            crossed = [
+                _leader_crosses(cands[i], cb, boxes_keep) for i, cb in zip(valid, cand_boxes, strict=True)
+            ]
             best = min(range(len(valid)), key=lambda j: (hits[j] + crossed[j], j))
         cx, cy, d, ax, ay = cands[valid[best]]
         b = cand_boxes[best]
