@@ -363,16 +363,26 @@ def test_the_report_names_the_sheet_chosen_and_the_sheets_tried(
 
 @pytest.mark.parametrize("jobs", ["1", "2"])
 def test_all_each_plate_its_sheet_figures_without(jobs: str, capsys: pytest.CaptureFixture[str]) -> None:
-    from plates.build import Common, _build_all, _plate_def
+    """With ``--all`` (in one process or two) each plate gets the sheet it gets alone, the
+    progress line names it, and a figure is built without a sheet."""
+    from plates.build import Common, _build_all, _build_one, _plate_def
     from plates.cli import build_parser
 
-    defs = [_plate_def(n) for n in ("demo", "hashish-shebl-fig2", "true-length")]
+    names = ("demo", "hashish-shebl-fig2", "true-length")
+    defs = [_plate_def(n) for n in names]
+    common = Common(None, ("svg",), 150, Path("out"), None)
     args = build_parser().parse_args(["build", "--all", "--sheet", "auto", "--jobs", jobs])
-    files = _build_all(defs, args, Common(None, ("svg",), 150, Path("out"), None))
+    files = _build_all(defs, args, common)
     err = capsys.readouterr().err
-    assert 'data-sheet="A3" data-orientation="landscape"' in str(files[Path("out/true-length.svg")])
+    for name in ("demo", "true-length"):
+        alone, note = _build_one(
+            _plate_def(name), build_parser().parse_args(["build", name, "--sheet", "auto"]), common
+        )
+        assert files[Path(f"out/{name}.svg")] == alone[Path(f"out/{name}.svg")]
+        sheet = re.search(r'data-sheet="(A\d)" data-orientation="(\w+)"', str(alone[Path(f"out/{name}.svg")]))
+        assert sheet is not None and note.startswith(f"{sheet.group(1)} {sheet.group(2)} at ")
+        assert f"] {name} (" in err and f"s): on {note}\n" in err, err
     assert "data-sheet" not in str(files[Path("out/hashish-shebl-fig2.svg")])
-    assert re.search(r"\] true-length \(\d+\.\d\d s\): on A3 landscape at 1:1 \(", err), err
     assert re.search(r"\] hashish-shebl-fig2 \(\d+\.\d\d s\)\n", err), err
 
 
@@ -469,6 +479,26 @@ def test_a_line_dropped_at_the_drawings_edge_is_outside() -> None:
     assert _outside(p, None) == ()
     assert _outside(p, frozenset({"far", "N"})) == ()
     assert _outside(p, frozenset({"far", "N", "h_ρ"})) == ("h_ρ",)
+
+
+def test_the_papers_plate_drafted_once_for_its_labels() -> None:
+    """Hashish & Shebl's layout cuts its lines at the drawing's edge: its labels are drafted
+    once on the trial frame, and the paper's example, drawn whole, has none outside. The other
+    plates keep every element: nothing drafted for them."""
+    from plates.build import Options, _drafted_labels, _outside, make_plate
+    from plates.catalogue import plate
+
+    hs = plate("hashish-shebl")
+    assert hs.construction is not None
+    values = hs.construction.defaults
+    drafted = _drafted_labels(hs, values)
+    assert drafted is not None and {"h_ρ", "v_ρ", "P₁″", "(B)"} <= drafted
+    p = make_plate(hs, values, Options(Sheet("A3"), None, ("svg",), 150, Path("o"), False))
+    assert _outside(p, drafted) == ()
+    assert _outside(p, drafted | {"a line not drawn"}) == ("a line not drawn",)
+    generic = plate("true-length")
+    assert generic.construction is not None
+    assert _drafted_labels(generic, generic.construction.defaults) is None
 
 
 def test_outside_is_the_legibility_reports() -> None:
