@@ -26,7 +26,7 @@ from __future__ import annotations
 import itertools
 import math
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from typing import TYPE_CHECKING, Literal
 
 from drafting import lettering
@@ -366,9 +366,25 @@ class Obstacles:
 
         With ``stop_at`` > 0, counting stops there (``count(b, 1) == 0`` asks "is b clear?").
         """
-        n = 0
         segs, boxes, r = self._segs, self._boxes, self.reach
         x0, y0, x1, y1 = box[0] - r, box[1] - r, box[2] + r, box[3] + r
+        if stop_at == 1:  # "is the box clear?": the first stroke near it answers, no set needed
+            if self._pending:
+                self._index()
+            c = CELL
+            m = r + c / 4
+            grid = self._grid
+            for i in range(math.floor((box[0] - m) / c), math.floor((box[2] + m) / c) + 1):
+                for j in range(math.floor((box[1] - m) / c), math.floor((box[3] + m) / c) + 1):
+                    for k in grid.get((i, j), ()):
+                        sx0, sy0, sx1, sy1 = boxes[k]
+                        if sx0 > x1 or sx1 < x0 or sy0 > y1 or sy1 < y0:
+                            continue
+                        ax, ay, bx, by = segs[k]
+                        if seg_box_distance_le(ax, ay, bx, by, box, r):
+                            return 1
+            return 0
+        n = 0
         for k in self._near(box):  # the count does not depend on the order
             sx0, sy0, sx1, sy1 = boxes[k]
             if sx0 > x1 or sx1 < x0 or sy0 > y1 or sy1 < y0:
@@ -438,7 +454,26 @@ def _leader_crosses(
     if leader is None:
         return False
     (x0, y0), (x1, y1) = leader
-    return any(_seg_crosses_box(x0, y0, x1, y1, o) for o in boxes)
+    lx0, lx1 = (x0, x1) if x0 <= x1 else (x1, x0)
+    ly0, ly1 = (y0, y1) if y0 <= y1 else (y1, y0)
+    for o in boxes:  # a box apart from the leader's own box cannot meet it: skipped inline
+        if o[0] > lx1 or o[2] < lx0 or o[1] > ly1 or o[3] < ly0:
+            continue
+        if _seg_crosses_box(x0, y0, x1, y1, o):
+            return True
+    return False
+
+
+def _candidates(
+    req: LabelRequest, w: float, h: float, rings: Sequence[float], far: bool
+) -> Iterator[tuple[float, float, float, float, float]]:
+    """A label's candidate centres (cx, cy, ring distance, anchor x, anchor y), nearest ring first;
+    ``far``: in sixteen directions from every anchor."""
+    for ring, d in enumerate(rings):
+        for ax, ay, nx, ny in req.anchors:
+            for ux, uy in _SIXTEEN if far else _directions(nx, ny, ring):
+                cx, cy = _box_for(ax, ay, ux, uy, d, w, h)
+                yield cx, cy, d, ax, ay
 
 
 def place_labels(
@@ -465,33 +500,33 @@ def place_labels(
         w, h = lettering.measure(req.text, req.height)
         if w == 0:
             continue
-        cands: list[tuple[float, float, float, float, float]] = []  # cx, cy, ring distance, ax, ay
-        valid: list[int] = []
+        valid: list[tuple[float, float, float, float, float]] = []  # cx, cy, ring distance, ax, ay
         cand_boxes: list[tuple[float, float, float, float]] = []
         best = -1
         boxes_keep = boxes + keep  # a leader runs through no label, step number, table …
+        axs = [a[0] for a in req.anchors]
+        ays = [a[1] for a in req.anchors]
         for rings, far in ((RINGS, False), (FAR_RINGS, True)):
-            start = len(cands)
-            for ring, d in enumerate(rings):
-                for ax, ay, nx, ny in req.anchors:
-                    for ux, uy in _SIXTEEN if far else _directions(nx, ny, ring):
-                        cx, cy = _box_for(ax, ay, ux, uy, d, w, h)
-                        cands.append((cx, cy, d, ax, ay))
-            for i in range(start, len(cands)):
-                cx, cy = cands[i][0], cands[i][1]
+            # only the labels and keep-outs within reach of this pass's candidates can meet them
+            r = rings[-1] + w + h + gap + 1.0
+            x0, y0, x1, y1 = min(axs) - r, min(ays) - r, max(axs) + r, max(ays) + r
+            near_keep = [k for k in keep if k[0] < x1 and x0 < k[2] and k[1] < y1 and y0 < k[3]]
+            near_boxes = [o for o in boxes if o[0] < x1 and x0 < o[2] and o[1] < y1 and y0 < o[3]]
+            for cand in _candidates(req, w, h, rings, far):
+                cx, cy = cand[0], cand[1]
                 b = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
                 if b[0] < frame.x or b[1] < frame.y or b[2] > frame.right or b[3] > frame.bottom:
                     continue
-                if any(b[0] < k[2] and k[0] < b[2] and b[1] < k[3] and k[1] < b[3] for k in keep):
+                if any(b[0] < k[2] and k[0] < b[2] and b[1] < k[3] and k[1] < b[3] for k in near_keep):
                     continue
                 if any(
                     b[0] - gap < o[2] and o[0] < b[2] + gap and b[1] - gap < o[3] and o[1] < b[3] + gap
-                    for o in boxes
+                    for o in near_boxes
                 ):
                     continue
-                valid.append(i)
+                valid.append(cand)
                 cand_boxes.append(b)
-                if obstacles.count(b, stop_at=1) == 0 and not _leader_crosses(cands[i], b, boxes_keep):
+                if obstacles.count(b, stop_at=1) == 0 and not _leader_crosses(cand, b, boxes_keep):
                     best = len(valid) - 1  # the first clear candidate, its leader clear of other labels
                     break
             if best >= 0:
@@ -502,11 +537,9 @@ def place_labels(
         if not clear:
             # no clear candidate: the one touching the fewest strokes, the nearest among equals
             hits = obstacles.hits(cand_boxes)
-            crossed = [
-                _leader_crosses(cands[i], cb, boxes_keep) for i, cb in zip(valid, cand_boxes, strict=True)
-            ]
+            crossed = [_leader_crosses(c, cb, boxes_keep) for c, cb in zip(valid, cand_boxes, strict=True)]
             best = min(range(len(valid)), key=lambda j: (hits[j] + crossed[j], j))
-        cx, cy, d, ax, ay = cands[valid[best]]
+        cx, cy, d, ax, ay = valid[best]
         b = cand_boxes[best]
         leader = _leader(ax, ay, b, d)
         lab = PlacedLabel(
