@@ -29,9 +29,9 @@ import os
 import stat
 import sys
 import time
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from drafting.errors import MongeError, UserError
 from drafting.plate import Plate
@@ -39,6 +39,9 @@ from drafting.record import record, replace
 from drafting.sheet import PREFERRED, SIZES, Scale, Sheet, TitleBlock, parse_scale
 from drafting.steps import Step
 from plates.catalogue import PLATES, PlateDef, generic_def, plate
+
+if TYPE_CHECKING:
+    from drafting.monge import MongeFrame
 
 #: what ``--format`` takes: every backend of the render model (:data:`drafting.render.BACKENDS`)
 FORMATS = ("svg", "pdf", "png", "html", "dxf")
@@ -271,20 +274,45 @@ class SheetChoice:
         return f"{sheet_text(self.sheet)} at {self.plate.scale.text}" + (f" ({listed})" if listed else "")
 
 
-def _drafted_labels(pdef: PlateDef, values: Mapping[str, Any]) -> frozenset[str] | None:
-    """The labels of the construction drafted once on the trial frame, for a construction whose
-    layout fits its points and cuts its lines at the drawing's edge (``fit_points``,
-    :func:`drafting.layout.clip_steps`): a labelled line wholly outside the drawing is dropped
-    from the plate, so a label drafted here and absent from the plate is outside. ``None`` for
-    the other plates, whose every element stays on the plate."""
+#: what ``--sheet auto`` tries on a sheet before it builds the plate there: the layout alone,
+#: its scale and the labelled lines it leaves wholly outside (``--scale``: at that scale)
+Probe = Callable[[Sheet, Scale | None], tuple[Scale, tuple[str, ...]]]
+#: the plate whose layout is probed: its notes redraw the construction 30 times
+#: (the conditioning note) and its step numbers are placed like labels, the layout drafts it once
+HS_BUILDER = "plates.hashish_shebl:build"
+
+
+def _drafted(pdef: PlateDef, values: Mapping[str, Any]) -> tuple[frozenset[str] | None, Probe | None]:
+    """For a construction whose layout fits its points and cuts its lines at the drawing's
+    edge (``fit_points``, :func:`drafting.layout.clip_steps`), drafted once on the trial frame:
+    its labels (a labelled line wholly outside the drawing is dropped from the plate, so a label
+    drafted here and absent from the plate is outside) and, for the Hashish & Shebl plate, the
+    probe of its layout (:func:`drafting.layout.place_free` as the plate calls it, from this
+    one trial drawing). ``(None, None)`` for the other plates, whose every element stays on the
+    plate."""
     c = pdef.construction
     if c is None or c.draft is None or not c.layout.fit_points:
-        return None
+        return None, None
     from drafting.instruments import EXACT
     from drafting.layout import TRIAL_FRAME
 
-    steps, _ = c.draft(dict(values), TRIAL_FRAME, EXACT)
-    return frozenset(e.label for s in steps for e in s.elements if e.label)
+    draft = c.draft
+
+    def run(frame: MongeFrame) -> tuple[tuple[Step, ...], object]:
+        return draft(dict(values), frame, EXACT)
+
+    trial = run(TRIAL_FRAME)[0]
+    labels = frozenset(e.label for s in trial for e in s.elements if e.label)
+    if pdef.builder != HS_BUILDER:
+        return labels, None
+    from drafting.layout import place_free
+    from plates.hashish_shebl import TABLE_H, TABLE_W
+
+    def probe(sheet: Sheet, scale: Scale | None) -> tuple[Scale, tuple[str, ...]]:
+        placed = place_free(run, sheet, TABLE_W, TABLE_H, scale, trial=trial).placed
+        return placed.scale, tuple(dict.fromkeys(placed.outside))
+
+    return labels, probe
 
 
 @record
@@ -298,7 +326,7 @@ class _Unlabelled:
 
 def _outside(p: Plate, drafted: frozenset[str] | None) -> tuple[str, ...]:
     """The labelled elements the plate does not show on its drawing: dropped at the drawing's
-    edge (see :func:`_drafted_labels`) or, in the legibility report, wholly outside it."""
+    edge (see :func:`_drafted`) or, in the legibility report, wholly outside it."""
     shown = {e.label for s in p.steps for e in s.elements if e.label}
     dropped = sorted(drafted - shown) if drafted is not None else []
     if dropped:
@@ -309,12 +337,24 @@ def _outside(p: Plate, drafted: frozenset[str] | None) -> tuple[str, ...]:
 
 
 def _try(
-    pdef: PlateDef, values: dict[str, Any], opts: Options, full: Scale, drafted: frozenset[str] | None
+    pdef: PlateDef,
+    values: dict[str, Any],
+    opts: Options,
+    full: Scale,
+    drafted: frozenset[str] | None,
+    probe: Probe | None = None,
 ) -> tuple[Plate | None, Trial]:
     """The plate built on ``opts.sheet`` and whether it holds: at ``opts.scale`` (forced) or at
-    ``full`` or larger, every labelled element on the drawing."""
+    ``full`` or larger, every labelled element on the drawing. With a ``probe`` the plate is
+    built only where its layout holds (and checked again, built)."""
     assert opts.sheet is not None
     try:
+        if probe is not None:
+            scale, outside = probe(opts.sheet, opts.scale)
+            if opts.scale is None and not _at_least(scale, full):
+                return None, Trial(opts.sheet, scale.text)
+            if outside:
+                return None, Trial(opts.sheet, scale.text, outside)
         p = make_plate(pdef, values, opts)
     except UserError as exc:  # it does not fit this sheet (at the forced scale)
         return None, Trial(opts.sheet, "", error=" ".join(str(exc).split()))
@@ -330,21 +370,23 @@ def choose_sheet(pdef: PlateDef, values: dict[str, Any], opts: Options, only: st
     outside is tried again at each smaller ISO 5455 scale down to the full one, before the next
     sheet: the scale is lowered before an element is declared outside.
 
-    Each sheet is a build of the plate in memory (nothing is rendered); the construction is
-    drafted once more on the trial frame for the labels of a ``fit_points`` layout. Raises
-    :class:`UserError` when no sheet up to A0 holds it, naming the best sheet and scale found."""
+    Each sheet is a build of the plate in memory (nothing is rendered), or for the Hashish &
+    Shebl plate its layout alone from one trial drawing, the plate being built on the sheet
+    chosen only (:func:`_drafted`). Raises :class:`UserError` when no sheet up to A0 holds it,
+    naming the best sheet and scale found."""
     assert opts.sheet is not None
     full = opts.scale or full_scale(pdef, values)
-    drafted = _drafted_labels(pdef, values)
+    drafted, probe = _drafted(pdef, values)
     tried: list[Trial] = []
     for sheet in auto_sheets(opts.sheet.orientation, only, opts.sheet.zones):
         at = replace(opts, sheet=sheet)
-        p, trial = _try(pdef, values, at, full, drafted)
+        p, trial = _try(pdef, values, at, full, drafted, probe)
         tried.append(trial)
-        if p is not None and trial.outside and opts.scale is None and _ratio(p.scale) < _ratio(full):
-            lower = [t for m, t in PREFERRED if _ratio(p.scale) < m <= _ratio(full) * (1 + 1e-9)]
+        came = parse_scale(trial.scale) if trial.scale else None
+        if came is not None and trial.outside and opts.scale is None and _ratio(came) < _ratio(full):
+            lower = [t for m, t in PREFERRED if _ratio(came) < m <= _ratio(full) * (1 + 1e-9)]
             for text in lower:
-                p, trial = _try(pdef, values, replace(at, scale=parse_scale(text)), full, drafted)
+                p, trial = _try(pdef, values, replace(at, scale=parse_scale(text)), full, drafted, probe)
                 tried.append(trial)
                 if trial.holds:
                     break

@@ -485,20 +485,83 @@ def test_the_papers_plate_drafted_once_for_its_labels() -> None:
     """Hashish & Shebl's layout cuts its lines at the drawing's edge: its labels are drafted
     once on the trial frame, and the paper's example, drawn whole, has none outside. The other
     plates keep every element: nothing drafted for them."""
-    from plates.build import Options, _drafted_labels, _outside, make_plate
+    from plates.build import Options, _drafted, _outside, make_plate
     from plates.catalogue import plate
 
     hs = plate("hashish-shebl")
     assert hs.construction is not None
     values = hs.construction.defaults
-    drafted = _drafted_labels(hs, values)
+    drafted, probe = _drafted(hs, values)
     assert drafted is not None and {"h_ρ", "v_ρ", "P₁″", "(B)"} <= drafted
+    assert probe is not None
     p = make_plate(hs, values, Options(Sheet("A3"), None, ("svg",), 150, Path("o"), False))
     assert _outside(p, drafted) == ()
     assert _outside(p, drafted | {"a line not drawn"}) == ("a line not drawn",)
     generic = plate("true-length")
     assert generic.construction is not None
-    assert _drafted_labels(generic, generic.construction.defaults) is None
+    assert _drafted(generic, generic.construction.defaults) == (None, None)
+
+
+#: Hashish & Shebl configurations: the paper's, a tall one (O high), the issue's two
+HS_CASES = [
+    [],
+    ["Z0=80"],
+    ["nu=35", "phi=70"],
+    ["nu=50", "phi=45", "P=-25,40,10", "Z0=30", "xy=12,4"],
+]
+
+
+@pytest.mark.parametrize("given", HS_CASES, ids=lambda g: ",".join(g) or "paper")
+def test_the_probe_of_the_papers_plate_is_its_build(given: list[str]) -> None:
+    """The sheets are tried on the plate's layout alone (no notes, no step numbers): on every
+    sheet it gives the scale and the labelled lines outside of the plate built there, or the
+    same refusal (auto and a forced 2:1)."""
+    from drafting.params import parse_assignments, resolve
+    from plates.build import Options, _drafted, _outside, auto_sheets, make_plate
+    from plates.catalogue import plate
+
+    pdef = plate("hashish-shebl")
+    assert pdef.construction is not None
+    values = resolve(pdef.construction.specs, parse_assignments(given), None, construction=pdef.name)
+    drafted, probe = _drafted(pdef, values)
+    assert probe is not None
+    for scale in (None, Scale(0.5, "2:1")):
+        for sheet in auto_sheets("landscape"):
+            opts = Options(sheet, scale, ("svg",), 150, Path("o"), False)
+            try:
+                p = make_plate(pdef, values, opts)
+            except UserError as exc:
+                with pytest.raises(UserError) as probed:
+                    probe(sheet, scale)
+                assert str(probed.value) == str(exc)
+                continue
+            came, outside = probe(sheet, scale)
+            assert (came.text, outside) == (p.scale.text, _outside(p, drafted)), (sheet, scale)
+
+
+def test_the_papers_plate_is_built_on_the_sheet_chosen_only(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A tall configuration that needs A3: the sheets before it are probed, the plate is built
+    once, and it is the plate the ordinary build makes on that sheet."""
+    from drafting.params import parse_assignments, resolve
+    from plates import build as build_module
+    from plates.catalogue import plate
+
+    pdef = plate("hashish-shebl")
+    assert pdef.construction is not None
+    values = resolve(pdef.construction.specs, parse_assignments(["Z0=80"]), None, construction=pdef.name)
+    built: list[Sheet] = []
+    make_plate = build_module.make_plate
+
+    def counting(pdef: Any, values: Any, opts: Any) -> Plate:
+        built.append(opts.sheet)
+        return make_plate(pdef, values, opts)
+
+    monkeypatch.setattr(build_module, "make_plate", counting)
+    choice = build_module.choose_sheet(pdef, values, options(), None)
+    assert len(choice.tried) > 1 and not any(t.holds for t in choice.tried[:-1])
+    assert built == [choice.sheet]
+    opts = build_module.Options(choice.sheet, None, ("svg",), 150, Path("o"), False)
+    assert choice.plate == make_plate(pdef, values, opts)
 
 
 def test_outside_is_the_legibility_reports() -> None:
