@@ -23,6 +23,7 @@ from drafting.record import record, replace
 from drafting.sheet import (
     AREA_INSET,
     PREFERRED,
+    SCALE_BAR_H,
     SCALE_BAR_STRIP,
     Rect,
     Scale,
@@ -317,6 +318,8 @@ STEP = 2.0
 CLEAR_ENOUGH = 15.0
 #: Gap (mm) kept between the drawing's footprint and the table or the title block.
 BLOCK_GAP = 2.0
+#: Room (mm) the scale bar takes under the table: its numbers, the bar, and 1.5 mm below.
+BAR_UNDER = 13.5
 #: Room (mm) kept around a labelled line's piece in the footprint.
 LINE_ROOM = 1.0
 #: Clearance (mm) between the frame and the footprint (which holds the labels' room).
@@ -349,11 +352,14 @@ def footprint(
 ) -> tuple[list[Box4], list[Box4], list[Box4], list[Box4]]:
     """What the drawing occupies, in the coordinates it was drafted in, as boxes: the upper
     views' points and lines, the plan's (``plan_views``) points and lines. Each point, circle,
-    arc and ellipse is a box; each labelled line adds its part nearest the points
+    arc and ellipse is a box (an unlabelled circle or ellipse counts with the lines: it needs
+    no room for a label); each labelled line adds its part nearest the points
     (:data:`LINE_PIECE` long at 1:1, beyond them); other lines are cut at the edge of what the
     rest occupies."""
     upper: list[Box4] = []
     lower: list[Box4] = []
+    up_lines: list[Box4] = []
+    lo_lines: list[Box4] = []
     lines: list[tuple[Segment, bool]] = []
     for s in steps:
         for e in s.elements:
@@ -370,9 +376,11 @@ def footprint(
             pts = shape_points(shape)
             if pts:
                 xs, ys = [p[0] for p in pts], [p[1] for p in pts]
-                (lower if lower_view else upper).append((min(xs), min(ys), max(xs), max(ys)))
-    up_lines: list[Box4] = []
-    lo_lines: list[Box4] = []
+                box = (min(xs), min(ys), max(xs), max(ys))
+                if not e.label and isinstance(shape, (Circle, Ellipse)):  # no label needs room
+                    (lo_lines if lower_view else up_lines).append(box)
+                else:
+                    (lower if lower_view else upper).append(box)
     for seg, lower_view in lines:
         near = _bounds(lower if lower_view else upper) or _bounds(upper + lower)
         if near is None:
@@ -402,6 +410,7 @@ class Spot:
     oy: float
     clearance: float
     room: Rect
+    extent: Rect  #: the footprint's bounding box at the offset chosen
 
 
 def fit_footprint(boxes: Sequence[Box4], area: Rect, obstacles: Sequence[Rect]) -> Spot | None:
@@ -477,7 +486,8 @@ def fit_footprint(boxes: Sequence[Box4], area: Rect, obstacles: Sequence[Rect]) 
     r = ranges[-j_neg]
     assert r is not None
     room = Rect.from_bounds(fb[0] + r[0], fb[1] + oy_lo + up * dy, fb[2] + r[1], fb[3] + oy_lo + down * dy)
-    return Spot(ox, oy, clear, room)
+    extent = Rect.from_bounds(fb[0] + ox, fb[1] + oy, fb[2] + ox, fb[3] + oy)
+    return Spot(ox, oy, clear, room, extent)
 
 
 @record
@@ -489,7 +499,7 @@ class FreePlacement:
     table_at: tuple[float, float]
     bar: tuple[float, float, float]
     room: Rect  #: the room the drawing is centred in
-    clip: Rect  #: where its lines are cut
+    clip: Rect  #: where its lines are cut: a little beyond its footprint
     keep_out: tuple[Rect, ...]  #: the title block's and the table's rectangles (with their gaps)
     shared: bool  #: both views on one ground line
 
@@ -582,7 +592,7 @@ def place_free(
     overlap = up is not None and lo is not None and lo[1] < up[3]
     area = sheet.frame.inset(FIT_INSET)
     tb = _title_keep_out(sheet, BLOCK_GAP)
-    block_w, block_h = table_w, table_h + SCALE_BAR_STRIP
+    block_w, block_h = table_w, table_h + BAR_UNDER
     corners = block_corners(sheet, block_w, block_h)
     whole = _bounds(up_boxes + lo_boxes)
     assert whole is not None
@@ -623,9 +633,7 @@ def place_free(
 
     first: FreePlacement | None = None
     for sc, dy, shared, at, spot in options():
-        fp = _draft_free(
-            run, sc, dy, shared, at, spot, area, tb, block_w, block_h, table_h, plan_views, up, pad
-        )
+        fp = _draft_free(run, sc, dy, shared, at, spot, area, tb, block_w, block_h, table_h, plan_views, up)
         if not fp.placed.outside:
             return fp
         first = first or fp
@@ -661,7 +669,6 @@ def _draft_free(
     table_h: float,
     plan_views: Sequence[str],
     up: Box4 | None,
-    pad: float,
 ) -> FreePlacement:
     """The construction drafted where :func:`place_free` put it, its lines cut at the room's
     edge and kept out of the title block and the table."""
@@ -669,8 +676,8 @@ def _draft_free(
     frame = MongeFrame(spot.ox, spot.oy, spot.oy + dy, s)
     steps, result = run(frame)
     block = Rect(at[0] - BLOCK_GAP, at[1] - BLOCK_GAP, block_w + 2 * BLOCK_GAP, block_h + 2 * BLOCK_GAP)
-    reach = pad + LINE_PIECE / 2
-    r = spot.room
+    reach = LINE_PIECE / 2  # lines run on a little past the footprint (which holds the labels' room)
+    r = spot.extent
     clip = Rect.from_bounds(
         max(area.x, r.x - reach),
         max(area.y, r.y - reach),
@@ -708,5 +715,5 @@ def _draft_free(
     final = _union(list(extents(e for st in out_steps for e in st.elements).values()))
     assert final is not None
     placed = Placed(frame, sc, tuple(out_steps), result, final, tuple(cut), tuple(dict.fromkeys(outside)))
-    bar = (at[0], at[1] + table_h + 10.0, block_w - 20.0)
+    bar = (at[0], at[1] + table_h + BAR_UNDER - SCALE_BAR_H - 1.5, block_w - 20.0)
     return FreePlacement(placed, at, bar, spot.room, clip, (tb, block), shared)

@@ -11,12 +11,11 @@ from __future__ import annotations
 from typing import Any
 
 from constructions.hashish_shebl import construction as hs
-from drafting.layout import TRIAL_FRAME, FreePlacement, monge_views, place_free, step_markers
+from drafting.layout import BAR_UNDER, TRIAL_FRAME, FreePlacement, monge_views, place_free, step_markers
 from drafting.monge import MongeFrame
 from drafting.plate import Plate, Table
 from drafting.sheet import (
     AREA_INSET,
-    SCALE_BAR_STRIP,
     Rect,
     Scale,
     ScaleBar,
@@ -112,7 +111,7 @@ def _notes_at(
     f = sheet.frame.inset(AREA_INSET)
     tb = fp.keep_out[0]
     x = fp.table_at[0] + TABLE_W - w if fp.table_at[0] + TABLE_W / 2 > f.x + f.w / 2 else fp.table_at[0]
-    under = fp.table_at[1] + TABLE_H + SCALE_BAR_STRIP + NOTE_GAP
+    under = fp.table_at[1] + TABLE_H + BAR_UNDER + NOTE_GAP
     above = fp.table_at[1] - NOTE_GAP - h
     cands = [
         (x, under),
