@@ -101,8 +101,8 @@ def title_block(sheet: Sheet, block: TitleBlock, scale_text: str = "") -> Group:
         rows = [
             (14.0, [("title", "Title", block.title, 130 / 180, TITLE_H),
                     ("number", "Drawing number", block.drawing_number, 50 / 180, VALUE_H)]),
-            (11.0, [("construction", "Construction", block.construction, 0.5, VALUE_H),
-                    ("source", "Source", block.source, 0.5, VALUE_H)]),
+            (11.0, [("construction", "Construction", block.construction, 63 / 180, VALUE_H),
+                    ("source", "Source", block.source, 117 / 180, VALUE_H)]),
             (11.0, [("author", "Author", block.author, 45 / 180, VALUE_H),
                     ("institution", "Institution", block.institution, 45 / 180, VALUE_H),
                     ("scale", "Scale", scale, 25 / 180, VALUE_H),

@@ -157,6 +157,22 @@ def test_long_title_shrinks_then_is_shortened() -> None:
     assert any(t.endswith("…") for t in texts)
 
 
+@pytest.mark.parametrize("size,orientation", [("A4", "landscape"), ("A4", "portrait"), ("A3", "landscape")])
+def test_the_papers_source_is_not_cut(size: str, orientation: str) -> None:
+    """The Hashish & Shebl plate's Source (106 mm at 2.5 mm) fits whole, also in A4's compact
+    block, where the Source field is 117 mm wide (the Construction field 63 mm: the longest
+    construction name of a plate on a sheet, 55 mm at 3.5 mm, still fits at full height)."""
+    from plates.catalogue import PLATES
+
+    source = PLATES["hashish-shebl"].source
+    names = [p.construction.name for p in PLATES.values() if p.construction and p.sheet]
+    longest = max(names, key=lambda n: lettering.advance(n, 3.5))
+    g = title_block(Sheet(size, orientation), _block(source=source, construction=longest))  # type: ignore[arg-type]
+    got = {p.text: p.height for p in walk(g) if isinstance(p, Lettering)}
+    assert source in got and got[source] >= 2.5
+    assert got[longest] == 3.5
+
+
 def test_drawing_area_inside_frame_clear_of_title_block() -> None:
     for size, orient in (("A3", "landscape"), ("A4", "portrait"), ("A4", "landscape"), ("A1", "portrait")):
         s = Sheet(size, orient)  # type: ignore[arg-type]
