@@ -7,6 +7,13 @@ the elevation above the plan — sharing the ground line when they do not overla
 ground lines joined by the recall lines when they would — centres the drawing in its area, and
 runs the construction again on that frame. Only extents travel from the trial run to the final
 one: the construction itself is drafted afresh.
+
+:func:`place_free` (the Hashish & Shebl plate's layout) fits the drawing into the whole frame
+less the title block and the results table instead of a rectangle beside them: its footprint
+(:func:`footprint`: points and circles with room for their labels, a piece of every labelled
+line) may reach over the title block or under the table where it is narrow there
+(:func:`fit_footprint`); the elevation stands above the plan on two ground lines or, where
+that does not fit, on one shared ground line, and the drawing is centred in the room it has.
 """
 
 from __future__ import annotations
