@@ -118,6 +118,10 @@ class Layout:
     plan_views: tuple[str, ...] = ("plan",)
     fit_points: bool = False
     tall: bool = True  #: the table as a column of the full height beside the drawing
+    #: the drawing fitted into the frame less the title block and a ``table_w`` × ``table_h``
+    #: table in a corner (:func:`drafting.layout.place_free`, the Hashish & Shebl plate's layout)
+    free: bool = False
+    table_h: float = 0.0
     scratch: tuple[float, float, float] = (200.0, 150.0, 150.0)
 
     def sheet_of(self, sheet: Sheet | None = None) -> Sheet:
@@ -167,11 +171,18 @@ class Construction:
         if self.draft is None:
             raise TypeError(f"construction {self.name} has no graphical path")
         draft = self.draft
-        area = self.drawing_room(self.layout.sheet_of(sheet))
 
         def run(frame: MongeFrame) -> tuple[tuple[Step, ...], object]:
             return draft(values, frame, EXACT)
 
+        if self.layout.free:
+            from drafting.layout import place_free
+
+            lay = self.layout
+            return place_free(
+                run, lay.sheet_of(sheet), lay.table_w, lay.table_h, scale, lay.plan_views
+            ).placed
+        area = self.drawing_room(self.layout.sheet_of(sheet))
         return place_monge(run, area, scale, self.layout.plan_views, fit_points=self.layout.fit_points)
 
     def drawing_room(self, sheet: Sheet) -> Rect:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from constructions.hashish_shebl import HASHISH_SHEBL
 from constructions.hashish_shebl import construction as hs
 from drafting.layout import BAR_UNDER, TRIAL_FRAME, FreePlacement, monge_views, place_free, step_markers
 from drafting.monge import MongeFrame
@@ -93,8 +94,9 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
 #: The room (mm) kept for the results table, at a corner of the frame: the paper's example's
 #: table (the widest: it has the paper's column) lettered at 2.5 mm. The drawing's frame depends
 #: on the values, the sheet and the scale only, so that ``monge protocol`` and ``monge check``
-#: (:meth:`constructions.protocol.Construction.place`) draft on the plate's frame.
-TABLE_W, TABLE_H = 88.0, 61.0
+#: (:meth:`constructions.protocol.Construction.place`) draft on the plate's frame: the
+#: construction's :class:`~constructions.protocol.Layout` holds the numbers, for both.
+TABLE_W, TABLE_H = HASHISH_SHEBL.layout.table_w, HASHISH_SHEBL.layout.table_h
 #: mm between the scale bar's strip and the notes under it
 NOTE_GAP = 3.0
 
@@ -206,7 +208,6 @@ def _conditioning_note(values: dict[str, Any], frame: MongeFrame, width: float) 
     """The ill-conditioning warning (:func:`constructions.checking.conditioning`) as a note,
     wrapped to ``width`` (the results table's)."""
     from constructions import checking
-    from constructions.hashish_shebl import HASHISH_SHEBL
     from drafting.lettering import wrap
 
     line = checking.conditioning(checking.study(HASHISH_SHEBL, values), samples=NOTE_SAMPLES, frame=frame)

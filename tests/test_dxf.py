@@ -39,7 +39,7 @@ from drafting.steps import LineClass  # noqa: E402
 from plates.catalogue import PLATES  # noqa: E402
 
 #: the share of inked pixels (either image) farther than one pixel from ink in the other image
-TOLERANCE = 0.01
+TOLERANCE = 0.002  # measured (HS): 0.02 % against the SVG, 0.54 % against it without step 9
 DPI = 50
 
 
@@ -275,10 +275,10 @@ def test_every_catalogue_plate_builds(name: str) -> None:
 
 
 def _ink(png: bytes) -> np.ndarray:
+    """The image's grey levels (0 black … 255 white)."""
     from PIL import Image
 
-    im = Image.open(io.BytesIO(png)).convert("L")
-    return np.asarray(im) < 160
+    return np.asarray(Image.open(io.BytesIO(png)).convert("L"), dtype=np.int16)
 
 
 def _dilate(a: np.ndarray) -> np.ndarray:
@@ -290,11 +290,17 @@ def _dilate(a: np.ndarray) -> np.ndarray:
     return out
 
 
+#: a pixel is ink below INK; the other image "has it" when it shows a trace (below TRACE) within
+#: one pixel: a thin grey line on a pixel row renders 159 in one renderer and 161 in the other
+INK, TRACE = 160, 224
+
+
 def changed_share(a: np.ndarray, b: np.ndarray) -> float:
-    """The share of inked pixels (in either image) with no ink within one pixel in the other."""
+    """The share of inked pixels (in either image) with no trace of ink within one pixel in the other."""
     assert a.shape == b.shape
-    changed = (a & ~_dilate(b)) | (b & ~_dilate(a))
-    return float(changed.sum()) / max(1, int((a | b).sum()))
+    ia, ib = a < INK, b < INK
+    changed = (ia & ~_dilate(b < TRACE)) | (ib & ~_dilate(a < TRACE))
+    return float(changed.sum()) / max(1, int((ia | ib).sum()))
 
 
 def _reference(p: Plate, upto: int | None = None) -> bytes:
@@ -338,11 +344,11 @@ def test_model_space_renders_like_the_svg() -> None:
     want = _ink(_reference(p))
     assert got.shape == want.shape
     share = changed_share(got, want)
-    assert share < TOLERANCE, f"{share:.3%} of the inked pixels differ (tolerance {TOLERANCE:.0%})"
+    assert share < TOLERANCE, f"{share:.3%} of the inked pixels differ (tolerance {TOLERANCE:.1%})"
     # the comparison sees a step missing: without step 9 the SVG differs by more
     fewer = _ink(_reference(p, upto=len(p.steps) - 1))
     assert changed_share(got, fewer) > TOLERANCE
-    assert changed_share(got, fewer) > 2 * share  # measured: 0.44 % and 1.2 %
+    assert changed_share(got, fewer) > 2 * share
 
 
 def test_dxf_bytes_identical_across_hash_seeds(tmp_path: Path) -> None:

@@ -275,23 +275,27 @@ def test_plate_layout_adapts(g: Given) -> None:
     assert root.get("data-scale")
 
 
-def test_a_trace_far_off_is_cut_and_said_so() -> None:
-    """ν = 35°: h_ρ meets the ground line far away; the scale stays 1:1, the line is cut at the
-    drawing's edge, and the plate says that h_ρ lies wholly outside."""
+def test_a_trace_far_off_stays_on_the_sheet() -> None:
+    """ν = 35°, φ = 70° (issue 13): h_ρ meets the ground line far away. The layout moves the
+    drawing over the sheet so that h_ρ is drawn at 1:1 (it used to be cut away with a note
+    saying it lay wholly outside); every segment lies inside the frame."""
     from drafting.sheet import Sheet, TitleBlock
-    from plates.hashish_shebl import build
+    from plates.hashish_shebl import _clip_notes, build
 
     values = {"nu": 35.0, "phi": 70.0, "P": (30.0, -20.0, 5.0), "Z0": 60.0, "xy": (10.0, 6.0)}
     plate = build(values, Sheet("A3", "landscape"), None, TitleBlock("t"))
     assert plate.scale.text == "1:1"
-    assert any("h_ρ" in n and "outside" in n for n in plate.notes)
-    area = plate.steps  # every segment lies inside the frame
+    assert not any("outside" in n for n in plate.notes)
     f = Sheet("A3", "landscape").frame
-    for s in area:
+    traces = [e for s in plate.steps for e in s.elements if e.label == "h_ρ"]
+    assert traces, "h_ρ is drawn"
+    for s in plate.steps:
         for e in s.elements:
             if hasattr(e.shape, "q"):
                 for p in (e.shape.p, e.shape.q):
                     assert f.x <= p.x <= f.right and f.y <= p.y <= f.bottom
+    # where no layout could hold a labelled line, the plate would still say so
+    assert any("h_ρ: wholly outside" in n for n in _clip_notes(("h_ρ",)))
 
 
 @settings(max_examples=200, deadline=None)

@@ -13,7 +13,9 @@ HASHISH_SHEBL = Construction(
     solve=lazy("constructions.hashish_shebl.solver:solve"),
     validate=lazy("constructions.hashish_shebl.solver:validate"),
     table=lazy("constructions.hashish_shebl.solver:table"),
-    layout=Layout(sheet="A3", table_w=112.0, fit_points=True, scratch=(200.0, 150.0, 150.0)),
+    layout=Layout(
+        sheet="A3", table_w=88.0, table_h=61.0, free=True, fit_points=True, scratch=(200.0, 150.0, 150.0)
+    ),
     results=(
         Result("c", label="c"),
         Result("P1.X", label="X_P₁"),
