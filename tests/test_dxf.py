@@ -131,31 +131,36 @@ def test_layers_per_step_and_class(name: str) -> None:
     assert step_layers == {f"S{step:02d}-{what.upper()}" for step, what in subs}
     for step, cls in wanted:
         layer = doc.layers.get(f"S{step:02d}-{cls.value.upper()}")
-        wide = cls in (LineClass.GIVEN, LineClass.RESULT)
-        assert layer.dxf.lineweight == (50 if wide else 25), (layer.dxf.name, layer.dxf.lineweight)
-        expected_lt = {LineClass.HIDDEN: "DASHED", LineClass.AXIS: "DASHDOT"}.get(cls, "Continuous")
+        expected_w = {LineClass.RESULT: 70, LineClass.GIVEN: 50}.get(cls, 25)  # extra wide, wide, thin
+        assert layer.dxf.lineweight == expected_w, (layer.dxf.name, layer.dxf.lineweight)
+        expected_lt = {LineClass.HIDDEN: "DASHED", LineClass.AXIS: "DASHDOT", LineClass.AUXILIARY: "DOT"}.get(
+            cls, "Continuous"
+        )
         assert layer.dxf.linetype == expected_lt, layer.dxf.name
         assert layer.rgb == tuple(round(255 * c) for c in rgb(COLOURS[cls])), layer.dxf.name
-    for lt in ("DASHED", "DASHDOT"):
+    for lt in ("DASHED", "DASHDOT", "DOT"):
         assert lt in doc.linetypes
 
 
 def test_dashed_entities_scaled_to_the_sheet() -> None:
-    # fig. 4 has hidden lines and an axis at 1.25:1: the dashes have their ISO length on paper
-    p = plate("hashish-shebl-fig4")
-    doc = read("hashish-shebl-fig4")
-    k = document(p)[1].model_per_mm
-    assert doc.header["$LTSCALE"] == 1.0
-    assert doc.header["$PSLTSCALE"] == 0
+    # fig. 4 has hidden lines and an axis at 1.25:1, the plate auxiliary (dotted) lines at 1:1:
+    # the dashes have their ISO length on paper
     seen = set()
-    for e in doc.modelspace():
-        layer = doc.layers.get(e.dxf.layer)
-        if layer.dxf.linetype in ("DASHED", "DASHDOT") and e.dxftype() in ("LINE", "ARC", "LWPOLYLINE"):
-            d = layer.dxf.lineweight / 100
-            dash = {"DASHED": 12 * d / 1.27, "DASHDOT": 24 * d / 2.54}[layer.dxf.linetype]
-            assert e.dxf.ltscale == pytest.approx(dash * k, rel=1e-5), e.dxf.layer
-            seen.add(layer.dxf.linetype)
-    assert seen == {"DASHED", "DASHDOT"}
+    for name in ("hashish-shebl-fig4", "hashish-shebl"):
+        p = plate(name)
+        doc = read(name)
+        k = document(p)[1].model_per_mm
+        assert doc.header["$LTSCALE"] == 1.0
+        assert doc.header["$PSLTSCALE"] == 0
+        for e in doc.modelspace():
+            layer = doc.layers.get(e.dxf.layer)
+            lt = layer.dxf.linetype
+            if lt in ("DASHED", "DASHDOT", "DOT") and e.dxftype() in ("LINE", "ARC", "LWPOLYLINE"):
+                d = layer.dxf.lineweight / 100
+                dash = {"DASHED": 12 * d / 1.27, "DASHDOT": 24 * d / 2.54, "DOT": 4.1 * d / 0.508}[lt]
+                assert e.dxf.ltscale == pytest.approx(dash * k, rel=1e-5), e.dxf.layer
+                seen.add(lt)
+    assert seen == {"DASHED", "DASHDOT", "DOT"}
 
 
 def _labelled_points(p: Plate) -> list[tuple[str, int, LineClass, float, float]]:

@@ -46,18 +46,15 @@ def test_the_svg_draws_each_class_in_its_style_table_weight_and_dash(tmp_path: P
 
 
 def test_wide_and_thin_and_dashed_classes_differ_without_colour() -> None:
-    """What holds today: given and result lines are wide, construction and auxiliary thin
-    (ISO 128 2:1), hidden lines thin and dashed."""
+    """Given lines wide, construction thin (ISO 128 2:1), results extra wide (1.4 × wide),
+    auxiliary lines thin dotted, hidden lines thin dashed."""
     assert _style_of("given")[0] == 2 * _style_of("construction")[0]
-    assert _style_of("result")[0] == 2 * _style_of("auxiliary")[0]
-    assert _style_of("hidden")[1] and not _style_of("construction")[1]
+    assert _style_of("result")[0] == pytest.approx(1.4 * _style_of("given")[0])
+    assert _style_of("auxiliary")[0] == _style_of("construction")[0]
+    assert _style_of("hidden")[1] and _style_of("auxiliary")[1] and not _style_of("construction")[1]
+    assert _style_of("hidden")[1] != _style_of("auxiliary")[1]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="drafting/render/style.py (not this session's file): construction and auxiliary lines "
-    "are both thin and solid, given and result both wide and solid; they differ in colour only",
-)
 def test_every_pair_of_line_classes_differs_in_weight_or_dash() -> None:
     for a, b in itertools.combinations(CLASSES, 2):
         assert _style_of(a) != _style_of(b), (a, b)

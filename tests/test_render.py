@@ -126,11 +126,14 @@ def test_stroke_widths_and_dashes_per_line_class(sample_root: ET.Element) -> Non
                 assert dash == "2.75 1"  # 12d, 3d with d = 0.25 mm, less/more one d for the round caps
             elif c is C.AXIS:
                 assert dash == "5.75 1 0.025 1"
+            elif c is C.AUXILIARY:
+                assert dash == "0.025 1"  # dotted: a dot of 0.1d, drawn round by its caps, every 4.1d
             else:
                 assert dash is None
     assert seen == set(LineClass) - {C.RECALL}  # the sample draws every class but recall lines
     assert weight(C.GIVEN) == 2 * weight(C.CONSTRUCTION) == 0.5
-    assert weight(C.RESULT, 0.7) == 0.7 and weight(C.HIDDEN, 0.7) == 0.35
+    assert weight(C.GIVEN, 0.7) == 0.7 and weight(C.HIDDEN, 0.7) == 0.35
+    assert weight(C.RESULT, 0.5) == 0.7 and weight(C.RESULT, 0.7) == 0.98  # extra wide: 1.4 × wide
     assert dash_array(C.HIDDEN, 0.7) == pytest.approx((12 * 0.35 - 0.35, 3 * 0.35 + 0.35))
     assert sample_root.get("stroke-linecap") == "round" and sample_root.get("stroke-linejoin") == "round"
 

@@ -15,13 +15,15 @@ What the drawing holds
 - **Layers** per step and line class, ``S05-CONSTRUCTION``, and per step for its labels and
   step numbers, ``S05-LABELS``; nothing is on layer ``0``. A layer carries its class's style
   from the ISO 128 table (:mod:`drafting.render.style`): true colour (and the nearest ACI
-  colour), lineweight (wide and thin: 0.50 and 0.25 mm for a 0.5 mm plate), linetype
-  (``Continuous``; ezdxf's standard ``DASHED`` for hidden lines, ``DASHDOT`` for axes). Entities
+  colour), lineweight (extra wide, wide and thin: 0.70, 0.50 and 0.25 mm for a 0.5 mm plate),
+  linetype (``Continuous``; ezdxf's standard ``DASHED`` for hidden lines, ``DASHDOT`` for axes,
+  ``DOT`` for auxiliary lines). Entities
   take colour, lineweight and linetype ``BYLAYER``; points' crosses and rings and label leaders
   keep their own (thin) lineweight, as in the SVG.
 - **Linetype scale** per entity: ezdxf's metric ``DASHED`` has a 1.27 mm dash, so a hidden line of
   weight d gets ``ltscale`` = 12 d / 1.27 · k (ISO 128: dash 12 d), the axes' ``DASHDOT`` (a
-  2.54 mm dash) 24 d / 2.54 · k; ``$LTSCALE`` = 1 and ``$PSLTSCALE`` = 0, so the dashes have
+  2.54 mm dash) 24 d / 2.54 · k, the auxiliary lines' ``DOT`` (a 0.508 mm period) 4.1 d / 0.508 · k;
+  ``$LTSCALE`` = 1 and ``$PSLTSCALE`` = 0, so the dashes have
   their ISO length on paper both in model space and through the viewport.
 - **Labels** are TEXT (the ``_x`` subscript markup of :mod:`drafting.lettering` as Unicode
   subscripts: :func:`dxf_text`) in the text style ``MONGE`` (DejaVu Sans, which has every Greek
@@ -58,8 +60,13 @@ __all__ = ["APPID", "FONT", "STYLE", "backend", "dxf_document", "layer_name", "w
 APPID = "MONGE"  #: XDATA application id: (element id, label) of labelled elements
 STYLE = "MONGE"  #: the text style of labels and lettering
 FONT = "DejaVuSans.ttf"
-#: ezdxf's metric standard linetypes (pattern × 2.54) and the length of their first dash, mm
-LINETYPES = {"hidden": ("DASHED", 12.0, 1.27), "axis": ("DASHDOT", 24.0, 2.54)}
+#: per line class: ezdxf's metric standard linetype (pattern × 2.54), the ISO 128 length (in
+#: line widths d) of its first dash (DOT: of its period), and that length in the linetype, mm
+LINETYPES = {
+    "hidden": ("DASHED", 12.0, 1.27),
+    "axis": ("DASHDOT", 24.0, 2.54),
+    "auxiliary": ("DOT", 4.1, 0.508),
+}
 
 
 def layer_name(step: int, what: str) -> str:

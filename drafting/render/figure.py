@@ -34,7 +34,7 @@ from drafting.plate import Figure, Plate
 from drafting.record import record, replace
 from drafting.render import model as m
 from drafting.render.scene import Ids, Placement, step_layer
-from drafting.render.style import RESULT_RING
+from drafting.render.style import RESULT_RING, weight
 from drafting.render.svg import emit, esc, num
 from drafting.sheet import Rect, Scale, parse_scale
 from drafting.steps import LineClass, Step
@@ -100,8 +100,8 @@ def _ring(x: float, y: float) -> list[tuple[float, float]]:
 def _place(
     steps: Sequence[Step], label_height: float, line_width: float
 ) -> tuple[list[PlacedLabel], tuple[float, float, float, float]]:
-    """Labels placed around the line work (:data:`FIGURE_CLEARANCE` clear of the strokes of
-    ``line_width`` and of the result points' rings), and the box (x0, y0, x1, y1) of line work and
+    """Labels placed around the line work (:data:`FIGURE_CLEARANCE` clear of the widest strokes,
+    the result lines of ``line_width``, and of the result points' rings), and the box (x0, y0, x1, y1) of line work and
     labels."""
     x0, y0, x1, y1 = extent(steps)
     frame = Rect(x0 - LABEL_ROOM, y0 - LABEL_ROOM, x1 - x0 + 2 * LABEL_ROOM, y1 - y0 + 2 * LABEL_ROOM)
@@ -112,7 +112,8 @@ def _place(
         lines.extend(shape_coords(e.shape, frame))
         if isinstance(e.shape, Point) and e.cls is LineClass.RESULT:
             lines.append(_ring(e.shape.x, e.shape.y))  # the result point's ring, its own label's too
-    obstacles = Obstacles(lines, reach=line_width / 2 + FIGURE_CLEARANCE)
+    widest = weight(LineClass.RESULT, line_width)  # the result lines, extra wide
+    obstacles = Obstacles(lines, reach=widest / 2 + FIGURE_CLEARANCE)
     placed = place_labels(requests, obstacles, frame) if requests else []
     bx0, by0, bx1, by1 = x0 - INK_PAD, y0 - INK_PAD, x1 + INK_PAD, y1 + INK_PAD
     for lab in placed:

@@ -1,12 +1,16 @@
 """The ISO 128 style table: line weights, dash patterns and colours of each line class.
 
 One table that every backend reads (SVG, PDF, DXF, HTML): wide and thin lines in a 2:1 ratio
-(:attr:`~drafting.plate.Plate.line_width`, thin half of it); given and result lines wide,
-construction, recall, auxiliary, reference and dimension lines thin; hidden lines thin dashed
-(dash 12d, gap 3d), axes thin long-dash–dot (24d, 3d, dot, 3d), the dash lengths corrected for
-the round caps. Greyscale: given black, result a mid-dark blue (about 70 % grey: wide and dark,
-yet lighter than the given lines; result points are ringed), construction dark grey and thin;
-the highlighted step dark red (about 78 % grey).
+(:attr:`~drafting.plate.Plate.line_width`, thin half of it); given lines wide; result lines
+extra wide, the next ISO 128 width above wide (1.4 × wide: 0.7 mm on a 0.5 mm plate), as
+descriptive geometry draws its results boldest; construction, recall, auxiliary, reference and
+dimension lines thin; hidden lines thin dashed (dash 12d, gap 3d), axes thin long-dash–dot (24d,
+3d, dot, 3d), auxiliary lines thin dotted (ISO 128 type 07: dots 4d apart, a gap of 3d), the
+dashes corrected for the round caps. So the classes a plate must tell apart differ in weight or
+dash, not only in colour, and read in a black-and-white print: given wide, result extra wide,
+construction thin solid, auxiliary thin dotted, hidden thin dashed (tested). Colour on top:
+given black, result a mid-dark blue (about 70 % grey; result points are ringed), construction
+dark grey; the highlighted step dark red (about 78 % grey).
 """
 
 from __future__ import annotations
@@ -47,8 +51,14 @@ POINT_CROSS = 1.0  #: mm, half the arm of a point's cross
 MARKER_RADIUS = 3.0  #: mm, the circle of a step number
 
 
+#: result lines: the ISO 128 width one step (√2, rounded as ISO rounds it: 1.4) above wide
+EXTRA_WIDE = 1.4
+
+
 def weight(cls: LineClass, line_width: float = 0.5) -> float:
-    """The stroke width (mm) of a line class: wide, or thin = half of wide."""
+    """The stroke width (mm) of a line class: extra wide (results), wide, or thin = half of wide."""
+    if cls is LineClass.RESULT:
+        return round(EXTRA_WIDE * line_width, 3)
     return line_width if cls in WIDE_CLASSES else line_width / 2
 
 
@@ -60,6 +70,8 @@ def dash_array(cls: LineClass, line_width: float = 0.5) -> tuple[float, ...]:
     if cls is LineClass.AXIS:
         # the dot: a dash of 0.1 d, drawn as a round dot by its caps (renderers drop 0-length dashes)
         return (24 * d - d, 3 * d + d, 0.1 * d, 3 * d + d)
+    if cls is LineClass.AUXILIARY:
+        return (0.1 * d, 3 * d + d)  # a dot every 4.1 d: 3 d of white between the round dots
     return ()
 
 

@@ -18,12 +18,13 @@ What the document holds
 - An Inkscape layer per step (``inkscape:groupmode="layer"``, ``inkscape:label="Step 3 — …"``),
   with a sub-layer per line class and one for the step's labels; a layer for the sheet (frame,
   title block), one for the scale bar, tables and notes.
-- Line work per ISO 128: two weights in a 2:1 ratio (:attr:`Plate.line_width`, thin half of
-  it); given and result lines wide, construction, recall, auxiliary, reference and dimension
-  lines thin; hidden lines thin dashed (dash 12d, gap 3d), axes thin long-dash–dot (24d, 3d, dot, 3d),
-  the dash lengths corrected for the round caps. Greyscale: given black, result a mid-dark blue
-  (about 70 % grey: wide and dark, yet lighter than the given lines; result points are ringed),
-  construction dark grey and thin; the highlighted step dark red (about 78 % grey).
+- Line work per ISO 128 (:mod:`drafting.render.style`): wide and thin in a 2:1 ratio
+  (:attr:`Plate.line_width`, thin half of it), results extra wide (1.4 × wide); given lines
+  wide, construction, recall, auxiliary, reference and dimension lines thin; hidden lines thin
+  dashed (dash 12d, gap 3d), axes thin long-dash–dot (24d, 3d, dot, 3d), auxiliary lines thin
+  dotted, the dash lengths corrected for the round caps. Greyscale: the classes differ in weight
+  or dash; given black, result a mid-dark blue (about 70 % grey; result points are ringed),
+  construction dark grey; the highlighted step dark red (about 78 % grey).
 - A point is a small cross; a result point also gets a small ring. A labelled point carries
   ``data-label``, ``data-x``, ``data-y`` (sheet mm). ``DIMENSION`` elements are drawn as
   readings: a segment with arrowheads at both ends, an arc (an angle arc) with arrowheads at both
