@@ -270,8 +270,31 @@ def step_markers(
                 requests.append(point_label(f"step-{s.number}", "88", x, y, height))
                 break
     placed = place_labels(requests, Obstacles.from_elements(elements, area, keep_out), area)
-    out = [StepMarker(int(p.id.split("-")[1]), p.x, p.y) for p in placed]
+    anchors = {r.id: r.anchors[0][:2] for r in requests}
+    out = [
+        StepMarker(int(p.id.split("-")[1]), p.x, p.y, marker_leader(p.x, p.y, *anchors[p.id], height / 2))
+        for p in placed
+    ]
     return tuple(sorted(out, key=lambda m: m.step))
+
+
+#: a step number's leader leaves this much (mm) between itself and its circle and its element
+MARKER_LEADER_GAP = 0.5
+
+
+def marker_leader(
+    cx: float, cy: float, ax: float, ay: float, r: float
+) -> tuple[tuple[float, float], tuple[float, float]] | None:
+    """The leader of a step number circled at (cx, cy) with radius ``r`` to its element's anchor
+    (ax, ay): from just outside the circle to just short of the anchor; ``None`` when the circle
+    stands within a millimetre of it (nothing to lead)."""
+    dx, dy = ax - cx, ay - cy
+    d = math.hypot(dx, dy)
+    if d - r - 2 * MARKER_LEADER_GAP < 1.0:
+        return None
+    ux, uy = dx / d, dy / d
+    a, b = r + MARKER_LEADER_GAP, d - MARKER_LEADER_GAP
+    return (round(cx + a * ux, 3), round(cy + a * uy, 3)), (round(cx + b * ux, 3), round(cy + b * uy, 3))
 
 
 def tall_drawing_area(sheet: Sheet, table_w: float) -> tuple[Rect, tuple[float, float]]:

@@ -116,6 +116,7 @@ def report(plate: Plate, layout: Any) -> Report:
         (e.id, shape_coords(e.shape, area)) for e in elements if e.fill is None
     ]
     owned += [(f"leader:{lab.id}", [list(lab.leader)]) for lab in labels if lab.leader]
+    owned += [(f"marker:{mk.step}", [list(mk.leader)]) for mk in markers if mk.leader]
     crossings: list[tuple[str, int]] = []
     for lab in labels:
         x0, y0, x1, y1 = boxes[lab.id]

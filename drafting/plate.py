@@ -107,11 +107,13 @@ class Figure:
 
 @record
 class StepMarker:
-    """A circled step number drawn at (x, y) on the sheet, in that step's layer."""
+    """A circled step number drawn at (x, y) on the sheet, in that step's layer, with a thin
+    ``leader`` (from the circle to the element the step drew) unless it stands right beside it."""
 
     step: int
     x: float
     y: float
+    leader: tuple[tuple[float, float], tuple[float, float]] | None = None
 
 
 @record

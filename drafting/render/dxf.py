@@ -239,6 +239,8 @@ class _Writer:
             self.space.add_circle(
                 self.xy((n.x, n.y)), self.k * n.r, dxfattribs=self.attribs(layer, lineweight=w)
             )
+            if n.leader:
+                self.line(n.leader[0], n.leader[1], layer, lineweight=w)
             self.text(str(n.step), (n.x, n.y), 3.5, "MIDDLE_CENTER", layer)
         else:
             raise TypeError(f"the DXF writer cannot draw a {type(n).__name__} in layer {layer}")

@@ -155,7 +155,7 @@ class Label:
 
 @record
 class Marker:
-    """A circled step number."""
+    """A circled step number, with its thin leader to the element the step drew (if any)."""
 
     id: str
     step: int
@@ -163,6 +163,7 @@ class Marker:
     y: float
     r: float
     width: float
+    leader: tuple[XY, XY] | None = None
 
 
 Node = (

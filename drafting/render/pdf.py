@@ -184,6 +184,9 @@ class _Painter:
             c.setDash([], 0)
             p = c.beginPath()
             p.circle(n.x, n.y, n.r)
+            if n.leader:
+                p.moveTo(*n.leader[0])
+                p.lineTo(*n.leader[1])
             self._stroke(p)
             self.letters(str(n.step), n.x, n.y, 3.5, "c")
             c.restoreState()

@@ -181,7 +181,7 @@ def _centring_keep_out(sheet: Sheet) -> list[Rect]:
 
 
 def _marker_rect(x: float, y: float) -> Rect:
-    r = _MARKER_R + 1.05  # ≥ 1 mm between a step number and any label (ISO 3098 spacing)
+    r = _MARKER_R + 2.0  # 2 mm between a step number and any label: "⑦ Γ1", never "⑦Γ1"
     return Rect(x - r, y - r, 2 * r, 2 * r)
 
 
@@ -210,6 +210,7 @@ def layout_plate(plate: Plate) -> Placement:
     if requests or auto:  # the line work is needed only to keep labels and tables off it
         for e in elements:
             polylines.extend(shape_coords(e.shape, area))
+        polylines.extend([list(mk.leader) for mk in plate.step_numbers if mk.leader])
     obstacles = Obstacles(polylines, keep)
     ext = _extent(polylines, area) if auto else area
     tables: list[Rect] = []
@@ -392,7 +393,7 @@ def step_layer(
         items = [label_node(lab, ids(lab.id, "label-"), colour) for lab in labs]
         for k, mk in enumerate(markers):
             mid = ids(f"{step.number}-{k + 1}", "step-number-")
-            items.append(m.Marker(mid, step.number, mk.x, mk.y, _MARKER_R, thin))
+            items.append(m.Marker(mid, step.number, mk.x, mk.y, _MARKER_R, thin, mk.leader))
         layers.append(
             m.Layer(
                 "labels",

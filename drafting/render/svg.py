@@ -254,9 +254,16 @@ def _node(n: object, out: list[str], ids: _Ids) -> None:
             f'<title>{t}</title>{leader}<path d="{d}"/></g>'
         )
     elif isinstance(n, m.Marker):
+        leader = ""
+        if n.leader:
+            (x1, y1), (x2, y2) = n.leader
+            leader = (
+                f'<line class="leader" x1="{num(x1)}" y1="{num(y1)}" x2="{num(x2)}" y2="{num(y2)}" '
+                f'stroke-width="{num(n.width)}"/>'
+            )
         out.append(
             f'<g id="{n.id}" class="step-number" data-step="{n.step}" aria-label="Step {n.step}">'
-            f'<circle cx="{num(n.x)}" cy="{num(n.y)}" r="{num(n.r)}" stroke-width="{num(n.width)}"/>'
+            f'<circle cx="{num(n.x)}" cy="{num(n.y)}" r="{num(n.r)}" stroke-width="{num(n.width)}"/>{leader}'
             f"{_lettering_el(str(n.step), n.x, n.y, 3.5, 'c')}</g>"
         )
     else:

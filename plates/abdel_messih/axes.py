@@ -9,9 +9,10 @@ from typing import Any
 from constructions.abdel_messih import construction as cn
 from constructions.abdel_messih import solver
 from drafting.geometry import Circle, Ellipse, Point, Segment
-from drafting.layout import monge_views, place_monge, tall_drawing_area
+from drafting.layout import marker_leader, monge_views, place_monge, tall_drawing_area
 from drafting.monge import MongeFrame
 from drafting.plate import Plate, StepMarker, Table
+from drafting.render.style import MARKER_RADIUS as MARKER_R
 from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar
 from drafting.steps import Step
 from plates.abdel_messih.shared import cm_scale, exaggeration_note, fmt
@@ -115,7 +116,8 @@ def _markers(steps: tuple[Step, ...]) -> tuple[StepMarker, ...]:
             if e.label == want:
                 p = _anchor(e.shape)
                 if p is not None:
-                    out.append(StepMarker(s.number, p.x - 8.0, p.y - 8.0))
+                    x, y = p.x - 8.0, p.y - 8.0
+                    out.append(StepMarker(s.number, x, y, marker_leader(x, y, p.x, p.y, MARKER_R)))
                 break
     return tuple(out)
 

@@ -1,0 +1,144 @@
+"""Step numbers (issue 13): every circled step number placed away from its element leads to it
+with a thin leader, drawn in the SVG, the PDF and the DXF, and labels keep off those leaders."""
+
+from __future__ import annotations
+
+import itertools
+import math
+import re
+from typing import Any
+
+import pytest
+
+from drafting.labels import seg_box_distance_le, shape_coords
+from drafting.layout import MARKER_LEADER_GAP, marker_leader
+from drafting.plate import Plate
+from drafting.render.scene import layout_plate
+from drafting.sheet import Sheet, TitleBlock
+from plates.catalogue import PLATES
+
+R = 3.0  #: the step number's circle (drafting.render.style.MARKER_RADIUS)
+
+
+def _plate(name: str, sheet: Sheet | None = None) -> Plate:
+    pdef = PLATES[name]
+    c = pdef.construction
+    values: dict[str, Any] = dict(c.defaults) if c is not None else {}
+    s = sheet or Sheet(pdef.sheet, pdef.orientation)  # type: ignore[arg-type]
+    return pdef.load()(values, s, None, TitleBlock(pdef.title, pdef.name, pdef.source))
+
+
+def _marker_plates() -> list[tuple[str, Sheet | None]]:
+    out: list[tuple[str, Sheet | None]] = [
+        ("hashish-shebl", None),
+        ("hashish-shebl", Sheet("A4", "landscape")),
+        ("hashish-shebl", Sheet("A4", "portrait")),
+    ]
+    for name, pdef in PLATES.items():
+        if pdef.sheet and name != "hashish-shebl" and _plate(name).step_numbers:
+            out.append((name, None))
+    return out
+
+
+def _step_ink(plate: Plate, step: int) -> list[list[tuple[float, float]]]:
+    area = plate.area
+    return [
+        pl for s in plate.steps if s.number == step for e in s.elements for pl in shape_coords(e.shape, area)
+    ]
+
+
+def _near_ink(x: float, y: float, lines: list[list[tuple[float, float]]], r: float) -> bool:
+    box = (x, y, x, y)
+    return any(
+        seg_box_distance_le(a[0], a[1], b[0], b[1], box, r) for pl in lines for a, b in itertools.pairwise(pl)
+    )
+
+
+@pytest.mark.parametrize(("name", "sheet"), _marker_plates(), ids=lambda v: v if isinstance(v, str) else "")
+def test_every_step_number_away_from_its_element_leads_to_it(name: str, sheet: Sheet | None) -> None:
+    plate = _plate(name, sheet)
+    assert plate.step_numbers, "the plate numbers its steps"
+    for mk in plate.step_numbers:
+        ink = _step_ink(plate, mk.step)
+        if mk.leader is None:
+            # no leader only when the circle stands right at its step's line work
+            assert _near_ink(mk.x, mk.y, ink, R + 2 * MARKER_LEADER_GAP + 1.0 + 1e-6), (name, mk)
+            continue
+        (x0, y0), (x1, y1) = mk.leader
+        assert math.hypot(x0 - mk.x, y0 - mk.y) == pytest.approx(R + MARKER_LEADER_GAP, abs=2e-3)
+        # the leader is radial: it points from the circle's centre at its element …
+        cross = (x0 - mk.x) * (y1 - mk.y) - (y0 - mk.y) * (x1 - mk.x)
+        assert abs(cross) < 1e-3 * math.hypot(x0 - mk.x, y0 - mk.y) * math.hypot(x1 - mk.x, y1 - mk.y)
+        # … and ends just short of that step's drawing
+        assert _near_ink(x1, y1, ink, MARKER_LEADER_GAP + 1e-3), (name, mk.step)
+    assert sum(mk.leader is not None for mk in plate.step_numbers) >= len(plate.step_numbers) // 2
+
+
+def test_the_hashish_shebl_markers_all_have_leaders_on_a3() -> None:
+    plate = _plate("hashish-shebl")
+    assert [mk.step for mk in plate.step_numbers] == list(range(1, 10))
+    assert all(mk.leader is not None for mk in plate.step_numbers)
+
+
+def test_labels_keep_off_the_step_numbers_leaders() -> None:
+    """Labels are placed with the step numbers' leaders as line work: none crosses one."""
+    from drafting.labels import _seg_crosses_box
+
+    for sheet in (None, Sheet("A4", "landscape")):
+        plate = _plate("hashish-shebl", sheet)
+        layout = layout_plate(plate)
+        for mk in plate.step_numbers:
+            if mk.leader is None:
+                continue
+            (x0, y0), (x1, y1) = mk.leader
+            for lab in layout.labels.values():
+                bx, by, bw, bh = lab.bbox
+                assert not _seg_crosses_box(
+                    x0, y0, x1, y1, (bx + 0.15, by + 0.15, bx + bw - 0.15, by + bh - 0.15)
+                ), (
+                    mk.step,
+                    lab.text,
+                )
+
+
+def test_marker_leader_geometry() -> None:
+    assert marker_leader(0.0, 0.0, 3.5, 0.0, R) is None  # the circle touches its element
+    (a, b) = marker_leader(0.0, 0.0, 0.0, 10.0, R)  # type: ignore[misc]
+    assert a == (0.0, R + MARKER_LEADER_GAP) and b == (0.0, 10.0 - MARKER_LEADER_GAP)
+    lead = marker_leader(10.0, 10.0, 13.0, 14.0, R)  # 5 mm away: 1 mm of leader
+    assert lead is not None
+    assert math.dist(*lead) == pytest.approx(5.0 - R - 2 * MARKER_LEADER_GAP)
+
+
+def test_the_backends_draw_the_leaders(tmp_path: Any) -> None:
+    import ezdxf
+
+    from plates.cli import main
+
+    assert main(["build", "hashish-shebl", "--format", "svg,pdf,dxf", "--out", str(tmp_path)]) == 0
+    plate = _plate("hashish-shebl")
+    leaders = [mk for mk in plate.step_numbers if mk.leader]
+    svg = (tmp_path / "hashish-shebl.svg").read_text(encoding="utf-8")
+    groups = re.findall(r'<g id="step-number-[^"]*" class="step-number"[^>]*>(.*?)</g>', svg)
+    assert len(groups) == len(plate.step_numbers)
+    assert sum('<line class="leader"' in g for g in groups) == len(leaders)
+    doc = ezdxf.readfile(tmp_path / "hashish-shebl.dxf")
+    label_leaders = sum(1 for lab in layout_plate(plate).labels.values() if lab.leader)
+    lines = [e for e in doc.modelspace() if e.dxftype() == "LINE" and e.dxf.layer.endswith("-LABELS")]
+    assert len(lines) == label_leaders + len(leaders)
+    import pypdfium2 as pdfium  # the PDF: its page differs without the leaders
+
+    from drafting.record import replace
+    from drafting.render import build_outputs
+
+    with_l = build_outputs(plate, "a", ("pdf",))["a.pdf"]
+    bare = replace(plate, step_numbers=tuple(replace(mk, leader=None) for mk in plate.step_numbers))
+    without = build_outputs(bare, "b", ("pdf",))["b.pdf"]
+
+    def ink(data: bytes) -> int:
+        import numpy as np
+
+        page = pdfium.PdfDocument(data)[0].render(scale=1.0).to_pil().convert("L")
+        return int((np.asarray(page) < 200).sum())
+
+    assert ink(with_l) > ink(without)  # type: ignore[arg-type]
