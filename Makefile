@@ -24,6 +24,7 @@ plates: $(STAMP)
 gallery: $(STAMP)
 	$(BIN)/monge build --all --jobs 2 --format png --dpi 40 --out plates/gallery
 	$(BIN)/python tools/worksheet_preview.py plates/gallery 40
+	$(BIN)/python tools/legibility_gallery.py plates/gallery/legibility
 
 bench: $(STAMP)
 	for b in benchmarks/bench_*.py; do $(BIN)/python $$b; done
