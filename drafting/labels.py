@@ -476,6 +476,18 @@ def _candidates(
                 yield cx, cy, d, ax, ay
 
 
+def _meets_any(
+    b: tuple[float, float, float, float], others: Sequence[tuple[float, float, float, float]], gap: float
+) -> bool:
+    """Whether the box ``b`` overlaps one of ``others`` grown by ``gap`` (a plain loop: it runs for
+    every candidate of every label)."""
+    x0, y0, x1, y1 = b[0] - gap, b[1] - gap, b[2] + gap, b[3] + gap
+    for o in others:  # noqa: SIM110 - a loop: any() over a generator costs a frame per box
+        if x0 < o[2] and o[0] < x1 and y0 < o[3] and o[1] < y1:
+            return True
+    return False
+
+
 def place_labels(
     requests: Iterable[LabelRequest],
     obstacles: Obstacles,
@@ -517,12 +529,7 @@ def place_labels(
                 b = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
                 if b[0] < frame.x or b[1] < frame.y or b[2] > frame.right or b[3] > frame.bottom:
                     continue
-                if any(b[0] < k[2] and k[0] < b[2] and b[1] < k[3] and k[1] < b[3] for k in near_keep):
-                    continue
-                if any(
-                    b[0] - gap < o[2] and o[0] < b[2] + gap and b[1] - gap < o[3] and o[1] < b[3] + gap
-                    for o in near_boxes
-                ):
+                if _meets_any(b, near_keep, 0.0) or _meets_any(b, near_boxes, gap):
                     continue
                 valid.append(cand)
                 cand_boxes.append(b)
