@@ -10,7 +10,7 @@ import pytest
 
 from drafting.errors import ImageSizeError, UserError
 from drafting.render import png
-from drafting.render.png import check_size, largest_dpi, png_size, svg_to_png, with_dpi
+from drafting.render.png import check_size, largest_dpi, png_size, svg_to_png
 
 Image = pytest.importorskip("PIL.Image", reason="pillow (the dev extra) reads the PNGs back")
 
@@ -60,16 +60,6 @@ def test_render_png_of_a_plate_records_its_dpi() -> None:
 
     im = Image.open(io.BytesIO(png.render_png(sample_plate(), dpi=30)))
     assert im.info["dpi"] == pytest.approx((30, 30), abs=0.02)
-
-
-def test_with_dpi_replaces_an_existing_phys_chunk() -> None:
-    once = svg_to_png(_svg("20mm", "10mm"), 100)
-    twice = with_dpi(once, 300)
-    kinds = [k for k, _ in _chunks(twice)]
-    assert kinds.count(b"pHYs") == 1 and kinds[1] == b"pHYs"
-    assert Image.open(io.BytesIO(twice)).info["dpi"] == pytest.approx((300, 300), abs=0.02)
-    with pytest.raises(ValueError, match="not a PNG"):
-        with_dpi(b"GIF89a", 100)
 
 
 def test_png_size_is_what_cairosvg_makes() -> None:
@@ -142,3 +132,52 @@ def test_bad_dpi_is_a_value_error() -> None:
     for dpi in (0, -1, float("nan"), float("inf")):
         with pytest.raises(ValueError, match="dpi"):
             svg_to_png(_svg("20mm", "10mm"), dpi)
+
+
+def _cairo_png(svg: str, dpi: float, transparent: bool) -> bytes:
+    """The same drawing encoded by cairo itself (``write_to_png``): the reference for our encoder."""
+    import cairosvg
+
+    out = cairosvg.svg2png(
+        bytestring=svg.encode(), dpi=dpi, background_color=None if transparent else "white"
+    )
+    assert isinstance(out, bytes)
+    return out
+
+
+def _rgba(data: bytes) -> bytes:
+    return Image.open(io.BytesIO(data)).convert("RGBA").tobytes()
+
+
+@pytest.mark.parametrize(
+    ("name", "dpi"), [("hashish-shebl", 60), ("abdel-messih-image-net-overlay", 40), ("demo", 33)]
+)
+def test_the_encoder_gives_cairos_pixels(name: str, dpi: float) -> None:
+    """Pixel for pixel what cairo writes, also where the film overlay is partly transparent (the
+    premultiplied alpha undone as cairo undoes it) and at a dpi whose last row and column are
+    partly covered."""
+    from drafting.render.svg import render_svg
+    from drafting.sheet import Sheet, TitleBlock
+    from plates.catalogue import PLATES
+
+    pdef = PLATES[name]
+    c = pdef.construction
+    plate = pdef.load()(
+        dict(c.defaults) if c else {}, Sheet(pdef.sheet, pdef.orientation), None, TitleBlock("t")
+    )  # type: ignore[arg-type]
+    svg = render_svg(plate, merge_strokes=True)
+    ours = svg_to_png(svg, dpi, transparent=plate.transparent)
+    theirs = _cairo_png(svg, dpi, plate.transparent)
+    assert Image.open(io.BytesIO(ours)).size == Image.open(io.BytesIO(theirs)).size
+    assert _rgba(ours) == _rgba(theirs)
+    alpha = Image.open(io.BytesIO(ours)).getchannel("A")
+    assert alpha.getextrema()[0] < 255  # the comparison covers partly covered pixels
+
+
+def test_encode_undoes_premultiplied_alpha() -> None:
+    # one row of two pixels, B G R A premultiplied: opaque red, half-covered white (128/255)
+    data = bytes([0, 0, 255, 255, 128, 128, 128, 128])
+    im = Image.open(io.BytesIO(png.encode(data, 2, 1, 8, 96)))
+    assert im.mode == "RGBA"
+    assert [im.getpixel((0, 0)), im.getpixel((1, 0))] == [(255, 0, 0, 255), (255, 255, 255, 128)]
+    assert im.info["dpi"] == pytest.approx((96, 96), abs=0.02)

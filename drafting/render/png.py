@@ -1,8 +1,12 @@
 """PNG output through cairosvg (imported lazily), on a white background at a chosen dpi.
 
+cairosvg draws the SVG on a cairo image surface; the pixels are then encoded here (:func:`encode`)
+rather than by cairo's ``write_to_png``, whose adaptive row filters took 60 % of an A3 plate's
+PNG time: non-premultiplied RGBA as cairo writes it, rows unfiltered, zlib level 3 (an A3 plate
+at 150 dpi: 0.23 → 0.16 s, and a smaller file, the sheets being mostly white).
+
 The image carries its resolution: a ``pHYs`` chunk right after ``IHDR`` with the pixels per metre,
-``round(dpi / 0.0254)`` both ways (cairo writes none), so that an image program prints it at the
-sheet's true size.
+``round(dpi / 0.0254)`` both ways, so that an image program prints it at the sheet's true size.
 
 Before anything is rendered the image size is checked: at most :data:`MAX_SIDE_PX` pixels a side
 (cairo's limit for an image surface) and :data:`MAX_PIXELS` pixels in all (4 bytes a pixel: 1 GB
@@ -14,6 +18,7 @@ million pixels; the largest dpi for it is 568``.
 
 from __future__ import annotations
 
+import io
 import math
 import re
 import struct
@@ -126,25 +131,77 @@ def _chunk(kind: bytes, data: bytes) -> bytes:
     )
 
 
-def with_dpi(png: bytes, dpi: float) -> bytes:
-    """The PNG with a ``pHYs`` chunk for ``dpi`` right after ``IHDR`` (replacing any it had)."""
-    if png[:8] != b"\x89PNG\r\n\x1a\n" or png[12:16] != b"IHDR":
-        raise ValueError("not a PNG image")
+#: zlib's level for the image data: 3 compresses a plate (mostly white) as well as 6, twice as fast
+ZLIB_LEVEL = 3
+
+
+#: an alpha byte strictly between 0 and 255: a pixel partly covered, premultiplied by cairo
+_PARTIAL = re.compile(b"[\x01-\xfe]")
+
+
+def _unpremultiply(row: bytearray, alpha: bytes) -> None:
+    """cairo's premultiplied pixels of ``row`` (RGBA; ``alpha`` its alpha bytes) made straight, in
+    place, by cairo's own rule; opaque and clear pixels (alpha 255 or 0) need nothing."""
+    for m in _PARTIAL.finditer(alpha):
+        k = m.start()
+        a, i = alpha[k], 4 * m.start()
+        row[i] = (row[i] * 255 + a // 2) // a
+        row[i + 1] = (row[i + 1] * 255 + a // 2) // a
+        row[i + 2] = (row[i + 2] * 255 + a // 2) // a
+
+
+def encode(data: bytes, width: int, height: int, stride: int, dpi: float) -> bytes:
+    """A PNG (8-bit RGBA, with ``pHYs`` for ``dpi``) of cairo's ARGB32 pixels ``data``: native-endian
+    premultiplied B, G, R, A bytes (on the little-endian machines Monge runs on), ``stride`` bytes
+    a row."""
+    if struct.pack("=I", 1)[0] != 1:  # pragma: no cover - big-endian: A, R, G, B in memory
+        raise NotImplementedError("PNG encoding of cairo pixels on a big-endian machine")
+    n = 4 * width
+    rows = []
+    for y in range(height):
+        src = data[y * stride : y * stride + n]
+        row = bytearray(n)
+        row[0::4], row[1::4], row[2::4], row[3::4] = src[2::4], src[1::4], src[0::4], src[3::4]
+        alpha = src[3::4]
+        if alpha.count(255) < width:  # a row not wholly opaque: some pixels may be partly covered
+            _unpremultiply(row, alpha)
+        rows.append(b"\0")  # filter type 0 (none)
+        rows.append(bytes(row))
     ppm = round(dpi / 0.0254)
-    phys = _chunk(b"pHYs", struct.pack(">IIB", ppm, ppm, 1))  # unit 1: the metre
-    ihdr_end = 8 + 12 + struct.unpack(">I", png[8:12])[0]
-    out = [png[:ihdr_end], phys]
-    i = ihdr_end
-    while i + 8 <= len(png):  # copy the other chunks, dropping an old pHYs
-        n = struct.unpack(">I", png[i : i + 4])[0]
-        kind = png[i + 4 : i + 8]
-        if kind == b"IDAT":
-            out.append(png[i:])
-            break
-        if kind != b"pHYs":
-            out.append(png[i : i + 12 + n])
-        i += 12 + n
-    return b"".join(out)
+    return b"".join(
+        (
+            b"\x89PNG\r\n\x1a\n",
+            _chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)),
+            _chunk(b"pHYs", struct.pack(">IIB", ppm, ppm, 1)),  # unit 1: the metre
+            _chunk(b"IDAT", zlib.compress(b"".join(rows), ZLIB_LEVEL)),
+            _chunk(b"IEND", b""),
+        )
+    )
+
+
+def _raster(svg: bytes, dpi: float, background: str | None) -> bytes:
+    """cairosvg's drawing of ``svg``, encoded by :func:`encode`."""
+    from cairosvg.surface import PNGSurface
+
+    out: list[bytes] = []
+
+    class _Pixels(PNGSurface):
+        def finish(self) -> None:
+            surface = self.cairo
+            surface.flush()
+            out.append(
+                encode(
+                    bytes(surface.get_data()),
+                    surface.get_width(),
+                    surface.get_height(),
+                    surface.get_stride(),
+                    dpi,
+                )
+            )
+            super(PNGSurface, self).finish()  # the base Surface's finish: cairo's PNG is not written
+
+    _Pixels.convert(bytestring=svg, dpi=dpi, background_color=background, write_to=io.BytesIO())
+    return out[0]
 
 
 def svg_to_png(svg: str, dpi: float = DEFAULT_DPI, *, transparent: bool = False) -> bytes:
@@ -157,12 +214,7 @@ def svg_to_png(svg: str, dpi: float = DEFAULT_DPI, *, transparent: bool = False)
     if not (dpi > 0 and math.isfinite(dpi)):
         raise ValueError(f"dpi must be > 0, got {dpi!r}")
     check_size(svg, dpi)
-    import cairosvg
-
-    background = None if transparent else "white"
-    out = cairosvg.svg2png(bytestring=svg.encode("utf-8"), dpi=dpi, background_color=background)
-    assert isinstance(out, bytes)
-    return with_dpi(out, dpi)
+    return _raster(svg.encode("utf-8"), dpi, None if transparent else "white")
 
 
 def render_png(plate: Plate, dpi: float = DEFAULT_DPI) -> bytes:
