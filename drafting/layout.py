@@ -214,24 +214,34 @@ class Clipped:
 def clip_steps(steps: Sequence[Step], area: Rect, regions: dict[str, Rect] | None = None) -> Clipped:
     """The steps with every segment cut at the edge of its view's region (``regions``, by view
     name; else ``area``), recall lines at the area's; segments wholly outside are dropped."""
+    regions = regions or {}
+
+    def clip(e: Element, seg: Segment) -> Segment | None:
+        return clip_segment(seg, area if e.cls is LineClass.RECALL else regions.get(seg.view, area))
+
+    return cut_segments(steps, clip)
+
+
+def cut_segments(steps: Sequence[Step], cut: Callable[[Element, Segment], Segment | None]) -> Clipped:
+    """The steps with every segment ``e`` replaced by ``cut(e, segment)``: the same segment (kept
+    as drawn), a shorter one (its label counted as cut) or ``None`` (dropped, its label counted as
+    outside)."""
     out = []
     cut_labels: list[str] = []
     outside: list[str] = []
-    regions = regions or {}
     for s in steps:
         kept = []
         for e in s.elements:
             if isinstance(e.shape, Segment):
-                rect = area if e.cls is LineClass.RECALL else regions.get(e.shape.view, area)
-                cut = clip_segment(e.shape, rect)
-                if cut is None:
+                seg = cut(e, e.shape)
+                if seg is None:
                     if e.label:
                         outside.append(e.label)
                     continue
-                if cut is not e.shape:
+                if seg is not e.shape:
                     if e.label:
                         cut_labels.append(e.label)
-                    e = replace(e, shape=cut)
+                    e = replace(e, shape=seg)
             kept.append(e)
         out.append(replace(s, elements=tuple(kept)))
     return Clipped(tuple(out), tuple(cut_labels), tuple(outside))
@@ -722,26 +732,18 @@ def _draft_free(
         views = {e.shape.view for st in steps for e in st.elements}
         regions = {v: (lower_r if v in plan_views else upper_r) for v in views}
     clipped = clip_steps(steps, clip, regions)
-    cut, outside = list(clipped.cut), list(clipped.outside)
-    out_steps = []
-    for st in clipped.steps:
-        kept = []
-        for e in st.elements:
-            if isinstance(e.shape, Segment):
-                seg: Segment | None = e.shape
-                for hole in (tb, block):
-                    if seg is not None:
-                        seg = _cut_out(seg, hole)
-                if seg is None:
-                    if e.label:
-                        outside.append(e.label)
-                    continue
-                if seg is not e.shape:
-                    if e.label:
-                        cut.append(e.label)
-                    e = replace(e, shape=seg)
-            kept.append(e)
-        out_steps.append(replace(st, elements=tuple(kept)))
+
+    def holes(_e: Element, seg: Segment) -> Segment | None:
+        for hole in (tb, block):
+            cut = _cut_out(seg, hole)
+            if cut is None:
+                return None
+            seg = cut
+        return seg
+
+    holed = cut_segments(clipped.steps, holes)
+    cut, outside = [*clipped.cut, *holed.cut], [*clipped.outside, *holed.outside]
+    out_steps = list(holed.steps)
     final = _union(list(extents(e for st in out_steps for e in st.elements).values()))
     assert final is not None
     placed = Placed(frame, sc, tuple(out_steps), result, final, tuple(cut), tuple(dict.fromkeys(outside)))

@@ -14,6 +14,16 @@ from drafting.steps import Step
 from plates.cli import main
 
 
+def run_build(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
+    """``monge build ARGV``: its exit code (a ``SystemExit`` too, as ``--help`` raises), stdout and stderr."""
+    try:
+        code = main(["build", *argv])
+    except SystemExit as exc:
+        code = int(exc.code or 0)
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
 def unchecked_operations(steps: Sequence[Step]) -> list[str]:
     """The ids of logged operations an outside checker could not re-verify: an element handed to
     the drafter (``unlogged``) or a length or angle that is a bare number. The log must exist."""

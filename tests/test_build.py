@@ -7,18 +7,12 @@ import re
 from pathlib import Path
 
 import pytest
+from classic_support import run_build
 
 from drafting.errors import UserError
 from plates.cli import main
 
-
-def build(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    try:
-        code = main(["build", *argv])
-    except SystemExit as exc:
-        code = int(exc.code or 0)
-    out, err = capsys.readouterr()
-    return code, out, err
+build = run_build  # monge build: (exit code, stdout, stderr)
 
 
 def test_series_files_and_protocol(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from classic_support import run_build
 
 from drafting.errors import UserError
 from drafting.geometry import Point, Segment
@@ -58,13 +59,7 @@ WIDE = Construction(
 """
 
 
-def build(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    try:
-        code = main(["build", *argv])
-    except SystemExit as exc:
-        code = int(exc.code or 0)
-    out, err = capsys.readouterr()
-    return code, out, err
+build = run_build  # monge build: (exit code, stdout, stderr)
 
 
 @pytest.fixture
