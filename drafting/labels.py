@@ -361,12 +361,16 @@ class Obstacles:
                     out.update(ks)
         return out
 
-    def count(self, box: tuple[float, float, float, float], stop_at: int = 0) -> int:
-        """How many stroke segments come within the reach of the box (x0, y0, x1, y1).
+    def count(
+        self, box: tuple[float, float, float, float], stop_at: int = 0, reach: float | None = None
+    ) -> int:
+        """How many stroke segments come within the reach of the box (x0, y0, x1, y1) (``reach``,
+        if given and not above the index's, instead of :attr:`reach`).
 
         With ``stop_at`` > 0, counting stops there (``count(b, 1) == 0`` asks "is b clear?").
         """
-        segs, boxes, r = self._segs, self._boxes, self.reach
+        segs, boxes = self._segs, self._boxes
+        r = self.reach if reach is None else min(reach, self.reach)
         x0, y0, x1, y1 = box[0] - r, box[1] - r, box[2] + r, box[3] + r
         if stop_at == 1:  # "is the box clear?": the first stroke near it answers, no set needed
             if self._pending:
@@ -442,6 +446,40 @@ def _leader(
     )
 
 
+#: a leader may not run along line work: at most this many of its points 1 mm apart in a row
+#: within :data:`ALONG_REACH` mm of a stroke (a line crossed at an angle gives one or two)
+ALONG_RUN = 3
+ALONG_REACH = 0.35
+#: leaders shorter than this (mm) are not tested: they plainly end at their element
+ALONG_FROM = 10
+
+
+def _leader_runs_along(
+    cand: tuple[float, float, float, float, float], b: tuple[float, float, float, float], obstacles: Obstacles
+) -> bool:
+    """Whether the leader a candidate would need runs along a drawn line, where it would read as
+    part of that line (a θ led in 30 mm along the line beside it), past its first 2 mm."""
+    _, _, d, ax, ay = cand
+    leader = _leader(ax, ay, b, d)
+    if leader is None:
+        return False
+    (x0, y0), (x1, y1) = leader
+    n = int(math.hypot(x1 - x0, y1 - y0))
+    if n < ALONG_FROM:
+        return False
+    run = 0
+    for k in range(2, n + 1):
+        t = k / max(n, 1)
+        px, py = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
+        if obstacles.count((px, py, px, py), stop_at=1, reach=ALONG_REACH):
+            run += 1
+            if run > ALONG_RUN:
+                return True
+        else:
+            run = 0
+    return False
+
+
 def _leader_crosses(
     cand: tuple[float, float, float, float, float],
     b: tuple[float, float, float, float],
@@ -494,10 +532,13 @@ def place_labels(
     frame: Rect,
     *,
     fixed: Iterable[PlacedLabel] = (),
+    leaders: bool = True,
 ) -> list[PlacedLabel]:
     """Place every label (see the module docstring), in a deterministic order.
 
     ``frame`` bounds every label box; ``fixed`` labels are already placed and are kept clear of.
+    ``leaders=False``: the caller draws no leader from these boxes (step numbers draw their own),
+    so a leader's course does not decide between candidates.
     Returns the placed labels in placement order. A label for which no candidate inside the
     frame and clear of other labels exists is left out.
     """
@@ -514,7 +555,7 @@ def place_labels(
             continue
         valid: list[tuple[float, float, float, float, float]] = []  # cx, cy, ring distance, ax, ay
         cand_boxes: list[tuple[float, float, float, float]] = []
-        best = -1
+        best = along_best = -1
         boxes_keep = boxes + keep  # a leader runs through no label, step number, table …
         axs = [a[0] for a in req.anchors]
         ays = [a[1] for a in req.anchors]
@@ -534,12 +575,17 @@ def place_labels(
                 valid.append(cand)
                 cand_boxes.append(b)
                 if obstacles.count(b, stop_at=1) == 0 and not _leader_crosses(cand, b, boxes_keep):
-                    best = len(valid) - 1  # the first clear candidate, its leader clear of other labels
-                    break
+                    if not leaders or not _leader_runs_along(cand, b, obstacles):
+                        best = len(valid) - 1  # the first clear candidate, its leader clear of other labels
+                        break
+                    if along_best < 0:
+                        along_best = len(valid) - 1  # clear, but its leader would run along a line
             if best >= 0:
                 break
         if not valid:
             continue
+        if best < 0:
+            best = along_best  # better a leader along a line than a label on one
         clear = best >= 0
         if not clear:
             # no clear candidate: the one touching the fewest strokes, the nearest among equals

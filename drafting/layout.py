@@ -279,7 +279,7 @@ def step_markers(
                 # "88" at 6 mm boxes the 6 mm circle: the labels' gap then keeps circles apart
                 requests.append(point_label(f"step-{s.number}", "88", x, y, height))
                 break
-    placed = place_labels(requests, Obstacles.from_elements(elements, area, keep_out), area)
+    placed = place_labels(requests, Obstacles.from_elements(elements, area, keep_out), area, leaders=False)
     anchors = {r.id: r.anchors[0][:2] for r in requests}
     out = [
         StepMarker(int(p.id.split("-")[1]), p.x, p.y, marker_leader(p.x, p.y, *anchors[p.id], height / 2))

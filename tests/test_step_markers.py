@@ -142,3 +142,40 @@ def test_the_backends_draw_the_leaders(tmp_path: Any) -> None:
         return int((np.asarray(page) < 200).sum())
 
     assert ink(with_l) > ink(without)  # type: ignore[arg-type]
+
+
+def _runs_along(leader: tuple[tuple[float, float], tuple[float, float]], lines: Any) -> int:
+    """The longest run (points 1 mm apart, past the first 2 mm) of a leader within 0.35 mm of ``lines``."""
+    from drafting.labels import ALONG_REACH, Obstacles
+
+    obstacles = Obstacles(lines, reach=ALONG_REACH)
+    (x0, y0), (x1, y1) = leader
+    n = int(math.hypot(x1 - x0, y1 - y0))
+    run = best = 0
+    for k in range(2, n + 1):
+        px, py = x0 + k / n * (x1 - x0), y0 + k / n * (y1 - y0)
+        run = run + 1 if obstacles.count((px, py, px, py), stop_at=1) else 0
+        best = max(best, run)
+    return best
+
+
+@pytest.mark.parametrize(
+    "overrides",
+    [{}, {"nu": 35.0, "phi": 70.0}, {"nu": 50.0, "phi": 45.0, "P": (-25.0, 40.0, 10.0), "Z0": 30.0}],
+)
+def test_no_long_leader_runs_along_a_line(overrides: dict[str, Any]) -> None:
+    """A label led in from afar does not have its leader lie along another line, where it would
+    read as that line (ν = 35°, φ = 70° led θ in 33 mm along the K″ line). On A3; on A4 the
+    paper's (A) has no clear place whose leader is free, and keeps one along a line (a label on a
+    line would be worse)."""
+    from drafting.labels import ALONG_FROM, ALONG_RUN
+
+    pdef = PLATES["hashish-shebl"]
+    values = {**dict(pdef.construction.defaults), **overrides}  # type: ignore[union-attr]
+    for sheet in (Sheet("A3"),):
+        plate = pdef.load()(values, sheet, None, TitleBlock("t"))
+        layout = layout_plate(plate)
+        lines = [pl for s in plate.steps for e in s.elements for pl in shape_coords(e.shape, plate.area)]
+        for lab in layout.labels.values():
+            if lab.leader and math.dist(*lab.leader) >= ALONG_FROM:
+                assert _runs_along(lab.leader, lines) <= ALONG_RUN, (sheet.size, lab.text)
