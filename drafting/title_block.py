@@ -2,7 +2,8 @@
 
 In the bottom right corner of the frame, at most 180 mm wide, each field a 2.5 mm caption above
 its 3.5 mm value (the title in 5 mm); A4 sheets get a compact three-row layout. A value too long
-for its field is lettered smaller, then cut with an ellipsis (:func:`_fit_line`).
+for its field is lettered smaller, then cut with an ellipsis (:func:`_fit_line`); a Source first
+loses what follows its citation's colon (:func:`_citation`).
 
 :mod:`drafting.sheet` re-exports every public name here.
 """
@@ -81,10 +82,20 @@ def _fit_line(text: str, width: float, nominal: float) -> tuple[str, float]:
     return cut + "…", h
 
 
+def _citation(value: str, width: float) -> str:
+    """A Source too long for its field at 2.5 mm, kept to its citation: the part before ``": "``
+    (``"Monge (1799), §§ 27–28: the plane perpendicular to a line"`` → ``"Monge (1799), §§ 27–28"``),
+    so that it is cut there rather than in the middle of a word."""
+    head, sep, _ = value.partition(": ")
+    if sep and lettering.advance(value, lettering.MIN_HEIGHT_MM) > width:
+        return head
+    return value
+
+
 def _field(fid: str, caption: str, value: str, x: float, y: float, w: float, h: float, vh: float) -> Group:
     items: list[Prim] = [Lettering(caption, x + 1.5, y + 1.3 + CAPTION_H, CAPTION_H)]
     if value:
-        text, th = _fit_line(value, w - 3.0, vh)
+        text, th = _fit_line(_citation(value, w - 3.0) if fid == "source" else value, w - 3.0, vh)
         items.append(Lettering(text, x + 1.5, y + h - max(1.25, 0.4 * th), th))
     return Group(f"tb-{fid}", "tb-field", tuple(items), label=f"{caption}: {value}" if value else caption)
 
@@ -112,8 +123,8 @@ def title_block(sheet: Sheet, block: TitleBlock, scale_text: str = "") -> Group:
         ]  # fmt: skip
     else:
         rows = [
-            (11.0, [("source", "Source", block.source, 110 / 180, VALUE_H),
-                    ("institution", "Institution", block.institution, 70 / 180, VALUE_H)]),
+            (11.0, [("source", "Source", block.source, 120 / 180, VALUE_H),
+                    ("institution", "Institution", block.institution, 60 / 180, VALUE_H)]),
             (11.0, [("construction", "Construction", block.construction, 110 / 180, VALUE_H),
                     ("author", "Author", block.author, 70 / 180, VALUE_H)]),
             (14.0, [("title", "Title", block.title, 1.0, TITLE_H)]),

@@ -19,14 +19,31 @@ from drafting.steps import Step
 
 
 def _num(v: float, n: int = 3) -> str:
-    return f"{v:.{n}f}".replace("-", "−")
+    """``v`` to ``n`` decimals with a true minus; a value that rounds to zero has no sign."""
+    text = f"{v:.{n}f}"
+    if float(text) == 0:
+        text = text.lstrip("-")
+    return text.replace("-", "−")
+
+
+#: a parameter named after a Greek letter is shown as the letter (``theta`` → θ)
+_GREEK_NAMES = (
+    "alpha beta gamma delta epsilon zeta eta theta iota kappa lambda mu nu xi omicron pi rho sigmaf "
+    "sigma tau upsilon phi chi psi omega"
+)
+GREEK = {name: chr(0x3B1 + i) for i, name in enumerate(_GREEK_NAMES.split())}  # α … ω in order
+
+
+def _symbol(key: str) -> str:
+    """How the table names a parameter: its Greek letter, if it is named after one, else its key."""
+    return GREEK.get(key, key)
 
 
 def _given(v: Any) -> str:
     if isinstance(v, (list, tuple)):
         return ", ".join(_given(x) for x in v)
     if isinstance(v, float):
-        return f"{v:g}".replace("-", "−")
+        return f"{v + 0.0:g}".replace("-", "−")  # + 0.0: −0.0 shows as 0
     return str(v)
 
 
@@ -50,7 +67,7 @@ def result_rows(
             other = full.get(k)
             rows.append((*row, ", ".join(other) if isinstance(other, (list, tuple)) else "") if an else row)
     for s in c.specs:
-        row = (s.key, _given(values[s.key]))
+        row = (_symbol(s.key), _given(values[s.key]))
         rows.append((*row, "") if an else row)
     return tuple(rows)
 

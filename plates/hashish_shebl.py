@@ -8,6 +8,7 @@ the scale bar and the title block.
 
 from __future__ import annotations
 
+import re
 from typing import Any
 
 from constructions.hashish_shebl import HASHISH_SHEBL
@@ -213,4 +214,13 @@ def _conditioning_note(values: dict[str, Any], frame: MongeFrame, width: float) 
     line = checking.conditioning(checking.study(HASHISH_SHEBL, values), samples=NOTE_SAMPLES, frame=frame)
     if not line:
         return ()
-    return tuple(wrap([line.removeprefix("warning: ")], width, 3.5))
+    return tuple(wrap([_typeset(line.removeprefix("warning: "))], width, 3.5))
+
+
+def _typeset(text: str) -> str:
+    """A note as lettered: a true minus before a number (not a hyphen), and no line break inside
+    ``σ = 0.1 mm``, ``± 21°`` or ``95 %`` (no-break spaces, which :func:`drafting.lettering.wrap`
+    keeps)."""
+    text = re.sub(r"(?<![\w.])-(?=\d)", "−", text)
+    text = re.sub(r"(\d) (mm|%)", "\\1\u00a0\\2", text)
+    return re.sub(r"(σ|=|±) (?=\S)", "\\1\u00a0", text)

@@ -45,3 +45,12 @@ def test_the_measure_sees_a_small_drawing() -> None:
     assert before.fill_best < GOAL
     assert after.fill[0] > before.fill[0] + 0.1 and after.fill[1] > before.fill[1] + 0.1
     assert not after.contacts and not after.crossings
+
+
+def test_generic_table_names_greek_parameters_and_drops_negative_zero() -> None:
+    from plates.generic import _given, _num, _symbol
+
+    assert (
+        _symbol("theta") == "θ" and _symbol("phi") == "φ" and _symbol("omega") == "ω" and _symbol("a") == "a"
+    )
+    assert _num(-0.0001) == "0.000" and _num(-1.25) == "−1.250" and _given(-0.0) == "0"

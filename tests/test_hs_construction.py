@@ -318,3 +318,15 @@ def test_clip_segment_agrees_with_shapely(x0: float, y0: float, x1: float, y1: f
         assert want.is_empty or want.length < 1e-9
     else:
         assert got.length == pytest.approx(want.length, abs=1e-9)
+
+
+def test_the_conditioning_note_is_typeset() -> None:
+    """The plate's note letters a true minus and keeps ``σ = 0.1 mm`` and ``± 20°`` on one line."""
+    from drafting.lettering import wrap
+    from plates.hashish_shebl import _typeset
+
+    line = _typeset("a careful pencil (σ = 0.1 mm) gives θ = -26.62 ± 20° (95 %); x-ray 3-4")
+    assert "−26.62" in line and "x-ray 3-4" in line
+    for width in range(20, 90, 3):
+        for row in wrap([line], float(width), 3.5):
+            assert not row.rstrip().endswith(("σ", "=", "±", "0.1")), (width, row)

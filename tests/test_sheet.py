@@ -368,3 +368,25 @@ def test_scale_bar_lettering_inside_its_extent_and_apart(unit: str) -> None:
         for tb, b in boxes[i + 1 :]:
             apart = a[0] + a[2] <= b[0] or b[0] + b[2] <= a[0] or a[1] + a[3] <= b[1] or b[1] + b[3] <= a[1]
             assert apart, (ta, tb)
+
+
+@pytest.mark.parametrize("size", ["A4", "A3"])
+def test_no_catalogue_source_is_cut(size: str) -> None:
+    """Every plate's Source is lettered whole or kept to its citation (the part before its
+    colon), never cut with an ellipsis."""
+    from plates.catalogue import PLATES
+
+    for name, pdef in PLATES.items():
+        if not pdef.sheet:
+            continue
+        g = title_block(Sheet(size), _block(source=pdef.source))  # type: ignore[arg-type]
+        texts = [p.text for p in walk(g) if isinstance(p, Lettering)]
+        assert not any(t.endswith("…") for t in texts), (name, texts)
+        assert any(pdef.source.startswith(t) for t in texts), name
+
+
+def test_a_long_source_keeps_its_citation() -> None:
+    source = "Monge, Géométrie descriptive (1799), §§ 27–28: the plane perpendicular to a line, " * 2
+    g = title_block(Sheet("A3"), _block(source=source))
+    texts = [p.text for p in walk(g) if isinstance(p, Lettering)]
+    assert "Monge, Géométrie descriptive (1799), §§ 27–28" in texts

@@ -29,7 +29,7 @@ CONE_SECTION = Construction(
     ),
     sample=lazy("constructions.cone_section.sampler:sample"),
     title="Plane section of a cone of revolution",
-    source="Monge, Géométrie descriptive (1799), III; Wellman, Technical Descriptive Geometry (1948)",
+    source="Monge, Géométrie descriptive (1799), III; Wellman (1948)",
 )
 
 CONSTRUCTIONS = (CONE_SECTION,)

@@ -22,7 +22,7 @@ SPHERE_SECTION = Construction(
     ),
     sample=lazy("constructions.sphere_section.sampler:sample"),
     title="Plane section of a sphere",
-    source="Monge, Géométrie descriptive (1799), III; Wellman, Technical Descriptive Geometry (1948)",
+    source="Monge, Géométrie descriptive (1799), III; Wellman (1948)",
 )
 
 CONSTRUCTIONS = (SPHERE_SECTION,)
