@@ -58,3 +58,21 @@ def test_wide_and_thin_and_dashed_classes_differ_without_colour() -> None:
 def test_every_pair_of_line_classes_differs_in_weight_or_dash() -> None:
     for a, b in itertools.combinations(CLASSES, 2):
         assert _style_of(a) != _style_of(b), (a, b)
+
+
+def _grey(colour: str) -> float:
+    from drafting.render.style import rgb
+
+    r, g, b = rgb(colour)
+    return 255 * (0.299 * r + 0.587 * g + 0.114 * b)  # what a black-and-white print makes of it
+
+
+def test_the_highlighted_step_stands_out_in_greyscale() -> None:
+    """A step series draws its newest step in dark red: printed black and white it must still
+    differ from the grey line work of the steps before it (it was 56 against 60)."""
+    from drafting.render.style import COLOURS, HIGHLIGHT
+    from drafting.steps import LineClass
+
+    for cls in (LineClass.CONSTRUCTION, LineClass.RECALL, LineClass.AUXILIARY):
+        assert _grey(COLOURS[cls]) - _grey(HIGHLIGHT) >= 40, cls
+    assert _grey(COLOURS[LineClass.GIVEN]) < _grey(HIGHLIGHT)  # given lines stay the darkest

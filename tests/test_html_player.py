@@ -50,7 +50,7 @@ ARGS = [
 ]
 HS = "hashish-shebl"
 SIZE = (840, 594)  #: both images resized to this (A3's aspect) before counting
-SCREEN_TOLERANCE = 0.005  #: measured 0.07 % to 0.13 % (the title block's "sheet k/n" differs)
+SCREEN_TOLERANCE = 0.003  #: measured 0.01 % to 0.03 % (the title block's "sheet k/n" differs)
 RED_TOLERANCE = 0.02  #: measured 0 % to 0.4 %
 HL = "rgb({}, {}, {})".format(*(round(255 * c) for c in rgb(HIGHLIGHT)))
 
@@ -482,7 +482,7 @@ def test_print_full_plate_at_scale(page: Any) -> None:
 # --- screenshots against the step plates ----------------------------------------------------------
 
 
-def _ink(png: bytes) -> tuple[np.ndarray, np.ndarray]:
+def _ink(png: bytes) -> tuple[np.ndarray, np.ndarray]:  # (levels, highlight mask)
     """Ink and highlight masks of a PNG resized to :data:`SIZE`: any pixel darker than light grey
     (a thin line's anti-aliased edge included, however the renderer spreads it), and the reddish
     ones (the highlight, pink where anti-aliased)."""
@@ -492,7 +492,10 @@ def _ink(png: bytes) -> tuple[np.ndarray, np.ndarray]:
     a = np.asarray(im).astype(int)
     r, g, b = a[..., 0], a[..., 1], a[..., 2]
     grey = 0.299 * r + 0.587 * g + 0.114 * b
-    return grey < 200, (r - g > 40) & (r - b > 24)
+    # 2 ink, 1 a trace of ink (a thin grey line's faint pixels, which one renderer may draw
+    # darker than the other), 0 none
+    levels = (grey < 200).astype(np.int8) + (grey < 240).astype(np.int8)
+    return levels, (r - g > 40) & (r - b > 24)
 
 
 def _dilate(a: np.ndarray) -> np.ndarray:
@@ -505,9 +508,12 @@ def _dilate(a: np.ndarray) -> np.ndarray:
 
 
 def changed_share(a: np.ndarray, b: np.ndarray) -> float:
-    """The share of inked pixels (in either image) with no ink within one pixel in the other."""
-    changed = (a & ~_dilate(b)) | (b & ~_dilate(a))
-    return float(changed.sum()) / max(1, int((a | b).sum()))
+    """The share of inked pixels (in either image) with no trace of ink within one pixel in the
+    other (boolean masks: ink and trace are the same)."""
+    la, lb = (m.astype(np.int8) * 2 if m.dtype == bool else m for m in (a, b))
+    ink_a, ink_b = la == 2, lb == 2
+    changed = (ink_a & ~_dilate(lb >= 1)) | (ink_b & ~_dilate(la >= 1))
+    return float(changed.sum()) / max(1, int((ink_a | ink_b).sum()))
 
 
 def _screenshot(page: Any) -> bytes:
@@ -543,6 +549,6 @@ def test_screenshots_match_the_step_plates(page: Any) -> None:
         assert red.sum() > 200, k  # the current step is drawn in the highlight colour
         assert share < SCREEN_TOLERANCE, f"step {k}: {share:.2%} of the inked pixels differ"
         assert share_red < RED_TOLERANCE, f"step {k}: {share_red:.2%} of the highlighted pixels differ"
-        if k > 1:  # the comparison tells the steps apart (measured: 0.8 % to 8 %, 80 % to 99 %)
+        if k > 1:  # the comparison tells the steps apart (measured: 1.0 % to 6.8 %, 80 % to 99 %)
             assert changed_share(ink, plates[k - 2][0]) > SCREEN_TOLERANCE, k
             assert changed_share(red, plates[k - 2][1]) > 0.5, k

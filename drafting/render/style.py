@@ -9,8 +9,10 @@ dimension lines thin; hidden lines thin dashed (dash 12d, gap 3d), axes thin lon
 dashes corrected for the round caps. So the classes a plate must tell apart differ in weight or
 dash, not only in colour, and read in a black-and-white print: given wide, result extra wide,
 construction thin solid, auxiliary thin dotted, hidden thin dashed (tested). Colour on top:
-given black, result a mid-dark blue (about 70 % grey; result points are ringed), construction
-dark grey; the highlighted step dark red (about 78 % grey).
+given black, result a mid-dark blue (grey level 82 of 255 in print; result points are ringed),
+construction, recall and auxiliary lines mid grey (112); the highlighted step of a series dark
+red (56), so that in a black-and-white print it stands out darker than the grey line work of the
+steps before it.
 """
 
 from __future__ import annotations
@@ -37,9 +39,9 @@ WIDE_CLASSES = frozenset({LineClass.GIVEN, LineClass.RESULT})
 _COLOURS = {
     "given": "#000000",
     "result": "#1d56c4",
-    "construction": "#3c3c3c",
-    "recall": "#3c3c3c",
-    "auxiliary": "#3c3c3c",
+    "construction": "#707070",
+    "recall": "#707070",
+    "auxiliary": "#707070",
 }
 COLOURS = {c: _COLOURS.get(c.value, "#000000") for c in LineClass}
 HIGHLIGHT = "#b0001e"  #: the newest step of a series: dark red, printing about 78 % grey

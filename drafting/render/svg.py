@@ -23,8 +23,8 @@ What the document holds
   wide, construction, recall, auxiliary, reference and dimension lines thin; hidden lines thin
   dashed (dash 12d, gap 3d), axes thin long-dash–dot (24d, 3d, dot, 3d), auxiliary lines thin
   dotted, the dash lengths corrected for the round caps. Greyscale: the classes differ in weight
-  or dash; given black, result a mid-dark blue (about 70 % grey; result points are ringed),
-  construction dark grey; the highlighted step dark red (about 78 % grey).
+  or dash; given black, result a mid-dark blue (result points are ringed), construction mid
+  grey; the highlighted step dark red, darker than that grey in a black-and-white print.
 - A point is a small cross; a result point also gets a small ring. A labelled point carries
   ``data-label``, ``data-x``, ``data-y`` (sheet mm). ``DIMENSION`` elements are drawn as
   readings: a segment with arrowheads at both ends, an arc (an angle arc) with arrowheads at both
