@@ -240,6 +240,16 @@ class Drafter(Logbook):
             self._lazy(line, cls, label)
         return line
 
+    def drawn_along(self, line: Line, a: Point, b: Point, cls: LineClass) -> None:
+        """Record that ``line`` is drawn from ``a`` to ``b`` (a segment of it drawn by other means:
+        a ground line), so that :meth:`extend` draws it on to a point found beyond its ends."""
+        if self._logging:
+            self._extent[line.key] = (
+                min(line.param(a), line.param(b)),
+                max(line.param(a), line.param(b)),
+                cls,
+            )
+
     def segment(
         self, p: Point, q: Point, cls: LineClass = C.CONSTRUCTION, label: str | None = None
     ) -> Segment:

@@ -156,6 +156,7 @@ class MongeFrame:
             a = d.free(Point(xa, y, view), on=ground)
             b = d.free(Point(xb, y, view), on=ground)
             d.segment(a, b, C.REFERENCE, label)
+            d.drawn_along(ground, a, b, C.REFERENCE)  # a point found on it further out extends it
         if d.logging:  # the protocol's words: formatted only when the log is kept
             d.note(f"ground line Y drawn, scale 1 sheet mm = {self.scale:g} model units")
 

@@ -125,8 +125,8 @@ def title_block(sheet: Sheet, block: TitleBlock, scale_text: str = "") -> Group:
         rows = [
             (11.0, [("source", "Source", block.source, 120 / 180, VALUE_H),
                     ("institution", "Institution", block.institution, 60 / 180, VALUE_H)]),
-            (11.0, [("construction", "Construction", block.construction, 110 / 180, VALUE_H),
-                    ("author", "Author", block.author, 70 / 180, VALUE_H)]),
+            (11.0, [("construction", "Construction", block.construction, 120 / 180, VALUE_H),
+                    ("author", "Author", block.author, 60 / 180, VALUE_H)]),
             (14.0, [("title", "Title", block.title, 1.0, TITLE_H)]),
             (11.0, [("scale", "Scale", scale, 30 / 180, VALUE_H),
                     ("size", "Size", sheet.size, 25 / 180, VALUE_H),

@@ -330,3 +330,33 @@ def test_the_conditioning_note_is_typeset() -> None:
     for width in range(20, 90, 3):
         for row in wrap([line], float(width), 3.5):
             assert not row.rstrip().endswith(("σ", "=", "±", "0.1")), (width, row)
+
+
+def test_the_ground_lines_reach_the_traces() -> None:
+    """ν = 35°, φ = 70°: v_ρ meets the elevation's ground line, h_ρ the plan's, far to the left
+    of the drawing; each ground line is drawn on to that point (it used to stop 110 mm short)."""
+    from drafting.geometry import Segment
+    from drafting.sheet import Sheet, TitleBlock
+    from drafting.steps import LineClass
+    from plates.hashish_shebl import build
+
+    values = {"nu": 35.0, "phi": 70.0, "P": (30.0, -20.0, 5.0), "Z0": 60.0, "xy": (10.0, 6.0)}
+    plate = build(values, Sheet("A3", "landscape"), None, TitleBlock("t"))
+    elements = [e for s in plate.steps for e in s.elements]
+    for trace in ("v_ρ", "h_ρ"):
+        (t,) = [e.shape for e in elements if e.label == trace and isinstance(e.shape, Segment)]
+        view = t.view
+        grounds = [
+            e.shape
+            for e in elements
+            if e.cls is LineClass.REFERENCE
+            and isinstance(e.shape, Segment)
+            and e.shape.view == view
+            and abs(e.shape.p.y - e.shape.q.y) < 1e-9
+        ]
+        y = grounds[0].p.y
+        # where the trace (produced) crosses the ground line's height
+        k = (y - t.p.y) / (t.q.y - t.p.y)
+        x = t.p.x + k * (t.q.x - t.p.x)
+        drawn = [(min(g.p.x, g.q.x), max(g.p.x, g.q.x)) for g in grounds if abs(g.p.y - y) < 1e-9]
+        assert any(lo <= x + 1e-6 and x - 1e-6 <= hi for lo, hi in drawn), (trace, x, drawn)
