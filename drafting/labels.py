@@ -246,14 +246,6 @@ def _point_box_d2(px: float, py: float, b: tuple[float, float, float, float]) ->
     return dx * dx + dy * dy
 
 
-def _point_seg_d2(px: float, py: float, ax: float, ay: float, bx: float, by: float) -> float:
-    dx, dy = bx - ax, by - ay
-    L2 = dx * dx + dy * dy
-    t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((px - ax) * dx + (py - ay) * dy) / L2))
-    ex, ey = ax + t * dx - px, ay + t * dy - py
-    return ex * ex + ey * ey
-
-
 def _seg_crosses_box(
     ax: float, ay: float, bx: float, by: float, b: tuple[float, float, float, float]
 ) -> bool:
@@ -286,12 +278,16 @@ def seg_box_distance_le(
     r2 = r * r
     if _point_box_d2(ax, ay, b) <= r2 or _point_box_d2(bx, by, b) <= r2:
         return True
-    return (  # a corner of the box within r of the segment
-        _point_seg_d2(b[0], b[1], ax, ay, bx, by) <= r2
-        or _point_seg_d2(b[2], b[1], ax, ay, bx, by) <= r2
-        or _point_seg_d2(b[0], b[3], ax, ay, bx, by) <= r2
-        or _point_seg_d2(b[2], b[3], ax, ay, bx, by) <= r2
-    )
+    # a corner of the box within r of the segment (the point–segment distance for the four,
+    # the segment's direction and length worked out once)
+    dx, dy = bx - ax, by - ay
+    L2 = dx * dx + dy * dy
+    for cx, cy in ((b[0], b[1]), (b[2], b[1]), (b[0], b[3]), (b[2], b[3])):
+        t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((cx - ax) * dx + (cy - ay) * dy) / L2))
+        ex, ey = ax + t * dx - cx, ay + t * dy - cy
+        if ex * ex + ey * ey <= r2:
+            return True
+    return False
 
 
 class Obstacles:
