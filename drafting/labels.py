@@ -357,16 +357,12 @@ class Obstacles:
                     out.update(ks)
         return out
 
-    def count(
-        self, box: tuple[float, float, float, float], stop_at: int = 0, reach: float | None = None
-    ) -> int:
-        """How many stroke segments come within the reach of the box (x0, y0, x1, y1) (``reach``,
-        if given and not above the index's, instead of :attr:`reach`).
+    def count(self, box: tuple[float, float, float, float], stop_at: int = 0) -> int:
+        """How many stroke segments come within the reach of the box (x0, y0, x1, y1).
 
         With ``stop_at`` > 0, counting stops there (``count(b, 1) == 0`` asks "is b clear?").
         """
-        segs, boxes = self._segs, self._boxes
-        r = self.reach if reach is None else min(reach, self.reach)
+        segs, boxes, r = self._segs, self._boxes, self.reach
         x0, y0, x1, y1 = box[0] - r, box[1] - r, box[2] + r, box[3] + r
         if stop_at == 1:  # "is the box clear?": the first stroke near it answers, no set needed
             if self._pending:
@@ -395,6 +391,19 @@ class Obstacles:
                 if stop_at and n >= stop_at:
                     break
         return n
+
+    def segments_near(
+        self, box: tuple[float, float, float, float], reach: float
+    ) -> list[tuple[float, float, float, float]]:
+        """The stroke segments (ax, ay, bx, by) whose bounding boxes come within ``reach`` (not above
+        the index's) of the box (x0, y0, x1, y1), in index order."""
+        x0, y0, x1, y1 = box[0] - reach, box[1] - reach, box[2] + reach, box[3] + reach
+        boxes = self._boxes
+        return [
+            self._segs[k]
+            for k in sorted(self._near(box))
+            if not (boxes[k][0] > x1 or boxes[k][2] < x0 or boxes[k][1] > y1 or boxes[k][3] < y0)
+        ]
 
     def hits(self, boxes: Sequence[tuple[float, float, float, float]]) -> list[int]:
         """For each box (x0, y0, x1, y1), how many stroke segments come within the reach of it."""
@@ -448,6 +457,9 @@ ALONG_RUN = 3
 ALONG_REACH = 0.35
 #: leaders shorter than this (mm) are not tested: they plainly end at their element
 ALONG_FROM = 10
+#: a stroke crossing a leader at more than 25° stays within ALONG_REACH of it for under
+#: 2 · 0.35 / sin 25° ≈ 1.7 mm: only strokes nearer its course are sampled against it
+ALONG_SIN = math.sin(math.radians(25.0))
 
 
 def _leader_runs_along(
@@ -463,11 +475,22 @@ def _leader_runs_along(
     n = int(math.hypot(x1 - x0, y1 - y0))
     if n < ALONG_FROM:
         return False
+    r = ALONG_REACH
+    ux, uy = (x1 - x0) / n, (y1 - y0) / n  # about a unit vector: only a ratio is compared
+    near = []
+    for seg in obstacles.segments_near((min(x0, x1), min(y0, y1), max(x0, x1), max(y0, y1)), r):
+        dx, dy = seg[2] - seg[0], seg[3] - seg[1]
+        # only a stroke within 25° of the leader's course keeps near it for over ALONG_RUN mm
+        if abs(ux * dy - uy * dx) <= ALONG_SIN * math.hypot(ux, uy) * math.hypot(dx, dy):
+            near.append(seg)
+    if not near:
+        return False
     run = 0
     for k in range(2, n + 1):
-        t = k / max(n, 1)
+        t = k / n
         px, py = x0 + t * (x1 - x0), y0 + t * (y1 - y0)
-        if obstacles.count((px, py, px, py), stop_at=1, reach=ALONG_REACH):
+        at = (px, py, px, py)
+        if any(seg_box_distance_le(ax, ay, bx, by, at, r) for ax, ay, bx, by in near):
             run += 1
             if run > ALONG_RUN:
                 return True

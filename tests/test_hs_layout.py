@@ -35,10 +35,10 @@ def _plate(values: dict[str, Any], sheet: Sheet) -> Any:
     return PLATES["hashish-shebl"].load()(values, sheet, None, TitleBlock("t"))
 
 
-def _legible(p: Any, crossings: int = 0) -> Any:
+def _legible(p: Any) -> Any:
     r = report(p, layout_plate(p))
     assert not r.contacts, r.contacts
-    assert len(r.crossings) <= crossings, r.crossings
+    assert not r.crossings, r.crossings
     assert not r.outside, r.outside
     assert not r.small_lettering
     assert r.fill_best >= 0.6, r.fill
@@ -75,14 +75,8 @@ def test_random_configurations_on_a4_are_legible(sheet: str, seed: int) -> None:
     """25 sampled configurations of Fig. 5 on A4 (A3: tests/test_legibility.py): no contacts,
     no crossings, no labelled line outside, the room used; 1:1 wherever it fits, else 1:2."""
     values = HASHISH_SHEBL.sample(random.Random(1000 + seed))  # type: ignore[misc]
-    r = _legible(_plate(values, SHEETS[sheet]), KNOWN_CROSSINGS.get((sheet, seed), 0))
+    r = _legible(_plate(values, SHEETS[sheet]))
     assert r.scale in ("1:1", "1:2")
-
-
-#: the few crossings left, by (sheet, seed): seed 1 on A4 landscape is drawn at 1:2, crowded;
-#: since its ground lines are drawn on to where the traces meet them, x₁ and (P₁) find no clear
-#: place and their leaders cross P″ and (B)
-KNOWN_CROSSINGS = {("A4-landscape", 1): 2}
 
 
 def test_most_random_configurations_on_a4_are_drawn_at_1_to_1() -> None:
