@@ -95,7 +95,7 @@ def title_block(pdef: PlateDef, opts: Options, plate_title: str, source: str) ->
         title=opts.title or plate_title,
         construction=pdef.name,
         source=source,
-        drawing_number=f"MONGE {list(PLATES).index(pdef.name) + 1:02d}" if pdef.name in PLATES else "MONGE",
+        drawing_number=f"MONGE {PLATES.number(pdef.name):02d}" if pdef.name in PLATES else "MONGE",
         author=opts.author,
         institution=opts.institution,
         date=opts.date,

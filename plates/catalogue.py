@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import functools
 import importlib
-from collections.abc import Callable
+from collections.abc import Callable, Iterator, Mapping
 from typing import Any
 
 from constructions.abdel_messih import ABDEL_MESSIH
@@ -61,7 +61,7 @@ def generic_def(c: Construction) -> PlateDef:
     )
 
 
-PLATES: dict[str, PlateDef] = {
+_PAPERS: dict[str, PlateDef] = {
     p.name: p
     for p in (
         PlateDef(
@@ -184,23 +184,57 @@ PLATES: dict[str, PlateDef] = {
 }
 
 
-def plate(name: str) -> PlateDef:
-    if name not in PLATES:
-        raise UserError(f"unknown plate {name!r}; choose one of: {', '.join(PLATES)} (see 'monge list')")
-    return PLATES[name]
-
-
 def _generic_plates() -> dict[str, PlateDef]:
     """A generic plate for every built-in construction that can be drawn and has none of its own
     (the classic problems): named like the construction, after the papers' plates."""
     from constructions.registry import builtin
 
-    named = {p.construction.name for p in PLATES.values() if p.construction is not None}
+    named = {p.construction.name for p in _PAPERS.values() if p.construction is not None}
     return {
         c.name: generic_def(c)
         for c in builtin().values()
-        if c.draft is not None and c.name not in named and c.name not in PLATES
+        if c.draft is not None and c.name not in named and c.name not in _PAPERS
     }
 
 
-PLATES.update(_generic_plates())
+class Catalogue(Mapping[str, PlateDef]):
+    """The plates by name: the papers' plates, then a generic plate for every built-in
+    construction without one. The generic ones are made on first need (iterating, or a name not
+    among the papers'), so that building a paper's plate imports no classic construction."""
+
+    def __init__(self, papers: dict[str, PlateDef], generic: dict[str, PlateDef] | None = None) -> None:
+        """``generic``: the plates after the papers' (default: one per built-in construction)."""
+        self._papers = papers
+        self._all: dict[str, PlateDef] | None = None if generic is None else {**papers, **generic}
+
+    def _full(self) -> dict[str, PlateDef]:
+        if self._all is None:
+            self._all = {**self._papers, **_generic_plates()}
+        return self._all
+
+    def __getitem__(self, name: str) -> PlateDef:
+        got = self._papers.get(name)
+        return got if got is not None else self._full()[name]
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._papers or name in self._full()
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._full())
+
+    def __len__(self) -> int:
+        return len(self._full())
+
+    def number(self, name: str) -> int:
+        """The plate's place in the catalogue, from 1 (its drawing number)."""
+        order = self._papers if name in self._papers else self._full()
+        return list(order).index(name) + 1
+
+
+PLATES = Catalogue(_PAPERS)
+
+
+def plate(name: str) -> PlateDef:
+    if name not in PLATES:
+        raise UserError(f"unknown plate {name!r}; choose one of: {', '.join(PLATES)} (see 'monge list')")
+    return PLATES[name]

@@ -386,8 +386,10 @@ def test_all_says_the_figures_are_built_without_a_sheet(
 ) -> None:
     """Through the command, on a catalogue of two figures: one note for the figures."""
     from plates import build as build_module
+    from plates.catalogue import Catalogue
 
-    catalogue = {n: build_module.PLATES[n] for n in ("hashish-shebl-fig2", "abdel-messih-fig1")}
+    two = {n: build_module.PLATES[n] for n in ("hashish-shebl-fig2", "abdel-messih-fig1")}
+    catalogue = Catalogue(two, generic={})
     monkeypatch.setattr(build_module, "PLATES", catalogue)
     code, _, err = build(capsys, "--all", "--sheet", "auto", "--format", "svg", "--out", str(tmp_path))
     assert code == 0, err
