@@ -211,11 +211,12 @@ def record(cls: type[T]) -> type[T]:
     for f in fs:
         body.pop(f.name, None)  # defaults live in __init__; the slot takes the name
     own = cls.__dict__
-    for name, method in _methods(cls, fs).items():
+    methods = _methods(cls, fs)
+    for name, method in methods.items():
         if name not in own or name in ("__setattr__", "__delattr__"):
             body[name] = method
     if own.get("__hash__", MISSING) is None and "__eq__" in own:
-        body["__hash__"] = _methods(cls, fs)["__hash__"]  # Python set None for the own __eq__
+        body["__hash__"] = methods["__hash__"]  # Python set None for the own __eq__
     body["__slots__"] = tuple(f.name for f in fs)
     body["__match_args__"] = tuple(f.name for f in fs if f.init)
     body["__record_fields__"] = fs
