@@ -14,6 +14,18 @@ from drafting.steps import Step
 from plates.cli import main
 
 
+def run_cli(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
+    """``monge ARGV``: its exit code, stdout and stderr."""
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def params(**kw: str) -> list[str]:
+    """``--param k=v`` for each keyword."""
+    return [x for k, v in kw.items() for x in ("--param", f"{k}={v}")]
+
+
 def run_build(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
     """``monge build ARGV``: its exit code (a ``SystemExit`` too, as ``--help`` raises), stdout and stderr."""
     try:

@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from classic_support import unchecked_operations
+from classic_support import params, run_cli, unchecked_operations
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -19,21 +19,10 @@ from constructions.line_traces.analytic import solve
 from constructions.protocol import flat
 from constructions.registry import get
 from drafting.steps import LineClass
-from plates.cli import main
 
 NAME = "line-traces"
 C = get(NAME)
 KEYS = [r.key for r in C.results]
-
-
-def run_cli(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def params(**kw: str) -> list[str]:
-    return [x for k, v in kw.items() for x in ("--param", f"{k}={v}")]
 
 
 # -- analytic --------------------------------------------------------------------------------

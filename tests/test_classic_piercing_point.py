@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from classic_support import unchecked_operations
+from classic_support import params, run_cli, unchecked_operations
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -23,21 +23,10 @@ from constructions.registry import get
 from drafting.geometry import Segment
 from drafting.monge import MongeFrame
 from drafting.steps import LineClass, Step
-from plates.cli import main
 
 NAME = "piercing-point"
 C = get(NAME)
 KEYS = [r.key for r in C.results]
-
-
-def run_cli(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def params(**kw: str) -> list[str]:
-    return [x for k, v in kw.items() for x in ("--param", f"{k}={v}")]
 
 
 def with_(**kw: tuple[float, float, float]) -> dict[str, Any]:

@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from classic_support import unchecked_operations
+from classic_support import params, run_cli, unchecked_operations
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -23,7 +23,6 @@ from constructions.registry import get
 from drafting.geometry import Segment
 from drafting.monge import MongeFrame
 from drafting.steps import LineClass, Step
-from plates.cli import main
 
 NAME = "plane-intersection"
 C = get(NAME)
@@ -39,16 +38,6 @@ FLAT = {
     "E": (20, 15, 40),
     "F": (40, 35, 0),
 }
-
-
-def run_cli(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def params(**kw: str) -> list[str]:
-    return [x for k, v in kw.items() for x in ("--param", f"{k}={v}")]
 
 
 # -- analytic --------------------------------------------------------------------------------

@@ -11,24 +11,17 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
-from classic_support import unchecked_operations
+from classic_support import run_cli, unchecked_operations
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from constructions.protocol import flat
 from constructions.registry import get
 from constructions.true_length.analytic import solve
-from plates.cli import main
 
 NAME = "true-length"
 C = get(NAME)
 KEYS = [r.key for r in C.results]
-
-
-def run_cli(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 # -- analytic --------------------------------------------------------------------------------

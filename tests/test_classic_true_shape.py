@@ -13,28 +13,17 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from classic_support import unchecked_operations
+from classic_support import params, run_cli, unchecked_operations
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from constructions.protocol import flat
 from constructions.registry import get
 from constructions.true_shape.analytic import solve
-from plates.cli import main
 
 NAME = "true-shape"
 C = get(NAME)
 KEYS = [r.key for r in C.results]
-
-
-def run_cli(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
-
-
-def params(**kw: str) -> list[str]:
-    return [x for k, v in kw.items() for x in ("--param", f"{k}={v}")]
 
 
 # -- analytic --------------------------------------------------------------------------------
