@@ -210,6 +210,7 @@ def _check_labels(plate: Plate) -> None:
     radii=st.lists(st.floats(0.2, 15.0), min_size=1, max_size=5, unique=True),
 )
 @example(name="abdel-messih-map-net", c=8.0, nu=3.0, n=2.0, radii=[13.0])  # the only circle crosses the frame
+@example(name="abdel-messih-map-net", c=8.0, nu=3.0, n=0.5, radii=[11.5])  # the only circle touches the frame
 def test_any_valid_parameters_give_a_legible_plate(
     name: str, c: float, nu: float, n: float, radii: list[float]
 ) -> None:

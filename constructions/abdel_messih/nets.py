@@ -393,7 +393,8 @@ def draft_map_net(
     inner = None
     if solid:
         i0 = min(range(len(solid)), key=lambda i: net.ellipses[i][1])
-        inner = solid[i0] if net.ellipses[i0][1] <= inscribed else None
+        # strictly inside: the ray to where a circle touching the frame meets it would have no length
+        inner = solid[i0] if net.ellipses[i0][1] < inscribed else None
     edges = polygon_edges(corners)
     up = H.moved(0.0, -10.0)
     lab_t = ray_labels(thetas)
