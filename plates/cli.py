@@ -52,8 +52,31 @@ class _UsageError(Exception):
 class _Parser(argparse.ArgumentParser):
     """An argument parser whose usage errors are one line and exit status 2 (see :func:`main`)."""
 
+    _showing = False
+
     def error(self, message: str) -> NoReturn:
         raise _UsageError(self.prog, message)
+
+    def _get_formatter(self) -> argparse.HelpFormatter:
+        # argparse makes a formatter for every argument added, to check its metavar, and each
+        # asks the terminal for its width (importing shutil): only a text shown needs the width
+        if self._showing:
+            return super()._get_formatter()
+        return argparse.HelpFormatter(self.prog, width=80)  # what checking a metavar needs
+
+    def format_usage(self) -> str:
+        self._showing = True
+        try:
+            return super().format_usage()
+        finally:
+            self._showing = False
+
+    def format_help(self) -> str:
+        self._showing = True
+        try:
+            return super().format_help()
+        finally:
+            self._showing = False
 
 
 def whole_number(text: str) -> int:
@@ -90,28 +113,17 @@ def _add_format(p: argparse.ArgumentParser) -> None:
     )
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(
-        prog="monge",
-        description="Descriptive-geometry drafting: classical photogrammetric constructions as printable plates.",
-    )
-    parser.add_argument(
-        "--version", action="version", version=f"monge {__version__}", help="print the version"
-    )
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser, help="what to do")
-    sub.required = True
-
-    sub.add_parser("list", help="list the constructions and plates")
-
-    p = sub.add_parser("params", help="a construction's parameters: defaults, ranges, units")
+def _fill_params(p: argparse.ArgumentParser) -> None:
     p.add_argument("name", metavar="NAME", help=NAME_HELP)
 
-    p = sub.add_parser("solve", help="the analytic solution of a construction")
+
+def _fill_solve(p: argparse.ArgumentParser) -> None:
     p.add_argument("name", metavar="NAME", help=NAME_HELP)
     _add_params(p)
     _add_format(p)
 
-    p = sub.add_parser("check", help="graphical (read on the sheet) against analytic and the paper's values")
+
+def _fill_check(p: argparse.ArgumentParser) -> None:
     p.add_argument("name", metavar="NAME", help=NAME_HELP)
     _add_params(p)
     p.add_argument(
@@ -141,7 +153,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     _add_format(p)
 
-    p = sub.add_parser("protocol", help="the construction protocol: what each step drew")
+
+def _fill_protocol(p: argparse.ArgumentParser) -> None:
     p.add_argument("name", metavar="NAME", help=NAME_HELP)
     _add_params(p)
     p.add_argument(
@@ -157,7 +170,8 @@ def build_parser() -> argparse.ArgumentParser:
         help="auto (the plate's, default), 1:N or N:1 (a scratch sheet at that scale)",
     )
 
-    p = sub.add_parser("build", help="build plates to SVG, PDF and PNG")
+
+def _fill_build(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "plate",
         nargs="?",
@@ -221,10 +235,49 @@ def build_parser() -> argparse.ArgumentParser:
     )
     _add_params(p)
 
-    from plates.worksheet_cli import add_parsers
 
-    add_parsers(sub, whole_number)
+def _subcommands() -> tuple[tuple[str, str, Callable[[argparse.ArgumentParser], None]], ...]:
+    """Each command's name, help line and arguments, in the order of ``monge --help``."""
+    from plates.worksheet_cli import subcommands
+
+    return (
+        ("list", "list the constructions and plates", lambda p: None),
+        ("params", "a construction's parameters: defaults, ranges, units", _fill_params),
+        ("solve", "the analytic solution of a construction", _fill_solve),
+        ("check", "graphical (read on the sheet) against analytic and the paper's values", _fill_check),
+        ("protocol", "the construction protocol: what each step drew", _fill_protocol),
+        ("build", "build plates to SVG, PDF and PNG", _fill_build),
+        *subcommands(whole_number),
+    )
+
+
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The ``monge`` parser; with ``command``, the parser of that command alone (what a run of it
+    needs, at half the start-up cost: see :func:`_command_in`)."""
+    parser = _Parser(
+        prog="monge",
+        description="Descriptive-geometry drafting: classical photogrammetric constructions as printable plates.",
+    )
+    parser.add_argument(
+        "--version", action="version", version=f"monge {__version__}", help="print the version"
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser, help="what to do")
+    sub.required = True
+    for name, help_, fill in _subcommands():
+        if command is None or command == name:
+            fill(sub.add_parser(name, help=help_))
     return parser
+
+
+def _command_in(argv: Sequence[str]) -> str | None:
+    """The command ``argv`` names (its first word that is not an option), if it names one and
+    no help is asked for before it (``monge -h build`` lists every command); else ``None``."""
+    for a in argv:
+        if a in ("-h", "--help"):
+            return None
+        if not a.startswith("-"):
+            return a if a in COMMANDS else None
+    return None
 
 
 # -- parameters --------------------------------------------------------------------------------
@@ -503,7 +556,7 @@ def _usage_hint(argv: Sequence[str], message: str) -> str:
 
 def main(argv: Sequence[str] | None = None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
-    parser = build_parser()
+    parser = build_parser(_command_in(argv))
     try:
         args = parser.parse_args(argv)
     except _UsageError as exc:

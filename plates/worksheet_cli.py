@@ -7,43 +7,65 @@ import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
 
 from drafting.errors import UserError
 
 SHEETS = ("A4", "A3")
 
 
-def add_parsers(sub: argparse._SubParsersAction[Any], whole_number: Callable[[str], int]) -> None:
-    p = sub.add_parser("worksheet", help="a variant per student: worksheets, the answer key, a Moodle quiz")
-    p.add_argument("names", metavar="NAME[,NAME…]", help="constructions with a sampler (see 'monge list')")
-    who = p.add_mutually_exclusive_group(required=True)
-    who.add_argument("--variants", type=whole_number, metavar="N", help="variants numbered 1…N")
-    who.add_argument("--students", metavar="FILE.csv", help="a class list with a header 'id' (and 'name')")
-    p.add_argument("--seed", type=whole_number, required=True, metavar="S", help="the set's seed (print it)")
-    p.add_argument("--sheet", type=str.upper, choices=SHEETS, default="A3", help="A4 or A3 (default A3)")
-    p.add_argument(
-        "--orientation",
-        type=str.lower,
-        choices=("landscape", "portrait"),
-        default="landscape",
-        help="sheet orientation (default landscape)",
-    )
-    p.add_argument(
-        "--pencil",
-        type=float,
-        metavar="MM",
-        help="σ of the draughtsman for the tolerances (default: careful)",
-    )
-    p.add_argument("--jobs", type=whole_number, default=1, metavar="N", help="processes (default 1)")
-    p.add_argument("--out", default="worksheets", metavar="DIR", help="output folder (default worksheets)")
-    p.add_argument("--title", default=None, help="title in the title blocks")
+def subcommands(
+    whole_number: Callable[[str], int],
+) -> tuple[tuple[str, str, Callable[[argparse.ArgumentParser], None]], ...]:
+    """``worksheet`` and ``grade``: name, help line and arguments (see :func:`plates.cli.build_parser`)."""
 
-    p = sub.add_parser("grade", help="grade submitted answers against a worksheet set's answers.csv")
-    p.add_argument("answers", metavar="DIR/answers.csv", help="the answers.csv that monge worksheet wrote")
-    p.add_argument("submissions", metavar="SUBMISSIONS.csv", help="columns student,quantity,value")
-    p.add_argument(
-        "--format", type=str.lower, choices=("table", "csv"), default="table", help="output (default table)"
+    def worksheet(p: argparse.ArgumentParser) -> None:
+        p.add_argument(
+            "names", metavar="NAME[,NAME…]", help="constructions with a sampler (see 'monge list')"
+        )
+        who = p.add_mutually_exclusive_group(required=True)
+        who.add_argument("--variants", type=whole_number, metavar="N", help="variants numbered 1…N")
+        who.add_argument(
+            "--students", metavar="FILE.csv", help="a class list with a header 'id' (and 'name')"
+        )
+        p.add_argument(
+            "--seed", type=whole_number, required=True, metavar="S", help="the set's seed (print it)"
+        )
+        p.add_argument("--sheet", type=str.upper, choices=SHEETS, default="A3", help="A4 or A3 (default A3)")
+        p.add_argument(
+            "--orientation",
+            type=str.lower,
+            choices=("landscape", "portrait"),
+            default="landscape",
+            help="sheet orientation (default landscape)",
+        )
+        p.add_argument(
+            "--pencil",
+            type=float,
+            metavar="MM",
+            help="σ of the draughtsman for the tolerances (default: careful)",
+        )
+        p.add_argument("--jobs", type=whole_number, default=1, metavar="N", help="processes (default 1)")
+        p.add_argument(
+            "--out", default="worksheets", metavar="DIR", help="output folder (default worksheets)"
+        )
+        p.add_argument("--title", default=None, help="title in the title blocks")
+
+    def grade(p: argparse.ArgumentParser) -> None:
+        p.add_argument(
+            "answers", metavar="DIR/answers.csv", help="the answers.csv that monge worksheet wrote"
+        )
+        p.add_argument("submissions", metavar="SUBMISSIONS.csv", help="columns student,quantity,value")
+        p.add_argument(
+            "--format",
+            type=str.lower,
+            choices=("table", "csv"),
+            default="table",
+            help="output (default table)",
+        )
+
+    return (
+        ("worksheet", "a variant per student: worksheets, the answer key, a Moodle quiz", worksheet),
+        ("grade", "grade submitted answers against a worksheet set's answers.csv", grade),
     )
 
 

@@ -583,3 +583,73 @@ def test_map_net_notes_and_title_block_name_one_scale(tmp_path: Path) -> None:
     scale = re.search(r'data-scale="([^"]+)"', svg).group(1)  # type: ignore[union-attr]
     note = re.search(r'aria-label="(Map scale [^"]+)"', svg).group(1)  # type: ignore[union-attr]
     assert note.startswith(f"Map scale {scale}:") and "n·c/h = 1:10000" in note
+
+
+# -- the parser of one command ---------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["build", "hashish-shebl", "--format", "svg", "--sheet", "a4"],
+        ["build", "--all", "--jobs", "2", "--param", "nu=30"],
+        ["check", "demo", "--pencil", "0.1", "--samples", "20", "--format", "json"],
+        ["solve", "abdel-messih", "--param", "radii=2,6"],
+        ["protocol", "demo", "--format", "json"],
+        ["params", "demo"],
+        ["list"],
+        ["worksheet", "hashish-shebl", "--variants", "3", "--seed", "7"],
+        ["grade", "a.csv", "b.csv", "--format", "csv"],
+    ],
+)
+def test_one_commands_parser_reads_as_the_whole(argv: list[str]) -> None:
+    """A run builds its command's parser alone (start-up): the arguments read the same."""
+    from plates.cli import _command_in
+
+    assert _command_in(argv) == argv[0]
+    assert vars(build_parser(argv[0]).parse_args(argv)) == vars(build_parser().parse_args(argv))
+
+
+def test_which_parser_a_run_builds() -> None:
+    from plates.cli import COMMANDS, _command_in
+
+    assert _command_in(["--version"]) is None
+    assert _command_in(["-h", "build"]) is None  # the help of monge: every command listed
+    assert _command_in(["--help"]) is None
+    assert _command_in(["bogus", "build"]) is None  # an unknown command: the whole parser says so
+    assert _command_in(["build", "--help"]) == "build"
+    one = build_parser("solve")
+    (sub,) = [a for a in one._actions if isinstance(a, argparse._SubParsersAction)]
+    assert list(sub.choices) == ["solve"]
+    (sub,) = [a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction)]
+    assert sorted(sub.choices) == sorted(COMMANDS)
+
+
+@pytest.mark.parametrize("argv", [["-h", "build"], ["--help"]])
+def test_help_lists_every_command(argv: list[str], capsys: pytest.CaptureFixture[str]) -> None:
+    from plates.cli import COMMANDS
+
+    with pytest.raises(SystemExit) as info:
+        main(argv)
+    assert info.value.code == 0
+    out = capsys.readouterr().out
+    assert all(f"    {name}" in out for name in COMMANDS)
+
+
+def test_building_a_parser_asks_nothing_of_the_terminal(monkeypatch: pytest.MonkeyPatch) -> None:
+    """argparse makes a formatter for every argument added; only help and usage texts ask the
+    terminal for its width."""
+    import shutil
+
+    asked: list[int] = []
+    real = shutil.get_terminal_size
+
+    def size(*a: object, **k: object) -> os.terminal_size:
+        asked.append(1)
+        return real()
+
+    monkeypatch.setattr(shutil, "get_terminal_size", size)
+    p = build_parser()
+    assert asked == []
+    p.format_help()
+    assert asked
