@@ -7,10 +7,12 @@ from __future__ import annotations
 import json
 import os
 import sys
-import threading
 import time
 from collections.abc import Iterator, Mapping
-from typing import Any, TextIO
+from typing import TYPE_CHECKING, Any, TextIO
+
+if TYPE_CHECKING:
+    import threading
 
 PROGRESS_AFTER = 1.0  #: seconds before a progress line appears
 
@@ -91,29 +93,33 @@ class Progress:
         self.text = text
         self.stream = stream if stream is not None else sys.stderr
         self.after = after
-        self._stop = threading.Event()
+        self._stop: threading.Event | None = None
         self._thread: threading.Thread | None = None
         self.shown = False
 
-    def _run(self) -> None:
+    def _run(self, stop: threading.Event) -> None:
         start = time.monotonic()
-        if self._stop.wait(self.after):
+        if stop.wait(self.after):
             return
         while True:
             self.stream.write(f"\r{self.text} … {time.monotonic() - start:.0f} s")
             self.stream.flush()
             self.shown = True
-            if self._stop.wait(1.0):
+            if stop.wait(1.0):
                 return
 
     def __enter__(self) -> Progress:
         if self.stream.isatty():
-            self._thread = threading.Thread(target=self._run, daemon=True)
+            import threading  # only a terminal gets the ticker: kept out of start-up
+
+            self._stop = threading.Event()
+            self._thread = threading.Thread(target=self._run, args=(self._stop,), daemon=True)
             self._thread.start()
         return self
 
     def __exit__(self, *exc: object) -> None:
-        self._stop.set()
+        if self._stop is not None:
+            self._stop.set()
         if self._thread is not None:
             self._thread.join()
             if self.shown:
