@@ -240,31 +240,36 @@ def shape_coords(shape: Shape, area: Rect) -> list[list[tuple[float, float]]]:
     raise TypeError(f"cannot draw a {type(shape).__name__}")
 
 
-def _point_box_d2(px: float, py: float, b: tuple[float, float, float, float]) -> float:
-    dx = max(b[0] - px, 0.0, px - b[2])
-    dy = max(b[1] - py, 0.0, py - b[3])
-    return dx * dx + dy * dy
-
-
 def _seg_crosses_box(
     ax: float, ay: float, bx: float, by: float, b: tuple[float, float, float, float]
 ) -> bool:
     """Liang–Barsky: whether the segment meets the closed box."""
-    t0, t1 = 0.0, 1.0
+    return _meets(ax, ay, bx, by, b[0], b[1], b[2], b[3])
+
+
+def _meets(ax: float, ay: float, bx: float, by: float, x0: float, y0: float, x1: float, y1: float) -> bool:
+    """Liang–Barsky, written out (it runs for every stroke near every label candidate): whether
+    the segment a–b meets the closed box x0 ≤ x ≤ x1, y0 ≤ y ≤ y1. The segment's parameter
+    interval [t0, t1] is cut by the slabs of x, then of y."""
     dx, dy = bx - ax, by - ay
-    for p, q in ((-dx, ax - b[0]), (dx, b[2] - ax), (-dy, ay - b[1]), (dy, b[3] - ay)):
-        if p == 0:
-            if q < 0:
-                return False
+    if dx == 0:
+        if ax - x0 < 0 or x1 - ax < 0:
+            return False
+        t0, t1 = 0.0, 1.0
+    else:
+        t, u = (ax - x0) / -dx, (x1 - ax) / dx  # where the lines x = x0 and x = x1 are crossed
+        if dx > 0:
+            t0, t1 = (t if t > 0.0 else 0.0), (u if u < 1.0 else 1.0)
         else:
-            r = q / p
-            if p < 0:
-                t0 = max(t0, r)
-            else:
-                t1 = min(t1, r)
-            if t0 > t1:
-                return False
-    return True
+            t0, t1 = (u if u > 0.0 else 0.0), (t if t < 1.0 else 1.0)
+        if t0 > t1:
+            return False
+    if dy == 0:
+        return ay - y0 >= 0 and y1 - ay >= 0
+    t, u = (ay - y0) / -dy, (y1 - ay) / dy
+    if dy > 0:
+        return (t if t > t0 else t0) <= (u if u < t1 else t1)
+    return (u if u > t0 else t0) <= (t if t < t1 else t1)
 
 
 def seg_box_distance_le(
@@ -273,16 +278,32 @@ def seg_box_distance_le(
     """Whether the segment a–b comes within ``r`` of the box ``b`` = (x0, y0, x1, y1) (exact)."""
     if min(ax, bx) > b[2] + r or max(ax, bx) < b[0] - r or min(ay, by) > b[3] + r or max(ay, by) < b[1] - r:
         return False
-    if _seg_crosses_box(ax, ay, bx, by, b):
+    return _near_box(ax, ay, bx, by, b[0], b[1], b[2], b[3], r)
+
+
+def _near_box(
+    ax: float, ay: float, bx: float, by: float, x0: float, y0: float, x1: float, y1: float, r: float
+) -> bool:
+    """:func:`seg_box_distance_le` past its bounding-box test, written out: it runs for every
+    stroke near every label candidate. The segment meets the box (:func:`_meets`), or an end
+    lies within ``r`` of it, or a corner of the box lies within ``r`` of the segment."""
+    if _meets(ax, ay, bx, by, x0, y0, x1, y1):
         return True
     r2 = r * r
-    if _point_box_d2(ax, ay, b) <= r2 or _point_box_d2(bx, by, b) <= r2:
-        return True
+    for px, py in ((ax, ay), (bx, by)):  # an end within r of the box
+        ex = x0 - px if x0 - px > 0.0 else 0.0
+        if px - x1 > ex:
+            ex = px - x1
+        ey = y0 - py if y0 - py > 0.0 else 0.0
+        if py - y1 > ey:
+            ey = py - y1
+        if ex * ex + ey * ey <= r2:
+            return True
     # a corner of the box within r of the segment (the point–segment distance for the four,
     # the segment's direction and length worked out once)
     dx, dy = bx - ax, by - ay
     L2 = dx * dx + dy * dy
-    for cx, cy in ((b[0], b[1]), (b[2], b[1]), (b[0], b[3]), (b[2], b[3])):
+    for cx, cy in ((x0, y0), (x1, y0), (x0, y1), (x1, y1)):
         t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((cx - ax) * dx + (cy - ay) * dy) / L2))
         ex, ey = ax + t * dx - cx, ay + t * dy - cy
         if ex * ex + ey * ey <= r2:
@@ -377,7 +398,7 @@ class Obstacles:
                         if sx0 > x1 or sx1 < x0 or sy0 > y1 or sy1 < y0:
                             continue
                         ax, ay, bx, by = segs[k]
-                        if seg_box_distance_le(ax, ay, bx, by, box, r):
+                        if _near_box(ax, ay, bx, by, box[0], box[1], box[2], box[3], r):
                             return 1
             return 0
         n = 0
@@ -386,7 +407,7 @@ class Obstacles:
             if sx0 > x1 or sx1 < x0 or sy0 > y1 or sy1 < y0:
                 continue  # the first, cheapest test of seg_box_distance_le, without the call
             ax, ay, bx, by = segs[k]
-            if seg_box_distance_le(ax, ay, bx, by, box, r):
+            if _near_box(ax, ay, bx, by, box[0], box[1], box[2], box[3], r):
                 n += 1
                 if stop_at and n >= stop_at:
                     break

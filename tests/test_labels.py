@@ -71,6 +71,37 @@ def test_segment_box_distance_matches_shapely(
         assert seg_box_distance_le(ax, ay, bx, by, b, r) == (d <= r)
 
 
+@given(
+    mm(-50, 50),
+    mm(-50, 50),
+    st.one_of(mm(-50, 50), st.just(None)),
+    st.one_of(mm(-50, 50), st.just(None)),
+    mm(-20, 20),
+    mm(-20, 20),
+    mm(0, 15),
+    mm(0, 15),
+)
+@settings(max_examples=400, deadline=None)
+def test_segment_meets_box_as_shapely_says(
+    ax: float, ay: float, bx: float | None, by: float | None, x0: float, y0: float, w: float, h: float
+) -> None:
+    """The written-out Liang–Barsky of the label placer, axis-parallel and point segments and
+    boxes of no width included (``None``: the end shares the start's coordinate)."""
+    from drafting.labels import _seg_crosses_box
+
+    bx = ax if bx is None else bx
+    by = ay if by is None else by
+    b = (x0, y0, x0 + w, y0 + h)
+    seg = shapely.Point(ax, ay) if (ax, ay) == (bx, by) else shapely.LineString([(ax, ay), (bx, by)])
+    rect = shapely.box(*b)
+    if (
+        shapely.distance(seg, rect) > 1e-7
+        or shapely.intersection(seg, rect).length > 1e-7
+        or shapely.within(seg, rect)
+    ):
+        assert _seg_crosses_box(ax, ay, bx, by, b) == shapely.intersects(seg, rect)
+
+
 def test_point_label_goes_upper_right_first() -> None:
     [lab] = place_labels([point_label("1.1", "P′", 100, 100)], Obstacles(), FRAME)
     x0, _y0, _x1, y1 = box(lab)
