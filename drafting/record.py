@@ -5,7 +5,9 @@ with generated ``__init__``, ``__repr__``, ``__eq__`` and ``__hash__``. The stan
 ``dataclasses`` compiles six methods per class from source text, about 0.4 ms each class; with
 some eighty classes on the path of one ``monge build`` that was 30 ms of every cold run, and
 importing ``dataclasses`` (with ``inspect``, ``ast`` and ``dis``) 9 ms more. :func:`record`
-compiles only ``__init__`` (the method that runs thousands of times per plate); equality, hashing,
+compiles only ``__init__`` (the method that runs thousands of times per plate), and that once for
+each pattern of field kinds, shared by the classes of that pattern under their own field names
+(compiling is most of what making a class costs); equality, hashing,
 ``repr`` and the frozen guard are closures over the class's field names, with the same meaning as
 the dataclass ones:
 
@@ -26,6 +28,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from operator import attrgetter
+from types import CodeType, FunctionType
 from typing import Any, ClassVar, TypeVar, dataclass_transform, overload
 
 __all__ = ["FrozenInstanceError", "field", "fields", "record", "replace"]
@@ -114,37 +117,75 @@ def _fields_of(cls: type) -> tuple[Field, ...]:
     return tuple(out)
 
 
+#: ``__init__`` compiled once for each pattern of field kinds (see :func:`_init`)
+_TEMPLATES: dict[tuple[str, ...], CodeType] = {}
+
+
+def _kind(f: Field) -> str:
+    """A field's part in ``__init__``: a parameter ("p"), a parameter whose default is made by a
+    factory ("pf"), or set without a parameter from a default ("d") or a factory ("f")."""
+    if f.init:
+        return "pf" if f.default_factory is not MISSING else "p"
+    return "d" if f.default is not MISSING else "f" if f.default_factory is not MISSING else ""
+
+
+def _template(kinds: tuple[str, ...]) -> CodeType:
+    """The code of ``__init__`` for fields of these kinds (the last one "post": it calls
+    ``__post_init__``), field *i* named ``_pi``; a parameter's plain default is not in the code
+    (it is the function's ``__defaults__``), so classes of one pattern share it."""
+    code = _TEMPLATES.get(kinds)
+    if code is None:
+        params: list[str] = []
+        body: list[str] = []
+        for i, k in enumerate(kinds):
+            n = f"_p{i}"
+            if k in ("p", "pf"):
+                params.append(n)
+                if k == "pf":
+                    body.append(f" if {n} is MISSING: {n} = _f_{n}()")
+                body.append(f" _set(self, {n!r}, {n})")
+            elif k == "d":
+                body.append(f" _set(self, {n!r}, _d_{n})")
+            elif k == "f":
+                body.append(f" _set(self, {n!r}, _f_{n}())")
+            elif k == "post":
+                body.append(" self.__post_init__()")
+        env: dict[str, Any] = {}
+        exec(f"def __init__(self, {', '.join(params)}):\n" + ("\n".join(body) or " pass"), env)
+        code = _TEMPLATES[kinds] = env["__init__"].__code__
+    return code
+
+
 def _init(cls: type, fs: tuple[Field, ...]) -> Callable[..., None]:
-    """``__init__``, compiled once for the class: positional-or-keyword parameters in field order."""
+    """``__init__``: positional-or-keyword parameters in field order. The code is compiled once
+    for each pattern of field kinds (:func:`_template`, some twenty patterns for eighty classes:
+    compiling is most of what making a class costs) and given the class's field names."""
     env: dict[str, Any] = {"_set": object.__setattr__, "MISSING": MISSING}
-    params: list[str] = []
-    body: list[str] = []
-    for f in fs:
-        n = f.name
+    defaults: list[Any] = []
+    names: dict[str, str] = {}
+    for i, f in enumerate(fs):
+        n = f"_p{i}"
+        names[n] = f.name
         if f.init:
             if f.default is not MISSING:
-                env[f"_d_{n}"] = f.default
-                params.append(f"{n}=_d_{n}")
+                defaults.append(f.default)
             elif f.default_factory is not MISSING:
                 env[f"_f_{n}"] = f.default_factory
-                params.append(f"{n}=MISSING")
-                body.append(f" if {n} is MISSING: {n} = _f_{n}()")
-            else:
-                if params and "=" in params[-1]:
-                    raise TypeError(f"non-default field {n!r} follows a default field in {cls.__qualname__}")
-                params.append(n)
-            body.append(f" _set(self, {n!r}, {n})")
+                defaults.append(MISSING)
+            elif defaults:
+                raise TypeError(f"non-default field {f.name!r} follows a default field in {cls.__qualname__}")
         elif f.default is not MISSING:
             env[f"_d_{n}"] = f.default
-            body.append(f" _set(self, {n!r}, _d_{n})")
         elif f.default_factory is not MISSING:
             env[f"_f_{n}"] = f.default_factory
-            body.append(f" _set(self, {n!r}, _f_{n}())")
-    if hasattr(cls, "__post_init__"):
-        body.append(" self.__post_init__()")
-    src = f"def __init__(self, {', '.join(params)}):\n" + ("\n".join(body) or " pass")
-    exec(src, env)
-    init: Callable[..., None] = env["__init__"]
+    kinds = (*(_kind(f) for f in fs), "post" if hasattr(cls, "__post_init__") else "")
+    code = _template(kinds)
+    code = code.replace(
+        co_varnames=tuple(names.get(v, v) for v in code.co_varnames),
+        co_consts=tuple(names.get(c, c) if isinstance(c, str) else c for c in code.co_consts),
+        co_qualname=f"{cls.__qualname__}.__init__",
+    )
+    init: Callable[..., None] = FunctionType(code, env, "__init__", tuple(defaults) or None)
     init.__qualname__ = f"{cls.__qualname__}.__init__"
     return init
 

@@ -253,6 +253,55 @@ def test_a_class_without_fields() -> None:
     assert repr(Nothing()) == "Nothing()" and Nothing.__dict__["__slots__"] == () and fields(Nothing) == ()
 
 
+def test_classes_of_one_pattern_share_compiled_init_under_their_own_names() -> None:
+    """``__init__`` is compiled once per pattern of field kinds; each class gets its names,
+    defaults and factories, and its own name in error messages."""
+
+    @record
+    class Left:
+        a: int
+        b: str = "b"
+        c: list[int] = field(default_factory=list)
+
+    @record
+    class Right:
+        x: float
+        y: str = "y"
+        z: tuple[int, ...] = field(default_factory=tuple)
+
+    assert Left.__init__.__code__.co_code == Right.__init__.__code__.co_code
+    assert Left.__init__.__code__.co_varnames == ("self", "a", "b", "c")
+    assert Right.__init__.__code__.co_varnames == ("self", "x", "y", "z")
+    kinds = ("p", "p", "pf", "")
+    assert kinds in record_module._TEMPLATES
+    assert (Left(1).b, Left(1).c, Right(2.0).y, Right(2.0).z) == ("b", [], "y", ())
+    assert Left(c=[3], a=1) == Left(1, "b", [3]) and Right(z=(1,), x=1.0).z == (1,)
+    make: Any = Right
+    with pytest.raises(TypeError, match=r"Right.__init__\(\) got an unexpected keyword argument 'a'"):
+        make(1.0, a=2)
+    with pytest.raises(TypeError, match=r"Right.__init__\(\) missing 1 required positional argument: 'x'"):
+        make()
+
+
+def test_init_parameters_are_the_dataclass_ones() -> None:
+    import inspect
+
+    @dataclasses.dataclass(frozen=True)
+    class Twin:
+        a: int
+        b: str = "b"
+
+    @record
+    class Rec:
+        a: int
+        b: str = "b"
+
+    def params(cls: type) -> list[tuple[str, Any, Any]]:
+        return [(p.name, p.kind, p.default) for p in inspect.signature(cls).parameters.values()]
+
+    assert params(Rec) == params(Twin)
+
+
 # ----------------------------------------------------------------------------------------------
 # field() and fields()
 
