@@ -46,7 +46,7 @@ heights raise :class:`ValueError` unless ``allow_small=True``.
 from __future__ import annotations
 
 import unicodedata
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from functools import lru_cache
 from pathlib import Path
 from typing import Literal
@@ -527,6 +527,30 @@ def place(
     return Placed(strokes, (ox, oy), h, box)
 
 
+def coordinate_texts(pl: Placed, fmt: Callable[[float], str], sep: str) -> list[list[str]]:
+    """Each stroke of placed lettering as its points, each point its sheet coordinates (mm)
+    formatted by ``fmt`` and joined by ``sep``. A coordinate that strokes share (the glyphs' base
+    line, both ends of an upright stroke) is formatted once: formatting is most of what writing
+    the lettering costs, and a table of figures has tens of thousands."""
+    ox, oy = pl.origin
+    h = pl.unit
+    xs: dict[float, str] = {}
+    ys: dict[float, str] = {}
+    out: list[list[str]] = []
+    for st in pl.strokes:
+        pts: list[str] = []
+        for px, py in st:
+            sx = xs.get(px)
+            if sx is None:
+                sx = xs[px] = fmt(ox + px * h)
+            sy = ys.get(py)
+            if sy is None:
+                sy = ys[py] = fmt(oy + py * h)
+            pts.append(sx + sep + sy)
+        out.append(pts)
+    return out
+
+
 def text_path(
     text: str,
     x: float,
@@ -543,16 +567,11 @@ def text_path(
     stroke including its half-width. Text with no ink (spaces) gives ``""`` and a zero-size box.
     """
     pl = place(text, x, y, height_mm, anchor, allow_small=allow_small)
-    ox, oy = pl.origin
-    h = pl.unit
     parts: list[str] = []
-    for st in pl.strokes:
-        (px, py), rest = st[0], st[1:]
-        parts.append(f"M{_f(ox + px * h)},{_f(oy + py * h)}")
-        if not rest:
-            parts.append("h0")  # a dot: a zero-length stroke drawn by its round caps
-        for qx, qy in rest:
-            parts.append(f"L{_f(ox + qx * h)},{_f(oy + qy * h)}")
+    for pts in coordinate_texts(pl, _f, ","):
+        parts.append("M" + pts[0])
+        # a dot: a zero-length stroke drawn by its round caps
+        parts.append("h0" if len(pts) == 1 else "L" + "L".join(pts[1:]))
     return "".join(parts), pl.bbox
 
 

@@ -350,3 +350,22 @@ def test_parsing_is_linear_for_many_open_groups() -> None:
     t = time.perf_counter()
     assert len(runs(text)) == 40_000
     assert time.perf_counter() - t < 0.5
+
+
+@pytest.mark.parametrize("text", ["120.034°", "P₁″", "Rays: image θ′ given, map θ read", "i.", "H"])
+def test_coordinate_texts_format_each_shared_coordinate_once(text: str) -> None:
+    """The points of placed lettering, each coordinate as if formatted point by point, a
+    coordinate shared by several points formatted once."""
+    pl = lettering.place(text, 101.2345, 57.0009, 3.5)
+    calls: list[float] = []
+
+    def fmt(v: float) -> str:
+        calls.append(v)
+        return f"{v:.3f}"
+
+    got = lettering.coordinate_texts(pl, fmt, " ")
+    (ox, oy), h = pl.origin, pl.unit
+    assert got == [[f"{ox + px * h:.3f} {oy + py * h:.3f}" for px, py in st] for st in pl.strokes]
+    xs = {px for st in pl.strokes for px, _ in st}
+    ys = {py for st in pl.strokes for _, py in st}
+    assert len(calls) == len(xs) + len(ys) < 2 * sum(len(st) for st in pl.strokes)

@@ -35,6 +35,11 @@ PT_PER_MM = 72.0 / 25.4
 _PLAIN = str.maketrans("₀₁₂₃₄₅₆₇₈₉₊₋ₐₑₒₓₕₖₗₘₙₚₛₜ⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻ⁿ", "0123456789+-aeoxhklmnpst0123456789+-n")
 
 
+def _mm(v: float) -> str:
+    """A coordinate of the content stream: mm to a micrometre."""
+    return f"{v:.3f}"
+
+
 class _Painter:
     """Draws render-model nodes on a reportlab canvas whose user space is sheet mm, y down."""
 
@@ -82,15 +87,12 @@ class _Painter:
         pl = lettering.place(text, x, y, h, anchor, allow_small=allow_small)
         if not pl.strokes:
             return
-        (ox, oy), u = pl.origin, pl.unit
         ops = [f"q {lettering.stroke_width(h):.4f} w [] 0 d"]
-        for st in pl.strokes:
-            (px, py), rest = st[0], st[1:]
-            ops.append(f"{ox + px * u:.3f} {oy + py * u:.3f} m")
-            if not rest:  # a dot: a zero-length stroke drawn by its round caps
-                ops.append(f"{ox + px * u:.3f} {oy + py * u:.3f} l")
-            for qx, qy in rest:
-                ops.append(f"{ox + qx * u:.3f} {oy + qy * u:.3f} l")
+        for pts in lettering.coordinate_texts(pl, _mm, " "):
+            ops.append(pts[0] + " m")
+            if len(pts) == 1:  # a dot: a zero-length stroke drawn by its round caps
+                ops.append(pts[0] + " l")
+            ops.extend(p + " l" for p in pts[1:])
         ops.append("S Q")
         self.c.addLiteral("\n".join(ops))
         bx, by, _bw, bh = pl.bbox
