@@ -283,6 +283,24 @@ def test_classes_of_one_pattern_share_compiled_init_under_their_own_names() -> N
         make()
 
 
+def test_init_sets_the_slots_of_a_plain_subclass_too() -> None:
+    """``__init__`` sets each field through its slot's setter, which a subclass shares."""
+
+    @record
+    class Base:
+        x: int
+        y: str = "y"
+
+    class Sub(Base):
+        def total(self) -> str:
+            return f"{self.x}{self.y}"
+
+    s = Sub(1)
+    assert (s.x, s.y, s.total()) == (1, "y", "1y") and s == Sub(1) and s != Base(1)
+    with pytest.raises(FrozenInstanceError):
+        s.x = 2  # type: ignore[misc]
+
+
 def test_init_parameters_are_the_dataclass_ones() -> None:
     import inspect
 
