@@ -46,7 +46,7 @@ heights raise :class:`ValueError` unless ``allow_small=True``.
 from __future__ import annotations
 
 import unicodedata
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from functools import lru_cache
 from pathlib import Path
 from typing import Literal
@@ -527,28 +527,48 @@ def place(
     return Placed(strokes, (ox, oy), h, box)
 
 
-def coordinate_texts(pl: Placed, fmt: Callable[[float], str], sep: str) -> list[list[str]]:
-    """Each stroke of placed lettering as its points, each point its sheet coordinates (mm)
-    formatted by ``fmt`` and joined by ``sep``. A coordinate that strokes share (the glyphs' base
-    line, both ends of an upright stroke) is formatted once: formatting is most of what writing
-    the lettering costs, and a table of figures has tens of thousands."""
+def stroke_points(
+    text: str,
+    x: float,
+    y: float,
+    height_mm: float,
+    anchor: Anchor = "start",
+    *,
+    allow_small: bool = False,
+) -> tuple[tuple[str, ...], tuple[float, float, float, float]]:
+    """The strokes of ``text`` lettered as :func:`place` puts it, and its ink box. A stroke is
+    its points as the SVG path data writes them: ``x,y`` in sheet mm to a micrometre without
+    trailing zeros, joined by ``L`` (``"10.5,20L11,20.25"``; one point: a dot).
+
+    Formatting the coordinates is most of what writing lettering costs (a table of figures has
+    tens of thousands), so a coordinate that strokes share (the glyphs' base line, both ends of
+    an upright stroke) is formatted once, and a text placed again (a plate's SVG, then its PDF)
+    is not formatted again."""
+    return _stroke_points(text, x, y, height_mm, anchor, allow_small)
+
+
+@lru_cache(maxsize=2048)
+def _stroke_points(
+    text: str, x: float, y: float, height_mm: float, anchor: Anchor, allow_small: bool
+) -> tuple[tuple[str, ...], tuple[float, float, float, float]]:
+    pl = place(text, x, y, height_mm, anchor, allow_small=allow_small)
     ox, oy = pl.origin
     h = pl.unit
     xs: dict[float, str] = {}
     ys: dict[float, str] = {}
-    out: list[list[str]] = []
+    out: list[str] = []
     for st in pl.strokes:
         pts: list[str] = []
         for px, py in st:
             sx = xs.get(px)
             if sx is None:
-                sx = xs[px] = fmt(ox + px * h)
+                sx = xs[px] = _f(ox + px * h)
             sy = ys.get(py)
             if sy is None:
-                sy = ys[py] = fmt(oy + py * h)
-            pts.append(sx + sep + sy)
-        out.append(pts)
-    return out
+                sy = ys[py] = _f(oy + py * h)
+            pts.append(sx + "," + sy)
+        out.append("L".join(pts))
+    return tuple(out), pl.bbox
 
 
 def text_path(
@@ -566,13 +586,9 @@ def text_path(
     stroked with width :func:`stroke_width`, round caps and joins, no fill; the box covers every
     stroke including its half-width. Text with no ink (spaces) gives ``""`` and a zero-size box.
     """
-    pl = place(text, x, y, height_mm, anchor, allow_small=allow_small)
-    parts: list[str] = []
-    for pts in coordinate_texts(pl, _f, ","):
-        parts.append("M" + pts[0])
-        # a dot: a zero-length stroke drawn by its round caps
-        parts.append("h0" if len(pts) == 1 else "L" + "L".join(pts[1:]))
-    return "".join(parts), pl.bbox
+    strokes, bbox = _stroke_points(text, x, y, height_mm, anchor, allow_small)
+    # a dot (a stroke of one point): a zero-length stroke drawn by its round caps
+    return "".join([f"M{st}" if "L" in st else f"M{st}h0" for st in strokes]), bbox
 
 
 def wrap(lines: Sequence[str], width_mm: float, height: float = 3.5, indent: str = "  ") -> list[str]:

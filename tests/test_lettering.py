@@ -353,19 +353,29 @@ def test_parsing_is_linear_for_many_open_groups() -> None:
 
 
 @pytest.mark.parametrize("text", ["120.034°", "P₁″", "Rays: image θ′ given, map θ read", "i.", "H"])
-def test_coordinate_texts_format_each_shared_coordinate_once(text: str) -> None:
-    """The points of placed lettering, each coordinate as if formatted point by point, a
-    coordinate shared by several points formatted once."""
+def test_stroke_points_format_each_shared_coordinate_once(text: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    """The points of placed lettering, each coordinate as the path data writes it (point by
+    point), a coordinate shared by several points formatted once, a text placed again not again."""
     pl = lettering.place(text, 101.2345, 57.0009, 3.5)
     calls: list[float] = []
+    real = lettering._f
 
     def fmt(v: float) -> str:
         calls.append(v)
-        return f"{v:.3f}"
+        return real(v)
 
-    got = lettering.coordinate_texts(pl, fmt, " ")
+    monkeypatch.setattr(lettering, "_f", fmt)
+    lettering._stroke_points.cache_clear()
+    got, bbox = lettering.stroke_points(text, 101.2345, 57.0009, 3.5)
     (ox, oy), h = pl.origin, pl.unit
-    assert got == [[f"{ox + px * h:.3f} {oy + py * h:.3f}" for px, py in st] for st in pl.strokes]
+    assert got == tuple(
+        "L".join(f"{real(ox + px * h)},{real(oy + py * h)}" for px, py in st) for st in pl.strokes
+    )
+    assert bbox == pl.bbox
     xs = {px for st in pl.strokes for px, _ in st}
     ys = {py for st in pl.strokes for _, py in st}
     assert len(calls) == len(xs) + len(ys) < 2 * sum(len(st) for st in pl.strokes)
+    assert lettering.stroke_points(text, 101.2345, 57.0009, 3.5) == (got, bbox)
+    assert len(calls) == len(xs) + len(ys)  # the second time from the cache
+    d, _ = lettering.text_path(text, 101.2345, 57.0009, 3.5)
+    assert d == "".join("M" + st + ("" if "L" in st else "h0") for st in got)

@@ -35,11 +35,6 @@ PT_PER_MM = 72.0 / 25.4
 _PLAIN = str.maketrans("₀₁₂₃₄₅₆₇₈₉₊₋ₐₑₒₓₕₖₗₘₙₚₛₜ⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻ⁿ", "0123456789+-aeoxhklmnpst0123456789+-n")
 
 
-def _mm(v: float) -> str:
-    """A coordinate of the content stream: mm to a micrometre."""
-    return f"{v:.3f}"
-
-
 class _Painter:
     """Draws render-model nodes on a reportlab canvas whose user space is sheet mm, y down."""
 
@@ -84,18 +79,18 @@ class _Painter:
     def letters(
         self, text: str, x: float, y: float, h: float, anchor: Any, allow_small: bool = False
     ) -> None:
-        pl = lettering.place(text, x, y, h, anchor, allow_small=allow_small)
-        if not pl.strokes:
+        strokes, (bx, by, _bw, bh) = lettering.stroke_points(text, x, y, h, anchor, allow_small=allow_small)
+        if not strokes:
             return
         ops = [f"q {lettering.stroke_width(h):.4f} w [] 0 d"]
-        for pts in lettering.coordinate_texts(pl, _mm, " "):
-            ops.append(pts[0] + " m")
-            if len(pts) == 1:  # a dot: a zero-length stroke drawn by its round caps
-                ops.append(pts[0] + " l")
-            ops.extend(p + " l" for p in pts[1:])
+        for st in strokes:  # "x,yLx,y…" (lettering.stroke_points) as "x y m" and "x y l"
+            first, more, rest = st.partition("L")
+            first = first.replace(",", " ")
+            ops.append(f"{first} m")
+            # a dot: a zero-length stroke drawn by its round caps
+            ops.append(rest.replace(",", " ").replace("L", " l\n") + " l" if more else f"{first} l")
         ops.append("S Q")
         self.c.addLiteral("\n".join(ops))
-        bx, by, _bw, bh = pl.bbox
         self.text(text, bx, by + bh, h)
 
     # -- nodes -------------------------------------------------------------------------------
