@@ -281,6 +281,11 @@ def seg_box_distance_le(
     return _near_box(ax, ay, bx, by, b[0], b[1], b[2], b[3], r)
 
 
+#: mm beyond the reach by which a line must miss a box for :func:`_near_box` to say no at once
+#: (far above rounding: the exact tests decide everything nearer)
+_SURE = 1e-7
+
+
 def _near_box(
     ax: float, ay: float, bx: float, by: float, x0: float, y0: float, x1: float, y1: float, r: float
 ) -> bool:
@@ -289,6 +294,16 @@ def _near_box(
     lies within ``r`` of it, or a corner of the box lies within ``r`` of the segment."""
     if _meets(ax, ay, bx, by, x0, y0, x1, y1):
         return True
+    dx, dy = bx - ax, by - ay
+    n = math.hypot(dx, dy)
+    if n > 0:  # the whole line farther than r from the box, all four corners on one side: no
+        nx, ny = -dy / n, dx / n
+        d = (x0 - ax) * nx + (y0 - ay) * ny  # the corners' distances: d, + ex and/or + ey
+        ex, ey = (x1 - x0) * nx, (y1 - y0) * ny
+        lo = d + (ex if ex < 0 else 0.0) + (ey if ey < 0 else 0.0)
+        hi = d + (ex if ex > 0 else 0.0) + (ey if ey > 0 else 0.0)
+        if lo > r + _SURE or hi < -r - _SURE:
+            return False
     r2 = r * r
     for px, py in ((ax, ay), (bx, by)):  # an end within r of the box
         ex = x0 - px if x0 - px > 0.0 else 0.0
@@ -301,7 +316,6 @@ def _near_box(
             return True
     # a corner of the box within r of the segment (the point–segment distance for the four,
     # the segment's direction and length worked out once)
-    dx, dy = bx - ax, by - ay
     L2 = dx * dx + dy * dy
     for cx, cy in ((x0, y0), (x1, y0), (x0, y1), (x1, y1)):
         t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((cx - ax) * dx + (cy - ay) * dy) / L2))
