@@ -150,6 +150,13 @@ CASES = [
     (["check", "hashish-shebl", "--pencil", "-1"], "--pencil"),
     (["check", "hashish-shebl", "--samples", "0"], "--samples"),
     (["build", "hashish-shebl", "--param", "nu=30"], "share no real generator"),
+    # ν + φ = 90°: ρ edge-on in the elevation; the analytic solution exists, the drawing cannot go on
+    (["build", "hashish-shebl", "--param", "nu=20", "--param", "phi=70"], "ρ is seen edge-on"),
+    (["build", "hashish-shebl", "--param", "nu=45", "--param", "phi=45"], "choose ν + φ > 90°"),
+    (
+        ["check", "hashish-shebl", "--param", "nu=30", "--param", "phi=60"],
+        "ν + φ = 90°: the camera axis lies",
+    ),
     (["build", "nope"], "unknown plate 'nope'"),
     (["build", "hashish-shebl", "--scale", "1:x"], "scale '1:x'"),
     (["build", "hashish-shebl", "--sheet", "B5"], "sheet 'B5'"),

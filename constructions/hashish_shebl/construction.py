@@ -18,6 +18,7 @@ from __future__ import annotations
 from collections.abc import Iterator, Mapping
 
 from drafting import geometry as g
+from drafting.errors import GeometryError
 from drafting.geometry import Line, Point
 from drafting.instruments import EXACT, Drafter, GivenValue, Pencil, Span
 from drafting.monge import ELEVATION, MongeFrame, line_plane, plane_perpendicular, rabat
@@ -161,6 +162,15 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     # -- step 8: ρ revolved about v_ρ into the YZ plane ----------------------------------------------------
     xa_mm = d.offset(A.plan, frame.ground_plan)  # distance of A from the YZ plane, with the divider
     xp_mm = d.offset(P1.plan, frame.ground_plan)
+    if xa_mm.mm <= g.TOL * g._scale(A.plan):
+        # ν + φ = 90°: Γ1 and Γ2 touch along a generator in the YZ plane, so OA lies in it and
+        # ρ ⊥ OA stands edge-on in the elevation: revolving it about v_ρ is a quarter turn either
+        # way, and which way (the image seen from the front or from behind) is undetermined
+        raise GeometryError(
+            f"ν + φ = {given.nu + given.phi:g}°: the camera axis lies in the YZ plane, so the image plane ρ "
+            "is seen edge-on in the elevation and step 8 cannot revolve it about v_ρ into YZ "
+            "(either way is a quarter turn); choose ν + φ > 90°"
+        )
     rA = rabat(d, rho.v, A.elev, xa_mm, "(A)")
     rP1 = rabat(d, rho.v, P1.elev, xp_mm, "(P₁)")
     B = d.intersect(rho.v, z_axis, label="(B)", cls=C.RESULT)  # B on the Z axis stays put: (B) = B″
