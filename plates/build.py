@@ -38,7 +38,7 @@ from drafting.plate import Plate
 from drafting.record import record, replace
 from drafting.sheet import PREFERRED, SIZES, Scale, Sheet, TitleBlock, parse_scale
 from drafting.steps import Step
-from plates.catalogue import PLATES, PlateDef, generic_def, plate
+from plates.catalogue import PLATES, PlateDef, generic_def, hook, plate
 
 if TYPE_CHECKING:
     from drafting.monge import MongeFrame
@@ -194,15 +194,11 @@ def auto_sheets(first: str, only: str | None = None, zones: bool = False) -> tup
 
 
 def full_scale(pdef: PlateDef, values: Mapping[str, Any]) -> Scale:
-    """The scale ``--sheet auto`` wants a plate at, or larger: 1:1, the scale of the model (the
-    Abdel-Messih plates' image cm too); for the map net its full scale 1 : h/(n·c), the map cm at
-    10 mm (its ``--scale`` is a terrain scale)."""
-    if pdef.builder == "plates.abdel_messih:build_map_net":
-        from constructions.abdel_messih.analytic import map_scale_denominator
-        from plates.abdel_messih.map_net import terrain_scale
-
-        n_c = map_scale_denominator(float(values["c"]), float(values["h"]), float(values["n"]))
-        return terrain_scale(n_c, 1.0)
+    """The scale ``--sheet auto`` wants a plate at, or larger: its catalogue entry's
+    ``full_scale``, else 1:1, the scale of the model (the Abdel-Messih plates' image cm too)."""
+    if pdef.full_scale:
+        scale: Scale = hook(pdef.full_scale)(values)
+        return scale
     return Scale(1.0, "1:1")
 
 
@@ -277,19 +273,16 @@ class SheetChoice:
 #: what ``--sheet auto`` tries on a sheet before it builds the plate there: the layout alone,
 #: its scale and the labelled lines it leaves wholly outside (``--scale``: at that scale)
 Probe = Callable[[Sheet, Scale | None], tuple[Scale, tuple[str, ...]]]
-#: the plate whose layout is probed: its notes redraw the construction 30 times
-#: (the conditioning note) and its step numbers are placed like labels, the layout drafts it once
-HS_BUILDER = "plates.hashish_shebl:build"
 
 
 def _drafted(pdef: PlateDef, values: Mapping[str, Any]) -> tuple[frozenset[str] | None, Probe | None]:
     """For a construction whose layout fits its points and cuts its lines at the drawing's
     edge (``fit_points``, :func:`drafting.layout.clip_steps`), drafted once on the trial frame:
     its labels (a labelled line wholly outside the drawing is dropped from the plate, so a label
-    drafted here and absent from the plate is outside) and, for the Hashish & Shebl plate, the
-    probe of its layout (:func:`drafting.layout.place_free` as the plate calls it, from this
-    one trial drawing). ``(None, None)`` for the other plates, whose every element stays on the
-    plate."""
+    drafted here and absent from the plate is outside) and, for a plate whose catalogue entry
+    names one (the Hashish & Shebl plate: its notes redraw the construction 30 times and its
+    step numbers are placed like labels), the probe of its layout, from this one trial drawing.
+    ``(None, None)`` for the other plates, whose every element stays on the plate."""
     c = pdef.construction
     if c is None or c.draft is None or not c.layout.fit_points:
         return None, None
@@ -303,16 +296,7 @@ def _drafted(pdef: PlateDef, values: Mapping[str, Any]) -> tuple[frozenset[str] 
 
     trial = run(TRIAL_FRAME)[0]
     labels = frozenset(e.label for s in trial for e in s.elements if e.label)
-    if pdef.builder != HS_BUILDER:
-        return labels, None
-    from drafting.layout import place_free
-    from plates.hashish_shebl import TABLE_H, TABLE_W
-
-    def probe(sheet: Sheet, scale: Scale | None) -> tuple[Scale, tuple[str, ...]]:
-        placed = place_free(run, sheet, TABLE_W, TABLE_H, scale, trial=trial).placed
-        return placed.scale, tuple(dict.fromkeys(placed.outside))
-
-    return labels, probe
+    return labels, (hook(pdef.probe)(run, trial) if pdef.probe else None)
 
 
 @record

@@ -33,14 +33,26 @@ class PlateDef:
     sheet: str = "A3"
     orientation: str = "landscape"
     series: bool = True
+    #: ``module:function`` ``(values) -> Scale``: the scale ``--sheet auto`` wants the plate at,
+    #: or larger ("": 1:1)
+    full_scale: str = ""
+    #: ``module:function`` ``(run, trial) -> probe``: the plate's layout tried on a sheet without
+    #: building the plate, for ``--sheet auto`` (see :data:`plates.build.Probe`; "": none)
+    probe: str = ""
 
     def load(self) -> Callable[..., Any]:
         """The builder ``(values, sheet, scale, title_block) -> Plate``."""
-        module, _, func = self.builder.partition(":")
-        builder = getattr(importlib.import_module(module), func)
+        builder = hook(self.builder)
         if self.builder == GENERIC:
             return functools.partial(builder, self.construction)
         return builder
+
+
+def hook(spec: str) -> Callable[..., Any]:
+    """The function a ``module:function`` names, its module imported now."""
+    module, _, func = spec.partition(":")
+    f: Callable[..., Any] = getattr(importlib.import_module(module), func)
+    return f
 
 
 #: the plate of any construction that has no plate of its own (:mod:`plates.generic`)
@@ -71,6 +83,7 @@ _PAPERS: dict[str, PlateDef] = {
             "plates.hashish_shebl:build",
             title="Orientation of a tilted photograph",
             source="Hashish & Shebl (1989), Alexandria Eng. J., §3.2, Fig. 5",
+            probe="plates.hashish_shebl:layout_probe",
         ),
         PlateDef(
             "demo",
@@ -118,6 +131,7 @@ _PAPERS: dict[str, PlateDef] = {
             source="Abdel-Messih, Projective nets, §III–IV, Fig. 3",
             sheet="A1",
             series=False,
+            full_scale="plates.abdel_messih.map_net:full_scale",
         ),
         # pictorial figures (plates.figures): sheet "" = a figure without a sheet unless --sheet
         PlateDef(

@@ -9,6 +9,7 @@ the scale bar and the title block.
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 from typing import Any
 
 from constructions.hashish_shebl import HASHISH_SHEBL
@@ -90,6 +91,20 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
         drawing_area=fp.clip,
         room=fp.room,
     )
+
+
+def layout_probe(
+    run: Callable[[MongeFrame], tuple[tuple[Step, ...], object]], trial: tuple[Step, ...]
+) -> Callable[[Sheet, Scale | None], tuple[Scale, tuple[str, ...]]]:
+    """For ``--sheet auto`` (:data:`plates.build.Probe`): the plate's layout on a sheet, as
+    :func:`build` lays it out (:func:`drafting.layout.place_free`, from the one trial drawing),
+    without the notes and step numbers; its scale and the labelled lines it leaves outside."""
+
+    def probe(sheet: Sheet, scale: Scale | None) -> tuple[Scale, tuple[str, ...]]:
+        placed = place_free(run, sheet, TABLE_W, TABLE_H, scale, trial=trial).placed
+        return placed.scale, tuple(dict.fromkeys(placed.outside))
+
+    return probe
 
 
 #: The room (mm) kept for the results table, at a corner of the frame: the paper's example's

@@ -592,3 +592,13 @@ def test_a_plate_that_fits_no_sheet_is_a_user_error() -> None:
     )
     with pytest.raises(UserError, match=re.escape(message)):  # 2000 mm: beyond A0
         choose_sheet(fake_def(), {}, options(scale=Scale(0.1, "10:1")), "portrait")
+
+
+def test_the_catalogues_auto_hooks_name_functions() -> None:
+    """The ``--sheet auto`` hooks are declared in the catalogue (not recognised by builder
+    name): each names a function, and the two plates that need one have it."""
+    from plates.catalogue import PLATES, hook
+
+    hooks = {(p.name, spec) for p in PLATES.values() for spec in (p.full_scale, p.probe) if spec}
+    assert {name for name, _ in hooks} == {"hashish-shebl", "abdel-messih-map-net"}
+    assert all(callable(hook(spec)) for _, spec in hooks)

@@ -5,6 +5,7 @@ the ellipse and rays tables and the notes."""
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from typing import Any
 
 from constructions.abdel_messih.nets import (
@@ -41,6 +42,15 @@ def terrain_scale(N: float, k: float) -> Scale:
     den = N * k
     text = f"1:{round(den)}" if math.isclose(den, round(den), rel_tol=1e-12) else f"1:{den:.10g}"
     return Scale(den / 1000.0, text)
+
+
+def full_scale(values: Mapping[str, Any]) -> Scale:
+    """The scale ``--sheet auto`` wants the map net at, or larger: its full scale 1 : h/(n·c),
+    the map cm at 10 mm (its ``--scale`` is a terrain scale)."""
+    from constructions.abdel_messih.analytic import map_scale_denominator
+
+    n_c = map_scale_denominator(float(values["c"]), float(values["h"]), float(values["n"]))
+    return terrain_scale(n_c, 1.0)
 
 
 def build_map_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: TitleBlock) -> Plate:
