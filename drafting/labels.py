@@ -48,8 +48,15 @@ FAR_RINGS = (6.5, 9.0, 12.0, 16.0, 21.0, 27.0, 35.0, 45.0, 55.0, 70.0, 90.0)
 LEADER_FROM = 6.0
 #: Clearance (mm) between a label's box and line work (beyond the strokes' half-width).
 CLEARANCE = 0.4
+#: How near (mm) to a line's centre nothing is lettered: a wide line's half-width and the
+#: clearance. Labels keep it from line work (:class:`Obstacles`), and a leader from the other
+#: labels (a leader grazing a label reads as its underline).
+REACH = 0.25 + CLEARANCE
 #: Gap (mm) kept between two labels.
 LABEL_GAP = 1.2
+#: How many rings further a label is looked for when the first clear place's leader would graze
+#: another label (a far label is worse than a grazed one)
+GRAZE_RINGS = 3
 #: Cell size (mm) of the grid index of the line work.
 CELL = 8.0
 #: Half the size of a point's cross (mm).
@@ -339,7 +346,7 @@ class Obstacles:
         self,
         polylines: Iterable[Sequence[tuple[float, float]]] = (),
         keep_out: Iterable[Rect] = (),
-        reach: float = 0.25 + CLEARANCE,
+        reach: float = REACH,
     ) -> None:
         self.keep_out = tuple(keep_out)
         self.reach = reach
@@ -538,22 +545,31 @@ def _leader_crosses(
     cand: tuple[float, float, float, float, float],
     b: tuple[float, float, float, float],
     boxes: Sequence[tuple[float, float, float, float]],
+    reach: float = 0.0,
 ) -> bool:
     """Whether the leader a candidate would need runs through one of ``boxes`` (the labels
-    placed before it, the step numbers and the other keep-out rectangles)."""
+    placed before it, the step numbers and the other keep-out rectangles); with ``reach``,
+    whether it comes nearer to one than that (a leader grazing a label reads as its underline)."""
     _, _, d, ax, ay = cand
     leader = _leader(ax, ay, b, d)
     if leader is None:
         return False
     (x0, y0), (x1, y1) = leader
-    lx0, lx1 = (x0, x1) if x0 <= x1 else (x1, x0)
-    ly0, ly1 = (y0, y1) if y0 <= y1 else (y1, y0)
+    r = reach
+    lx0, lx1 = (x0 - r, x1 + r) if x0 <= x1 else (x1 - r, x0 + r)
+    ly0, ly1 = (y0 - r, y1 + r) if y0 <= y1 else (y1 - r, y0 + r)
     for o in boxes:  # a box apart from the leader's own box cannot meet it: skipped inline
         if o[0] > lx1 or o[2] < lx0 or o[1] > ly1 or o[3] < ly0:
             continue
-        if _seg_crosses_box(x0, y0, x1, y1, o):
+        if _near_box(x0, y0, x1, y1, o[0], o[1], o[2], o[3], r) if r else _seg_crosses_box(x0, y0, x1, y1, o):
             return True
     return False
+
+
+def _next_ring(rings: Sequence[float], d: float) -> float:
+    """The ring :data:`GRAZE_RINGS` after the one at ``d`` mm (the last if there are fewer)."""
+    later = [r for r in rings if r > d]
+    return later[min(GRAZE_RINGS, len(later)) - 1] if later else d
 
 
 def _candidates(
@@ -609,7 +625,8 @@ def place_labels(
             continue
         valid: list[tuple[float, float, float, float, float]] = []  # cx, cy, ring distance, ax, ay
         cand_boxes: list[tuple[float, float, float, float]] = []
-        best = along_best = -1
+        best = along_best = graze_best = -1
+        limit = math.inf  # once a leader grazes a label: how far on to look for one that does not
         boxes_keep = boxes + keep  # a leader runs through no label, step number, table …
         axs = [a[0] for a in req.anchors]
         ays = [a[1] for a in req.anchors]
@@ -619,7 +636,11 @@ def place_labels(
             x0, y0, x1, y1 = min(axs) - r, min(ays) - r, max(axs) + r, max(ays) + r
             near_keep = [k for k in keep if k[0] < x1 and x0 < k[2] and k[1] < y1 and y0 < k[3]]
             near_boxes = [o for o in boxes if o[0] < x1 and x0 < o[2] and o[1] < y1 and y0 < o[3]]
+            stop = False
             for cand in _candidates(req, w, h, rings, far):
+                if cand[2] > limit:
+                    stop = True
+                    break
                 cx, cy = cand[0], cand[1]
                 b = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
                 if b[0] < frame.x or b[1] < frame.y or b[2] > frame.right or b[3] > frame.bottom:
@@ -629,17 +650,21 @@ def place_labels(
                 valid.append(cand)
                 cand_boxes.append(b)
                 if obstacles.count(b, stop_at=1) == 0 and not _leader_crosses(cand, b, boxes_keep):
-                    if not leaders or not _leader_runs_along(cand, b, obstacles):
+                    if leaders and _leader_runs_along(cand, b, obstacles):
+                        if along_best < 0:
+                            along_best = len(valid) - 1  # clear, but its leader would run along a line
+                    elif not _leader_crosses(cand, b, boxes_keep, REACH):
                         best = len(valid) - 1  # the first clear candidate, its leader clear of other labels
                         break
-                    if along_best < 0:
-                        along_best = len(valid) - 1  # clear, but its leader would run along a line
-            if best >= 0:
+                    elif graze_best < 0:
+                        graze_best = len(valid) - 1  # clear, but its leader would graze a label
+                        limit = _next_ring(rings, cand[2])
+            if best >= 0 or stop:
                 break
         if not valid:
             continue
-        if best < 0:
-            best = along_best  # better a leader along a line than a label on one
+        if best < 0:  # better a leader grazing a label, or along a line, than a label on one
+            best = graze_best if graze_best >= 0 else along_best
         clear = best >= 0
         if not clear:
             # no clear candidate: the one touching the fewest strokes, the nearest among equals

@@ -6,6 +6,8 @@ For a plate and its layout (:func:`drafting.render.scene.layout_plate`):
   numbers, closer than :data:`MIN_GAP` mm (boxes; a step number is its circle);
 - ``crossings``: labels whose box is crossed by line work other than their own element and
   their own leader (other labels' leaders count as line work);
+- ``near``: labels not crossed but closer than :data:`NEAR` mm to such line work, from the
+  line's centre (a thin line then leaves under 0.4 mm of white), with the least gap;
 - ``fill``: the drawing's bounding box (its line work inside its room: the part of the drawing
   area it was fitted into, :attr:`Plate.room`) as a share of that room, across and down;
   ``fill_best`` the larger of the two;
@@ -20,7 +22,7 @@ from __future__ import annotations
 import itertools
 from typing import TYPE_CHECKING, Any
 
-from drafting.labels import _seg_crosses_box, shape_coords
+from drafting.labels import CLEARANCE, _seg_crosses_box, shape_coords
 from drafting.record import record
 
 if TYPE_CHECKING:
@@ -32,6 +34,9 @@ MIN_GAP = 1.0
 #: box's edge, within the ink's half-width, does not cross the lettering).
 INSET = 0.15
 MARKER_R = 3.0
+#: A label nearer (mm) than this to a line's centre is ``near`` it: a thin line's half-width and
+#: :data:`drafting.labels.CLEARANCE` of white (the placer keeps 0.25 + CLEARANCE, wide lines too)
+NEAR = 0.125 + CLEARANCE
 
 
 def _box_gap(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> float:
@@ -49,6 +54,20 @@ def _circle_box_gap(cx: float, cy: float, r: float, b: tuple[float, float, float
     return float((dx * dx + dy * dy) ** 0.5) - r
 
 
+def _seg_box_gap(ax: float, ay: float, bx: float, by: float, b: tuple[float, float, float, float]) -> float:
+    """The distance between the segment a–b and the box (x0, y0, x1, y1): 0 when they meet,
+    else the least of the ends' distances to the box and the corners' distances to the segment."""
+    if _seg_crosses_box(ax, ay, bx, by, b):
+        return 0.0
+    d = min(_circle_box_gap(ax, ay, 0.0, b), _circle_box_gap(bx, by, 0.0, b))
+    dx, dy = bx - ax, by - ay
+    L2 = dx * dx + dy * dy
+    for cx, cy in ((b[0], b[1]), (b[2], b[1]), (b[0], b[3]), (b[2], b[3])):
+        t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((cx - ax) * dx + (cy - ay) * dy) / L2))
+        d = min(d, float(((ax + t * dx - cx) ** 2 + (ay + t * dy - cy) ** 2) ** 0.5))
+    return d
+
+
 def _inside(x: float, y: float, r: Any) -> bool:
     return bool(r.x <= x <= r.right and r.y <= y <= r.bottom)
 
@@ -63,6 +82,7 @@ class Report:
     fill: tuple[float, float]
     outside: tuple[str, ...]
     small_lettering: tuple[str, ...]
+    near: tuple[tuple[str, float], ...] = ()
 
     @property
     def fill_best(self) -> float:
@@ -77,6 +97,8 @@ class Report:
             "contact_pairs": [{"a": a, "b": b, "gap_mm": round(g, 3)} for a, b, g in self.contacts],
             "crossings": len(self.crossings),
             "crossed_labels": [{"label": t, "lines": n} for t, n in self.crossings],
+            "near": len(self.near),
+            "near_labels": [{"label": t, "gap_mm": round(g, 3)} for t, g in self.near],
             "fill": [round(v, 3) for v in self.fill],
             "fill_best": round(self.fill_best, 3),
             "outside": list(self.outside),
@@ -118,21 +140,31 @@ def report(plate: Plate, layout: Any) -> Report:
     owned += [(f"leader:{lab.id}", [list(lab.leader)]) for lab in labels if lab.leader]
     owned += [(f"marker:{mk.step}", [list(mk.leader)]) for mk in markers if mk.leader]
     crossings: list[tuple[str, int]] = []
+    near: list[tuple[str, float]] = []
     for lab in labels:
-        x0, y0, x1, y1 = boxes[lab.id]
+        box = boxes[lab.id]
+        x0, y0, x1, y1 = box
         inner = (x0 + INSET, y0 + INSET, x1 - INSET, y1 - INSET)
         n = 0
+        gap = NEAR
         for owner, polylines in owned:
             if owner in (lab.id, f"leader:{lab.id}"):
                 continue
-            if any(
-                _seg_crosses_box(p[0], p[1], q[0], q[1], inner)
-                for pl in polylines
-                for p, q in itertools.pairwise(pl)
-            ):
+            segments = [(p, q) for pl in polylines for p, q in itertools.pairwise(pl)]
+            if any(_seg_crosses_box(p[0], p[1], q[0], q[1], inner) for p, q in segments):
                 n += 1
+            for p, q in segments:  # the bounding boxes first: most line work is far off
+                if (
+                    min(p[0], q[0]) - x1 < gap
+                    and x0 - max(p[0], q[0]) < gap
+                    and min(p[1], q[1]) - y1 < gap
+                    and y0 - max(p[1], q[1]) < gap
+                ):
+                    gap = min(gap, _seg_box_gap(p[0], p[1], q[0], q[1], box))
         if n:
             crossings.append((names[lab.id], n))
+        elif gap < NEAR:
+            near.append((names[lab.id], gap))
     room = plate.room if plate.room is not None else area
     inside = [p for _, pls in owned for pl in pls for p in pl if _inside(p[0], p[1], room)]
     xs, ys = [p[0] for p in inside], [p[1] for p in inside]
@@ -154,4 +186,5 @@ def report(plate: Plate, layout: Any) -> Report:
         fill,
         tuple(dict.fromkeys(outside)),
         small,
+        tuple(near),
     )

@@ -223,3 +223,37 @@ def test_many_labels_among_many_strokes(n: int) -> None:
         for b in placed[i + 1 :]:
             assert disjoint(a, b)
     assert sum(p.clear for p in placed) >= 0.9 * n
+
+
+def test_a_leader_keeps_the_reach_from_other_labels() -> None:
+    """A leader 0.3 mm beside a placed label's box does not cross it but grazes it."""
+    from drafting.labels import REACH, _leader_crosses
+
+    box = (10.0, 10.0, 14.0, 13.0)
+    # a candidate 20 mm above its anchor (0, 0): its leader runs up the line x = 14.3
+    cand = (14.3, 22.0, 20.0, 14.3, 0.0)
+    b = (13.3, 21.0, 15.3, 23.0)
+    assert not _leader_crosses(cand, b, [box])
+    assert _leader_crosses(cand, b, [box], REACH)
+    far = (15.0, 22.0, 20.0, 15.0, 0.0)  # 1 mm beside it: clear either way
+    assert not _leader_crosses(far, (14.0, 21.0, 16.0, 23.0), [box], REACH)
+
+
+def test_cylinders_p2_leader_keeps_clear_of_p1() -> None:
+    """The case that showed it: on the cylinders' plate P₂″ was led in 0.27 mm past P₁″'s box
+    and read as one with it; its leader now keeps the reach (the label goes elsewhere)."""
+    from drafting.labels import REACH
+    from drafting.legibility import _seg_box_gap
+    from drafting.render.scene import layout_plate
+    from drafting.sheet import Sheet, TitleBlock
+    from plates.catalogue import PLATES
+
+    pdef = PLATES["cylinders-intersection"]
+    assert pdef.construction is not None
+    p = pdef.load()(pdef.construction.defaults, Sheet("A3", "landscape"), None, TitleBlock("t"))
+    labels = {lab.text: lab for lab in layout_plate(p).labels.values()}
+    x, y, w, h = labels["P₁″"].bbox
+    leader = labels["P₂″"].leader
+    if leader is not None:
+        (ax, ay), (bx, by) = leader
+        assert _seg_box_gap(ax, ay, bx, by, (x, y, x + w, y + h)) >= REACH - 1e-9

@@ -60,7 +60,7 @@ def test_build_report_writes_json(tmp_path: Path) -> None:
     assert main(["build", "demo", "--format", "svg", "--report", "--out", str(tmp_path)]) == 0
     data = json.loads((tmp_path / "demo-report.json").read_text(encoding="utf-8"))
     assert data["plate"] == "demo" and data["scale"] == "1:1"
-    assert {"contacts", "crossings", "fill", "fill_best", "outside", "labels"} <= set(data)
+    assert {"contacts", "crossings", "near", "fill", "fill_best", "outside", "labels"} <= set(data)
 
 
 @pytest.mark.parametrize("seed", range(25))
@@ -75,3 +75,41 @@ def test_random_hashish_shebl_on_a3_is_legible(seed: int) -> None:
     r = report(p, layout_plate(p))
     assert not r.contacts and not r.crossings, (r.contacts, r.crossings)
     assert r.fill_best >= 0.6
+
+
+#: labels that a later label's leader passes within drafting.legibility.NEAR of, for want of
+#: a clear place within three rings (drafting.labels.GRAZE_RINGS): known, and kept to these
+KNOWN_NEAR = {"point-line-distance": {"P′"}}
+
+
+@pytest.mark.parametrize("name", SHEET_PLATES)
+def test_catalogue_labels_keep_clear_of_line_work(name: str) -> None:
+    """No label of a catalogue plate comes within NEAR of line work other than its own element
+    and leader (the report's ``near``), but for the known ones."""
+    p = _plate(name)
+    r = report(p, layout_plate(p))
+    assert {t for t, _ in r.near} <= KNOWN_NEAR.get(name, set()), r.near
+
+
+def test_the_report_sees_a_label_grazing_a_line() -> None:
+    """A label moved to 0.2 mm beside another element's line, not onto it: near, not crossed."""
+    from drafting.geometry import Segment
+    from drafting.legibility import NEAR
+    from drafting.record import replace
+
+    p = _plate("demo")
+    layout = layout_plate(p)
+    labels = dict(layout.labels)
+    lab = next(iter(labels.values()))
+    seg = next(
+        e for s in p.steps for e in s.elements if isinstance(e.shape, Segment) and e.shape.p.y == e.shape.q.y
+    )
+    x = (seg.shape.p.x + seg.shape.q.x) / 2
+    y = seg.shape.p.y
+    w, h = lab.bbox[2], lab.bbox[3]
+    moved = replace(lab, x=x, y=y - 0.2 - h / 2, bbox=(x - w / 2, y - 0.2 - h, w, h), leader=None)
+    labels[lab.id] = moved
+    r = report(p, replace(layout, labels=labels))
+    assert lab.text not in dict(r.crossings)
+    gap = dict(r.near)[lab.text]
+    assert gap == pytest.approx(0.2, abs=1e-6) and gap < NEAR
