@@ -64,19 +64,21 @@ class _Parser(argparse.ArgumentParser):
             return super()._get_formatter()
         return argparse.HelpFormatter(self.prog, width=80)  # what checking a metavar needs
 
-    def format_usage(self) -> str:
+    @contextmanager
+    def _shown(self) -> Iterator[None]:
         self._showing = True
         try:
-            return super().format_usage()
+            yield
         finally:
             self._showing = False
 
+    def format_usage(self) -> str:
+        with self._shown():
+            return super().format_usage()
+
     def format_help(self) -> str:
-        self._showing = True
-        try:
+        with self._shown():
             return super().format_help()
-        finally:
-            self._showing = False
 
 
 def whole_number(text: str) -> int:
