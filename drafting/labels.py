@@ -653,7 +653,7 @@ def place_labels(
                     if leaders and _leader_runs_along(cand, b, obstacles):
                         if along_best < 0:
                             along_best = len(valid) - 1  # clear, but its leader would run along a line
-                    elif not _leader_crosses(cand, b, boxes_keep, REACH):
+                    elif not leaders or not _leader_crosses(cand, b, boxes_keep, REACH):
                         best = len(valid) - 1  # the first clear candidate, its leader clear of other labels
                         break
                     elif graze_best < 0:
