@@ -441,6 +441,22 @@ def _layout(text: str) -> tuple[tuple[tuple[Stroke, ...], float], tuple[float, f
     return (tuple(strokes), x), _ink(tuple(strokes))
 
 
+@lru_cache(maxsize=4096)
+def glyph_runs(text: str) -> tuple[tuple[str, float, float, float], ...]:
+    """The glyphs of ``text`` that have strokes, each as ``(character, x, dy, s)``: drawn scaled
+    by ``s`` (a sub- or superscript's size) with its origin at (x, dy) in the units of the cap
+    height, as :func:`place` places the text's strokes (its ``unit`` and ``origin``)."""
+    out: list[tuple[str, float, float, float]] = []
+    x = 0.0
+    for ch, level in runs(_nfc(text)):
+        g = glyph(ch)
+        s, dy = (1.0, 0.0) if level == 0 else (SUB_SCALE, SUB_DROP) if level < 0 else (SUB_SCALE, -SUP_RAISE)
+        if g.strokes:
+            out.append((ch, x, dy, s))
+        x += g.advance * s
+    return tuple(out)
+
+
 def _check_height(height_mm: float, allow_small: bool) -> None:
     if not height_mm > 0:
         raise ValueError(f"lettering height must be > 0 mm, got {height_mm!r}")
@@ -542,8 +558,8 @@ def stroke_points(
 
     Formatting the coordinates is most of what writing lettering costs (a table of figures has
     tens of thousands), so a coordinate that strokes share (the glyphs' base line, both ends of
-    an upright stroke) is formatted once, and a text placed again (a plate's SVG, then its PDF)
-    is not formatted again."""
+    an upright stroke) is formatted once, and a text placed again (a label on every plate of a
+    step series) is not formatted again."""
     return _stroke_points(text, x, y, height_mm, anchor, allow_small)
 
 

@@ -379,3 +379,18 @@ def test_stroke_points_format_each_shared_coordinate_once(text: str, monkeypatch
     assert len(calls) == len(xs) + len(ys)  # the second time from the cache
     d, _ = lettering.text_path(text, 101.2345, 57.0009, 3.5)
     assert d == "".join("M" + st + ("" if "L" in st else "h0") for st in got)
+
+
+@pytest.mark.parametrize("text", ["P₁″", "x_{12} + y^2", "θ = 28.81°", "(A) Γ1", "i. j;"])
+def test_glyph_runs_rebuild_the_texts_strokes(text: str) -> None:
+    """Each glyph of ``glyph_runs``, its strokes scaled by s and moved to (x, dy), gives the
+    strokes ``place`` lays out, in order: what the PDF letters glyph by glyph is the text."""
+    pl = lettering.place(text, 0.0, 0.0, 1.0, allow_small=True)
+    rebuilt = [
+        tuple((x + px * s, dy + py * s) for px, py in st)
+        for ch, x, dy, s in lettering.glyph_runs(text)
+        for st in lettering.glyph(ch).strokes
+    ]
+    assert len(rebuilt) == len(pl.strokes)
+    for a, b in zip(rebuilt, pl.strokes, strict=True):
+        assert [c for p in a for c in p] == pytest.approx([c for p in b for c in p], abs=1e-12)

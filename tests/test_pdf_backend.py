@@ -124,3 +124,27 @@ def test_pdf_bytes_are_deterministic() -> None:
     a = build_outputs(_plate("demo"), "d", ("pdf",))["d.pdf"]
     b = build_outputs(_plate("demo"), "d", ("pdf",))["d.pdf"]
     assert a == b
+
+
+def test_lettering_is_each_glyph_placed_by_its_one_path() -> None:
+    """Each glyph's strokes are written in its own units, the same text wherever the glyph is
+    lettered, and placed by a scaling and a shift: the content stream repeats them verbatim."""
+    import pypdf
+
+    from drafting.render import build_outputs
+    from drafting.render.pdf import _glyph_path
+
+    data = build_outputs(_plate("abdel-messih-map-net"), "m", ("pdf",))["m.pdf"]
+    content = pypdf.PdfReader(io.BytesIO(data)).pages[0].get_contents().get_data()  # type: ignore[union-attr,arg-type]
+    zero = _glyph_path("0").encode()
+    assert content.count(zero) >= 150  # the net's tables: some two hundred noughts, one path
+    assert b"0 0 2.5 " in content  # a 2.5 mm glyph placed: q 2.5 0 0 2.5 x y cm
+
+
+def test_lettering_by_glyph_makes_the_pdf_smaller() -> None:
+    """The map net's PDF under 30 KB (78 KB with every stroke point written out in sheet mm):
+    zlib takes the repeated glyph paths for almost nothing."""
+    from drafting.render import build_outputs
+
+    data = build_outputs(_plate("abdel-messih-map-net"), "m", ("pdf",))["m.pdf"]
+    assert len(data) < 30_000

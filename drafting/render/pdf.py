@@ -4,8 +4,11 @@ reportlab's canvas (imported here, lazily) draws every node as PDF path operator
 millimetres: the page is the sheet (A3 landscape: 420 × 297 mm = 1190.55 × 841.89 pt), one
 coordinate transform maps millimetres with y down onto PDF points, and the line weights, dash
 patterns and colours are those of the ISO 128 table (:mod:`drafting.render.style`) that the SVG
-uses. The stroked lettering is drawn as paths from :func:`drafting.lettering.text_path`; under it
-the same text is written invisibly (text render mode 3, Helvetica, not embedded), so that a
+uses. The stroked lettering is drawn glyph by glyph: each glyph's strokes are written in its own
+units, the same text wherever it is lettered, and placed by a scaling and a shift
+(:func:`drafting.lettering.glyph_runs`), so that a table of figures costs a few numbers a glyph
+and compresses to little (the map net's PDF: 23 kB, 78 kB with every point in sheet mm). Under
+it the same text is written invisibly (text render mode 3, Helvetica, not embedded), so that a
 reader can search and copy the plate's labels, titles and tables.
 
 ``invariant=1`` leaves the clock and random document ids out of the file: the same plate gives
@@ -18,6 +21,7 @@ the model directly avoids cairosvg's re-parsing of our own SVG (170 ms for the m
 
 from __future__ import annotations
 
+import functools
 import io
 import math
 from collections.abc import Iterable, Sequence
@@ -79,18 +83,23 @@ class _Painter:
     def letters(
         self, text: str, x: float, y: float, h: float, anchor: Any, allow_small: bool = False
     ) -> None:
-        strokes, (bx, by, _bw, bh) = lettering.stroke_points(text, x, y, h, anchor, allow_small=allow_small)
-        if not strokes:
+        """Lettering glyph by glyph: each glyph's strokes in its own units (:func:`_glyph_path`,
+        written once), placed by a scaling and a shift, its stroke width in the glyph's units;
+        the invisible text under it."""
+        pl = lettering.place(text, x, y, h, anchor, allow_small=allow_small)
+        if not pl.strokes:
             return
-        ops = [f"q {lettering.stroke_width(h):.4f} w [] 0 d"]
-        for st in strokes:  # "x,yLx,y…" (lettering.stroke_points) as "x y m" and "x y l"
-            first, more, rest = st.partition("L")
-            first = first.replace(",", " ")
-            ops.append(f"{first} m")
-            # a dot: a zero-length stroke drawn by its round caps
-            ops.append(rest.replace(",", " ").replace("L", " l\n") + " l" if more else f"{first} l")
-        ops.append("S Q")
+        (ox, oy), u = pl.origin, pl.unit
+        w = lettering.stroke_width(h)
+        ops = ["q [] 0 d"]
+        for ch, gx, dy, s in lettering.glyph_runs(text):
+            k = u * s
+            ops.append(
+                f"q {k:.5g} 0 0 {k:.5g} {ox + gx * u:.3f} {oy + dy * u:.3f} cm {w / k:.4f} w {_glyph_path(ch)} Q"
+            )
+        ops.append("Q")
         self.c.addLiteral("\n".join(ops))
+        bx, by, _bw, bh = pl.bbox
         self.text(text, bx, by + bh, h)
 
     # -- nodes -------------------------------------------------------------------------------
@@ -278,6 +287,17 @@ def docs_to_pdf(
         c.showPage()
     c.save()
     return buf.getvalue()
+
+
+@functools.lru_cache(maxsize=512)
+def _glyph_path(ch: str) -> str:
+    """A glyph's strokes as a stroked path in its own units (cap height 1, y down)."""
+    ops = []
+    for st in lettering.glyph(ch).strokes:
+        ops.append(f"{st[0][0]:.5g} {st[0][1]:.5g} m")
+        ops.extend(f"{px:.5g} {py:.5g} l" for px, py in (st[1:] or st))  # a dot: a zero-length stroke
+    ops.append("S")
+    return " ".join(ops)
 
 
 def plate_metadata(plate: Plate) -> dict[str, str]:
