@@ -54,6 +54,8 @@ CLEARANCE = 0.4
 REACH = 0.25 + CLEARANCE
 #: Gap (mm) kept between two labels.
 LABEL_GAP = 1.2
+#: Gap (mm) kept between two labels side by side: a word space at least, or they read as one
+WORD_GAP = 2.0
 #: How many rings further a label is looked for when the first clear place's leader would graze
 #: another label (a far label is worse than a grazed one)
 GRAZE_RINGS = 3
@@ -585,11 +587,15 @@ def _candidates(
 
 
 def _meets_any(
-    b: tuple[float, float, float, float], others: Sequence[tuple[float, float, float, float]], gap: float
+    b: tuple[float, float, float, float],
+    others: Sequence[tuple[float, float, float, float]],
+    gap: float,
+    gap_x: float | None = None,
 ) -> bool:
-    """Whether the box ``b`` overlaps one of ``others`` grown by ``gap`` (a plain loop: it runs for
-    every candidate of every label)."""
-    x0, y0, x1, y1 = b[0] - gap, b[1] - gap, b[2] + gap, b[3] + gap
+    """Whether the box ``b`` overlaps one of ``others`` grown by ``gap`` (across by ``gap_x``, if
+    given) (a plain loop: it runs for every candidate of every label)."""
+    gx = gap if gap_x is None else gap_x
+    x0, y0, x1, y1 = b[0] - gx, b[1] - gap, b[2] + gx, b[3] + gap
     for o in others:  # noqa: SIM110 - a loop: any() over a generator costs a frame per box
         if x0 < o[2] and o[0] < x1 and y0 < o[3] and o[1] < y1:
             return True
@@ -645,7 +651,7 @@ def place_labels(
                 b = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
                 if b[0] < frame.x or b[1] < frame.y or b[2] > frame.right or b[3] > frame.bottom:
                     continue
-                if _meets_any(b, near_keep, 0.0) or _meets_any(b, near_boxes, gap):
+                if _meets_any(b, near_keep, 0.0) or _meets_any(b, near_boxes, gap, WORD_GAP):
                     continue
                 valid.append(cand)
                 cand_boxes.append(b)

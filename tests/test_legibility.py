@@ -113,3 +113,19 @@ def test_the_report_sees_a_label_grazing_a_line() -> None:
     assert lab.text not in dict(r.crossings)
     gap = dict(r.near)[lab.text]
     assert gap == pytest.approx(0.2, abs=1e-6) and gap < NEAR
+
+
+@pytest.mark.parametrize("name", SHEET_PLATES)
+def test_labels_side_by_side_keep_a_word_space(name: str) -> None:
+    """Two labels on one line are at least a word space apart (drafting.labels.WORD_GAP), so
+    that "T′ O′" does not read as "T′O′"; above one another LABEL_GAP is enough."""
+    from drafting.labels import LABEL_GAP, WORD_GAP
+
+    p = _plate(name)
+    boxes = [(lab.text, lab.bbox) for lab in layout_plate(p).labels.values()]
+    for i, (ta, (ax, ay, aw, ah)) in enumerate(boxes):
+        for tb, (bx, by, bw, bh) in boxes[i + 1 :]:
+            dy = max(by - (ay + ah), ay - (by + bh))  # > 0: one above the other
+            dx = max(bx - (ax + aw), ax - (bx + bw))  # > 0: side by side
+            if dy < LABEL_GAP - 1e-6:
+                assert dx >= WORD_GAP - 1e-3, (ta, tb, dx)
