@@ -290,6 +290,24 @@ def seg_box_distance_le(
     return _near_box(ax, ay, bx, by, b[0], b[1], b[2], b[3], r)
 
 
+def seg_box_distance(
+    ax: float, ay: float, bx: float, by: float, b: tuple[float, float, float, float]
+) -> float:
+    """The distance between the segment a–b and the box ``b`` = (x0, y0, x1, y1): 0 when they
+    meet, else the least of the ends' distances to the box and the corners' to the segment."""
+    if _meets(ax, ay, bx, by, b[0], b[1], b[2], b[3]):
+        return 0.0
+    d = math.inf
+    for px, py in ((ax, ay), (bx, by)):
+        d = min(d, math.hypot(max(b[0] - px, 0.0, px - b[2]), max(b[1] - py, 0.0, py - b[3])))
+    dx, dy = bx - ax, by - ay
+    L2 = dx * dx + dy * dy
+    for cx, cy in ((b[0], b[1]), (b[2], b[1]), (b[0], b[3]), (b[2], b[3])):
+        t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((cx - ax) * dx + (cy - ay) * dy) / L2))
+        d = min(d, math.hypot(ax + t * dx - cx, ay + t * dy - cy))
+    return d
+
+
 #: mm beyond the reach by which a line must miss a box for :func:`_near_box` to say no at once
 #: (far above rounding: the exact tests decide everything nearer)
 _SURE = 1e-7

@@ -22,7 +22,7 @@ from __future__ import annotations
 import itertools
 from typing import TYPE_CHECKING, Any
 
-from drafting.labels import CLEARANCE, _seg_crosses_box, shape_coords
+from drafting.labels import CLEARANCE, _seg_crosses_box, seg_box_distance, shape_coords
 from drafting.record import record
 
 if TYPE_CHECKING:
@@ -52,20 +52,6 @@ def _circle_box_gap(cx: float, cy: float, r: float, b: tuple[float, float, float
     dx = max(b[0] - cx, 0.0, cx - b[2])
     dy = max(b[1] - cy, 0.0, cy - b[3])
     return float((dx * dx + dy * dy) ** 0.5) - r
-
-
-def _seg_box_gap(ax: float, ay: float, bx: float, by: float, b: tuple[float, float, float, float]) -> float:
-    """The distance between the segment a–b and the box (x0, y0, x1, y1): 0 when they meet,
-    else the least of the ends' distances to the box and the corners' distances to the segment."""
-    if _seg_crosses_box(ax, ay, bx, by, b):
-        return 0.0
-    d = min(_circle_box_gap(ax, ay, 0.0, b), _circle_box_gap(bx, by, 0.0, b))
-    dx, dy = bx - ax, by - ay
-    L2 = dx * dx + dy * dy
-    for cx, cy in ((b[0], b[1]), (b[2], b[1]), (b[0], b[3]), (b[2], b[3])):
-        t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((cx - ax) * dx + (cy - ay) * dy) / L2))
-        d = min(d, float(((ax + t * dx - cx) ** 2 + (ay + t * dy - cy) ** 2) ** 0.5))
-    return d
 
 
 def _inside(x: float, y: float, r: Any) -> bool:
@@ -160,7 +146,7 @@ def report(plate: Plate, layout: Any) -> Report:
                     and min(p[1], q[1]) - y1 < gap
                     and y0 - max(p[1], q[1]) < gap
                 ):
-                    gap = min(gap, _seg_box_gap(p[0], p[1], q[0], q[1], box))
+                    gap = min(gap, seg_box_distance(p[0], p[1], q[0], q[1], box))
         if n:
             crossings.append((names[lab.id], n))
         elif gap < NEAR:

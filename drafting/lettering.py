@@ -543,14 +543,9 @@ def place(
     return Placed(strokes, (ox, oy), h, box)
 
 
-def stroke_points(
-    text: str,
-    x: float,
-    y: float,
-    height_mm: float,
-    anchor: Anchor = "start",
-    *,
-    allow_small: bool = False,
+@lru_cache(maxsize=2048)
+def _stroke_points(
+    text: str, x: float, y: float, height_mm: float, anchor: Anchor, allow_small: bool
 ) -> tuple[tuple[str, ...], tuple[float, float, float, float]]:
     """The strokes of ``text`` lettered as :func:`place` puts it, and its ink box. A stroke is
     its points as the SVG path data writes them: ``x,y`` in sheet mm to a micrometre without
@@ -560,13 +555,6 @@ def stroke_points(
     tens of thousands), so a coordinate that strokes share (the glyphs' base line, both ends of
     an upright stroke) is formatted once, and a text placed again (a label on every plate of a
     step series) is not formatted again."""
-    return _stroke_points(text, x, y, height_mm, anchor, allow_small)
-
-
-@lru_cache(maxsize=2048)
-def _stroke_points(
-    text: str, x: float, y: float, height_mm: float, anchor: Anchor, allow_small: bool
-) -> tuple[tuple[str, ...], tuple[float, float, float, float]]:
     pl = place(text, x, y, height_mm, anchor, allow_small=allow_small)
     ox, oy = pl.origin
     h = pl.unit

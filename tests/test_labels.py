@@ -20,6 +20,7 @@ from drafting.labels import (
     place_labels,
     point_label,
     request_for,
+    seg_box_distance,
     seg_box_distance_le,
     segment_label,
 )
@@ -100,6 +101,27 @@ def test_segment_meets_box_as_shapely_says(
         or shapely.within(seg, rect)
     ):
         assert _seg_crosses_box(ax, ay, bx, by, b) == shapely.intersects(seg, rect)
+
+
+@given(
+    mm(-50, 50),
+    mm(-50, 50),
+    mm(-50, 50),
+    mm(-50, 50),
+    mm(-20, 20),
+    mm(-20, 20),
+    mm(0, 15),
+    mm(0, 15),
+)
+@settings(max_examples=300, deadline=None)
+def test_segment_box_distance_is_shapely_s(
+    ax: float, ay: float, bx: float, by: float, x0: float, y0: float, w: float, h: float
+) -> None:
+    b = (x0, y0, x0 + w, y0 + h)
+    seg = shapely.Point(ax, ay) if (ax, ay) == (bx, by) else shapely.LineString([(ax, ay), (bx, by)])
+    assert seg_box_distance(ax, ay, bx, by, b) == pytest.approx(
+        shapely.distance(seg, shapely.box(*b)), abs=1e-9
+    )
 
 
 def test_point_label_goes_upper_right_first() -> None:
@@ -243,7 +265,6 @@ def test_cylinders_p2_leader_keeps_clear_of_p1() -> None:
     """The case that showed it: on the cylinders' plate P₂″ was led in 0.27 mm past P₁″'s box
     and read as one with it; its leader now keeps the reach (the label goes elsewhere)."""
     from drafting.labels import REACH
-    from drafting.legibility import _seg_box_gap
     from drafting.render.scene import layout_plate
     from drafting.sheet import Sheet, TitleBlock
     from plates.catalogue import PLATES
@@ -256,4 +277,4 @@ def test_cylinders_p2_leader_keeps_clear_of_p1() -> None:
     leader = labels["P₂″"].leader
     if leader is not None:
         (ax, ay), (bx, by) = leader
-        assert _seg_box_gap(ax, ay, bx, by, (x, y, x + w, y + h)) >= REACH - 1e-9
+        assert seg_box_distance(ax, ay, bx, by, (x, y, x + w, y + h)) >= REACH - 1e-9

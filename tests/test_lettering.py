@@ -366,7 +366,7 @@ def test_stroke_points_format_each_shared_coordinate_once(text: str, monkeypatch
 
     monkeypatch.setattr(lettering, "_f", fmt)
     lettering._stroke_points.cache_clear()
-    got, bbox = lettering.stroke_points(text, 101.2345, 57.0009, 3.5)
+    got, bbox = lettering._stroke_points(text, 101.2345, 57.0009, 3.5, "start", False)
     (ox, oy), h = pl.origin, pl.unit
     assert got == tuple(
         "L".join(f"{real(ox + px * h)},{real(oy + py * h)}" for px, py in st) for st in pl.strokes
@@ -375,7 +375,7 @@ def test_stroke_points_format_each_shared_coordinate_once(text: str, monkeypatch
     xs = {px for st in pl.strokes for px, _ in st}
     ys = {py for st in pl.strokes for _, py in st}
     assert len(calls) == len(xs) + len(ys) < 2 * sum(len(st) for st in pl.strokes)
-    assert lettering.stroke_points(text, 101.2345, 57.0009, 3.5) == (got, bbox)
+    assert lettering._stroke_points(text, 101.2345, 57.0009, 3.5, "start", False) == (got, bbox)
     assert len(calls) == len(xs) + len(ys)  # the second time from the cache
     d, _ = lettering.text_path(text, 101.2345, 57.0009, 3.5)
     assert d == "".join("M" + st + ("" if "L" in st else "h0") for st in got)
