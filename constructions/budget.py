@@ -13,7 +13,7 @@ from typing import Any
 
 from constructions.montecarlo import Progress, Study, scale_text
 from drafting.errors import UserError
-from drafting.instruments import CAREFUL_SIGMA_MM, Pencil
+from drafting.instruments import CAREFUL_SIGMA_MM, READINGS
 from drafting.monge import MongeFrame
 from drafting.record import field, record
 from drafting.sheet import PREFERRED, SIZES, Scale, Sheet
@@ -290,10 +290,6 @@ def target(
 # ill-conditioned configurations
 
 
-#: the exact drawing when only its readings count: the same values, without the log's cost
-_EXACT_READINGS = Pencil(log=False)
-
-
 def conditioning(
     study: Study,
     sigma_mm: float = CAREFUL_SIGMA_MM,
@@ -305,7 +301,7 @@ def conditioning(
     a careful pencil spreads a result beyond its limit (:attr:`Study.limits`), or spoils more than
     a tenth of the drawings; ``None`` otherwise. The line states the spread a careful pencil gives."""
     frame = frame if frame is not None else study.frame_at(None)
-    exact = study.draw(frame, _EXACT_READINGS)
+    exact = study.draw(frame, READINGS)
     try:
         spread = study.spread(sigma_mm, samples, seed, frame)
     except UserError:

@@ -32,7 +32,7 @@ from drafting import geometry as g
 from drafting.errors import GeometryError
 from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Segment
 from drafting.logbook import Angle, GivenValue, Length, Logbook, Span, deg_of, mm_of, sweep
-from drafting.pencil import CAREFUL_SIGMA_MM, EXACT, PROTRACTOR_RADIUS_MM, Hand, Pencil, angle_sigma
+from drafting.pencil import CAREFUL_SIGMA_MM, EXACT, PROTRACTOR_RADIUS_MM, READINGS, Hand, Pencil, angle_sigma
 from drafting.steps import Amount, LineClass, Reading, Step
 
 __all__ = [
@@ -40,6 +40,7 @@ __all__ = [
     "EXACT",
     "OVERRUN",
     "PROTRACTOR_RADIUS_MM",
+    "READINGS",
     "Angle",
     "Drafter",
     "GivenValue",

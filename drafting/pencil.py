@@ -73,6 +73,9 @@ class Pencil:
 
 
 EXACT = Pencil()
+#: The exact drawing when only its readings count (a scratch sheet, a Monte Carlo's reference):
+#: the same readings, without the drawing and the protocol log
+READINGS = Pencil(log=False)
 
 
 class Hand:

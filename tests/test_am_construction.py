@@ -6,6 +6,7 @@ import ast
 import importlib.util
 import math
 from pathlib import Path
+from typing import Any
 
 import pytest
 from hypothesis import given, settings
@@ -14,7 +15,7 @@ from hypothesis import strategies as st
 from constructions.abdel_messih import analytic as am
 from constructions.abdel_messih import check, construction, solver
 from constructions.abdel_messih.construction import Given, solve
-from drafting.errors import ParamError
+from drafting.errors import GeometryError, ParamError
 from drafting.monge import MongeFrame
 from drafting.params import resolve
 from drafting.steps import readings
@@ -360,3 +361,33 @@ def test_protocol_text() -> None:
     for k in range(1, 10):
         assert f"\n{k}. " in f"\n{text}"
     assert "perpendicular bisector" in text and "yM" in text
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    c=st.floats(8.0, 30.0),
+    nu=st.floats(3.0, 82.0),
+    n=st.floats(0.2, 3.0),
+    r=st.floats(0.2, 15.0),
+    theta=st.floats(0.0, 359.0),
+)
+def test_scratch_readings_are_those_of_the_logged_drawing(
+    c: float, nu: float, n: float, r: float, theta: float
+) -> None:
+    """The nets' scratch draftings read without the drawing and the log (their default,
+    drafting.pencil.READINGS): the same readings, to the bit, as the logged drawing's."""
+    from drafting.instruments import EXACT
+
+    def both(f: Any, *args: Any) -> None:
+        try:
+            logged = f(*args, EXACT)
+        except GeometryError as exc:
+            with pytest.raises(type(exc)):
+                f(*args)
+            return
+        assert f(*args) == logged
+
+    both(construction.map_angles, c, nu, n, [theta, (theta + 97.0) % 360])
+    both(construction.image_angles, c, nu, n, [theta])
+    both(construction.map_points, c, nu, n, [(r * 0.7, -r * 0.7), (-r, 0.3)])
+    both(construction.axes, Given(c, nu, n, r, 0.01 * r))

@@ -32,7 +32,7 @@ from constructions.abdel_messih import distortion
 from drafting import geometry as g
 from drafting.errors import Parallel, ParamError
 from drafting.geometry import Circle, Ellipse, Line, Point
-from drafting.instruments import EXACT, Drafter, GivenValue, Pencil, Span
+from drafting.instruments import EXACT, READINGS, Drafter, GivenValue, Pencil, Span
 from drafting.monge import MongeFrame
 from drafting.record import record
 from drafting.steps import LineClass, Step, readings
@@ -486,13 +486,14 @@ SCRATCH = MongeFrame(100.0, 150.0, 300.0, 1.0)
 Floats = Sequence[float]
 
 
-def axes(given: Given, pencil: Pencil = EXACT, frame: MongeFrame = SCRATCH) -> dict[str, object]:
-    """The results of steps i)–v) for one circle, drafted on a scratch sheet (no ray)."""
+def axes(given: Given, pencil: Pencil = READINGS, frame: MongeFrame = SCRATCH) -> dict[str, object]:
+    """The results of steps i)–v) for one circle, drafted on a scratch sheet (no ray); by default
+    exactly and without the drawing (:data:`~drafting.pencil.READINGS`): only the readings count."""
     return solve(Given(given.c, given.nu, given.n, given.r, given.dr), frame, pencil)[1]
 
 
 def image_angles(
-    c: float, nu: float, n: float, thetas: Floats, pencil: Pencil = EXACT, frame: MongeFrame = SCRATCH
+    c: float, nu: float, n: float, thetas: Floats, pencil: Pencil = READINGS, frame: MongeFrame = SCRATCH
 ) -> list[float]:
     """θ′ (degrees) for each map ray θ, each drafted and read on one scratch sheet (:func:`ray_image`)."""
     d = Drafter(pencil)
@@ -501,7 +502,12 @@ def image_angles(
 
 
 def map_angles(
-    c: float, nu: float, n: float, thetas_image: Floats, pencil: Pencil = EXACT, frame: MongeFrame = SCRATCH
+    c: float,
+    nu: float,
+    n: float,
+    thetas_image: Floats,
+    pencil: Pencil = READINGS,
+    frame: MongeFrame = SCRATCH,
 ) -> list[float]:
     """θ (degrees) for each image ray θ′, each drafted and read on one scratch sheet (:func:`ray_map`)."""
     d = Drafter(pencil)
@@ -510,7 +516,7 @@ def map_angles(
 
 
 def map_points(
-    c: float, nu: float, n: float, points: Sequence[tuple[float, float]], pencil: Pencil = EXACT
+    c: float, nu: float, n: float, points: Sequence[tuple[float, float]], pencil: Pencil = READINGS
 ) -> list[tuple[float, float] | None]:
     """Map (x, y) in map cm of image points (x′, y′) in cm, each drafted on a scratch sheet
     (:func:`to_map`) and read with the scale; ``None`` for a point whose ray from O does not
