@@ -592,7 +592,7 @@ def plate_given(values: Mapping[str, Any]) -> Given:
 
 def principal_point(c: float, nu: float, n: float) -> float:
     """y_H in map cm: where the camera axis meets the ground, read off the side view."""
-    d = Drafter()
+    d = Drafter(READINGS)
     su = setup(d, Given(c, nu, n, 1.0), SCRATCH)
     return d.read_along("yH", su.N2, su.H2, su.ground, su.cm, "cm")
 

@@ -28,7 +28,7 @@ from constructions.abdel_messih import distortion as dist
 from drafting.clipping import clip_circle, clip_ellipse, polygon_edges, ray_exit
 from drafting.geometry import Ellipse, Line, Point, Polyline, intersect_line_ellipse
 from drafting.geometry import distance as g_distance
-from drafting.instruments import Drafter
+from drafting.instruments import READINGS, Drafter
 from drafting.record import record
 from drafting.sheet import Rect
 from drafting.steps import LineClass
@@ -119,7 +119,7 @@ def draw_rays(
 def ray_direction(vertex: Point, up: Point, theta: float) -> Point:
     """A point on the ray from ``vertex`` at ``theta`` degrees clockwise (as seen) from vertex → up,
     set with the protractor on a scratch sheet (the plate draws only the ray itself)."""
-    return Drafter().lay_off_angle(vertex, up, -theta).q
+    return Drafter(READINGS).lay_off_angle(vertex, up, -theta).q
 
 
 def ray_labels(thetas: Sequence[float]) -> set[int]:
@@ -377,7 +377,7 @@ def draft_map_net(
 
     # -- step 2: the rays through H ----------------------------------------------------------------------
     # the ellipses are constructed first (drawn in step 3): the rays start on the innermost one
-    scratch = Drafter()
+    scratch = Drafter(READINGS)  # only the ellipses count: no drawing, no log
     plain = [
         cn.ellipse_from_axes(scratch, plot(0.0, e["yM"]), plot(0.0, e["yM"] + e["a"]), plot(e["b"], e["yM"]))
         for e in net.plain
