@@ -50,17 +50,11 @@ def mm(lo: float, hi: float) -> st.SearchStrategy[float]:
     return st.floats(lo, hi).map(lambda v: round(v, 3))
 
 
-@given(
-    mm(-50, 50),
-    mm(-50, 50),
-    mm(-50, 50),
-    mm(-50, 50),
-    mm(-20, 20),
-    mm(-20, 20),
-    mm(0.1, 15),
-    mm(0.1, 15),
-    mm(0, 3),
-)
+#: a segment's ends (ax, ay, bx, by) and a box's corner (x0, y0), for the segment-box tests
+SEGMENT_AND_CORNER = (mm(-50, 50), mm(-50, 50), mm(-50, 50), mm(-50, 50), mm(-20, 20), mm(-20, 20))
+
+
+@given(*SEGMENT_AND_CORNER, mm(0.1, 15), mm(0.1, 15), mm(0, 3))
 @settings(max_examples=300, deadline=None)
 def test_segment_box_distance_matches_shapely(
     ax: float, ay: float, bx: float, by: float, x0: float, y0: float, w: float, h: float, r: float
@@ -103,16 +97,7 @@ def test_segment_meets_box_as_shapely_says(
         assert _seg_crosses_box(ax, ay, bx, by, b) == shapely.intersects(seg, rect)
 
 
-@given(
-    mm(-50, 50),
-    mm(-50, 50),
-    mm(-50, 50),
-    mm(-50, 50),
-    mm(-20, 20),
-    mm(-20, 20),
-    mm(0, 15),
-    mm(0, 15),
-)
+@given(*SEGMENT_AND_CORNER, mm(0, 15), mm(0, 15))
 @settings(max_examples=300, deadline=None)
 def test_segment_box_distance_is_shapely_s(
     ax: float, ay: float, bx: float, by: float, x0: float, y0: float, w: float, h: float
