@@ -2,8 +2,8 @@
 
 1. 10,000 mixed drafting operations (placing points, ruler, set square, intersections line–line
    and line–circle, compass, laying off, readings with the scale and the protractor) through a
-   :class:`~drafting.instruments.Drafter`, exact and with the pencil's noise;
-2. the same 10,000 operations done with the raw geometry functions of :mod:`drafting.geometry`,
+   :class:`~drafting.tools.instruments.Drafter`, exact and with the pencil's noise;
+2. the same 10,000 operations done with the raw geometry functions of :mod:`drafting.core.geometry`,
    which record nothing: the ratio is the overhead of the step log (elements, extents, notes);
 3. one full Hashish & Shebl construction (Fig. 5, nine steps) and 1000 re-draws of it with the
    pencil (σ = 0.2 mm, 0.1°, seeds 0…999), with the spread of the results they read.
@@ -25,11 +25,11 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from constructions.hashish_shebl.construction import Given, solve
-from drafting import geometry as g
-from drafting.errors import GeometryError
-from drafting.geometry import Circle, Line, Point
-from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.monge import MongeFrame
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError
+from drafting.core.geometry import Circle, Line, Point
+from drafting.dg.monge import MongeFrame
+from drafting.tools.instruments import EXACT, Drafter, Pencil
 
 OPS_PER_ROUND = 10
 ROUNDS = 1000  # 10,000 operations

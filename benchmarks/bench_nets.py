@@ -25,11 +25,11 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 
-from drafting.params import resolve  # noqa: E402
-from drafting.plate import Plate  # noqa: E402
+from constructions.params import resolve  # noqa: E402
 from drafting.render.pdf import render_pdf  # noqa: E402
 from drafting.render.svg import render_svg  # noqa: E402
 from drafting.sheet import Sheet, TitleBlock  # noqa: E402
+from drafting.sheet.plate import Plate  # noqa: E402
 from plates.abdel_messih import SPECS, build_map_net  # noqa: E402
 
 SIZES = ((90, 25), (180, 50), (270, 75), (360, 100))

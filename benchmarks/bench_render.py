@@ -38,7 +38,7 @@ def best(fn: Callable[[], object], repeat: int = 5) -> float:
 COLD = """
 import sys, time
 sys.path.insert(0, {root!r})
-from drafting.render import write_plate
+from plates.output import write_plate
 from drafting.render.sample import sample_plate
 write_plate(sample_plate(), {out!r}, "sample", {formats!r})
 """

@@ -12,12 +12,12 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from constructions.montecarlo import Progress, Study, scale_text
-from drafting.errors import UserError
-from drafting.instruments import CAREFUL_SIGMA_MM, READINGS
-from drafting.monge import MongeFrame
-from drafting.record import field, record
+from drafting.core.errors import UserError
+from drafting.core.record import field, record
+from drafting.core.spread import summary
+from drafting.dg.monge import MongeFrame
 from drafting.sheet import PREFERRED, SIZES, Scale, Sheet
-from drafting.spread import summary
+from drafting.tools.instruments import CAREFUL_SIGMA_MM, READINGS
 
 __all__ = [
     "CONDITION_SAMPLES",

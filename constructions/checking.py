@@ -44,12 +44,12 @@ from constructions.montecarlo import (
     study_of,
 )
 from constructions.protocol import Construction, flat
-from drafting.errors import UserError as UserError  # re-exported: callers catch checking.UserError
-from drafting.instruments import CAREFUL_SIGMA_MM, EXACT, PROTRACTOR_RADIUS_MM, Pencil
-from drafting.monge import MongeFrame
-from drafting.record import record
+from drafting.core.errors import UserError as UserError  # re-exported: callers catch checking.UserError
+from drafting.core.record import record
+from drafting.core.spread import summary
+from drafting.dg.monge import MongeFrame
 from drafting.sheet import parse_scale
-from drafting.spread import summary
+from drafting.tools.instruments import CAREFUL_SIGMA_MM, EXACT, PROTRACTOR_RADIUS_MM, Pencil
 
 __all__ = [
     "CAREFUL_SIGMA_MM",

@@ -1,13 +1,13 @@
 """The pencil Monte Carlo shared by every construction, and the :class:`Study`: what it needs to
 know of a construction.
 
-**The pencil** (:class:`drafting.instruments.Pencil`): every hand movement is noisy — a point
+**The pencil** (:class:`drafting.tools.instruments.Pencil`): every hand movement is noisy — a point
 marked lands σ mm off in x and y, a ruler misses each of its two points by σ across the edge, a
 set-square line (a parallel, a perpendicular, a recall line) is σ_angle off in direction, a
 compass opening or a divider transfer is σ off in length, an angle laid off or
 read is σ_angle off, a length read with the scale σ off. σ_angle = σ / 50 mm in radians (the
-same σ on the arc of a protractor of 50 mm radius, :func:`drafting.instruments.angle_sigma`).
-The careful draughtsman's σ is :data:`drafting.instruments.CAREFUL_SIGMA_MM` = 0.1 mm: half a
+same σ on the arc of a protractor of 50 mm radius, :func:`drafting.tools.instruments.angle_sigma`).
+The careful draughtsman's σ is :data:`drafting.tools.instruments.CAREFUL_SIGMA_MM` = 0.1 mm: half a
 thin line's width, what the eye resolves at reading distance. Sample *i* is drawn with the seed
 ``seed + i``, without the step log (readings only).
 
@@ -26,11 +26,11 @@ from collections.abc import Callable, Mapping
 from typing import Any
 
 from constructions.protocol import Construction, flat
-from drafting.errors import GeometryError, UserError
-from drafting.instruments import Pencil, angle_sigma
-from drafting.monge import MongeFrame
-from drafting.record import field, record
+from drafting.core.errors import GeometryError, UserError
+from drafting.core.record import field, record
+from drafting.dg.monge import MongeFrame
 from drafting.sheet import Scale, Sheet
+from drafting.tools.instruments import Pencil, angle_sigma
 
 __all__ = [
     "MAX_SAMPLES",

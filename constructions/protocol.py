@@ -1,7 +1,7 @@
 """The construction protocol: one object per construction, the single extension point of Monge.
 
 A construction is a :class:`Construction`: its name and one line about it, its parameters
-(:class:`drafting.params.Spec`: kind, default, range, unit, help), a cross-parameter
+(:class:`constructions.params.Spec`: kind, default, range, unit, help), a cross-parameter
 ``validate``, the graphical path ``draft(values, frame, pencil) -> (steps, results)``, an
 optional analytic ``solve(values) -> dict``, and the :class:`Layout` it is drawn on, so that the
 plate and ``monge check`` draft on one frame at one scale.
@@ -20,15 +20,15 @@ import random
 from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
-from drafting.params import Spec
-from drafting.record import field, record
+from constructions.params import Spec
+from drafting.core.record import field, record
 
 if TYPE_CHECKING:  # the kernel's drafting modules are imported when a construction is drawn
-    from drafting.instruments import Pencil
-    from drafting.layout import Placed
-    from drafting.monge import MongeFrame
+    from drafting.dg.monge import MongeFrame
     from drafting.sheet import Rect, Scale, Sheet
-    from drafting.steps import Step
+    from drafting.sheet.layout import Placed
+    from drafting.tools.instruments import Pencil
+    from drafting.tools.steps import Step
 
 Values = Mapping[str, Any]
 #: the graphical path: the steps drawn on ``frame`` and the results read on the sheet
@@ -119,7 +119,7 @@ class Layout:
     fit_points: bool = False
     tall: bool = True  #: the table as a column of the full height beside the drawing
     #: the drawing fitted into the frame less the title block and a ``table_w`` × ``table_h``
-    #: table in a corner (:func:`drafting.layout.place_free`, the Hashish & Shebl plate's layout)
+    #: table in a corner (:func:`drafting.sheet.layout.place_free`, the Hashish & Shebl plate's layout)
     free: bool = False
     table_h: float = 0.0
     scratch: tuple[float, float, float] = (200.0, 150.0, 150.0)
@@ -165,8 +165,8 @@ class Construction:
     def place(self, values: Values, sheet: Sheet | None = None, scale: Scale | None = None) -> Placed:
         """Draft on the frame the plate uses: fitted to ``sheet`` (default: the layout's) beside
         the results table, at ``scale`` (``None``: the largest ISO 5455 scale that fits)."""
-        from drafting.instruments import EXACT
-        from drafting.layout import place_monge
+        from drafting.sheet.layout import place_monge
+        from drafting.tools.instruments import EXACT
 
         if self.draft is None:
             raise TypeError(f"construction {self.name} has no graphical path")
@@ -176,7 +176,7 @@ class Construction:
             return draft(values, frame, EXACT)
 
         if self.layout.free:
-            from drafting.layout import place_free
+            from drafting.sheet.layout import place_free
 
             lay = self.layout
             return place_free(
@@ -187,8 +187,8 @@ class Construction:
 
     def drawing_room(self, sheet: Sheet) -> Rect:
         """The part of the sheet's drawing area the construction is fitted into."""
-        from drafting.layout import tall_drawing_area
         from drafting.sheet import Rect, drawing_area
+        from drafting.sheet.layout import tall_drawing_area
 
         if self.layout.tall:
             return tall_drawing_area(sheet, self.layout.table_w)[0]
@@ -198,7 +198,7 @@ class Construction:
     def fits(self, values: Values, scale: str = "1:1", sheet: Sheet | None = None) -> bool:
         """Whether the whole construction (its auxiliary views too) draws on ``sheet`` (default:
         the layout's) at ``scale``: what a sampler asks of the values it draws."""
-        from drafting.errors import GeometryError, UserError
+        from drafting.core.errors import GeometryError, UserError
         from drafting.sheet import parse_scale
 
         try:
@@ -210,7 +210,7 @@ class Construction:
     def frame(self, values: Values, scale: Scale | None = None) -> MongeFrame:
         """The frame of ``monge check`` and ``monge protocol``: the plate's at ``None`` (auto), a
         scratch frame at a forced scale."""
-        from drafting.monge import MongeFrame
+        from drafting.dg.monge import MongeFrame
 
         if scale is None:
             return self.place(values).frame
@@ -221,7 +221,7 @@ class Construction:
         self, values: Values, frame: MongeFrame, pencil: Pencil | None = None
     ) -> tuple[tuple[Step, ...], Mapping[str, Any]]:
         """Draft on ``frame`` (exactly, unless a ``pencil`` is given)."""
-        from drafting.instruments import EXACT
+        from drafting.tools.instruments import EXACT
 
         if self.draft is None:
             raise TypeError(f"construction {self.name} has no graphical path")

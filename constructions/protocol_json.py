@@ -65,9 +65,9 @@ from typing import TYPE_CHECKING, Any
 from constructions.protocol import Construction
 
 if TYPE_CHECKING:
-    from drafting.geometry import Shape
+    from drafting.core.geometry import Shape
     from drafting.sheet import Scale
-    from drafting.steps import Amount, Op, Reading, Step
+    from drafting.tools.steps import Amount, Op, Reading, Step
 
 #: what each op calls its amount
 AMOUNT_KEY = {"circle": "radius", "arc": "radius", "lay_off": "length", "lay_off_angle": "angle"}
@@ -164,7 +164,7 @@ def reading(r: Reading) -> dict[str, Any]:
 
 def shape(s: Shape) -> dict[str, Any]:
     """A shape in the protocol's form (sheet mm)."""
-    from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment
+    from drafting.core.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment
 
     if isinstance(s, Point):
         return {"point": [s.x, s.y]}

@@ -23,7 +23,7 @@ from pathlib import Path
 from typing import Any
 
 from constructions.protocol import Construction
-from drafting.errors import UserError
+from drafting.core.errors import UserError
 
 ENTRY_POINT_GROUP = "monge.constructions"
 

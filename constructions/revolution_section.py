@@ -12,14 +12,14 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from drafting import geometry as g
-from drafting.conics import divide
-from drafting.geometry import Point
-from drafting.instruments import Drafter, Pencil
-from drafting.monge import ELEVATION, MongeFrame, Proj
-from drafting.record import record
-from drafting.sections import EdgeView, Section
-from drafting.steps import LineClass
+from drafting.core import geometry as g
+from drafting.core.geometry import Point
+from drafting.core.record import record
+from drafting.dg.conics import divide
+from drafting.dg.monge import ELEVATION, MongeFrame, Proj
+from drafting.dg.sections import EdgeView, Section
+from drafting.tools.instruments import Drafter, Pencil
+from drafting.tools.steps import LineClass
 
 C = LineClass
 
@@ -74,8 +74,8 @@ def edge_words(ev: EdgeView, aux: str) -> str:
 
 def points_on_levels(sec: Section, a: Point, b: Point, n: int, side: Point, found: Point) -> list[Proj]:
     """The section's points on the levels through the points dividing the edge-view segment ab into
-    ``n`` equal parts (:func:`~drafting.conics.divide`, its ray on the side of ``side``), two on
-    each level (:meth:`~drafting.sections.Section.on_level`), but for the level through ``found``
+    ``n`` equal parts (:func:`~drafting.dg.conics.divide`, its ray on the side of ``side``), two on
+    each level (:meth:`~drafting.dg.sections.Section.on_level`), but for the level through ``found``
     (a division point whose points are found already)."""
     out: list[Proj] = []
     for p in divide(sec.d, a, b, n, side=side):

@@ -33,15 +33,15 @@ from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from drafting.errors import MongeError, UserError
-from drafting.plate import Plate
-from drafting.record import record, replace
+from drafting.core.errors import MongeError, UserError
+from drafting.core.record import record, replace
 from drafting.sheet import PREFERRED, SIZES, Scale, Sheet, TitleBlock, parse_scale
-from drafting.steps import Step
+from drafting.sheet.plate import Plate
+from drafting.tools.steps import Step
 from plates.catalogue import PLATES, PlateDef, generic_def, hook, plate
 
 if TYPE_CHECKING:
-    from drafting.monge import MongeFrame
+    from drafting.dg.monge import MongeFrame
 
 #: what ``--format`` takes: every backend of the render model (:data:`drafting.render.BACKENDS`)
 FORMATS = ("svg", "pdf", "png", "html", "dxf")
@@ -117,7 +117,7 @@ def make_plate(pdef: PlateDef, values: dict[str, Any], opts: Options) -> Plate:
 def protocol_text(steps: tuple[Step, ...] | list[Step]) -> str:
     """The construction protocol as ``monge protocol`` prints it and ``--steps`` writes it to
     ``PLATE-protocol.txt``: one text, ending in a newline."""
-    from drafting.steps import protocol
+    from drafting.tools.steps import protocol
 
     return protocol(steps) + "\n"
 
@@ -150,11 +150,11 @@ def render_files(
 
 
 def legibility_json(p: Plate, choice: SheetChoice | None = None) -> str:
-    """``--report``: the legibility report of the plate (:mod:`drafting.legibility`) as JSON;
+    """``--report``: the legibility report of the plate (:mod:`drafting.sheet.legibility`) as JSON;
     with ``--sheet auto`` also ``sheet``: the sheet chosen and every sheet tried before it."""
     import json
 
-    from drafting.legibility import report
+    from drafting.sheet.legibility import report
 
     if p.figure is not None:
         from drafting.render.figure import layout_figure
@@ -277,7 +277,7 @@ Probe = Callable[[Sheet, Scale | None], tuple[Scale, tuple[str, ...]]]
 
 def _drafted(pdef: PlateDef, values: Mapping[str, Any]) -> tuple[frozenset[str] | None, Probe | None]:
     """For a construction whose layout fits its points and cuts its lines at the drawing's
-    edge (``fit_points``, :func:`drafting.layout.clip_steps`), drafted once on the trial frame:
+    edge (``fit_points``, :func:`drafting.sheet.layout.clip_steps`), drafted once on the trial frame:
     its labels (a labelled line wholly outside the drawing is dropped from the plate, so a label
     drafted here and absent from the plate is outside) and, for a plate whose catalogue entry
     names one (the Hashish & Shebl plate: its notes redraw the construction 30 times and its
@@ -286,8 +286,8 @@ def _drafted(pdef: PlateDef, values: Mapping[str, Any]) -> tuple[frozenset[str] 
     c = pdef.construction
     if c is None or c.draft is None or not c.layout.fit_points:
         return None, None
-    from drafting.instruments import EXACT
-    from drafting.layout import TRIAL_FRAME
+    from drafting.sheet.layout import TRIAL_FRAME
+    from drafting.tools.instruments import EXACT
 
     draft = c.draft
 
@@ -315,7 +315,7 @@ def _outside(p: Plate, drafted: frozenset[str] | None) -> tuple[str, ...]:
     dropped = sorted(drafted - shown) if drafted is not None else []
     if dropped:
         return tuple(dropped)
-    from drafting.legibility import report
+    from drafting.sheet.legibility import report
 
     return report(p, _Unlabelled({})).outside
 
@@ -446,7 +446,7 @@ def write(files: Mapping[Path, bytes | str]) -> None:
     """Write every file atomically; all temporary files are written before any is renamed.
 
     Folders made for the files are removed again when the files cannot be written."""
-    from drafting.output import write_all
+    from plates.output import write_all
 
     made: list[Path] = []
     try:
@@ -459,7 +459,7 @@ def write(files: Mapping[Path, bytes | str]) -> None:
                         raise UserError(f"the folder {d} cannot be made ({exc.strerror or exc})") from None
                     made.append(d)
         write_all({str(path): data for path, data in files.items()})
-    except UserError:  # drafting.output's OutputError: its message names the path already
+    except UserError:  # plates.output's OutputError: its message names the path already
         _remove(made)
         raise
     except OSError as exc:

@@ -15,8 +15,8 @@ from constructions.abdel_messih import ABDEL_MESSIH
 from constructions.hashish_shebl import HASHISH_SHEBL, TRANSFORM
 from constructions.monge_demo import DEMO
 from constructions.protocol import Construction
-from drafting.errors import UserError
-from drafting.record import record
+from drafting.core.errors import UserError
+from drafting.core.record import record
 
 
 @record

@@ -24,7 +24,7 @@ from contextlib import contextmanager
 from typing import TYPE_CHECKING, Any, NoReturn
 
 from drafting import __version__
-from drafting.errors import GeometryError, UserError
+from drafting.core.errors import GeometryError, UserError
 from plates.console import Progress as Progress
 from plates.console import _json, _OutputLost, _silence_stdout, to_csv
 from plates.console import emit as emit
@@ -291,7 +291,7 @@ def resolve_given(
 ) -> tuple[dict[str, Any], dict[str, Any]]:
     """The construction's parameters from --params and --param (against ``specs`` when given:
     a plate's keys, a superset of its construction's), validated; and those the user gave."""
-    from drafting.params import parse_assignments, read_toml, resolve
+    from constructions.params import parse_assignments, read_toml, resolve
 
     toml = read_toml(args.params) if args.params is not None else None
     overrides = parse_assignments(args.param)
@@ -375,7 +375,7 @@ def cmd_list(args: argparse.Namespace) -> int:
 
 
 def cmd_params(args: argparse.Namespace) -> int:
-    from drafting.params import describe_table
+    from constructions.params import describe_table
 
     c = _construction(args.name)
     emit(f"{c.name}: {c.description}\n{describe_table(c.specs)}")
@@ -410,7 +410,7 @@ def _drawable(c: Construction, command: str) -> None:
 
 def pencil_sigma(text: str | None) -> float | None:
     """``--pencil``: a finite number ≥ 0 (sheet mm), or ``None``."""
-    from drafting.params import parse_number
+    from constructions.params import parse_number
 
     if text is None:
         return None

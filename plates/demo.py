@@ -6,9 +6,9 @@ from __future__ import annotations
 from typing import Any
 
 from constructions.monge_demo import DEMO
-from drafting.layout import monge_views, step_markers
-from drafting.plate import Plate, Table
 from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar, drawing_area
+from drafting.sheet.layout import monge_views, step_markers
+from drafting.sheet.plate import Plate, Table
 
 
 def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: TitleBlock) -> Plate:

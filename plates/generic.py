@@ -12,10 +12,10 @@ from collections.abc import Mapping
 from typing import Any
 
 from constructions.protocol import Construction, flat
-from drafting.layout import monge_views, step_markers, tall_drawing_area
-from drafting.plate import Plate, Table
 from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar
-from drafting.steps import Step
+from drafting.sheet.layout import monge_views, step_markers, tall_drawing_area
+from drafting.sheet.plate import Plate, Table
+from drafting.tools.steps import Step
 
 
 def _num(v: float, n: int = 3) -> str:

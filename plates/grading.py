@@ -9,8 +9,8 @@ import math
 from collections.abc import Sequence
 from pathlib import Path
 
-from drafting.errors import UserError
-from drafting.record import record
+from drafting.core.errors import UserError
+from drafting.core.record import record
 
 MAX_CSV_BYTES = 16 << 20
 

@@ -1,7 +1,7 @@
 """Plate ``hashish-shebl``: Fig. 5 of Hashish & Shebl (1989), the nine-step graphical solution.
 
 The construction (``constructions/hashish_shebl/construction.py``) is drafted on a frame that
-:func:`drafting.layout.place_monge` fits to the sheet; beside it stand the table of results read
+:func:`drafting.sheet.layout.place_monge` fits to the sheet; beside it stand the table of results read
 on the sheet (with the analytic values and the paper's, for comparison, as in the paper's §3.3),
 the scale bar and the title block.
 """
@@ -14,9 +14,7 @@ from typing import Any
 
 from constructions.hashish_shebl import HASHISH_SHEBL
 from constructions.hashish_shebl import construction as hs
-from drafting.layout import BAR_UNDER, TRIAL_FRAME, FreePlacement, monge_views, place_free, step_markers
-from drafting.monge import MongeFrame
-from drafting.plate import Plate, Table
+from drafting.dg.monge import MongeFrame
 from drafting.sheet import (
     AREA_INSET,
     Rect,
@@ -27,7 +25,9 @@ from drafting.sheet import (
     round_length,
     scale_bar_extent,
 )
-from drafting.steps import Step
+from drafting.sheet.layout import BAR_UNDER, TRIAL_FRAME, FreePlacement, monge_views, place_free, step_markers
+from drafting.sheet.plate import Plate, Table
+from drafting.tools.steps import Step
 
 SOURCE = "Hashish & Shebl (1989), Alexandria Eng. J., §3.2, Fig. 5"
 #: the step whose reading fills each row of the results table (header, c, x₁, y₁, P₁ ×3, θ, data)
@@ -41,7 +41,7 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
     """The full plate for parameters ``values`` (keys of ``monge solve hashish-shebl``).
 
     The drawing is fitted into the frame less the title block and the results table
-    (:func:`drafting.layout.place_free`): at the largest ISO 5455 scale at which its points,
+    (:func:`drafting.sheet.layout.place_free`): at the largest ISO 5455 scale at which its points,
     circles and a piece of every labelled line fit, centred in the room it has; the table, the
     scale bar and the notes stand together in a corner of the frame."""
     from drafting.render.scene import table_size
@@ -97,7 +97,7 @@ def layout_probe(
     run: Callable[[MongeFrame], tuple[tuple[Step, ...], object]], trial: tuple[Step, ...]
 ) -> Callable[[Sheet, Scale | None], tuple[Scale, tuple[str, ...]]]:
     """For ``--sheet auto`` (:data:`plates.build.Probe`): the plate's layout on a sheet, as
-    :func:`build` lays it out (:func:`drafting.layout.place_free`, from the one trial drawing),
+    :func:`build` lays it out (:func:`drafting.sheet.layout.place_free`, from the one trial drawing),
     without the notes and step numbers; its scale and the labelled lines it leaves outside."""
 
     def probe(sheet: Sheet, scale: Scale | None) -> tuple[Scale, tuple[str, ...]]:
@@ -122,8 +122,8 @@ def _notes_at(
 ) -> tuple[float, float]:
     """Where the notes go: under the table and scale bar, else in another corner of the frame,
     the first place clear of the line work (else the one crossing the fewest strokes)."""
-    from drafting.labels import Obstacles
     from drafting.render.scene import notes_size
+    from drafting.sheet.labels import Obstacles
 
     w, h = notes_size(notes)
     f = sheet.frame.inset(AREA_INSET)
@@ -162,7 +162,7 @@ def _marker_keep_out(
 
 
 def _wrapped(lines: tuple[str, ...], width: float) -> tuple[str, ...]:
-    from drafting.lettering import wrap
+    from drafting.sheet.lettering import wrap
 
     return tuple(wrap([" ".join(lines)], width, 3.5)) if lines else ()
 
@@ -224,7 +224,7 @@ def _conditioning_note(values: dict[str, Any], frame: MongeFrame, width: float) 
     """The ill-conditioning warning (:func:`constructions.checking.conditioning`) as a note,
     wrapped to ``width`` (the results table's)."""
     from constructions import checking
-    from drafting.lettering import wrap
+    from drafting.sheet.lettering import wrap
 
     line = checking.conditioning(checking.study(HASHISH_SHEBL, values), samples=NOTE_SAMPLES, frame=frame)
     if not line:
@@ -234,7 +234,7 @@ def _conditioning_note(values: dict[str, Any], frame: MongeFrame, width: float) 
 
 def _typeset(text: str) -> str:
     """A note as lettered: a true minus before a number (not a hyphen), and no line break inside
-    ``σ = 0.1 mm``, ``± 21°`` or ``95 %`` (no-break spaces, which :func:`drafting.lettering.wrap`
+    ``σ = 0.1 mm``, ``± 21°`` or ``95 %`` (no-break spaces, which :func:`drafting.sheet.lettering.wrap`
     keeps)."""
     text = re.sub(r"(?<![\w.])-(?=\d)", "−", text)
     text = re.sub(r"(\d) (mm|%)", "\\1\u00a0\\2", text)

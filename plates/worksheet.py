@@ -32,8 +32,8 @@ from typing import Any
 from xml.sax.saxutils import escape
 
 from constructions.protocol import Construction, flat
-from drafting.errors import GeometryError, UserError
-from drafting.record import record, replace
+from drafting.core.errors import GeometryError, UserError
+from drafting.core.record import record, replace
 from drafting.render import model as m
 
 SHARE = 0.5  #: the largest pencil half-width a well-conditioned variant allows, as a share
@@ -317,10 +317,10 @@ def _title(c: Construction, v: Variant, seed: int, title: str | None, key: bool)
 def worksheet_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: str | None) -> Any:
     """The student's sheet: the given data placed in the views (points and the ground line
     only), a data box, the task in words and empty answer boxes."""
-    from drafting.layout import monge_views, tall_drawing_area
-    from drafting.plate import Plate, Table
     from drafting.sheet import Scale, default_scale_bar
-    from drafting.steps import LineClass, Step
+    from drafting.sheet.layout import monge_views, tall_drawing_area
+    from drafting.sheet.plate import Plate, Table
+    from drafting.tools.steps import LineClass, Step
 
     placed = c.place(v.values, sheet, Scale(1.0, "1:1"))
     keep = [
@@ -363,7 +363,7 @@ def worksheet_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: s
 
 
 def _task(c: Construction) -> list[str]:
-    from drafting.lettering import wrap
+    from drafting.sheet.lettering import wrap
 
     words = [*(c.steps_text or [c.description + "."])]
     words.append("Read " + ", ".join(r.label or r.key for r in c.results) + " on the sheet.")
@@ -372,8 +372,8 @@ def _task(c: Construction) -> list[str]:
 
 def key_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: str | None) -> Any:
     """The solved plate at 1:1 with the answer table: analytic value and tolerance."""
-    from drafting.plate import Table
     from drafting.sheet import Scale
+    from drafting.sheet.plate import Table
     from plates.catalogue import PLATES, generic_def
 
     pdef = next(

@@ -8,7 +8,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from drafting.errors import UserError
+from drafting.core.errors import UserError
 
 SHEETS = ("A4", "A3")
 

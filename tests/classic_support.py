@@ -10,7 +10,7 @@ from typing import Any
 import pytest
 
 from constructions.protocol import Construction, flat
-from drafting.steps import Step
+from drafting.tools.steps import Step
 from plates.cli import main
 
 

@@ -11,8 +11,8 @@ from hypothesis import strategies as st
 
 from constructions.abdel_messih import analytic as am
 from constructions.abdel_messih import solver
-from drafting.errors import ParamError, UserError
-from drafting.params import resolve
+from constructions.params import resolve
+from drafting.core.errors import ParamError, UserError
 
 C, H, NU, N = 20.0, 100000.0, math.radians(45.0), 0.5
 

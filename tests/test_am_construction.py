@@ -15,10 +15,10 @@ from hypothesis import strategies as st
 from constructions.abdel_messih import analytic as am
 from constructions.abdel_messih import check, construction, solver
 from constructions.abdel_messih.construction import Given, solve
-from drafting.errors import GeometryError, ParamError
-from drafting.monge import MongeFrame
-from drafting.params import resolve
-from drafting.steps import readings
+from constructions.params import resolve
+from drafting.core.errors import GeometryError, ParamError
+from drafting.dg.monge import MongeFrame
+from drafting.tools.steps import readings
 
 C, NU, N = 20.0, 45.0, 0.5
 DEFAULTS = resolve(solver.SPECS, {})
@@ -375,8 +375,8 @@ def test_scratch_readings_are_those_of_the_logged_drawing(
     c: float, nu: float, n: float, r: float, theta: float
 ) -> None:
     """The nets' scratch draftings read without the drawing and the log (their default,
-    drafting.pencil.READINGS): the same readings, to the bit, as the logged drawing's."""
-    from drafting.instruments import EXACT
+    drafting.tools.pencil.READINGS): the same readings, to the bit, as the logged drawing's."""
+    from drafting.tools.instruments import EXACT
 
     def both(f: Any, *args: Any) -> None:
         try:

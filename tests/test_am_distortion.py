@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from constructions.abdel_messih import distortion
-from drafting.errors import ParamError
+from drafting.core.errors import ParamError
 
 SHARED = Path(__file__).resolve().parents[1] / "constructions" / "abdel_messih" / "data"
 

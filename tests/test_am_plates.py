@@ -24,13 +24,13 @@ from hypothesis import strategies as st
 from constructions.abdel_messih import analytic as am
 from constructions.abdel_messih import check, solver
 from constructions.abdel_messih import construction as cn
-from drafting.errors import ParamError, UserError
-from drafting.geometry import Polyline, Segment
-from drafting.params import resolve
-from drafting.plate import Plate
+from constructions.params import resolve
+from drafting.core.errors import ParamError, UserError
+from drafting.core.geometry import Polyline, Segment
 from drafting.render.svg import render_series, render_svg
 from drafting.sheet import Sheet, TitleBlock, parse_scale
-from drafting.steps import LineClass
+from drafting.sheet.plate import Plate
+from drafting.tools.steps import LineClass
 from plates import abdel_messih as pam
 from plates.catalogue import PLATES
 
@@ -145,7 +145,7 @@ def test_svg_structure(name: str, kw: dict[str, str]) -> None:
     ids=lambda v: v if isinstance(v, str) else ",".join(v),
 )
 def test_line_work_inside_the_frame(name: str, kw: dict[str, str]) -> None:
-    from drafting.layout import shape_points
+    from drafting.sheet.layout import shape_points
 
     plate, _ = plate_svg(name, **kw)
     f = plate.sheet.frame
@@ -177,7 +177,7 @@ def test_scale_convention() -> None:
 
 def _check_labels(plate: Plate) -> None:
     """Labels inside the frame and disjoint, line work inside the frame."""
-    from drafting.layout import shape_points
+    from drafting.sheet.layout import shape_points
 
     f = plate.sheet.frame
     for s in plate.steps:
@@ -448,8 +448,8 @@ def test_nets_draft_without_plates_renderers_or_the_analytic_module() -> None:
 import json, sys
 from constructions.abdel_messih import nets
 from constructions.abdel_messih.params import SPECS
-from drafting.instruments import Drafter
-from drafting.params import resolve
+from drafting.tools.instruments import Drafter
+from constructions.params import resolve
 v = resolve(SPECS, {"distortion": "aviogon-infrared-laboratory"})
 nets.draft_image_net(Drafter(), (150.0, 150.0), 10.0, v["radii"], nets.NetRays(v))
 nets.draft_map_net(Drafter(), (300.0, 400.0), 10.0, nets.map_net_data(v), nets.NetRays(v))
@@ -483,9 +483,9 @@ def test_image_net_drafted_at_any_place_and_scale() -> None:
     """The image net about a given H′: circles cut at the frame, those outside it reported, the
     rays from the innermost circle to the frame at the given θ′, every other ray lettered."""
     from constructions.abdel_messih import nets
-    from drafting.clipping import clip_circle
-    from drafting.geometry import Arc, Circle
-    from drafting.instruments import Drafter
+    from drafting.core.clipping import clip_circle
+    from drafting.core.geometry import Arc, Circle
+    from drafting.tools.instruments import Drafter
 
     v = values(image_rays=",".join(str(t) for t in range(0, 360, 5)))  # 72 rays
     rays = nets.NetRays(v)
@@ -518,9 +518,9 @@ def test_map_net_rays_and_ellipses_stay_inside_the_footprint() -> None:
     """The map net about a given N: the rays end on the frame's footprint, and every ellipse
     (cut where its circle crosses the frame) stays inside it."""
     from constructions.abdel_messih import nets
-    from drafting.clipping import inside_convex, polygon_edges
-    from drafting.geometry import Ellipse
-    from drafting.instruments import Drafter
+    from drafting.core.clipping import inside_convex, polygon_edges
+    from drafting.core.geometry import Ellipse
+    from drafting.tools.instruments import Drafter
 
     v = values(nu="60", radii="2,5,8,11,14")
     data = nets.map_net_data(v)

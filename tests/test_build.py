@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 from classic_support import run_build
 
-from drafting.errors import UserError
+from drafting.core.errors import UserError
 from plates.cli import main
 
 build = run_build  # monge build: (exit code, stdout, stderr)

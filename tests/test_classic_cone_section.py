@@ -17,8 +17,8 @@ from hypothesis import strategies as st
 from constructions.cone_section import CONE_SECTION as C
 from constructions.cone_section.analytic import solve
 from constructions.protocol import flat
-from drafting.geometry import Ellipse, Point
-from drafting.steps import LineClass, readings
+from drafting.core.geometry import Ellipse, Point
+from drafting.tools.steps import LineClass, readings
 from plates.cli import main
 
 #: a cone with tan β = 1/2 (φ = atan 2), cut by frontal-projecting planes of slopes 1, 2 and 3

@@ -19,9 +19,9 @@ from constructions.cylinders_intersection import CYLINDERS_INTERSECTION as C
 from constructions.cylinders_intersection.analytic import points, solve
 from constructions.cylinders_intersection.construction import Plane, loops
 from constructions.protocol import flat
-from drafting.geometry import Line, Point, Polyline, Segment
-from drafting.monge import ELEVATION, MongeFrame
-from drafting.steps import LineClass, Step, readings
+from drafting.core.geometry import Line, Point, Polyline, Segment
+from drafting.dg.monge import ELEVATION, MongeFrame
+from drafting.tools.steps import LineClass, Step, readings
 from plates.cli import main
 
 HAND = {

@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 from constructions.line_traces.analytic import solve
 from constructions.protocol import flat
 from constructions.registry import get
-from drafting.steps import LineClass
+from drafting.tools.steps import LineClass
 
 NAME = "line-traces"
 C = get(NAME)

@@ -20,9 +20,9 @@ from hypothesis import strategies as st
 from constructions.piercing_point.analytic import solve
 from constructions.protocol import flat
 from constructions.registry import get
-from drafting.geometry import Segment
-from drafting.monge import MongeFrame
-from drafting.steps import LineClass, Step
+from drafting.core.geometry import Segment
+from drafting.dg.monge import MongeFrame
+from drafting.tools.steps import LineClass, Step
 
 NAME = "piercing-point"
 C = get(NAME)

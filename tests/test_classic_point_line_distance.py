@@ -21,7 +21,7 @@ from constructions.point_line_distance import POINT_LINE_DISTANCE as C
 from constructions.point_line_distance.analytic import solve
 from constructions.protocol import flat
 from drafting.sheet import parse_scale
-from drafting.steps import LineClass
+from drafting.tools.steps import LineClass
 from plates.cli import main
 
 NAME = "point-line-distance"

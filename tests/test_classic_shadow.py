@@ -23,7 +23,7 @@ from constructions.protocol import flat
 from constructions.shadow import SHADOW as C
 from constructions.shadow.analytic import cast, prism, solve
 from drafting.sheet import parse_scale
-from drafting.steps import LineClass
+from drafting.tools.steps import LineClass
 from plates.cli import main
 
 NAME = "shadow"

@@ -17,8 +17,8 @@ from hypothesis import strategies as st
 from constructions.protocol import flat
 from constructions.sphere_section import SPHERE_SECTION as C
 from constructions.sphere_section.analytic import solve
-from drafting.geometry import Circle, Ellipse, Line, Point, Polyline
-from drafting.steps import LineClass, readings
+from drafting.core.geometry import Circle, Ellipse, Line, Point, Polyline
+from drafting.tools.steps import LineClass, readings
 from plates.cli import main
 
 SPHERE = {"O": (50.0, 40.0, 50.0), "R": 40.0, "levels": 6}

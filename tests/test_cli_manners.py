@@ -195,8 +195,8 @@ def test_usage_errors_are_one_line_too(capsys: pytest.CaptureFixture[str]) -> No
 
 MINE = """
 from constructions.protocol import Construction
-from drafting.errors import Parallel
-from drafting.params import Spec
+from drafting.core.errors import Parallel
+from constructions.params import Spec
 
 
 def draft(values, frame, pencil):
@@ -501,12 +501,12 @@ def test_a_failed_write_removes_the_folders_it_made(
 ) -> None:
     import errno
 
-    import drafting.output
+    import plates.output
 
     def full(files: object) -> None:
         raise OSError(errno.ENOSPC, "No space left on device", str(tmp_path / "a" / "b" / "demo.svg"))
 
-    monkeypatch.setattr(drafting.output, "write_all", full)
+    monkeypatch.setattr(plates.output, "write_all", full)
     code, _, err = run(capsys, "build", "demo", "--format", "svg", "--out", str(tmp_path / "a" / "b"))
     assert code == 2
     assert (
@@ -545,9 +545,9 @@ def test_an_overlong_title_is_quick(tmp_path: Path, capsys: pytest.CaptureFixtur
 
 
 def test_a_png_too_large_for_its_sheet(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    import drafting.errors
+    import drafting.core.errors
 
-    if not hasattr(drafting.errors, "ImageSizeError"):  # the PNG size check is another change
+    if not hasattr(drafting.core.errors, "ImageSizeError"):  # the PNG size check is another change
         pytest.skip("drafting.render.png has no size check yet")
     out = tmp_path / "o"
     code, _, err = run(

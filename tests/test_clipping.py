@@ -1,4 +1,4 @@
-"""Clipping (drafting.clipping) against shapely: segments, lines and rays, circles, ellipses and
+"""Clipping (drafting.core.clipping) against shapely: segments, lines and rays, circles, ellipses and
 convex polygons, over random inputs (hypothesis); and the bounding-box side of :class:`Rect`."""
 
 from __future__ import annotations
@@ -10,7 +10,7 @@ import shapely
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from drafting.clipping import (
+from drafting.core.clipping import (
     clip_circle,
     clip_ellipse,
     clip_line,
@@ -19,8 +19,8 @@ from drafting.clipping import (
     polygon_edges,
     ray_exit,
 )
-from drafting.errors import NoIntersection
-from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment
+from drafting.core.errors import NoIntersection
+from drafting.core.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment
 from drafting.sheet import Rect
 
 RECT = Rect(0, 0, 100, 80)

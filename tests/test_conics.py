@@ -1,4 +1,4 @@
-"""The kernel of plane sections (:mod:`drafting.conics`) against numpy 3D geometry.
+"""The kernel of plane sections (:mod:`drafting.dg.conics`) against numpy 3D geometry.
 
 Random planes by their traces, spheres and cones, drafted exactly on random frames: edge views
 show the plane as a line at the points' true heights; points on levels lie on the surface and the
@@ -17,8 +17,9 @@ import pytest
 from hypothesis import HealthCheck, assume, event, given, settings
 from hypothesis import strategies as st
 
-from drafting import geometry as g
-from drafting.conics import (
+from drafting.core import geometry as g
+from drafting.core.geometry import Circle, Ellipse, Line, Point, Polyline
+from drafting.dg.conics import (
     EdgeView,
     GivenPlane,
     PlaneThroughApex,
@@ -40,10 +41,9 @@ from drafting.conics import (
     rabat_point,
     to_edge,
 )
-from drafting.geometry import Circle, Ellipse, Line, Point, Polyline
-from drafting.instruments import Drafter
-from drafting.monge import MongeFrame, Proj
-from drafting.steps import LineClass
+from drafting.dg.monge import MongeFrame, Proj
+from drafting.tools.instruments import Drafter
+from drafting.tools.steps import LineClass
 
 SETTINGS = settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
 REL = 1e-9

@@ -9,7 +9,7 @@ import pytest
 
 from constructions.protocol import Construction, lazy
 from constructions.registry import all_constructions, builtin, from_file
-from drafting.errors import UserError
+from drafting.core.errors import UserError
 from drafting.sheet import Sheet, TitleBlock
 from plates.catalogue import PLATES
 

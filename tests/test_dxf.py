@@ -22,12 +22,11 @@ from typing import Any
 import numpy as np
 import pytest
 
-from drafting.record import replace
+from drafting.core.record import replace
 
 ezdxf = pytest.importorskip("ezdxf", reason="ezdxf is not installed: pip install -e '.[dev]'")
 
-from drafting.geometry import Point  # noqa: E402
-from drafting.plate import Plate  # noqa: E402
+from drafting.core.geometry import Point  # noqa: E402
 from drafting.render import dxf  # noqa: E402
 from drafting.render import model as m  # noqa: E402
 from drafting.render.html import document  # noqa: E402
@@ -35,7 +34,8 @@ from drafting.render.scene import layout_plate, scene  # noqa: E402
 from drafting.render.style import COLOURS, rgb  # noqa: E402
 from drafting.render.svg import emit  # noqa: E402
 from drafting.sheet import Sheet, TitleBlock  # noqa: E402
-from drafting.steps import LineClass  # noqa: E402
+from drafting.sheet.plate import Plate  # noqa: E402
+from drafting.tools.steps import LineClass  # noqa: E402
 from plates.catalogue import PLATES  # noqa: E402
 
 #: the share of inked pixels (either image) farther than one pixel from ink in the other image

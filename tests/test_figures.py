@@ -21,7 +21,7 @@ from typing import Any
 
 import pytest
 
-from drafting.errors import ParamError, UserError
+from drafting.core.errors import ParamError, UserError
 from drafting.render.figure import layout_figure, parse_width, render_figure, with_width
 from drafting.sheet import Sheet, TitleBlock
 from plates import figures

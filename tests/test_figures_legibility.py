@@ -1,7 +1,7 @@
 """The figures are legible in a book's column: measured at their natural width and at 80, 120, 180 mm.
 
 For each of the six figures (the papers' examples, and Hashish & Shebl's Figs. 3–4 also for the
-issue's two other configurations) the legibility report (:mod:`drafting.legibility`) finds no
+issue's two other configurations) the legibility report (:mod:`drafting.sheet.legibility`) finds no
 label touching another, no label crossed by line work other than its own, no lettering below
 2.5 mm; and every label keeps :data:`MIN_INK_GAP` of white between its box and the ink of every
 other element (the strokes at their drawn width) and of every result point's ring, its own
@@ -17,14 +17,14 @@ from typing import Any
 
 import pytest
 
-from drafting.geometry import Ellipse, Point
-from drafting.labels import seg_box_distance_le, shape_coords
-from drafting.legibility import report
-from drafting.record import replace
+from drafting.core.geometry import Ellipse, Point
+from drafting.core.record import replace
 from drafting.render.figure import FigureLayout, layout_figure, with_width
 from drafting.render.style import RESULT_RING, weight
 from drafting.sheet import TitleBlock
-from drafting.steps import LineClass
+from drafting.sheet.labels import seg_box_distance_le, shape_coords
+from drafting.sheet.legibility import report
+from drafting.tools.steps import LineClass
 from plates.catalogue import PLATES
 
 FIGURES = (

@@ -1,5 +1,5 @@
 """Every catalogue plate uses its sheet: the drawing's box fills at least 60 % of its room across
-or down (issue 13's goal; the legibility report's ``fill_best``, :mod:`drafting.legibility`), at
+or down (issue 13's goal; the legibility report's ``fill_best``, :mod:`drafting.sheet.legibility`), at
 its default sheet, scale and data.
 
 point-line-distance was the one below it (0.50 × 0.48: its defaults drew a 100 × 120 mm figure
@@ -13,9 +13,9 @@ from typing import Any
 
 import pytest
 
-from drafting.legibility import report
 from drafting.render.scene import layout_plate
 from drafting.sheet import Sheet, TitleBlock
+from drafting.sheet.legibility import report
 from plates.catalogue import PLATES
 
 SHEET_PLATES = sorted(n for n, p in PLATES.items() if p.sheet)

@@ -1,4 +1,4 @@
-"""The 2D sheet geometry of :mod:`drafting.geometry` against direct numpy computation.
+"""The 2D sheet geometry of :mod:`drafting.core.geometry` against direct numpy computation.
 
 Conventions under test: sheet mm, y *down*; a heading is the sheet angle counter-clockwise as
 seen, from +x; the left side of p→q (as seen) is positive. Every intersection routine is checked
@@ -16,9 +16,9 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from drafting import geometry as g
-from drafting.errors import GeometryError, MongeError, NoIntersection, Parallel, Tangent, ViewMismatch
-from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Segment
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError, MongeError, NoIntersection, Parallel, Tangent, ViewMismatch
+from drafting.core.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Segment
 
 SETTINGS = settings(max_examples=200, deadline=None)
 TOL = 1e-9  # relative to the sheet size (coordinates up to a few hundred mm)

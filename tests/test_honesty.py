@@ -29,10 +29,10 @@ from constructions.hashish_shebl import construction as hs
 from constructions.hashish_shebl import solver as hs_solver
 from constructions.protocol_json import protocol_json
 from constructions.registry import builtin
-from drafting.geometry import Point
-from drafting.instruments import Drafter, Pencil
-from drafting.monge import MongeFrame, Proj
-from drafting.steps import Reading, Step, readings
+from drafting.core.geometry import Point
+from drafting.dg.monge import MongeFrame, Proj
+from drafting.tools.instruments import Drafter, Pencil
+from drafting.tools.steps import Reading, Step, readings
 
 HS = builtin()["hashish-shebl"]
 AM = builtin()["abdel-messih"]
@@ -279,7 +279,7 @@ def test_the_monte_carlo_limits_its_samples_and_reports_progress() -> None:
 
 def test_a_spoilt_drawing_is_counted_not_averaged() -> None:
     from constructions import checking
-    from drafting.errors import NoIntersection
+    from drafting.core.errors import NoIntersection
 
     def draw(p: Pencil) -> dict[str, float]:
         if p.seed % 4 == 0:

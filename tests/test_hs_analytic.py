@@ -12,8 +12,8 @@ from hypothesis import strategies as st
 
 from constructions.hashish_shebl import analytic as hs
 from constructions.hashish_shebl import errata, solver
-from drafting.errors import NoIntersection, ParamError
-from drafting.params import resolve
+from constructions.params import resolve
+from drafting.core.errors import NoIntersection, ParamError
 
 NU, PHI, P, Z0, XY = 60.0, 40.0, (40.0, 30.0, 42.5), 45.0, (8.1, -16.4)
 nu, phi = math.radians(NU), math.radians(PHI)

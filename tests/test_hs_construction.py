@@ -14,9 +14,9 @@ from hypothesis import strategies as st
 
 from constructions.hashish_shebl import analytic, solver
 from constructions.hashish_shebl.construction import Given, solve
-from drafting.errors import GeometryError
-from drafting.monge import MongeFrame
-from drafting.steps import readings
+from drafting.core.errors import GeometryError
+from drafting.dg.monge import MongeFrame
+from drafting.tools.steps import readings
 
 PAPER = Given(60.0, 40.0, (40.0, 30.0, 42.5), 45.0, (8.1, -16.4))
 KEYS = ("c", "x1", "y1", "theta_deg")
@@ -246,9 +246,9 @@ def test_pencil_spread_shrinks_with_a_larger_drawing() -> None:
 @given(configurations())
 def test_plate_layout_adapts(g: Given) -> None:
     """Views apart, line work inside the drawing area, labels inside the frame and disjoint."""
-    from drafting.layout import extents
     from drafting.render.svg import layout_plate, render_svg
     from drafting.sheet import Sheet, TitleBlock
+    from drafting.sheet.layout import extents
     from plates.hashish_shebl import build
 
     values, _an = _drawable(g)
@@ -303,9 +303,9 @@ def test_a_trace_far_off_stays_on_the_sheet() -> None:
 def test_clip_segment_agrees_with_shapely(x0: float, y0: float, x1: float, y1: float) -> None:
     from shapely.geometry import LineString, box
 
-    from drafting.geometry import Point, Segment
-    from drafting.layout import clip_segment
+    from drafting.core.geometry import Point, Segment
     from drafting.sheet import Rect
+    from drafting.sheet.layout import clip_segment
 
     x0, y0, x1, y1 = (round(v, 2) for v in (x0, y0, x1, y1))
     assume(math.hypot(x1 - x0, y1 - y0) > 1e-3)
@@ -322,7 +322,7 @@ def test_clip_segment_agrees_with_shapely(x0: float, y0: float, x1: float, y1: f
 
 def test_the_conditioning_note_is_typeset() -> None:
     """The plate's note letters a true minus and keeps ``σ = 0.1 mm`` and ``± 20°`` on one line."""
-    from drafting.lettering import wrap
+    from drafting.sheet.lettering import wrap
     from plates.hashish_shebl import _typeset
 
     line = _typeset("a careful pencil (σ = 0.1 mm) gives θ = -26.62 ± 20° (95 %); x-ray 3-4")
@@ -335,9 +335,9 @@ def test_the_conditioning_note_is_typeset() -> None:
 def test_the_ground_lines_reach_the_traces() -> None:
     """ν = 35°, φ = 70°: v_ρ meets the elevation's ground line, h_ρ the plan's, far to the left
     of the drawing; each ground line is drawn on to that point (it used to stop 110 mm short)."""
-    from drafting.geometry import Segment
+    from drafting.core.geometry import Segment
     from drafting.sheet import Sheet, TitleBlock
-    from drafting.steps import LineClass
+    from drafting.tools.steps import LineClass
     from plates.hashish_shebl import build
 
     values = {"nu": 35.0, "phi": 70.0, "P": (30.0, -20.0, 5.0), "Z0": 60.0, "xy": (10.0, 6.0)}

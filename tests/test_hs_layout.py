@@ -1,7 +1,7 @@
 """The Hashish & Shebl plate laid out on the sheet (issue 13): the drawing fitted into the frame
-less the title block and the results table (drafting/layout.py: place_free), at the largest
+less the title block and the results table (drafting/sheet/layout.py: place_free), at the largest
 ISO 5455 scale, centred in its room, every labelled line kept on the sheet; held to the
-legibility report (drafting/legibility.py) on A3 and A4, for the paper's example, the issue's
+legibility report (drafting/sheet/legibility.py) on A3 and A4, for the paper's example, the issue's
 two other configurations and 25 sampled ones."""
 
 from __future__ import annotations
@@ -14,11 +14,11 @@ from typing import Any
 import pytest
 
 from constructions.hashish_shebl import HASHISH_SHEBL
-from drafting.geometry import Point, Segment
-from drafting.layout import TRIAL_FRAME, block_corners, fit_footprint, footprint, place_free
-from drafting.legibility import report
+from drafting.core.geometry import Point, Segment
 from drafting.render.scene import layout_plate, notes_size, table_size
 from drafting.sheet import AREA_INSET, Rect, Sheet, TitleBlock, parse_scale, title_block_rect
+from drafting.sheet.layout import TRIAL_FRAME, block_corners, fit_footprint, footprint, place_free
+from drafting.sheet.legibility import report
 from plates.catalogue import PLATES
 from plates.cli import main
 
@@ -215,7 +215,7 @@ def test_table_corners_avoid_the_title_block() -> None:
 
 def test_a_forced_scale_that_fits_nowhere_names_one_that_does() -> None:
     from constructions.hashish_shebl import construction as hs
-    from drafting.errors import UserError
+    from drafting.core.errors import UserError
 
     given = hs.Given.from_values(HASHISH_SHEBL.defaults)
 
@@ -230,7 +230,7 @@ def test_the_table_room_holds_every_table() -> None:
     """The room kept for the table (plates/hashish_shebl.py: TABLE_W × TABLE_H) holds the
     paper's example's table and those of sampled configurations."""
     from constructions.hashish_shebl import construction as hs
-    from drafting.plate import Table
+    from drafting.sheet.plate import Table
     from plates.hashish_shebl import TABLE_H, TABLE_W, _rows
 
     for seed in range(-1, 40):
@@ -242,8 +242,8 @@ def test_the_table_room_holds_every_table() -> None:
 
 def test_a_label_with_no_room_near_is_led_in_from_further() -> None:
     """A point inside a hatch of lines 50 mm around: no near candidate is clear, so the label is
-    placed clear of the hatch (drafting/labels.py: FAR_RINGS) with a leader to the point."""
-    from drafting.labels import Obstacles, place_labels, point_label
+    placed clear of the hatch (drafting/sheet/labels.py: FAR_RINGS) with a leader to the point."""
+    from drafting.sheet.labels import Obstacles, place_labels, point_label
 
     hatch = [[(50.0, y), (150.0, y)] for y in [50.0 + 2.0 * k for k in range(51)]]
     (lab,) = place_labels([point_label("p", "P", 100.0, 101.0)], Obstacles(hatch), Rect(0, 0, 300, 300))

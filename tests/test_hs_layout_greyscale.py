@@ -29,7 +29,7 @@ def _styles(tmp_path: Path) -> dict[str, set[tuple[str, str]]]:
 
 def _style_of(cls: str) -> tuple[float, tuple[float, ...]]:
     from drafting.render.style import dash_array, weight
-    from drafting.steps import LineClass
+    from drafting.tools.steps import LineClass
 
     c = LineClass(cls)
     return weight(c, 0.5), dash_array(c, 0.5)
@@ -71,7 +71,7 @@ def test_the_highlighted_step_stands_out_in_greyscale() -> None:
     """A step series draws its newest step in dark red: printed black and white it must still
     differ from the grey line work of the steps before it (it was 56 against 60)."""
     from drafting.render.style import COLOURS, HIGHLIGHT
-    from drafting.steps import LineClass
+    from drafting.tools.steps import LineClass
 
     for cls in (LineClass.CONSTRUCTION, LineClass.RECALL, LineClass.AUXILIARY):
         assert _grey(COLOURS[cls]) - _grey(HIGHLIGHT) >= 40, cls

@@ -10,8 +10,8 @@ from hypothesis import strategies as st
 
 from constructions.hashish_shebl import analytic as hs
 from constructions.hashish_shebl import transform
-from drafting.errors import ParamError
-from drafting.params import resolve
+from constructions.params import resolve
+from drafting.core.errors import ParamError
 
 
 def close(a: float, b: float, scale: float = 1.0, tol: float = 1e-9) -> bool:

@@ -29,11 +29,11 @@ from typing import Any
 import numpy as np
 import pytest
 
-from drafting.plate import Plate
 from drafting.render import html as player
 from drafting.render.style import HIGHLIGHT, rgb
 from drafting.sheet import Sheet, TitleBlock
-from drafting.steps import LineClass, protocol
+from drafting.sheet.plate import Plate
+from drafting.tools.steps import LineClass, protocol
 from plates.catalogue import PLATES
 from plates.cli import main
 

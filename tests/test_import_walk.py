@@ -27,7 +27,7 @@ from pathlib import Path
 
 import pytest
 
-from drafting.record import record
+from drafting.core.record import record
 
 ROOT = Path(__file__).resolve().parents[1]
 PROJECT = ("drafting", "constructions", "plates")
@@ -197,7 +197,7 @@ def test_there_are_constructions_to_check() -> None:
 
 def test_every_module_keeps_to_its_layer() -> None:
     modules = all_modules(ROOT)
-    assert {"drafting.instruments", "constructions.checking", "plates.cli"} <= set(modules)
+    assert {"drafting.tools.instruments", "constructions.checking", "plates.cli"} <= set(modules)
     assert layer_violations(ROOT) == []
 
 
@@ -206,7 +206,7 @@ def test_the_graphical_path_never_reaches_an_analytic_module(path: Path) -> None
     start = module_name(ROOT, path)
     seen = closure(ROOT, start)
     # the walk does reach the kernel (else it would prove nothing)
-    assert {"drafting.geometry", "drafting.instruments"} <= set(seen)
+    assert {"drafting.core.geometry", "drafting.tools.instruments"} <= set(seen)
     assert "constructions" in seen  # the package's __init__ runs too
     bad = analytic_modules(seen)
     assert not bad, "graphical path reaches " + "; ".join(chain(seen, m) for m in bad)
@@ -349,11 +349,11 @@ def test_the_layers_are_checked(tmp_path: Path) -> None:
 def test_the_kernel_does_not_import_renderers_or_shapely() -> None:
     code = """
 import json, sys
-import drafting.geometry, drafting.instruments, drafting.monge, drafting.surfaces, drafting.steps
+import drafting.core.geometry, drafting.tools.instruments, drafting.dg.monge, drafting.dg.surfaces, drafting.tools.steps
 print(json.dumps(sorted(sys.modules)))
 """
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
     loaded = set(json.loads(out.stdout))
-    assert "drafting.surfaces" in loaded
+    assert "drafting.dg.surfaces" in loaded
     heavy = sorted(m for m in loaded if m.split(".")[0] in {"svgwrite", "cairosvg", "cairocffi", "shapely"})
     assert not heavy, f"the kernel imports {heavy}"

@@ -1,4 +1,4 @@
-"""The draughtsman's instruments (:class:`drafting.instruments.Drafter`), the step log and the
+"""The draughtsman's instruments (:class:`drafting.tools.instruments.Drafter`), the step log and the
 pencil model.
 
 Each instrument is checked against the plain geometry it stands for, the log against what each
@@ -17,11 +17,19 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from drafting import geometry as g
-from drafting.errors import GeometryError, NoIntersection
-from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Segment
-from drafting.instruments import CAREFUL_SIGMA_MM, EXACT, OVERRUN, Drafter, GivenValue, Pencil, angle_sigma
-from drafting.steps import LineClass, Step, elements, protocol, readings
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError, NoIntersection
+from drafting.core.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Segment
+from drafting.tools.instruments import (
+    CAREFUL_SIGMA_MM,
+    EXACT,
+    OVERRUN,
+    Drafter,
+    GivenValue,
+    Pencil,
+    angle_sigma,
+)
+from drafting.tools.steps import LineClass, Step, elements, protocol, readings
 
 C = LineClass
 SETTINGS = settings(max_examples=150, deadline=None)
@@ -430,7 +438,7 @@ def test_the_spread_is_proportional_to_sigma_across_sigmas() -> None:
 def test_every_hand_movement_is_noisy_and_nothing_is_with_sigma_zero() -> None:
     """Placing, every ruler and set-square line (parallels, perpendiculars, recall lines), every
     compass opening and divider transfer, every reading: each is perturbed by the pencil."""
-    from drafting.monge import MongeFrame
+    from drafting.dg.monge import MongeFrame
 
     def moves(pencil: Pencil) -> dict[str, object]:
         d = Drafter(pencil)

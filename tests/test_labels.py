@@ -10,8 +10,9 @@ import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from drafting.geometry import Circle, Line, Point, Segment
-from drafting.labels import (
+from drafting.core.geometry import Circle, Line, Point, Segment
+from drafting.sheet import Rect
+from drafting.sheet.labels import (
     LABEL_GAP,
     LEADER_FROM,
     Obstacles,
@@ -24,8 +25,7 @@ from drafting.labels import (
     seg_box_distance_le,
     segment_label,
 )
-from drafting.sheet import Rect
-from drafting.steps import Element, LineClass
+from drafting.tools.steps import Element, LineClass
 
 FRAME = Rect(20, 10, 390, 277)
 
@@ -82,7 +82,7 @@ def test_segment_meets_box_as_shapely_says(
 ) -> None:
     """The written-out Liang–Barsky of the label placer, axis-parallel and point segments and
     boxes of no width included (``None``: the end shares the start's coordinate)."""
-    from drafting.labels import _seg_crosses_box
+    from drafting.sheet.labels import _seg_crosses_box
 
     bx = ax if bx is None else bx
     by = ay if by is None else by
@@ -234,7 +234,7 @@ def test_many_labels_among_many_strokes(n: int) -> None:
 
 def test_a_leader_keeps_the_reach_from_other_labels() -> None:
     """A leader 0.3 mm beside a placed label's box does not cross it but grazes it."""
-    from drafting.labels import REACH, _leader_crosses
+    from drafting.sheet.labels import REACH, _leader_crosses
 
     box = (10.0, 10.0, 14.0, 13.0)
     # a candidate 20 mm above its anchor (0, 0): its leader runs up the line x = 14.3
@@ -249,9 +249,9 @@ def test_a_leader_keeps_the_reach_from_other_labels() -> None:
 def test_cylinders_p2_leader_keeps_clear_of_p1() -> None:
     """The case that showed it: on the cylinders' plate P₂″ was led in 0.27 mm past P₁″'s box
     and read as one with it; its leader now keeps the reach (the label goes elsewhere)."""
-    from drafting.labels import REACH
     from drafting.render.scene import layout_plate
     from drafting.sheet import Sheet, TitleBlock
+    from drafting.sheet.labels import REACH
     from plates.catalogue import PLATES
 
     pdef = PLATES["cylinders-intersection"]

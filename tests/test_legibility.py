@@ -1,4 +1,4 @@
-"""The legibility report (drafting/legibility.py): what it measures, and the catalogue's plates
+"""The legibility report (drafting/sheet/legibility.py): what it measures, and the catalogue's plates
 held to it — no two labels (or a label and a step number) closer than 1 mm, no label crossed by
 line work other than its own element and leader, the drawing filling at least half its room."""
 
@@ -10,9 +10,9 @@ from typing import Any
 
 import pytest
 
-from drafting.legibility import report
 from drafting.render.scene import layout_plate
 from drafting.sheet import Sheet, TitleBlock
+from drafting.sheet.legibility import report
 from plates.catalogue import PLATES
 from plates.cli import main
 
@@ -39,7 +39,7 @@ def test_catalogue_plate_is_legible(name: str) -> None:
 
 def test_the_report_sees_a_label_on_a_line() -> None:
     """The report can fail: a label moved onto another element's line is counted."""
-    from drafting.record import replace
+    from drafting.core.record import replace
 
     p = _plate("demo")
     layout = layout_plate(p)
@@ -77,8 +77,8 @@ def test_random_hashish_shebl_on_a3_is_legible(seed: int) -> None:
     assert r.fill_best >= 0.6
 
 
-#: labels that a later label's leader passes within drafting.legibility.NEAR of, for want of
-#: a clear place within three rings (drafting.labels.GRAZE_RINGS): known, and kept to these
+#: labels that a later label's leader passes within drafting.sheet.legibility.NEAR of, for want of
+#: a clear place within three rings (drafting.sheet.labels.GRAZE_RINGS): known, and kept to these
 KNOWN_NEAR = {"point-line-distance": {"P′"}}
 
 
@@ -93,9 +93,9 @@ def test_catalogue_labels_keep_clear_of_line_work(name: str) -> None:
 
 def test_the_report_sees_a_label_grazing_a_line() -> None:
     """A label moved to 0.2 mm beside another element's line, not onto it: near, not crossed."""
-    from drafting.geometry import Segment
-    from drafting.legibility import NEAR
-    from drafting.record import replace
+    from drafting.core.geometry import Segment
+    from drafting.core.record import replace
+    from drafting.sheet.legibility import NEAR
 
     p = _plate("demo")
     layout = layout_plate(p)
@@ -117,9 +117,9 @@ def test_the_report_sees_a_label_grazing_a_line() -> None:
 
 @pytest.mark.parametrize("name", SHEET_PLATES)
 def test_labels_side_by_side_keep_a_word_space(name: str) -> None:
-    """Two labels on one line are at least a word space apart (drafting.labels.WORD_GAP), so
+    """Two labels on one line are at least a word space apart (drafting.sheet.labels.WORD_GAP), so
     that "T′ O′" does not read as "T′O′"; above one another LABEL_GAP is enough."""
-    from drafting.labels import LABEL_GAP, WORD_GAP
+    from drafting.sheet.labels import LABEL_GAP, WORD_GAP
 
     p = _plate(name)
     boxes = [(lab.text, lab.bbox) for lab in layout_plate(p).labels.values()]

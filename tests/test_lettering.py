@@ -6,8 +6,8 @@ import re
 
 import pytest
 
-from drafting import lettering
-from drafting.lettering import glyph, measure, runs, stroke_width, text_path
+from drafting.sheet import lettering
+from drafting.sheet.lettering import glyph, measure, runs, stroke_width, text_path
 
 NUM = re.compile(r"-?\d+(?:\.\d+)?")
 
@@ -155,7 +155,7 @@ def test_below_minimum_height_raises() -> None:
     ],
 )
 def test_undrawable_characters_raise_a_clear_error(text: str, named: str) -> None:
-    from drafting.errors import LetteringError, UserError
+    from drafting.core.errors import LetteringError, UserError
 
     with pytest.raises(LetteringError) as info:
         text_path(text, 0, 0, 3.5)
@@ -171,7 +171,7 @@ def test_undrawable_characters_raise_a_clear_error(text: str, named: str) -> Non
 
 
 def test_undrawable_error_names_each_character_once_and_cuts_long_texts() -> None:
-    from drafting.errors import LetteringError
+    from drafting.core.errors import LetteringError
 
     text = "A" * 100 + "".join(chr(0x4E00 + i) for i in range(20)) * 3
     with pytest.raises(LetteringError) as info:
@@ -182,7 +182,7 @@ def test_undrawable_error_names_each_character_once_and_cuts_long_texts() -> Non
 
 
 def test_glyph_of_an_undrawable_character_raises() -> None:
-    from drafting.errors import LetteringError
+    from drafting.core.errors import LetteringError
 
     with pytest.raises(LetteringError, match=r"U\+1F600"):
         glyph("😀")

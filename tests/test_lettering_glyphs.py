@@ -11,7 +11,7 @@ from types import ModuleType
 
 import pytest
 
-from drafting import lettering
+from drafting.sheet import lettering
 
 ROOT = Path(__file__).resolve().parent.parent
 

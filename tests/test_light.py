@@ -1,4 +1,4 @@
-"""Shadows under the conventional light (:mod:`drafting.light`) against numpy 3D geometry.
+"""Shadows under the conventional light (:mod:`drafting.dg.light`) against numpy 3D geometry.
 
 A point P in the first dihedral (X ≥ 0 in front of V, Z ≥ 0 above H) casts its shadow along
 L = (−1, 1, −1): on H at P + Z·L = (X − Z, Y + Z, 0) if Z ≤ X, else on V at P + X·L =
@@ -13,11 +13,11 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from drafting import geometry as g
-from drafting.errors import GeometryError
-from drafting.instruments import Drafter
-from drafting.light import LIGHT, lying_on, shadow, shadow_segment, virtual
-from drafting.monge import MongeFrame, Proj
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError
+from drafting.dg.light import LIGHT, lying_on, shadow, shadow_segment, virtual
+from drafting.dg.monge import MongeFrame, Proj
+from drafting.tools.instruments import Drafter
 
 REL = 1e-9
 SETTINGS = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])

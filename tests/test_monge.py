@@ -1,4 +1,4 @@
-"""The Monge operations of :mod:`drafting.monge` against exact 3D vector geometry (numpy).
+"""The Monge operations of :mod:`drafting.dg.monge` against exact 3D vector geometry (numpy).
 
 Each test places random *given* points with :meth:`MongeFrame.place`, drafts with the kernel at
 σ = 0, turns the sheet points it found back into model coordinates with the frame's conventions
@@ -20,11 +20,11 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from drafting import geometry as g
-from drafting.errors import GeometryError, Parallel
-from drafting.geometry import Line, Point
-from drafting.instruments import Drafter
-from drafting.monge import (
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError, Parallel
+from drafting.core.geometry import Line, Point
+from drafting.core.record import record
+from drafting.dg.monge import (
     ELEVATION,
     PLAN,
     MongeFrame,
@@ -40,8 +40,8 @@ from drafting.monge import (
     trace_h,
     trace_v,
 )
-from drafting.record import record
-from drafting.surfaces import true_length
+from drafting.dg.surfaces import true_length
+from drafting.tools.instruments import Drafter
 
 REL = 1e-9
 SETTINGS = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
@@ -502,8 +502,8 @@ def test_rabat_raises_for_a_point_whose_projection_lies_on_the_hinge() -> None:
 def test_traces_of_lines_whose_projection_is_a_point() -> None:
     """A vertical line meets Z = 0 at its plan point; a line along X meets X = 0 at its
     elevation point (the textbook answer, not an error)."""
-    from drafting.instruments import Drafter
-    from drafting.monge import MongeFrame, trace_h, trace_v
+    from drafting.dg.monge import MongeFrame, trace_h, trace_v
+    from drafting.tools.instruments import Drafter
 
     frame = MongeFrame(100.0, 80.0, 120.0, 2.0)
     d = Drafter()

@@ -1,4 +1,4 @@
-"""drafting.output: file modes, and every way writing can fail reported as one clear OutputError."""
+"""plates.output: file modes, and every way writing can fail reported as one clear OutputError."""
 
 from __future__ import annotations
 
@@ -12,9 +12,9 @@ from typing import Any
 
 import pytest
 
-from drafting import output
-from drafting.errors import OutputError, UserError
-from drafting.output import write_all, write_atomic
+from drafting.core.errors import OutputError, UserError
+from plates import output
+from plates.output import write_all, write_atomic
 
 ROOT = os.name == "posix" and os.geteuid() == 0
 
@@ -260,9 +260,9 @@ def test_interrupt_while_writing_leaves_no_temporary_file(
 
 
 def test_write_plate_reports_an_output_error(tmp_path: Path) -> None:
-    """Through drafting.render.write_plate, which leaves making folders to drafting.output."""
-    from drafting.render import write_plate
+    """Through plates.output.write_plate, which leaves making folders to plates.output."""
     from drafting.render.sample import sample_plate
+    from plates.output import write_plate
 
     blocker = tmp_path / "out"
     blocker.write_text("x")

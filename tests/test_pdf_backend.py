@@ -85,7 +85,7 @@ def test_pdf_misses_a_line_that_the_svg_has() -> None:
 
 def test_pdf_misses_one_line_that_the_svg_has() -> None:
     """The comparison sees a single line gone: the first step's chain-dotted axis (53 mm)."""
-    from drafting.record import replace
+    from drafting.core.record import replace
     from drafting.render import build_outputs
 
     full = _plate("hashish-shebl")

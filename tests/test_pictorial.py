@@ -15,9 +15,8 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-from drafting.errors import GeometryError
-from drafting.geometry import Ellipse, Point, Polyline, Segment
-from drafting.labels import PlacedLabel
+from drafting.core.errors import GeometryError
+from drafting.core.geometry import Ellipse, Point, Polyline, Segment
 from drafting.pictorial import (
     Cylinder,
     Ellipse3,
@@ -31,10 +30,11 @@ from drafting.pictorial import (
     transform_steps,
     translate_label,
 )
-from drafting.plate import Plate
 from drafting.render.svg import render_svg
 from drafting.sheet import Scale, Sheet, TitleBlock
-from drafting.steps import Element, LineClass, Step
+from drafting.sheet.labels import PlacedLabel
+from drafting.sheet.plate import Plate
+from drafting.tools.steps import Element, LineClass, Step
 
 C = LineClass
 NS = "{http://www.w3.org/2000/svg}"

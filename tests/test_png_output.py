@@ -8,7 +8,7 @@ import zlib
 
 import pytest
 
-from drafting.errors import ImageSizeError, UserError
+from drafting.core.errors import ImageSizeError, UserError
 from drafting.render import png
 from drafting.render.png import check_size, largest_dpi, png_size, svg_to_png
 

@@ -559,9 +559,9 @@ def test_an_input_from_later_and_a_bare_number_fail(hs: Doc) -> None:
 
 def test_a_value_the_drafter_did_not_make_fails() -> None:
     """A raw point handed to an instrument is logged as ``unlogged``: it cannot pass."""
-    from drafting.geometry import Point
-    from drafting.instruments import Drafter
-    from drafting.monge import MongeFrame
+    from drafting.core.geometry import Point
+    from drafting.dg.monge import MongeFrame
+    from drafting.tools.instruments import Drafter
 
     frame = MongeFrame(100.0, 100.0, 120.0, 1.0)
     d = Drafter()

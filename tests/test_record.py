@@ -1,4 +1,4 @@
-"""``drafting.record``: value classes that behave as ``@dataclass(frozen=True, slots=True)``.
+"""``drafting.core.record``: value classes that behave as ``@dataclass(frozen=True, slots=True)``.
 
 Examples for each behaviour the code base relies on (init, defaults, :func:`field` options,
 ``__post_init__``, :func:`replace`, :func:`fields`, equality, hashing, ``repr``,
@@ -28,8 +28,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from drafting import record as record_module
-from drafting.record import FrozenInstanceError, field, fields, record, replace
+from drafting.core import record as record_module
+from drafting.core.record import FrozenInstanceError, field, fields, record, replace
 
 ROOT = Path(__file__).resolve().parents[1]
 PROJECT = ("drafting", "constructions", "plates")
@@ -548,8 +548,8 @@ def test_copy_and_deepcopy() -> None:
 
 def test_code_base_values_cross_processes() -> None:
     """What ``--jobs`` sends to its workers, and kernel values with a derived field."""
-    from drafting.geometry import Line, Point
-    from drafting.scale import Scale
+    from drafting.core.geometry import Line, Point
+    from drafting.sheet.scale import Scale
     from plates.build import Common
 
     common = Common(Scale(5.0, "1:5"), ("svg", "pdf"), 150, Path("out"), None)
@@ -840,8 +840,8 @@ def test_the_build_path_loads_no_dataclasses_nor_other_heavy_modules(tmp_path: P
 def test_a_record_class_compiles_only_its_init() -> None:
     """Every other method a record class gets is a closure over one shared code object; only
     ``__init__`` is compiled for the class. Checked on two fresh classes and on kernel ones."""
-    from drafting.geometry import Line, Point
-    from drafting.scale import Scale
+    from drafting.core.geometry import Line, Point
+    from drafting.sheet.scale import Scale
 
     @record
     class A:

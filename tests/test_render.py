@@ -14,15 +14,15 @@ from pathlib import Path
 
 import pytest
 
-from drafting.geometry import Circle, Line, Point, Segment
-from drafting.output import write_all, write_atomic
-from drafting.plate import Plate, ViewInfo
-from drafting.record import replace
-from drafting.render import build_outputs, write_plate
+from drafting.core.geometry import Circle, Line, Point, Segment
+from drafting.core.record import replace
+from drafting.render import build_outputs
 from drafting.render.sample import sample_plate
 from drafting.render.svg import dash_array, layout_plate, render_series, render_svg, weight
 from drafting.sheet import Scale, ScaleBar, Sheet, TitleBlock, default_scale_bar
-from drafting.steps import Element, LineClass, Step
+from drafting.sheet.plate import Plate, ViewInfo
+from drafting.tools.steps import Element, LineClass, Step
+from plates.output import write_all, write_atomic, write_plate
 
 NS = "{http://www.w3.org/2000/svg}"
 INK = "{http://www.inkscape.org/namespaces/inkscape}"
@@ -545,7 +545,7 @@ def test_bytes_identical_across_processes_and_hash_seeds() -> None:
 
 def test_import_cost_stays_low() -> None:
     code = (
-        "import sys; import drafting.plate, drafting.render.svg;"
+        "import sys; import drafting.sheet.plate, drafting.render.svg;"
         "print(' '.join(m for m in ('cairosvg', 'cairocffi', 'svgwrite', 'numpy', 'shapely', 'HersheyFonts') if m in sys.modules))"
     )
     res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, cwd=ROOT)
@@ -566,7 +566,7 @@ def test_build_outputs_names() -> None:
     ]
     files = build_outputs(tiny_plate(), "tiny", ("svg", "png"), dpi=20)
     assert sorted(files) == ["tiny.png", "tiny.svg"]
-    from drafting.errors import UserError
+    from drafting.core.errors import UserError
 
     with pytest.raises(UserError, match="tiff"):
         build_outputs(tiny_plate(), "tiny", ("svg", "tiff"))

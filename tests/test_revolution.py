@@ -1,4 +1,4 @@
-"""Revolution about a vertical axis and about an axis perpendicular to V (:mod:`drafting.revolution`)
+"""Revolution about a vertical axis and about an axis perpendicular to V (:mod:`drafting.dg.revolution`)
 against numpy rotations; the acute inclination read with the protractor against the 3D angle.
 
 Each test places random given points, drafts at σ = 0 and turns the sheet points found back into
@@ -15,12 +15,12 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from drafting import geometry as g
-from drafting.errors import GeometryError
-from drafting.geometry import Point
-from drafting.instruments import Drafter
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj
-from drafting.revolution import make_frontal, make_horizontal, read_inclination, revolve
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError
+from drafting.core.geometry import Point
+from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj
+from drafting.dg.revolution import make_frontal, make_horizontal, read_inclination, revolve
+from drafting.tools.instruments import Drafter
 
 REL = 1e-9
 SETTINGS = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])

@@ -4,8 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from drafting import lettering
-from drafting.errors import UserError
+from drafting.core.errors import UserError
 from drafting.sheet import (
     Box,
     Group,
@@ -22,6 +21,7 @@ from drafting.sheet import (
     default_scale_bar,
     drawing_area,
     frame,
+    lettering,
     parse_scale,
     round_length,
     scale_bar,

@@ -18,20 +18,20 @@ from typing import Any
 import pytest
 from classic_support import run_build
 
-from drafting.errors import UserError
-from drafting.geometry import Point, Segment
-from drafting.plate import Plate
+from drafting.core.errors import UserError
+from drafting.core.geometry import Point, Segment
 from drafting.sheet import Scale, Sheet, TitleBlock, parse_scale
-from drafting.steps import Element, LineClass, Step
+from drafting.sheet.plate import Plate
+from drafting.tools.steps import Element, LineClass, Step
 from plates.cli import main
 
 #: a construction whose drawing is ``w`` mm wide and ``2 h`` deep at 1:1 (elevation over plan on
 #: one ground line), on a sheet without a table column: the drawing alone decides the sheet
 WIDE = """
 from constructions.protocol import Construction, Layout
-from drafting.instruments import EXACT, Drafter
-from drafting.params import Spec
-from drafting.steps import LineClass
+from drafting.tools.instruments import EXACT, Drafter
+from constructions.params import Spec
+from drafting.tools.steps import LineClass
 
 
 def draft(values, frame, pencil=EXACT):
@@ -513,7 +513,7 @@ def test_the_probe_of_the_papers_plate_is_its_build(given: list[str]) -> None:
     """The sheets are tried on the plate's layout alone (no notes, no step numbers): on every
     sheet it gives the scale and the labelled lines outside of the plate built there, or the
     same refusal (auto and a forced 2:1)."""
-    from drafting.params import parse_assignments, resolve
+    from constructions.params import parse_assignments, resolve
     from plates.build import Options, _drafted, _outside, auto_sheets, make_plate
     from plates.catalogue import plate
 
@@ -539,7 +539,7 @@ def test_the_probe_of_the_papers_plate_is_its_build(given: list[str]) -> None:
 def test_the_papers_plate_is_built_on_the_sheet_chosen_only(monkeypatch: pytest.MonkeyPatch) -> None:
     """A tall configuration that needs A3: the sheets before it are probed, the plate is built
     once, and it is the plate the ordinary build makes on that sheet."""
-    from drafting.params import parse_assignments, resolve
+    from constructions.params import parse_assignments, resolve
     from plates import build as build_module
     from plates.catalogue import plate
 
@@ -565,8 +565,8 @@ def test_outside_is_the_legibility_reports() -> None:
     """The sheets tried are not laid out: their ``outside`` is the legibility report's of the
     plate laid out with its labels (here: the fake's "far" off A3 at 2:1, none at 1:1; the
     paper's plate)."""
-    from drafting.legibility import report
     from drafting.render.scene import layout_plate
+    from drafting.sheet.legibility import report
     from plates.build import Options, _outside, make_plate
     from plates.catalogue import plate
 

@@ -10,11 +10,11 @@ from typing import Any
 
 import pytest
 
-from drafting.labels import seg_box_distance_le, shape_coords
-from drafting.layout import MARKER_LEADER_GAP, marker_leader
-from drafting.plate import Plate
 from drafting.render.scene import layout_plate
 from drafting.sheet import Sheet, TitleBlock
+from drafting.sheet.labels import seg_box_distance_le, shape_coords
+from drafting.sheet.layout import MARKER_LEADER_GAP, marker_leader
+from drafting.sheet.plate import Plate
 from plates.catalogue import PLATES
 
 R = 3.0  #: the step number's circle (drafting.render.style.MARKER_RADIUS)
@@ -82,7 +82,7 @@ def test_the_hashish_shebl_markers_all_have_leaders_on_a3() -> None:
 
 def test_labels_keep_off_the_step_numbers_leaders() -> None:
     """Labels are placed with the step numbers' leaders as line work: none crosses one."""
-    from drafting.labels import _seg_crosses_box
+    from drafting.sheet.labels import _seg_crosses_box
 
     for sheet in (None, Sheet("A4", "landscape")):
         plate = _plate("hashish-shebl", sheet)
@@ -128,7 +128,7 @@ def test_the_backends_draw_the_leaders(tmp_path: Any) -> None:
     assert len(lines) == label_leaders + len(leaders)
     import pypdfium2 as pdfium  # the PDF: its page differs without the leaders
 
-    from drafting.record import replace
+    from drafting.core.record import replace
     from drafting.render import build_outputs
 
     with_l = build_outputs(plate, "a", ("pdf",))["a.pdf"]
@@ -147,7 +147,7 @@ def test_the_backends_draw_the_leaders(tmp_path: Any) -> None:
 def _runs_along(leader: tuple[tuple[float, float], tuple[float, float]], lines: Any) -> float:
     """The longest stretch (mm) of a leader, past its first 2 mm, that lies within 0.35 mm of one
     stroke (one polyline: a line, or a curve drawn as many short segments), sampled every 0.25 mm."""
-    from drafting.labels import ALONG_REACH
+    from drafting.sheet.labels import ALONG_REACH
 
     (x0, y0), (x1, y1) = leader
     length = math.hypot(x1 - x0, y1 - y0)
@@ -176,7 +176,7 @@ def test_no_long_leader_runs_along_a_line(overrides: dict[str, Any]) -> None:
     read as that line (ν = 35°, φ = 70° led θ in 33 mm along the K″ line). On A3; on A4 the
     paper's (A) has no clear place whose leader is free, and keeps one along a line (a label on a
     line would be worse)."""
-    from drafting.labels import ALONG_RUN
+    from drafting.sheet.labels import ALONG_RUN
 
     pdef = PLATES["hashish-shebl"]
     values = {**dict(pdef.construction.defaults), **overrides}  # type: ignore[union-attr]

@@ -1,4 +1,4 @@
-"""Surfaces and the compound operations of :mod:`drafting.surfaces` against 3D vector geometry.
+"""Surfaces and the compound operations of :mod:`drafting.dg.surfaces` against 3D vector geometry.
 
 cone ∩ cone by an auxiliary sphere (Hashish & Shebl, Fig. 5 step 2), line ∩ cylinder by the
 auxiliary plane (step 5) and by the point view of the axis, true angle and point–line distance:
@@ -16,12 +16,11 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from drafting import geometry as g
-from drafting.errors import GeometryError, Parallel
-from drafting.geometry import Point
-from drafting.instruments import Drafter
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, rabat
-from drafting.surfaces import (
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError, Parallel
+from drafting.core.geometry import Point
+from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj, rabat
+from drafting.dg.surfaces import (
     NoCommonGenerator,
     cones_by_sphere,
     cylinder,
@@ -33,6 +32,7 @@ from drafting.surfaces import (
     true_angle,
     vertical_cone,
 )
+from drafting.tools.instruments import Drafter
 
 REL = 1e-9
 SIN10 = math.sin(math.radians(10))

@@ -1,4 +1,4 @@
-"""The 3D vector helpers of :mod:`drafting.vec3` against numpy, over hypothesis-generated vectors.
+"""The 3D vector helpers of :mod:`drafting.core.vec3` against numpy, over hypothesis-generated vectors.
 
 Sums, differences and scalar multiples are compared exactly (one IEEE operation per component,
 as numpy does it); products, lengths and directions to a tolerance relative to the operands'
@@ -14,8 +14,8 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from drafting import vec3 as v
-from drafting.errors import GeometryError
+from drafting.core import vec3 as v
+from drafting.core.errors import GeometryError
 
 SETTINGS = settings(max_examples=200, deadline=None)
 TOL = 1e-12  # relative

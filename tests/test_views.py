@@ -1,4 +1,4 @@
-"""The auxiliary views and plane operations of :mod:`drafting.views` against numpy 3D geometry.
+"""The auxiliary views and plane operations of :mod:`drafting.dg.views` against numpy 3D geometry.
 
 Random frames and random given points are placed with :meth:`MongeFrame.place`, the kernel drafts
 exactly, and the sheet points it finds are read back with the frame's conventions (plan: x = x0 +
@@ -16,12 +16,11 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from drafting import geometry as g
-from drafting.errors import GeometryError, Parallel
-from drafting.geometry import Line, Point
-from drafting.instruments import Drafter
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj
-from drafting.views import (
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError, Parallel
+from drafting.core.geometry import Line, Point
+from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj
+from drafting.dg.views import (
     Chain,
     back_through,
     edge_view,
@@ -34,6 +33,7 @@ from drafting.views import (
     sub,
     true_length_view,
 )
+from drafting.tools.instruments import Drafter
 
 REL = 1e-9
 SETTINGS = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])

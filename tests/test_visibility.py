@@ -1,4 +1,4 @@
-"""A line against a plane face (:mod:`drafting.visibility`) against numpy 3D geometry.
+"""A line against a plane face (:mod:`drafting.dg.visibility`) against numpy 3D geometry.
 
 - :func:`pierce`: the piercing point of a line and the plane of a triangle, by the vertical
   projecting plane (and by the plane perpendicular to V for a vertical line), = the numpy
@@ -21,12 +21,11 @@ from hypothesis import strategies as st
 from shapely.geometry import Point as SPoint
 from shapely.geometry import Polygon
 
-from drafting import geometry as g
-from drafting.errors import GeometryError, Parallel
-from drafting.geometry import Line, Point
-from drafting.instruments import Drafter
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, aux_view, project
-from drafting.visibility import (
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError, Parallel
+from drafting.core.geometry import Line, Point
+from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj, aux_view, project
+from drafting.dg.visibility import (
     NeedsPiercing,
     Seen,
     draw_portions,
@@ -36,6 +35,7 @@ from drafting.visibility import (
     portions,
     seen_in,
 )
+from drafting.tools.instruments import Drafter
 
 REL = 1e-9
 SETTINGS = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
@@ -356,7 +356,7 @@ def test_a_segment_wholly_over_the_face_is_decided_at_its_ends_by_a_line_of_the_
     """D′E′ lies inside the triangle's plan and crosses no edge: each side of the piercing point
     is decided at D or E against the line of the face through it and a vertex (nothing produced;
     the vertex whose opposite edge is a profile line, AB, is passed over)."""
-    import drafting.visibility as visibility
+    import drafting.dg.visibility as visibility
 
     def no_crossing_test(*args: object) -> bool:
         raise AssertionError("decided at a crossing with an edge produced")

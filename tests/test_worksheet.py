@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from drafting.errors import UserError
+from drafting.core.errors import UserError
 from drafting.sheet import Sheet
 from plates import grading
 from plates import worksheet as ws

@@ -1,10 +1,10 @@
-"""Write ``drafting/data/glyphs.json``, the lettering's glyph file, from the Hershey-Fonts package.
+"""Write ``drafting/sheet/data/glyphs.json``, the lettering's glyph file, from the Hershey-Fonts package.
 
     python tools/make_glyphs.py           # (re)write the file
     python tools/make_glyphs.py --check   # exit 1 if the file differs from what the package gives
 
 The file holds, for every Hershey font the lettering uses, the glyphs it draws
-(:func:`drafting.lettering.hershey_keys`), each as ``[left offset, advance width, strokes]`` in
+(:func:`drafting.sheet.lettering.hershey_keys`), each as ``[left offset, advance width, strokes]`` in
 Hershey's integer units, a stroke a flat list ``[x0, y0, x1, y1, …]``; empty strokes are left out.
 One glyph per line, keys sorted, so that a change of the data shows as a readable diff. The
 ``Hershey-Fonts`` package is needed only here (and by the test that compares the file with it),
@@ -24,7 +24,7 @@ ROOT = Path(__file__).resolve().parent.parent
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
-from drafting.lettering import GLYPH_FILE, hershey_keys  # noqa: E402
+from drafting.sheet.lettering import GLYPH_FILE, hershey_keys  # noqa: E402
 
 
 def build() -> dict[str, Any]:
@@ -45,7 +45,7 @@ def build() -> dict[str, Any]:
             for key in sorted(keys)
         }
     return {
-        "about": "Hershey stroke glyphs used by drafting.lettering; written by tools/make_glyphs.py",
+        "about": "Hershey stroke glyphs used by drafting.sheet.lettering; written by tools/make_glyphs.py",
         "source": f"Hershey-Fonts {metadata.version('Hershey-Fonts')} (public-domain Hershey data)",
         "units": "Hershey units: x from the glyph centre, y down, cap line -12, base line 9",
         "glyph": "[left offset, advance width, [[x0, y0, x1, y1, ...], ...]]",

@@ -24,7 +24,7 @@ import math
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Literal
 
-from drafting.record import record
+from drafting.core.record import record
 
 if TYPE_CHECKING:
     import numpy as np

@@ -37,12 +37,12 @@ from typing import Any
 from constructions.abdel_messih import analytic, construction, solver
 from constructions.checking import SPOILT, Study, conditioning, pencil_report
 from constructions.protocol import flat
-from drafting.errors import GeometryError, UserError
-from drafting.instruments import Pencil
-from drafting.monge import MongeFrame
-from drafting.record import field, record
+from drafting.core.errors import GeometryError, UserError
+from drafting.core.record import field, record
+from drafting.dg.monge import MongeFrame
 from drafting.sheet import Scale, Sheet, parse_scale
-from drafting.steps import protocol
+from drafting.tools.instruments import Pencil
+from drafting.tools.steps import protocol
 
 #: the quantities compared per radius (map cm, image cm)
 KEYS = ("yA1", "yA2", "yM", "yM_image", "xB_image", "a", "b")

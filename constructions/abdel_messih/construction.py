@@ -29,13 +29,13 @@ from collections.abc import Iterator, Mapping, Sequence
 from typing import Any
 
 from constructions.abdel_messih import distortion
-from drafting import geometry as g
-from drafting.errors import Parallel, ParamError
-from drafting.geometry import Circle, Ellipse, Line, Point
-from drafting.instruments import EXACT, READINGS, Drafter, GivenValue, Pencil, Span
-from drafting.monge import MongeFrame
-from drafting.record import record
-from drafting.steps import LineClass, Step, readings
+from drafting.core import geometry as g
+from drafting.core.errors import Parallel, ParamError
+from drafting.core.geometry import Circle, Ellipse, Line, Point
+from drafting.core.record import record
+from drafting.dg.monge import MongeFrame
+from drafting.tools.instruments import EXACT, READINGS, Drafter, GivenValue, Pencil, Span
+from drafting.tools.steps import LineClass, Step, readings
 
 C = LineClass
 SIDE = "side"
@@ -488,7 +488,7 @@ Floats = Sequence[float]
 
 def axes(given: Given, pencil: Pencil = READINGS, frame: MongeFrame = SCRATCH) -> dict[str, object]:
     """The results of steps i)–v) for one circle, drafted on a scratch sheet (no ray); by default
-    exactly and without the drawing (:data:`~drafting.pencil.READINGS`): only the readings count."""
+    exactly and without the drawing (:data:`~drafting.tools.pencil.READINGS`): only the readings count."""
     return solve(Given(given.c, given.nu, given.n, given.r, given.dr), frame, pencil)[1]
 
 

@@ -27,9 +27,9 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from constructions.abdel_messih.params import MAX_RADIUS
-from drafting.errors import ParamError
-from drafting.params import limit_text, parse_number
-from drafting.record import record
+from constructions.params import limit_text, parse_number
+from drafting.core.errors import ParamError
+from drafting.core.record import record
 
 DATA = Path(__file__).with_name("data")
 

@@ -3,7 +3,7 @@
 The paper chooses the net in the image — "a net of rays through H′ and concentric circles about
 H′" — and maps it: each ray through the side view (eq. 5), each circle as the ellipse whose axes
 steps i)–v) give (:mod:`.construction`). This module drafts both nets with the
-:class:`~drafting.instruments.Drafter` on a sheet position the plate chooses:
+:class:`~drafting.tools.instruments.Drafter` on a sheet position the plate chooses:
 
 - :class:`NetRays`: the pencil of rays, θ′ (image) and θ (map) per ray, one side given and the
   other drafted and read (:func:`.construction.ray_pencil` says which);
@@ -25,13 +25,13 @@ from typing import Any
 
 from constructions.abdel_messih import construction as cn
 from constructions.abdel_messih import distortion as dist
-from drafting.clipping import clip_circle, clip_ellipse, polygon_edges, ray_exit
-from drafting.geometry import Ellipse, Line, Point, Polyline, intersect_line_ellipse
-from drafting.geometry import distance as g_distance
-from drafting.instruments import READINGS, Drafter
-from drafting.record import record
+from drafting.core.clipping import clip_circle, clip_ellipse, polygon_edges, ray_exit
+from drafting.core.geometry import Ellipse, Line, Point, Polyline, intersect_line_ellipse
+from drafting.core.geometry import distance as g_distance
+from drafting.core.record import record
 from drafting.sheet import Rect
-from drafting.steps import LineClass
+from drafting.tools.instruments import READINGS, Drafter
+from drafting.tools.steps import LineClass
 
 C = LineClass
 #: the photograph format (cm): a 23 × 23 cm aerial photograph
@@ -96,7 +96,7 @@ def draw_rays(
     at least ``crowd`` label widths from every tick lettered before (in the rays' order), so that
     no label is pushed out of its place. Returns how many labels were left out that way.
     """
-    from drafting import lettering
+    from drafting.sheet import lettering
 
     kept: list[Point] = []
     skipped = 0

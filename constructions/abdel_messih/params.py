@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from drafting.params import Spec, between, each, limit_text, open_interval
+from constructions.params import Spec, between, each, limit_text, open_interval
 
 NAME = "abdel-messih"
 DESCRIPTION = "Abdel-Messih: projective nets (rays and ellipses) corrected for radial distortion"

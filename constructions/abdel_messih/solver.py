@@ -24,7 +24,7 @@ from constructions.abdel_messih import analytic, distortion
 from constructions.abdel_messih.params import DESCRIPTION as DESCRIPTION
 from constructions.abdel_messih.params import NAME as NAME
 from constructions.abdel_messih.params import SPECS as SPECS
-from drafting.errors import ParamError
+from drafting.core.errors import ParamError
 
 
 def _table(values: Mapping[str, Any]) -> distortion.DistortionTable | None:

@@ -26,14 +26,13 @@ from itertools import pairwise
 from typing import Any
 
 from constructions.revolution_section import Given, begin, edge_words, points_on_levels
-from drafting import geometry as g
-from drafting.conics import divide, ellipse_arcs, ellipse_by_conjugates, french_curve, midpoint
-from drafting.errors import Parallel
-from drafting.geometry import Circle, Ellipse, Line, Point
-from drafting.instruments import EXACT, Drafter, GivenValue, Pencil
-from drafting.monge import MongeFrame, Proj
-from drafting.record import record
-from drafting.sections import (
+from drafting.core import geometry as g
+from drafting.core.errors import Parallel
+from drafting.core.geometry import Circle, Ellipse, Line, Point
+from drafting.core.record import record
+from drafting.dg.conics import divide, ellipse_arcs, ellipse_by_conjugates, french_curve, midpoint
+from drafting.dg.monge import MongeFrame, Proj
+from drafting.dg.sections import (
     EdgeView,
     GivenPlane,
     Revolution,
@@ -46,7 +45,8 @@ from drafting.sections import (
     recall_to_plan,
     to_edge,
 )
-from drafting.steps import LineClass, Step, readings
+from drafting.tools.instruments import EXACT, Drafter, GivenValue, Pencil
+from drafting.tools.steps import LineClass, Step, readings
 
 C = LineClass
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from drafting.params import Spec, positive
+from constructions.params import Spec, positive
 
 NAME = "cone-section"
 DESCRIPTION = (

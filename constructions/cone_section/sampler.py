@@ -13,7 +13,7 @@ import math
 import random
 from typing import Any
 
-from drafting.errors import GeometryError, UserError
+from drafting.core.errors import GeometryError, UserError
 
 KINDS = ("ellipse", "parabola", "hyperbola")
 

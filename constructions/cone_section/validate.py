@@ -11,9 +11,9 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-from drafting import vec3 as v3
-from drafting.errors import ParamError
-from drafting.vec3 import Vec3
+from drafting.core import vec3 as v3
+from drafting.core.errors import ParamError
+from drafting.core.vec3 import Vec3
 
 #: relative tolerance of the parabola (α = φ) and through-the-apex decisions, as the drawing's
 PARABOLA_TOL = 1e-9

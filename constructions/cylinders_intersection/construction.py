@@ -26,14 +26,14 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from drafting import geometry as g
-from drafting.conics import divide_circle, french_curve
-from drafting.errors import NoIntersection, Tangent
-from drafting.geometry import Line, Point
-from drafting.instruments import EXACT, Drafter, GivenValue, Pencil, Span
-from drafting.monge import ELEVATION, MongeFrame, Proj, View, aux_view, back, project
-from drafting.record import field, record
-from drafting.steps import LineClass, Step, readings
+from drafting.core import geometry as g
+from drafting.core.errors import NoIntersection, Tangent
+from drafting.core.geometry import Line, Point
+from drafting.core.record import field, record
+from drafting.dg.conics import divide_circle, french_curve
+from drafting.dg.monge import ELEVATION, MongeFrame, Proj, View, aux_view, back, project
+from drafting.tools.instruments import EXACT, Drafter, GivenValue, Pencil, Span
+from drafting.tools.steps import LineClass, Step, readings
 
 C = LineClass
 

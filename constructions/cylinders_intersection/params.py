@@ -7,7 +7,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from constructions.cone_section.params import whole_range
-from drafting.params import Spec, positive
+from constructions.params import Spec, positive
 
 NAME = "cylinders-intersection"
 DESCRIPTION = (

@@ -8,7 +8,7 @@ from __future__ import annotations
 import random
 from typing import Any
 
-from drafting.errors import GeometryError, UserError
+from drafting.core.errors import GeometryError, UserError
 
 CASES = ("through 1", "side", "through 2")
 

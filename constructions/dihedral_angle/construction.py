@@ -21,12 +21,12 @@ from __future__ import annotations
 from collections.abc import Iterator, Mapping
 from typing import Any
 
-from drafting import geometry as g
-from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.monge import ELEVATION, PLAN, MongeFrame
-from drafting.steps import LineClass, Step, readings
-from drafting.vec3 import vec3
-from drafting.views import Chain, fold_parallel, fold_perpendicular
+from drafting.core import geometry as g
+from drafting.core.vec3 import vec3
+from drafting.dg.monge import ELEVATION, PLAN, MongeFrame
+from drafting.dg.views import Chain, fold_parallel, fold_perpendicular
+from drafting.tools.instruments import EXACT, Drafter, Pencil
+from drafting.tools.steps import LineClass, Step, readings
 
 C = LineClass
 

@@ -6,7 +6,7 @@ The defaults are a textbook configuration in the first dihedral, sized to draw a
 
 from __future__ import annotations
 
-from drafting.params import Spec
+from constructions.params import Spec
 
 NAME = "dihedral-angle"
 DESCRIPTION = "Angle between two faces ABC and ABD sharing the edge AB, by the point view of the edge"

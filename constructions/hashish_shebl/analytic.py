@@ -33,7 +33,7 @@ Rejected roots. Two choices are made where the geometry offers two answers:
 
 All angles taken by the ``eq``/``printed_eq`` functions are in radians; :func:`solve_closed_form`
 and :func:`solve_vector` take degrees, as the parameters do. Lengths carry the paper's (unnamed)
-unit. Pure ``math`` (vectors as tuples, :mod:`drafting.vec3`): importing this module costs
+unit. Pure ``math`` (vectors as tuples, :mod:`drafting.core.vec3`): importing this module costs
 nothing measurable.
 """
 
@@ -42,9 +42,9 @@ from __future__ import annotations
 import math
 from typing import Literal
 
-from drafting.errors import NoIntersection, Parallel
-from drafting.record import record
-from drafting.vec3 import Vec2, Vec3, add, cross, dot, mul, norm, sub, unit, vec3
+from drafting.core.errors import NoIntersection, Parallel
+from drafting.core.record import record
+from drafting.core.vec3 import Vec2, Vec3, add, cross, dot, mul, norm, sub, unit, vec3
 
 # Relative tolerance below which a length counts as zero (a point on the camera axis, a ray
 # parallel to a plane): far above rounding noise, far below any drawable configuration.
@@ -60,7 +60,7 @@ def axis_x_ratio(nu: float, phi: float) -> float:
     Real only when sin²ν ≥ cos²φ, i.e. ν + φ ≥ 90° for ν in (0°, 90°), φ in (0°, 90°]: the
     condition of §3.2 step 2 for the cones Γ1 and Γ2 to share real generators. Rounding at
     ν + φ = 90° (where the true value is 0) is clamped; a clearly negative radicand raises
-    :class:`~drafting.errors.NoIntersection`.
+    :class:`~drafting.core.errors.NoIntersection`.
     """
     q = math.sin(nu) ** 2 - math.cos(phi) ** 2
     if q < -1e-14:
@@ -389,8 +389,8 @@ def solve_vector(
     θ = atan2(x y1 − y x1, x x1 + y y1). ``sign=-1`` takes the other common generator of the
     cones (the rejected root).
 
-    Raises :class:`~drafting.errors.NoIntersection` when P lies on the camera axis and
-    :class:`~drafting.errors.Parallel` when the Z axis is parallel to ρ.
+    Raises :class:`~drafting.core.errors.NoIntersection` when P lies on the camera axis and
+    :class:`~drafting.core.errors.Parallel` when the Z axis is parallel to ρ.
     """
     O: Vec3 = (0.0, 0.0, float(Z0))
     a = camera_axis(nu_deg, phi_deg, sign)
@@ -498,7 +498,7 @@ def ground_to_image(
 ) -> Transformed:
     """§2.4 forward: P = (X, Y, Z from eq. 9) → P1 (eq. 15), (x1, y1) (eqs. 19, 21), (x, y) (eq. 22).
 
-    Raises :class:`~drafting.errors.NoIntersection` when P is not in front of the camera (H ≤ 0).
+    Raises :class:`~drafting.core.errors.NoIntersection` when P is not in front of the camera (H ≤ 0).
     """
     nu, phi, theta = math.radians(nu_deg), math.radians(phi_deg), math.radians(theta_deg)
     k = eq8_k(nu, phi, Z0, a, b)
@@ -526,8 +526,8 @@ def image_to_ground(
 ) -> Transformed:
     """§2.4 back: (x, y) → (x1, y1) (inverse rotation) → P1 = A + x1 x̂1 + y1 ŷ1 → ray P1 O ∩ π.
 
-    Raises :class:`~drafting.errors.Parallel` when the ray is parallel to π and
-    :class:`~drafting.errors.NoIntersection` when it meets π only behind the camera (on the image
+    Raises :class:`~drafting.core.errors.Parallel` when the ray is parallel to π and
+    :class:`~drafting.core.errors.NoIntersection` when it meets π only behind the camera (on the image
     side of O): the image point then lies beyond π's vanishing line.
     """
     nu, phi, theta = math.radians(nu_deg), math.radians(phi_deg), math.radians(theta_deg)

@@ -5,7 +5,7 @@ step, the scale a target precision needs, and a warning for ill-conditioned conf
 This module compares the two paths, so it imports both; the graphical path itself
 (:mod:`constructions.hashish_shebl.construction`) never imports the analytic one.
 
-The pencil model is the kernel's (:mod:`drafting.instruments`, :mod:`constructions.checking`):
+The pencil model is the kernel's (:mod:`drafting.tools.instruments`, :mod:`constructions.checking`):
 every hand movement is noisy, σ mm for points and lengths, σ_angle = σ / 50 mm in radians for
 directions and angles. For the paper's own example the paper's graphical values (§3.3) are
 placed in the spread of careful drawings as z-scores.
@@ -19,12 +19,12 @@ from typing import Any
 from constructions.checking import Budget, Study, conditioning, pencil_lines, pencil_report
 from constructions.checking import budget as error_budget
 from constructions.hashish_shebl import construction, solver
-from drafting.errors import UserError
-from drafting.instruments import CAREFUL_SIGMA_MM, EXACT, Pencil
-from drafting.monge import MongeFrame
-from drafting.record import record
+from drafting.core.errors import UserError
+from drafting.core.record import record
+from drafting.dg.monge import MongeFrame
 from drafting.sheet import Scale, Sheet, parse_scale
-from drafting.steps import protocol
+from drafting.tools.instruments import CAREFUL_SIGMA_MM, EXACT, Pencil
+from drafting.tools.steps import protocol
 
 KEYS = ("c", "P1", "x1", "y1", "theta_deg")
 #: the ratio printed under the paper's Fig. 5

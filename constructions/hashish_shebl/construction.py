@@ -17,20 +17,20 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
 
-from drafting import geometry as g
-from drafting.errors import GeometryError
-from drafting.geometry import Line, Point
-from drafting.instruments import EXACT, Drafter, GivenValue, Pencil, Span
-from drafting.monge import ELEVATION, MongeFrame, line_plane, plane_perpendicular, rabat
-from drafting.record import record
-from drafting.steps import LineClass, Step, readings
-from drafting.surfaces import (
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError
+from drafting.core.geometry import Line, Point
+from drafting.core.record import record
+from drafting.dg.monge import ELEVATION, MongeFrame, line_plane, plane_perpendicular, rabat
+from drafting.dg.surfaces import (
     NoCommonGenerator,
     cones_by_sphere,
     cylinder,
     line_cylinder_by_plane,
     true_length,
 )
+from drafting.tools.instruments import EXACT, Drafter, GivenValue, Pencil, Span
+from drafting.tools.steps import LineClass, Step, readings
 
 C = LineClass
 

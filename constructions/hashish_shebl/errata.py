@@ -12,7 +12,7 @@ from __future__ import annotations
 import math
 
 from constructions.hashish_shebl.analytic import axis_x_ratio, eq15_H, eq24_E, eq24_P1
-from drafting.vec3 import Vec2, Vec3
+from drafting.core.vec3 import Vec2, Vec3
 
 
 def printed_eq4_gamma(a: float, b: float) -> float:

@@ -9,7 +9,7 @@ drawing fits a sheet at some ISO 5455 scale."""
 
 from __future__ import annotations
 
-from drafting.params import Spec, between, each, half_open_interval, open_interval
+from constructions.params import Spec, between, each, half_open_interval, open_interval
 
 NAME = "hashish-shebl"
 DESCRIPTION = "Hashish & Shebl (1989): focal length c, image point P1, (x1, y1) and swing θ of a tilted photo"

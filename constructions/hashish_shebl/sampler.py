@@ -14,7 +14,7 @@ import random
 from typing import Any
 
 from constructions.hashish_shebl import solver
-from drafting.errors import GeometryError, UserError
+from drafting.core.errors import GeometryError, UserError
 
 ATTEMPTS = 200
 

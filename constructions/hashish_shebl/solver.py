@@ -16,7 +16,7 @@ from constructions.hashish_shebl import analytic
 from constructions.hashish_shebl.params import DESCRIPTION as DESCRIPTION
 from constructions.hashish_shebl.params import NAME as NAME
 from constructions.hashish_shebl.params import SPECS as SPECS
-from drafting.errors import ParamError
+from drafting.core.errors import ParamError
 
 DEFAULTS: dict[str, Any] = {s.key: s.default for s in SPECS}
 

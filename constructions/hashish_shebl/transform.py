@@ -24,7 +24,7 @@ from typing import Any
 from constructions.hashish_shebl import analytic, params
 from constructions.hashish_shebl.params import DEFAULT_P
 from constructions.hashish_shebl.solver import check_cones, format_table
-from drafting.errors import GeometryError, Parallel, ParamError
+from drafting.core.errors import GeometryError, Parallel, ParamError
 
 NAME = params.TRANSFORM_NAME
 DESCRIPTION = params.TRANSFORM_DESCRIPTION

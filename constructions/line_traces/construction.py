@@ -27,11 +27,11 @@ from itertools import pairwise
 from typing import Any
 
 from constructions.line_traces.params import QUADRANTS
-from drafting import geometry as g
-from drafting.geometry import Line, Point
-from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj
-from drafting.steps import LineClass, Step
+from drafting.core import geometry as g
+from drafting.core.geometry import Line, Point
+from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj
+from drafting.tools.instruments import EXACT, Drafter, Pencil
+from drafting.tools.steps import LineClass, Step
 
 C = LineClass
 

@@ -6,7 +6,7 @@ The defaults give a line through the quadrants II, I and IV that draws at 1:1 on
 
 from __future__ import annotations
 
-from drafting.params import Spec
+from constructions.params import Spec
 
 NAME = "line-traces"
 DESCRIPTION = "Horizontal and vertical traces of a line AB, and the quadrants it passes through"

@@ -1,11 +1,11 @@
-"""The degenerate cases of ``line-traces``, each a one-line :class:`~drafting.errors.ParamError`."""
+"""The degenerate cases of ``line-traces``, each a one-line :class:`~drafting.core.errors.ParamError`."""
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 from typing import Any
 
-from drafting.errors import ParamError
+from drafting.core.errors import ParamError
 
 #: relative size under which two coordinates count as equal
 EPS = 1e-9

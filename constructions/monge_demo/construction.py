@@ -13,10 +13,10 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Traces, line_plane, rabat
-from drafting.steps import LineClass, Step, readings
-from drafting.surfaces import height_span, true_length
+from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Traces, line_plane, rabat
+from drafting.dg.surfaces import height_span, true_length
+from drafting.tools.instruments import EXACT, Drafter, Pencil
+from drafting.tools.steps import LineClass, Step, readings
 
 C = LineClass
 A = (10.0, -40.0, 30.0)

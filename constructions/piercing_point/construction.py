@@ -7,7 +7,7 @@ Monge, *Géométrie descriptive* (1799), and every textbook since:
 2. the vertical projecting plane through DE, edge-on in the plan along D′E′, cuts the triangle's
    edges in 1 and 2: 1′, 2′ where D′E′ crosses the edges' plans, 1″, 2″ on the edges'
    elevations by the recall lines; 1″2″ meets D″E″ in I″, and the recall line of I″ meets D′E′
-   in I′ (:func:`drafting.visibility.pierce`);
+   in I′ (:func:`drafting.dg.visibility.pierce`);
 3. I's coordinates read with the scale;
 4. visibility in the plan: where D′E′ crosses an edge's plan, the recall line shows in the
    elevation which of the two is higher; the higher is seen from above. DE changes sides of the
@@ -24,11 +24,11 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from drafting import geometry as g
-from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, View
-from drafting.steps import LineClass, Step
-from drafting.visibility import draw_portions, pierce, portions, seen_in
+from drafting.core import geometry as g
+from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj, View
+from drafting.dg.visibility import draw_portions, pierce, portions, seen_in
+from drafting.tools.instruments import EXACT, Drafter, Pencil
+from drafting.tools.steps import LineClass, Step
 
 C = LineClass
 

@@ -6,7 +6,7 @@ The defaults: DE pierces the triangle inside it, passing in front of an edge in 
 
 from __future__ import annotations
 
-from drafting.params import Spec
+from constructions.params import Spec
 
 NAME = "piercing-point"
 DESCRIPTION = "Point where a line DE pierces the plane of a triangle ABC, and the line's visibility"

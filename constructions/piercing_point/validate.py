@@ -1,4 +1,4 @@
-"""The degenerate cases of ``piercing-point``, each a one-line :class:`~drafting.errors.ParamError`.
+"""The degenerate cases of ``piercing-point``, each a one-line :class:`~drafting.core.errors.ParamError`.
 
 Plain arithmetic on the given numbers (no numpy): ``monge params`` and ``monge solve`` stay quick,
 and :mod:`.analytic` reuses :func:`triangle_normal`.
@@ -10,7 +10,7 @@ import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from drafting.errors import ParamError
+from drafting.core.errors import ParamError
 
 #: relative size under which a length or an angle's sine counts as zero
 EPS = 1e-9

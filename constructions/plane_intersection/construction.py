@@ -7,7 +7,7 @@ points; for two triangles, those where an edge of one pierces the other:
 1. the triangles ABC and DEF by their vertices;
 2. the edges whose plan and elevation both meet the other triangle's may pierce it: each is cut
    with the other triangle's plane by a projecting plane through it, vertical or perpendicular
-   to V, whichever cuts the other triangle's edges themselves (:func:`drafting.visibility.pierce`), and kept if the point lies on the edge and inside the
+   to V, whichever cuts the other triangle's edges themselves (:func:`drafting.dg.visibility.pierce`), and kept if the point lies on the edge and inside the
    other triangle. The first two (in the order AB, BC, CA, DE, EF, FD) are M and N;
 3. MN is the common segment; the coordinates of M and N read with the scale;
 4. visibility in the plan: every edge against the other triangle, decided at a crossing of the
@@ -25,13 +25,13 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from constructions.piercing_point.construction import line_seen
-from drafting import geometry as g
-from drafting.errors import GeometryError
-from drafting.geometry import Point
-from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj
-from drafting.steps import LineClass, Step
-from drafting.visibility import NeedsPiercing, inside, pierce
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError
+from drafting.core.geometry import Point
+from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj
+from drafting.dg.visibility import NeedsPiercing, inside, pierce
+from drafting.tools.instruments import EXACT, Drafter, Pencil
+from drafting.tools.steps import LineClass, Step
 
 C = LineClass
 

@@ -6,7 +6,7 @@ The defaults: two triangles that interlock, an edge of each piercing the other.
 
 from __future__ import annotations
 
-from drafting.params import Spec
+from constructions.params import Spec
 
 NAME = "plane-intersection"
 DESCRIPTION = "Common segment of two crossing triangles ABC and DEF, and the visibility of their edges"

@@ -1,4 +1,4 @@
-"""The degenerate cases of ``plane-intersection``, each a one-line :class:`~drafting.errors.ParamError`.
+"""The degenerate cases of ``plane-intersection``, each a one-line :class:`~drafting.core.errors.ParamError`.
 
 Plain arithmetic on the given numbers (no numpy): ``monge params`` and ``monge solve`` stay quick.
 :func:`crossings` is shared with :mod:`.analytic`: which edges pierce the other triangle.
@@ -10,7 +10,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from constructions.piercing_point.validate import EPS, Vec, check_triangle, cross, dot, norm, sub, vec
-from drafting.errors import ParamError
+from drafting.core.errors import ParamError
 
 #: the edges, in the order they are tried: those of ABC against DEF, then those of DEF against ABC
 EDGES = ("AB", "BC", "CA", "DE", "EF", "FD")

@@ -20,12 +20,12 @@ from __future__ import annotations
 from collections.abc import Iterator, Mapping
 from typing import Any
 
-from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.monge import MongeFrame, place_given
-from drafting.steps import LineClass, Step, readings
-from drafting.surfaces import true_length
-from drafting.vec3 import vec3
-from drafting.views import SpaceLine, join, pierce
+from drafting.core.vec3 import vec3
+from drafting.dg.monge import MongeFrame, place_given
+from drafting.dg.surfaces import true_length
+from drafting.dg.views import SpaceLine, join, pierce
+from drafting.tools.instruments import EXACT, Drafter, Pencil
+from drafting.tools.steps import LineClass, Step, readings
 
 C = LineClass
 

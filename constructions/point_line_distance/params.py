@@ -9,7 +9,7 @@ figure at 1/1.4, filled 50 × 48 %).
 
 from __future__ import annotations
 
-from drafting.params import Spec
+from constructions.params import Spec
 
 NAME = "point-line-distance"
 DESCRIPTION = (

@@ -12,7 +12,7 @@ import math
 import random
 from typing import Any
 
-from drafting import vec3 as v
+from drafting.core import vec3 as v
 
 MIN = math.sin(math.radians(15))
 
@@ -55,7 +55,7 @@ def sample(rng: random.Random) -> dict[str, Any]:
 def fits(values: dict[str, Any]) -> bool:
     """Whether the whole construction (its construction lines too) draws at 1:1 on A3."""
     from constructions.point_line_distance import POINT_LINE_DISTANCE
-    from drafting.errors import UserError
+    from drafting.core.errors import UserError
     from drafting.sheet import parse_scale
 
     try:

@@ -7,9 +7,9 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-from drafting import vec3 as v
-from drafting.errors import ParamError
-from drafting.views import GLANCING
+from drafting.core import vec3 as v
+from drafting.core.errors import ParamError
+from drafting.dg.views import GLANCING
 
 #: relative tolerance below which a configuration counts as degenerate
 EPS = 1e-9

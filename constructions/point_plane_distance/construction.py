@@ -22,12 +22,10 @@ from collections.abc import Iterator, Mapping
 from typing import Any
 
 from constructions.point_line_distance.construction import distance_and_foot
-from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.monge import PLAN, MongeFrame, place_given
-from drafting.steps import LineClass, Step
-from drafting.surfaces import true_length
-from drafting.vec3 import vec3
-from drafting.views import (
+from drafting.core.vec3 import vec3
+from drafting.dg.monge import PLAN, MongeFrame, place_given
+from drafting.dg.surfaces import true_length
+from drafting.dg.views import (
     SpaceLine,
     draw_beyond,
     frontal,
@@ -37,6 +35,8 @@ from drafting.views import (
     segment_past,
     set_square,
 )
+from drafting.tools.instruments import EXACT, Drafter, Pencil
+from drafting.tools.steps import LineClass, Step
 
 C = LineClass
 

@@ -7,7 +7,7 @@ above H), sized to draw at 1:1 on A3.
 
 from __future__ import annotations
 
-from drafting.params import Spec
+from constructions.params import Spec
 
 NAME = "point-plane-distance"
 DESCRIPTION = (

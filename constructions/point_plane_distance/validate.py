@@ -7,9 +7,9 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-from drafting import vec3 as v
-from drafting.errors import ParamError
-from drafting.views import GLANCING
+from drafting.core import vec3 as v
+from drafting.core.errors import ParamError
+from drafting.dg.views import GLANCING
 
 #: relative tolerance below which a configuration counts as degenerate
 EPS = 1e-9
@@ -41,7 +41,7 @@ def check_plane(n: tuple[float, float, float], key: str, value: Any) -> None:
 def check_perpendicular(n: tuple[float, float, float], key: str, value: Any) -> None:
     """The perpendicular's projections must not both run along the recall lines: a plane parallel
     to the ground line has profile lines as its perpendiculars, which no projecting plane through
-    them can pierce in the two views (:data:`drafting.views.GLANCING`)."""
+    them can pierce in the two views (:data:`drafting.dg.views.GLANCING`)."""
     in_plan = abs(n[1]) / math.hypot(n[0], n[1])
     in_elev = abs(n[1]) / math.hypot(n[1], n[2])
     if in_plan < GLANCING and in_elev < GLANCING:

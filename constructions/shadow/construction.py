@@ -27,12 +27,12 @@ from collections.abc import Iterator, Mapping
 from itertools import pairwise
 from typing import Any
 
-from drafting.geometry import Point
-from drafting.instruments import EXACT, Drafter, GivenValue, Pencil
-from drafting.light import Shadow, lying_on, ray, shadow, shadow_segment
-from drafting.monge import ELEVATION, MongeFrame, Proj
-from drafting.steps import LineClass, Step, readings
-from drafting.vec3 import vec3
+from drafting.core.geometry import Point
+from drafting.core.vec3 import vec3
+from drafting.dg.light import Shadow, lying_on, ray, shadow, shadow_segment
+from drafting.dg.monge import ELEVATION, MongeFrame, Proj
+from drafting.tools.instruments import EXACT, Drafter, GivenValue, Pencil
+from drafting.tools.steps import LineClass, Step, readings
 
 C = LineClass
 

@@ -9,7 +9,7 @@ loading drafting or analytic code.
 
 from __future__ import annotations
 
-from drafting.params import Spec, open_interval, positive
+from constructions.params import Spec, open_interval, positive
 
 NAME = "shadow"
 DESCRIPTION = (

@@ -50,7 +50,7 @@ def sample(rng: random.Random) -> dict[str, Any]:
 def fits(values: dict[str, Any]) -> bool:
     """Whether the whole construction draws at 1:1 on A3."""
     from constructions.shadow import SHADOW
-    from drafting.errors import UserError
+    from drafting.core.errors import UserError
     from drafting.sheet import parse_scale
 
     try:

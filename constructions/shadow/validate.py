@@ -6,7 +6,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from drafting.errors import ParamError
+from drafting.core.errors import ParamError
 
 
 def validate(values: Mapping[str, Any]) -> None:

@@ -25,17 +25,17 @@ from __future__ import annotations
 from collections.abc import Iterator, Mapping
 from typing import Any
 
-from drafting.geometry import Line
-from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj
-from drafting.steps import LineClass, Step, readings
-from drafting.vec3 import vec3
-from drafting.views import (
+from drafting.core.geometry import Line
+from drafting.core.vec3 import vec3
+from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj
+from drafting.dg.views import (
     Chain,
     fold_parallel,
     fold_perpendicular,
     recall_by_height,
 )
+from drafting.tools.instruments import EXACT, Drafter, Pencil
+from drafting.tools.steps import LineClass, Step, readings
 
 C = LineClass
 

@@ -6,7 +6,7 @@ The defaults are a textbook configuration in the first dihedral, sized to draw a
 
 from __future__ import annotations
 
-from drafting.params import Spec
+from constructions.params import Spec
 
 NAME = "skew-lines"
 DESCRIPTION = (

@@ -6,8 +6,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
-from drafting import vec3 as v
-from drafting.errors import ParamError
+from drafting.core import vec3 as v
+from drafting.core.errors import ParamError
 
 #: relative tolerance below which a configuration counts as degenerate
 EPS = 1e-9

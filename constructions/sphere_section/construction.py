@@ -26,13 +26,12 @@ from collections.abc import Mapping
 from typing import Any
 
 from constructions.revolution_section import Given, begin, edge_words, points_on_levels
-from drafting import geometry as g
-from drafting.conics import ellipse_arcs, ellipse_by_conjugates
-from drafting.errors import NoIntersection, Tangent
-from drafting.geometry import Circle, Ellipse, Line, Point
-from drafting.instruments import EXACT, Drafter, GivenValue, Pencil
-from drafting.monge import MongeFrame, Proj
-from drafting.sections import (
+from drafting.core import geometry as g
+from drafting.core.errors import NoIntersection, Tangent
+from drafting.core.geometry import Circle, Ellipse, Line, Point
+from drafting.dg.conics import ellipse_arcs, ellipse_by_conjugates
+from drafting.dg.monge import MongeFrame, Proj
+from drafting.dg.sections import (
     EdgeView,
     GivenPlane,
     Revolution,
@@ -44,7 +43,8 @@ from drafting.sections import (
     place_plane,
     to_edge,
 )
-from drafting.steps import LineClass, Step, readings
+from drafting.tools.instruments import EXACT, Drafter, GivenValue, Pencil
+from drafting.tools.steps import LineClass, Step, readings
 
 C = LineClass
 

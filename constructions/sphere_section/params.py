@@ -5,8 +5,8 @@ plane. Light on purpose: the package's ``__init__`` reads them without loading a
 from __future__ import annotations
 
 from constructions.cone_section.params import PLANE_SPECS, whole_range
-from drafting.params import Spec, positive
-from drafting.record import replace
+from constructions.params import Spec, positive
+from drafting.core.record import replace
 
 NAME = "sphere-section"
 DESCRIPTION = "Plane section of a sphere: the circle as ellipses in both views, in true size by rabatment"

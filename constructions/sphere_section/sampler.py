@@ -9,7 +9,7 @@ import random
 from typing import Any
 
 from constructions.cone_section.sampler import plane_through
-from drafting.errors import GeometryError, UserError
+from drafting.core.errors import GeometryError, UserError
 
 
 def _draw(rng: random.Random) -> dict[str, Any]:

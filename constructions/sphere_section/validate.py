@@ -8,8 +8,8 @@ from collections.abc import Mapping
 from typing import Any
 
 from constructions.cone_section.validate import check_plane, plane_normal, plane_points
-from drafting import vec3 as v3
-from drafting.errors import ParamError
+from drafting.core import vec3 as v3
+from drafting.core.errors import ParamError
 
 #: relative tolerance of the tangency decision, as the drawing's
 TANGENT_TOL = 1e-9

@@ -21,11 +21,11 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-from drafting import geometry as g
-from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.monge import MongeFrame, aux_view, project
-from drafting.revolution import make_frontal, read_inclination
-from drafting.steps import LineClass, Step
+from drafting.core import geometry as g
+from drafting.dg.monge import MongeFrame, aux_view, project
+from drafting.dg.revolution import make_frontal, read_inclination
+from drafting.tools.instruments import EXACT, Drafter, Pencil
+from drafting.tools.steps import LineClass, Step
 
 C = LineClass
 

@@ -6,7 +6,7 @@ The defaults lie in the first quadrant and draw at 1:1 on A3.
 
 from __future__ import annotations
 
-from drafting.params import Spec
+from constructions.params import Spec
 
 NAME = "true-length"
 DESCRIPTION = (

@@ -1,4 +1,4 @@
-"""The degenerate cases of ``true-length``, each a one-line :class:`~drafting.errors.ParamError`."""
+"""The degenerate cases of ``true-length``, each a one-line :class:`~drafting.core.errors.ParamError`."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-from drafting.errors import ParamError
+from drafting.core.errors import ParamError
 
 #: relative size under which two projections count as one point
 EPS = 1e-9

@@ -10,7 +10,7 @@ the horizontal plane through that line shows in true shape in the plan.
    1′ on the side's plan; h′ = M′1′ is the hinge;
 3. each other vertex P is revolved about h′: on the perpendicular from P′ to h′, at the
    hypotenuse of the right triangle whose legs are P′'s distance from h′ and P's height above h
-   (taken from the elevation with the divider) — :func:`drafting.monge.rabat`; M stays put;
+   (taken from the elevation with the divider) — :func:`drafting.dg.monge.rabat`; M stays put;
 4. the sides of (A)(B)(C) read with the scale;
 5. its angles read with the protractor; the height from (C) onto (A)(B) read with the scale,
    and the area as ½·c·h_c — the product of two readings (no reading of an area exists).
@@ -26,11 +26,11 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from drafting import geometry as g
-from drafting.geometry import Line, Point
-from drafting.instruments import EXACT, Drafter, Pencil
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, rabat
-from drafting.steps import LineClass, Step
+from drafting.core import geometry as g
+from drafting.core.geometry import Line, Point
+from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj, rabat
+from drafting.tools.instruments import EXACT, Drafter, Pencil
+from drafting.tools.steps import LineClass, Step
 
 C = LineClass
 

@@ -6,7 +6,7 @@ The defaults: a triangle in the first quadrant, inclined to both projection plan
 
 from __future__ import annotations
 
-from drafting.params import Spec
+from constructions.params import Spec
 
 NAME = "true-shape"
 DESCRIPTION = "True shape of a triangle ABC by rabatment about a horizontal: sides, angles and area"

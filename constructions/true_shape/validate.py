@@ -1,4 +1,4 @@
-"""The degenerate cases of ``true-shape``, each a one-line :class:`~drafting.errors.ParamError`."""
+"""The degenerate cases of ``true-shape``, each a one-line :class:`~drafting.core.errors.ParamError`."""
 
 from __future__ import annotations
 

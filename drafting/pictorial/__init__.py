@@ -15,12 +15,13 @@ The package, by concern:
   projected into steps of sheet elements with hidden lines dashed (ISO 128);
 - :mod:`~drafting.pictorial.transform` — finished drawings scaled and moved on the sheet.
 
-The 3D vector helpers are :mod:`drafting.vec3` (re-exported here). Only the face visibility and
+The 3D vector helpers are :mod:`drafting.core.vec3` (re-exported here). Only the face visibility and
 the painting import shapely, inside the calls: importing this package costs nothing.
 """
 
 from __future__ import annotations
 
+from drafting.core.vec3 import Vec2, Vec3, add, cross, dot, lerp, mul, norm, perpendicular, sub, unit, vec3
 from drafting.pictorial.conics import (
     Ellipse3,
     parallel_tangent_params,
@@ -33,7 +34,6 @@ from drafting.pictorial.paint import split_polygon
 from drafting.pictorial.projection import VIEW, Pictorial
 from drafting.pictorial.scene import ARROW_TIP, CURVE_CHORDS, C, Scene
 from drafting.pictorial.transform import extent, transform_shape, transform_steps, translate_label
-from drafting.vec3 import Vec2, Vec3, add, cross, dot, lerp, mul, norm, perpendicular, sub, unit, vec3
 
 __all__ = [
     "ARROW_TIP",

@@ -12,10 +12,10 @@ import math
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
-from drafting.errors import GeometryError
-from drafting.geometry import Ellipse
-from drafting.record import record
-from drafting.vec3 import Vec2, Vec3, add, cross, dot, mul, norm, perpendicular, sub, unit, vec3
+from drafting.core.errors import GeometryError
+from drafting.core.geometry import Ellipse
+from drafting.core.record import record
+from drafting.core.vec3 import Vec2, Vec3, add, cross, dot, mul, norm, perpendicular, sub, unit, vec3
 
 if TYPE_CHECKING:
     from drafting.pictorial.projection import Pictorial
@@ -59,9 +59,9 @@ class Ellipse3:
         return add(self.center, add(mul(c, self.u), mul(s, self.v)))
 
     def projected(self, proj: Pictorial) -> Ellipse:
-        """Its image: :class:`~drafting.geometry.Ellipse` by conjugate semi-diameters.
+        """Its image: :class:`~drafting.core.geometry.Ellipse` by conjugate semi-diameters.
 
-        Raises :class:`~drafting.errors.GeometryError` when its plane is seen edge-on.
+        Raises :class:`~drafting.core.errors.GeometryError` when its plane is seen edge-on.
         """
         return Ellipse(proj.project(self.center), proj.image(self.u), proj.image(self.v))
 

@@ -21,11 +21,11 @@ import math
 from collections.abc import Sequence
 from typing import Any
 
-from drafting.errors import GeometryError
-from drafting.geometry import Ellipse
+from drafting.core.errors import GeometryError
+from drafting.core.geometry import Ellipse
+from drafting.core.vec3 import Vec2, Vec3, add, dot, mul, norm, sub, unit, vec3
 from drafting.pictorial.conics import Ellipse3, segment_ellipse_params, segment_segment_param
 from drafting.pictorial.projection import Pictorial
-from drafting.vec3 import Vec2, Vec3, add, dot, mul, norm, sub, unit, vec3
 
 
 class Face:

@@ -12,9 +12,9 @@ from __future__ import annotations
 import itertools
 from collections.abc import Sequence
 
+from drafting.core.vec3 import Vec2, Vec3, add, cross, dot, lerp, mul
 from drafting.pictorial.occluders import Face
 from drafting.pictorial.projection import Pictorial
-from drafting.vec3 import Vec2, Vec3, add, cross, dot, lerp, mul
 
 #: a shaded face as asked for: (face, fill colour, label)
 Fill = tuple[Face, str | None, str | None]

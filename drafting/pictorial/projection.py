@@ -34,10 +34,10 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from drafting.errors import GeometryError
-from drafting.geometry import Point
-from drafting.record import field, record
-from drafting.vec3 import Vec2, Vec3, cross, dot, norm, unit
+from drafting.core.errors import GeometryError
+from drafting.core.geometry import Point
+from drafting.core.record import field, record
+from drafting.core.vec3 import Vec2, Vec3, cross, dot, norm, unit
 
 #: The view tag of every sheet value a pictorial projection makes.
 VIEW = "pictorial"
@@ -76,7 +76,7 @@ class Pictorial:
         )
 
     def project(self, X: Sequence[float], view: str = VIEW) -> Point:
-        """The image of model point ``X`` as a sheet :class:`~drafting.geometry.Point` (y down)."""
+        """The image of model point ``X`` as a sheet :class:`~drafting.core.geometry.Point` (y down)."""
         x, y = self.xy(X)
         return Point(x, y, view)
 

@@ -10,7 +10,7 @@ in model space; :meth:`Scene.steps` projects them and classifies the line work e
 - hidden pieces are drawn in :attr:`LineClass.HIDDEN` (ISO 128 dashed), visible ones in their own
   class. Curves (circles, ellipses, arcs) are classified chord by chord on a fine polygon (192
   chords a turn, 0.01 % of the radius from the true curve); a curve that is visible throughout is
-  drawn as an exact :class:`~drafting.geometry.Ellipse`.
+  drawn as an exact :class:`~drafting.core.geometry.Ellipse`.
 
 Shaded faces are painted under all line work, back to front (:mod:`drafting.pictorial.paint`).
 
@@ -25,15 +25,15 @@ import math
 from collections.abc import Sequence
 from typing import Any, Literal
 
-from drafting.errors import GeometryError
-from drafting.geometry import Point, Polyline, Segment, Shape
+from drafting.core.errors import GeometryError
+from drafting.core.geometry import Point, Polyline, Segment, Shape
+from drafting.core.record import record
+from drafting.core.vec3 import Vec3, add, dot, lerp, mul, norm, sub, unit, vec3
 from drafting.pictorial.conics import Ellipse3, tangent_params
 from drafting.pictorial.occluders import Cylinder, Face, Occluder
 from drafting.pictorial.paint import paint
 from drafting.pictorial.projection import Pictorial
-from drafting.record import record
-from drafting.steps import Element, LineClass, Step
-from drafting.vec3 import Vec3, add, dot, lerp, mul, norm, sub, unit, vec3
+from drafting.tools.steps import Element, LineClass, Step
 
 C = LineClass
 

@@ -6,12 +6,12 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
-from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment, Shape
-from drafting.record import replace
-from drafting.steps import Step
+from drafting.core.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment, Shape
+from drafting.core.record import replace
+from drafting.tools.steps import Step
 
 if TYPE_CHECKING:
-    from drafting.labels import PlacedLabel
+    from drafting.sheet.labels import PlacedLabel
 
 
 def transform_shape(shape: Shape, k: float, dx: float, dy: float) -> Shape:
@@ -65,8 +65,8 @@ def translate_label(lab: PlacedLabel, dx: float, dy: float) -> PlacedLabel:
 
 def extent(steps: Iterable[Step]) -> tuple[float, float, float, float]:
     """The bounding box (x0, y0, x1, y1) of the line work of ``steps`` (sheet mm)."""
-    from drafting.labels import shape_coords
     from drafting.sheet import Rect
+    from drafting.sheet.labels import shape_coords
 
     big = Rect(-1e6, -1e6, 2e6, 2e6)
     xs: list[float] = []

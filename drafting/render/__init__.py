@@ -1,4 +1,4 @@
-"""Renderers: a :class:`~drafting.plate.Plate` laid out once into the render model
+"""Renderers: a :class:`~drafting.sheet.plate.Plate` laid out once into the render model
 (:mod:`.scene` → :mod:`.model`), then drawn by one backend per format.
 
 :data:`BACKENDS` maps a format to the module and function that draws it (``module:function``,
@@ -8,8 +8,8 @@ imported on first use, as matplotlib's backend table): SVG (:mod:`.svg`), PDF dr
 series=…, dpi=…, cache=…)`` and returns file name → content; ``cache`` shares the layout and the
 documents between the backends of one build.
 
-:func:`build_outputs` renders everything a build asks for into memory, :func:`write_plate` then
-writes it atomically (:func:`drafting.output.write_all`): a build that fails leaves earlier files
+:func:`build_outputs` renders everything a build asks for into memory, :func:`plates.output.write_plate` then
+writes it atomically (:func:`plates.output.write_all`): a build that fails leaves earlier files
 untouched. File names: ``STEM.svg``, ``STEM.pdf``, ``STEM.png``; for a step series
 ``STEM-step-K.svg`` and ``STEM-step-K.png`` per step and one multi-page ``STEM.pdf``. A figure
 (:attr:`Plate.figure`) is drawn by :mod:`.figure`, without a sheet.
@@ -18,12 +18,10 @@ untouched. File names: ``STEM.svg``, ``STEM.pdf``, ``STEM.png``; for a step seri
 from __future__ import annotations
 
 import importlib
-import os
 from collections.abc import Callable, Iterable
-from pathlib import Path
 from typing import Any
 
-from drafting.plate import Plate
+from drafting.sheet.plate import Plate
 
 #: format → the backend's ``module:function``
 BACKENDS: dict[str, str] = {
@@ -35,7 +33,7 @@ BACKENDS: dict[str, str] = {
 }
 FORMATS = tuple(BACKENDS)
 
-__all__ = ["BACKENDS", "FORMATS", "backend", "build_outputs", "write_plate"]
+__all__ = ["BACKENDS", "FORMATS", "backend", "build_outputs"]
 
 
 def backend(fmt: str) -> Callable[..., dict[str, bytes | str]]:
@@ -52,7 +50,7 @@ def build_outputs(
     fmts = list(dict.fromkeys(f.lower() for f in formats))
     bad = [f for f in fmts if f not in BACKENDS]
     if bad:
-        from drafting.errors import UserError
+        from drafting.core.errors import UserError
 
         raise UserError(f"format {','.join(bad)}: allowed formats are {', '.join(FORMATS)}")
     files: dict[str, bytes | str] = {}
@@ -60,20 +58,3 @@ def build_outputs(
     for fmt in fmts:
         files.update(backend(fmt)(plate, stem, dpi=dpi, series=series and bool(plate.steps), cache=cache))
     return files
-
-
-def write_plate(
-    plate: Plate,
-    out_dir: str | os.PathLike[str],
-    stem: str,
-    formats: Iterable[str] = ("svg",),
-    *,
-    dpi: float = 150,
-    series: bool = False,
-) -> list[Path]:
-    """Render and write the plate's files into ``out_dir`` atomically; returns the paths written."""
-    from drafting.output import write_all
-
-    files = build_outputs(plate, stem, formats, dpi=dpi, series=series)
-    out = Path(out_dir)
-    return write_all({out / name: data for name, data in files.items()})

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from drafting.plate import Plate
 from drafting.render import model as m
+from drafting.sheet.plate import Plate
 
 
 def _layout(plate: Plate, cache: dict[str, Any]) -> Any:

@@ -25,10 +25,10 @@ What the drawing holds
   2.54 mm dash) 24 d / 2.54 · k, the auxiliary lines' ``DOT`` (a 0.508 mm period) 4.1 d / 0.508 · k;
   ``$LTSCALE`` = 1 and ``$PSLTSCALE`` = 0, so the dashes have
   their ISO length on paper both in model space and through the viewport.
-- **Labels** are TEXT (the ``_x`` subscript markup of :mod:`drafting.lettering` as Unicode
+- **Labels** are TEXT (the ``_x`` subscript markup of :mod:`drafting.sheet.lettering` as Unicode
   subscripts: :func:`dxf_text`) in the text style ``MONGE`` (DejaVu Sans, which has every Greek
   letter, prime and subscript digit the papers use), at the labels' cap height, centred where
-  :mod:`drafting.labels` placed them. The sheet's lettering is TEXT in paper space.
+  :mod:`drafting.sheet.labels` placed them. The sheet's lettering is TEXT in paper space.
 - **Points** are a cross (and a ring for a result) as on the sheet, plus a POINT entity at the
   exact position; every labelled element's entities carry XDATA ``MONGE``: the element's id and
   label, so a CAD user (and a test) finds ``O″`` by name.
@@ -44,11 +44,10 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from typing import TYPE_CHECKING, Any
 
-from drafting import lettering
-from drafting.plate import Plate
 from drafting.render import model as m
 from drafting.render.style import POINT_CROSS, RESULT_RING, rgb
-from drafting.sheet import Box, Group, Lettering, Prim, Stroke
+from drafting.sheet import Box, Group, Lettering, Prim, Stroke, lettering
+from drafting.sheet.plate import Plate
 
 if TYPE_CHECKING:
     from ezdxf.colors import RGB
@@ -90,7 +89,7 @@ def model_unit(text: str, model_per_mm: float) -> int:
     """The DXF ``$INSUNITS`` code of the model unit that a scale implies: a ratio 1 : N drawn at
     ``model_per_mm`` units per mm makes the unit N / ``model_per_mm`` mm (1:1 at 0.1 units per mm:
     cm; 1:10000 at 10 per mm: m). 0 (unitless) when the ratio cannot be read or names no unit."""
-    from drafting.errors import UserError
+    from drafting.core.errors import UserError
     from drafting.sheet import parse_scale
 
     try:
@@ -123,7 +122,7 @@ _SUP = dict(zip("0123456789+-=()ni−", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽
 
 
 def dxf_text(text: str) -> str:
-    """A label's text for DXF TEXT: the ``_x`` / ``_{xy}`` markup of :mod:`drafting.lettering` as
+    """A label's text for DXF TEXT: the ``_x`` / ``_{xy}`` markup of :mod:`drafting.sheet.lettering` as
     Unicode subscripts (``h_ρ`` → ``hᵨ``, ``P₁`` stays), which every viewer draws; a subscript
     without a Unicode form keeps its markup as written (``X_P₁``: MTEXT stacking would be the
     alternative, but ezdxf's own viewer draws it wrong)."""

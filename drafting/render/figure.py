@@ -7,7 +7,7 @@ figure is exactly that wide, line weights and lettering keeping their sizes (a f
 book's column keeps 0.5/0.25 mm lines and legible labels); its ``data-scale`` then says the
 scale it was drawn at.
 
-Labels are placed with :mod:`drafting.labels` under the plates' rules (the same candidates, the
+Labels are placed with :mod:`drafting.sheet.labels` under the plates' rules (the same candidates, the
 same gap between labels, the same lettering), inside a frame 40 mm around the line work; the
 figure's box then includes them. A figure keeps its labels twice as far from line work as a
 plate (:data:`FIGURE_CLEARANCE`) and off the result points' rings, its own point's too: its
@@ -26,25 +26,25 @@ import re
 from collections.abc import Iterable, Sequence
 
 from drafting import __version__
-from drafting.errors import UserError
-from drafting.geometry import Point
-from drafting.labels import Obstacles, PlacedLabel, place_labels, request_for, shape_coords
+from drafting.core.errors import UserError
+from drafting.core.geometry import Point
+from drafting.core.record import record, replace
 from drafting.pictorial import extent, transform_steps, translate_label
-from drafting.plate import Figure, Plate
-from drafting.record import record, replace
 from drafting.render import model as m
 from drafting.render.scene import Ids, Placement, step_layer
 from drafting.render.style import RESULT_RING, weight
 from drafting.render.svg import emit, esc, num
 from drafting.sheet import Rect, Scale, parse_scale
-from drafting.steps import LineClass, Step
+from drafting.sheet.labels import Obstacles, PlacedLabel, place_labels, request_for, shape_coords
+from drafting.sheet.plate import Figure, Plate
+from drafting.tools.steps import LineClass, Step
 
 #: Room (mm) around the line work where labels may go.
 LABEL_ROOM = 40.0
 #: Room (mm) kept around the line work's sampled extent for stroke widths, point rings, arrowheads.
 INK_PAD = 1.0
 #: Clearance (mm) between a figure's label box and its line work, beyond the strokes' half-width:
-#: twice the plates' (:data:`drafting.labels.CLEARANCE`). A figure's 2.5 mm lettering set in a
+#: twice the plates' (:data:`drafting.sheet.labels.CLEARANCE`). A figure's 2.5 mm lettering set in a
 #: column at 150 dpi reads as touching a line 0.4 mm away (issue 13: "P₁ on the cylinder").
 FIGURE_CLEARANCE = 0.8
 
@@ -55,7 +55,7 @@ _PER_UNIT = {"mm": 1.0, "cm": 10.0, "in": 25.4}
 def parse_width(text: str) -> float:
     """``"120mm"``, ``"12cm"``, ``"4.7in"`` or ``"120"`` (mm) → millimetres.
 
-    Raises :class:`~drafting.errors.UserError` naming the value and the allowed forms.
+    Raises :class:`~drafting.core.errors.UserError` naming the value and the allowed forms.
     """
     m = _WIDTH_RE.fullmatch(text)
     if not m:

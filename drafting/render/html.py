@@ -3,7 +3,7 @@ disk in any current browser, like GeoGebra's navigation bar with its constructio
 
 The page holds the plate as inline SVG (:func:`drafting.render.svg.emit` of the render model: step
 layers ``g.step[data-step="k"]``, line-class sub-layers ``g.<class>``, label layers
-``g.labels``), the construction protocol (:func:`drafting.steps.protocol`) step by step, the
+``g.labels``), the construction protocol (:func:`drafting.tools.steps.protocol`) step by step, the
 results table, a small script and its CSS. No external reference, no network, no build step.
 
 What it does
@@ -13,7 +13,7 @@ What it does
   :data:`~drafting.render.style.HIGHLIGHT`); later steps are not displayed (``display: none``).
 - The pane ``#protocol`` beside the drawing shows the protocol of steps 1…k, the current one
   marked, and the results table with the readings taken so far (the rest "…"); the sheet's own
-  results table fills in the same way (:meth:`drafting.plate.Table.upto`: one copy per step).
+  results table fills in the same way (:meth:`drafting.sheet.plate.Table.upto`: one copy per step).
 - Toggles for construction, auxiliary, hidden and recall lines and for labels; zoom by wheel and
   pan by drag, with a reset (button ``#reset`` or key 0).
 - Printing prints the full plate at scale: every step, no highlight, the SVG ``W mm × H mm`` on
@@ -37,11 +37,11 @@ from __future__ import annotations
 import html
 from typing import Any
 
-from drafting.plate import Plate, Scale, Table
-from drafting.record import replace
+from drafting.core.record import replace
 from drafting.render import model as m
 from drafting.render.style import HIGHLIGHT
-from drafting.steps import protocol
+from drafting.sheet.plate import Plate, Scale, Table
+from drafting.tools.steps import protocol
 
 __all__ = ["PACE_MS", "TOGGLES", "backend", "document", "player_html"]
 
@@ -116,7 +116,7 @@ def _svg(doc: m.Doc) -> str:
 
 def _marked(text: str) -> str:
     """Text with the lettering markup (``X_P₁``, ``x_{12}``) as HTML ``<sub>``/``<sup>``, escaped."""
-    from drafting import lettering
+    from drafting.sheet import lettering
 
     if "_" not in text:
         return html.escape(text)

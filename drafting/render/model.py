@@ -1,6 +1,6 @@
 """The render model: a plate laid out once into positioned primitives, which every backend draws.
 
-:func:`drafting.render.scene.scene` turns a :class:`~drafting.plate.Plate` and its
+:func:`drafting.render.scene.scene` turns a :class:`~drafting.sheet.plate.Plate` and its
 :class:`~drafting.render.scene.Placement` into a :class:`Doc`: a tree of :class:`Layer` groups (the
 sheet, one per step with one per line class and one for labels, the annotations) holding
 primitives in sheet millimetres (y down): marks (points), lines, circles, arcs, ellipses,
@@ -13,7 +13,7 @@ re-measures with. Backends (:mod:`.svg`, :mod:`.pdf`, :mod:`.dxf`, :mod:`.html`)
 
 from __future__ import annotations
 
-from drafting.record import record
+from drafting.core.record import record
 from drafting.sheet import Box, Group, Lettering, Stroke
 
 __all__ = [

@@ -6,7 +6,7 @@ coordinate transform maps millimetres with y down onto PDF points, and the line 
 patterns and colours are those of the ISO 128 table (:mod:`drafting.render.style`) that the SVG
 uses. The stroked lettering is drawn glyph by glyph: each glyph's strokes are written in its own
 units, the same text wherever it is lettered, and placed by a scaling and a shift
-(:func:`drafting.lettering.glyph_runs`), so that a table of figures costs a few numbers a glyph
+(:func:`drafting.sheet.lettering.glyph_runs`), so that a table of figures costs a few numbers a glyph
 and compresses to little (the map net's PDF: 23 kB, 78 kB with every point in sheet mm). Under
 it the same text is written invisibly (text render mode 3, Helvetica, not embedded), so that a
 reader can search and copy the plate's labels, titles and tables.
@@ -27,11 +27,11 @@ import math
 from collections.abc import Iterable, Sequence
 from typing import Any
 
-from drafting import __version__, lettering
-from drafting.plate import Plate
+from drafting import __version__
 from drafting.render import model as m
 from drafting.render.style import RESULT_RING, rgb
-from drafting.sheet import Box, Group, Lettering, Stroke
+from drafting.sheet import Box, Group, Lettering, Stroke, lettering
+from drafting.sheet.plate import Plate
 
 CREATOR = f"Monge {__version__}"
 PT_PER_MM = 72.0 / 25.4

@@ -10,7 +10,7 @@ The image carries its resolution: a ``pHYs`` chunk right after ``IHDR`` with the
 
 Before anything is rendered the image size is checked: at most :data:`MAX_SIDE_PX` pixels a side
 (cairo's limit for an image surface) and :data:`MAX_PIXELS` pixels in all (4 bytes a pixel: 1 GB
-of memory for the surface alone). A larger image raises :class:`~drafting.errors.ImageSizeError`
+of memory for the surface alone). A larger image raises :class:`~drafting.core.errors.ImageSizeError`
 naming the size and the largest dpi that works for that sheet, e.g. ``dpi 1000: the A1 sheet
 (841 × 594 mm) at 1000 dpi is 33110 × 23386 px, more than 32767 px a side and more than 250
 million pixels; the largest dpi for it is 568``.
@@ -24,8 +24,8 @@ import re
 import struct
 import zlib
 
-from drafting.errors import ImageSizeError
-from drafting.plate import Plate
+from drafting.core.errors import ImageSizeError
+from drafting.sheet.plate import Plate
 
 DEFAULT_DPI = 150
 #: The most pixels a side: cairo's image surfaces are limited to 32767.
@@ -106,7 +106,7 @@ def _what(svg: str) -> str:
 
 
 def check_size(svg: str, dpi: float) -> None:
-    """Raise :class:`~drafting.errors.ImageSizeError` if the SVG at ``dpi`` is too large an image."""
+    """Raise :class:`~drafting.core.errors.ImageSizeError` if the SVG at ``dpi`` is too large an image."""
     size = png_size(svg, dpi)
     if size is None or _fits(size):
         return
@@ -208,7 +208,7 @@ def svg_to_png(svg: str, dpi: float = DEFAULT_DPI, *, transparent: bool = False)
     """Rasterise an SVG document (sized in mm) at ``dpi`` on white (or, with ``transparent``, on
     nothing: an RGBA image for printing on film); A3 at 150 dpi is 2480 × 1754 px.
 
-    The PNG records ``dpi`` (``pHYs``). Raises :class:`~drafting.errors.ImageSizeError` before
+    The PNG records ``dpi`` (``pHYs``). Raises :class:`~drafting.core.errors.ImageSizeError` before
     rendering if the image would exceed :data:`MAX_SIDE_PX` a side or :data:`MAX_PIXELS` in all.
     """
     if not (dpi > 0 and math.isfinite(dpi)):

@@ -10,10 +10,10 @@ from __future__ import annotations
 
 import math
 
-from drafting.geometry import Arc, Circle, Ellipse, Point, Polyline, Segment
-from drafting.plate import Plate, StepMarker, Table, ViewInfo
+from drafting.core.geometry import Arc, Circle, Ellipse, Point, Polyline, Segment
 from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar, drawing_area
-from drafting.steps import Element, LineClass, Step
+from drafting.sheet.plate import Plate, StepMarker, Table, ViewInfo
+from drafting.tools.steps import Element, LineClass, Step
 
 C = LineClass
 

@@ -11,7 +11,7 @@ What the model holds, and so every backend draws:
   segment with arrowheads at both ends, an arc (an angle arc) with arrowheads at both ends, an
   open polyline (a leader) with an arrowhead at its last point. A polyline element with a
   ``fill`` (:attr:`Element.fill`) is a filled area without stroke.
-- Labels are lettering (:mod:`drafting.lettering`) centred where :mod:`drafting.labels` placed
+- Labels are lettering (:mod:`drafting.sheet.lettering`) centred where :mod:`drafting.sheet.labels` placed
   them, with ``data-text`` and ``data-bbox`` and a leader where they stand off their element.
 """
 
@@ -21,19 +21,9 @@ import math
 import re
 from collections.abc import Sequence
 
-from drafting import lettering
-from drafting.clipping import clip_line
-from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment
-from drafting.labels import (
-    LabelRequest,
-    Obstacles,
-    PlacedLabel,
-    place_labels,
-    request_for,
-    shape_coords,
-)
-from drafting.plate import Plate, Table
-from drafting.record import record
+from drafting.core.clipping import clip_line
+from drafting.core.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment
+from drafting.core.record import record
 from drafting.render import model as m
 from drafting.render.style import (
     ARROW_HALF_ANGLE,
@@ -55,12 +45,22 @@ from drafting.sheet import (
     Sheet,
     Stroke,
     frame,
+    lettering,
     scale_bar,
     scale_bar_extent,
     title_block,
     title_block_rect,
 )
-from drafting.steps import Element, LineClass, Step
+from drafting.sheet.labels import (
+    LabelRequest,
+    Obstacles,
+    PlacedLabel,
+    place_labels,
+    request_for,
+    shape_coords,
+)
+from drafting.sheet.plate import Plate, Table
+from drafting.tools.steps import Element, LineClass, Step
 
 _MARKER_R = MARKER_RADIUS
 _ID_BAD = re.compile(r"[^A-Za-z0-9_.-]")

@@ -1,7 +1,7 @@
 """The ISO 128 style table: line weights, dash patterns and colours of each line class.
 
 One table that every backend reads (SVG, PDF, DXF, HTML): wide and thin lines in a 2:1 ratio
-(:attr:`~drafting.plate.Plate.line_width`, thin half of it); given lines wide; result lines
+(:attr:`~drafting.sheet.plate.Plate.line_width`, thin half of it); given lines wide; result lines
 extra wide, the next ISO 128 width above wide (1.4 × wide: 0.7 mm on a 0.5 mm plate), as
 descriptive geometry draws its results boldest; construction, recall, auxiliary, reference and
 dimension lines thin; hidden lines thin dashed (dash 12d, gap 3d), axes thin long-dash–dot (24d,
@@ -17,7 +17,7 @@ steps before it.
 
 from __future__ import annotations
 
-from drafting.steps import LineClass
+from drafting.tools.steps import LineClass
 
 _ORDER = (
     "reference",

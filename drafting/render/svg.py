@@ -30,7 +30,7 @@ What the document holds
   readings: a segment with arrowheads at both ends, an arc (an angle arc) with arrowheads at both
   ends, an open polyline (a leader) with an arrowhead at its last point. A polyline element with
   a ``fill`` (:attr:`Element.fill`) is a filled area without stroke (``class="fill"``).
-- Lettering is paths (no ``<text>``) from :mod:`drafting.lettering`, searchable through
+- Lettering is paths (no ``<text>``) from :mod:`drafting.sheet.lettering`, searchable through
   ``aria-label`` and a ``<title>`` child. Each label is a ``<g class="label">`` with
   ``data-text`` and ``data-bbox="x,y,w,h"`` (sheet mm).
 - No external references, no scripts; user text is XML-escaped.
@@ -42,8 +42,6 @@ import math
 import re
 from collections.abc import Iterable
 
-from drafting import lettering
-from drafting.plate import Plate
 from drafting.render import model as m
 from drafting.render.scene import Ids as _Ids
 from drafting.render.scene import Placement, layout_plate, scene, step_layer, table_size
@@ -58,8 +56,9 @@ from drafting.render.style import (
     dash_array,
     weight,
 )
-from drafting.sheet import Box, Group, Lettering, Prim, Stroke
-from drafting.steps import Step
+from drafting.sheet import Box, Group, Lettering, Prim, Stroke, lettering
+from drafting.sheet.plate import Plate
+from drafting.tools.steps import Step
 
 __all__ = [
     "ARROW_LENGTH",

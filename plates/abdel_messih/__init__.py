@@ -39,8 +39,8 @@ A plate's :class:`~drafting.sheet.Scale` counts **model cm per sheet mm**: "1:1"
 ``Scale(0.1, "1:1")`` — 1 cm of the model is 10 mm on the sheet — and the scale bar is in cm, so
 its ``data-model-length / data-length-mm`` is 0.1 × the ratio of ``data-scale`` (cm against
 mm; plate-lint accepts that factor). ``--scale 1:2`` draws 1 cm as 5 mm. The construction frames
-(:class:`~drafting.monge.MongeFrame`) keep the project's convention of model *mm* per sheet mm,
-which is what :func:`drafting.layout.place_monge` and :func:`drafting.sheet.choose_scale` expect.
+(:class:`~drafting.dg.monge.MongeFrame`) keep the project's convention of model *mm* per sheet mm,
+which is what :func:`drafting.sheet.layout.place_monge` and :func:`drafting.sheet.choose_scale` expect.
 
 The map net is a map: its ``data-scale`` is the terrain scale 1 : N·k, where N = h/(n·c) is the
 paper's map scale (10,000 for the defaults) and k the sheet scale of the map cm (k = 1: one map

@@ -8,13 +8,13 @@ from typing import Any
 
 from constructions.abdel_messih import construction as cn
 from constructions.abdel_messih import solver
-from drafting.geometry import Circle, Ellipse, Point, Segment
-from drafting.layout import marker_leader, monge_views, place_monge, tall_drawing_area
-from drafting.monge import MongeFrame
-from drafting.plate import Plate, StepMarker, Table
+from drafting.core.geometry import Circle, Ellipse, Point, Segment
+from drafting.dg.monge import MongeFrame
 from drafting.render.style import MARKER_RADIUS as MARKER_R
 from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar
-from drafting.steps import Step
+from drafting.sheet.layout import marker_leader, monge_views, place_monge, tall_drawing_area
+from drafting.sheet.plate import Plate, StepMarker, Table
+from drafting.tools.steps import Step
 from plates.abdel_messih.shared import cm_scale, exaggeration_note, fmt
 
 TABLE_W = 130.0  #: room (mm) kept beside the axis construction for its results table

@@ -7,12 +7,11 @@ from __future__ import annotations
 from typing import Any
 
 from constructions.abdel_messih.nets import FORMAT, IMAGE, NET_LABEL_H, NetRays, draft_image_net, frame_half
-from drafting import lettering
-from drafting.errors import UserError
-from drafting.instruments import Drafter
-from drafting.plate import Plate, Table, ViewInfo
-from drafting.record import replace
-from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar, drawing_area
+from drafting.core.errors import UserError
+from drafting.core.record import replace
+from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar, drawing_area, lettering
+from drafting.sheet.plate import Plate, Table, ViewInfo
+from drafting.tools.instruments import Drafter
 from plates.abdel_messih.shared import (
     NET_MARGIN,
     cm_scale,

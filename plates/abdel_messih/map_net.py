@@ -16,11 +16,10 @@ from constructions.abdel_messih.nets import (
     draft_map_net,
     map_net_data,
 )
-from drafting import lettering
-from drafting.errors import UserError
-from drafting.instruments import Drafter
-from drafting.plate import Plate, Table, ViewInfo
-from drafting.sheet import Rect, Scale, Sheet, TitleBlock, default_scale_bar, drawing_area
+from drafting.core.errors import UserError
+from drafting.sheet import Rect, Scale, Sheet, TitleBlock, default_scale_bar, drawing_area, lettering
+from drafting.sheet.plate import Plate, Table, ViewInfo
+from drafting.tools.instruments import Drafter
 from plates.abdel_messih.plot import PLOT_H, distortion_plot
 from plates.abdel_messih.shared import (
     NET_MARGIN,

@@ -8,10 +8,10 @@ import math
 from collections.abc import Sequence
 
 from constructions.abdel_messih import distortion as dist
-from drafting.geometry import Point, Polyline
-from drafting.instruments import Drafter
+from drafting.core.geometry import Point, Polyline
 from drafting.sheet import Rect
-from drafting.steps import LineClass
+from drafting.tools.instruments import Drafter
+from drafting.tools.steps import LineClass
 
 C = LineClass
 PLOT = "plot"  #: the plot's view

@@ -11,10 +11,10 @@ from typing import Any
 from constructions.abdel_messih import construction as cn
 from constructions.abdel_messih import solver
 from constructions.abdel_messih.nets import DENSE_RAYS, NetRays, given_deg
-from drafting.errors import UserError
-from drafting.params import Spec
-from drafting.plate import Table
+from constructions.params import Spec
+from drafting.core.errors import UserError
 from drafting.sheet import PREFERRED, Scale
+from drafting.sheet.plate import Table
 
 NET_MARGIN = 12.0  #: room (mm) kept around a net for its labels
 

@@ -7,7 +7,7 @@ package exports them all, as the catalogue names them (``plates.figures:build_hs
 Each builder takes the parameters of a construction (``monge solve NAME``; defaults are the
 papers' examples), computes the 3D configuration from the analytic modules (these figures are
 illustrations, not constructions) and draws it with :mod:`drafting.pictorial`, hidden lines
-dashed. Without ``--sheet`` a builder returns a figure (:class:`~drafting.plate.Figure`: no
+dashed. Without ``--sheet`` a builder returns a figure (:class:`~drafting.sheet.plate.Figure`: no
 title block, cropped, ``--width`` for a book's column); with a sheet, a plate with the figure
 fitted to its drawing area, a title block and a note naming the projection.
 

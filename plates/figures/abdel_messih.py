@@ -12,12 +12,12 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from drafting.errors import GeometryError, ParamError
+from drafting.core.errors import GeometryError, ParamError
+from drafting.core.vec3 import Vec3, add, dot, mul, sub
 from drafting.pictorial import Ellipse3, Pictorial, Scene
-from drafting.plate import Plate
 from drafting.sheet import Scale, Sheet, TitleBlock
-from drafting.steps import LineClass
-from drafting.vec3 import Vec3, add, dot, mul, sub
+from drafting.sheet.plate import Plate
+from drafting.tools.steps import LineClass
 from plates.figures.common import SHADE, SHADE_2, figure_plate, with_title
 
 C = LineClass

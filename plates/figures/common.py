@@ -10,11 +10,11 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+from drafting.core.record import replace
 from drafting.pictorial import Pictorial, extent, transform_steps
-from drafting.plate import Figure, Plate
-from drafting.record import replace
 from drafting.sheet import Scale, Sheet, TitleBlock, choose_scale, default_scale_bar, drawing_area
-from drafting.steps import Step
+from drafting.sheet.plate import Figure, Plate
+from drafting.tools.steps import Step
 
 #: the type area (mm) a figure's natural size fits
 TYPE_AREA = (150.0, 200.0)
@@ -44,7 +44,7 @@ def figure_plate(
     """The plate of a figure whose ``steps`` are drawn at 1 model unit = 1 sheet unit.
 
     ``unit_mm``: sheet mm of one model unit at 1 : 1 (1 for the unit-less lengths of Hashish &
-    Shebl, 10 for Abdel-Messih's cm). Without a sheet: a :class:`~drafting.plate.Figure` at
+    Shebl, 10 for Abdel-Messih's cm). Without a sheet: a :class:`~drafting.sheet.plate.Figure` at
     ``scale`` or its natural scale. With a sheet: fitted to its drawing area, centred.
     """
     x0, y0, x1, y1 = extent(steps)

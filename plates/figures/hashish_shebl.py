@@ -13,12 +13,12 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from drafting.errors import ParamError
+from drafting.core.errors import ParamError
+from drafting.core.vec3 import Vec3, add, cross, dot, mul, norm, sub, unit, vec3
 from drafting.pictorial import Pictorial, Scene
-from drafting.plate import Plate
 from drafting.sheet import Scale, Sheet, TitleBlock
-from drafting.steps import LineClass
-from drafting.vec3 import Vec3, add, cross, dot, mul, norm, sub, unit, vec3
+from drafting.sheet.plate import Plate
+from drafting.tools.steps import LineClass
 from plates.figures.common import SHADE, SHADE_2, figure_plate, with_title
 
 C = LineClass

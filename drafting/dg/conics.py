@@ -8,10 +8,10 @@ by one (:func:`french_curve`, :func:`curve_spans`).
 
 The plane sections of surfaces of revolution whose points they join — the plane by its traces,
 the view that shows it edge-on, levels, the kind of a cone's section, the true shape by rabatment
-and :class:`Section` — are in :mod:`drafting.sections`; every public name of it is importable from
+and :class:`Section` — are in :mod:`drafting.dg.sections`; every public name of it is importable from
 here too.
 
-Everything is made of the instruments of :class:`~drafting.instruments.Drafter`; results are only
+Everything is made of the instruments of :class:`~drafting.tools.instruments.Drafter`; results are only
 ever read with the scale or the protractor. Sources: G. Monge, *Géométrie descriptive* (1799),
 part III; B. L. Wellman, *Technical Descriptive Geometry* (1948), on plane sections.
 """
@@ -21,11 +21,10 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from drafting import geometry as g
-from drafting.errors import GeometryError
-from drafting.geometry import Circle, Ellipse, Line, Point, Polyline
-from drafting.instruments import Drafter, GivenValue
-from drafting.sections import (
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError
+from drafting.core.geometry import Circle, Ellipse, Line, Point, Polyline
+from drafting.dg.sections import (
     EdgeView,
     GivenPlane,
     PlaneThroughApex,
@@ -48,7 +47,8 @@ from drafting.sections import (
     recall_to_plan,
     to_edge,
 )
-from drafting.steps import LineClass
+from drafting.tools.instruments import Drafter, GivenValue
+from drafting.tools.steps import LineClass
 
 __all__ = [
     "CURVE_SAMPLES",

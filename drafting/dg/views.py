@@ -1,7 +1,7 @@
 """Auxiliary views: the working tools of the classic problems.
 
-Built only from the instruments of :class:`~drafting.instruments.Drafter` and the Monge operations
-:func:`~drafting.monge.aux_view`, :func:`~drafting.monge.project` and :func:`~drafting.monge.back`
+Built only from the instruments of :class:`~drafting.tools.instruments.Drafter` and the Monge operations
+:func:`~drafting.dg.monge.aux_view`, :func:`~drafting.dg.monge.project` and :func:`~drafting.dg.monge.back`
 (the change of projection plane, Olivier's *changement de plan*):
 
 - :func:`fold_parallel`, :func:`fold_perpendicular`: a new fold line drawn parallel or perpendicular
@@ -15,7 +15,7 @@ Built only from the instruments of :class:`~drafting.instruments.Drafter` and th
 
 Lines of space, the principal lines of a plane (:func:`horizontal`, :func:`frontal`), the
 piercing point (:func:`pierce`) and a line drawn past a plane face (:func:`segment_past`) are in
-:mod:`drafting.piercing`; every public name of it is importable from here too.
+:mod:`drafting.dg.piercing`; every public name of it is importable from here too.
 
 Textbook: Wellman, *Technical Descriptive Geometry* (1957), the four fundamental views (true
 length and point view of a line, edge view and true size of a plane).
@@ -26,12 +26,12 @@ from __future__ import annotations
 from collections.abc import Sequence
 from itertools import pairwise
 
-from drafting import geometry as g
-from drafting.errors import GeometryError
-from drafting.geometry import Line, Point
-from drafting.instruments import Drafter
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, View, aux_view, back, project
-from drafting.piercing import (
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError
+from drafting.core.geometry import Line, Point
+from drafting.core.record import record
+from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj, View, aux_view, back, project
+from drafting.dg.piercing import (
     GLANCING,
     Piercing,
     Principal,
@@ -44,8 +44,8 @@ from drafting.piercing import (
     segment_past,
     set_square,
 )
-from drafting.record import record
-from drafting.steps import LineClass
+from drafting.tools.instruments import Drafter
+from drafting.tools.steps import LineClass
 
 __all__ = [
     "GLANCING",
@@ -102,7 +102,7 @@ def _fold(
 ) -> View:
     """The fold of a new view: the set-square line through the freely chosen point ``at``, parallel
     (or perpendicular) to ``ref``. It is drawn directed with ``away_from`` on its left — the way
-    :func:`~drafting.monge.aux_view` directs the fold it projects from — so that every recall line
+    :func:`~drafting.dg.monge.aux_view` directs the fold it projects from — so that every recall line
     projected later extends the drawn line."""
     square = d.perpendicular if perpendicular else d.parallel
     for r in (ref, Line(ref.q, ref.p)):
@@ -262,7 +262,7 @@ def recall_by_height(
     """A point's projection in the view paired with the chain's principal view, from its
     projections in the principal view (``p_base``) and in the first auxiliary view (``p1``): on
     the recall line from ``p_base``, at the height ``p1`` has above the first fold, transferred
-    with the divider (the inverse of :func:`~drafting.monge.project`). Works where the point's
+    with the divider (the inverse of :func:`~drafting.dg.monge.project`). Works where the point's
     line runs along the recall lines (a profile line), where a recall onto it would not."""
     if len(chain.views) < 2:
         raise GeometryError("a recall by height needs a chain with an auxiliary view")

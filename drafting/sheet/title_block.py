@@ -12,9 +12,9 @@ from __future__ import annotations
 
 import math
 
-from drafting import lettering
-from drafting.paper import FRAME_WIDTH, Box, Group, Lettering, Prim, Rect, Sheet, Stroke
-from drafting.record import record
+from drafting.core.record import record
+from drafting.sheet import lettering
+from drafting.sheet.paper import FRAME_WIDTH, Box, Group, Lettering, Prim, Rect, Sheet, Stroke
 
 TITLE_BLOCK_MAX_WIDTH = 180.0  #: ISO 7200
 CAPTION_H = 2.5

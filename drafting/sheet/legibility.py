@@ -22,11 +22,11 @@ from __future__ import annotations
 import itertools
 from typing import TYPE_CHECKING, Any
 
-from drafting.labels import CLEARANCE, _seg_crosses_box, seg_box_distance, shape_coords
-from drafting.record import record
+from drafting.core.record import record
+from drafting.sheet.labels import CLEARANCE, _seg_crosses_box, seg_box_distance, shape_coords
 
 if TYPE_CHECKING:
-    from drafting.plate import Plate
+    from drafting.sheet.plate import Plate
 
 #: The smallest gap (mm) between two labels, or a label and a step number (ISO: letters apart).
 MIN_GAP = 1.0
@@ -35,7 +35,7 @@ MIN_GAP = 1.0
 INSET = 0.15
 MARKER_R = 3.0
 #: A label nearer (mm) than this to a line's centre is ``near`` it: a thin line's half-width and
-#: :data:`drafting.labels.CLEARANCE` of white (the placer keeps 0.25 + CLEARANCE, wide lines too)
+#: :data:`drafting.sheet.labels.CLEARANCE` of white (the placer keeps 0.25 + CLEARANCE, wide lines too)
 NEAR = 0.125 + CLEARANCE
 
 

@@ -1,6 +1,6 @@
 """Placing a Monge construction on the sheet: scale, view origins, no overlap between views.
 
-A construction is a function of its :class:`~drafting.monge.MongeFrame`. :func:`place_monge` runs
+A construction is a function of its :class:`~drafting.dg.monge.MongeFrame`. :func:`place_monge` runs
 it once on a trial frame (1 model unit = 1 mm, both ground lines at 0) to learn how far each view
 reaches, then chooses the scale (the largest ISO 5455 scale that fits, or the forced one), stacks
 the elevation above the plan — sharing the ground line when they do not overlap, on two parallel
@@ -21,12 +21,11 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterable, Sequence
 
-from drafting.clipping import clip_segment
-from drafting.errors import UserError
-from drafting.geometry import Arc, Circle, Ellipse, Point, Polyline, Segment
-from drafting.monge import PLAN, MongeFrame
-from drafting.plate import StepMarker, ViewInfo
-from drafting.record import record, replace
+from drafting.core.clipping import clip_segment
+from drafting.core.errors import UserError
+from drafting.core.geometry import Arc, Circle, Ellipse, Point, Polyline, Segment
+from drafting.core.record import record, replace
+from drafting.dg.monge import PLAN, MongeFrame
 from drafting.sheet import (
     AREA_INSET,
     PREFERRED,
@@ -40,7 +39,8 @@ from drafting.sheet import (
     drawing_area,
     title_block_rect,
 )
-from drafting.steps import Element, LineClass, Step
+from drafting.sheet.plate import StepMarker, ViewInfo
+from drafting.tools.steps import Element, LineClass, Step
 
 #: Room (mm) kept around the line work for labels.
 LABEL_MARGIN = 9.0
@@ -265,7 +265,7 @@ def step_markers(
     """Circled step numbers near the element each step is known by (``anchor_labels``: step →
     label), placed like labels: clear of the line work, of each other and of ``keep_out``,
     inside ``area``."""
-    from drafting.labels import Obstacles, place_labels, point_label
+    from drafting.sheet.labels import Obstacles, place_labels, point_label
 
     elements = [e for s in steps for e in s.elements]
     requests = []

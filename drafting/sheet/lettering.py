@@ -16,10 +16,10 @@ Hershey digitised no simplex (single-stroke) Cyrillic: its Cyrillic is the compl
 doubled stems make Cyrillic lettering look heavier than the Latin and Greek at the same height.
 
 A character the lettering cannot draw (CJK, emoji, unassigned or private-use code points, letters
-of other scripts) raises :class:`~drafting.errors.LetteringError`, a user error that names the
+of other scripts) raises :class:`~drafting.core.errors.LetteringError`, a user error that names the
 text and each such character with its code point; nothing is drawn in its place.
 
-The glyphs are read from the package's data file ``drafting/data/glyphs.json`` (:data:`GLYPH_FILE`),
+The glyphs are read from the package's data file ``drafting/sheet/data/glyphs.json`` (:data:`GLYPH_FILE`),
 once, on the first glyph drawn (under a millisecond). The file is written from the ``Hershey-Fonts``
 package (module ``HersheyFonts``) by ``tools/make_glyphs.py`` and holds exactly the glyphs listed by
 :func:`hershey_keys`; a test checks it against the package. Lettering never imports the package.
@@ -51,8 +51,8 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Literal
 
-from drafting.errors import LetteringError
-from drafting.record import record
+from drafting.core.errors import LetteringError
+from drafting.core.record import record
 
 #: The smallest lettering height (mm) on a plate: ISO 3098's smallest nominal height.
 MIN_HEIGHT_MM = 2.5
@@ -148,7 +148,7 @@ def _fonts() -> dict[str, dict[str, RawGlyph]]:
     except FileNotFoundError:
         raise RuntimeError(
             f"the lettering's glyph file {GLYPH_FILE} is missing: the installation lacks the package "
-            "data drafting/data/glyphs.json (in a checkout, python tools/make_glyphs.py writes it)"
+            "data drafting/sheet/data/glyphs.json (in a checkout, python tools/make_glyphs.py writes it)"
         ) from None
     return fonts
 
@@ -309,7 +309,7 @@ def _lookup(ch: str) -> Glyph | None:
 def glyph(ch: str) -> Glyph:
     """The glyph for one character (see the module docstring for the sources).
 
-    Raises :class:`~drafting.errors.LetteringError` for a character the lettering cannot draw.
+    Raises :class:`~drafting.core.errors.LetteringError` for a character the lettering cannot draw.
     """
     g = _lookup(ch)
     if g is None:
@@ -399,7 +399,7 @@ def cut_points(text: str) -> tuple[tuple[int, float], ...]:
     ``a`` the advance of ``text[:i]`` at height 1, exactly as :func:`advance` adds it up; the
     first point is ``(0, 0.0)``. ``text`` must be :func:`composed`. Linear in ``len(text)``.
 
-    Raises :class:`~drafting.errors.LetteringError` if ``text`` has characters that cannot be drawn.
+    Raises :class:`~drafting.core.errors.LetteringError` if ``text`` has characters that cannot be drawn.
     """
     parsed = _parse(text)
     bad = [ch for ch, _, _ in parsed if _lookup(ch) is None]

@@ -18,7 +18,7 @@ shapely's STRtree, see there why); the candidates of a label are tried in order 
 clear one is taken. Labels are placed in a fixed order (points, then lines, then circles; each
 by natural order of element id), so the result depends only on the input. A label pushed
 further than :data:`LEADER_FROM` mm from its element gets a thin leader line. Infinite lines
-are clipped to the drawing area (:func:`drafting.clipping.clip_line`).
+are clipped to the drawing area (:func:`drafting.core.clipping.clip_line`).
 """
 
 from __future__ import annotations
@@ -29,14 +29,13 @@ import re
 from collections.abc import Iterable, Iterator, Sequence
 from typing import TYPE_CHECKING, Literal
 
-from drafting import lettering
-from drafting.clipping import clip_line as clip_line  # re-exported: drafting.render.svg imports it here
-from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment, Shape
-from drafting.record import record
-from drafting.sheet import Rect
+from drafting.core.clipping import clip_line as clip_line  # re-exported: drafting.render.svg imports it here
+from drafting.core.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment, Shape
+from drafting.core.record import record
+from drafting.sheet import Rect, lettering
 
 if TYPE_CHECKING:
-    from drafting.steps import Element
+    from drafting.tools.steps import Element
 
 #: Ring distances (mm) from the element at which candidates are tried.
 RINGS = (1.2, 2.0, 3.0, 4.5, 6.5, 9.0, 12.0, 16.0, 21.0, 27.0, 35.0, 45.0)

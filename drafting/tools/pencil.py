@@ -1,7 +1,7 @@
 """The pencil: the draughtsman's noise model, and the hand that draws with it.
 
 A :class:`Pencil` (a value) says how unsteady the draughtsman is; a :class:`Hand` (one per
-:class:`~drafting.instruments.Drafter`) moves it, drawing seeded Gaussian noise for every hand
+:class:`~drafting.tools.instruments.Drafter`) moves it, drawing seeded Gaussian noise for every hand
 movement:
 
 - a point marked (placed, chosen freely, pricked off after a lay-off, taken at an intersection)
@@ -23,10 +23,10 @@ import math
 import random
 from typing import Any
 
-from drafting import geometry as g
-from drafting.errors import GeometryError
-from drafting.geometry import Line, Point
-from drafting.record import record
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError
+from drafting.core.geometry import Line, Point
+from drafting.core.record import record
 
 #: The careful draughtsman's σ (mm): a point, a compass needle, a divider point or the scale's
 #: edge set within 0.1 mm — about half the width of an ISO 128 thin line (0.25 mm), and what

@@ -10,7 +10,7 @@ One module for every cut the kernel makes, as ezdxf keeps its own in ``ezdxf/mat
   :func:`clip_ellipse` (the ellipse, or polylines through its points inside).
 
 Each returns new values and draws nothing; a caller that draws the result records it with its
-:class:`~drafting.instruments.Drafter`. Plain Python: no shapely (the kernel does not import it).
+:class:`~drafting.tools.instruments.Drafter`. Plain Python: no shapely (the kernel does not import it).
 """
 
 from __future__ import annotations
@@ -18,9 +18,9 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from drafting.errors import NoIntersection, Parallel
-from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment, intersect_lines
-from drafting.sheet import Rect
+from drafting.core.boxes import Rect
+from drafting.core.errors import NoIntersection, Parallel
+from drafting.core.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment, intersect_lines
 
 # --- against a rectangle -------------------------------------------------------------------------
 

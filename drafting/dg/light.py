@@ -23,14 +23,14 @@ from __future__ import annotations
 
 from typing import Literal
 
-from drafting import geometry as g
-from drafting.errors import GeometryError
-from drafting.geometry import Point
-from drafting.instruments import Drafter, GivenValue
-from drafting.monge import MongeFrame, Proj
-from drafting.record import field, record
-from drafting.steps import LineClass
-from drafting.views import SpaceLine
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError
+from drafting.core.geometry import Point
+from drafting.core.record import field, record
+from drafting.dg.monge import MongeFrame, Proj
+from drafting.dg.views import SpaceLine
+from drafting.tools.instruments import Drafter, GivenValue
+from drafting.tools.steps import LineClass
 
 C = LineClass
 

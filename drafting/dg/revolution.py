@@ -23,12 +23,12 @@ Angles are as seen on the sheet, counter-clockwise positive: in the plan that is
 
 from __future__ import annotations
 
-from drafting import geometry as g
-from drafting.errors import GeometryError
-from drafting.geometry import Line, Point
-from drafting.instruments import Angle, Drafter, deg_of
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj
-from drafting.steps import LineClass
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError
+from drafting.core.geometry import Line, Point
+from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj
+from drafting.tools.instruments import Angle, Drafter, deg_of
+from drafting.tools.steps import LineClass
 
 C = LineClass
 

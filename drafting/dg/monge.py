@@ -13,7 +13,7 @@ ground line; a layout may separate them (two parallel ground lines joined by the
 which keeps views from overlapping without changing any construction.
 
 Only :meth:`MongeFrame.place` turns model coordinates into sheet points, and it is for *given*
-data. Everything else is drafted with the instruments of :class:`~drafting.instruments.Drafter`,
+data. Everything else is drafted with the instruments of :class:`~drafting.tools.instruments.Drafter`,
 and readings with the scale are the only way back to model numbers. :meth:`MongeFrame.attach`
 states the frame in the drafter's log — the scale, the two views, and each ground line as the
 line through the given points of the Y axis at Y = 0 and 10 sheet mm from it — so that a checker
@@ -30,12 +30,12 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from drafting import geometry as g
-from drafting.errors import GeometryError, Parallel
-from drafting.geometry import Line, Point
-from drafting.instruments import Drafter, Length, Span, mm_of
-from drafting.record import field, record
-from drafting.steps import LineClass
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError, Parallel
+from drafting.core.geometry import Line, Point
+from drafting.core.record import field, record
+from drafting.tools.instruments import Drafter, Length, Span, mm_of
+from drafting.tools.steps import LineClass
 
 C = LineClass
 PLAN = "plan"

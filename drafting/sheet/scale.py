@@ -15,8 +15,8 @@ from __future__ import annotations
 import math
 import re
 
-from drafting.errors import UserError
-from drafting.record import record
+from drafting.core.errors import UserError
+from drafting.core.record import record
 
 
 @record
@@ -94,7 +94,7 @@ _ALLOWED = '"auto", "1:N" (a reduction) or "N:1" (an enlargement), N a number > 
 def parse_scale(text: str) -> Scale | None:
     """``"1:5"``, ``"1:3.852"``, ``"2:1"`` → a :class:`Scale`; ``"auto"`` → ``None``.
 
-    Raises :class:`~drafting.errors.UserError` naming the value and the allowed forms.
+    Raises :class:`~drafting.core.errors.UserError` naming the value and the allowed forms.
     """
     if text.strip().lower() == "auto":
         return None

@@ -20,8 +20,8 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from drafting.errors import GeometryError, NoIntersection, Parallel, Tangent, ViewMismatch
-from drafting.record import field, record
+from drafting.core.errors import GeometryError, NoIntersection, Parallel, Tangent, ViewMismatch
+from drafting.core.record import field, record
 
 #: Relative tolerance for tangency and parallelism decisions (relative to the elements' size).
 TOL = 1e-9

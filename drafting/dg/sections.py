@@ -13,11 +13,11 @@ two points of the section, symmetric about the plane of symmetry through the axi
 is parallel to one (parabola), or meets one beyond the apex (hyperbola).
 
 The curves through the points found (ellipses by conjugate diameters, French curves) and the
-divisions that place the levels are drawn with :mod:`drafting.conics`, which re-exports every
+divisions that place the levels are drawn with :mod:`drafting.dg.conics`, which re-exports every
 public name of this module.
 
-Everything is made of the instruments of :class:`~drafting.instruments.Drafter` and the Monge
-operations of :mod:`drafting.monge`; results are only ever read with the scale or the protractor.
+Everything is made of the instruments of :class:`~drafting.tools.instruments.Drafter` and the Monge
+operations of :mod:`drafting.dg.monge`; results are only ever read with the scale or the protractor.
 Sources: G. Monge, *Géométrie descriptive* (1799), nos. 14–22 (the plane by its traces) and
 part III, *Des intersections des surfaces courbes* (sections and intersections by auxiliary
 surfaces); B. L. Wellman, *Technical Descriptive Geometry* (1948), on plane sections.
@@ -25,13 +25,13 @@ surfaces); B. L. Wellman, *Technical Descriptive Geometry* (1948), on plane sect
 
 from __future__ import annotations
 
-from drafting import geometry as g
-from drafting.errors import GeometryError, Parallel
-from drafting.geometry import Circle, Line, Point
-from drafting.instruments import Drafter, Span
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, Traces, View, aux_view, project, rabat
-from drafting.record import record
-from drafting.steps import LineClass
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError, Parallel
+from drafting.core.geometry import Circle, Line, Point
+from drafting.core.record import record
+from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj, Traces, View, aux_view, project, rabat
+from drafting.tools.instruments import Drafter, Span
+from drafting.tools.steps import LineClass
 
 C = LineClass
 
@@ -378,7 +378,7 @@ def rabat_point(
 
     Its height is taken off the elevation with the divider; the true distance from the hinge is
     the hypotenuse of the right triangle on the perpendicular from the plan point to the hinge
-    (:func:`drafting.monge.rabat`). The revolution brings the plane down on the side of the hinge
+    (:func:`drafting.dg.monge.rabat`). The revolution brings the plane down on the side of the hinge
     where the plan points lie, or, with ``far``, on the other side (the plane turned the obtuse
     way, which keeps the true shape clear of the plan). A point on the trace stays where it is.
     """

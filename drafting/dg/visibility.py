@@ -26,13 +26,13 @@ from __future__ import annotations
 from collections.abc import Sequence
 from itertools import pairwise
 
-from drafting import geometry as g
-from drafting.errors import GeometryError, Parallel
-from drafting.geometry import Line, Point, Segment
-from drafting.instruments import Drafter
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, View
-from drafting.record import record
-from drafting.steps import LineClass
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError, Parallel
+from drafting.core.geometry import Line, Point, Segment
+from drafting.core.record import record
+from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj, View
+from drafting.tools.instruments import Drafter
+from drafting.tools.steps import LineClass
 
 C = LineClass
 

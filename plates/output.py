@@ -10,7 +10,7 @@ Files are created with mode ``0o666`` less the process's umask, like any file a 
 ``0644`` (``rw-r--r--``) under the usual umask 022. Missing folders are made (mode ``0o777`` less
 the umask).
 
-A failure to write raises :class:`~drafting.errors.OutputError`, a user error (and an
+A failure to write raises :class:`~drafting.core.errors.OutputError`, a user error (and an
 :class:`OSError`) whose one-line message names the path and the reason: ``cannot write
 out/demo.svg: out is not a folder``, ``… no space left on device``, ``… no file can be made in
 /proc: no such file or directory``. No temporary file is left behind, whatever fails.
@@ -21,10 +21,14 @@ from __future__ import annotations
 import contextlib
 import errno
 import os
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from drafting.errors import OutputError
+from drafting.core.errors import OutputError
+
+if TYPE_CHECKING:
+    from drafting.sheet.plate import Plate
 
 _REASONS = {
     getattr(errno, name): text
@@ -137,7 +141,7 @@ def _sync_dirs(paths: list[Path]) -> None:
 def write_atomic(path: str | os.PathLike[str], data: bytes | str) -> Path:
     """Write ``data`` (``str`` as UTF-8) to ``path`` atomically; returns the path.
 
-    Raises :class:`~drafting.errors.OutputError` naming the path and the reason.
+    Raises :class:`~drafting.core.errors.OutputError` naming the path and the reason.
     """
     return write_all({path: data})[0]
 
@@ -148,7 +152,7 @@ def write_all(files: Mapping[str | os.PathLike[str], bytes | str]) -> list[Path]
     If any temporary file cannot be written, none of the targets is touched. A rename that
     fails (rare: the temporary file is already in the target's folder) leaves the files renamed
     before it in place and removes the other temporary files. Raises
-    :class:`~drafting.errors.OutputError` naming the path and the reason.
+    :class:`~drafting.core.errors.OutputError` naming the path and the reason.
     """
     temps: list[tuple[Path, Path]] = []
     try:
@@ -170,3 +174,20 @@ def write_all(files: Mapping[str | os.PathLike[str], bytes | str]) -> list[Path]
         raise
     _sync_dirs([t for _, t in temps])
     return [t for _, t in temps]
+
+
+def write_plate(
+    plate: Plate,
+    out_dir: str | os.PathLike[str],
+    stem: str,
+    formats: Iterable[str] = ("svg",),
+    *,
+    dpi: float = 150,
+    series: bool = False,
+) -> list[Path]:
+    """Render and write the plate's files into ``out_dir`` atomically; returns the paths written."""
+    from drafting.render import build_outputs
+
+    files = build_outputs(plate, stem, formats, dpi=dpi, series=series)
+    out = Path(out_dir)
+    return write_all({out / name: data for name, data in files.items()})

@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from drafting.errors import GeometryError
+from drafting.core.errors import GeometryError
 
 Vec3 = tuple[float, float, float]
 Vec2 = tuple[float, float]
@@ -67,7 +67,7 @@ def norm(p: Sequence[float]) -> float:
 
 
 def unit(p: Sequence[float]) -> Vec3:
-    """p / |p|; raises :class:`~drafting.errors.GeometryError` for the zero vector."""
+    """p / |p|; raises :class:`~drafting.core.errors.GeometryError` for the zero vector."""
     n = norm(p)
     if n == 0:
         raise GeometryError("a direction needs a non-zero vector, got (0, 0, 0)")

@@ -6,7 +6,7 @@ on the sheet (so that a reader of the SVG can re-measure any result), tables, no
 bar and the circled step numbers. Nothing here draws or measures; the renderers in
 :mod:`drafting.render` do. Building a plate::
 
-    from drafting.plate import Plate, Sheet, TitleBlock, ViewInfo
+    from drafting.sheet.plate import Plate, Sheet, TitleBlock, ViewInfo
     from drafting.sheet import default_scale_bar, parse_scale
 
     sheet = Sheet("A3", "landscape")
@@ -25,9 +25,9 @@ from __future__ import annotations
 
 from typing import Literal
 
-from drafting.record import record, replace
+from drafting.core.record import record, replace
 from drafting.sheet import Rect, Scale, ScaleBar, Sheet, TitleBlock, drawing_area
-from drafting.steps import Step
+from drafting.tools.steps import Step
 
 __all__ = [
     "Figure",

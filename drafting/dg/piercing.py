@@ -1,7 +1,7 @@
 """A line and a plane: lines of space, the principal lines of a plane, the piercing point.
 
-Built only from the instruments of :class:`~drafting.instruments.Drafter` and the recall lines of
-:class:`~drafting.monge.MongeFrame`:
+Built only from the instruments of :class:`~drafting.tools.instruments.Drafter` and the recall lines of
+:class:`~drafting.dg.monge.MongeFrame`:
 
 - :class:`SpaceLine`, :func:`join`: a line by its two projections;
 - :func:`horizontal`, :func:`frontal`: the principal lines of a plane given by three points;
@@ -10,7 +10,7 @@ Built only from the instruments of :class:`~drafting.instruments.Drafter` and th
 - :func:`set_square`, :func:`draw_beyond`, :func:`segment_past`: a line drawn in parts, hidden
   where a plane face covers it.
 
-The views derived by folds (true length, point view, edge view) are in :mod:`drafting.views`,
+The views derived by folds (true length, point view, edge view) are in :mod:`drafting.dg.views`,
 which re-exports every public name of this module.
 
 Textbook: Monge, *Géométrie descriptive* (1799), §§ 20–27 for horizontals, frontals and the
@@ -22,13 +22,13 @@ from __future__ import annotations
 from collections.abc import Sequence
 from itertools import combinations, pairwise
 
-from drafting import geometry as g
-from drafting.errors import GeometryError, Parallel
-from drafting.geometry import Line, Point
-from drafting.instruments import Drafter
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj
-from drafting.record import record
-from drafting.steps import LineClass
+from drafting.core import geometry as g
+from drafting.core.errors import GeometryError, Parallel
+from drafting.core.geometry import Line, Point
+from drafting.core.record import record
+from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj
+from drafting.tools.instruments import Drafter
+from drafting.tools.steps import LineClass
 
 C = LineClass
 

@@ -1,22 +1,22 @@
 """The drawing sheet: ISO sizes, frame, title block, scale and scale bar.
 
-- Sizes: ISO 216 A0–A4, portrait or landscape (:class:`Sheet`, in :mod:`drafting.paper`).
+- Sizes: ISO 216 A0–A4, portrait or landscape (:class:`Sheet`, in :mod:`drafting.sheet.paper`).
 - Border and frame: ISO 5457. The frame line is 0.7 mm, 20 mm from the left (filing) edge and
   10 mm from the others; centring marks (0.7 mm) run from the trimmed edge to 5 mm inside the
   frame at the ends of the sheet's axes of symmetry; optional grid reference zones, 50 mm fields
   counted from the centring marks, lettered A, B, … (without I and O) down the sides and 1, 2, …
   along the top and bottom, in 3.5 mm lettering in the border.
-- Title block: ISO 7200, in the bottom right corner of the frame (:mod:`drafting.title_block`).
+- Title block: ISO 7200, in the bottom right corner of the frame (:mod:`drafting.sheet.title_block`).
 - Scales: ISO 5455 preferred scales (:func:`choose_scale`), any forced ratio such as the
   ``1:3.852`` printed under Hashish & Shebl's Fig. 5 (:func:`parse_scale`), in
-  :mod:`drafting.scale`.
+  :mod:`drafting.sheet.scale`.
 - The scale bar, after the same Fig. 5: alternating filled and open segments, labelled in model
   units at round values, the ratio beside it.
 
 The sheet furniture is returned as primitives (:class:`Stroke`, :class:`Box`, :class:`Lettering`
 grouped in :class:`Group`), in sheet millimetres with y down; the SVG writer draws them. This
 module imports nothing heavy: a plate can be described without loading any renderer. Every
-public name of :mod:`drafting.paper`, :mod:`drafting.scale` and :mod:`drafting.title_block` is
+public name of :mod:`drafting.sheet.paper`, :mod:`drafting.sheet.scale` and :mod:`drafting.sheet.title_block` is
 importable from here.
 """
 
@@ -25,8 +25,9 @@ from __future__ import annotations
 import itertools
 import math
 
-from drafting import lettering
-from drafting.paper import (
+from drafting.core.record import record
+from drafting.sheet import lettering
+from drafting.sheet.paper import (
     FILING_MARGIN,
     FRAME_WIDTH,
     MARGIN,
@@ -40,9 +41,8 @@ from drafting.paper import (
     Sheet,
     Stroke,
 )
-from drafting.record import record
-from drafting.scale import PREFERRED, Fit, Scale, check_fit, choose_scale, number_text, parse_scale
-from drafting.title_block import (
+from drafting.sheet.scale import PREFERRED, Fit, Scale, check_fit, choose_scale, number_text, parse_scale
+from drafting.sheet.title_block import (
     CAPTION_H,
     TITLE_BLOCK_MAX_WIDTH,
     TITLE_H,
@@ -51,7 +51,7 @@ from drafting.title_block import (
     title_block,
     title_block_rect,
 )
-from drafting.title_block import _fit_line as _fit_line  # the lettering tests reach it from here
+from drafting.sheet.title_block import _fit_line as _fit_line  # the lettering tests reach it from here
 
 ZONE_FIELD = 50.0  #: ISO 5457: length of a grid reference field
 AREA_INSET = 5.0  #: clearance between the frame (or title block) and the drawing area

@@ -1,10 +1,10 @@
-"""The logbook a :class:`~drafting.instruments.Drafter` keeps, and the amounts it accounts for.
+"""The logbook a :class:`~drafting.tools.instruments.Drafter` keeps, and the amounts it accounts for.
 
 ``Logbook.step(number, text)`` closes a step: the elements drawn (an
-:class:`~drafting.steps.Element` with its line class and label) and the readings made (a
-:class:`~drafting.steps.Reading`) since the previous step become one :class:`~drafting.steps.Step`.
-Beside the drawing, every operation is logged as a primitive :class:`~drafting.steps.Op` with the
-ids of the operations whose results it took as inputs (an :class:`~drafting.steps.OpLog`).
+:class:`~drafting.tools.steps.Element` with its line class and label) and the readings made (a
+:class:`~drafting.tools.steps.Reading`) since the previous step become one :class:`~drafting.tools.steps.Step`.
+Beside the drawing, every operation is logged as a primitive :class:`~drafting.tools.steps.Op` with the
+ids of the operations whose results it took as inputs (an :class:`~drafting.tools.steps.OpLog`).
 
 **Amounts.** Lengths and angles are either given data (:class:`GivenValue`: a number with the
 expression of given names it stands for) or openings between drawn points (:class:`Span`, or a
@@ -17,10 +17,10 @@ from collections.abc import Mapping, Sequence
 from contextlib import AbstractContextManager, nullcontext
 from typing import Any
 
-from drafting import geometry as g
-from drafting.geometry import Line, Point, Shape
-from drafting.record import record
-from drafting.steps import Amount, Element, LineClass, OpLog, Reading, Step
+from drafting.core import geometry as g
+from drafting.core.geometry import Line, Point, Shape
+from drafting.core.record import record
+from drafting.tools.steps import Amount, Element, LineClass, OpLog, Reading, Step
 
 C = LineClass
 
@@ -84,7 +84,7 @@ def sweep(h1: float, h2: float) -> float:
 
 class Logbook:
     """The record of a drafting: what was drawn and read, step by step, and the protocol log of
-    what was done. The base of :class:`~drafting.instruments.Drafter`, which does the drawing.
+    what was done. The base of :class:`~drafting.tools.instruments.Drafter`, which does the drawing.
 
     ``log=False``: the readings only (for Monte Carlo re-drawings).
     """
