@@ -39,6 +39,16 @@ class PlateDef:
     #: ``module:function`` ``(run, trial) -> probe``: the plate's layout tried on a sheet without
     #: building the plate, for ``--sheet auto`` (see :data:`plates.build.Probe`; "": none)
     probe: str = ""
+    #: parameters the plate takes (its construction's) but does not draw: given, they are
+    #: refused with ``not_drawn_why``
+    not_drawn: tuple[str, ...] = ()
+    not_drawn_why: str = ""
+
+    def specs(self) -> Any:
+        """The parameters the plate takes: its builder module's ``SPECS`` where it has more keys
+        than its construction (a net's overlay), else ``None`` (the construction's)."""
+        module = importlib.import_module(self.builder.partition(":")[0])
+        return getattr(module, "SPECS", None)
 
     def load(self) -> Callable[..., Any]:
         """The builder ``(values, sheet, scale, title_block) -> Plate``."""
@@ -72,6 +82,13 @@ def generic_def(c: Construction) -> PlateDef:
         orientation=c.layout.orientation,
     )
 
+
+#: the image net is the photograph's own net, which distortion does not change (it corrects the
+#: map: §IV)
+_NOT_IN_IMAGE_NET = ("distortion", "exaggerate")
+_NOT_IN_IMAGE_NET_WHY = (
+    "distortion and exaggerate correct the map (abdel-messih-map-net), not the image net; leave them out"
+)
 
 _PAPERS: dict[str, PlateDef] = {
     p.name: p
@@ -111,6 +128,8 @@ _PAPERS: dict[str, PlateDef] = {
             source="Abdel-Messih, Projective nets, §III, Fig. 3",
             orientation="portrait",
             series=False,
+            not_drawn=_NOT_IN_IMAGE_NET,
+            not_drawn_why=_NOT_IN_IMAGE_NET_WHY,
         ),
         PlateDef(
             "abdel-messih-image-net-overlay",
@@ -121,6 +140,8 @@ _PAPERS: dict[str, PlateDef] = {
             source="Abdel-Messih, Projective nets, §III, Fig. 3",
             orientation="portrait",
             series=False,
+            not_drawn=_NOT_IN_IMAGE_NET,
+            not_drawn_why=_NOT_IN_IMAGE_NET_WHY,
         ),
         PlateDef(
             "abdel-messih-map-net",
@@ -199,14 +220,15 @@ _PAPERS: dict[str, PlateDef] = {
 
 
 def _generic_plates() -> dict[str, PlateDef]:
-    """A generic plate for every built-in construction that can be drawn and has none of its own
-    (the classic problems): named like the construction, after the papers' plates."""
-    from constructions.registry import builtin
+    """A generic plate for every construction that can be drawn and has none of its own (the
+    classic problems, and those of installed distributions): named like the construction, after
+    the papers' plates."""
+    from constructions.registry import all_constructions
 
     named = {p.construction.name for p in _PAPERS.values() if p.construction is not None}
     return {
         c.name: generic_def(c)
-        for c in builtin().values()
+        for c in all_constructions().values()
         if c.draft is not None and c.name not in named and c.name not in _PAPERS
     }
 

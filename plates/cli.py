@@ -19,7 +19,7 @@ import json
 import os
 import re
 import sys
-from collections.abc import Callable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from typing import TYPE_CHECKING, Any, NoReturn
 
@@ -28,9 +28,14 @@ from drafting.core.errors import GeometryError, UserError
 from plates.console import Progress as Progress
 from plates.console import _json, _OutputLost, _silence_stdout, to_csv
 from plates.console import emit as emit
+from plates.values import DRAWN as DRAWN
+from plates.values import cannot_draw as cannot_draw
+from plates.values import drawing as drawing
+from plates.values import show_value as show_value
 
 if TYPE_CHECKING:  # kept out of start-up
     from constructions.protocol import Construction
+    from plates.build import BuildSpec
 
 #: the largest ``check --samples``: 100,000 noisy drawings take minutes already
 MAX_SAMPLES = 100_000
@@ -289,61 +294,10 @@ def _command_in(argv: Sequence[str]) -> str | None:
 def resolve_given(
     construction: Construction, args: argparse.Namespace, specs: Any = None
 ) -> tuple[dict[str, Any], dict[str, Any]]:
-    """The construction's parameters from --params and --param (against ``specs`` when given:
-    a plate's keys, a superset of its construction's), validated; and those the user gave."""
-    from constructions.params import parse_assignments, read_toml, resolve
+    """The construction's parameters from ``--params`` and ``--param`` (:func:`plates.values.resolve_given`)."""
+    from plates.values import resolve_given as resolve
 
-    toml = read_toml(args.params) if args.params is not None else None
-    overrides = parse_assignments(args.param)
-    values = resolve(specs or construction.specs, overrides, toml, construction=construction.name)
-    given = {k: values[k] for k in values if k in (toml or {}) or k in overrides}
-    with drawing(given):
-        construction.validate(values)
-    return values, given
-
-
-def resolve_values(construction: Construction, args: argparse.Namespace, specs: Any = None) -> dict[str, Any]:
-    """:func:`resolve_given` without the given keys."""
-    return resolve_given(construction, args, specs)[0]
-
-
-def show_value(v: Any) -> str:
-    """A parameter value as ``--param`` writes it: ``40,30,42.5``; long lists cut with ``…``."""
-    if isinstance(v, (list, tuple)):
-        text = ",".join(show_value(x) for x in v)
-    elif isinstance(v, bool):
-        text = str(v).lower()
-    elif isinstance(v, float):
-        text = f"{v:g}"
-    else:
-        text = str(v)
-    return text if len(text) <= 40 else text[:39] + "…"
-
-
-DRAWN = "the construction cannot be drawn"
-
-
-def cannot_draw(exc: BaseException, given: Mapping[str, Any], what: str = DRAWN, scale: str = "") -> str:
-    """The one line for a drafting operation that fails: ``what`` failed, the parameters the
-    user gave (they are what made the defaults fail), the forced scale if any, the geometry."""
-    shown = ", ".join(f"{k}={show_value(v)}" for k, v in given.items())
-    params = f"with these parameters ({shown})" if shown else "with its default parameters"
-    at = f" at --scale {scale}" if scale and scale.strip().lower() != "auto" else ""
-    detail = str(exc) if isinstance(exc, GeometryError) else f"{type(exc).__name__}: {exc}"
-    return f"{what} {params}{at}: {' '.join(detail.split())}"
-
-
-@contextmanager
-def drawing(given: Mapping[str, Any], what: str = DRAWN, scale: str = "") -> Iterator[None]:
-    """Turn a kernel :class:`GeometryError` (or a numeric breakdown: an overflow, a division by
-    zero) while drawing into a :class:`UserError` naming the parameters given (and ``scale``,
-    the ``--scale`` text, unless auto)."""
-    try:
-        yield
-    except UserError:
-        raise
-    except ArithmeticError as exc:  # GeometryError is one
-        raise UserError(cannot_draw(exc, given, what, scale)) from None
+    return resolve(construction, args.param, args.params, specs)
 
 
 def _construction(name: str) -> Construction:
@@ -471,7 +425,7 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 
 def cmd_protocol(args: argparse.Namespace) -> int:
-    from plates.build import protocol_text
+    from plates.files import protocol_text
 
     c = _construction(args.name)
     _drawable(c, "protocol")
@@ -496,9 +450,45 @@ def cmd_protocol(args: argparse.Namespace) -> int:
 
 
 def cmd_build(args: argparse.Namespace) -> int:
-    from plates.build import build_command
+    from plates import api
+    from plates.build import catalogue_names
 
-    return build_command(args)
+    if args.all == bool(args.plate):
+        taken = [p for p in args.param if "=" not in p]
+        hint = (
+            f"; --param took {taken[0]!r} as its KEY=VALUE: was that PLATE?" if taken and not args.all else ""
+        )
+        raise UserError(f"name one plate, or --all for the catalogue (see 'monge list'){hint}")
+    paths = api.run(catalogue_names() if args.all else [args.plate], build_spec(args))
+    emit("\n".join(str(path) for path in paths))
+    return 0
+
+
+def build_spec(args: argparse.Namespace) -> BuildSpec:
+    """What ``monge build``'s options ask for, as the plain :class:`~plates.build.BuildSpec`
+    handed down to the API (and pickled to ``--jobs`` workers)."""
+    from plates.build import BuildSpec
+
+    return BuildSpec(
+        params=tuple(args.param),
+        params_file=args.params,
+        sheet=args.sheet,
+        orientation=args.orientation,
+        zones=args.zones,
+        scale=args.scale,
+        width=args.width,
+        formats=(args.format,),
+        dpi=args.dpi,
+        out=args.out,
+        steps=args.steps,
+        title=args.title,
+        author=args.author,
+        institution=args.institution,
+        date=args.date,
+        report=args.report,
+        every=args.all,
+        jobs=args.jobs,
+    )
 
 
 def cmd_worksheet(args: argparse.Namespace) -> int:

@@ -72,8 +72,8 @@ def subcommands(
 def cmd_worksheet(args: argparse.Namespace) -> int:
     from drafting.sheet import Sheet
     from plates import worksheet as ws
-    from plates.build import check_out, write
-    from plates.cli import emit
+    from plates.console import emit
+    from plates.files import check_out, write
 
     names = [n.strip() for n in args.names.split(",") if n.strip()]
     if not names:
@@ -104,7 +104,7 @@ def cmd_worksheet(args: argparse.Namespace) -> int:
 
 def cmd_grade(args: argparse.Namespace) -> int:
     from plates import grading
-    from plates.cli import emit
+    from plates.console import emit
 
     marks = grading.grade(args.answers, args.submissions)
     emit(grading.grade_csv(marks).rstrip("\n") if args.format == "csv" else grading.grade_table(marks))

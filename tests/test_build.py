@@ -120,29 +120,29 @@ def test_all_reports_progress_per_plate(tmp_path: Path, capsys: pytest.CaptureFi
 def test_jobs_build_the_same_bytes() -> None:
     """``--jobs N``: each plate built in a worker process from its name, the same files as in one
     process (a few quick plates, one with a step series)."""
-    from plates.build import Common, _build_all, _plate_def
-    from plates.cli import build_parser
+    from plates.build import Common, build_all, plate_def
+    from plates.cli import build_parser, build_spec
 
     names = ["demo", "hashish-shebl-fig2", "abdel-messih-fig1"]
-    defs = [_plate_def(n) for n in names]
+    defs = [plate_def(n) for n in names]
     common = Common(None, ("svg",), 150, Path("out"), None)
-    one = build_parser().parse_args(["build", "--all", "--steps"])
-    two = build_parser().parse_args(["build", "--all", "--steps", "--jobs", "2"])
-    sequential = _build_all(defs, one, common)
-    parallel = _build_all(defs, two, common)
+    one = build_spec(build_parser().parse_args(["build", "--all", "--steps"]))
+    two = build_spec(build_parser().parse_args(["build", "--all", "--steps", "--jobs", "2"]))
+    sequential = build_all(defs, one, common)
+    parallel = build_all(defs, two, common)
     assert list(parallel) == list(sequential)  # catalogue order
     assert parallel == sequential
     assert Path("out/demo-protocol.txt") in parallel
 
 
 def test_jobs_report_a_plate_error_as_one_line(capsys: pytest.CaptureFixture[str]) -> None:
-    from plates.build import Common, _build_all, _plate_def
-    from plates.cli import build_parser
+    from plates.build import Common, build_all, plate_def
+    from plates.cli import build_parser, build_spec
 
-    defs = [_plate_def("hashish-shebl-fig3"), _plate_def("hashish-shebl")]
-    args = build_parser().parse_args(["build", "--all", "--jobs", "2", "--param", "nu=20"])
+    defs = [plate_def("hashish-shebl-fig3"), plate_def("hashish-shebl")]
+    args = build_spec(build_parser().parse_args(["build", "--all", "--jobs", "2", "--param", "nu=20"]))
     with pytest.raises(UserError, match="share no real generator"):
-        _build_all(defs, args, Common(None, ("svg",), 150, Path("out"), None))
+        build_all(defs, args, Common(None, ("svg",), 150, Path("out"), None))
 
 
 def test_zones_flag_draws_grid_reference_zones(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

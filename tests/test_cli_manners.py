@@ -401,13 +401,15 @@ def test_protocol_command_and_protocol_file_are_one_text(
     name: str, plate: str, capsys: pytest.CaptureFixture[str]
 ) -> None:
     """What ``build PLATE --steps`` writes to PLATE-protocol.txt (hashish-shebl: test_build)."""
-    from plates.build import Common, _options, _values, make_plate, protocol_text
+    from plates.build import Common, _options, _values, make_plate
     from plates.catalogue import PLATES
+    from plates.cli import build_spec
+    from plates.files import protocol_text
 
     code, out, _ = run(capsys, "protocol", name)
     assert code == 0
     pdef = PLATES[plate]
-    args = build_parser().parse_args(["build", plate, "--steps"])
+    args = build_spec(build_parser().parse_args(["build", plate, "--steps"]))
     common = Common(None, ("svg",), 150, Path("."), None)
     p = make_plate(pdef, _values(pdef, args)[0], _options(pdef, args, common))
     assert out == protocol_text(p.steps)
@@ -485,7 +487,7 @@ def test_read_only_parent(
         import plates.build
 
         real = os.access
-        monkeypatch.setattr(plates.build.os, "access", lambda p, mode: Path(p) != locked and real(p, mode))
+        monkeypatch.setattr(plates.files.os, "access", lambda p, mode: Path(p) != locked and real(p, mode))
     try:
         code, _, err = run(capsys, "build", "demo", "--format", "svg", "--out", str(target))
         assert code == 2

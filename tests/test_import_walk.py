@@ -169,9 +169,15 @@ def analytic_modules(seen: dict[str, str | None]) -> list[str]:
     return sorted(m for m in seen if "analytic" in m.split("."))
 
 
+#: the kernel's old names of modules that moved up a layer, kept for construction files written
+#: for them (also ``ignored_imports`` of the import-linter contract in pyproject.toml)
+COMPAT_ALIASES = {"drafting.params": "constructions.params"}
+
+
 def layer_violations(root: Path) -> list[str]:
     """Every reference of a module to a module of a higher layer, and of a construction's module
-    to another construction's analytic module."""
+    to another construction's analytic module (a compatibility alias to its own new place
+    excepted)."""
     out = []
     for name in all_modules(root):
         path = module_file(root, name)
@@ -180,7 +186,7 @@ def layer_violations(root: Path) -> list[str]:
         paper = name.split(".")[1] if name.startswith("constructions.") and name.count(".") >= 1 else None
         for ref in references(root, path):
             for mod in project_modules(root, ref.name)[-1:]:  # the module referred to
-                if LAYER[mod.split(".")[0]] > layer:
+                if LAYER[mod.split(".")[0]] > layer and COMPAT_ALIASES.get(name) != mod:
                     out.append(f"{name}:{ref.line} refers to {mod} (a higher layer)")
                 p = mod.split(".")
                 if p[0] == "constructions" and "analytic" in p and len(p) > 2 and paper and p[1] != paper:

@@ -793,7 +793,7 @@ def _imports_dataclasses(path: Path) -> bool:
 
 def _on_dataclasses() -> set[str]:
     files = _project_files()
-    assert len(files) > 50 and ROOT / "drafting" / "record.py" in files
+    assert len(files) > 50 and ROOT / "drafting" / "core" / "record.py" in files
     return {p.relative_to(ROOT).as_posix() for p in files if _imports_dataclasses(p)}
 
 

@@ -129,7 +129,7 @@ ORDER_PORTRAIT = [(s, o) for s in ("A4", "A3", "A2", "A1", "A0") for o in ("port
 
 
 def test_sheets_tried_smallest_first_the_plates_orientation_first() -> None:
-    from plates.build import auto_sheets
+    from plates.sheet_choice import auto_sheets
 
     def names(sheets: tuple[Sheet, ...]) -> list[tuple[str, str]]:
         return [(s.size, s.orientation) for s in sheets]
@@ -189,7 +189,7 @@ def test_the_image_net_needs_a3_portrait(tmp_path: Path, capsys: pytest.CaptureF
 def test_the_map_net_at_its_full_scale(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """The map net's 1:1 is its map cm at 10 mm, the terrain scale 1 : h/(n·c) (1:10000 for the
     defaults, on A1 as the README says); A2 draws it at 1:20000 only."""
-    from plates.build import full_scale
+    from plates.sheet_choice import full_scale
     from plates.catalogue import plate
 
     pdef = plate("abdel-messih-map-net")
@@ -360,18 +360,18 @@ def test_the_report_names_the_sheet_chosen_and_the_sheets_tried(
 def test_all_each_plate_its_sheet_figures_without(jobs: str, capsys: pytest.CaptureFixture[str]) -> None:
     """With ``--all`` (in one process or two) each plate gets the sheet it gets alone, the
     progress line names it, and a figure is built without a sheet."""
-    from plates.build import Common, _build_all, _build_one, _plate_def
-    from plates.cli import build_parser
+    from plates.build import Common, build_all, build_one, plate_def
+    from plates.cli import build_parser, build_spec
 
     names = ("demo", "hashish-shebl-fig2", "true-length")
-    defs = [_plate_def(n) for n in names]
+    defs = [plate_def(n) for n in names]
     common = Common(None, ("svg",), 150, Path("out"), None)
-    args = build_parser().parse_args(["build", "--all", "--sheet", "auto", "--jobs", jobs])
-    files = _build_all(defs, args, common)
+    args = build_spec(build_parser().parse_args(["build", "--all", "--sheet", "auto", "--jobs", jobs]))
+    files = build_all(defs, args, common)
     err = capsys.readouterr().err
     for name in ("demo", "true-length"):
-        alone, note = _build_one(
-            _plate_def(name), build_parser().parse_args(["build", name, "--sheet", "auto"]), common
+        alone, note = build_one(
+            plate_def(name), build_spec(build_parser().parse_args(["build", name, "--sheet", "auto"])), common
         )
         assert files[Path(f"out/{name}.svg")] == alone[Path(f"out/{name}.svg")]
         sheet = re.search(r'data-sheet="(A\d)" data-orientation="(\w+)"', str(alone[Path(f"out/{name}.svg")]))
@@ -430,7 +430,7 @@ def fake_def() -> Any:
 
 
 def options(scale: Scale | None = None) -> Any:
-    from plates.build import Options
+    from plates.options import Options
 
     return Options(Sheet("A3"), scale, ("svg",), 150, Path("out"), False, auto=True)
 
@@ -438,7 +438,7 @@ def options(scale: Scale | None = None) -> Any:
 def test_an_enlarged_plate_with_a_line_outside_is_tried_at_1_1_first() -> None:
     """On A3 the fake plate comes out at 2:1 with "far" off the drawing: the scale is lowered
     to 1:1 on A3 before the next sheet is tried (and A4, at 1:2, is too small)."""
-    from plates.build import choose_sheet
+    from plates.sheet_choice import choose_sheet
 
     assert sys.modules[__name__].fake_build is fake_build  # the builder the PlateDef names
     choice = choose_sheet(fake_def(), {}, options(), None)
@@ -460,7 +460,7 @@ def test_an_enlarged_plate_with_a_line_outside_is_tried_at_1_1_first() -> None:
 
 
 def test_at_a_forced_scale_a_line_outside_moves_on_to_a_larger_sheet() -> None:
-    from plates.build import choose_sheet
+    from plates.sheet_choice import choose_sheet
 
     choice = choose_sheet(fake_def(), {}, options(scale=Scale(0.5, "2:1")), None)
     assert [t.short() for t in choice.tried][-2:] == ["A3 portrait 2:1 with far outside", "A2 landscape 2:1"]
@@ -470,7 +470,7 @@ def test_at_a_forced_scale_a_line_outside_moves_on_to_a_larger_sheet() -> None:
 def test_a_line_dropped_at_the_drawings_edge_is_outside() -> None:
     """A ``fit_points`` layout drops a labelled line wholly outside the drawing: a label drafted
     on the trial frame that the plate lacks is outside (no legibility report needed)."""
-    from plates.build import _outside
+    from plates.sheet_choice import _outside
 
     p = fake_build({}, Sheet("A3"), Scale(1.0, "1:1"), TitleBlock(title="t", construction="fake"))
     assert _outside(p, None) == ()
@@ -482,7 +482,8 @@ def test_the_papers_plate_drafted_once_for_its_labels() -> None:
     """Hashish & Shebl's layout cuts its lines at the drawing's edge: its labels are drafted
     once on the trial frame, and the paper's example, drawn whole, has none outside. The other
     plates keep every element: nothing drafted for them."""
-    from plates.build import Options, _drafted, _outside, make_plate
+    from plates.options import Options, make_plate
+    from plates.sheet_choice import _drafted, _outside
     from plates.catalogue import plate
 
     hs = plate("hashish-shebl")
@@ -514,7 +515,8 @@ def test_the_probe_of_the_papers_plate_is_its_build(given: list[str]) -> None:
     sheet it gives the scale and the labelled lines outside of the plate built there, or the
     same refusal (auto and a forced 2:1)."""
     from constructions.params import parse_assignments, resolve
-    from plates.build import Options, _drafted, _outside, auto_sheets, make_plate
+    from plates.options import Options, make_plate
+    from plates.sheet_choice import _drafted, _outside, auto_sheets
     from plates.catalogue import plate
 
     pdef = plate("hashish-shebl")
@@ -540,7 +542,8 @@ def test_the_papers_plate_is_built_on_the_sheet_chosen_only(monkeypatch: pytest.
     """A tall configuration that needs A3: the sheets before it are probed, the plate is built
     once, and it is the plate the ordinary build makes on that sheet."""
     from constructions.params import parse_assignments, resolve
-    from plates import build as build_module
+    from plates import options as build_module
+    from plates import sheet_choice
     from plates.catalogue import plate
 
     pdef = plate("hashish-shebl")
@@ -553,8 +556,8 @@ def test_the_papers_plate_is_built_on_the_sheet_chosen_only(monkeypatch: pytest.
         built.append(opts.sheet)
         return make_plate(pdef, values, opts)
 
-    monkeypatch.setattr(build_module, "make_plate", counting)
-    choice = build_module.choose_sheet(pdef, values, options(), None)
+    monkeypatch.setattr(sheet_choice, "make_plate", counting)
+    choice = sheet_choice.choose_sheet(pdef, values, options(), None)
     assert len(choice.tried) > 1 and not any(t.holds for t in choice.tried[:-1])
     assert built == [choice.sheet]
     opts = build_module.Options(choice.sheet, None, ("svg",), 150, Path("o"), False)
@@ -567,7 +570,8 @@ def test_outside_is_the_legibility_reports() -> None:
     paper's plate)."""
     from drafting.render.scene import layout_plate
     from drafting.sheet.legibility import report
-    from plates.build import Options, _outside, make_plate
+    from plates.options import Options, make_plate
+    from plates.sheet_choice import _outside
     from plates.catalogue import plate
 
     block = TitleBlock(title="t", construction="fake")
@@ -584,7 +588,7 @@ def test_outside_is_the_legibility_reports() -> None:
 
 
 def test_a_plate_that_fits_no_sheet_is_a_user_error() -> None:
-    from plates.build import choose_sheet
+    from plates.sheet_choice import choose_sheet
 
     message = (
         "--sheet auto --scale 10:1: no ISO sheet up to A0 in portrait holds fake at 10:1; on A0 portrait: "

@@ -12,8 +12,9 @@ class MongeError(Exception):
     """Base of every error Monge raises on purpose."""
 
 
-class UserError(MongeError):
-    """Bad input from the user: reported as one line, exit status 2."""
+class UserError(MongeError, ValueError):
+    """Bad input from the user: reported as one line, exit status 2 (a :class:`ValueError` to
+    Python callers of :mod:`plates.api`)."""
 
 
 class ParamError(UserError):
