@@ -33,7 +33,7 @@ from drafting.pictorial import extent, transform_steps, translate_label
 from drafting.render import model as m
 from drafting.render.scene import Ids, Placement, step_layer
 from drafting.render.style import RESULT_RING, weight
-from drafting.render.svg import emit, esc, num
+from drafting.render.svg import emit, num
 from drafting.sheet import Rect, Scale, parse_scale
 from drafting.sheet.labels import Obstacles, PlacedLabel, place_labels, request_for, shape_coords
 from drafting.sheet.plate import Figure, Plate
@@ -193,23 +193,25 @@ def figure_doc(plate: Plate, fl: FigureLayout | None = None, *, merge_strokes: b
     tb = p.title_block
     projection = p.figure.projection if p.figure is not None else ""
     root = [
-        'data-figure="true"',
-        f'data-scale="{esc(p.scale.text)}"',
-        f'data-model-per-mm="{esc(repr(p.scale.model_per_mm))}"',
-        f'data-line-width="{num(p.line_width)}"',
-        f'data-generator="Monge {__version__}"',
+        ("data-figure", "true"),
+        ("data-scale", p.scale.text),
+        ("data-model-per-mm", repr(p.scale.model_per_mm)),
+        ("data-line-width", num(p.line_width)),
+        ("data-generator", f"Monge {__version__}"),
     ]
     if projection:
-        root.append(f'data-projection="{esc(projection)}"')
+        root.append(("data-projection", projection))
     if p.name:
-        root.append(f'data-plate="{esc(p.name)}"')
+        root.append(("data-plate", p.name))
     if p.steps:
-        root.append(f'data-steps="{",".join(str(s.number) for s in p.steps)}"')
+        root.append(("data-steps", ",".join(str(s.number) for s in p.steps)))
     ids = Ids()
     layers = []
     for step in p.steps:
         layer = step_layer(step, p, fl.layout, ids, False, merge_strokes)
-        layers.append(m.Layer(layer.kind, layer.attrs, layer.items, layer.style, layer.step, tail="\n"))
+        layers.append(
+            m.Layer(layer.kind, layer.attrs, layer.items, layer.style, layer.step, tail="\n", title=layer.title)
+        )
     desc = " — ".join(t for t in (tb.construction, tb.source, projection) if t)
     return m.Doc(fl.width, fl.height, tuple(root), tb.title, desc, tuple(layers), figure=True)
 

@@ -99,10 +99,9 @@ def _sheet_doc(plate: Plate, cache: dict[str, Any] | None) -> m.Doc:
                     ("id", f"annotations-{s.number}"),
                     ("class", cls),
                     ("data-upto", str(s.number)),
-                    ("inkscape:groupmode", "layer"),
-                    ("inkscape:label", f"Scale bar, tables, notes after step {s.number}"),
                 )
-                layers.append(replace(layer, attrs=attrs))
+                title = f"Scale bar, tables, notes after step {s.number}"
+                layers.append(replace(layer, attrs=attrs, title=title))
     return replace(doc, layers=tuple(layers))
 
 

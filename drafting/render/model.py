@@ -174,8 +174,9 @@ Node = (
 
 @record
 class Layer:
-    """A group of nodes: ``attrs`` are its identifying attributes in order (id, class, data-*,
-    Inkscape layer name), ``style`` its stroke for what it holds; ``kind`` says what it is
+    """A group of nodes: ``attrs`` are its identifying attributes in order (id, class, data-*:
+    names and plain values; a backend escapes them as its format needs), ``title`` its layer name
+    in a drawing editor, ``style`` its stroke for what it holds; ``kind`` says what it is
     (``"sheet"``, ``"step"``, ``"class"``, ``"labels"``, ``"annotations"``) and ``cls`` the line
     class of a ``"class"`` layer, ``step`` the step number of a step's layers."""
 
@@ -186,15 +187,17 @@ class Layer:
     step: int | None = None
     cls: str | None = None
     tail: str = ""  #: text written after the group (a newline between top-level layers)
+    title: str = ""  #: its name as a layer of a drawing editor ("": not a layer of its own)
 
 
 @record
 class Doc:
-    """The whole plate: page size in mm, the root's attributes (``data-*``), title, description."""
+    """The whole plate: page size in mm, the root's attributes (``data-*`` names and their plain
+    values), title, description."""
 
     width: float
     height: float
-    root: tuple[str, ...]
+    root: tuple[tuple[str, str], ...]
     title: str
     desc: str
     layers: tuple[Layer, ...]

@@ -349,7 +349,6 @@ def step_layer(
     attrs: list[tuple[str, str]] = [("id", sid), ("class", "step"), ("data-step", str(step.number))]
     if highlighted:
         attrs.append(("data-highlight", "true"))
-    attrs += [("inkscape:groupmode", "layer"), ("inkscape:label", title)]
     by_class: dict[LineClass, list[Element]] = {}
     for e in step.elements:
         by_class.setdefault(e.cls, []).append(e)
@@ -377,13 +376,12 @@ def step_layer(
                 (
                     ("id", f"{sid}-{cls.value}"),
                     ("class", cls.value),
-                    ("inkscape:groupmode", "layer"),
-                    ("inkscape:label", f"Step {step.number} · {cls.value}"),
                 ),
                 tuple(items),
                 m.Style(colour, weight(cls, lw), dash_array(cls, lw)),
                 step.number,
                 cls.value,
+                title=f"Step {step.number} · {cls.value}",
             )
         )
     labs = [layout.labels[e.id] for e in step.elements if e.label and e.id in layout.labels]
@@ -400,15 +398,14 @@ def step_layer(
                 (
                     ("id", f"{sid}-labels"),
                     ("class", "labels"),
-                    ("inkscape:groupmode", "layer"),
-                    ("inkscape:label", f"Step {step.number} · labels"),
                 ),
                 tuple(items),
                 m.Style(colour),
                 step.number,
+                title=f"Step {step.number} · labels",
             )
         )
-    return m.Layer("step", tuple(attrs), tuple(layers), step=step.number)
+    return m.Layer("step", tuple(attrs), tuple(layers), step=step.number, title=title)
 
 
 def _table_prims(table: Table, rect: Rect, tid: str) -> Group:
@@ -450,40 +447,34 @@ def _name(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9_-]", "-", name) or "view"
 
 
-def root_data(plate: Plate) -> list[str]:
-    """The plate's data attributes of the document root (scale, sheet, views' placement)."""
+def root_data(plate: Plate) -> list[tuple[str, str]]:
+    """The plate's data attributes of the document root (scale, sheet, views' placement), as
+    names and plain values."""
     from drafting import __version__
 
     sheet = plate.sheet
-    esc = _attr
     root = [
-        f'data-scale="{esc(plate.scale.text)}"',
-        f'data-model-per-mm="{esc(repr(plate.scale.model_per_mm))}"',
-        f'data-sheet="{sheet.size}"',
-        f'data-orientation="{sheet.orientation}"',
-        f'data-line-width="{_f3(plate.line_width)}"',
-        f'data-generator="Monge {__version__}"',
+        ("data-scale", plate.scale.text),
+        ("data-model-per-mm", repr(plate.scale.model_per_mm)),
+        ("data-sheet", sheet.size),
+        ("data-orientation", sheet.orientation),
+        ("data-line-width", _f3(plate.line_width)),
+        ("data-generator", f"Monge {__version__}"),
     ]
     if plate.name:
-        root.append(f'data-plate="{esc(plate.name)}"')
+        root.append(("data-plate", plate.name))
     if plate.steps:
-        root.append(f'data-steps="{",".join(str(s.number) for s in plate.steps)}"')
+        root.append(("data-steps", ",".join(str(s.number) for s in plate.steps)))
     if plate.highlight_step is not None:
-        root.append(f'data-highlight-step="{plate.highlight_step}"')
+        root.append(("data-highlight-step", str(plate.highlight_step)))
     for v in plate.views:
         n = _name(v.name)
-        root.append(f'data-view-{n}-origin="{_f3(v.origin[0])},{_f3(v.origin[1])}"')
+        root.append((f"data-view-{n}-origin", f"{_f3(v.origin[0])},{_f3(v.origin[1])}"))
         if v.axes:
-            root.append(f'data-view-{n}-axes="{esc(",".join(v.axes))}"')
+            root.append((f"data-view-{n}-axes", ",".join(v.axes)))
         if v.ground_line_y is not None:
-            root.append(f'data-view-{n}-ground-line-y="{_f3(v.ground_line_y)}"')
+            root.append((f"data-view-{n}-ground-line-y", _f3(v.ground_line_y)))
     return root
-
-
-def _attr(text: str) -> str:
-    from drafting.render.svg import esc
-
-    return esc(text)
 
 
 def scene(plate: Plate, layout: Placement | None = None, *, merge_strokes: bool = False) -> m.Doc:
@@ -500,14 +491,17 @@ def scene(plate: Plate, layout: Placement | None = None, *, merge_strokes: bool 
     layers = [
         m.Layer(
             "sheet",
-            (("id", "sheet"), ("inkscape:groupmode", "layer"), ("inkscape:label", "Sheet")),
+            (("id", "sheet"),),
             (frame(sheet), title_block(sheet, tb, plate.scale.text)),
             tail="\n",
+            title="Sheet",
         )
     ]
     for step in plate.steps:
         layer = step_layer(step, plate, layout, ids, plate.highlight_step == step.number, merge_strokes)
-        layers.append(m.Layer(layer.kind, layer.attrs, layer.items, layer.style, layer.step, tail="\n"))
+        layers.append(
+            m.Layer(layer.kind, layer.attrs, layer.items, layer.style, layer.step, tail="\n", title=layer.title)
+        )
     extras: list[Prim] = []
     if plate.scale_bar is not None:
         extras.append(scale_bar(plate.scale_bar, plate.scale))
@@ -519,13 +513,10 @@ def scene(plate: Plate, layout: Placement | None = None, *, merge_strokes: bool 
         layers.append(
             m.Layer(
                 "annotations",
-                (
-                    ("id", "annotations"),
-                    ("inkscape:groupmode", "layer"),
-                    ("inkscape:label", "Scale bar, tables, notes"),
-                ),
+                (("id", "annotations"),),
                 tuple(extras),
                 tail="\n",
+                title="Scale bar, tables, notes",
             )
         )
     desc = " — ".join(t for t in (tb.construction, tb.source) if t)

@@ -271,6 +271,8 @@ def _node(n: object, out: list[str], ids: _Ids) -> None:
 
 def _layer(layer: m.Layer, out: list[str], ids: _Ids) -> None:
     attrs = " ".join(f'{k}="{esc(v)}"' for k, v in layer.attrs)
+    if layer.title:
+        attrs += f' inkscape:groupmode="layer" inkscape:label="{esc(layer.title)}"'
     st = layer.style
     if st.colour is not None:
         attrs += f' stroke="{st.colour}"'
@@ -314,7 +316,7 @@ def emit(doc: m.Doc) -> str:
         f'width="{num(doc.width)}mm"',
         f'height="{num(doc.height)}mm"',
         f'viewBox="0 0 {num(doc.width)} {num(doc.height)}"',
-        *doc.root,
+        *(f'{k}="{esc(v)}"' for k, v in doc.root),
     ]
     out = open_document(root, doc.title, doc.desc)
     ids = _Ids()
