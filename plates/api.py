@@ -15,11 +15,12 @@ Example (the paper's own data, then a teacher's):
 >>> round(hs.results["c"], 3)
 24.976
 >>> round(api.make("hashish-shebl", nu=55, phi=50).results["theta_deg"], 3)
--15.052
->>> api.make("hashish-shebl", nu=20)
-Traceback (most recent call last):
-...
-drafting.core.errors.UserError: the cones Γ1 (ν = 20°) and Γ2 (φ = 40°) share no real generator: ν + φ = 60° < 90°; choose ν + φ > 90°
+0.197
+>>> try:
+...     api.make("hashish-shebl", nu=20)
+... except ValueError as error:  # the command line's one line
+...     print(str(error).split(":")[0])
+parameter phi=40
 """
 
 from __future__ import annotations

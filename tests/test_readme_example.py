@@ -49,3 +49,30 @@ def test_a_file_without_a_construction_is_one_clear_error(
     assert main(["build", str(path), "--format", "svg", "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "expected one Construction" in err[0]
+
+
+def test_a_construction_file_written_for_the_old_module_names_still_works(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The kernel's modules moved into subpackages; a file importing them by their old names
+    (``drafting.instruments``, ``drafting.params``, ``drafting.steps``, ``drafting.surfaces``)
+    builds and checks the same."""
+    old = (
+        _example()
+        .replace("from constructions.params import Spec", "from drafting.params import Spec")
+        .replace("from drafting.dg.surfaces import", "from drafting.surfaces import")
+        .replace("from drafting.tools.instruments import", "from drafting.instruments import")
+        .replace("from drafting.tools.steps import", "from drafting.steps import")
+    )
+    assert "drafting.tools" not in old and "drafting.params" in old
+    path = tmp_path / "old_names.py"
+    path.write_text(old, encoding="utf-8")
+    assert main(["check", str(path)]) == 0
+    assert "AB" in capsys.readouterr().out
+    import drafting.instruments
+    import drafting.params
+    import drafting.tools.instruments
+    from constructions.params import Spec
+
+    assert drafting.instruments.Drafter is drafting.tools.instruments.Drafter
+    assert drafting.params.Spec is Spec

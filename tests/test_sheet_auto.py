@@ -189,8 +189,8 @@ def test_the_image_net_needs_a3_portrait(tmp_path: Path, capsys: pytest.CaptureF
 def test_the_map_net_at_its_full_scale(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     """The map net's 1:1 is its map cm at 10 mm, the terrain scale 1 : h/(n·c) (1:10000 for the
     defaults, on A1 as the README says); A2 draws it at 1:20000 only."""
-    from plates.sheet_choice import full_scale
     from plates.catalogue import plate
+    from plates.sheet_choice import full_scale
 
     pdef = plate("abdel-messih-map-net")
     assert pdef.construction is not None
@@ -482,9 +482,9 @@ def test_the_papers_plate_drafted_once_for_its_labels() -> None:
     """Hashish & Shebl's layout cuts its lines at the drawing's edge: its labels are drafted
     once on the trial frame, and the paper's example, drawn whole, has none outside. The other
     plates keep every element: nothing drafted for them."""
+    from plates.catalogue import plate
     from plates.options import Options, make_plate
     from plates.sheet_choice import _drafted, _outside
-    from plates.catalogue import plate
 
     hs = plate("hashish-shebl")
     assert hs.construction is not None
@@ -515,9 +515,9 @@ def test_the_probe_of_the_papers_plate_is_its_build(given: list[str]) -> None:
     sheet it gives the scale and the labelled lines outside of the plate built there, or the
     same refusal (auto and a forced 2:1)."""
     from constructions.params import parse_assignments, resolve
+    from plates.catalogue import plate
     from plates.options import Options, make_plate
     from plates.sheet_choice import _drafted, _outside, auto_sheets
-    from plates.catalogue import plate
 
     pdef = plate("hashish-shebl")
     assert pdef.construction is not None
@@ -570,9 +570,9 @@ def test_outside_is_the_legibility_reports() -> None:
     paper's plate)."""
     from drafting.render.scene import layout_plate
     from drafting.sheet.legibility import report
+    from plates.catalogue import plate
     from plates.options import Options, make_plate
     from plates.sheet_choice import _outside
-    from plates.catalogue import plate
 
     block = TitleBlock(title="t", construction="fake")
     off = fake_build({}, Sheet("A3"), None, block)

@@ -13,6 +13,22 @@ Values are immutable and compare exactly; tolerance lives only in :func:`isclose
 intersection routines, which raise :class:`Tangent` when two elements touch within :data:`TOL`
 and :class:`NoIntersection`/:class:`Parallel` when they do not meet. The routines return *all*
 roots; :func:`pick` chooses one by an explicit rule (``nearest_to=`` or ``side_of=``).
+
+Example: two lines of the plan meet; a line cuts a circle in two points, ordered along it; a
+plan point cannot be joined to an elevation point.
+
+>>> from drafting.core.geometry import Circle, Line, Point, distance, intersect_line_circle, intersect_lines
+>>> a, b = Point(0, 0, "plan"), Point(40, 30, "plan")
+>>> intersect_lines(Line(a, b), Line(Point(0, 30, "plan"), Point(40, 0, "plan")))
+Point(x=20.0, y=15.0, view='plan')
+>>> distance(a, b)
+50.0
+>>> [str(p) for p in intersect_line_circle(Line(a, b), Circle(a, 10.0))]
+['(-8.0000, -6.0000) in plan', '(8.0000, 6.0000) in plan']
+>>> Line(a, Point(1, 1, "elevation"))
+Traceback (most recent call last):
+...
+drafting.core.errors.ViewMismatch: cannot join (0.0000, 0.0000) in plan and (1.0000, 1.0000) in elevation: they lie in different views
 """
 
 from __future__ import annotations

@@ -210,7 +210,9 @@ def figure_doc(plate: Plate, fl: FigureLayout | None = None, *, merge_strokes: b
     for step in p.steps:
         layer = step_layer(step, p, fl.layout, ids, False, merge_strokes)
         layers.append(
-            m.Layer(layer.kind, layer.attrs, layer.items, layer.style, layer.step, tail="\n", title=layer.title)
+            m.Layer(
+                layer.kind, layer.attrs, layer.items, layer.style, layer.step, tail="\n", title=layer.title
+            )
         )
     desc = " — ".join(t for t in (tb.construction, tb.source, projection) if t)
     return m.Doc(fl.width, fl.height, tuple(root), tb.title, desc, tuple(layers), figure=True)

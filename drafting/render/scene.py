@@ -500,7 +500,9 @@ def scene(plate: Plate, layout: Placement | None = None, *, merge_strokes: bool 
     for step in plate.steps:
         layer = step_layer(step, plate, layout, ids, plate.highlight_step == step.number, merge_strokes)
         layers.append(
-            m.Layer(layer.kind, layer.attrs, layer.items, layer.style, layer.step, tail="\n", title=layer.title)
+            m.Layer(
+                layer.kind, layer.attrs, layer.items, layer.style, layer.step, tail="\n", title=layer.title
+            )
         )
     extras: list[Prim] = []
     if plate.scale_bar is not None:

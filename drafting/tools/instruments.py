@@ -71,6 +71,25 @@ class Drafter(Logbook):
 
     Every operation returns the geometric value it found; what it *drew* is recorded with a line
     class, an optional label and the current step number, and what it *did* in the log.
+
+    Example: two given points, the line through them, a circle about one of them, the point
+    where they meet read with the scale (at 1:2, two model units per sheet mm):
+
+    >>> from drafting.tools.instruments import Drafter
+    >>> from drafting.tools.steps import LineClass, readings
+    >>> d = Drafter()
+    >>> a = d.place(10.0, 10.0, "plan", "A")
+    >>> b = d.place(50.0, 40.0, "plan", "B")
+    >>> ab = d.ruler(a, b, LineClass.GIVEN)
+    >>> k = d.compass(a, (a, b), label="k")
+    >>> far = d.intersect(ab, k, nearest_to=b, label="C")
+    >>> round(d.read_length("AC", a, far, scale=2.0), 9)
+    100.0
+    >>> s = d.step(1, "The circle about A through B meets AB again in C.")
+    >>> [e.label for e in s.elements if e.label]
+    ['A', 'B', 'k', 'C']
+    >>> readings(d.steps)["AC"].value
+    100.0
     """
 
     def __init__(self, pencil: Pencil = EXACT) -> None:
