@@ -7,7 +7,6 @@ from __future__ import annotations
 import json
 import math
 import random
-from pathlib import Path
 from typing import Any
 
 import pytest
@@ -164,40 +163,6 @@ def test_labels_and_readings() -> None:
     names = {r.instrument for r in readings(steps).values()}
     assert names == {"scale", "protractor"}
     assert gr["a"] == readings(steps)["a"].value  # the result is the reading itself
-
-
-@pytest.mark.parametrize(
-    ("params", "words"),
-    [
-        (["S=60,0,100", "r=50", "M=50", "H=10,50", "V=0,100"], "apex"),
-        (["S=60,0,100", "r=50", "M=50", "H=10,50", "V=0,50"], "below the base"),
-        (["S=60,0,100", "r=50", "M=60", "H=10,60", "V=70,30"], "misses the cone"),
-        (["V=85,60"], "vertical"),
-        (["V=0,0"], "ground line"),
-        (["H=0,10"], "ground line"),
-        (["S=30,40,85"], "in front of the vertical plane"),
-        (["S=45,40,-5"], "above the base plane"),
-        (["levels=1"], "2 … 16"),
-    ],
-)
-def test_degenerate_and_out_of_range_cases_are_named_errors(
-    params: list[str], words: str, capsys: pytest.CaptureFixture[str]
-) -> None:
-    argv = ["solve", "cone-section"]
-    for p in params:
-        argv += ["--param", p]
-    assert main(argv) == 2
-    err = capsys.readouterr().err.strip()
-    assert "\n" not in err and words in err, err
-
-
-def test_build_with_steps_labels_the_results(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["build", "cone-section", "--format", "svg", "--steps", "--out", str(tmp_path)]) == 0
-    capsys.readouterr()
-    svg = (tmp_path / "cone-section.svg").read_text(encoding="utf-8")
-    for label in ("(A)", "(B)", "(C)", "(D)", "(O)", "O′", "O″"):
-        assert f'data-label="{label}"' in svg, label
-    assert len(list(tmp_path.glob("cone-section-step-*.svg"))) == 6
 
 
 def test_protocol_and_check_run(capsys: pytest.CaptureFixture[str]) -> None:

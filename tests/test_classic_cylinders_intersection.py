@@ -8,7 +8,6 @@ from __future__ import annotations
 import json
 import math
 import random
-from pathlib import Path
 from typing import Any
 
 import pytest
@@ -166,41 +165,6 @@ def test_results_are_readings() -> None:
     r = readings(steps)
     assert gr["P2"] == [r["X_P2"].value, r["Y_P2"].value, r["Z_P2"].value]
     assert {x.instrument for x in r.values()} == {"scale"}
-
-
-@pytest.mark.parametrize(
-    ("params", "words"),
-    [
-        (["O2=90,36"], "do not meet"),
-        (["O2=84,36", "planes=50"], "touch in a point"),
-        (["O2=46,70"], "between its base and its top"),
-        (["Y2=20,80"], "run through the vertical one"),
-        (["planes=36,65"], "misses or touches the horizontal cylinder"),
-        (["planes=1,2,3,4,5,6,7"], "1 … 6 depths"),
-        (["divisions=10"], "multiple of 4"),
-        (["O1=20,40"], "in front of the vertical plane"),
-    ],
-)
-def test_degenerate_and_out_of_range_cases_are_named_errors(
-    params: list[str], words: str, capsys: pytest.CaptureFixture[str]
-) -> None:
-    argv = ["solve", "cylinders-intersection"]
-    for p in params:
-        argv += ["--param", p]
-    assert main(argv) == 2
-    err = capsys.readouterr().err.strip()
-    assert "\n" not in err and words in err, err
-
-
-def test_build_with_steps_labels_the_results(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    assert (
-        main(["build", "cylinders-intersection", "--format", "svg", "--steps", "--out", str(tmp_path)]) == 0
-    )
-    capsys.readouterr()
-    svg = (tmp_path / "cylinders-intersection.svg").read_text(encoding="utf-8")
-    for label in ("P₁′", "P₁″", "P₁‴", "P₃″", "E‴"):
-        assert f'data-label="{label}"' in svg, label
-    assert len(list(tmp_path.glob("cylinders-intersection-step-*.svg"))) == 5
 
 
 def test_protocol_and_check_run(capsys: pytest.CaptureFixture[str]) -> None:

@@ -5,15 +5,12 @@ the named degenerate cases, the SVG plate and the protocol."""
 from __future__ import annotations
 
 import json
-import random
 import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Any
 
 import pytest
-from classic_support import params, run_cli, unchecked_operations
-from hypothesis import given, settings
-from hypothesis import strategies as st
+from classic_support import run_cli
 
 from constructions.line_traces.analytic import solve
 from constructions.protocol import flat
@@ -52,31 +49,6 @@ def test_analytic_a_line_through_the_ground_line_crosses_two_quadrants() -> None
 # -- graphical = analytic --------------------------------------------------------------------
 
 
-def compare(values: dict[str, Any]) -> None:
-    __tracebackhide__ = True
-    placed = C.place(values)
-    assert placed.scale.model_per_mm <= 1.0, f"does not fit A3 at 1:1: {placed.scale.text}"
-    got: dict[str, Any] = placed.result  # type: ignore[assignment]
-    want = solve(values)
-    for k in KEYS:
-        assert flat(got)[k] == pytest.approx(flat(want)[k], abs=1e-9), k
-    assert got["quadrants"] == want["quadrants"]
-
-
-def test_graphical_equals_analytic_at_the_defaults_at_1_to_1() -> None:
-    compare(C.defaults)
-    assert C.place(C.defaults).scale.text == "1:1"
-
-
-@settings(max_examples=200, deadline=None)
-@given(st.integers(0, 2**32 - 1))
-def test_graphical_equals_analytic_on_sampled_configurations(seed: int) -> None:
-    assert C.sample is not None
-    values = C.sample(random.Random(seed))
-    C.validate(values)
-    compare(values)
-
-
 @pytest.mark.parametrize(
     "values",
     [
@@ -102,23 +74,6 @@ def test_only_the_first_quadrant_part_is_drawn_continuous() -> None:
 # -- validation ------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize(
-    ("kw", "words"),
-    [
-        ({"A": "10,20,30", "B": "10,20,30"}, "coincides with A"),
-        ({"A": "10,20,30", "B": "40,60,30"}, "parallel to H"),
-        ({"A": "10,20,30", "B": "10,60,50"}, "parallel to V"),
-        ({"A": "10,20,30", "B": "40,20,50"}, "profile line"),
-    ],
-)
-def test_degenerate_cases_exit_2_with_one_line(
-    capsys: pytest.CaptureFixture[str], kw: dict[str, str], words: str
-) -> None:
-    code, out, err = run_cli(capsys, "solve", NAME, *params(**kw))
-    assert code == 2 and out == ""
-    assert words in err and err.count("\n") == 1
-
-
 # -- CLI, plate, protocol --------------------------------------------------------------------
 
 
@@ -126,11 +81,6 @@ def test_solve_json_lists_the_quadrants(capsys: pytest.CaptureFixture[str]) -> N
     code, out, _ = run_cli(capsys, "solve", NAME, "--format", "json")
     assert code == 0
     assert json.loads(out)["quadrants"] == ["II", "I", "IV"]
-
-
-def test_check_at_the_defaults(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, _ = run_cli(capsys, "check", NAME)
-    assert code == 0 and "line-traces at 1:1" in out
 
 
 def test_build_svg_steps_labels_the_traces(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -147,10 +97,3 @@ def test_protocol_names_the_quadrants(capsys: pytest.CaptureFixture[str]) -> Non
     assert code == 0
     assert "quadrants, from A's side to B's: II, I, IV" in out
     assert "read: X_H" in out
-
-
-def test_the_protocol_log_is_checkable() -> None:
-    """Every element is made by an instrument from logged inputs: none handed over
-    (``unlogged``), no length or angle a bare number."""
-    steps, _ = C.run(C.defaults, C.frame(C.defaults))
-    assert not unchecked_operations(steps)

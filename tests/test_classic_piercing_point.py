@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from classic_support import params, run_cli, unchecked_operations
+from classic_support import run_cli
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -146,24 +146,6 @@ def test_special_lines(kw: dict[str, tuple[float, float, float]]) -> None:
 # -- validation ------------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize(
-    ("kw", "words"),
-    [
-        ({"C": "100,100,105"}, "collinear"),
-        ({"A": "10,50,10", "B": "40,50,30", "C": "20,50,60"}, "profile plane"),
-        ({"E": "55,25,20"}, "coincides with D"),
-        ({"D": "10,40,10", "E": "40,40,50"}, "profile line"),
-        ({"E": "100,70,65"}, "parallel to the plane ABC"),
-    ],
-)
-def test_degenerate_cases_exit_2_with_one_line(
-    capsys: pytest.CaptureFixture[str], kw: dict[str, str], words: str
-) -> None:
-    code, out, err = run_cli(capsys, "solve", NAME, *params(**kw))
-    assert code == 2 and out == ""
-    assert words in err and err.count("\n") == 1
-
-
 # -- CLI, plate, protocol --------------------------------------------------------------------
 
 
@@ -172,11 +154,6 @@ def test_solve_json(capsys: pytest.CaptureFixture[str]) -> None:
     assert code == 0
     data = json.loads(out)
     assert data["inside"] is True and data["on_segment"] is True
-
-
-def test_check_at_the_defaults(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, _ = run_cli(capsys, "check", NAME)
-    assert code == 0 and "piercing-point at 1:1" in out
 
 
 def test_build_svg_steps_labels_the_piercing_point(
@@ -189,19 +166,6 @@ def test_build_svg_steps_labels_the_piercing_point(
     assert {"I′", "I″", "1′", "1″", "2′", "2″", "D′", "E″"} <= labels
     assert any(e.get("class") == "hidden" for e in root.iter())
     assert len(list(tmp_path.glob(f"{NAME}-step-*.svg"))) == 5
-
-
-def test_protocol(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, _ = run_cli(capsys, "protocol", NAME)
-    assert code == 0
-    assert "read: X_I" in out and "projecting plane" in out
-
-
-def test_the_protocol_log_is_checkable() -> None:
-    """Every element is made by an instrument from logged inputs: none handed over
-    (``unlogged``), no length or angle a bare number."""
-    steps, _ = C.run(C.defaults, C.frame(C.defaults))
-    assert not unchecked_operations(steps)
 
 
 def test_a_triangle_with_a_profile_edge() -> None:

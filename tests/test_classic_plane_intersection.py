@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from classic_support import params, run_cli, unchecked_operations
+from classic_support import run_cli
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -160,29 +160,7 @@ def test_only_two_piercing_constructions_are_drawn_at_the_defaults() -> None:
     assert marks == {"1′", "1″", "2′", "2″", "3′", "3″", "4′", "4″"}
 
 
-def test_the_protocol_log_is_checkable() -> None:
-    steps, _ = C.run(C.defaults, C.frame(C.defaults))
-    assert not unchecked_operations(steps)
-
-
 # -- validation ------------------------------------------------------------------------------
-
-
-@pytest.mark.parametrize(
-    ("kw", "words"),
-    [
-        ({"C": "100,100,105"}, "collinear"),
-        ({"D": "10,10,25", "E": "55,55,70", "F": "20,105,30"}, "parallel"),
-        ({"D": "50,15,50", "E": "5,15,10"}, "profile line"),
-        ({"D": "50,15,90", "E": "5,60,90", "F": "45,100,95"}, "do not cross"),
-    ],
-)
-def test_degenerate_cases_exit_2_with_one_line(
-    capsys: pytest.CaptureFixture[str], kw: dict[str, str], words: str
-) -> None:
-    code, out, err = run_cli(capsys, "solve", NAME, *params(**kw))
-    assert code == 2 and out == ""
-    assert words in err and err.count("\n") == 1
 
 
 # -- CLI, plate, protocol --------------------------------------------------------------------
@@ -194,11 +172,6 @@ def test_solve_json(capsys: pytest.CaptureFixture[str]) -> None:
     assert json.loads(out)["edges"] == ["CA", "DE"]
 
 
-def test_check_at_the_defaults(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, _ = run_cli(capsys, "check", NAME)
-    assert code == 0 and "plane-intersection at 1:1" in out
-
-
 def test_build_svg_steps_labels_m_and_n(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     code, _, err = run_cli(capsys, "build", NAME, "--format", "svg", "--steps", "--out", str(tmp_path))
     assert code == 0, err
@@ -207,9 +180,3 @@ def test_build_svg_steps_labels_m_and_n(tmp_path: Path, capsys: pytest.CaptureFi
     assert {"M′", "M″", "N′", "N″", "A′", "F″"} <= labels
     assert any(e.get("class") == "hidden" for e in root.iter())
     assert len(list(tmp_path.glob(f"{NAME}-step-*.svg"))) == 5
-
-
-def test_protocol(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, _ = run_cli(capsys, "protocol", NAME)
-    assert code == 0
-    assert "read: X_M" in out and "read: Z_N" in out

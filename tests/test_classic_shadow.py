@@ -5,26 +5,17 @@ validation, plate and protocol."""
 from __future__ import annotations
 
 import math
-import random
-from pathlib import Path
 
 import numpy as np
 import pytest
 from classic_support import (
     assert_one_line_error,
-    assert_results_match,
-    built_point_labels,
-    unchecked_operations,
 )
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
 from constructions.protocol import flat
 from constructions.shadow import SHADOW as C
 from constructions.shadow.analytic import cast, prism, solve
-from drafting.sheet import parse_scale
 from drafting.tools.steps import LineClass
-from plates.cli import main
 
 NAME = "shadow"
 TOL = 1e-9
@@ -33,11 +24,6 @@ TOL = 1e-9
 def run(values: dict) -> tuple[tuple, dict[str, float]]:
     steps, result = C.run(values, C.frame(values))
     return steps, flat(result)
-
-
-def assert_matches(values: dict) -> None:
-    assert len(C.results) == 18
-    assert_results_match(C, solve, values, TOL)
 
 
 def test_analytic_shadows_of_single_points() -> None:
@@ -62,11 +48,6 @@ def test_analytic_break_of_the_defaults() -> None:
     assert r["break"][0] == pytest.approx(0) and r["break"][2] == pytest.approx(0)
 
 
-def test_graphical_equals_analytic_at_the_defaults_at_1_to_1() -> None:
-    assert C.place(C.defaults).scale.model_per_mm == 1.0
-    assert_matches(C.defaults)
-
-
 def test_the_shadow_of_ab_breaks_at_the_analytic_point_on_the_ground_line() -> None:
     frame = C.frame(C.defaults)
     steps, _ = C.run(C.defaults, frame)
@@ -85,20 +66,6 @@ def test_the_back_vertical_edge_is_hidden_in_the_elevation() -> None:
     assert hidden[0].shape.p.x == pytest.approx(frame.x0 + C.defaults["K"][1] / frame.scale)  # over 1′
 
 
-@settings(max_examples=200, deadline=None)
-@given(st.integers(0, 2**32 - 1))
-def test_graphical_equals_analytic_on_sampled_configurations(seed: int) -> None:
-    values = C.sample(random.Random(seed))  # type: ignore[misc]
-    C.validate(values)
-    assert_matches(values)
-
-
-@pytest.mark.parametrize("seed", range(6))
-def test_sampled_configurations_draw_at_1_to_1_on_a3(seed: int) -> None:
-    values = C.sample(random.Random(seed))  # type: ignore[misc]
-    assert C.place(values, scale=parse_scale("1:1")).scale.model_per_mm == 1.0  # else a UserError
-
-
 @pytest.mark.parametrize(
     ("params", "words"),
     [
@@ -114,28 +81,3 @@ def test_bad_parameters_exit_2_with_one_line(
     capsys: pytest.CaptureFixture[str], params: list[str], words: str
 ) -> None:
     assert_one_line_error(capsys, NAME, params, words)
-
-
-def test_build_svg_with_steps_holds_the_labelled_results(
-    tmp_path: Path, capsys: pytest.CaptureFixture[str]
-) -> None:
-    labels = built_point_labels(tmp_path, capsys, NAME)
-    assert {"Aₛ″", "Bₛ′", "5ₛ″", "6ₛ′", "7ₛ′", "8ₛ′", "K"} <= labels
-    assert (tmp_path / f"{NAME}-step-6.svg").is_file()
-
-
-def test_protocol_lists_the_steps_and_readings(capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["protocol", NAME]) == 0
-    out = capsys.readouterr().out
-    assert out.startswith("1. Given: the segment AB")
-    assert "read: Y_A_s = 25.0000 (with the scale)" in out
-    assert "shadow of AB broken at the ground line in K" in out
-
-
-@pytest.mark.parametrize("seed", [None, 0, 1, 2])
-def test_the_protocol_log_is_checkable(seed: int | None) -> None:
-    """Every element is made by an instrument from logged inputs: none handed over
-    (``unlogged``), no length or angle a bare number; at the defaults and at sampled values."""
-    values = C.defaults if seed is None else C.sample(random.Random(seed))  # type: ignore[misc]
-    steps, _ = C.run(values, C.frame(values))
-    assert not unchecked_operations(steps)

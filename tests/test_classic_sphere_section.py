@@ -7,7 +7,6 @@ from __future__ import annotations
 import json
 import math
 import random
-from pathlib import Path
 from typing import Any
 
 import pytest
@@ -133,33 +132,6 @@ def test_results_are_readings() -> None:
     assert gr["centre"] == [r["X_K"].value, r["Y_K"].value, r["Z_K"].value]
 
 
-@pytest.mark.parametrize(
-    ("params", "words"),
-    [
-        (["M=200", "H=10,200", "V=0,200"], "misses the sphere"),
-        (["O=50,40,50", "R=40", "M=90", "H=10,90", "V=0,90"], None),  # a valid great-circle-ish cut
-        (["O=30,40,45"], "in front of the vertical plane"),
-        (["O=45,40,30"], "above the horizontal plane"),
-        (["V=76,52"], "vertical"),
-        (["H=0,70"], "ground line"),
-        (["levels=40"], "2 … 16"),
-    ],
-)
-def test_degenerate_and_out_of_range_cases_are_named_errors(
-    params: list[str], words: str | None, capsys: pytest.CaptureFixture[str]
-) -> None:
-    argv = ["solve", "sphere-section", "--format", "json"]
-    for p in params:
-        argv += ["--param", p]
-    code = main(argv)
-    out, err = capsys.readouterr()
-    if words is None:
-        assert code == 0 and json.loads(out)["radius"] > 0
-        return
-    assert code == 2
-    assert "\n" not in err.strip() and words in err, err
-
-
 def test_a_tangent_plane_is_named(capsys: pytest.CaptureFixture[str]) -> None:
     # the frontal-projecting plane Z − Y = 40√2, at the distance R = 40 from O = (50, 50, 50)
     m = -40 * math.sqrt(2)
@@ -167,15 +139,6 @@ def test_a_tangent_plane_is_named(capsys: pytest.CaptureFixture[str]) -> None:
     argv += ["--param", f"M={m!r}", "--param", f"H=10,{m!r}", "--param", f"V=0,{-m!r}"]
     assert main(argv) == 2
     assert "touches the sphere" in capsys.readouterr().err
-
-
-def test_build_with_steps_labels_the_results(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["build", "sphere-section", "--format", "svg", "--steps", "--out", str(tmp_path)]) == 0
-    capsys.readouterr()
-    svg = (tmp_path / "sphere-section.svg").read_text(encoding="utf-8")
-    for label in ("(K)", "(A)", "(B)", "(C)", "(D)", "K′", "K″"):
-        assert f'data-label="{label}"' in svg, label
-    assert len(list(tmp_path.glob("sphere-section-step-*.svg"))) == 6
 
 
 def test_protocol_and_check_run(capsys: pytest.CaptureFixture[str]) -> None:

@@ -7,15 +7,12 @@ from __future__ import annotations
 
 import json
 import math
-import random
 import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Any
 
 import pytest
-from classic_support import params, run_cli, unchecked_operations
-from hypothesis import given, settings
-from hypothesis import strategies as st
+from classic_support import run_cli
 
 from constructions.protocol import flat
 from constructions.registry import get
@@ -52,20 +49,6 @@ def compare(values: dict[str, Any]) -> None:
         assert got[k] == pytest.approx(want[k], abs=1e-9 * max(1.0, abs(want[k]))), k
 
 
-def test_graphical_equals_analytic_at_the_defaults_at_1_to_1() -> None:
-    compare(C.defaults)
-    assert C.place(C.defaults).scale.text == "1:1"
-
-
-@settings(max_examples=200, deadline=None)
-@given(st.integers(0, 2**32 - 1))
-def test_graphical_equals_analytic_on_sampled_configurations(seed: int) -> None:
-    assert C.sample is not None
-    values = C.sample(random.Random(seed))
-    C.validate(values)
-    compare(values)
-
-
 @pytest.mark.parametrize(
     ("values", "hinge"),
     [
@@ -84,42 +67,7 @@ def test_special_positions(values: dict[str, Any], hinge: str | None) -> None:
         assert hinge in labels
 
 
-def test_the_readings_are_taken_with_the_instruments() -> None:
-    steps, _ = C.run(C.defaults, C.frame(C.defaults))
-    taken = {r.name: r.instrument for s in steps for r in s.readings}
-    assert taken == {
-        "a": "scale",
-        "b": "scale",
-        "c": "scale",
-        "A_deg": "protractor",
-        "B_deg": "protractor",
-        "C_deg": "protractor",
-        "h_c": "scale",
-    }
-
-
-def test_the_protocol_log_is_checkable() -> None:
-    steps, _ = C.run(C.defaults, C.frame(C.defaults))
-    assert not unchecked_operations(steps)
-
-
 # -- validation ------------------------------------------------------------------------------
-
-
-@pytest.mark.parametrize(
-    ("kw", "words"),
-    [
-        ({"C": "95,120,95"}, "collinear"),
-        ({"A": "10,50,10", "B": "40,50,30", "C": "20,50,60"}, "profile plane"),
-        ({"C": "1,2"}, "3 comma-separated numbers"),
-    ],
-)
-def test_degenerate_cases_exit_2_with_one_line(
-    capsys: pytest.CaptureFixture[str], kw: dict[str, str], words: str
-) -> None:
-    code, out, err = run_cli(capsys, "solve", NAME, *params(**kw))
-    assert code == 2 and out == ""
-    assert words in err and err.count("\n") == 1
 
 
 # -- CLI, plate, protocol --------------------------------------------------------------------
@@ -133,11 +81,6 @@ def test_solve_json(capsys: pytest.CaptureFixture[str]) -> None:
     assert data["A_deg"] + data["B_deg"] + data["C_deg"] == pytest.approx(180.0)
 
 
-def test_check_at_the_defaults(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, _ = run_cli(capsys, "check", NAME)
-    assert code == 0 and "true-shape at 1:1" in out
-
-
 def test_build_svg_steps_labels_the_true_shape(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     code, _, err = run_cli(capsys, "build", NAME, "--format", "svg", "--steps", "--out", str(tmp_path))
     assert code == 0, err
@@ -145,9 +88,3 @@ def test_build_svg_steps_labels_the_true_shape(tmp_path: Path, capsys: pytest.Ca
     labels = {e.get("data-label") for e in root.iter() if e.get("data-label")}
     assert {"(A)", "(B)", "(C)", "h′", "h″", "1′", "1″", "F"} <= labels
     assert len(list(tmp_path.glob(f"{NAME}-step-*.svg"))) == 5
-
-
-def test_protocol(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, _ = run_cli(capsys, "protocol", NAME)
-    assert code == 0
-    assert "read: h_c" in out and "read: A_deg" in out

@@ -70,7 +70,7 @@ def test_glyphs_equal_the_package_glyphs_as_drawn() -> None:
 def test_lettering_does_not_import_hershey_fonts() -> None:
     code = (
         "import sys, time\n"
-        "from drafting import lettering\n"
+        "from drafting.sheet import lettering\n"
         "t = time.perf_counter()\n"
         "lettering.text_path('Hashish & Shebl: νφθ′ ×1000', 0, 0, 3.5)\n"
         "print('HersheyFonts' in sys.modules, time.perf_counter() - t)\n"

@@ -291,11 +291,11 @@ def test_split_modules_are_reexported_by_sheet(module: str, names: str) -> None:
 
     from drafting import sheet
 
-    mod = importlib.import_module(f"drafting.{module}")
+    mod = importlib.import_module(f"drafting.sheet.{module}")
     own = {n for n, v in vars(mod).items() if getattr(v, "__module__", None) == mod.__name__ and n[0] != "_"}
     assert own <= set(names.split())  # a new class or function there is listed here too
     for name in names.split():
-        assert getattr(sheet, name) is getattr(mod, name), f"drafting.{module}.{name}"
+        assert getattr(sheet, name) is getattr(mod, name), f"drafting.sheet.{module}.{name}"
     assert set(sheet.__all__) <= set(vars(sheet))
 
 
