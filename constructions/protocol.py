@@ -217,6 +217,15 @@ class Construction:
         x0, ye, yp = self.layout.scratch
         return MongeFrame(x0, ye, yp, scale.model_per_mm)
 
+    @classmethod
+    def from_package(cls, package: Any, **fields: Any) -> Construction:
+        """The construction of a package whose modules follow the convention of
+        :mod:`constructions.package` (``params``, ``construction:draft``, ``analytic:solve``,
+        ``validate:validate``, ``sampler:sample``); keywords add the other fields."""
+        from constructions.package import from_package
+
+        return from_package(package, **fields)
+
     def run(
         self, values: Values, frame: MongeFrame, pencil: Pencil | None = None
     ) -> tuple[tuple[Step, ...], Mapping[str, Any]]:

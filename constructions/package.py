@@ -1,0 +1,66 @@
+"""A construction from its package's modules, found by convention (:meth:`Construction.from_package`).
+
+A package ``constructions/my_problem/`` (or any importable package) holds:
+
+- ``params.py``: ``NAME``, ``DESCRIPTION``, ``SPECS`` (required), and optionally ``TITLE``,
+  ``SOURCE``, ``STEPS_TEXT``, ``RESULTS`` and ``LAYOUT``: light data, read when the package is
+  imported;
+- ``construction.py`` with ``draft`` (the graphical path), ``analytic.py`` with ``solve``,
+  ``validate.py`` with ``validate`` and ``sampler.py`` with ``sample``: each optional, found
+  without importing it and imported on first call (:func:`~constructions.protocol.lazy`), so
+  that listing the constructions loads no drafting or analytic code.
+
+Keywords override or add any other field of :class:`~constructions.protocol.Construction`.
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+from types import ModuleType
+from typing import TYPE_CHECKING, Any
+
+from drafting.core.errors import UserError
+
+if TYPE_CHECKING:
+    from constructions.protocol import Construction
+
+#: field → (module of the package, function in it)
+CONVENTION = {
+    "draft": ("construction", "draft"),
+    "solve": ("analytic", "solve"),
+    "validate": ("validate", "validate"),
+    "sample": ("sampler", "sample"),
+}
+#: optional data of ``params.py`` → field
+PARAMS_DATA = {
+    "TITLE": "title",
+    "SOURCE": "source",
+    "STEPS_TEXT": "steps_text",
+    "RESULTS": "results",
+    "LAYOUT": "layout",
+}
+
+
+def from_package(package: str | ModuleType, **fields: Any) -> Construction:
+    """The construction of ``package`` (its name or the module), see the module docstring."""
+    from constructions.protocol import Construction, lazy
+
+    name = package if isinstance(package, str) else package.__name__
+    try:
+        params = importlib.import_module(f"{name}.params")
+    except ModuleNotFoundError as exc:
+        raise UserError(
+            f"package {name}: no params.py with NAME, DESCRIPTION and SPECS ({exc})"
+        ) from None
+    missing = [k for k in ("NAME", "DESCRIPTION", "SPECS") if not hasattr(params, k)]
+    if missing:
+        raise UserError(f"{name}.params defines no {', '.join(missing)}; a construction needs all three")
+    found: dict[str, Any] = {
+        field: getattr(params, const) for const, field in PARAMS_DATA.items() if hasattr(params, const)
+    }
+    for field, (module, function) in CONVENTION.items():
+        if importlib.util.find_spec(f"{name}.{module}") is not None:
+            found[field] = lazy(f"{name}.{module}:{function}")
+    found.update(fields)
+    return Construction(name=params.NAME, description=params.DESCRIPTION, specs=tuple(params.SPECS), **found)
