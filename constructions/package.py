@@ -50,9 +50,7 @@ def from_package(package: str | ModuleType, **fields: Any) -> Construction:
     try:
         params = importlib.import_module(f"{name}.params")
     except ModuleNotFoundError as exc:
-        raise UserError(
-            f"package {name}: no params.py with NAME, DESCRIPTION and SPECS ({exc})"
-        ) from None
+        raise UserError(f"package {name}: no params.py with NAME, DESCRIPTION and SPECS ({exc})") from None
     missing = [k for k in ("NAME", "DESCRIPTION", "SPECS") if not hasattr(params, k)]
     if missing:
         raise UserError(f"{name}.params defines no {', '.join(missing)}; a construction needs all three")

@@ -25,8 +25,8 @@ from typing import TYPE_CHECKING, Any, NoReturn
 
 from drafting import __version__
 from drafting.core.errors import GeometryError, UserError
+from plates.console import OutputLost, json_text, silence_stdout, to_csv
 from plates.console import Progress as Progress
-from plates.console import _json, _OutputLost, _silence_stdout, to_csv
 from plates.console import emit as emit
 from plates.values import DRAWN as DRAWN
 from plates.values import cannot_draw as cannot_draw
@@ -340,7 +340,7 @@ def _formatted(result: Any, fmt: str, table: Callable[[Any], str] | None) -> str
     if fmt == "csv":
         return to_csv(result)
     if fmt == "json" or table is None:
-        return _json(result)
+        return json_text(result)
     return table(result)
 
 
@@ -564,8 +564,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except GeometryError as exc:  # not inside a drawing(...) block: no parameters to name
         print(f"monge: the construction cannot be drawn: {exc}", file=sys.stderr)
         return 2
-    except (BrokenPipeError, _OutputLost) as exc:
-        _silence_stdout()
+    except (BrokenPipeError, OutputLost) as exc:
+        silence_stdout()
         if isinstance(exc, BrokenPipeError) or isinstance(exc.exc, BrokenPipeError):
             return 0  # e.g. `monge list | head -1`: the reader has what it wanted
         print(f"monge: cannot write to standard output: {exc.exc.strerror or exc.exc}", file=sys.stderr)

@@ -17,7 +17,7 @@ if TYPE_CHECKING:
 PROGRESS_AFTER = 1.0  #: seconds before a progress line appears
 
 
-class _OutputLost(Exception):
+class OutputLost(Exception):
     """Standard output could not be written (a closed pipe, a full disk)."""
 
     def __init__(self, exc: OSError) -> None:
@@ -32,10 +32,10 @@ def emit(text: str) -> None:
         sys.stdout.write(text + "\n")
         sys.stdout.flush()
     except OSError as exc:
-        raise _OutputLost(exc) from None
+        raise OutputLost(exc) from None
 
 
-def _silence_stdout() -> None:
+def silence_stdout() -> None:
     """Point the stdout descriptor at /dev/null, so that the interpreter's last flush of what is
     still buffered cannot fail a second time (see the Python docs on SIGPIPE)."""
     try:
@@ -80,7 +80,7 @@ def to_csv(data: Any) -> str:
     return buf.getvalue().rstrip("\n")
 
 
-def _json(data: Any) -> str:
+def json_text(data: Any) -> str:
     return json.dumps(data, indent=2, ensure_ascii=False)
 
 

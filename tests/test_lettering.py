@@ -246,7 +246,7 @@ def test_unknown_anchor() -> None:
         text_path("A", 0, 0, 3.5, "middle-ish")  # type: ignore[arg-type]
 
 
-# --- title-block fitting (drafting.sheet._fit_line) ----------------------------------------
+# --- title-block fitting (drafting.sheet.title_block.fit_line) ----------------------------------------
 
 
 def _old_fit_line(text: str, width: float, nominal: float) -> tuple[str, float]:
@@ -279,10 +279,10 @@ def _old_fit_line(text: str, width: float, nominal: float) -> tuple[str, float]:
 )
 @pytest.mark.parametrize("width", [27.0, 64.0, 127.0, 177.0])
 def test_title_fitting_is_unchanged_for_normal_titles(title: str, width: float) -> None:
-    from drafting.sheet import _fit_line
+    from drafting.sheet.title_block import fit_line
 
     for nominal in (3.5, 5.0):
-        assert _fit_line(title, width, nominal) == _old_fit_line(title, width, nominal)
+        assert fit_line(title, width, nominal) == _old_fit_line(title, width, nominal)
 
 
 def test_a_10000_character_title_fits_in_under_a_second() -> None:
@@ -305,20 +305,20 @@ def test_a_10000_character_title_fits_in_under_a_second() -> None:
 
 
 def test_overlong_text_is_cut_with_an_ellipsis_at_the_field_width() -> None:
-    from drafting.sheet import _fit_line
+    from drafting.sheet.title_block import fit_line
 
     title = "x" * 10_000
-    text, h = _fit_line(title, 100.0, 5.0)
+    text, h = fit_line(title, 100.0, 5.0)
     assert h == 2.5 and text.endswith("…")
     assert lettering.advance(text, h) <= 100.0
     assert lettering.advance(text[:-1] + "x…", h) > 100.0  # one character more would not fit
 
 
 def test_a_cut_never_splits_lettering_markup() -> None:
-    from drafting.sheet import _fit_line
+    from drafting.sheet.title_block import fit_line
 
     for title in ("P_{12} " * 40, "h_ρ " * 60, r"a\_b " * 60, "Γ_1 and " * 40, "ab_ " * 40, "ab_ " * 41):
-        text, h = _fit_line(title, 60.0, 3.5)
+        text, h = fit_line(title, 60.0, 3.5)
         assert text.endswith("…")
         body = text[:-1]
         assert body.count("_{") == body.count("}")  # no group left open
@@ -328,9 +328,9 @@ def test_a_cut_never_splits_lettering_markup() -> None:
 
 
 def test_a_cut_after_a_lone_underscore_keeps_it_literal() -> None:
-    from drafting.sheet import _fit_line
+    from drafting.sheet.title_block import fit_line
 
-    text, h = _fit_line("ab_ " * 40, 30.0, 3.5)
+    text, h = fit_line("ab_ " * 40, 30.0, 3.5)
     assert text == "ab_ ab_ ab\\_…" and h == 2.5  # not "ab_…", which would subscript the ellipsis
     assert runs(text)[-2:] == [("_", 0), ("…", 0)]
 

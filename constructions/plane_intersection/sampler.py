@@ -6,9 +6,9 @@ import math
 import random
 from typing import Any
 
-from constructions.piercing_point.sampler import _good_triangle, _point, _profile_edge
 from constructions.piercing_point.validate import cross, norm, sub, triangle_normal
 from constructions.plane_intersection.validate import crossings
+from constructions.sampling import good_triangle, point, profile_edge
 
 
 def sample(rng: random.Random) -> dict[str, Any]:
@@ -17,13 +17,13 @@ def sample(rng: random.Random) -> dict[str, Any]:
     each other: two edges pierce the other triangle, at 0.1–0.9 of their length and with
     barycentric coordinates ≥ 0.08 in it, M and N at least 15 apart. The drawing fits A3 at 1:1."""
     while True:
-        v = {k: _point(rng) for k in "ABCDEF"}
-        if not (_good_triangle(v["A"], v["B"], v["C"]) and _good_triangle(v["D"], v["E"], v["F"])):
+        v = {k: point(rng) for k in "ABCDEF"}
+        if not (good_triangle(v["A"], v["B"], v["C"]) and good_triangle(v["D"], v["E"], v["F"])):
             continue
         n1, n2 = triangle_normal(v["A"], v["B"], v["C"]), triangle_normal(v["D"], v["E"], v["F"])
         if norm(cross(n1, n2)) < math.sin(math.radians(25)) * norm(n1) * norm(n2):
             continue
-        if _profile_edge(v["A"], v["B"], v["C"]) or _profile_edge(v["D"], v["E"], v["F"]):
+        if profile_edge(v["A"], v["B"], v["C"]) or profile_edge(v["D"], v["E"], v["F"]):
             continue
         found = crossings(v)
         if len(found) != 2 or any(not 0.1 <= t <= 0.9 or min(b) < 0.08 for _, t, b in found):

@@ -6,8 +6,8 @@ import math
 import random
 from typing import Any
 
-from constructions.piercing_point.sampler import _good_triangle, _point, _profile_edge
 from constructions.piercing_point.validate import norm, triangle_normal
+from constructions.sampling import good_triangle, point, profile_edge
 
 
 def sample(rng: random.Random) -> dict[str, Any]:
@@ -15,8 +15,8 @@ def sample(rng: random.Random) -> dict[str, Any]:
     seen well in both views, its edges 12° or more off the profile planes and its plane 15° or
     more off H and V: the drawing fits A3 at 1:1."""
     while True:
-        A, B, C = _point(rng), _point(rng), _point(rng)
-        if not _good_triangle(A, B, C) or _profile_edge(A, B, C):
+        A, B, C = point(rng), point(rng), point(rng)
+        if not good_triangle(A, B, C) or profile_edge(A, B, C):
             continue
         n = triangle_normal(A, B, C)
         sin15 = math.sin(math.radians(15))

@@ -51,7 +51,6 @@ from drafting.sheet.title_block import (
     title_block,
     title_block_rect,
 )
-from drafting.sheet.title_block import _fit_line as _fit_line  # the lettering tests reach it from here
 
 ZONE_FIELD = 50.0  #: ISO 5457: length of a grid reference field
 AREA_INSET = 5.0  #: clearance between the frame (or title block) and the drawing area

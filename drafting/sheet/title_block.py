@@ -2,7 +2,7 @@
 
 In the bottom right corner of the frame, at most 180 mm wide, each field a 2.5 mm caption above
 its 3.5 mm value (the title in 5 mm); A4 sheets get a compact three-row layout. A value too long
-for its field is lettered smaller, then cut with an ellipsis (:func:`_fit_line`); a Source first
+for its field is lettered smaller, then cut with an ellipsis (:func:`fit_line`); a Source first
 loses what follows its citation's colon (:func:`_citation`).
 
 :mod:`drafting.sheet` re-exports every public name here.
@@ -50,7 +50,7 @@ def title_block_rect(sheet: Sheet) -> Rect:
     return Rect(f.right - w, f.bottom - h, w, h)
 
 
-def _fit_line(text: str, width: float, nominal: float) -> tuple[str, float]:
+def fit_line(text: str, width: float, nominal: float) -> tuple[str, float]:
     """The text and height (≥ 2.5 mm, ≤ ``nominal``) at which a title-block value fits ``width``.
 
     The rule for a value too long for its field: it is lettered smaller, at the largest height
@@ -95,7 +95,7 @@ def _citation(value: str, width: float) -> str:
 def _field(fid: str, caption: str, value: str, x: float, y: float, w: float, h: float, vh: float) -> Group:
     items: list[Prim] = [Lettering(caption, x + 1.5, y + 1.3 + CAPTION_H, CAPTION_H)]
     if value:
-        text, th = _fit_line(_citation(value, w - 3.0) if fid == "source" else value, w - 3.0, vh)
+        text, th = fit_line(_citation(value, w - 3.0) if fid == "source" else value, w - 3.0, vh)
         items.append(Lettering(text, x + 1.5, y + h - max(1.25, 0.4 * th), th))
     return Group(f"tb-{fid}", "tb-field", tuple(items), label=f"{caption}: {value}" if value else caption)
 
