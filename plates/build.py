@@ -44,7 +44,7 @@ if TYPE_CHECKING:
     from drafting.monge import MongeFrame
 
 #: what ``--format`` takes: every backend of the render model (:data:`drafting.render.BACKENDS`)
-FORMATS = ("svg", "pdf", "png", "html", "dxf")
+FORMATS = ("svg", "pdf", "png", "html", "dxf", "tikz", "tex", "beamer", "gif", "apng")
 #: the formats a step series has a file per step in (HTML and DXF hold every step in one file)
 SERIES_FORMATS = ("svg", "pdf", "png")
 #: the most processes ``--jobs`` starts

@@ -216,7 +216,11 @@ def _fill_build(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--format",
         default="svg,pdf,png",
-        help="comma list of svg, pdf, png, html (step player), dxf (CAD) (default svg,pdf,png)",
+        help=(
+            "comma list of svg, pdf, png, html (step player), dxf (CAD), tikz (a picture to \\input), "
+            "tex (a LaTeX document), beamer (slides, a step per click), gif or apng (the steps "
+            "animated) (default svg,pdf,png)"
+        ),
     )
     p.add_argument(
         "--report", action="store_true", help="also write PLATE-report.json, the plate's legibility report"

@@ -4,7 +4,8 @@
 :data:`BACKENDS` maps a format to the module and function that draws it (``module:function``,
 imported on first use, as matplotlib's backend table): SVG (:mod:`.svg`), PDF drawn directly
 (:mod:`.pdf`, reportlab), PNG (:mod:`.png`, cairosvg from the SVG), HTML step player
-(:mod:`.html`) and DXF (:mod:`.dxf`, ezdxf). Each backend function takes ``(plate, stem,
+(:mod:`.html`), DXF (:mod:`.dxf`, ezdxf), TikZ and a LaTeX document (:mod:`.tikz`), beamer
+slides (:mod:`.beamer`) and the step series as GIF or APNG (:mod:`.gif`, Pillow). Each backend function takes ``(plate, stem,
 series=…, dpi=…, cache=…)`` and returns file name → content; ``cache`` shares the layout and the
 documents between the backends of one build.
 
@@ -32,6 +33,11 @@ BACKENDS: dict[str, str] = {
     "png": "drafting.render.backends:png",
     "html": "drafting.render.html:backend",
     "dxf": "drafting.render.dxf:backend",
+    "tikz": "drafting.render.tikz:backend",
+    "tex": "drafting.render.tikz:tex_backend",
+    "beamer": "drafting.render.beamer:backend",
+    "gif": "drafting.render.gif:backend",
+    "apng": "drafting.render.gif:apng_backend",
 }
 FORMATS = tuple(BACKENDS)
 

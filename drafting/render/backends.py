@@ -47,6 +47,13 @@ def _docs(plate: Plate, series: bool, merge: bool, cache: dict[str, Any]) -> lis
     return docs
 
 
+def docs(plate: Plate, *, series: bool = False, merge: bool = False, cache: dict[str, Any]) -> list[m.Doc]:
+    """The render-model documents of one build, made once and shared through ``cache``: the
+    plate, or (``series``) a page per step prefix; a figure's one document (the TikZ, beamer and
+    GIF backends draw these)."""
+    return _docs(plate, series, merge, cache)
+
+
 def _names(stem: str, ext: str, n: int, series: bool) -> list[str]:
     return [f"{stem}-step-{k}.{ext}" for k in range(1, n + 1)] if series else [f"{stem}.{ext}"]
 
