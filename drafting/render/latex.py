@@ -49,7 +49,13 @@ _MATH = {
     "∩": "\\cap ", "∪": "\\cup ", "⊂": "\\subset ", "⊃": "\\supset ", "∃": "\\exists ",
     "{": "\\{", "}": "\\}", "%": "\\%", "&": "\\&", "#": "\\#", "$": "\\$", "_": "\\_",
     "^": "\\hat{}", "~": "\\sim ", "\\": "\\backslash ", "§": "\\S ", "'": "'", "|": "|",
-    "½": "\\frac12", "–": "\\text{--}",
+    "½": "\\frac12", "–": "\\text{--}", "√": "\\surd ", "∑": "\\sum ", "∫": "\\int ",
+    "∈": "\\in ", "∉": "\\notin ", "≡": "\\equiv ", "∼": "\\sim ", "⋅": "\\cdot ",
+    "∓": "\\mp ", "∝": "\\propto ", "∂": "\\partial ", "∇": "\\nabla ", "∀": "\\forall ",
+    "∅": "\\emptyset ", "⇒": "\\Rightarrow ", "⇔": "\\Leftrightarrow ", "↔": "\\leftrightarrow ",
+    "←": "\\leftarrow ", "↑": "\\uparrow ", "↓": "\\downarrow ", "∧": "\\wedge ", "∨": "\\vee ",
+    "¬": "\\neg ", "≅": "\\cong ", "∡": "\\angle ", "⊙": "\\odot ", "∘": "\\circ ",
+    "⟂": "\\perp ", "…": "\\ldots ", "<": "<", ">": ">", "∖": "\\setminus ", "⌀": "\\varnothing ",
 }  # fmt: skip
 #: characters in text mode
 _TEXT = {
@@ -87,6 +93,8 @@ def _text_char(ch: str) -> str:
         return ch
     if ch in _GREEK:
         return f"$\\{_GREEK[ch]}$"
+    if ch in _MATH and not ch.isascii():
+        return f"${_MATH[ch].strip()}$"
     if ch in _SPECIAL_LETTERS:
         return _SPECIAL_LETTERS[ch]
     return _accented(ch) or ch

@@ -117,7 +117,15 @@ def styles(line_width: float) -> list[str]:
 class _Writer:
     """Writes render-model nodes as TikZ commands; ``H`` is the page height (y is flipped)."""
 
-    def __init__(self, height: float, line_width: float) -> None:
+    def __init__(
+        self,
+        height: float,
+        line_width: float,
+        extra: Callable[[m.Layer], str] | None = None,
+        group_wrap: Callable[[Group], tuple[str, str]] | None = None,
+    ) -> None:
+        self.extra = extra
+        self.group_wrap = group_wrap
         self.H = height
         self.lw = line_width
         self.out: list[str] = []
@@ -160,6 +168,10 @@ class _Writer:
                 opts.append(f"line width={_n(st.width)}mm")
             if st.dash:
                 opts.append(_dash(st.dash))
+        if self.extra is not None:
+            more = self.extra(layer)
+            if more:
+                opts.append(more)
         return ", ".join(opts)
 
     def layer(self, layer: m.Layer, wrap: Callable[[m.Layer], tuple[str, str]] | None = None) -> None:
@@ -250,8 +262,13 @@ class _Writer:
         out = self.out
         if isinstance(n, Group):
             out.append(f"% {n.cls}: {' '.join((n.label or n.id).split())}")
+            before, after = self.group_wrap(n) if self.group_wrap is not None else ("", "")
+            if before:
+                out.append(before)
             for q in n.items:
                 self.prim(q)
+            if after:
+                out.append(after)
         elif isinstance(n, Stroke):
             chain = " -- ".join(self.p(q) for q in n.points)
             dash = _dash(n.dash)
@@ -291,13 +308,20 @@ def _scale(doc: m.Doc) -> str:
 
 
 def picture(
-    doc: m.Doc, plate: Plate, *, wrap: Callable[[m.Layer], tuple[str, str]] | None = None, name: str = ""
+    doc: m.Doc,
+    plate: Plate,
+    *,
+    name: str = "",
+    wrap: Callable[[m.Layer], tuple[str, str]] | None = None,
+    extra: Callable[[m.Layer], str] | None = None,
+    group_wrap: Callable[[Group], tuple[str, str]] | None = None,
 ) -> str:
     """The render-model document as one ``tikzpicture`` (text ending in a newline).
 
-    ``wrap(layer)``: text to write before and after a top-level layer (the beamer backend puts
-    each step under an overlay)."""
-    w = _Writer(doc.height, plate.line_width)
+    Hooks for the beamer backend: ``wrap(layer)`` gives text to write before and after a
+    top-level layer (a step under an overlay), ``extra(layer)`` more options for any layer's
+    scope, ``group_wrap(group)`` text around a sheet group (a table)."""
+    w = _Writer(doc.height, plate.line_width, extra, group_wrap)
     title = " ".join(doc.title.split())
     head = [
         f"% {name or 'Monge plate'}: {latex_comment(title)}; {_describe(doc, plate)}.",
