@@ -75,6 +75,9 @@ _OPERATORS = frozenset("=+−-·×/<>≤≥≈≠±→")
 #: words of capitals that are words, not points: MONGE, ISO; roman numerals (III, IV); sheet sizes (A3)
 _CAPS_WORD = re.compile(r"[A-Z]{4,}|[IVX]{2,}|A[0-9]")
 _TRAILING = ".,;:"
+_PRIMES = frozenset("′″‴'")
+#: a command's space where no letter follows: \\Gamma _{1} → \\Gamma_{1}
+_TIGHT = re.compile(r"(\\[A-Za-z]+) (?![A-Za-z])")
 
 
 def _accented(ch: str) -> str | None:
@@ -126,16 +129,27 @@ def _math_word(chars: list[tuple[str, int]]) -> str:
                 levels[i + 1 : j] = [-1] * (j - i - 1)
     out: list[str] = []
     i = 0
+    sup = False  # the base already has a superscript (a prime is one)
     while i < len(chars):
         lv = levels[i]
         if lv == 0:
-            out.append(_math_char(chars[i][0]))
+            ch = chars[i][0]
+            prime = ch in _PRIMES
+            if prime and sup and levels[i - 1] != 0:
+                out.append("{}")  # x′_B′ → x'_{B}{}': a second prime after the subscript, not a TeX error
+            elif not prime:
+                sup = False
+            sup = sup or prime
+            out.append(_math_char(ch))
             i += 1
             continue
         j = i
         while j < len(chars) and levels[j] == lv:
             j += 1
         inner = "".join(_math_char(c) for c, _ in chars[i:j]).strip()
+        if lv > 0 and sup:
+            out.append("{}")
+        sup = sup or lv > 0
         out.append(("_{" if lv < 0 else "^{") + inner + "}")
         i = j
     return "".join(out).rstrip()
@@ -143,7 +157,11 @@ def _math_word(chars: list[tuple[str, int]]) -> str:
 
 def _is_text(chars: list[tuple[str, int]]) -> bool:
     s = "".join(c for c, _ in chars)
-    if s == "a" or any(c in s for c in "–—§&%") or _CAPS_WORD.fullmatch(s.strip("()[],.;:")):
+    if (
+        s == "a"
+        or any(c in s for c in "–—§&%")
+        or (all(lv == 0 for _, lv in chars) and _CAPS_WORD.fullmatch(s.strip("()[],.;:")))
+    ):
         return True
     run = 0
     for c, lv in chars:
@@ -177,7 +195,7 @@ def latex(text: str) -> str:
 
     def close() -> None:
         if formula:
-            parts.append("$" + "".join(formula) + "$")
+            parts.append("$" + _TIGHT.sub(r"\1", "".join(formula)).strip() + "$")
             formula.clear()
 
     for k, w in enumerate(words):
