@@ -190,22 +190,22 @@ def test_tikz_is_deterministic(tmp_path: Path) -> None:
 
 
 def test_tikz_is_not_slower_than_svg() -> None:
+    """Writing the picture from the render model takes no longer than writing the SVG from it (the
+    layout before both is shared). Measured: HS plate 1.0 ms against 1.4 ms, map net 0.7 against
+    1.5 ms, true-length 0.4 against 0.7 ms (best of 5)."""
     import time
 
-    from drafting.render import build_outputs
+    from drafting.render.svg import emit
+    from drafting.render.tikz import picture
 
-    _, plate = _doc_and_plate("abdel-messih-map-net")
-
-    def best(fmt: str) -> float:
-        times = []
-        for _ in range(3):
+    doc, plate = _doc_and_plate("hashish-shebl")
+    best = {"svg": float("inf"), "tikz": float("inf")}
+    for _ in range(9):  # interleaved, the best of each: a shared machine's noise only adds time
+        for fmt, write in (("svg", lambda: emit(doc)), ("tikz", lambda: picture(doc, plate))):
             t = time.perf_counter()
-            build_outputs(plate, "x", [fmt])
-            times.append(time.perf_counter() - t)
-        return min(times)
-
-    svg, tikz = best("svg"), best("tikz")
-    assert tikz <= 1.25 * svg, (tikz, svg)  # the 25 %: timer noise on a shared machine
+            write()
+            best[fmt] = min(best[fmt], time.perf_counter() - t)
+    assert best["tikz"] <= best["svg"], best
 
 
 # --- compiled by pdflatex ----------------------------------------------------------------------

@@ -55,7 +55,7 @@ _MATH = {
     "∅": "\\emptyset ", "⇒": "\\Rightarrow ", "⇔": "\\Leftrightarrow ", "↔": "\\leftrightarrow ",
     "←": "\\leftarrow ", "↑": "\\uparrow ", "↓": "\\downarrow ", "∧": "\\wedge ", "∨": "\\vee ",
     "¬": "\\neg ", "≅": "\\cong ", "∡": "\\angle ", "⊙": "\\odot ", "∘": "\\circ ",
-    "⟂": "\\perp ", "…": "\\ldots ", "<": "<", ">": ">", "∖": "\\setminus ", "⌀": "\\varnothing ",
+    ":": "{:}", "⟂": "\\perp ", "…": "\\ldots ", "<": "<", ">": ">", "∖": "\\setminus ", "⌀": "\\varnothing ",
 }  # fmt: skip
 #: characters in text mode
 _TEXT = {
