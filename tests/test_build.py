@@ -90,7 +90,7 @@ def test_overlay_png_is_transparent(tmp_path: Path, capsys: pytest.CaptureFixtur
 @pytest.mark.parametrize(
     ("argv", "message"),
     [
-        (["--format", "svg,gif"], "--format 'svg,gif'"),
+        (["--format", "svg,jpeg"], "--format 'svg,jpeg'"),
         (["--dpi", "0"], "--dpi 0"),
         (["--sheet", "A5"], "sheet 'A5'"),
         ([], "name one plate, or --all"),

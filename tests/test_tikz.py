@@ -115,6 +115,28 @@ def test_latex_is_ascii_for_the_catalogue_alphabet() -> None:
     assert latex(" ".join(alphabet)).isascii()
 
 
+def _texts(node: object, out: list[str]) -> None:
+    if isinstance(node, (m.Layer, Group)):
+        for n in node.items:
+            _texts(n, out)
+    elif isinstance(node, m.Label | Lettering):
+        out.append(node.text)
+
+
+def test_every_catalogue_text_is_ascii_latex() -> None:
+    """Every label, lettering, step text and table cell of the catalogue comes out as ASCII
+    LaTeX: nothing a pdflatex without extra fonts cannot set (① as 1, as the lettering draws it)."""
+    bad = []
+    for name, extra in CASES:
+        doc, plate = _doc_and_plate(name, *extra)
+        texts: list[str] = [s.text for s in plate.steps]
+        texts += [c for t in plate.tables for row in t.rows for c in (t.title, *row)]
+        for layer in doc.layers:
+            _texts(layer, texts)
+        bad += [(name, t, latex(t)) for t in texts if not latex(t).isascii()]
+    assert not bad, bad[:5]
+
+
 # --- the picture -------------------------------------------------------------------------------
 
 
@@ -274,30 +296,35 @@ def _plain(text: str) -> str:
     return re.sub(r"\s", "", s.replace("‴", "′′′").replace("″", "′′").replace("°", "◦"))
 
 
-def _unread_labels(pdf: bytes, doc: m.Doc, pad: float = 1.5) -> list[str]:
-    """The labels whose characters pdfium's text layer does not find in the label's box (the
-    box of the SVG's lettering, ``pad`` mm larger); TeX sets a prime before a subscript, so the
-    characters are compared as a multiset."""
+_WORD = re.compile(
+    r'<word xMin="([-0-9.]+)" yMin="([-0-9.]+)" xMax="([-0-9.]+)" yMax="([-0-9.]+)">([^<]*)</word>'
+)
+
+
+def _unread_labels(pdf_path: Path, doc: m.Doc, pad: float = 1.5) -> list[str]:
+    """The labels whose characters ``pdftotext -bbox`` does not find in the words about the
+    label's box (the box of the SVG's lettering, ``pad`` mm larger). TeX sets a prime before a
+    subscript (P, ′′, 1), so the characters are compared as a multiset."""
+    import html
     from collections import Counter
 
-    import pypdfium2 as pdfium
-
-    page = pdfium.PdfDocument(pdf)[0]
-    text = page.get_textpage()
+    out = subprocess.run(
+        ["pdftotext", "-bbox", str(pdf_path), "-"], capture_output=True, text=True, check=True
+    )
     k = 72 / 25.4
+    words = [
+        (float(a) / k, float(b) / k, float(c) / k, float(d) / k, html.unescape(t))
+        for a, b, c, d, t in _WORD.findall(out.stdout)
+    ]
     labels: list[m.Label] = []
     for layer in doc.layers:
         _labels(layer, labels)
     missing = []
     for lab in labels:
         x, y, w, h = lab.bbox
-        found = text.get_text_bounded(
-            left=(x - pad) * k,
-            bottom=(doc.height - y - h - pad) * k,
-            right=(x + w + pad) * k,
-            top=(doc.height - y + pad) * k,
-        )
-        if Counter(_plain(lab.text)) - Counter(_plain(found)):
+        x0, y0, x1, y1 = x - pad, y - pad, x + w + pad, y + h + pad
+        near = "".join(t for a, b, c, d, t in words if a < x1 and c > x0 and b < y1 and d > y0)
+        if Counter(_plain(lab.text)) - Counter(_plain(near)):
             missing.append(lab.text)
     return missing
 
@@ -326,8 +353,8 @@ def test_compiled_tikz_is_the_plate(tmp_path: Path, name: str, extra: tuple[str,
     assert b.sum() > 1000  # there is line work to compare
     # measured 0.9994 to 1 (HS plate, map net, fig4 at 120 mm, true-length); shifted 1.5 mm: 0.68 or less
     assert _near(a, b) > 0.99 and _near(b, a) > 0.99, (_near(a, b), _near(b, a))
-    # its labels are text, each about where the SVG letters it: its characters in its box
-    missing = _unread_labels(pdf, doc)
+    # its labels are text (pdftotext finds them), each where the SVG letters it
+    missing = _unread_labels(tmp_path / f"{name}.pdf", doc)
     assert not missing, missing[:10]
 
 

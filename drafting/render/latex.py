@@ -100,7 +100,16 @@ def _text_char(ch: str) -> str:
         return f"${_MATH[ch].strip()}$"
     if ch in _SPECIAL_LETTERS:
         return _SPECIAL_LETTERS[ch]
+    compat = _compatible(ch)
+    if compat is not None:
+        return "".join(_text_char(c) for c in compat)
     return _accented(ch) or ch
+
+
+def _compatible(ch: str) -> str | None:
+    """What a compatibility character stands for, as the lettering draws it (① → 1), or None."""
+    k = unicodedata.normalize("NFKC", ch)
+    return k if k != ch and all(c.isascii() or c in _MATH or c in _GREEK for c in k) else None
 
 
 def _math_char(ch: str) -> str:
@@ -112,6 +121,9 @@ def _math_char(ch: str) -> str:
         return _GREEK_CAPS_LATIN[ch]
     if ch.isascii():
         return ch
+    compat = _compatible(ch)
+    if compat is not None:
+        return "".join(_math_char(c) for c in compat)
     acc = _accented(ch)
     return f"\\text{{{acc}}}" if acc else ch
 
