@@ -176,3 +176,12 @@ def test_a_figure_animates_its_steps(tmp_path: Path) -> None:
     assert len(frames) == n >= 1
     ink = [int((f.min(axis=2) < 160).sum()) for f in frames]
     assert all(b >= a for a, b in itertools.pairwise(ink)) and len({f.tobytes() for f in frames}) == n
+
+
+@pytest.mark.parametrize("name", list(PLATES))
+def test_every_catalogue_plate_animates_a_frame_per_step(tmp_path: Path, name: str) -> None:
+    data = (_build(tmp_path, name, "gif", "--dpi", "20") / f"{name}.gif").read_bytes()
+    _im, frames, durations, _b = _frames(data)
+    n = max(1, _steps(name))
+    assert len(frames) == n and len({f.tobytes() for f in frames}) == n
+    assert durations[-1] == LAST_MS
