@@ -158,10 +158,12 @@ def test_animation_has_one_distinct_frame_per_step(tmp_path: Path, fmt: str) -> 
         assert (a != b).mean() < 0.002, (k, (a != b).mean())
 
 
-def test_gif_is_small_and_deterministic(tmp_path: Path) -> None:
+def test_gif_is_small_and_deterministic_and_so_are_the_slides(tmp_path: Path) -> None:
     a = (_build(tmp_path / "a", "true-length", "gif", "--dpi", "72") / "true-length.gif").read_bytes()
     b = (_build(tmp_path / "b", "true-length", "gif", "--dpi", "72") / "true-length.gif").read_bytes()
     assert a == b
+    sa = (_build(tmp_path / "a", "true-length", "beamer") / "true-length-slides.tex").read_bytes()
+    assert sa == (_build(tmp_path / "b", "true-length", "beamer") / "true-length-slides.tex").read_bytes()
     assert len(a) < 400_000  # an A3 plate at 72 dpi, a frame per step: a web page's size
     im = Image.open(io.BytesIO(a))
     assert im.mode == "P" and len(im.getpalette() or []) // 3 <= 256

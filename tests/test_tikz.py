@@ -365,7 +365,24 @@ def test_the_picture_inputs_into_a_document_that_loads_only_tikz(tmp_path: Path)
         "\\documentclass{article}\n\\usepackage{tikz}\n\\begin{document}\n"
         "Figure 4 at its width:\n\n\\input{hashish-shebl-fig4.tikz}\n\\end{document}\n"
     )
+    (tmp_path / "red.tex").write_text(
+        "\\documentclass{article}\n\\usepackage{tikz}\n"
+        "\\tikzset{every monge picture/.style={monge result/.append style={draw=red}}}\n"
+        "\\begin{document}\n\\input{hashish-shebl-fig4.tikz}\n\\end{document}\n"
+    )
+
+    def red(path: Path) -> int:
+        import pypdfium2 as pdfium
+
+        rgb = np.asarray(
+            pdfium.PdfDocument(path)[0].render(scale=DPI / 72).to_pil().convert("RGB"), dtype=np.int16
+        )
+        return int(((rgb[..., 0] > 150) & (rgb[..., 1] < 90) & (rgb[..., 2] < 90)).sum())
+
+    # an author restyles a line class from the document: the result point P1 turns red
+    assert red(_compile(tmp_path, "red.tex")) > 20
     pdf = _compile(tmp_path, "book.tex")
+    assert red(pdf) == 0
     text = subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True, text=True, check=True).stdout
     assert "Figure 4" in text
     # the picture is 120 mm wide on the page: its ink spans at most that
