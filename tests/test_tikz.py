@@ -149,7 +149,7 @@ def test_picture_needs_only_tikz_and_is_bounded_by_the_sheet(tmp_path: Path) -> 
     text = (_build(tmp_path, "hashish-shebl", "tikz") / "hashish-shebl.tikz").read_text()
     assert "\\usetikzlibrary" not in text and "\\usepackage" not in text.replace("\\usepackage{tikz}", "")
     assert "\\documentclass" not in text
-    assert text.count("\\begin{tikzpicture}") == 1 and text.rstrip().endswith("\\end{tikzpicture}")
+    assert text.count("\\begin{tikzpicture}") == 1 and text.endswith("\\end{tikzpicture}%\n")
     assert "\\path[use as bounding box] (0,0) rectangle (420,297);" in text
     assert "Do not scale this picture" in text
     assert "\\resizebox" not in text.split("\\begin{tikzpicture}")[1]
@@ -190,7 +190,7 @@ def test_every_label_is_a_node_where_the_svg_centres_it(tmp_path: Path) -> None:
     for lab in labels:
         bx, by, bw, bh = lab.bbox
         assert bx <= lab.x <= bx + bw and by <= lab.y <= by + bh  # the SVG's ink box is around (x, y)
-        at = f"anchor=center, text=monge-label] at ({_num(lab.x)},{_num(297 - lab.y)}) {{{latex(lab.text)}}};"
+        at = f"anchor=center] at ({_num(lab.x)},{_num(297 - lab.y)}) {{{latex(lab.text)}}};"
         assert at in text, lab.text
 
 
@@ -414,3 +414,27 @@ def test_the_scale_bar_measures_100_mm_in_the_compiled_picture(tmp_path: Path) -
             col += 1
         best = max(best, col - start)
     assert best / px == pytest.approx(100.0, abs=0.6)  # a pixel is 0.254 mm, the stroke 0.25 mm
+
+
+@needs_pdflatex
+@pytest.mark.parametrize(
+    ("name", "extra"), [("hashish-shebl", ()), ("hashish-shebl-fig4", ("--width", "120mm"))]
+)
+def test_the_picture_box_is_the_sheet_or_the_figure(
+    tmp_path: Path, name: str, extra: tuple[str, ...]
+) -> None:
+    """The box TeX makes of the picture, which ``standalone`` (or any document) turns into a page:
+    the sheet's, or the figure's, width and height to 0.01 mm."""
+    _build(tmp_path, name, "tikz", *extra)
+    (tmp_path / "box.tex").write_text(
+        "\\documentclass{article}\n\\usepackage{tikz}\n\\begin{document}\n"
+        f"\\setbox0\\hbox{{\\input{{{name}.tikz}}}}\n"
+        "\\typeout{BOX \\the\\wd0\\space\\the\\ht0\\space\\the\\dp0}\n\\end{document}\n"
+    )
+    _compile(tmp_path, "box.tex")
+    log = (tmp_path / "box.log").read_text(errors="replace")
+    w, h, d = (float(v) for v in re.search(r"BOX ([0-9.]+)pt\s*([0-9.]+)pt\s*([0-9.]+)pt", log).groups())  # type: ignore[union-attr]
+    doc, _ = _doc_and_plate(name, *extra)
+    mm = 25.4 / 72.27
+    assert w * mm == pytest.approx(doc.width, abs=0.01) and h * mm == pytest.approx(doc.height, abs=0.01)
+    assert d == 0.0

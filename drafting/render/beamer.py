@@ -89,7 +89,7 @@ def slides(doc: m.Doc, plate: Plate, name: str = "") -> str:
         f"\\begin{{frame}}[fragile]{{{title}}}",  # fragile: the picture's styles take #1
         "\\centering",
         f"\\resizebox{fit}{{%",
-        pic.rstrip("\n") + "%",
+        pic.rstrip("\n"),
         "}",
         "\\par\\smallskip\\footnotesize",
     ]

@@ -240,13 +240,11 @@ class _Writer:
         elif isinstance(n, m.Merged):
             out.append("\\draw " + " ".join(f"{self.p(a)} -- {self.p(b)}" for a, b in n.segments) + ";")
         elif isinstance(n, m.Label):
-            c = colour_name(n.colour)
+            # the colour is the labels layer's (its scope's draw and text): a beamer slide recolours it
             if n.leader:
                 a, b = n.leader
-                out.append(
-                    f"\\draw[solid, draw={c}, line width={_n(n.leader_width)}mm] {self.p(a)} -- {self.p(b)};"
-                )
-            self.text(n.text, n.x, n.y, n.height, "c", n.colour)
+                out.append(f"\\draw[solid, line width={_n(n.leader_width)}mm] {self.p(a)} -- {self.p(b)};")
+            self.text(n.text, n.x, n.y, n.height, "c")
         elif isinstance(n, m.Marker):
             leader = ""
             if n.leader:
@@ -341,7 +339,7 @@ def picture(
     w.out = head
     for layer in doc.layers:
         w.layer(layer, wrap)
-    w.out.append("\\end{tikzpicture}")
+    w.out.append("\\end{tikzpicture}%")  # the %: no space after the picture where it is \input
     return "\n".join(w.out) + "\n"
 
 
