@@ -234,6 +234,9 @@ def test_tikz_is_not_slower_than_svg() -> None:
 
 DPI = 100
 INK = 160  #: grey below this is ink
+#: grey below this is a trace of ink: a thin grey line (#707070) astride two pixel columns comes out
+#: at about 184 in one renderer and darker in the other (as in test_pdf_backend)
+TRACE = 224
 
 
 def _compile(folder: Path, tex: str, runs: int = 1) -> Path:
@@ -271,8 +274,10 @@ def _lettering_boxes(node: object, out: list[tuple[float, float, float, float]])
         )
 
 
-def _line_work(grey: np.ndarray, boxes: list[tuple[float, float, float, float]], pad: float) -> np.ndarray:
-    ink = grey < INK
+def _line_work(
+    grey: np.ndarray, boxes: list[tuple[float, float, float, float]], pad: float, level: int = INK
+) -> np.ndarray:
+    ink = grey < level
     px = DPI / 25.4
     for x, y, w, h in boxes:
         x0, y0 = max(0, int((x - pad) * px)), max(0, int((y - pad) * px))
@@ -350,9 +355,11 @@ def test_compiled_tikz_is_the_plate(tmp_path: Path, name: str, extra: tuple[str,
     for layer in doc.layers:
         _lettering_boxes(layer, boxes)
     a, b = _line_work(ours, boxes, 1.5), _line_work(theirs, boxes, 1.5)
+    ta, tb = _line_work(ours, boxes, 1.5, TRACE), _line_work(theirs, boxes, 1.5, TRACE)
     assert b.sum() > 1000  # there is line work to compare
-    # measured 0.9994 to 1 (HS plate, map net, fig4 at 120 mm, true-length); shifted 1.5 mm: 0.68 or less
-    assert _near(a, b) > 0.99 and _near(b, a) > 0.99, (_near(a, b), _near(b, a))
+    # ink within 2 px of a trace of ink: measured 0.9994 to 1 (HS plate, map net, fig4 at 120 mm,
+    # true-length); the picture shifted by 1.5 mm: 0.69 or less
+    assert _near(a, tb) > 0.99 and _near(b, ta) > 0.99, (_near(a, tb), _near(b, ta))
     # its labels are text (pdftotext finds them), each where the SVG letters it
     missing = _unread_labels(tmp_path / f"{name}.pdf", doc)
     assert not missing, missing[:10]
