@@ -27,6 +27,7 @@ The text depends on nothing but the plate: coordinates rounded to 0.001 mm, a fi
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from typing import Any
 
@@ -195,8 +196,6 @@ class _Writer:
         if isinstance(n, m.Line):
             return f"\\draw{o} {self.p(n.p)} -- {self.p(n.q)};"
         if isinstance(n, m.Arc):
-            import math
-
             a = math.radians(n.start)
             start = (n.center[0] + n.r * math.cos(a), n.center[1] - n.r * math.sin(a))
             return (
@@ -290,19 +289,12 @@ class _Writer:
 
 
 def _describe(doc: m.Doc, plate: Plate) -> str:
-    what = (
-        f"a figure {_n(doc.width)} x {_n(doc.height)} mm"
-        if doc.figure
-        else (f"{plate.sheet.size} {plate.sheet.orientation}, {_n(doc.width)} x {_n(doc.height)} mm")
-    )
-    return f"{what}, scale {plate.scale.text}" if not doc.figure else f"{what}, drawn at {_scale(doc)}"
-
-
-def _scale(doc: m.Doc) -> str:
-    for a in doc.root:
-        if a.startswith("data-scale="):
-            return a.split("=", 1)[1].strip('"')
-    return "its scale"
+    """``A3 landscape, 420 x 297 mm, scale 1:1`` or ``a figure 120 x 64.5 mm, scale 1:2.37``."""
+    size = f"{_n(doc.width)} x {_n(doc.height)} mm"
+    if not doc.figure:
+        return f"{plate.sheet.size} {plate.sheet.orientation}, {size}, scale {plate.scale.text}"
+    scale = next((a.split("=", 1)[1].strip('"') for a in doc.root if a.startswith("data-scale=")), "")
+    return f"a figure {size}, scale {scale or plate.scale.text}"
 
 
 def picture(
@@ -325,10 +317,16 @@ def picture(
         f"% {name or 'Monge plate'}: {latex_comment(title)}; {_describe(doc, plate)}.",
         f"% Written by Monge {__version__}. \\input it in a document that loads \\usepackage{{tikz}}: it needs",
         "% no TikZ library and no other package.",
-        "% Do not scale this picture (no \\resizebox, no scale=, no width=): it is drawn at the plate's",
-        "% scale in millimetres, and the 100 mm scale bar measures 100 mm only at 100 %.",
+        "% Do not scale this picture (no \\resizebox, no scale=, no width=): it is drawn at its scale in",
+        "% millimetres"
+        + (
+            ": its size is the figure's."
+            if doc.figure
+            else ", and the 100 mm scale bar measures 100 mm only at 100 %."
+        ),
         "% Restyle the line classes (monge given, monge result, monge hidden, ...) and the lettering",
-        "% (monge lettering) with \\tikzset{every monge picture/.style={monge result/.append style={draw=red}}}.",
+        "% (monge lettering) with \\tikzset{every monge picture/.style={monge result/.append style={draw=red}}};",
+        "% the labels are set in the document's current font family.",
         "\\begin{tikzpicture}[",
         ",\n".join("  " + o for o in styles(plate.line_width)),
         "]",
