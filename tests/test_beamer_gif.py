@@ -107,13 +107,13 @@ def test_beamer_has_a_slide_per_step_and_a_results_frame(
         assert tables >= 1
     # the steps appear one per click: each slide's picture has the ink of the one before, and more
     pictures = _pictures(pdf, n)
-    from scipy.ndimage import binary_dilation
+    from test_tikz import dilate
 
     # luminance: the highlight red of slide k turns the lighter grey of construction on slide k+1
     inked = [(p @ np.array([0.299, 0.587, 0.114])) < 200 for p in pictures]
     for k, (a, b) in enumerate(itertools.pairwise(inked), 2):
         assert b.sum() > a.sum(), k
-        lost = a & ~binary_dilation(b, iterations=1)
+        lost = a & ~dilate(b, 1)
         assert lost.sum() < 0.02 * a.sum(), (k, int(lost.sum()), int(a.sum()))
     # the newest step stands out in the highlight colour on its own slide
     assert all(_red(p) > 0 for p in pictures)

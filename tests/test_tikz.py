@@ -287,12 +287,22 @@ def _line_work(
 
 def _near(a: np.ndarray, b: np.ndarray, px: int = 2) -> float:
     """The share of ``a``'s ink within ``px`` pixels of ``b``'s."""
-    from scipy.ndimage import binary_dilation
-
     if not a.any():
         return 1.0
-    near = binary_dilation(b, structure=np.ones((2 * px + 1, 2 * px + 1), bool))
-    return float((a & near).sum() / a.sum())
+    return float((a & dilate(b, px)).sum() / a.sum())
+
+
+def dilate(mask: np.ndarray, px: int) -> np.ndarray:
+    """``mask`` grown by ``px`` pixels in x and in y (a square of side 2 px + 1), with numpy alone."""
+    out = mask.copy()
+    for k in range(1, px + 1):
+        out[k:, :] |= mask[:-k, :]
+        out[:-k, :] |= mask[k:, :]
+    rows = out.copy()
+    for k in range(1, px + 1):
+        out[:, k:] |= rows[:, :-k]
+        out[:, :-k] |= rows[:, k:]
+    return out
 
 
 def _plain(text: str) -> str:
