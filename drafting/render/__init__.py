@@ -12,7 +12,8 @@ documents between the backends of one build.
 :func:`build_outputs` renders everything a build asks for into memory, :func:`write_plate` then
 writes it atomically (:func:`drafting.output.write_all`): a build that fails leaves earlier files
 untouched. File names: ``STEM.svg``, ``STEM.pdf``, ``STEM.png``; for a step series
-``STEM-step-K.svg`` and ``STEM-step-K.png`` per step and one multi-page ``STEM.pdf``. A figure
+``STEM-step-K.svg`` and ``STEM-step-K.png`` per step and one multi-page ``STEM.pdf``; ``STEM.tikz``,
+``STEM.tex``, ``STEM-slides.tex`` (beamer), ``STEM.gif`` and ``STEM.apng`` (the step series). A figure
 (:attr:`Plate.figure`) is drawn by :mod:`.figure`, without a sheet.
 """
 
