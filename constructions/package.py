@@ -18,12 +18,10 @@ from __future__ import annotations
 import importlib
 import importlib.util
 from types import ModuleType
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
+from constructions.lazy import lazy
 from drafting.core.errors import UserError
-
-if TYPE_CHECKING:
-    from constructions.protocol import Construction
 
 #: field → (module of the package, function in it)
 CONVENTION = {
@@ -42,10 +40,9 @@ PARAMS_DATA = {
 }
 
 
-def from_package(package: str | ModuleType, **fields: Any) -> Construction:
-    """The construction of ``package`` (its name or the module), see the module docstring."""
-    from constructions.protocol import Construction, lazy
-
+def from_package(cls: Any, package: str | ModuleType, **fields: Any) -> Any:
+    """The construction (of the class ``cls``: :class:`~constructions.protocol.Construction`) of
+    ``package`` (its name or the module), see the module docstring."""
     name = package if isinstance(package, str) else package.__name__
     try:
         params = importlib.import_module(f"{name}.params")
@@ -61,4 +58,4 @@ def from_package(package: str | ModuleType, **fields: Any) -> Construction:
         if importlib.util.find_spec(f"{name}.{module}") is not None:
             found[field] = lazy(f"{name}.{module}:{function}")
     found.update(fields)
-    return Construction(name=params.NAME, description=params.DESCRIPTION, specs=tuple(params.SPECS), **found)
+    return cls(name=params.NAME, description=params.DESCRIPTION, specs=tuple(params.SPECS), **found)

@@ -15,11 +15,11 @@ listing the constructions imports none of their drafting or analytic code.
 
 from __future__ import annotations
 
-import importlib
 import random
 from collections.abc import Callable, Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
+from constructions.lazy import lazy as lazy
 from constructions.params import Spec
 from drafting.core.record import field, record
 
@@ -34,22 +34,6 @@ Values = Mapping[str, Any]
 #: the graphical path: the steps drawn on ``frame`` and the results read on the sheet
 Draft = Callable[[Values, "MongeFrame", "Pencil"], tuple[tuple["Step", ...], Mapping[str, Any]]]
 Solve = Callable[[Values], dict[str, Any]]
-
-
-def lazy(ref: str) -> Callable[..., Any]:
-    """A callable standing for ``"package.module:function"``, imported on its first call."""
-    module, _, name = ref.partition(":")
-    target: list[Callable[..., Any]] = []
-
-    def call(*args: Any, **kwargs: Any) -> Any:
-        if not target:
-            target.append(getattr(importlib.import_module(module), name))
-        return target[0](*args, **kwargs)
-
-    call.__name__ = name
-    call.__qualname__ = name
-    call.__doc__ = f"{ref} (imported on first call)"
-    return call
 
 
 def no_check(values: Values) -> None:
@@ -224,7 +208,8 @@ class Construction:
         ``validate:validate``, ``sampler:sample``); keywords add the other fields."""
         from constructions.package import from_package
 
-        return from_package(package, **fields)
+        made: Construction = from_package(cls, package, **fields)
+        return made
 
     def run(
         self, values: Values, frame: MongeFrame, pencil: Pencil | None = None

@@ -179,7 +179,9 @@ class Plate:
         from plates.output import write_all
 
         target = Path(path)
-        by_suffix = {b.suffix: name for name, b in all_backends().items()}
+        by_suffix: dict[str, str] = {}
+        for name, b in all_backends().items():
+            by_suffix.setdefault(b.suffix, name)  # .tex is the document, not the slides
         fmt = by_suffix.get(target.suffix.lower())
         if fmt is None:
             raise UserError(

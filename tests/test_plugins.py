@@ -125,7 +125,8 @@ def test_an_installed_backend_is_a_format_of_the_api(site: Path, tmp_path: Path)
 def test_an_unknown_format_names_the_installed_ones(site: Path, tmp_path: Path) -> None:
     bad = monge(site, "build", "demo", "--format", "svg,bmp", "--out", "o", cwd=tmp_path)
     assert bad.returncode == 2
-    assert bad.stderr.strip().endswith(
-        "allowed are comma lists of svg, pdf, png, html, dxf, txt, e.g. svg,pdf"
-    )
+    listed = bad.stderr.strip().split("allowed are comma lists of ", 1)[1].removesuffix(", e.g. svg,pdf")
+    from drafting.render import BUILTIN
+
+    assert listed.split(", ") == [*BUILTIN, "txt"]  # the built-in formats, then the installed one
     assert not (tmp_path / "o").exists()

@@ -7,14 +7,18 @@ whether a step series gets a file per step. :func:`backends` adds those of insta
 distributions (entry-point group ``monge.backends``, each naming a :class:`BackendInfo`); a
 backend function is a :class:`Backend`: SVG (:mod:`.svg`), PDF drawn directly
 (:mod:`.pdf`, reportlab), PNG (:mod:`.png`, cairosvg from the SVG), HTML step player
-(:mod:`.html`) and DXF (:mod:`.dxf`, ezdxf). Each backend function takes ``(plate, stem,
+(:mod:`.html`), DXF (:mod:`.dxf`, ezdxf), TikZ and a LaTeX document (:mod:`.tikz`), beamer
+slides (:mod:`.beamer`) and the step series as GIF or APNG (:mod:`.gif`, Pillow). Each
+backend function takes ``(plate, stem,
 series=…, dpi=…, cache=…)`` and returns file name → content; ``cache`` shares the layout and the
 documents between the backends of one build.
 
 :func:`build_outputs` renders everything a build asks for into memory, :func:`plates.output.write_plate` then
 writes it atomically (:func:`plates.output.write_all`): a build that fails leaves earlier files
 untouched. File names: ``STEM.svg``, ``STEM.pdf``, ``STEM.png``; for a step series
-``STEM-step-K.svg`` and ``STEM-step-K.png`` per step and one multi-page ``STEM.pdf``. A figure
+``STEM-step-K.svg`` and ``STEM-step-K.png`` per step and one multi-page ``STEM.pdf``;
+``STEM.tikz``, ``STEM.tex``, ``STEM-slides.tex`` (beamer), ``STEM.gif`` and ``STEM.apng`` (the
+step series). A figure
 (:attr:`Plate.figure`) is drawn by :mod:`.figure`, without a sheet.
 """
 
@@ -70,6 +74,17 @@ BUILTIN: dict[str, BackendInfo] = {
         BackendInfo("png", "drafting.render.backends:png", ".png", True, "PNG at --dpi"),
         BackendInfo("html", "drafting.render.html:backend", ".html", False, "the HTML step player"),
         BackendInfo("dxf", "drafting.render.dxf:backend", ".dxf", False, "DXF for CAD, a layer per step"),
+        BackendInfo(
+            "tikz", "drafting.render.tikz:backend", ".tikz", False, "a tikzpicture to \\input in LaTeX"
+        ),
+        BackendInfo(
+            "tex", "drafting.render.tikz:tex_backend", ".tex", False, "a LaTeX document of the picture"
+        ),
+        BackendInfo(
+            "beamer", "drafting.render.beamer:backend", "-slides.tex", False, "beamer slides, a step each"
+        ),
+        BackendInfo("gif", "drafting.render.gif:backend", ".gif", False, "the step series animated"),
+        BackendInfo("apng", "drafting.render.gif:apng_backend", ".apng", False, "the step series as APNG"),
     )
 }
 #: format → the backend's ``module:function`` (the built-in ones)
