@@ -53,6 +53,44 @@ class LetteringError(UserError):
         return (type(self), (self.text, self.chars))
 
 
+class FreeTextError(LetteringError):
+    """Free text (a name, a title) has characters the free-text font cannot draw.
+
+    ``text`` is the text, ``chars`` the characters, each once, in order; ``supported`` names the
+    scripts that can be drawn. The message names each character as ``U+XXXX NAME``.
+    """
+
+    def __init__(self, text: str, chars: list[str], supported: str = "") -> None:
+        self.text = text
+        self.chars = chars
+        self.supported = supported
+        shown = text if len(text) <= 60 else text[:59] + "…"
+        names = ", ".join(_char_name(c) for c in chars[:8])
+        if len(chars) > 8:
+            names += f" and {len(chars) - 8} more"
+        UserError.__init__(
+            self,
+            f"text {shown!r} has {'a character' if len(chars) == 1 else 'characters'} that names and "
+            f"titles cannot be drawn in: {names}; free text may use {supported or 'the covered scripts'}",
+        )
+
+    def __reduce__(self) -> tuple[type[FreeTextError], tuple[str, list[str], str]]:  # type: ignore[override]
+        return (type(self), (self.text, self.chars, self.supported))
+
+
+def _char_name(ch: str) -> str:
+    """``U+4E2D CJK UNIFIED IDEOGRAPH-4E2D``: a character by its code point and Unicode name."""
+    import unicodedata
+
+    name = unicodedata.name(ch, "")
+    if not name:
+        name = {"Co": "private use", "Cn": "unassigned", "Cs": "surrogate", "Cc": "control"}.get(
+            unicodedata.category(ch), "unnamed"
+        )
+        name = f"({name})"
+    return f"U+{ord(ch):04X} {name}"
+
+
 class OutputError(UserError, OSError):
     """An output file cannot be written: ``path`` and the ``reason`` (no space left, not a folder …).
 

@@ -178,14 +178,30 @@ class Lettering:
 
 
 @record
+class FilledPath:
+    """A filled outline in sheet mm, y down: free text set in the shipped font (see
+    :mod:`drafting.freetext`), filled by the nonzero rule in ``colour``, no stroke.
+
+    Each contour is its start point ``(x, y)`` followed by its segments: ``(x, y)`` a straight
+    line to that point, ``(x1, y1, x2, y2, x, y)`` a cubic Bézier curve with those control points;
+    every contour is closed. ``text`` is what it reads (an accessible name, a searchable copy),
+    ``bbox`` its ink box (x, y, w, h)."""
+
+    text: str
+    contours: tuple[tuple[tuple[float, ...], ...], ...]
+    bbox: tuple[float, float, float, float]
+    colour: str = "#000000"
+
+
+@record
 class Group:
     """Primitives under one SVG group with a stable ``id`` and a ``cls`` (the class attribute)."""
 
     id: str
     cls: str
-    items: tuple[Stroke | Box | Lettering | Group, ...]
+    items: tuple[Stroke | Box | Lettering | FilledPath | Group, ...]
     attrs: tuple[tuple[str, str], ...] = ()
     label: str = ""  #: an accessible name (aria-label and <title>)
 
 
-Prim = Stroke | Box | Lettering | Group
+Prim = Stroke | Box | Lettering | FilledPath | Group

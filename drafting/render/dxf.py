@@ -28,7 +28,10 @@ What the drawing holds
 - **Labels** are TEXT (the ``_x`` subscript markup of :mod:`drafting.lettering` as Unicode
   subscripts: :func:`dxf_text`) in the text style ``MONGE`` (DejaVu Sans, which has every Greek
   letter, prime and subscript digit the papers use), at the labels' cap height, centred where
-  :mod:`drafting.labels` placed them. The sheet's lettering is TEXT in paper space.
+  :mod:`drafting.labels` placed them. The sheet's lettering is TEXT in paper space; free text
+  set in outlines (a name in Arabic, :mod:`drafting.freetext`) is solid HATCH entities (each
+  glyph's outline and its holes, curves flattened to 0.01 mm) with XDATA ``MONGE``: ``freetext``
+  and the text.
 - **Points** are a cross (and a ring for a result) as on the sheet, plus a POINT entity at the
   exact position; every labelled element's entities carry XDATA ``MONGE``: the element's id and
   label, so a CAD user (and a test) finds ``O″`` by name.
@@ -45,6 +48,7 @@ from contextlib import contextmanager
 from typing import TYPE_CHECKING, Any
 
 from drafting import lettering
+from drafting.paper import FilledPath
 from drafting.plate import Plate
 from drafting.render import model as m
 from drafting.render.style import POINT_CROSS, RESULT_RING, rgb
@@ -312,8 +316,32 @@ class _Writer:
                 )
         elif isinstance(p, Lettering):
             self.lettering(p, layer)
+        elif isinstance(p, FilledPath):
+            self.filled(p, layer)
         else:  # pragma: no cover - exhaustive
             raise TypeError(f"unknown primitive {p!r}")
+
+    def filled(self, p: FilledPath, layer: str) -> None:
+        """A filled outline as solid hatches: ezdxf nests each glyph's holes in its outline."""
+        from ezdxf import path
+
+        paths = []
+        for contour in p.contours:
+            pa = path.Path(self.xy((contour[0][0], contour[0][1])))
+            for seg in contour[1:]:
+                if len(seg) == 2:
+                    pa.line_to(self.xy((seg[0], seg[1])))
+                else:
+                    pa.curve4_to(
+                        self.xy((seg[4], seg[5])), self.xy((seg[0], seg[1])), self.xy((seg[2], seg[3]))
+                    )
+            pa.close()
+            paths.append(pa)
+        attribs = self.attribs(layer, color=7)
+        for hatch in path.to_hatches(paths, edge_path=False, distance=0.01 * self.k, dxfattribs=attribs):
+            self.space.add_entity(hatch)
+            hatch.set_solid_fill(color=7, style=0, rgb=_rgb(p.colour))
+            hatch.set_xdata(APPID, [(1000, "freetext"), (1000, p.text)])
 
     def lettering(self, p: Lettering, layer: str) -> None:
         if not p.text.strip():

@@ -6,13 +6,14 @@ sheet, one per step with one per line class and one for labels, the annotations)
 primitives in sheet millimetres (y down): marks (points), lines, circles, arcs, ellipses,
 polylines and filled areas, readings (a body with arrowheads), merged strokes, labels and step
 numbers as lettering, and the sheet furniture of :mod:`drafting.sheet` (strokes, boxes,
-lettering, groups). Each layer carries its stroke style (colour, width, dash) from the ISO 128
+lettering, filled outlines of free text (:class:`FilledPath`), groups). Each layer carries its stroke style (colour, width, dash) from the ISO 128
 table (:mod:`drafting.render.style`) and the ``data-*`` attributes a reader of the output
 re-measures with. Backends (:mod:`.svg`, :mod:`.pdf`, :mod:`.dxf`, :mod:`.html`) consume only this.
 """
 
 from __future__ import annotations
 
+from drafting.paper import FilledPath
 from drafting.record import record
 from drafting.sheet import Box, Group, Lettering, Stroke
 
@@ -22,6 +23,7 @@ __all__ = [
     "Circle",
     "Doc",
     "Ellipse",
+    "FilledPath",
     "Group",
     "Label",
     "Layer",
@@ -168,7 +170,7 @@ class Marker:
 
 Node = (
     "Layer | Mark | Line | Circle | Arc | Ellipse | Poly | Reading | Merged | Label | Marker"
-    " | Stroke | Box | Lettering | Group"
+    " | Stroke | Box | Lettering | FilledPath | Group"
 )
 
 

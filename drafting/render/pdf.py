@@ -28,6 +28,7 @@ from collections.abc import Iterable, Sequence
 from typing import Any
 
 from drafting import __version__, lettering
+from drafting.paper import FilledPath
 from drafting.plate import Plate
 from drafting.render import model as m
 from drafting.render.style import RESULT_RING, rgb
@@ -101,6 +102,35 @@ class _Painter:
         self.c.addLiteral("\n".join(ops))
         bx, by, _bw, bh = pl.bbox
         self.text(text, bx, by + bh, h)
+
+    def filled(self, n: FilledPath) -> None:
+        """A filled outline (free text set in outlines), by the nonzero rule; under it the
+        invisible searchable copy when Helvetica's encoding has the text's characters."""
+        if not n.contours:
+            return
+        from reportlab.pdfgen.canvas import FILL_NON_ZERO
+
+        c = self.c
+        c.saveState()
+        c.setFillColorRGB(*rgb(n.colour))
+        p = c.beginPath()
+        for contour in n.contours:
+            p.moveTo(*contour[0])
+            for seg in contour[1:]:
+                if len(seg) == 2:
+                    p.lineTo(*seg)
+                else:
+                    p.curveTo(*seg)
+            p.close()
+        c.drawPath(p, stroke=0, fill=1, fillMode=FILL_NON_ZERO)
+        c.restoreState()
+        plain = n.text.translate(_PLAIN)
+        try:
+            plain.encode("cp1252")
+        except UnicodeEncodeError:
+            return  # Arabic, Hebrew, Cyrillic …: outlines only (the standard fonts lack them)
+        bx, by, _bw, bh = n.bbox
+        self.text(plain, bx, by + bh, bh / 1.4)
 
     # -- nodes -------------------------------------------------------------------------------
 
@@ -248,6 +278,8 @@ class _Painter:
             c.restoreState()
         elif isinstance(n, Lettering):
             self.letters(n.text, n.x, n.y, n.height, n.anchor, n.allow_small)
+        elif isinstance(n, FilledPath):
+            self.filled(n)
         else:  # pragma: no cover - exhaustive
             raise TypeError(f"unknown primitive {n!r}")
 

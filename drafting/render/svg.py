@@ -32,7 +32,9 @@ What the document holds
   a ``fill`` (:attr:`Element.fill`) is a filled area without stroke (``class="fill"``).
 - Lettering is paths (no ``<text>``) from :mod:`drafting.lettering`, searchable through
   ``aria-label`` and a ``<title>`` child. Each label is a ``<g class="label">`` with
-  ``data-text`` and ``data-bbox="x,y,w,h"`` (sheet mm).
+  ``data-text`` and ``data-bbox="x,y,w,h"`` (sheet mm). Free text set in outlines
+  (:mod:`drafting.freetext`: a name in Arabic, a title with ß) is a filled ``<path
+  class="freetext">`` with the same ``aria-label`` and ``<title>``.
 - No external references, no scripts; user text is XML-escaped.
 """
 
@@ -43,6 +45,7 @@ import re
 from collections.abc import Iterable
 
 from drafting import lettering
+from drafting.paper import FilledPath
 from drafting.plate import Plate
 from drafting.render import model as m
 from drafting.render.scene import Ids as _Ids
@@ -74,6 +77,7 @@ __all__ = [
     "dash_array",
     "emit",
     "esc",
+    "filled_path_data",
     "layout_plate",
     "num",
     "open_document",
@@ -129,6 +133,22 @@ def _lettering_el(
     return f'<path class="lettering" aria-label="{t}" stroke-width="{num(lettering.stroke_width(h))}" d="{d}"><title>{t}</title></path>'
 
 
+def filled_path_data(p: FilledPath) -> str:
+    """The SVG path data of a filled path: ``M`` its start, ``L`` lines, ``C`` cubic curves, ``Z``."""
+    parts = []
+    for contour in p.contours:
+        parts.append(f"M{num(contour[0][0])},{num(contour[0][1])}")
+        for seg in contour[1:]:
+            if len(seg) == 2:
+                parts.append(f"L{num(seg[0])},{num(seg[1])}")
+            else:
+                parts.append(
+                    f"C{num(seg[0])},{num(seg[1])} {num(seg[2])},{num(seg[3])} {num(seg[4])},{num(seg[5])}"
+                )
+        parts.append("Z")
+    return "".join(parts)
+
+
 def _prim(p: Prim, out: list[str], ids: _Ids) -> None:
     if isinstance(p, Group):
         attrs = "".join(f' {k}="{esc(v)}"' for k, v in p.attrs)
@@ -161,6 +181,13 @@ def _prim(p: Prim, out: list[str], ids: _Ids) -> None:
         s = _lettering_el(p.text, p.x, p.y, p.height, p.anchor, p.allow_small)
         if s:
             out.append(s)
+    elif isinstance(p, FilledPath):
+        if p.contours:
+            t = esc(p.text)
+            out.append(
+                f'<path class="freetext" aria-label="{t}" fill="{p.colour}" stroke="none" '
+                f'd="{filled_path_data(p)}"><title>{t}</title></path>'
+            )
     else:  # pragma: no cover - exhaustive
         raise TypeError(f"unknown primitive {p!r}")
 

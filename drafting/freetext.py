@@ -1,0 +1,414 @@
+"""Free text in any script the shipped font covers: names, titles, authors, institutions.
+
+The drawing's lettering is ISO 3098 stroke lettering (:mod:`drafting.lettering`); its Hershey glyphs
+draw Latin with the common accents, Greek and Russian Cyrillic. Free text, what a user types into
+a title block or a class list, may be in any language: ``Łukasz Wróblewski``, ``Groß``, ``Nguyễn
+Thị Ánh``, ``Σωκράτης``, ``Ілля``, ``יעל כהן``, ``محمد عبد المسيح``. A value the stroke lettering
+can draw whole is lettered with strokes as before (the same bytes); any other is **set in outlines
+of DejaVu Sans** and drawn as a filled path (:class:`drafting.paper.FilledPath`), which every
+backend draws as ordinary geometry: no font is needed on the reader's machine, and no system font
+is ever read.
+
+Scripts: Latin with every diacritic (Vietnamese included), Greek (polytonic included), Cyrillic,
+Hebrew and Arabic (:data:`SUPPORTED`). A character outside the font raises
+:class:`~drafting.errors.FreeTextError` naming it as ``U+4E2D CJK UNIFIED IDEOGRAPH-4E2D``.
+
+How it is set
+-------------
+1. The text is composed (NFC) and split into runs by a minimal Unicode bidirectional algorithm
+   (UAX #9 rules P2–P3, W1–W7, N1–N2, I1–I2, L1–L2 on the classes of
+   :func:`unicodedata.bidirectional`, no explicit embeddings: enough for a name or a title that
+   mixes one right-to-left script with Latin, digits and punctuation). :func:`bidi_levels` gives the
+   embedding level of each character, :func:`visual_runs` the runs in visual order.
+2. Each run is shaped by HarfBuzz (``uharfbuzz``) in its direction, with the whole text as context
+   (Arabic letters join across a run boundary; HarfBuzz mirrors brackets in a right-to-left run).
+3. The glyphs' outlines are read with fontTools, their quadratic curves written as cubic ones, and
+   scaled so that the cap height (the height of ``H``) is the lettering height, as the stroke
+   lettering's is; coordinates are sheet mm, y down, rounded to 0.001 mm.
+
+The font is ``drafting/data/DejaVuSans-free-text.ttf`` (:data:`FONT_FILE`): DejaVu Sans 2.37
+subset to :data:`RANGES` by ``tools/make_font.py``, under its licence (Bitstream Vera and Arev
+terms, ``DejaVuSans-LICENSE.txt`` beside it). ``uharfbuzz`` and ``fontTools`` are imported on the
+first text that needs them, so that a plate lettered in ASCII never loads them.
+"""
+
+from __future__ import annotations
+
+import unicodedata
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+from drafting.errors import FreeTextError
+from drafting.paper import FilledPath
+
+__all__ = [
+    "FONT_FILE",
+    "LICENSE_FILE",
+    "RANGES",
+    "SUPPORTED",
+    "bidi_levels",
+    "check",
+    "fit_line",
+    "is_rtl",
+    "needs_outlines",
+    "set_text",
+    "shaped_advance",
+    "visual_runs",
+]
+
+FONT_FILE = Path(__file__).with_name("data") / "DejaVuSans-free-text.ttf"
+LICENSE_FILE = Path(__file__).with_name("data") / "DejaVuSans-LICENSE.txt"
+
+#: The scripts free text may use (the message of :class:`~drafting.errors.FreeTextError`).
+SUPPORTED = "Latin (with every diacritic, Vietnamese included), Greek, Cyrillic, Hebrew and Arabic"
+
+#: The code point ranges kept in the shipped font (what the font has of them).
+RANGES: tuple[tuple[int, int], ...] = (
+    (0x0020, 0x007E),  # Basic Latin
+    (0x00A0, 0x024F),  # Latin-1 Supplement, Latin Extended-A and -B
+    (0x02B0, 0x02FF),  # spacing modifier letters (ʻ ʼ in names)
+    (0x0300, 0x036F),  # combining diacritical marks
+    (0x0370, 0x03FF),  # Greek and Coptic
+    (0x0400, 0x052F),  # Cyrillic and its supplement
+    (0x0590, 0x05FF),  # Hebrew
+    (0x0600, 0x06FF),  # Arabic
+    (0x0750, 0x077F),  # Arabic Supplement
+    (0x1E00, 0x1EFF),  # Latin Extended Additional (Vietnamese)
+    (0x1F00, 0x1FFF),  # Greek Extended (polytonic)
+    (0x2000, 0x206F),  # general punctuation
+    (0x20A0, 0x20BF),  # currency signs
+    (0x2100, 0x218F),  # letterlike symbols, number forms (№, ½)
+    (0x2212, 0x2212),  # minus sign
+    (0xFB00, 0xFB4F),  # alphabetic presentation forms (ﬁ, Hebrew)
+    (0xFB50, 0xFDFF),  # Arabic presentation forms A
+    (0xFE70, 0xFEFF),  # Arabic presentation forms B
+)
+
+_R = frozenset(("R", "AL"))
+_NEUTRAL = frozenset(
+    ("B", "S", "WS", "ON", "BN", "LRE", "RLE", "LRO", "RLO", "PDF", "LRI", "RLI", "FSI", "PDI")
+)
+
+
+# --- the bidirectional algorithm (a minimal UAX #9) --------------------------------------------
+
+
+def bidi_levels(text: str) -> tuple[int, list[int]]:
+    """The paragraph level (0 left-to-right, 1 right-to-left: its first strong character, rules
+    P2–P3) and the resolved embedding level of each character of ``text`` (rules W1–W7, N1–N2,
+    I1–I2, L1), without explicit embeddings, overrides or isolates (their controls are neutral).
+
+    >>> bidi_levels("abc")
+    (0, [0, 0, 0])
+    >>> bidi_levels("שלום 12")
+    (1, [1, 1, 1, 1, 1, 2, 2])
+    """
+    classes = [unicodedata.bidirectional(ch) or "L" for ch in text]
+    base = next((1 if c in _R else 0 for c in classes if c in ("L", "R", "AL")), 0)
+    sor = "R" if base else "L"
+    t = list(classes)
+    n = len(t)
+    # W1: a non-spacing mark takes the type of the character before it
+    for i in range(n):
+        if t[i] == "NSM":
+            t[i] = t[i - 1] if i else sor
+    # W2: European digits after Arabic letters are Arabic digits; W3: AL is R
+    last = sor
+    for i in range(n):
+        if t[i] in ("L", "R", "AL"):
+            last = t[i]
+        elif t[i] == "EN" and last == "AL":
+            t[i] = "AN"
+    t = ["R" if c == "AL" else c for c in t]
+    # W4: one separator between two numbers of a kind joins them
+    for i in range(1, n - 1):
+        if t[i] == "ES" and t[i - 1] == "EN" and t[i + 1] == "EN":
+            t[i] = "EN"
+        elif t[i] == "CS" and t[i - 1] == t[i + 1] and t[i - 1] in ("EN", "AN"):
+            t[i] = t[i - 1]
+    # W5: terminators (%, $, °) next to European digits are European digits
+    i = 0
+    while i < n:
+        if t[i] == "ET":
+            j = i
+            while j < n and t[j] == "ET":
+                j += 1
+            if (i and t[i - 1] == "EN") or (j < n and t[j] == "EN"):
+                t[i:j] = ["EN"] * (j - i)
+            i = j
+        else:
+            i += 1
+    # W6: other separators and terminators are neutral; W7: European digits after L are L
+    t = ["ON" if c in ("ES", "ET", "CS") else c for c in t]
+    last = sor
+    for i in range(n):
+        if t[i] in ("L", "R"):
+            last = t[i]
+        elif t[i] == "EN" and last == "L":
+            t[i] = "L"
+    # N1–N2: a run of neutrals between two strong types of one direction takes it, else the base
+    eor = sor
+    i = 0
+    while i < n:
+        if t[i] in _NEUTRAL:
+            j = i
+            while j < n and t[j] in _NEUTRAL:
+                j += 1
+            before = sor if i == 0 else ("L" if t[i - 1] == "L" else "R")
+            after = eor if j == n else ("L" if t[j] == "L" else "R")
+            t[i:j] = [before if before == after else ("R" if base else "L")] * (j - i)
+            i = j
+        else:
+            i += 1
+    # I1–I2: implicit levels
+    levels = []
+    for c in t:
+        if base == 0:
+            levels.append(1 if c == "R" else 2 if c in ("AN", "EN") else 0)
+        else:
+            levels.append(2 if c in ("L", "EN", "AN") else 1)
+    # L1: trailing white space (and segment separators) at the paragraph level
+    k = n
+    while k and classes[k - 1] in ("WS", "S", "B", "BN"):
+        k -= 1
+        levels[k] = base
+    return base, levels
+
+
+def visual_runs(text: str) -> list[tuple[int, int, int]]:
+    """The level runs of ``text`` as ``(start, end, level)`` (logical indices), in visual order
+    from left to right (rule L2: from the highest level down to the lowest odd level, every
+    maximal sequence of runs at that level or higher is reversed).
+
+    >>> visual_runs("abc שלום def")
+    [(0, 4, 0), (4, 8, 1), (8, 12, 0)]
+    """
+    _, levels = bidi_levels(text)
+    runs: list[tuple[int, int, int]] = []
+    for i, lv in enumerate(levels):
+        if runs and runs[-1][2] == lv:
+            runs[-1] = (runs[-1][0], i + 1, lv)
+        else:
+            runs.append((i, i + 1, lv))
+    if not runs:
+        return runs
+    top = max(r[2] for r in runs)
+    low = min((r[2] for r in runs if r[2] % 2), default=top + 1)
+    for lv in range(top, low - 1, -1):
+        i = 0
+        while i < len(runs):
+            if runs[i][2] >= lv:
+                j = i
+                while j < len(runs) and runs[j][2] >= lv:
+                    j += 1
+                runs[i:j] = runs[i:j][::-1]
+                i = j
+            else:
+                i += 1
+    return runs
+
+
+def is_rtl(text: str) -> bool:
+    """Whether ``text`` is a right-to-left paragraph (its first strong character is Hebrew or Arabic)."""
+    return bidi_levels(_prepared(text))[0] == 1
+
+
+# --- the font --------------------------------------------------------------------------------
+
+
+@lru_cache(maxsize=1)
+def _font() -> tuple[Any, Any, dict[int, str], float]:
+    """The shipped font: HarfBuzz font, fontTools glyph set, cmap, and the cap height (font units)."""
+    try:
+        data = FONT_FILE.read_bytes()
+    except FileNotFoundError:
+        raise RuntimeError(
+            f"the free-text font {FONT_FILE} is missing: the installation lacks the package data "
+            "drafting/data/DejaVuSans-free-text.ttf (in a checkout, python tools/make_font.py writes it)"
+        ) from None
+    import io
+
+    import uharfbuzz as hb
+    from fontTools.ttLib import TTFont
+
+    tt = TTFont(io.BytesIO(data), lazy=True)
+    hb_font = hb.Font(hb.Face(data))
+    cap = float(tt["glyf"]["H"].yMax)
+    return hb_font, tt, tt.getBestCmap(), cap
+
+
+def _prepared(text: str) -> str:
+    """``text`` composed (NFC), with tabs, line breaks and other white space as plain spaces."""
+    text = unicodedata.normalize("NFC", text)
+    return "".join(" " if ch.isspace() else ch for ch in text)
+
+
+def _missing(text: str) -> list[str]:
+    """The characters of ``text`` the font cannot draw, each once, in order."""
+    cmap = _font()[2]
+    bad = []
+    for ch in text:
+        if ord(ch) in cmap:
+            continue
+        cat = unicodedata.category(ch)
+        if cat == "Cf" or (cat == "Mn" and unicodedata.combining(ch)):
+            continue  # format controls (ZWNJ, LRM …) are not drawn; marks are checked after shaping
+        bad.append(ch)
+    return list(dict.fromkeys(bad))
+
+
+def check(text: str) -> None:
+    """Raise :class:`~drafting.errors.FreeTextError` if the font cannot draw every character of ``text``."""
+    bad = _missing(_prepared(text))
+    if bad:
+        raise FreeTextError(text, bad, SUPPORTED)
+
+
+def needs_outlines(text: str) -> bool:
+    """Whether ``text`` must be set in outlines: the stroke lettering cannot draw all of it."""
+    if text.isascii():
+        return False
+    from drafting import lettering
+
+    return bool(lettering.undrawable(text))
+
+
+# --- shaping ---------------------------------------------------------------------------------
+
+#: A shaped glyph: its name, and its origin's x, y in font units from the text's start on the base line.
+_Glyph = tuple[str, float, float]
+
+
+@lru_cache(maxsize=1024)
+def _shape(text: str) -> tuple[tuple[_Glyph, ...], float]:
+    """The glyphs of ``text`` (prepared) in visual order from left to right, and the advance (font units)."""
+    import uharfbuzz as hb
+
+    check(text)
+    hb_font, tt, _, _ = _font()
+    codepoints = [ord(ch) for ch in text]
+    glyphs: list[_Glyph] = []
+    x = 0.0
+    for start, end, level in visual_runs(text):
+        buf = hb.Buffer()
+        buf.add_codepoints(codepoints, start, end - start)
+        buf.guess_segment_properties()
+        buf.direction = "rtl" if level % 2 else "ltr"
+        hb.shape(hb_font, buf, {})
+        for info, pos in zip(buf.glyph_infos, buf.glyph_positions, strict=True):
+            if info.codepoint == 0:
+                ch = text[info.cluster]
+                raise FreeTextError(text, [ch], SUPPORTED)
+            glyphs.append((tt.getGlyphName(info.codepoint), x + pos.x_offset, float(pos.y_offset)))
+            x += pos.x_advance
+    return tuple(glyphs), x
+
+
+@lru_cache(maxsize=1024)
+def _outline(name: str) -> tuple[tuple[tuple[float, ...], ...], ...]:
+    """A glyph's contours in font units (y up): start point, then (x, y) lines and cubic
+    (x1, y1, x2, y2, x, y) segments; quadratic curves raised to cubic ones."""
+    from fontTools.pens.basePen import BasePen
+
+    contours: list[list[tuple[float, ...]]] = []
+
+    class _Pen(BasePen):
+        def _moveTo(self, pt: tuple[float, float]) -> None:
+            contours.append([(float(pt[0]), float(pt[1]))])
+
+        def _lineTo(self, pt: tuple[float, float]) -> None:
+            contours[-1].append((float(pt[0]), float(pt[1])))
+
+        def _curveToOne(self, p1: Any, p2: Any, p3: Any) -> None:
+            contours[-1].append(tuple(float(v) for p in (p1, p2, p3) for v in p))
+
+        def _closePath(self) -> None:
+            pass
+
+    glyph_set = _font()[1].getGlyphSet()
+    glyph_set[name].draw(_Pen(glyph_set))
+    return tuple(tuple(c) for c in contours if len(c) > 1)
+
+
+def shaped_advance(text: str, height_mm: float) -> float:
+    """The advance width (mm) of ``text`` set in outlines at cap height ``height_mm``."""
+    text = _prepared(text)
+    _, adv = _shape(text)
+    return adv * height_mm / _font()[3]
+
+
+def _r(v: float) -> float:
+    r = round(v, 3)
+    return 0.0 if r == 0 else r
+
+
+def set_text(text: str, x: float, y: float, height_mm: float, anchor: str = "start") -> FilledPath:
+    """``text`` set in outlines at cap height ``height_mm``, (x, y) at ``anchor``, as a filled path.
+
+    ``anchor`` as for :func:`drafting.lettering.place`: ``"start"``, ``"middle"``, ``"end"`` a point
+    on the base line at the left end, the middle or the right end of the advance (whatever the
+    text's direction: a right-to-left name set with ``"end"`` ends at x); a compass point that
+    point of the ink box.
+
+    Raises :class:`~drafting.errors.FreeTextError` for a character the font cannot draw.
+    """
+    prepared = _prepared(text)
+    glyphs, adv = _shape(prepared)
+    k = height_mm / _font()[3]
+    placed: list[tuple[tuple[float, ...], ...]] = []
+    for name, gx, gy in glyphs:
+        for contour in _outline(name):
+            placed.append(
+                tuple(
+                    tuple((gx + seg[i]) * k if i % 2 == 0 else -(gy + seg[i]) * k for i in range(len(seg)))
+                    for seg in contour
+                )
+            )
+    xs = [s[i] for c in placed for s in c for i in range(0, len(s), 2)]
+    ys = [s[i] for c in placed for s in c for i in range(1, len(s), 2)]
+    ink = (min(xs), min(ys), max(xs), max(ys)) if xs else (0.0, 0.0, 0.0, 0.0)
+    if anchor in ("start", "middle", "end"):
+        ox = x - {"start": 0.0, "middle": adv * k / 2, "end": adv * k}[anchor]
+        oy = y
+    else:
+        if anchor not in ("nw", "n", "ne", "w", "c", "e", "sw", "s", "se"):
+            raise ValueError(f"unknown anchor {anchor!r}")
+        fx = 0.0 if "w" in anchor else 1.0 if "e" in anchor else 0.5
+        fy = 0.0 if "n" in anchor else 1.0 if "s" in anchor else 0.5
+        ox = x - (ink[0] + fx * (ink[2] - ink[0]))
+        oy = y - (ink[1] + fy * (ink[3] - ink[1]))
+    contours = tuple(
+        tuple(tuple(_r((ox if i % 2 == 0 else oy) + v) for i, v in enumerate(seg)) for seg in c)
+        for c in placed
+    )
+    bx, by = _r(ox + ink[0]), _r(oy + ink[1])
+    bbox = (bx, by, _r(_r(ox + ink[2]) - bx), _r(_r(oy + ink[3]) - by))
+    return FilledPath(text, contours, bbox)
+
+
+def fit_line(text: str, width: float, nominal: float, smallest: float = 2.5) -> tuple[str, float]:
+    """The text and height (≥ ``smallest``, ≤ ``nominal``) at which ``text`` set in outlines fits
+    ``width``, by the rule of :func:`drafting.title_block._fit_line`: lettered smaller (to 0.1 mm),
+    then cut after the last whole character (a base letter with its marks) that leaves room for
+    ``…``, which ends the text in its reading order."""
+    import math
+
+    adv = shaped_advance(text, nominal)
+    if adv <= width:
+        return text, nominal
+    h = max(smallest, math.floor(nominal * width / adv * 10) / 10)
+    if shaped_advance(text, h) <= width:
+        return text, h
+    text = _prepared(text)
+    cuts = [i for i in range(1, len(text)) if not unicodedata.combining(text[i])]
+    lo, hi = 0, len(cuts) - 1  # the longest prefix that fits (advance grows with the prefix)
+    best = ""
+    while lo <= hi:
+        mid = (lo + hi) // 2
+        head = text[: cuts[mid]].rstrip()
+        if shaped_advance(head + "…", h) <= width:
+            best, lo = head, mid + 1
+        else:
+            hi = mid - 1
+    return best + "…", h
