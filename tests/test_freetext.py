@@ -1,0 +1,423 @@
+"""Free text in any script: the bidi runs, the shaping, the outlines, and every backend drawing them."""
+
+from __future__ import annotations
+
+import io
+import os
+import subprocess
+import sys
+import unicodedata
+import xml.etree.ElementTree as ET
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from drafting import freetext
+from drafting.errors import FreeTextError, LetteringError, UserError
+from drafting.paper import FilledPath
+from drafting.record import replace
+from drafting.render.sample import sample_plate
+from drafting.sheet import Lettering, Sheet, TitleBlock, title_block
+
+ROOT = Path(__file__).resolve().parents[1]
+A3 = Sheet("A3", "landscape")
+
+#: a name in each script (and the Latin diacritics the stroke lettering lacks)
+NAMES = {
+    "german": "Jürgen Groß",
+    "polish": "Łucja Wróblewska",
+    "danish": "Søren Ærø",
+    "vietnamese": "Nguyễn Thị Ánh Tuyết",
+    "greek": "Ἀριστοτέλης Σωκράτους",
+    "cyrillic": "Ілля Шевченко",
+    "arabic": "محمد عبد المسيح",
+    "hebrew": "יעל כהן",
+}
+
+
+def _glyph_names(text: str) -> list[str]:
+    glyphs, _ = freetext._shape(freetext._prepared(text))
+    return [g[0] for g in glyphs]
+
+
+def _cmap_name(ch: str) -> str:
+    return str(freetext._font()[2][ord(ch)])
+
+
+# --- the bidirectional runs --------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "base", "levels"),
+    [
+        ("abc", 0, [0, 0, 0]),
+        ("שלום", 1, [1, 1, 1, 1]),
+        ("שלום 12", 1, [1, 1, 1, 1, 1, 2, 2]),
+        ("ab אב cd", 0, [0, 0, 0, 1, 1, 0, 0, 0]),
+        ("אב ab גד", 1, [1, 1, 1, 2, 2, 1, 1, 1]),
+        ("عدد 12", 1, [1, 1, 1, 1, 2, 2]),  # W2: digits after Arabic letters are Arabic numbers
+        ("1.5 אב", 1, [2, 2, 2, 1, 1, 1]),  # W4: one separator between digits joins them
+        ("אב (c)", 1, [1, 1, 1, 1, 2, 1]),  # N1/N2: brackets between R and L take the paragraph's R
+        ("ab (אב)", 0, [0, 0, 0, 0, 1, 1, 0]),
+        ("אב  ", 1, [1, 1, 1, 1]),  # L1: trailing white space at the paragraph level
+        ("ab ", 0, [0, 0, 0]),
+        ("12 34", 0, [0, 0, 0, 0, 0]),  # no strong character: left to right
+        ("", 0, []),
+    ],
+)
+def test_bidi_levels(text: str, base: int, levels: list[int]) -> None:
+    assert freetext.bidi_levels(text) == (base, levels)
+
+
+def test_visual_runs_reverse_the_right_to_left_runs() -> None:
+    assert freetext.visual_runs("abc") == [(0, 3, 0)]
+    assert freetext.visual_runs("abc שלום def") == [(0, 4, 0), (4, 8, 1), (8, 12, 0)]
+    # a number inside a right-to-left name stays left to right, on the left of what precedes it
+    assert freetext.visual_runs("שלום 12") == [(5, 7, 2), (0, 5, 1)]
+    assert freetext.visual_runs("محمد (s07)") == [(9, 10, 1), (6, 9, 2), (0, 6, 1)]
+
+
+_ALPHABET = "abZ אבגابت12 ().,-%"
+
+
+@given(st.text(alphabet=_ALPHABET, max_size=30))
+def test_visual_runs_partition_the_text(text: str) -> None:
+    base, levels = freetext.bidi_levels(text)
+    runs = freetext.visual_runs(text)
+    covered = sorted(i for s, e, _ in runs for i in range(s, e))
+    assert covered == list(range(len(text)))
+    assert all(lv == levels[i] for s, e, lv in runs for i in range(s, e))
+    assert all(base <= lv <= 2 for lv in levels)
+    strong = [unicodedata.bidirectional(c) for c in text if unicodedata.bidirectional(c) in ("L", "R", "AL")]
+    if not any(c in ("R", "AL") for c in strong):
+        assert levels == [0] * len(text) and [r[0] for r in runs] == sorted(r[0] for r in runs)
+    for i, c in enumerate(text):  # strong letters keep their own direction
+        if unicodedata.bidirectional(c) == "L":
+            assert levels[i] % 2 == 0
+        elif unicodedata.bidirectional(c) in ("R", "AL"):
+            assert levels[i] % 2 == 1
+
+
+@given(st.text(alphabet="אבגדהוזחטיכלמנסעפצקרשת ", min_size=1, max_size=20).map(str.strip).filter(bool))
+def test_hebrew_alone_is_reversed_whole(text: str) -> None:
+    assert freetext.visual_runs(text) == [(0, len(text), 1)]
+    assert _glyph_names(text) == [_cmap_name(c) for c in reversed(text)]
+
+
+# --- shaping and outlines ----------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("script", sorted(NAMES))
+def test_each_script_gives_glyph_outlines_not_notdef(script: str) -> None:
+    name = NAMES[script]
+    glyphs = _glyph_names(name)
+    assert ".notdef" not in glyphs
+    assert len(glyphs) >= len(name.replace(" ", "")) - 2  # Arabic lām-alif may ligate
+    for g in glyphs:
+        if g != "space":
+            assert freetext._outline(g), g  # every letter has ink
+    fp = freetext.set_text(name, 10.0, 50.0, 3.5)
+    assert isinstance(fp, FilledPath) and fp.text == name
+    assert sum(len(c) for c in fp.contours) > 10 * len(name.split())
+    bx, _by, bw, bh = fp.bbox
+    assert bx >= 10.0 - 0.5 and 3.0 < bh < 8.0 and bw > 5.0
+    for contour in fp.contours:
+        assert all(len(seg) in (2, 6) for seg in contour) and len(contour[0]) == 2
+
+
+def test_right_to_left_letters_are_in_reversed_visual_order() -> None:
+    hebrew = "יעל כהן"
+    assert _glyph_names(hebrew) == [_cmap_name(c) for c in reversed(hebrew)]
+    # Arabic: the visual order is reversed and the letters take their joining forms
+    arabic = "محمد"
+    shaped = _glyph_names(arabic)
+    isolated = [_glyph_names(c)[0] for c in reversed(arabic)]
+    assert len(shaped) == 4 and shaped != isolated
+    assert all(a != b for a, b in zip(shaped, isolated, strict=True))
+    # the rightmost glyph is the first letter's initial form, the leftmost the last letter's final form
+    assert shaped[-1] == _cmap_name("\ufee3")  # ARABIC LETTER MEEM INITIAL FORM
+    assert shaped[0] == _cmap_name("\ufeaa")  # ARABIC LETTER DAL FINAL FORM
+    # its x positions grow from left to right: the first letter is drawn at the right end
+    xs = [g[1] for g in freetext._shape(arabic)[0]]
+    assert xs == sorted(xs)
+
+
+def test_a_number_in_a_right_to_left_name_reads_left_to_right() -> None:
+    glyphs = _glyph_names("محمد (s07)")
+    assert glyphs[:5] == ["parenleft", "s", "zero", "seven", "parenright"]  # mirrored brackets
+
+
+def test_cap_height_is_the_lettering_height() -> None:
+    fp = freetext.set_text("H", 0.0, 0.0, 10.0)
+    _bx, by, _bw, bh = fp.bbox
+    assert by == pytest.approx(-10.0, abs=0.002) and bh == pytest.approx(10.0, abs=0.002)
+    assert freetext.shaped_advance("HH", 10.0) == pytest.approx(2 * freetext.shaped_advance("H", 10.0))
+
+
+@pytest.mark.parametrize("anchor", ["start", "middle", "end"])
+def test_base_line_anchors(anchor: str) -> None:
+    adv = freetext.shaped_advance("ŁĦ", 5.0)
+    fp = freetext.set_text("ŁĦ", 100.0, 50.0, 5.0, anchor)
+    left = 100.0 - {"start": 0.0, "middle": adv / 2, "end": adv}[anchor]
+    assert left - 0.5 < fp.bbox[0] < left + 0.5
+    assert fp.bbox[1] + fp.bbox[3] == pytest.approx(50.0, abs=0.002)  # flat feet on the base line
+
+
+def test_compass_anchor_centres_the_ink() -> None:
+    fp = freetext.set_text("יעל", 30.0, 40.0, 5.0, "c")
+    bx, by, bw, bh = fp.bbox
+    assert bx + bw / 2 == pytest.approx(30.0, abs=0.002) and by + bh / 2 == pytest.approx(40.0, abs=0.002)
+
+
+def test_fit_line_cuts_in_reading_order() -> None:
+    text = "جامعة الإسكندرية، كلية الهندسة، قسم الهندسة المدنية والمساحة"
+    cut, h = freetext.fit_line(text, 40.0, 3.5)
+    assert h == 2.5 and cut.endswith("…") and text.startswith(cut[:-1])
+    assert freetext.shaped_advance(cut, h) <= 40.0
+    assert freetext.fit_line("Groß", 40.0, 3.5) == ("Groß", 3.5)
+
+
+# --- the refused characters ------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "named"),
+    [
+        ("王小明", "U+738B CJK UNIFIED IDEOGRAPH-738B"),
+        ("Ali 😀", "U+1F600 GRINNING FACE"),
+        ("नमस्ते", "U+0928 DEVANAGARI LETTER NA"),
+        ("a\ue000b", "U+E000 (private use)"),
+        ("ጤና", "U+1324 ETHIOPIC SYLLABLE THEE"),
+    ],
+)
+def test_characters_outside_the_font_are_refused_by_name(text: str, named: str) -> None:
+    with pytest.raises(FreeTextError) as info:
+        freetext.set_text(text, 0.0, 0.0, 3.5)
+    message = str(info.value)
+    assert named in message and "\n" not in message
+    assert "Latin" in message and "Arabic" in message and "Hebrew" in message
+    assert isinstance(info.value, LetteringError) and isinstance(info.value, UserError)
+    with pytest.raises(FreeTextError):
+        title_block(A3, TitleBlock("t", author=text))
+
+
+def test_the_error_pickles() -> None:
+    import pickle
+
+    err = FreeTextError("王", ["王"], freetext.SUPPORTED)
+    again = pickle.loads(pickle.dumps(err))
+    assert str(again) == str(err)
+
+
+# --- the title block -------------------------------------------------------------------------
+
+
+def _items(group: Any) -> list[Any]:
+    out = []
+    for it in group.items:
+        out.extend(_items(it) if hasattr(it, "items") else [it])
+    return out
+
+
+def _field(block: TitleBlock, fid: str) -> Any:
+    group = title_block(A3, block)
+    return next(g for g in group.items if getattr(g, "id", "") == f"tb-{fid}")
+
+
+def test_stroke_text_stays_stroke_lettering_and_the_rest_goes_to_outlines() -> None:
+    block = TitleBlock("Pièce № 3", author="Émile Müller", institution="Łódź")
+    assert all(isinstance(i, Lettering) for i in _items(_field(block, "author")))
+    assert all(isinstance(i, Lettering) for i in _items(_field(block, "title")))
+    inst = _items(_field(block, "institution"))
+    assert isinstance(inst[0], Lettering) and isinstance(inst[1], FilledPath)  # caption, value
+
+
+def test_right_to_left_value_ends_at_the_field_right_edge() -> None:
+    from drafting.title_block import title_block_rect
+
+    r = title_block_rect(A3)
+    inst = _items(_field(TitleBlock("t", institution="جامعة الإسكندرية"), "institution"))[1]
+    author = _items(_field(TitleBlock("t", author="Jürgen Groß"), "author"))[1]
+    bx, _by, bw, _bh = inst.bbox
+    assert bx + bw == pytest.approx(r.right - 1.5, abs=0.6)  # the institution is the top right field
+    assert author.bbox[0] == pytest.approx(r.x + 120 / 180 * r.w + 1.5, abs=0.6)
+
+
+def test_a_long_value_is_fitted_to_its_field() -> None:
+    from drafting.title_block import title_block_rect
+
+    r = title_block_rect(A3)
+    long = "Ἀριστοτέλης " * 12
+    fp = _items(_field(TitleBlock(long), "title"))[1]
+    assert isinstance(fp, FilledPath) and fp.text.endswith("…")
+    assert fp.bbox[0] >= r.x and fp.bbox[0] + fp.bbox[2] <= r.right - 1.0
+
+
+# --- the backends ----------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def plate() -> Any:
+    p = sample_plate()
+    tb = replace(p.title_block, author=NAMES["arabic"], institution=NAMES["vietnamese"], title=NAMES["greek"])
+    return replace(p, title_block=tb)
+
+
+@pytest.fixture(scope="module")
+def outputs(plate: Any) -> dict[str, bytes | str]:
+    from drafting.render import build_outputs
+
+    return build_outputs(plate, "p", ("svg", "pdf", "png", "dxf", "html"), dpi=100)
+
+
+def _author_box(plate: Any) -> tuple[float, float, float, float]:
+    fp = _items(_field(plate.title_block, "author"))[1]
+    assert isinstance(fp, FilledPath)
+    return fp.bbox
+
+
+def test_svg_carries_the_names_as_filled_paths(plate: Any, outputs: dict[str, bytes | str]) -> None:
+    root = ET.fromstring(str(outputs["p.svg"]))
+    ns = {"s": "http://www.w3.org/2000/svg"}
+    for fid, name in (
+        ("author", NAMES["arabic"]),
+        ("institution", NAMES["vietnamese"]),
+        ("title", NAMES["greek"]),
+    ):
+        group = root.find(f".//s:g[@id='tb-{fid}']", ns)
+        assert group is not None
+        path = group.find("s:path[@class='freetext']", ns)
+        assert path is not None and path.get("aria-label") == name and path.get("fill") == "#000000"
+        assert path.get("stroke") == "none" and path.get("d", "").startswith("M") and "C" in path.get("d", "")
+        title = path.find("s:title", ns)
+        assert title is not None and title.text == name
+
+
+def _dark_in(grey: np.ndarray, box: tuple[float, float, float, float], px_per_mm: float) -> int:
+    x, y, w, h = box
+    sub = grey[
+        int(y * px_per_mm) : int((y + h) * px_per_mm) + 1, int(x * px_per_mm) : int((x + w) * px_per_mm) + 1
+    ]
+    return int((sub < 128).sum())
+
+
+def test_png_and_pdf_have_ink_where_the_name_is(plate: Any, outputs: dict[str, bytes | str]) -> None:
+    from PIL import Image
+
+    pdfium = pytest.importorskip("pypdfium2")
+    box = _author_box(plate)
+    k = 100 / 25.4
+    png = np.asarray(Image.open(io.BytesIO(outputs["p.png"])).convert("L"))  # type: ignore[arg-type]
+    doc = pdfium.PdfDocument(outputs["p.pdf"])
+    pdf = np.asarray(doc[0].render(scale=100 / 72).to_pil().convert("L"))
+    blank = replace(plate, title_block=replace(plate.title_block, author=""))
+    from drafting.render import build_outputs
+
+    empty = build_outputs(blank, "p", ("png",), dpi=100)["p.png"]
+    png0 = np.asarray(Image.open(io.BytesIO(empty)).convert("L"))  # type: ignore[arg-type]
+    area = box[2] * box[3] * k * k
+    assert _dark_in(png0, box, k) == 0
+    assert _dark_in(png, box, k) > 0.1 * area
+    assert _dark_in(pdf, box, k) > 0.1 * area
+
+
+def test_dxf_has_solid_hatches_tagged_with_the_name(plate: Any, outputs: dict[str, bytes | str]) -> None:
+    import ezdxf
+    from ezdxf import bbox
+
+    doc = ezdxf.read(io.StringIO(str(outputs["p.dxf"])))
+    psp = doc.paperspace("A3 landscape")
+    hatches = [e for e in psp if e.dxftype() == "HATCH" and e.has_xdata("MONGE")]
+    by_text: dict[str, list[Any]] = {}
+    for h in hatches:
+        tags = [t.value for t in h.get_xdata("MONGE")]
+        if tags[0] == "freetext":
+            by_text.setdefault(tags[1], []).append(h)
+    assert set(by_text) == {NAMES["arabic"], NAMES["vietnamese"], NAMES["greek"]}
+    ext = bbox.extents(by_text[NAMES["arabic"]])
+    x, y, w, h = _author_box(plate)
+    height = A3.height
+    assert ext.extmin.x == pytest.approx(x, abs=0.05) and ext.extmax.x == pytest.approx(x + w, abs=0.05)
+    assert ext.extmin.y == pytest.approx(height - (y + h), abs=0.05)
+    assert all(hh.dxf.solid_fill == 1 for hh in by_text[NAMES["arabic"]])
+
+
+def test_html_player_shows_the_names(outputs: dict[str, bytes | str]) -> None:
+    html = str(outputs["p.html"])
+    assert f'class="freetext" aria-label="{NAMES["arabic"]}"' in html
+
+
+def _build(out: Path, seed: str) -> dict[str, bytes]:
+    env = {**os.environ, "PYTHONHASHSEED": seed, "PYTHONPATH": str(ROOT)}
+    argv = ["build", "demo", "--format", "svg,pdf,dxf,png", "--dpi", "50", "--out", str(out)]
+    argv += ["--author", NAMES["arabic"], "--institution", NAMES["hebrew"], "--title", NAMES["vietnamese"]]
+    subprocess.run([sys.executable, "-m", "plates", *argv], env=env, check=True, capture_output=True)
+    return {p.name: p.read_bytes() for p in sorted(out.iterdir())}
+
+
+def test_same_bytes_across_hash_seeds(tmp_path: Path) -> None:
+    a = _build(tmp_path / "a", "0")
+    b = _build(tmp_path / "b", "4242")
+    assert sorted(a) == ["demo.dxf", "demo.pdf", "demo.png", "demo.svg"]
+    assert a == b
+    assert b'class="freetext"' in a["demo.svg"]
+
+
+def test_the_command_line_refuses_in_one_line_and_keeps_earlier_outputs(tmp_path: Path) -> None:
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    base = [sys.executable, "-m", "plates", "build", "demo", "--format", "svg", "--out", str(tmp_path)]
+    subprocess.run([*base, "--author", "Groß"], env=env, check=True, capture_output=True)
+    before = (tmp_path / "demo.svg").read_bytes()
+    proc = subprocess.run([*base, "--author", "Groß 王"], env=env, capture_output=True, text=True)
+    assert proc.returncode == 2 and proc.stdout == ""
+    assert proc.stderr.count("\n") == 1 and "U+738B CJK UNIFIED IDEOGRAPH-738B" in proc.stderr
+    assert "Traceback" not in proc.stderr
+    assert (tmp_path / "demo.svg").read_bytes() == before
+
+
+# --- the font --------------------------------------------------------------------------------
+
+
+def test_the_shipped_font_covers_the_scripts() -> None:
+    cmap = freetext._font()[2]
+    vietnamese = "ÀÁÂÃÈÉÊÌÍÒÓÔÕÙÚÝàáâãèéêìíòóôõùúýĂăĐđĨĩŨũƠơƯư" + "".join(
+        chr(c) for c in range(0x1EA0, 0x1EFA)
+    )
+    alphabets = {
+        "vietnamese": vietnamese,
+        "latin": "ßẞŁłØøÆæŒœĐđÞþðŊŋĦħıİŞşȘșȚțĞğŽžŠšČčŘřŮůŐőŰűĄąĘęĖėĮįŲųĀāĒēĪīŌōŪū",
+        "greek": "".join(chr(c) for c in range(0x0391, 0x03CA) if c != 0x03A2) + "ἀἁὠᾳῶ",
+        "cyrillic": "".join(chr(c) for c in range(0x0400, 0x0460)) + "ҐґҚқҢңӘәӨөҮүҰұҺһ",
+        "hebrew": "".join(chr(c) for c in range(0x05D0, 0x05EB)),
+        "arabic": "".join(chr(c) for c in [*range(0x0621, 0x063B), *range(0x0640, 0x064B)])
+        + "٠١٢٣٤٥٦٧٨٩پچژگکی",
+    }
+    for script, chars in alphabets.items():
+        missing = [f"U+{ord(c):04X}" for c in chars if ord(c) not in cmap]
+        assert not missing, (script, missing)
+    assert freetext.FONT_FILE.stat().st_size < 250_000
+    licence = freetext.LICENSE_FILE.read_text(encoding="utf-8")
+    assert "Bitstream Vera" in licence and "Arev" in licence
+
+
+def test_the_font_and_licence_are_package_data() -> None:
+    import tomllib
+
+    data = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["package-data"]
+    assert "data/*.ttf" in data["drafting"] and "data/*.txt" in data["drafting"]
+    deps = " ".join(tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["dependencies"])
+    assert "uharfbuzz" in deps and "fonttools" in deps
+
+
+def test_ascii_plates_do_not_load_the_shaper() -> None:
+    code = (
+        "import sys\nfrom drafting.render.sample import sample_plate\nfrom drafting.render.svg import render_svg\n"
+        "render_svg(sample_plate())\nprint('uharfbuzz' in sys.modules, 'fontTools' in sys.modules)"
+    )
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
+    assert proc.stdout.split() == ["False", "False"]
