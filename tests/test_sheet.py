@@ -276,7 +276,7 @@ def test_check_fit() -> None:
     [
         (
             "paper",
-            "SIZES FILING_MARGIN MARGIN FRAME_WIDTH Orientation Rect Sheet Stroke Box Lettering Group Prim",
+            "SIZES FILING_MARGIN MARGIN FRAME_WIDTH Orientation Rect Sheet Stroke Box Lettering FilledPath Group Prim",
         ),
         ("scale", "Scale number_text PREFERRED choose_scale parse_scale Fit check_fit"),
         (
