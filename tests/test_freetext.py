@@ -421,3 +421,43 @@ def test_ascii_plates_do_not_load_the_shaper() -> None:
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
     assert proc.stdout.split() == ["False", "False"]
+
+
+# --- a class from many countries -------------------------------------------------------------
+
+
+def test_a_worksheet_set_for_a_class_list_in_every_script(tmp_path: Path) -> None:
+    from constructions.registry import get
+    from plates import worksheet as ws
+
+    pdfium = pytest.importorskip("pypdfium2")
+    csv_text = "id,name\n" + "".join(f"s{i},{name}\n" for i, name in enumerate(NAMES.values(), 1))
+    csv_text += "s9,Émilie Du Châtelet\n"  # stroke lettering, as before
+    path = tmp_path / "class.csv"
+    path.write_text(csv_text, encoding="utf-8")
+    students = ws.read_students(path)
+    assert [s.name for s in students][:8] == list(NAMES.values())
+    files, variants = ws.build_worksheets(["true-length"], students, 11, A3)
+    assert len(variants) == 9
+    quiz = str(files["quiz.xml"])
+    assert all(name in quiz for name in NAMES.values())
+    k = 60 / 25.4
+    for pdf_name in ("worksheets.pdf", "key.pdf"):
+        doc = pdfium.PdfDocument(files[pdf_name])
+        assert len(doc) == 9
+        for i, student in enumerate(students):
+            block = ws._title(get("true-length"), variants[i], 11, None, pdf_name == "key.pdf")
+            group = title_block(A3, block)
+            value = next(g for g in group.items if getattr(g, "id", "") == "tb-author").items[1]
+            assert isinstance(value, FilledPath if student.name in NAMES.values() else Lettering)
+            box = value.bbox if isinstance(value, FilledPath) else None
+            if box is not None:
+                grey = np.asarray(doc[i].render(scale=60 / 72).to_pil().convert("L"))
+                assert _dark_in(grey, box, k) > 0.05 * box[2] * box[3] * k * k, (pdf_name, student)
+
+
+def test_pdf_metadata_keeps_the_names(outputs: dict[str, bytes | str]) -> None:
+    import pypdf
+
+    meta = pypdf.PdfReader(io.BytesIO(outputs["p.pdf"])).metadata  # type: ignore[arg-type]
+    assert meta is not None and meta.author == NAMES["arabic"] and meta.title == NAMES["greek"]
