@@ -26,6 +26,9 @@ How it is set
    scaled so that the cap height (the height of ``H``) is the lettering height, as the stroke
    lettering's is; coordinates are sheet mm, y down, rounded to 0.001 mm.
 
+Text set in outlines is taken literally: the stroke lettering's markup (``_x`` subscripts) is not
+interpreted there, since a name or a title has none.
+
 The font is ``drafting/data/DejaVuSans-free-text.ttf`` (:data:`FONT_FILE`): DejaVu Sans 2.37
 subset to :data:`RANGES` by ``tools/make_font.py``, under its licence (Bitstream Vera and Arev
 terms, ``DejaVuSans-LICENSE.txt`` beside it). ``uharfbuzz`` and ``fontTools`` are imported on the
