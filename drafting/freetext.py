@@ -299,13 +299,28 @@ def _shape(text: str) -> tuple[tuple[_Glyph, ...], float]:
         buf.guess_segment_properties()
         buf.direction = "rtl" if level % 2 else "ltr"
         hb.shape(hb_font, buf, {})
-        for info, pos in zip(buf.glyph_infos, buf.glyph_positions, strict=True):
-            if info.codepoint == 0:
-                ch = text[info.cluster]
-                raise FreeTextError(text, [ch], SUPPORTED)
+        infos = buf.glyph_infos
+        if any(info.codepoint == 0 for info in infos):
+            raise FreeTextError(text, _notdef_chars(text, start, end, infos), SUPPORTED)
+        for info, pos in zip(infos, buf.glyph_positions, strict=True):
             glyphs.append((tt.getGlyphName(info.codepoint), x + pos.x_offset, float(pos.y_offset)))
             x += pos.x_advance
     return tuple(glyphs), x
+
+
+def _notdef_chars(text: str, start: int, end: int, infos: list[Any]) -> list[str]:
+    """The characters of the clusters HarfBuzz drew as .notdef (a mark the font lacks on a base it
+    has): those of each such cluster that the font's cmap lacks, else the cluster's first."""
+    starts = sorted({info.cluster for info in infos} | {end})
+    bad: list[str] = []
+    for info in infos:
+        if info.codepoint != 0:
+            continue
+        stop = starts[starts.index(info.cluster) + 1]
+        chars = text[info.cluster : stop]
+        missing = [ch for ch in chars if ord(ch) not in _font()[2]]
+        bad.extend(missing or chars[:1])
+    return list(dict.fromkeys(bad))
 
 
 @lru_cache(maxsize=1024)

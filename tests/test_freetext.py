@@ -146,6 +146,17 @@ def test_right_to_left_letters_are_in_reversed_visual_order() -> None:
     assert xs == sorted(xs)
 
 
+def test_marks_ligatures_and_invisible_controls() -> None:
+    # vowel points and harakat are drawn as marks, lām-alif ligates, ZWNJ breaks a join invisibly
+    for text in ("שָׁלוֹם", "مُحَمَّد", "لا", "می\u200cخواهم"):
+        glyphs = _glyph_names(text)
+        assert ".notdef" not in glyphs and all(freetext._outline(g) for g in glyphs if g != "space"), text
+    assert _glyph_names("لا") == [_cmap_name("\ufefb")]  # ARABIC LIGATURE LAM WITH ALEF ISOLATED FORM
+    assert _glyph_names("می\u200cخواهم")[-2:] == [_cmap_name("\ufbfd"), _cmap_name("\ufee3")]  # yeh final
+    for control in ("\u200c", "\u200d", "\u200e", "\u200f"):
+        assert freetext.shaped_advance(f"a{control}b", 10.0) == freetext.shaped_advance("ab", 10.0)
+
+
 def test_a_number_in_a_right_to_left_name_reads_left_to_right() -> None:
     glyphs = _glyph_names("محمد (s07)")
     assert glyphs[:5] == ["parenleft", "s", "zero", "seven", "parenright"]  # mirrored brackets
@@ -192,6 +203,7 @@ def test_fit_line_cuts_in_reading_order() -> None:
         ("नमस्ते", "U+0928 DEVANAGARI LETTER NA"),
         ("a\ue000b", "U+E000 (private use)"),
         ("ጤና", "U+1324 ETHIOPIC SYLLABLE THEE"),
+        ("x\u1ab0y", "U+1AB0 COMBINING DOUBLED CIRCUMFLEX ACCENT"),  # a mark the font lacks, on x
     ],
 )
 def test_characters_outside_the_font_are_refused_by_name(text: str, named: str) -> None:
