@@ -110,6 +110,7 @@ def read_students(path: str | Path) -> list[Student]:
             raise UserError(f"--students {path}: id {sid!r} appears twice (line {line}); ids must be unique")
         seen.add(sid)
         students.append(Student(sid, norm.get("name", "")))
+        _check_name(path, line, students[-1].who)
     if not students:
         raise UserError(f"--students {path}: no student listed below the header")
     if len(students) > MAX_STUDENTS:
@@ -121,6 +122,18 @@ def numbered(n: int) -> list[Student]:
     if not 1 <= n <= MAX_STUDENTS:
         raise UserError(f"--variants {n}: allowed are 1 to {MAX_STUDENTS}")
     return [Student(str(k)) for k in range(1, n + 1)]
+
+
+def _check_name(path: str | Path, line: int, who: str) -> None:
+    """Refuse, before anything is drawn, a name the title block cannot letter (see :mod:`drafting.freetext`)."""
+    from drafting import freetext
+    from drafting.errors import FreeTextError
+
+    if freetext.needs_outlines(who):
+        try:
+            freetext.check(who)
+        except FreeTextError as exc:
+            raise UserError(f"--students {path}: line {line}: {exc}") from None
 
 
 def variant_seed(seed: int, construction: str, student_id: str) -> int:

@@ -473,3 +473,13 @@ def test_pdf_metadata_keeps_the_names(outputs: dict[str, bytes | str]) -> None:
 
     meta = pypdf.PdfReader(io.BytesIO(outputs["p.pdf"])).metadata  # type: ignore[arg-type]
     assert meta is not None and meta.author == NAMES["arabic"] and meta.title == NAMES["greek"]
+
+
+def test_a_class_list_with_an_undrawable_name_is_refused_at_its_line(tmp_path: Path) -> None:
+    from plates import worksheet as ws
+
+    path = tmp_path / "class.csv"
+    path.write_text("id,name\ns1,Ada\ns2,محمد\ns3,王小明\n", encoding="utf-8")
+    with pytest.raises(UserError, match=r"class\.csv: line 4: text '王小明 \(s3\)' .*U\+738B CJK") as info:
+        ws.read_students(path)
+    assert "\n" not in str(info.value)
