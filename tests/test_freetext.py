@@ -361,6 +361,7 @@ def test_dxf_has_solid_hatches_tagged_with_the_name(plate: Any, outputs: dict[st
 def test_html_player_shows_the_names(outputs: dict[str, bytes | str]) -> None:
     html = str(outputs["p.html"])
     assert f'class="freetext" aria-label="{NAMES["arabic"]}"' in html
+    assert f'<h1 dir="auto">{NAMES["greek"]}</h1>' in html  # the page's own heading: the browser's bidi
 
 
 def _build(out: Path, seed: str) -> dict[str, bytes]:

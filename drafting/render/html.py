@@ -384,7 +384,7 @@ def player_html(plate: Plate, cache: dict[str, Any] | None = None) -> str:
         "</head>",
         "<body>",
         "<header>",
-        f"<h1>{e(title)}</h1>",
+        f'<h1 dir="auto">{e(title)}</h1>',  # a right-to-left title reads right to left
         '<nav id="controls" aria-label="Steps">',
         '<button id="first" type="button" title="First step (Home)">&#x21E4;</button>',
         '<button id="prev" type="button" title="Previous step (&#x2190;)">&#x25C0;</button>',
