@@ -484,3 +484,17 @@ def test_a_class_list_with_an_undrawable_name_is_refused_at_its_line(tmp_path: P
     with pytest.raises(UserError, match=r"class\.csv: line 4: text '王小明 \(s3\)' .*U\+738B CJK") as info:
         ws.read_students(path)
     assert "\n" not in str(info.value)
+
+
+def test_the_shipped_font_is_what_the_tool_makes(tmp_path: Path) -> None:
+    source = Path("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
+    if not source.exists():
+        pytest.skip("fonts-dejavu-core (Debian) is not installed")
+    sys.path.insert(0, str(ROOT / "tools"))
+    try:
+        import make_font
+    finally:
+        sys.path.remove(str(ROOT / "tools"))
+    made = make_font.main(str(source), tmp_path)
+    assert made.read_bytes() == freetext.FONT_FILE.read_bytes()
+    assert (tmp_path / freetext.LICENSE_FILE.name).read_bytes() == freetext.LICENSE_FILE.read_bytes()

@@ -12,7 +12,7 @@ Run from a checkout, with fonts-dejavu-core (Debian) installed::
 
     python tools/make_font.py [/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf]
 
-The output is deterministic (no timestamps: ``head.modified`` is the source's).
+The output is deterministic (``head.modified`` is the source's): a test rebuilds it byte for byte.
 """
 
 from __future__ import annotations
@@ -31,8 +31,11 @@ from drafting.freetext import FONT_FILE, LICENSE_FILE, RANGES  # noqa: E402
 SOURCE = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
 
 
-def main(source: str = SOURCE) -> None:
-    font = TTFont(source)
+def main(source: str = SOURCE, out: Path | None = None) -> Path:
+    """Write the subset font (and its licence beside it) into ``out`` (default: the package data)."""
+    font_file = FONT_FILE if out is None else out / FONT_FILE.name
+    licence_file = LICENSE_FILE if out is None else out / LICENSE_FILE.name
+    font = TTFont(source, recalcTimestamp=False)
     licence = next(n.toUnicode() for n in font["name"].names if n.nameID == 13 and n.platformID == 3)
     options = subset.Options()
     options.layout_features = ["*"]
@@ -45,14 +48,15 @@ def main(source: str = SOURCE) -> None:
     sub = subset.Subsetter(options)
     sub.populate(unicodes=[c for lo, hi in RANGES for c in range(lo, hi + 1)])
     sub.subset(font)
-    font.save(str(FONT_FILE), reorderTables=True)
-    LICENSE_FILE.write_text(
+    font.save(str(font_file), reorderTables=True)
+    licence_file.write_text(
         "drafting/data/DejaVuSans-free-text.ttf is DejaVu Sans 2.37 (Debian fonts-dejavu-core),\n"
         "subset by tools/make_font.py to the code points Monge's free text uses. Its licence,\n"
         "as the font states it (name record 13):\n\n" + licence.strip() + "\n",
         encoding="utf-8",
     )
-    print(f"{FONT_FILE}: {FONT_FILE.stat().st_size} bytes, {font['maxp'].numGlyphs} glyphs")
+    print(f"{font_file}: {font_file.stat().st_size} bytes, {font['maxp'].numGlyphs} glyphs")
+    return font_file
 
 
 if __name__ == "__main__":
