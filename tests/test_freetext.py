@@ -66,6 +66,11 @@ def _cmap_name(ch: str) -> str:
         ("אב  ", 1, [1, 1, 1, 1]),  # L1: trailing white space at the paragraph level
         ("ab ", 0, [0, 0, 0]),
         ("12 34", 0, [0, 0, 0, 0, 0]),  # no strong character: left to right
+        ("אב 1-2 cd", 1, [1, 1, 1, 2, 2, 2, 1, 2, 2]),  # W4: a range of numbers stays one
+        ("אב 50% cd", 1, [1, 1, 1, 2, 2, 2, 1, 2, 2]),  # W5: a terminator joins its number
+        ("ab 1,5 אב", 0, [0, 0, 0, 0, 0, 0, 0, 1, 1]),  # W7: digits after Latin are Latin
+        ("عدد ١٢ ab", 1, [1, 1, 1, 1, 2, 2, 1, 2, 2]),  # Arabic-Indic digits (AN) in Arabic
+        ("ab - אב", 0, [0, 0, 0, 0, 0, 1, 1]),  # N2: neutrals between L and R take the paragraph's
         ("", 0, []),
     ],
 )
