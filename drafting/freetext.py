@@ -42,18 +42,21 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
+from drafting import lettering
 from drafting.errors import FreeTextError
-from drafting.paper import FilledPath
+from drafting.paper import FilledPath, Lettering
 
 __all__ = [
     "FONT_FILE",
     "LICENSE_FILE",
     "RANGES",
     "SUPPORTED",
+    "advance",
     "bidi_levels",
     "check",
     "fit_line",
     "is_rtl",
+    "letter",
     "needs_outlines",
     "set_text",
     "shaped_advance",
@@ -270,11 +273,25 @@ def check(text: str) -> None:
 
 def needs_outlines(text: str) -> bool:
     """Whether ``text`` must be set in outlines: the stroke lettering cannot draw all of it."""
-    if text.isascii():
-        return False
-    from drafting import lettering
+    return not text.isascii() and bool(lettering.undrawable(text))
 
-    return bool(lettering.undrawable(text))
+
+def advance(text: str, height_mm: float) -> float:
+    """The advance width (mm) of ``text`` as :func:`letter` draws it (strokes or outlines)."""
+    if needs_outlines(text):
+        return shaped_advance(text, height_mm)
+    return lettering.advance(text, height_mm)
+
+
+def letter(
+    text: str, x: float, y: float, height_mm: float, anchor: lettering.Anchor = "start"
+) -> Lettering | FilledPath:
+    """``text`` as sheet furniture: stroke :class:`~drafting.paper.Lettering` when the stroke
+    lettering can draw it whole (the same output as before), else set in outlines
+    (:func:`set_text`)."""
+    if needs_outlines(text):
+        return set_text(text, x, y, height_mm, anchor)
+    return Lettering(text, x, y, height_mm, anchor)
 
 
 # --- shaping ---------------------------------------------------------------------------------

@@ -597,13 +597,17 @@ def text_path(
 
 def wrap(lines: Sequence[str], width_mm: float, height: float = 3.5, indent: str = "  ") -> list[str]:
     """Lines broken at spaces so that each is at most ``width_mm`` long lettered at ``height``;
-    a continued line starts with ``indent``. A single word longer than the width stays whole."""
+    a continued line starts with ``indent``. A single word longer than the width stays whole.
+    A line the stroke lettering cannot draw is measured as free text set in outlines
+    (:func:`drafting.freetext.advance`)."""
+    from drafting.freetext import advance as measured
+
     out: list[str] = []
     for line in lines:
         cur = ""
         for w in line.split(" "):
             trial = f"{cur} {w}" if cur else w
-            if cur and advance(trial, height) > width_mm:
+            if cur and measured(trial, height) > width_mm:
                 out.append(cur)
                 cur = indent + w
             else:

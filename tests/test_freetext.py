@@ -503,3 +503,42 @@ def test_the_shipped_font_is_what_the_tool_makes(tmp_path: Path) -> None:
     made = make_font.main(str(source), tmp_path)
     assert made.read_bytes() == freetext.FONT_FILE.read_bytes()
     assert (tmp_path / freetext.LICENSE_FILE.name).read_bytes() == freetext.LICENSE_FILE.read_bytes()
+
+
+# --- tables and notes ----------------------------------------------------------------------
+
+
+def test_tables_and_notes_letter_free_text_in_outlines() -> None:
+    from drafting.lettering import wrap
+    from drafting.plate import Table
+    from drafting.render.scene import layout_plate, scene, table_size
+
+    rows = (("wielkość", "wartość"), ("długość |AB|", "76.8"), ("الطول", "٧٦٫٨"), ("|AB|", "76.8"))
+    table = Table("Wyniki — النتائج", rows, id="wyniki")
+    p = sample_plate()
+    p = replace(p, tables=(table,), notes=("Zniekształcenie powiększone ×1000",))
+    doc = scene(p, layout_plate(p))
+    groups: dict[str, Any] = {}
+
+    def walk(items: Any) -> None:
+        for it in items:
+            if getattr(it, "id", None) in ("wyniki", "notes"):
+                groups[it.id] = it
+            walk(getattr(it, "items", ()))
+
+    walk(doc.layers)
+    cells = _items(groups["wyniki"])
+    filled = {c.text: c for c in cells if isinstance(c, FilledPath)}
+    stroked = {c.text for c in cells if isinstance(c, Lettering)}
+    assert set(filled) == {"Wyniki — النتائج", "długość |AB|", "الطول", "٧٦٫٨"}
+    assert {"76.8", "|AB|", "wielkość", "wartość"} <= stroked  # ś, ć: the stroke accents
+    w, _h, cols = table_size(table)
+    box = next(c for c in cells if type(c).__name__ == "Box")
+    # every cell's ink inside the table; the right-to-left cell flush with its column's right edge
+    for c in filled.values():
+        assert box.x <= c.bbox[0] and c.bbox[0] + c.bbox[2] <= box.x + w + 1e-6
+    arabic = filled["الطول"]
+    assert arabic.bbox[0] + arabic.bbox[2] == pytest.approx(box.x + cols[0] - 1.2, abs=0.5)
+    assert isinstance(_items(groups["notes"])[0], FilledPath)
+    lines = wrap(["Narysuj rzut prostej łączącej punkty A i B, a następnie jej ślady"], 60.0, 2.5, indent="")
+    assert len(lines) >= 2 and all(freetext.advance(line, 2.5) <= 60.0 for line in lines)

@@ -21,7 +21,7 @@ import math
 import re
 from collections.abc import Sequence
 
-from drafting import lettering
+from drafting import freetext, lettering
 from drafting.clipping import clip_line
 from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment
 from drafting.labels import (
@@ -49,7 +49,6 @@ from drafting.render.style import (
 from drafting.sheet import (
     Box,
     Group,
-    Lettering,
     Prim,
     Rect,
     Sheet,
@@ -114,8 +113,8 @@ def table_size(table: Table) -> tuple[float, float, list[float]]:
     cols = [0.0] * ncols
     for row in table.rows:
         for j, cell in enumerate(row):
-            cols[j] = max(cols[j], lettering.advance(cell, h) + 2 * _PAD)
-    w = max(sum(cols), lettering.advance(table.title, 3.5) + 2 * _PAD if table.title else 0.0)
+            cols[j] = max(cols[j], freetext.advance(cell, h) + 2 * _PAD)
+    w = max(sum(cols), freetext.advance(table.title, 3.5) + 2 * _PAD if table.title else 0.0)
     if cols and sum(cols) < w:
         cols[-1] += w - sum(cols)
     title_h = _TITLE_ROW if table.title else 0.0
@@ -123,7 +122,7 @@ def table_size(table: Table) -> tuple[float, float, list[float]]:
 
 
 def notes_size(notes: Sequence[str]) -> tuple[float, float]:
-    w = max((lettering.advance(n, _NOTE_H) for n in notes), default=0.0)
+    w = max((freetext.advance(n, _NOTE_H) for n in notes), default=0.0)
     return w, _NOTE_H + (len(notes) - 1) * _line_h(_NOTE_H) + 1.2
 
 
@@ -417,14 +416,17 @@ def _table_prims(table: Table, rect: Rect, tid: str) -> Group:
     items: list[Prim] = []
     th = table.height
     if table.title:
-        items.append(Lettering(table.title, x0 + _PAD, y + _PAD + 3.5, 3.5))
+        items.append(freetext.letter(table.title, x0 + _PAD, y + _PAD + 3.5, 3.5))
         y += _TITLE_ROW
     top = y
     rh = th + 2 * _PAD
     for i, row in enumerate(table.rows):
         x = x0
         for j, cell in enumerate(row):
-            items.append(Lettering(cell, x + _PAD, y + _PAD + th, th))
+            if freetext.needs_outlines(cell) and freetext.is_rtl(cell):  # right to left: flush right
+                items.append(freetext.set_text(cell, x + cols[j] - _PAD, y + _PAD + th, th, "end"))
+            else:
+                items.append(freetext.letter(cell, x + _PAD, y + _PAD + th, th))
             x += cols[j]
         y += rh
         if i == 0 and table.header:
@@ -441,7 +443,7 @@ def _notes_prims(notes: Sequence[str], rect: Rect) -> Group:
     items: list[Prim] = []
     y = rect.y + _NOTE_H
     for n in notes:
-        items.append(Lettering(n, rect.x, y, _NOTE_H))
+        items.append(freetext.letter(n, rect.x, y, _NOTE_H))
         y += _line_h(_NOTE_H)
     return Group("notes", "notes", tuple(items), label="Notes")
 
