@@ -22,8 +22,8 @@ How it is set
    embedding level of each character, :func:`visual_runs` the runs in visual order.
 2. Each run is shaped by HarfBuzz (``uharfbuzz``) in its direction, with the whole text as context
    (Arabic letters join across a run boundary; HarfBuzz mirrors brackets in a right-to-left run).
-3. The glyphs' outlines are read with fontTools, their quadratic curves written as cubic ones, and
-   scaled so that the cap height (the height of ``H``) is the lettering height, as the stroke
+3. The glyphs' outlines are drawn by HarfBuzz, their quadratic curves written as the cubic ones
+   that draw them exactly, and scaled so that the cap height (the height of ``H``) is the lettering height, as the stroke
    lettering's is; coordinates are sheet mm, y down, rounded to 0.001 mm.
 
 Text set in outlines is taken literally: the stroke lettering's markup (``_x`` subscripts) is not
@@ -31,8 +31,10 @@ interpreted there, since a name or a title has none.
 
 The font is ``drafting/data/DejaVuSans-free-text.ttf`` (:data:`FONT_FILE`): DejaVu Sans 2.37
 subset to :data:`RANGES` by ``tools/make_font.py``, under its licence (Bitstream Vera and Arev
-terms, ``DejaVuSans-LICENSE.txt`` beside it). ``uharfbuzz`` and ``fontTools`` are imported on the
-first text that needs them, so that a plate lettered in ASCII never loads them.
+terms, ``DejaVuSans-LICENSE.txt`` beside it). ``uharfbuzz`` is imported on the first text that
+needs it, so that a plate lettered in ASCII never loads it. (fontTools, which subsets the font, is
+not needed at run time: HarfBuzz reads the cmap and draws the outlines itself, and reading the font
+with fontTools as well cost 2.5 times HarfBuzz's import and load, measured here.)
 """
 
 from __future__ import annotations
@@ -223,9 +225,23 @@ def is_rtl(text: str) -> bool:
 # --- the font --------------------------------------------------------------------------------
 
 
+class _Font:
+    """The shipped font as HarfBuzz reads it: the font (scale: font units), the code points it
+    maps, and its cap height (the top of ``H``, font units)."""
+
+    def __init__(self, data: bytes) -> None:
+        import uharfbuzz as hb
+
+        face = hb.Face(data)
+        self.hb = hb.Font(face)
+        self.unicodes = frozenset(face.unicodes)
+        h = self.hb.get_nominal_glyph(ord("H"))
+        self.cap = float(self.hb.get_glyph_extents(h).y_bearing)
+
+
 @lru_cache(maxsize=1)
-def _font() -> tuple[Any, Any, dict[int, str], float]:
-    """The shipped font: HarfBuzz font, fontTools glyph set, cmap, and the cap height (font units)."""
+def _font() -> _Font:
+    """The shipped font, read on the first text set in outlines."""
     try:
         data = FONT_FILE.read_bytes()
     except FileNotFoundError:
@@ -233,15 +249,7 @@ def _font() -> tuple[Any, Any, dict[int, str], float]:
             f"the free-text font {FONT_FILE} is missing: the installation lacks the package data "
             "drafting/data/DejaVuSans-free-text.ttf (in a checkout, python tools/make_font.py writes it)"
         ) from None
-    import io
-
-    import uharfbuzz as hb
-    from fontTools.ttLib import TTFont
-
-    tt = TTFont(io.BytesIO(data), lazy=True)
-    hb_font = hb.Font(hb.Face(data))
-    cap = float(tt["glyf"]["H"].yMax)
-    return hb_font, tt, tt.getBestCmap(), cap
+    return _Font(data)
 
 
 def _prepared(text: str) -> str:
@@ -252,7 +260,7 @@ def _prepared(text: str) -> str:
 
 def _missing(text: str) -> list[str]:
     """The characters of ``text`` the font cannot draw, each once, in order."""
-    cmap = _font()[2]
+    cmap = _font().unicodes
     bad = []
     for ch in text:
         if ord(ch) in cmap:
@@ -296,8 +304,9 @@ def letter(
 
 # --- shaping ---------------------------------------------------------------------------------
 
-#: A shaped glyph: its name, and its origin's x, y in font units from the text's start on the base line.
-_Glyph = tuple[str, float, float]
+#: A shaped glyph: its id in the font, and its origin's x, y in font units from the text's start on
+#: the base line.
+_Glyph = tuple[int, float, float]
 
 
 @lru_cache(maxsize=1024)
@@ -306,7 +315,7 @@ def _shape(text: str) -> tuple[tuple[_Glyph, ...], float]:
     import uharfbuzz as hb
 
     check(text)
-    hb_font, tt, _, _ = _font()
+    hb_font = _font().hb
     codepoints = [ord(ch) for ch in text]
     glyphs: list[_Glyph] = []
     x = 0.0
@@ -320,7 +329,7 @@ def _shape(text: str) -> tuple[tuple[_Glyph, ...], float]:
         if any(info.codepoint == 0 for info in infos):
             raise FreeTextError(text, _notdef_chars(text, start, end, infos), SUPPORTED)
         for info, pos in zip(infos, buf.glyph_positions, strict=True):
-            glyphs.append((tt.getGlyphName(info.codepoint), x + pos.x_offset, float(pos.y_offset)))
+            glyphs.append((info.codepoint, x + pos.x_offset, float(pos.y_offset)))
             x += pos.x_advance
     return tuple(glyphs), x
 
@@ -335,42 +344,61 @@ def _notdef_chars(text: str, start: int, end: int, infos: list[Any]) -> list[str
             continue
         stop = starts[starts.index(info.cluster) + 1]
         chars = text[info.cluster : stop]
-        missing = [ch for ch in chars if ord(ch) not in _font()[2]]
+        missing = [ch for ch in chars if ord(ch) not in _font().unicodes]
         bad.extend(missing or chars[:1])
     return list(dict.fromkeys(bad))
 
 
+class _Pen:
+    """Collects a glyph's contours as HarfBuzz draws them (font units, y up), each quadratic
+    curve raised to the cubic one that draws it exactly (control points 2/3 of the way to the
+    quadratic control point)."""
+
+    def __init__(self) -> None:
+        self.contours: list[list[tuple[float, ...]]] = []
+        self.at = (0.0, 0.0)
+
+    def moveTo(self, p: tuple[float, float]) -> None:
+        self.contours.append([(float(p[0]), float(p[1]))])
+        self.at = p
+
+    def lineTo(self, p: tuple[float, float]) -> None:
+        self.contours[-1].append((float(p[0]), float(p[1])))
+        self.at = p
+
+    def qCurveTo(self, q: tuple[float, float], p: tuple[float, float]) -> None:
+        (x0, y0), (qx, qy), (x, y) = self.at, q, p
+        c1 = (x0 + 2 * (qx - x0) / 3, y0 + 2 * (qy - y0) / 3)
+        c2 = (x + 2 * (qx - x) / 3, y + 2 * (qy - y) / 3)
+        self.contours[-1].append((*c1, *c2, float(x), float(y)))
+        self.at = p
+
+    def curveTo(self, c1: tuple[float, float], c2: tuple[float, float], p: tuple[float, float]) -> None:
+        self.contours[-1].append(
+            (float(c1[0]), float(c1[1]), float(c2[0]), float(c2[1]), float(p[0]), float(p[1]))
+        )
+        self.at = p
+
+    def closePath(self) -> None:
+        contour = self.contours[-1]
+        if len(contour) > 2 and contour[-1] == contour[0]:
+            contour.pop()  # a line back to the start: the closing of the contour draws it
+
+
 @lru_cache(maxsize=1024)
-def _outline(name: str) -> tuple[tuple[tuple[float, ...], ...], ...]:
+def _outline(gid: int) -> tuple[tuple[tuple[float, ...], ...], ...]:
     """A glyph's contours in font units (y up): start point, then (x, y) lines and cubic
-    (x1, y1, x2, y2, x, y) segments; quadratic curves raised to cubic ones."""
-    from fontTools.pens.basePen import BasePen
-
-    contours: list[list[tuple[float, ...]]] = []
-
-    class _Pen(BasePen):
-        def _moveTo(self, pt: tuple[float, float]) -> None:
-            contours.append([(float(pt[0]), float(pt[1]))])
-
-        def _lineTo(self, pt: tuple[float, float]) -> None:
-            contours[-1].append((float(pt[0]), float(pt[1])))
-
-        def _curveToOne(self, p1: Any, p2: Any, p3: Any) -> None:
-            contours[-1].append(tuple(float(v) for p in (p1, p2, p3) for v in p))
-
-        def _closePath(self) -> None:
-            pass
-
-    glyph_set = _font()[1].getGlyphSet()
-    glyph_set[name].draw(_Pen(glyph_set))
-    return tuple(tuple(c) for c in contours if len(c) > 1)
+    (x1, y1, x2, y2, x, y) segments."""
+    pen = _Pen()
+    _font().hb.draw_glyph_with_pen(gid, pen)
+    return tuple(tuple(c) for c in pen.contours if len(c) > 1)
 
 
 def shaped_advance(text: str, height_mm: float) -> float:
     """The advance width (mm) of ``text`` set in outlines at cap height ``height_mm``."""
     text = _prepared(text)
     _, adv = _shape(text)
-    return adv * height_mm / _font()[3]
+    return adv * height_mm / _font().cap
 
 
 def _r(v: float) -> float:
@@ -390,10 +418,10 @@ def set_text(text: str, x: float, y: float, height_mm: float, anchor: str = "sta
     """
     prepared = _prepared(text)
     glyphs, adv = _shape(prepared)
-    k = height_mm / _font()[3]
+    k = height_mm / _font().cap
     placed: list[tuple[tuple[float, ...], ...]] = []
-    for name, gx, gy in glyphs:
-        for contour in _outline(name):
+    for gid, gx, gy in glyphs:
+        for contour in _outline(gid):
             placed.append(
                 tuple(
                     tuple((gx + seg[i]) * k if i % 2 == 0 else -(gy + seg[i]) * k for i in range(len(seg)))

@@ -39,13 +39,20 @@ NAMES = {
 }
 
 
-def _glyph_names(text: str) -> list[str]:
+def _glyph_names(text: str) -> list[int]:
+    """The glyph ids of ``text`` as shaped, in visual order (0 is .notdef)."""
     glyphs, _ = freetext._shape(freetext._prepared(text))
     return [g[0] for g in glyphs]
 
 
-def _cmap_name(ch: str) -> str:
-    return str(freetext._font()[2][ord(ch)])
+def _cmap_name(ch: str) -> int:
+    """The glyph id the font maps ``ch`` to."""
+    gid = freetext._font().hb.get_nominal_glyph(ord(ch))
+    assert gid is not None, ch
+    return int(gid)
+
+
+SPACE = 1  # the glyph id of the space (checked below)
 
 
 # --- the bidirectional runs --------------------------------------------------------------------
@@ -120,10 +127,10 @@ def test_hebrew_alone_is_reversed_whole(text: str) -> None:
 def test_each_script_gives_glyph_outlines_not_notdef(script: str) -> None:
     name = NAMES[script]
     glyphs = _glyph_names(name)
-    assert ".notdef" not in glyphs
+    assert 0 not in glyphs  # .notdef
     assert len(glyphs) >= len(name.replace(" ", "")) - 2  # Arabic lām-alif may ligate
     for g in glyphs:
-        if g != "space":
+        if g != SPACE:
             assert freetext._outline(g), g  # every letter has ink
     fp = freetext.set_text(name, 10.0, 50.0, 3.5)
     assert isinstance(fp, FilledPath) and fp.text == name
@@ -155,7 +162,7 @@ def test_marks_ligatures_and_invisible_controls() -> None:
     # vowel points and harakat are drawn as marks, lām-alif ligates, ZWNJ breaks a join invisibly
     for text in ("שָׁלוֹם", "مُحَمَّد", "لا", "می\u200cخواهم"):
         glyphs = _glyph_names(text)
-        assert ".notdef" not in glyphs and all(freetext._outline(g) for g in glyphs if g != "space"), text
+        assert 0 not in glyphs and all(freetext._outline(g) for g in glyphs if g != SPACE), text
     assert _glyph_names("لا") == [_cmap_name("\ufefb")]  # ARABIC LIGATURE LAM WITH ALEF ISOLATED FORM
     assert _glyph_names("می\u200cخواهم")[-2:] == [_cmap_name("\ufbfd"), _cmap_name("\ufee3")]  # yeh final
     for control in ("\u200c", "\u200d", "\u200e", "\u200f"):
@@ -164,7 +171,7 @@ def test_marks_ligatures_and_invisible_controls() -> None:
 
 def test_a_number_in_a_right_to_left_name_reads_left_to_right() -> None:
     glyphs = _glyph_names("محمد (s07)")
-    assert glyphs[:5] == ["parenleft", "s", "zero", "seven", "parenright"]  # mirrored brackets
+    assert glyphs[:5] == [_cmap_name(c) for c in "(s07)"]  # the brackets mirrored
 
 
 def test_cap_height_is_the_lettering_height() -> None:
@@ -401,7 +408,8 @@ def test_the_command_line_refuses_in_one_line_and_keeps_earlier_outputs(tmp_path
 
 
 def test_the_shipped_font_covers_the_scripts() -> None:
-    cmap = freetext._font()[2]
+    assert _cmap_name(" ") == SPACE and not freetext._outline(SPACE)
+    cmap = freetext._font().unicodes
     vietnamese = "ÀÁÂÃÈÉÊÌÍÒÓÔÕÙÚÝàáâãèéêìíòóôõùúýĂăĐđĨĩŨũƠơƯư" + "".join(
         chr(c) for c in range(0x1EA0, 0x1EFA)
     )
@@ -427,18 +435,21 @@ def test_the_font_and_licence_are_package_data() -> None:
 
     data = tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["package-data"]
     assert "data/*.ttf" in data["drafting"] and "data/*.txt" in data["drafting"]
-    deps = " ".join(tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["dependencies"])
-    assert "uharfbuzz" in deps and "fonttools" in deps
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    assert "uharfbuzz" in " ".join(project["dependencies"])
+    assert "fonttools" in " ".join(project["optional-dependencies"]["dev"])  # tools/make_font.py only
 
 
 def test_ascii_plates_do_not_load_the_shaper() -> None:
     code = (
         "import sys\nfrom drafting.render.sample import sample_plate\nfrom drafting.render.svg import render_svg\n"
-        "render_svg(sample_plate())\nprint('uharfbuzz' in sys.modules, 'fontTools' in sys.modules)"
+        "render_svg(sample_plate())\nprint('uharfbuzz' in sys.modules, 'fontTools' in sys.modules)\n"
+        "from drafting import freetext\nfreetext.set_text('محمد', 0, 0, 3.5)\n"
+        "print('uharfbuzz' in sys.modules, 'fontTools' in sys.modules)"
     )
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True)
-    assert proc.stdout.split() == ["False", "False"]
+    assert proc.stdout.split() == ["False", "False", "True", "False"]  # HarfBuzz alone sets the text
 
 
 # --- a class from many countries -------------------------------------------------------------
