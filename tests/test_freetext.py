@@ -321,6 +321,16 @@ def test_svg_carries_the_names_as_filled_paths(plate: Any, outputs: dict[str, by
         assert title is not None and title.text == name
 
 
+def test_svg_with_names_is_valid_svg_1_1(outputs: dict[str, bytes | str]) -> None:
+    pytest.importorskip("svgwrite.validator2", reason="svgwrite (dev extra)")
+    sys.path.insert(0, str(ROOT / "tests"))
+    try:
+        from test_svg_valid import _problems
+    finally:
+        sys.path.remove(str(ROOT / "tests"))
+    assert _problems(str(outputs["p.svg"])) == []
+
+
 def _dark_in(grey: np.ndarray, box: tuple[float, float, float, float], px_per_mm: float) -> int:
     x, y, w, h = box
     sub = grey[
