@@ -563,3 +563,31 @@ def test_tables_and_notes_letter_free_text_in_outlines() -> None:
     assert isinstance(_items(groups["notes"])[0], FilledPath)
     lines = wrap(["Narysuj rzut prostej łączącej punkty A i B, a następnie jej ślady"], 60.0, 2.5, indent="")
     assert len(lines) >= 2 and all(freetext.advance(line, 2.5) <= 60.0 for line in lines)
+
+
+def test_an_outside_reader_draws_the_dxf_names_with_their_holes(
+    plate: Any, outputs: dict[str, bytes | str]
+) -> None:
+    """ezdxf's drawing add-on (a reader of its own, not the writer's code) renders the paper space:
+    the author's hatches ink about as much of their box as the PNG does (filled holes would ink far
+    more, missing hatches nothing)."""
+    import ezdxf
+    from ezdxf.addons.drawing import Frontend, RenderContext, config, layout, svg
+    from PIL import Image
+
+    from drafting.render.png import svg_to_png
+
+    doc = ezdxf.read(io.StringIO(str(outputs["p.dxf"])))
+    backend = svg.SVGBackend()
+    cfg = config.Configuration(background_policy=config.BackgroundPolicy.WHITE)
+    Frontend(RenderContext(doc), backend, config=cfg).draw_layout(doc.paperspace("A3 landscape"))
+    page = layout.Page(A3.width, A3.height, layout.Units.mm)
+    text = backend.get_string(page, settings=layout.Settings(fit_page=False, scale=1.0))
+    grey = np.asarray(Image.open(io.BytesIO(svg_to_png(text, 100))).convert("L"))
+    png = np.asarray(Image.open(io.BytesIO(outputs["p.png"])).convert("L"))  # type: ignore[arg-type]
+    assert grey.shape == png.shape
+    k = 100 / 25.4
+    for fid in ("author", "title", "institution"):
+        box = _items(_field(plate.title_block, fid))[1].bbox
+        ours, theirs = _dark_in(png, box, k), _dark_in(grey, box, k)
+        assert theirs == pytest.approx(ours, rel=0.1), fid
