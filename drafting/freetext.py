@@ -23,8 +23,9 @@ How it is set
 2. Each run is shaped by HarfBuzz (``uharfbuzz``) in its direction, with the whole text as context
    (Arabic letters join across a run boundary; HarfBuzz mirrors brackets in a right-to-left run).
 3. The glyphs' outlines are drawn by HarfBuzz, their quadratic curves written as the cubic ones
-   that draw them exactly, and scaled so that the cap height (the height of ``H``) is the lettering height, as the stroke
-   lettering's is; coordinates are sheet mm, y down, rounded to 0.001 mm.
+   that draw them exactly, and scaled so that the cap height (the height of ``H``) is the
+   lettering height, as the stroke lettering's is; coordinates are sheet mm, y down, rounded to
+   0.001 mm.
 
 Text set in outlines is taken literally: the stroke lettering's markup (``_x`` subscripts) is not
 interpreted there, since a name or a title has none.
