@@ -64,6 +64,7 @@ __all__ = [
     "set_text",
     "shaped_advance",
     "visual_runs",
+    "visual_text",
 ]
 
 FONT_FILE = Path(__file__).with_name("data") / "DejaVuSans-free-text.ttf"
@@ -105,7 +106,7 @@ _NEUTRAL = frozenset(
 
 def bidi_levels(text: str) -> tuple[int, list[int]]:
     """The paragraph level (0 left-to-right, 1 right-to-left: its first strong character, rules
-    P2–P3) and the resolved embedding level of each character of ``text`` (rules W1–W7, N1–N2,
+    P2–P3) and the resolved embedding level of each character of ``text`` (rules W1–W7, N0–N2,
     I1–I2, L1), without explicit embeddings, overrides or isolates (their controls are neutral).
 
     >>> bidi_levels("abc")
@@ -156,6 +157,22 @@ def bidi_levels(text: str) -> tuple[int, list[int]]:
             last = t[i]
         elif t[i] == "EN" and last == "L":
             t[i] = "L"
+    # N0: a bracket pair takes the direction it encloses, or, enclosing only the other one, its context's
+    e = "R" if base else "L"
+    for o, c in _bracket_pairs(text, t):  # (opening, closing) indices
+        inside = {_strong(x) for x in t[o + 1 : c]} - {None}
+        if not inside:
+            continue
+        if e in inside:
+            d = e
+        else:
+            d = next((sd for x in reversed(t[:o]) if (sd := _strong(x))), "R" if base else "L")
+        for k in (o, c):
+            t[k] = d
+            k += 1
+            while k < n and classes[k] == "NSM":  # marks on a bracket follow it
+                t[k] = d
+                k += 1
     # N1–N2: a run of neutrals between two strong types of one direction takes it, else the base
     eor = sor
     i = 0
@@ -172,17 +189,46 @@ def bidi_levels(text: str) -> tuple[int, list[int]]:
             i += 1
     # I1–I2: implicit levels
     levels = []
-    for c in t:
+    for ty in t:
         if base == 0:
-            levels.append(1 if c == "R" else 2 if c in ("AN", "EN") else 0)
+            levels.append(1 if ty == "R" else 2 if ty in ("AN", "EN") else 0)
         else:
-            levels.append(2 if c in ("L", "EN", "AN") else 1)
+            levels.append(2 if ty in ("L", "EN", "AN") else 1)
     # L1: trailing white space (and segment separators) at the paragraph level
     k = n
     while k and classes[k - 1] in ("WS", "S", "B", "BN"):
         k -= 1
         levels[k] = base
     return base, levels
+
+
+_OPENING = {"(": ")", "[": "]", "{": "}"}
+
+
+def _strong(t: str) -> str | None:
+    """The direction a resolved type counts as for N0–N1 (numbers count as right to left)."""
+    return "L" if t == "L" else "R" if t in ("R", "EN", "AN") else None
+
+
+def _bracket_pairs(text: str, types: list[str]) -> list[tuple[int, int]]:
+    """The bracket pairs of ``text`` (rule BD16: a stack of 63 openings; a closing bracket pairs
+    with the nearest open one of its kind, closing those above it), sorted by their opening."""
+    stack: list[tuple[str, int]] = []
+    pairs = []
+    for i, ch in enumerate(text):
+        if types[i] != "ON":
+            continue
+        if ch in _OPENING:
+            if len(stack) == 63:
+                break
+            stack.append((_OPENING[ch], i))
+        else:
+            for depth in range(len(stack) - 1, -1, -1):
+                if stack[depth][0] == ch:
+                    pairs.append((stack[depth][1], i))
+                    del stack[depth:]
+                    break
+    return sorted(pairs)
 
 
 def visual_runs(text: str) -> list[tuple[int, int, int]]:
@@ -216,6 +262,24 @@ def visual_runs(text: str) -> list[tuple[int, int, int]]:
             else:
                 i += 1
     return runs
+
+
+def visual_text(text: str) -> str:
+    """The characters of ``text`` (composed) in visual order, left to right: each right-to-left
+    run reversed, its brackets mirrored (what a PDF's text layer holds for a text extractor).
+
+    >>> visual_text("abc שלום (1)")
+    'abc (1) םולש'
+    """
+    text = _prepared(text)
+    out = []
+    for start, end, level in visual_runs(text):
+        run = text[start:end]
+        out.append("".join(_MIRROR.get(ch, ch) for ch in reversed(run)) if level % 2 else run)
+    return "".join(out)
+
+
+_MIRROR = dict(zip("()[]{}<>«»‹›", ")(][}{><»«›‹", strict=True))
 
 
 def is_rtl(text: str) -> bool:

@@ -79,6 +79,10 @@ SPACE = 1  # the glyph id of the space (checked below)
         ("عدد ١٢ ab", 1, [1, 1, 1, 1, 2, 2, 1, 2, 2]),  # Arabic-Indic digits (AN) in Arabic
         ("ab - אב", 0, [0, 0, 0, 0, 0, 1, 1]),  # N2: neutrals between L and R take the paragraph's
         ("", 0, []),
+        # N0: brackets enclosing a number after Hebrew go with the Hebrew, not with the Latin before
+        ("abc שלום (1)", 0, [0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 2, 1]),
+        ("אב [ab] (1)", 1, [1, 1, 1, 1, 2, 2, 1, 1, 1, 2, 1]),
+        ("ab (( אב", 0, [0, 0, 0, 0, 0, 0, 1, 1]),  # unpaired brackets: N1–N2 only
     ],
 )
 def test_bidi_levels(text: str, base: int, levels: list[int]) -> None:
@@ -91,6 +95,15 @@ def test_visual_runs_reverse_the_right_to_left_runs() -> None:
     # a number inside a right-to-left name stays left to right, on the left of what precedes it
     assert freetext.visual_runs("שלום 12") == [(5, 7, 2), (0, 5, 1)]
     assert freetext.visual_runs("محمد (s07)") == [(9, 10, 1), (6, 9, 2), (0, 6, 1)]
+
+
+def test_visual_text_and_the_docstring_examples() -> None:
+    import doctest
+
+    assert freetext.visual_text("محمد (s07)") == "(s07) دمحم"
+    assert freetext.visual_text("Ілля, יעל כהן") == "Ілля, ןהכ לעי"
+    assert freetext.visual_text("Groß") == "Groß"
+    assert doctest.testmod(freetext).failed == 0
 
 
 _ALPHABET = "abZ אבגابت12 ().,-%"
@@ -495,11 +508,29 @@ def test_a_worksheet_set_for_a_class_list_in_every_script(tmp_path: Path) -> Non
                 assert _dark_in(grey, box, k) > 0.05 * box[2] * box[3] * k * k, (pdf_name, student)
 
 
-def test_pdf_metadata_keeps_the_names(outputs: dict[str, bytes | str]) -> None:
+def test_pdf_metadata_and_text_layer_keep_the_names(outputs: dict[str, bytes | str]) -> None:
     import pypdf
 
-    meta = pypdf.PdfReader(io.BytesIO(outputs["p.pdf"])).metadata  # type: ignore[arg-type]
+    reader = pypdf.PdfReader(io.BytesIO(outputs["p.pdf"]))  # type: ignore[arg-type]
+    meta = reader.metadata
     assert meta is not None and meta.author == NAMES["arabic"] and meta.title == NAMES["greek"]
+    # the invisible text layer: a teacher finds a student's name in the PDF, in reading order
+    text = reader.pages[0].extract_text()
+    for name in (NAMES["arabic"], NAMES["vietnamese"], NAMES["greek"]):
+        assert name in text, name
+
+
+def test_pdftotext_finds_the_names(tmp_path: Path, outputs: dict[str, bytes | str]) -> None:
+    import shutil
+
+    if shutil.which("pdftotext") is None:
+        pytest.skip("pdftotext (poppler-utils) is not installed")
+    (tmp_path / "p.pdf").write_bytes(outputs["p.pdf"])  # type: ignore[arg-type]
+    out = subprocess.run(
+        ["pdftotext", str(tmp_path / "p.pdf"), "-"], capture_output=True, text=True, check=True
+    )
+    text = "".join(ch for ch in out.stdout if unicodedata.category(ch) != "Cf")  # its bidi embedding marks
+    assert all(name in text for name in (NAMES["arabic"], NAMES["vietnamese"], NAMES["greek"]))
 
 
 def test_a_class_list_with_an_undrawable_name_is_refused_at_its_line(tmp_path: Path) -> None:

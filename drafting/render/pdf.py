@@ -66,7 +66,7 @@ class _Painter:
     def _stroke(self, path: Any) -> None:
         self.c.drawPath(path, stroke=1, fill=0)
 
-    def text(self, text: str, x: float, y: float, h: float) -> None:
+    def text(self, text: str, x: float, y: float, h: float, font: str = "Helvetica") -> None:
         """The invisible, searchable copy of a lettered text, its base line at (x, y)."""
         if not text.strip():
             return
@@ -76,7 +76,7 @@ class _Painter:
         c.scale(1, -1)
         t = c.beginText(0, 0)
         t.setTextRenderMode(3)
-        t.setFont("Helvetica", h * 1.4)
+        t.setFont(font, h * 1.4)
         t.textOut(text.translate(_PLAIN))
         c.drawText(t)
         c.restoreState()
@@ -105,7 +105,9 @@ class _Painter:
 
     def filled(self, n: FilledPath) -> None:
         """A filled outline (free text set in outlines), by the nonzero rule; under it the
-        invisible searchable copy when Helvetica's encoding has the text's characters."""
+        invisible searchable copy: in Helvetica when its encoding has the text's characters,
+        else in the shipped font (embedded, subset by reportlab), in visual order as a PDF
+        text extractor expects (it puts right-to-left runs back in reading order)."""
         if not n.contours:
             return
         from reportlab.pdfgen.canvas import FILL_NON_ZERO
@@ -125,12 +127,15 @@ class _Painter:
         c.drawPath(p, stroke=0, fill=1, fillMode=FILL_NON_ZERO)
         c.restoreState()
         plain = n.text.translate(_PLAIN)
+        bx, by, _bw, bh = n.bbox
         try:
             plain.encode("cp1252")
         except UnicodeEncodeError:
-            return  # Arabic, Hebrew, Cyrillic …: outlines only (the standard fonts lack them)
-        bx, by, _bw, bh = n.bbox
-        self.text(plain, bx, by + bh, bh / 1.4)
+            from drafting.freetext import visual_text
+
+            self.text(visual_text(n.text), bx, by + bh, bh / 1.4, _free_font())
+        else:
+            self.text(plain, bx, by + bh, bh / 1.4)
 
     # -- nodes -------------------------------------------------------------------------------
 
@@ -319,6 +324,21 @@ def docs_to_pdf(
         c.showPage()
     c.save()
     return buf.getvalue()
+
+
+_FREE_FONT = "MongeFreeText"
+
+
+def _free_font() -> str:
+    """The shipped free-text font registered with reportlab (once a process), for searchable text."""
+    from reportlab.pdfbase import pdfmetrics
+    from reportlab.pdfbase.ttfonts import TTFont
+
+    from drafting.freetext import FONT_FILE
+
+    if _FREE_FONT not in pdfmetrics.getRegisteredFontNames():
+        pdfmetrics.registerFont(TTFont(_FREE_FONT, str(FONT_FILE)))
+    return _FREE_FONT
 
 
 @functools.lru_cache(maxsize=512)
