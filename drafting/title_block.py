@@ -22,6 +22,8 @@ TITLE_BLOCK_MAX_WIDTH = 180.0  #: ISO 7200
 CAPTION_H = 2.5
 VALUE_H = 3.5
 TITLE_H = 5.0
+#: The least room (mm) between the ink of a value set in outlines and its field's bottom line.
+_OUTLINE_CLEARANCE = 0.6
 
 
 @record
@@ -101,11 +103,13 @@ def _field(fid: str, caption: str, value: str, x: float, y: float, w: float, h: 
         freetext.check(value)
         src = _citation(value, w - 3.0, outlines=True) if fid == "source" else value
         text, th = freetext.fit_line(src, w - 3.0, vh, lettering.MIN_HEIGHT_MM)
+        at, anchor = (x + w - 1.5, "end") if freetext.is_rtl(text) else (x + 1.5, "start")
         base = y + h - max(1.25, 0.4 * th)
-        if freetext.is_rtl(text):
-            items.append(freetext.set_text(text, x + w - 1.5, base, th, "end"))
-        else:
-            items.append(freetext.set_text(text, x + 1.5, base, th))
+        fp = freetext.set_text(text, at, base, th, anchor)
+        below = fp.bbox[1] + fp.bbox[3] - (y + h - _OUTLINE_CLEARANCE)
+        if below > 0:  # deep descenders (Arabic ي ج, a dot below ệ): raised off the field's line
+            fp = freetext.set_text(text, at, base - below, th, anchor)
+        items.append(fp)
     elif value:
         text, th = _fit_line(_citation(value, w - 3.0) if fid == "source" else value, w - 3.0, vh)
         items.append(Lettering(text, x + 1.5, y + h - max(1.25, 0.4 * th), th))

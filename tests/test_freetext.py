@@ -622,3 +622,27 @@ def test_an_outside_reader_draws_the_dxf_names_with_their_holes(
         box = _items(_field(plate.title_block, fid))[1].bbox
         ours, theirs = _dark_in(png, box, k), _dark_in(grey, box, k)
         assert theirs == pytest.approx(ours, rel=0.1), fid
+
+
+@pytest.mark.parametrize("sheet", [A3, Sheet("A4", "landscape")], ids=["A3", "A4"])
+@pytest.mark.parametrize("name", [*NAMES.values(), "ẠẬẶỆỊỌỘỢỤỰỴ", "جيم يقع ئج"])
+def test_outline_values_keep_clear_of_their_field_lines_and_captions(sheet: Sheet, name: str) -> None:
+    from drafting import lettering
+    from drafting.title_block import title_block_rect
+
+    r = title_block_rect(sheet)
+    group = title_block(sheet, TitleBlock(name, author=name, institution=name))
+    rows = sorted(
+        {round(it.points[0][1], 3) for it in group.items if type(it).__name__ == "Stroke"} | {r.bottom}
+    )
+    for g in group.items:
+        if getattr(g, "id", "") not in ("tb-title", "tb-author", "tb-institution"):
+            continue
+        caption, value = g.items
+        assert isinstance(value, FilledPath)
+        cap = lettering.place(caption.text, caption.x, caption.y, caption.height).bbox
+        bottom = value.bbox[1] + value.bbox[3]
+        line = min(y for y in rows if y > cap[1])  # the field's bottom line
+        assert bottom <= line - 0.5, (g.id, bottom, line)
+        assert value.bbox[1] >= cap[1] + cap[3] + 0.3, (g.id, value.bbox, cap)  # below its caption
+        assert r.x + 1.0 <= value.bbox[0] and value.bbox[0] + value.bbox[2] <= r.right - 1.0
