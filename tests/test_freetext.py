@@ -127,6 +127,30 @@ def test_visual_runs_partition_the_text(text: str) -> None:
             assert levels[i] % 2 == 1
 
 
+#: whole characters (a letter with its marks) of every script, digits, brackets, punctuation
+_CLUSTERS = [*"aßŁøễǪ ΑωἀЖїЩ אב محمدلاي 0١()-.,", "שׁ", "e\u0301", "مُ"]
+
+
+@given(st.lists(st.sampled_from(_CLUSTERS), min_size=1, max_size=24).map("".join).filter(str.strip))
+def test_any_mix_of_the_scripts_sets_into_closed_outlines(text: str) -> None:
+    fp = freetext.set_text(text, 50.0, 100.0, 3.5)
+    assert fp == freetext.set_text(text, 50.0, 100.0, 3.5)  # deterministic
+    assert 0 not in _glyph_names(text)
+    adv = freetext.shaped_advance(text, 3.5)
+    for contour in fp.contours:
+        assert len(contour[0]) == 2 and all(len(seg) in (2, 6) for seg in contour[1:])
+    if fp.contours:  # the ink lies about the advance, within a side bearing or a mark's overhang
+        bx, by, bw, bh = fp.bbox
+        assert bx >= 50.0 - 1.5 and bx + bw <= 50.0 + adv + 1.5
+        assert by >= 100.0 - 6.0 and by + bh <= 100.0 + 2.0
+
+    # the visual text is the text's characters rearranged, brackets possibly mirrored
+    def key(t: str) -> list[str]:
+        return sorted(t.translate(str.maketrans(")", "(")))
+
+    assert key(freetext.visual_text(text)) == key(freetext._prepared(text))
+
+
 @given(st.text(alphabet="אבגדהוזחטיכלמנסעפצקרשת ", min_size=1, max_size=20).map(str.strip).filter(bool))
 def test_hebrew_alone_is_reversed_whole(text: str) -> None:
     assert freetext.visual_runs(text) == [(0, len(text), 1)]
