@@ -387,8 +387,11 @@ def _shape(text: str) -> tuple[tuple[_Glyph, ...], float]:
     for start, end, level in visual_runs(text):
         buf = hb.Buffer()
         buf.add_codepoints(codepoints, start, end - start)
-        buf.guess_segment_properties()
+        # a fixed language: HarfBuzz would otherwise take the process's locale (LANG), and the
+        # font's language-specific forms (locl) would make the bytes depend on the machine
+        buf.language = "und"
         buf.direction = "rtl" if level % 2 else "ltr"
+        buf.guess_segment_properties()  # the script, from the run's letters
         hb.shape(hb_font, buf, {})
         infos = buf.glyph_infos
         if any(info.codepoint == 0 for info in infos):

@@ -206,6 +206,24 @@ def test_marks_ligatures_and_invisible_controls() -> None:
         assert freetext.shaped_advance(f"a{control}b", 10.0) == freetext.shaped_advance("ab", 10.0)
 
 
+def test_shaping_does_not_follow_the_machine_locale() -> None:
+    """DejaVu Sans has Serbian and Macedonian forms of б (its locl feature): a HarfBuzz buffer
+    left to guess its language takes the process's locale, so that a Serbian machine would draw
+    another б. The shaper fixes the language, so every machine draws the same glyphs."""
+    import uharfbuzz as hb
+
+    def shaped(lang: str) -> list[int]:
+        buf = hb.Buffer()
+        buf.add_str("Обрад")
+        buf.language = lang
+        buf.guess_segment_properties()
+        hb.shape(freetext._font().hb, buf, {})
+        return [i.codepoint for i in buf.glyph_infos]
+
+    assert shaped("sr") != shaped("und")  # the font does have the locale-dependent form
+    assert _glyph_names("Обрад") == shaped("und") == [_cmap_name(c) for c in "Обрад"]
+
+
 def test_a_number_in_a_right_to_left_name_reads_left_to_right() -> None:
     glyphs = _glyph_names("محمد (s07)")
     assert glyphs[:5] == [_cmap_name(c) for c in "(s07)"]  # the brackets mirrored
