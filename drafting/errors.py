@@ -70,8 +70,8 @@ class FreeTextError(LetteringError):
             names += f" and {len(chars) - 8} more"
         UserError.__init__(
             self,
-            f"text {shown!r} has {'a character' if len(chars) == 1 else 'characters'} that names and "
-            f"titles cannot be drawn in: {names}; free text may use {supported or 'the covered scripts'}",
+            f"text {shown!r} has {'a character' if len(chars) == 1 else 'characters'} that Monge's "
+            f"fonts cannot draw: {names}; names and titles may use {supported or 'the covered scripts'}",
         )
 
     def __reduce__(self) -> tuple[type[FreeTextError], tuple[str, list[str], str]]:  # type: ignore[override]
