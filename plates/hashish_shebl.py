@@ -162,7 +162,7 @@ def _marker_keep_out(
 
 
 def _wrapped(lines: tuple[str, ...], width: float) -> tuple[str, ...]:
-    from drafting.sheet.lettering import wrap
+    from drafting.sheet.freetext import wrap
 
     return tuple(wrap([" ".join(lines)], width, 3.5)) if lines else ()
 
@@ -224,7 +224,7 @@ def _conditioning_note(values: dict[str, Any], frame: MongeFrame, width: float) 
     """The ill-conditioning warning (:func:`constructions.checking.conditioning`) as a note,
     wrapped to ``width`` (the results table's)."""
     from constructions import checking
-    from drafting.sheet.lettering import wrap
+    from drafting.sheet.freetext import wrap
 
     line = checking.conditioning(checking.study(HASHISH_SHEBL, values), samples=NOTE_SAMPLES, frame=frame)
     if not line:
@@ -234,7 +234,7 @@ def _conditioning_note(values: dict[str, Any], frame: MongeFrame, width: float) 
 
 def _typeset(text: str) -> str:
     """A note as lettered: a true minus before a number (not a hyphen), and no line break inside
-    ``σ = 0.1 mm``, ``± 21°`` or ``95 %`` (no-break spaces, which :func:`drafting.sheet.lettering.wrap`
+    ``σ = 0.1 mm``, ``± 21°`` or ``95 %`` (no-break spaces, which :func:`drafting.sheet.freetext.wrap`
     keeps)."""
     text = re.sub(r"(?<![\w.])-(?=\d)", "−", text)
     text = re.sub(r"(\d) (mm|%)", "\\1\u00a0\\2", text)

@@ -322,7 +322,7 @@ def test_clip_segment_agrees_with_shapely(x0: float, y0: float, x1: float, y1: f
 
 def test_the_conditioning_note_is_typeset() -> None:
     """The plate's note letters a true minus and keeps ``σ = 0.1 mm`` and ``± 20°`` on one line."""
-    from drafting.sheet.lettering import wrap
+    from drafting.sheet.freetext import wrap
     from plates.hashish_shebl import _typeset
 
     line = _typeset("a careful pencil (σ = 0.1 mm) gives θ = -26.62 ± 20° (95 %); x-ray 3-4")

@@ -276,12 +276,12 @@ def test_check_fit() -> None:
     [
         (
             "paper",
-            "SIZES FILING_MARGIN MARGIN FRAME_WIDTH Orientation Rect Sheet Stroke Box Lettering Group Prim",
+            "SIZES FILING_MARGIN MARGIN FRAME_WIDTH Orientation Rect Sheet Stroke Box Lettering FilledPath Group Prim",
         ),
         ("scale", "Scale number_text PREFERRED choose_scale parse_scale Fit check_fit"),
         (
             "title_block",
-            "TITLE_BLOCK_MAX_WIDTH CAPTION_H VALUE_H TITLE_H TitleBlock title_block_rect title_block",
+            "TITLE_BLOCK_MAX_WIDTH CAPTION_H VALUE_H TITLE_H TitleBlock title_block_rect title_block fit_line",
         ),
     ],
 )

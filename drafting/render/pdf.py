@@ -31,6 +31,7 @@ from drafting import __version__
 from drafting.render import model as m
 from drafting.render.style import RESULT_RING, rgb
 from drafting.sheet import Box, Group, Lettering, Stroke, lettering
+from drafting.sheet.paper import FilledPath
 from drafting.sheet.plate import Plate
 
 CREATOR = f"Monge {__version__}"
@@ -65,7 +66,7 @@ class _Painter:
     def _stroke(self, path: Any) -> None:
         self.c.drawPath(path, stroke=1, fill=0)
 
-    def text(self, text: str, x: float, y: float, h: float) -> None:
+    def text(self, text: str, x: float, y: float, h: float, font: str = "Helvetica") -> None:
         """The invisible, searchable copy of a lettered text, its base line at (x, y)."""
         if not text.strip():
             return
@@ -75,7 +76,7 @@ class _Painter:
         c.scale(1, -1)
         t = c.beginText(0, 0)
         t.setTextRenderMode(3)
-        t.setFont("Helvetica", h * 1.4)
+        t.setFont(font, h * 1.4)
         t.textOut(text.translate(_PLAIN))
         c.drawText(t)
         c.restoreState()
@@ -101,6 +102,40 @@ class _Painter:
         self.c.addLiteral("\n".join(ops))
         bx, by, _bw, bh = pl.bbox
         self.text(text, bx, by + bh, h)
+
+    def filled(self, n: FilledPath) -> None:
+        """A filled outline (free text set in outlines), by the nonzero rule; under it the
+        invisible searchable copy: in Helvetica when its encoding has the text's characters,
+        else in the shipped font (embedded, subset by reportlab), in visual order as a PDF
+        text extractor expects (it puts right-to-left runs back in reading order)."""
+        if not n.contours:
+            return
+        from reportlab.pdfgen.canvas import FILL_NON_ZERO
+
+        c = self.c
+        c.saveState()
+        c.setFillColorRGB(*rgb(n.colour))
+        p = c.beginPath()
+        for contour in n.contours:
+            p.moveTo(*contour[0])
+            for seg in contour[1:]:
+                if len(seg) == 2:
+                    p.lineTo(*seg)
+                else:
+                    p.curveTo(*seg)
+            p.close()
+        c.drawPath(p, stroke=0, fill=1, fillMode=FILL_NON_ZERO)
+        c.restoreState()
+        plain = n.text.translate(_PLAIN)
+        bx, by, _bw, bh = n.bbox
+        try:
+            plain.encode("cp1252")
+        except UnicodeEncodeError:
+            from drafting.sheet.freetext import visual_text
+
+            self.text(visual_text(n.text), bx, by + bh, bh / 1.4, _free_font())
+        else:
+            self.text(plain, bx, by + bh, bh / 1.4)
 
     # -- nodes -------------------------------------------------------------------------------
 
@@ -248,6 +283,8 @@ class _Painter:
             c.restoreState()
         elif isinstance(n, Lettering):
             self.letters(n.text, n.x, n.y, n.height, n.anchor, n.allow_small)
+        elif isinstance(n, FilledPath):
+            self.filled(n)
         else:  # pragma: no cover - exhaustive
             raise TypeError(f"unknown primitive {n!r}")
 
@@ -287,6 +324,21 @@ def docs_to_pdf(
         c.showPage()
     c.save()
     return buf.getvalue()
+
+
+_FREE_FONT = "MongeFreeText"
+
+
+def _free_font() -> str:
+    """The shipped free-text font registered with reportlab (once a process), for searchable text."""
+    from reportlab.pdfbase import pdfmetrics
+    from reportlab.pdfbase.ttfonts import TTFont
+
+    from drafting.sheet.freetext import FONT_FILE
+
+    if _FREE_FONT not in pdfmetrics.getRegisteredFontNames():
+        pdfmetrics.registerFont(TTFont(_FREE_FONT, str(FONT_FILE)))
+    return _FREE_FONT
 
 
 @functools.lru_cache(maxsize=512)

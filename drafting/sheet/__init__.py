@@ -33,6 +33,7 @@ from drafting.sheet.paper import (
     MARGIN,
     SIZES,
     Box,
+    FilledPath,
     Group,
     Lettering,
     Orientation,
@@ -51,6 +52,7 @@ from drafting.sheet.title_block import (
     title_block,
     title_block_rect,
 )
+from drafting.sheet.title_block import fit_line as fit_line
 
 ZONE_FIELD = 50.0  #: ISO 5457: length of a grid reference field
 AREA_INSET = 5.0  #: clearance between the frame (or title block) and the drawing area
@@ -271,6 +273,7 @@ __all__ = [
     "VALUE_H",
     "ZONE_FIELD",
     "Box",
+    "FilledPath",
     "Fit",
     "Group",
     "Lettering",

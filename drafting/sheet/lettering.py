@@ -46,7 +46,6 @@ heights raise :class:`ValueError` unless ``allow_small=True``.
 from __future__ import annotations
 
 import unicodedata
-from collections.abc import Sequence
 from functools import lru_cache
 from pathlib import Path
 from typing import Literal
@@ -593,20 +592,3 @@ def text_path(
     strokes, bbox = _stroke_points(text, x, y, height_mm, anchor, allow_small)
     # a dot (a stroke of one point): a zero-length stroke drawn by its round caps
     return "".join([f"M{st}" if "L" in st else f"M{st}h0" for st in strokes]), bbox
-
-
-def wrap(lines: Sequence[str], width_mm: float, height: float = 3.5, indent: str = "  ") -> list[str]:
-    """Lines broken at spaces so that each is at most ``width_mm`` long lettered at ``height``;
-    a continued line starts with ``indent``. A single word longer than the width stays whole."""
-    out: list[str] = []
-    for line in lines:
-        cur = ""
-        for w in line.split(" "):
-            trial = f"{cur} {w}" if cur else w
-            if cur and advance(trial, height) > width_mm:
-                out.append(cur)
-                cur = indent + w
-            else:
-                cur = trial
-        out.append(cur)
-    return out

@@ -3,7 +3,9 @@
 In the bottom right corner of the frame, at most 180 mm wide, each field a 2.5 mm caption above
 its 3.5 mm value (the title in 5 mm); A4 sheets get a compact three-row layout. A value too long
 for its field is lettered smaller, then cut with an ellipsis (:func:`fit_line`); a Source first
-loses what follows its citation's colon (:func:`_citation`).
+loses what follows its citation's colon (:func:`_citation`). A value the stroke lettering cannot
+draw (``Groß``, ``Nguyễn``, ``محمد``) is set in outlines (:mod:`drafting.sheet.freetext`) by the same
+rule; a right-to-left value is aligned to its field's right edge.
 
 :mod:`drafting.sheet` re-exports every public name here.
 """
@@ -13,13 +15,15 @@ from __future__ import annotations
 import math
 
 from drafting.core.record import record
-from drafting.sheet import lettering
+from drafting.sheet import freetext, lettering
 from drafting.sheet.paper import FRAME_WIDTH, Box, Group, Lettering, Prim, Rect, Sheet, Stroke
 
 TITLE_BLOCK_MAX_WIDTH = 180.0  #: ISO 7200
 CAPTION_H = 2.5
 VALUE_H = 3.5
 TITLE_H = 5.0
+#: The least room (mm) between the ink of a value set in outlines and its field's bottom line.
+_OUTLINE_CLEARANCE = 0.6
 
 
 @record
@@ -82,19 +86,31 @@ def fit_line(text: str, width: float, nominal: float) -> tuple[str, float]:
     return cut + "…", h
 
 
-def _citation(value: str, width: float) -> str:
+def _citation(value: str, width: float, outlines: bool = False) -> str:
     """A Source too long for its field at 2.5 mm, kept to its citation: the part before ``": "``
     (``"Monge (1799), §§ 27–28: the plane perpendicular to a line"`` → ``"Monge (1799), §§ 27–28"``),
     so that it is cut there rather than in the middle of a word."""
     head, sep, _ = value.partition(": ")
-    if sep and lettering.advance(value, lettering.MIN_HEIGHT_MM) > width:
+    advance = freetext.shaped_advance if outlines else lettering.advance
+    if sep and advance(value, lettering.MIN_HEIGHT_MM) > width:
         return head
     return value
 
 
 def _field(fid: str, caption: str, value: str, x: float, y: float, w: float, h: float, vh: float) -> Group:
     items: list[Prim] = [Lettering(caption, x + 1.5, y + 1.3 + CAPTION_H, CAPTION_H)]
-    if value:
+    if value and freetext.needs_outlines(value):
+        freetext.check(value)
+        src = _citation(value, w - 3.0, outlines=True) if fid == "source" else value
+        text, th = freetext.fit_line(src, w - 3.0, vh, lettering.MIN_HEIGHT_MM)
+        at, anchor = (x + w - 1.5, "end") if freetext.is_rtl(text) else (x + 1.5, "start")
+        base = y + h - max(1.25, 0.4 * th)
+        fp = freetext.set_text(text, at, base, th, anchor)
+        below = fp.bbox[1] + fp.bbox[3] - (y + h - _OUTLINE_CLEARANCE)
+        if below > 0:  # deep descenders (Arabic ي ج, a dot below ệ): raised off the field's line
+            fp = freetext.set_text(text, at, base - below, th, anchor)
+        items.append(fp)
+    elif value:
         text, th = fit_line(_citation(value, w - 3.0) if fid == "source" else value, w - 3.0, vh)
         items.append(Lettering(text, x + 1.5, y + h - max(1.25, 0.4 * th), th))
     return Group(f"tb-{fid}", "tb-field", tuple(items), label=f"{caption}: {value}" if value else caption)

@@ -9,7 +9,7 @@ from typing import Any
 from constructions.abdel_messih.nets import FORMAT, IMAGE, NET_LABEL_H, NetRays, draft_image_net, frame_half
 from drafting.core.errors import UserError
 from drafting.core.record import replace
-from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar, drawing_area, lettering
+from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar, drawing_area, freetext
 from drafting.sheet.plate import Plate, Table, ViewInfo
 from drafting.tools.instruments import Drafter
 from plates.abdel_messih.shared import (
@@ -86,7 +86,7 @@ def build_image_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, t
         *radii_note(radii, len(images)),
         *crowded_note(net.crowded),
     ]
-    notes = lettering.wrap(notes, area.right - notes_x - 2.0)
+    notes = freetext.wrap(notes, area.right - notes_x - 2.0)
     plate_scale = cm_scale(scale)
     return Plate(
         sheet=sheet,

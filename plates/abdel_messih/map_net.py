@@ -17,7 +17,15 @@ from constructions.abdel_messih.nets import (
     map_net_data,
 )
 from drafting.core.errors import UserError
-from drafting.sheet import Rect, Scale, Sheet, TitleBlock, default_scale_bar, drawing_area, lettering
+from drafting.sheet import (
+    Rect,
+    Scale,
+    Sheet,
+    TitleBlock,
+    default_scale_bar,
+    drawing_area,
+    freetext,
+)
 from drafting.sheet.plate import Plate, Table, ViewInfo
 from drafting.tools.instruments import Drafter
 from plates.abdel_messih.plot import PLOT_H, distortion_plot
@@ -118,7 +126,7 @@ def build_map_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, tit
             tables.append(ray_table(rays, (col_x, y_tab)))
             y_tab += table_size(tables[-1])[1] + 10.0
         notes_at = (col_x, y_tab)
-        notes = lettering.wrap(notes, area.right - col_x - 2.0)
+        notes = freetext.wrap(notes, area.right - col_x - 2.0)
     plate_scale = terrain_scale(N, k)
     return Plate(
         sheet=sheet,
