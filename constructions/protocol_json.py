@@ -9,7 +9,9 @@ Top level
     ``construction``, ``params`` (the parameter values), ``scale`` (``"1:2"``, ``"5:1"``),
     ``model_per_mm`` (model units per sheet mm: the factor of every reading of the scale),
     ``given`` (the given data by name: points as ``[X, Y, Z]``, lengths in model units, angles
-    in degrees), ``views`` (for each view: ``origin``, the sheet point of the model origin, and
+    in degrees), ``provenance`` (for every given name, how it follows from ``params``: see
+    :mod:`drafting.provenance`; a checker recomputes every given from it), ``tables`` (the rows,
+    ``[[argument, value], …]``, of every table a provenance interpolates), ``views`` (for each view: ``origin``, the sheet point of the model origin, and
     ``axes``, a map from ``"X" | "Y" | "Z"`` to the sheet vector in mm of one model unit along
     it), ``elements``, ``readings``.
 
@@ -26,16 +28,19 @@ The ops, and what makes each legitimate
     - ``place``: a point of the given data; ``given`` names the datum (a point of ``given``), and
       the point is the view's projection of it (``origin + Σ coord·axes[coord]``). Nothing else
       is placed.
-    - ``free``: a point chosen freely; ``inputs`` names the line it is taken on, if any. The
-      readings do not depend on it.
+    - ``free``: a point chosen freely; ``on`` names what it is free on: the line (its id, also
+      its only input) or ``"sheet"``. The readings do not depend on it (a test moves every free
+      element and draws again).
     - ``line`` through its two input points; ``parallel`` / ``perpendicular`` to the input line
       (first) through the input point (second); ``segment`` between its two input points.
-    - ``circle`` about its first input, ``radius`` either ``{"given": EXPR}`` (an arithmetic
-      expression of given names in model units: ``+ - * / **``, ``sqrt``, ``abs``, numbers, and
-      ``P[0]`` for a point's coordinate — no trigonometry: an angle becomes a length only by
-      drawing) or ``{"between": [id, id]}`` (a compass opening between two drawn points, which
+    - ``circle`` about its first input, ``radius`` either ``{"given": EXPR}`` (an expression of
+      given names in model units, in a tiny language: names, ``P[0]`` for a point's coordinate,
+      numbers of at most four significant digits, unary minus, ``+ - * /``, ``abs``, at most two
+      names — no powers, roots or trigonometry: anything more is a construction to draw) or ``{"between": [id, id]}`` (a compass opening between two drawn points, which
       are inputs too); ``arc`` likewise.
-    - ``intersect``: a point on both input curves.
+    - ``intersect``: of two different input curves; a checker recomputes it from them: the one
+      point of two lines, or of two roots (a line or circle with a circle, a line with an
+      ellipse) the ``candidates`` (both, in sheet mm) and the one ``picked`` (its index).
     - ``lay_off``: a point on the input line (first) at the ``length`` from the input point
       (second), ``{"given": EXPR}`` or ``{"between": [id, id]}`` (a divider opening).
     - ``lay_off_angle``: a line through the input point (first) at the ``angle`` from the input
@@ -100,11 +105,17 @@ def document(
     """The protocol of drafted ``steps`` (see the module docstring); ``frame_scale`` stands for
     ``model_per_mm`` when the steps declared none."""
     given: dict[str, Any] = {}
+    provenance: dict[str, Any] = {}
+    tables: dict[str, Any] = {}
     views: dict[str, Any] = {}
     model_per_mm: float | None = None
     for s in steps:
         for key, v in s.given:
             given.setdefault(key, list(v) if isinstance(v, tuple) else v)
+        for key, src in s.provenance:
+            provenance.setdefault(key, _plain(src))
+        for key, rows in s.tables:
+            tables.setdefault(key, _plain(rows))
         for view in s.views:
             views.setdefault(
                 view.name, {"origin": list(view.origin), "axes": {k: list(vec) for k, vec in view.axes}}
@@ -117,6 +128,8 @@ def document(
         "scale": scale,
         "model_per_mm": model_per_mm if model_per_mm is not None else frame_scale,
         "given": given,
+        "provenance": provenance,
+        "tables": tables,
         "views": views,
         "elements": [element(op) for s in steps for op in s.log],
         "readings": [reading(r) for s in steps for r in s.readings],
@@ -137,6 +150,11 @@ def element(op: Op) -> dict[str, Any]:
     }
     if op.op == "place":
         out["given"] = op.given
+    if op.op == "free":
+        out["on"] = op.inputs[0] if op.inputs else "sheet"
+    if op.candidates:
+        out["candidates"] = [[p.x, p.y] for p in op.candidates]
+        out["picked"] = op.picked
     if op.amount is not None:
         out[AMOUNT_KEY.get(op.op, "amount")] = amount(op.amount)
     return out
@@ -188,4 +206,6 @@ def shape(s: Shape) -> dict[str, Any]:
 def _plain(v: Any) -> Any:
     if isinstance(v, (tuple, list)):
         return [_plain(x) for x in v]
+    if isinstance(v, dict):
+        return {k: _plain(x) for k, x in v.items()}
     return v

@@ -33,6 +33,7 @@ from drafting.errors import GeometryError
 from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Segment
 from drafting.logbook import Angle, GivenValue, Length, Logbook, Span, deg_of, mm_of, sweep
 from drafting.pencil import CAREFUL_SIGMA_MM, EXACT, PROTRACTOR_RADIUS_MM, READINGS, Hand, Pencil, angle_sigma
+from drafting.provenance import shifted
 from drafting.steps import Amount, LineClass, Reading, Step
 
 __all__ = [
@@ -120,6 +121,8 @@ class Drafter(Logbook):
         """A point chosen freely — anywhere, or anywhere ``on`` a line (the corner of a helper
         triangle, the end of a ground line): the readings must not depend on where."""
         p = self._hand.free(p, on)
+        if self._logging:
+            p = shifted(self._book.next_id(), p, on)
         if draw:
             self.draw(p, cls, label)
         if self._logging:
@@ -444,6 +447,8 @@ class Drafter(Logbook):
         t = on.param(start) + sign * mm
         p = self._jitter(on.at(t))
         if self._logging:
+            if free:
+                p = shifted(self._book.next_id(), p, on)
             self.extend(on, p)
             if label or cls:
                 self.draw(p, cls or C.CONSTRUCTION, label)
@@ -472,6 +477,7 @@ class Drafter(Logbook):
     ) -> Point:
         """The intersection of two drawn elements; for two roots, the one the rule picks."""
         first, second = a, b
+        picked: tuple[tuple[Point, ...], int | None] = ((), None)  # two roots: both, and which
         if isinstance(a, Line) and isinstance(b, Line):
             p = g.intersect_lines(a, b)
         else:
@@ -486,6 +492,7 @@ class Drafter(Logbook):
             else:
                 raise GeometryError(f"no intersection routine for {type(a).__name__} and {type(b).__name__}")
             p = g.pick(roots, nearest_to=nearest_to, side_of=side_of)
+            picked = (tuple(roots), list(roots).index(p))
         p = self._jitter(p)
         if self._logging:
             for el in (a, b):
@@ -494,7 +501,9 @@ class Drafter(Logbook):
             if label or cls:
                 self.draw(p, cls or C.CONSTRUCTION, label)
             ids = (self.id_of(first), self.id_of(second))
-            self._book.record("intersect", p, ids, label, cls or C.CONSTRUCTION)
+            self._book.record(
+                "intersect", p, ids, label, cls or C.CONSTRUCTION, candidates=picked[0], picked=picked[1]
+            )
         return p
 
     def ellipse(

@@ -158,12 +158,32 @@ class Logbook:
 
     # -- declarations: given data, views, scale ------------------------------------------------
 
-    def datum(self, name: str, value: Any) -> Any:
+    def datum(self, name: str, value: Any, source: Any = None) -> Any:
         """Declare a given datum: a point of space as (X, Y, Z), a length in model units, an angle
-        in degrees. Returns ``value``."""
+        in degrees, and where it comes from (``source``, see :mod:`drafting.provenance`; ``None``:
+        the parameter of the datum's own name). Returns ``value``."""
         if self._logging:
-            self._book.datum(name, value)
+            self._book.datum(name, value, source)
         return value
+
+    def table(self, name: str, rows: Any) -> None:
+        """Declare a table of given data (its rows ``[[argument, value], …]``) that a datum's
+        provenance interpolates (:func:`drafting.provenance.table`)."""
+        if self._logging:
+            self._book.table(name, rows)
+
+    def given_point(self, p: Point, given: str) -> Point:
+        """The given point ``given`` at ``p`` as a reference of the T-square (a frame point:
+        logged, exact, not drawn)."""
+        self._log("place", p, (), given=given)
+        return p
+
+    def zero_ray(self, at: Point, q: Point, along: Line) -> Line:
+        """The protractor's zero ray from ``at`` to ``q``, set parallel to ``along`` (logged,
+        not drawn)."""
+        ray = Line(at, q)
+        self._log("parallel", ray, (along, at))
+        return ray
 
     def declare_view(
         self, name: str, origin: tuple[float, float], axes: Mapping[str, tuple[float, float]]
@@ -188,7 +208,7 @@ class Logbook:
 
     # -- recording operations ------------------------------------------------------------------
 
-    def log(
+    def _log(
         self,
         op: str,
         shape: Shape,

@@ -29,6 +29,7 @@ the recall line perpendicular to the fold, at the height the point has in the vi
 from __future__ import annotations
 
 from collections.abc import Mapping
+from typing import Any
 
 from drafting import geometry as g
 from drafting.errors import GeometryError, Parallel
@@ -132,14 +133,14 @@ class MongeFrame:
         d.declare_scale(s)
         d.declare_view(ELEVATION, (self.x0, self.y_elev), {"Y": (1 / s, 0.0), "Z": (0.0, -1 / s)})
         d.declare_view(PLAN, (self.x0, self.y_plan), {"Y": (1 / s, 0.0), "X": (0.0, 1 / s)})
-        d.datum("origin", (0.0, 0.0, 0.0))
-        d.datum("Y+", (0.0, 10.0 * s, 0.0))
-        d.datum("Y-", (0.0, -10.0 * s, 0.0))
+        d.datum("origin", (0.0, 0.0, 0.0), {"frame": "origin"})
+        d.datum("Y+", (0.0, 10.0 * s, 0.0), {"frame": "Y+"})
+        d.datum("Y-", (0.0, -10.0 * s, 0.0), {"frame": "Y-"})
         with d.group("the ground line"):
             for view, line, end in ((ELEVATION, self.ground_elev, "Y+"), (PLAN, self.ground_plan, "Y-")):
-                o = d.log("place", line.p, (), None, C.REFERENCE, given="origin")
-                y = d.log("place", line.q, (), None, C.REFERENCE, given=end)
-                d.log("line", line, (o, y), None, C.REFERENCE)
+                o = d._log("place", line.p, (), None, C.REFERENCE, given="origin")
+                y = d._log("place", line.q, (), None, C.REFERENCE, given=end)
+                d._log("line", line, (o, y), None, C.REFERENCE)
                 d.set_reference(view, line)
 
     # -- drawing the frame ---------------------------------------------------------------------
@@ -162,12 +163,22 @@ class MongeFrame:
 
     # -- given data ------------------------------------------------------------------------------
 
-    def place(self, d: Drafter, xyz: tuple[float, float, float], name: str, cls: LineClass = C.GIVEN) -> Proj:
-        """Place a *given* point of space by its coordinates: P′ and P″ joined by a recall line."""
+    def place(
+        self,
+        d: Drafter,
+        xyz: tuple[float, float, float],
+        name: str,
+        cls: LineClass = C.GIVEN,
+        *,
+        source: dict[str, Any] | None = None,
+    ) -> Proj:
+        """Place a *given* point of space by its coordinates: P′ and P″ joined by a recall line.
+        ``source``: where the point comes from (:mod:`drafting.provenance`; default: the
+        parameter of its name)."""
         self.attach(d)
         X, Y, Z = xyz
         s = self.scale
-        d.datum(name, (X, Y, Z))
+        d.datum(name, (X, Y, Z), source)
         p1 = d.place(self.x0 + Y / s, self.y_plan + X / s, PLAN, f"{name}′", cls, given=name)
         p2 = d.place(self.x0 + Y / s, self.y_elev - Z / s, ELEVATION, f"{name}″", cls, given=name)
         d.segment(p1.in_view(ELEVATION), p2, C.RECALL)
@@ -256,14 +267,14 @@ def project(
         fold_in_base = new.fold_base
         perp = d.perpendicular(fold_in_base, p_base, C.CONSTRUCTION)
         foot_b = g.intersect_lines(perp, fold_in_base)
-        d.log("intersect", foot_b, (perp, fold_in_base))
+        d._log("intersect", foot_b, (perp, fold_in_base))
         foot = foot_b.in_view(new.name)
         recall = Line(foot, perp.at(perp.param(foot_b) + 1.0).in_view(new.name))
         # positive heights lie to the left of the new fold
         sign = 1.0 if new.fold.side(recall.q) > 0 else -1.0
         pt = recall.at(sign * h)
         pt = d._jitter(pt)
-        d.log("lay_off", pt, (perp, foot_b), label, cls, amount=opening)
+        d._log("lay_off", pt, (perp, foot_b), label, cls, amount=opening)
         if h != 0:
             d.segment(foot, pt, C.CONSTRUCTION)
         d.draw(pt, cls, label)

@@ -26,6 +26,7 @@ surfaces); B. L. Wellman, *Technical Descriptive Geometry* (1948), on plane sect
 from __future__ import annotations
 
 from drafting import geometry as g
+from drafting import provenance
 from drafting.errors import GeometryError, Parallel
 from drafting.geometry import Circle, Line, Point
 from drafting.instruments import Drafter, Span
@@ -62,13 +63,20 @@ def place_plane(
     h_point: tuple[float, float],
     v_point: tuple[float, float],
     name: str = "α",
+    keys: tuple[str, str, str] = ("M", "H", "V"),
 ) -> GivenPlane:
     """Place a plane given by its traces: M = (0, m_y, 0) where they meet the ground line,
     H = (X, Y, 0) on the horizontal trace, V = (0, Y, Z) on the vertical trace; the traces
-    h and v are drawn through them (labels ``h_α``, ``v_α`` for ``name`` α)."""
-    M = frame.place(d, (0.0, m_y, 0.0), "M")
-    H = frame.place(d, (h_point[0], h_point[1], 0.0), "H")
-    V = frame.place(d, (0.0, v_point[0], v_point[1]), "V")
+    h and v are drawn through them (labels ``h_α``, ``v_α`` for ``name`` α). ``keys``: the
+    parameters m_y, h_point and v_point are (the provenance of M, H and V)."""
+    km, kh, kv = keys
+    M = frame.place(d, (0.0, m_y, 0.0), "M", source=provenance.point("0", km, "0"))
+    H = frame.place(
+        d, (h_point[0], h_point[1], 0.0), "H", source=provenance.point(f"{kh}[0]", f"{kh}[1]", "0")
+    )
+    V = frame.place(
+        d, (0.0, v_point[0], v_point[1]), "V", source=provenance.point("0", f"{kv}[0]", f"{kv}[1]")
+    )
     h = d.ruler(M.plan, H.plan, C.GIVEN, f"h_{name}")
     v = d.ruler(M.elev, V.elev, C.GIVEN, f"v_{name}")
     d.note(f"plane {name} by its traces h_{name} = M′H′ and v_{name} = M″V″")

@@ -90,6 +90,9 @@ class Op:
     group: str | None = None
     given: str | None = None
     amount: Amount | None = None
+    #: an ``intersect`` of two curves with two roots: both roots, and the index of the one picked
+    candidates: tuple[Point, ...] = ()
+    picked: int | None = None
 
 
 @record
@@ -134,6 +137,9 @@ class Step:
     views: tuple[ViewAxes, ...] = ()  #: the views declared in this step
     model_per_mm: float | None = None  #: the model units per sheet mm, if declared in this step
     unit: str | None = None  #: the model unit's name ("" for none), if declared in this step
+    #: how each given datum of this step follows from the parameters (:mod:`drafting.provenance`)
+    provenance: tuple[tuple[str, Any], ...] = ()
+    tables: tuple[tuple[str, Any], ...] = ()  #: the tables (rows) the provenance refers to
 
     def labelled(self) -> dict[str, Element]:
         return {e.label: e for e in self.elements if e.label}
@@ -153,6 +159,9 @@ class OpLog:
         self.views: dict[str, ViewAxes] = {}
         self.model_per_mm: float | None = None
         self._given_step: list[tuple[str, Any]] = []
+        self._source_step: list[tuple[str, Any]] = []
+        self._tables_step: list[tuple[str, Any]] = []
+        self.tables: dict[str, Any] = {}
         self._views_step: list[ViewAxes] = []
         self._scale_step: tuple[float, str] | None = None
         self._at: dict[str, int] = {}  # id -> index in self.ops, for the open step
@@ -176,13 +185,17 @@ class OpLog:
         *,
         given: str | None = None,
         amount: Amount | None = None,
+        candidates: tuple[Point, ...] = (),
+        picked: int | None = None,
     ) -> str:
         """Append an operation to the open step; returns its id (``e<step>.<k>``)."""
         self._k += 1
         eid = f"e{self.number}.{self._k}"
         group = (" › ".join(self.groups) or None) if self.groups else None
         self._at[eid] = len(self.ops)
-        self.ops.append(Op(eid, self.number, op, inputs, shape, label, cls, group, given, amount))
+        self.ops.append(
+            Op(eid, self.number, op, inputs, shape, label, cls, group, given, amount, candidates, picked)
+        )
         if isinstance(shape, Point):
             self._pid[(shape.x, shape.y)] = eid
             self._pt[eid] = shape
@@ -254,11 +267,23 @@ class OpLog:
 
     # -- declarations --------------------------------------------------------------------------
 
-    def datum(self, name: str, value: Any) -> None:
+    def next_id(self) -> str:
+        """The id the next recorded operation gets."""
+        return f"e{self.number}.{self._k + 1}"
+
+    def datum(self, name: str, value: Any, source: Any = None) -> None:
+        """Declare a given datum and its provenance (``None``: the parameter of its own name)."""
         if name not in self.given:
             v = tuple(float(t) for t in value) if isinstance(value, (tuple, list)) else float(value)
             self.given[name] = v
             self._given_step.append((name, v))
+            self._source_step.append((name, {"value": name} if source is None else source))
+
+    def table(self, name: str, rows: Any) -> None:
+        """Declare a table the provenance of a datum refers to: its rows (argument, value)."""
+        if name not in self.tables:
+            self.tables[name] = rows
+            self._tables_step.append((name, rows))
 
     def declare_view(
         self, name: str, origin: tuple[float, float], axes: Mapping[str, tuple[float, float]]
@@ -298,9 +323,12 @@ class OpLog:
             "views": tuple(self._views_step),
             "model_per_mm": scale[0] if scale else None,
             "unit": scale[1] if scale else None,
+            "provenance": tuple(self._source_step),
+            "tables": tuple(self._tables_step),
         }
         self.number += 1
         self.ops, self._given_step, self._views_step, self._scale_step = [], [], [], None
+        self._source_step, self._tables_step = [], []
         self._at, self._k = {}, 0
         return out
 

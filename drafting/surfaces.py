@@ -116,9 +116,9 @@ def _axis(d: Drafter, through: Point, to: Point, *, perpendicular: bool) -> None
     ref = d.reference(through.view)
     axis = Line(through, to)
     if ref is None:
-        d.log("line", axis, (through, to))
+        d._log("line", axis, (through, to))
     else:
-        d.log("perpendicular" if perpendicular else "parallel", axis, (ref, through))
+        d._log("perpendicular" if perpendicular else "parallel", axis, (ref, through))
 
 
 def offset_line(
@@ -286,7 +286,7 @@ def height_span(d: Drafter, P: Point, Q: Point) -> Span:
     if not d.logging:
         return Span(Q, Q, mm)
     ref = d.reference(P.view)
-    d.log("parallel", hor, (ref, P)) if ref is not None else d.log("line", hor, (P, hor.q))
+    d._log("parallel", hor, (ref, P)) if ref is not None else d._log("line", hor, (P, hor.q))
     span = d.offset(Q, hor)
     return Span(span.a, span.b, mm)
 

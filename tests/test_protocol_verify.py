@@ -112,66 +112,276 @@ def off_curve(p: XY, shape: dict[str, Any]) -> float:
     raise Bad(f"expected a curve, got {sorted(shape)}")
 
 
+def _circle(shape: dict[str, Any]) -> tuple[XY, float] | None:
+    if "circle" in shape or "arc" in shape:
+        c, r = (shape.get("circle") or shape["arc"])[:2]
+        return _xy(c), float(r)
+    return None
+
+
+def same_curve(a: dict[str, Any], b: dict[str, Any]) -> bool:
+    """Whether two curves are one: coincident lines, or circles of one centre and radius."""
+    if ("line" in a or "segment" in a) and ("line" in b or "segment" in b):
+        p, q = straight(b)
+        return off_line(p, straight(a)) <= TOL and off_line(q, straight(a)) <= TOL
+    ca, cb = _circle(a), _circle(b)
+    if ca and cb:
+        return _dist(ca[0], cb[0]) <= TOL and abs(ca[1] - cb[1]) <= TOL
+    return a == b
+
+
+def candidates(a: dict[str, Any], b: dict[str, Any]) -> list[XY]:
+    """The intersections of two curves, recomputed with plain arithmetic."""
+    lines = [s for s in (a, b) if "line" in s or "segment" in s]
+    if len(lines) == 2:
+        (p, q), (r, t) = straight(a), straight(b)
+        u, v = _sub(q, p), _sub(t, r)
+        den = _cross(u, v)
+        if den == 0:
+            return []
+        k = _cross(_sub(r, p), v) / den
+        return [(p[0] + k * u[0], p[1] + k * u[1])]
+    other = b if lines and lines[0] is a else a
+    if lines:
+        p, q = straight(lines[0])
+        u = _unit(p, q)
+        circ = _circle(other)
+        if circ:  # |p + t u − c|² = r²
+            c, r = circ
+            w = _sub(p, c)
+            bq = u[0] * w[0] + u[1] * w[1]
+            disc = bq * bq - (w[0] ** 2 + w[1] ** 2 - r * r)
+            if disc < -1e-9:
+                return []
+            ts = sorted({-bq - math.sqrt(max(disc, 0.0)), -bq + math.sqrt(max(disc, 0.0))})
+            return [(p[0] + t * u[0], p[1] + t * u[1]) for t in ts]
+        if "ellipse" in other:  # p + t u = c + α u_e + β v_e, α² + β² = 1
+            c, ue, ve = (_xy(t) for t in other["ellipse"])
+            det = _cross(ue, ve)
+            w = _sub(p, c)
+            a0, b0 = _cross(w, ve) / det, _cross(ue, w) / det
+            a1, b1 = _cross(u, ve) / det, _cross(ue, u) / det
+            qa, qb, qc = a1 * a1 + b1 * b1, 2 * (a0 * a1 + b0 * b1), a0 * a0 + b0 * b0 - 1
+            disc = qb * qb - 4 * qa * qc
+            if disc < -1e-12:
+                return []
+            ts = {(-qb - math.sqrt(max(disc, 0.0))) / (2 * qa), (-qb + math.sqrt(max(disc, 0.0))) / (2 * qa)}
+            return [(p[0] + t * u[0], p[1] + t * u[1]) for t in sorted(ts)]
+        raise Bad(f"no intersection of a line and {sorted(other)}")
+    ca, cb = _circle(a), _circle(b)
+    if ca and cb:
+        (c1, r1), (c2, r2) = ca, cb
+        dd = _dist(c1, c2)
+        if dd == 0:
+            return []
+        x = (dd * dd + r1 * r1 - r2 * r2) / (2 * dd)
+        hh = r1 * r1 - x * x
+        if hh < -1e-9:
+            return []
+        e = _unit(c1, c2)
+        m = (c1[0] + x * e[0], c1[1] + x * e[1])
+        hs = sorted({-math.sqrt(max(hh, 0.0)), math.sqrt(max(hh, 0.0))})
+        return [(m[0] - h * e[1], m[1] + h * e[0]) for h in hs]
+    raise Bad(f"no intersection of {sorted(a)} and {sorted(b)}")
+
+
 # ----------------------------------------------------------------------------------------------
-# the given expressions: arithmetic of given names, no trigonometry
+# the given expressions: a tiny language, no powers, roots or trigonometry
+
+MAX_NAMES = 2  #: names (or ``P[i]``) in one given expression
+MAX_DIGITS = 4  #: significant digits of a number in a given expression: a constant of the method
 
 
-FUNCTIONS: dict[str, Callable[[float], float]] = {"sqrt": math.sqrt, "abs": abs}
+def _digits(x: float) -> int:
+    text = repr(float(x)).lower()
+    if "e" in text or "inf" in text or "nan" in text:
+        return 99
+    return len(text.replace("-", "").replace(".", "").strip("0")) or 1
 
 
-def evaluate(expr: str, given: dict[str, Any]) -> float:
-    """The value of ``expr`` (model units or degrees) from the given data; :class:`Bad` for
-    anything but numbers, given names, ``+ - * / **``, ``sqrt``, ``abs`` and ``P[i]``."""
+def evaluate(expr: str, names: dict[str, Any]) -> float:
+    """The value of ``expr`` from ``names`` (the given data, or the parameters); :class:`Bad` for
+    anything but names, ``name[i]``, numbers of at most :data:`MAX_DIGITS` significant digits,
+    unary minus, ``+ - * /``, ``abs`` and at most :data:`MAX_NAMES` names. Evaluated by walking
+    the parse tree, never by ``eval``."""
+    used = [0]
 
     def ev(node: ast.AST) -> float:
         if isinstance(node, ast.Expression):
             return ev(node.body)
-        if isinstance(node, ast.Constant) and isinstance(node.value, (int, float)):
+        if isinstance(node, ast.Constant) and type(node.value) in (int, float):
+            if _digits(node.value) > MAX_DIGITS:
+                raise Bad(
+                    f"{expr!r}: the number {node.value!r} is no constant of a method (a computed value?)"
+                )
             return float(node.value)
+        if isinstance(node, (ast.Name, ast.Subscript)):
+            used[0] += 1
+            if used[0] > MAX_NAMES:
+                raise Bad(f"{expr!r}: more than {MAX_NAMES} names: a formula, not a given")
         if isinstance(node, ast.Name):
-            v = given.get(node.id)
-            if not isinstance(v, (int, float)):
+            v = names.get(node.id)
+            if not isinstance(v, (int, float)) or isinstance(v, bool):
                 raise Bad(f"{expr!r}: {node.id!r} is not a given number")
             return float(v)
         if isinstance(node, ast.Subscript) and isinstance(node.value, ast.Name):
-            v = given.get(node.value.id)
+            v = names.get(node.value.id)
             index = node.slice
             if (
                 not isinstance(v, list)
                 or not isinstance(index, ast.Constant)
-                or not isinstance(index.value, int)
+                or type(index.value) is not int
+                or not 0 <= index.value < len(v)
+                or not isinstance(v[index.value], (int, float))
             ):
-                raise Bad(f"{expr!r}: {ast.unparse(node)} is not a coordinate of a given point")
+                raise Bad(f"{expr!r}: {ast.unparse(node)} is not a component of a given point or list")
             return float(v[index.value])
-        if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
-            x = ev(node.operand)
-            return -x if isinstance(node.op, ast.USub) else x
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+            return -ev(node.operand)
         if isinstance(node, ast.BinOp):
-            a, b = ev(node.left), ev(node.right)
             ops: dict[type, Callable[[float, float], float]] = {
                 ast.Add: lambda x, y: x + y,
                 ast.Sub: lambda x, y: x - y,
                 ast.Mult: lambda x, y: x * y,
                 ast.Div: lambda x, y: x / y,
-                ast.Pow: lambda x, y: x**y,
             }
             if type(node.op) in ops:
-                return ops[type(node.op)](a, b)
+                return ops[type(node.op)](ev(node.left), ev(node.right))
         if (
             isinstance(node, ast.Call)
             and isinstance(node.func, ast.Name)
-            and node.func.id in FUNCTIONS
+            and node.func.id == "abs"
             and len(node.args) == 1
             and not node.keywords
         ):
-            return FUNCTIONS[node.func.id](ev(node.args[0]))
+            return abs(ev(node.args[0]))
         raise Bad(f"{expr!r}: {ast.unparse(node)} is not allowed in a given expression")
 
+    if not isinstance(expr, str) or len(expr) > 200:
+        raise Bad(f"{expr!r} is not an expression")
     try:
         tree = ast.parse(expr, mode="eval")
     except SyntaxError:
         raise Bad(f"{expr!r} is not an expression") from None
     return ev(tree)
+
+
+def reference(ref: str, params: dict[str, Any]) -> Any:
+    """A provenance reference: ``"0"``, a parameter ``"P"`` or its element ``"xy[1]"``."""
+    if ref == "0":
+        return 0.0
+    if isinstance(ref, str) and ref in params:
+        return params[ref]
+    try:
+        node = ast.parse(ref, mode="eval").body if isinstance(ref, str) else None
+    except SyntaxError:
+        node = None
+    if (
+        isinstance(node, ast.Subscript)
+        and isinstance(node.value, ast.Name)
+        and isinstance(node.slice, ast.Constant)
+        and type(node.slice.value) is int
+    ):
+        v = params.get(node.value.id)
+        if isinstance(v, list) and 0 <= node.slice.value < len(v):
+            return v[node.slice.value]
+    raise Bad(f"{ref!r} is neither 0 nor a parameter nor an element of one")
+
+
+def pchip_at(rows: list[list[float]], x: float) -> float:
+    """The monotone cubic of Fritsch & Carlson through ``rows`` (Fritsch–Butland interior
+    slopes, three-point end slopes kept monotone), at ``x`` within the rows."""
+    xs, ys = [float(r[0]) for r in rows], [float(r[1]) for r in rows]
+    m = len(xs)
+    if m < 2 or any(b <= a for a, b in zip(xs, xs[1:], strict=False)) or not xs[0] <= x <= xs[-1]:
+        raise Bad(f"no interpolation at {x} in the rows {rows[:3]}…")
+    h = [xs[i + 1] - xs[i] for i in range(m - 1)]
+    dl = [(ys[i + 1] - ys[i]) / h[i] for i in range(m - 1)]
+
+    def sgn(v: float) -> int:
+        return (v > 0) - (v < 0)
+
+    def end(h0: float, h1: float, d0: float, d1: float) -> float:
+        e = ((2 * h0 + h1) * d0 - h0 * d1) / (h0 + h1)
+        if sgn(e) != sgn(d0):
+            return 0.0
+        return 3 * d0 if sgn(d0) != sgn(d1) and abs(e) > abs(3 * d0) else e
+
+    ds = [dl[0]] * 2 if m == 2 else [0.0] * m
+    if m > 2:
+        for i in range(1, m - 1):
+            if sgn(dl[i - 1]) * sgn(dl[i]) > 0:
+                w1, w2 = 2 * h[i] + h[i - 1], h[i] + 2 * h[i - 1]
+                ds[i] = (w1 + w2) / (w1 / dl[i - 1] + w2 / dl[i])
+        ds[0], ds[-1] = end(h[0], h[1], dl[0], dl[1]), end(h[-1], h[-2], dl[-1], dl[-2])
+    i = max(0, min(m - 2, max(k for k in range(m) if xs[k] <= x)))
+    t = (x - xs[i]) / h[i]
+    return (
+        (2 * t**3 - 3 * t**2 + 1) * ys[i]
+        + (t**3 - 2 * t**2 + t) * h[i] * ds[i]
+        + (-2 * t**3 + 3 * t**2) * ys[i + 1]
+        + (t**3 - t**2) * h[i] * ds[i + 1]
+    )
+
+
+def recompute_given(name: str, src: Any, doc: Doc) -> Any:
+    """The given datum ``name`` recomputed from ``params`` by its provenance."""
+    params = doc["params"]
+    if not isinstance(src, dict) or len(set(src) & {"value", "point", "frame", "table"}) != 1:
+        raise Bad(f"no provenance, or not one of value, point, frame, table: {src!r}")
+    if "value" in src:
+        return reference(src["value"], params)
+    if "point" in src:
+        refs = src["point"]
+        if not isinstance(refs, list) or len(refs) != 3:
+            raise Bad(f"a point of three references, not {refs!r}")
+        return [reference(r, params) for r in refs]
+    if "frame" in src:
+        ten = 10.0 * float(doc["model_per_mm"])
+        at = {"origin": 0.0, "Y+": ten, "Y-": -ten}
+        if src["frame"] not in at:
+            raise Bad(f"the frame has origin, Y+ and Y-, not {src['frame']!r}")
+        return [0.0, at[src["frame"]], 0.0]
+    rows = doc.get("tables", {}).get(src["table"])
+    if not isinstance(rows, list):
+        raise Bad(f"the table {src['table']!r} is not in the protocol")
+    if src.get("interpolation", "pchip") not in ("pchip", "linear"):
+        raise Bad(f"no interpolation {src.get('interpolation')!r}")
+    x = float(reference(src["argument"], params))
+    if src.get("interpolation", "pchip") == "linear":
+        v = pchip_at([rows[0], rows[-1]], x) if len(rows) == 2 else _linear(rows, x)
+    else:
+        v = pchip_at(rows, x)
+    factor = src.get("factor")
+    return v * float(reference(factor, params)) if factor else v
+
+
+def _linear(rows: list[list[float]], x: float) -> float:
+    for (a, fa), (b, fb) in zip(rows, rows[1:], strict=False):
+        if a <= x <= b:
+            return fa + (fb - fa) * (x - a) / (b - a)
+    raise Bad(f"{x} outside the table")
+
+
+def provenance_problems(doc: Doc) -> list[str]:
+    """Every given datum that does not follow from ``params`` by its stated provenance."""
+    out = []
+    prov = doc.get("provenance", {})
+    for name, v in doc["given"].items():
+        kind = "point" if isinstance(v, list) else "number"
+        try:
+            want = recompute_given(name, prov.get(name), doc)
+            if isinstance(v, list) != isinstance(want, list) or (isinstance(v, list) and len(v) != len(want)):
+                raise Bad(f"its provenance gives {want!r}")
+            pairs = zip(v, want, strict=True) if isinstance(v, list) else [(v, want)]
+            for got, w in pairs:
+                if not isinstance(w, (int, float)) or not math.isclose(
+                    float(got), float(w), rel_tol=1e-12, abs_tol=1e-12
+                ):
+                    raise Bad(f"its provenance {prov.get(name)!r} gives {want!r}")
+        except (Bad, KeyError, TypeError, ValueError, IndexError, ZeroDivisionError) as exc:
+            out.append(f"given {kind} {name} = {v}: {exc}")
+    return out
 
 
 # ----------------------------------------------------------------------------------------------
@@ -251,8 +461,9 @@ def check_element(
             raise Bad(f"not the projection of {name} = {datum}: {_dist(point(shape), (x, y)):.3g} mm off")
     elif op == "free":
         p = point(shape)
-        if len(ins) > 1:
-            raise Bad("a free point is taken on one line at most")
+        on = el.get("on")
+        if len(ins) > 1 or on not in ([*el["inputs"], "sheet"] if not ins else el["inputs"]):
+            raise Bad(f"a free point names what it is free on (one line, or the sheet), not {on!r}")
         if ins and off_line(p, straight(ins[0])) > TOL:
             raise Bad(f"not on its line ({off_line(p, straight(ins[0])):.3g} mm off)")
     elif op == "line":
@@ -286,11 +497,21 @@ def check_element(
             raise Bad(f"radius {r} mm, stated {want} mm")
     elif op == "intersect":
         p = point(shape)
-        if len(ins) != 2:
-            raise Bad("an intersection of two curves")
+        if len(ins) != 2 or el["inputs"][0] == el["inputs"][1] or same_curve(ins[0], ins[1]):
+            raise Bad("an intersection of two different curves")
         for s in ins:
             if off_curve(p, s) > TOL:
                 raise Bad(f"not on its curve ({off_curve(p, s):.3g} mm off)")
+        roots = candidates(ins[0], ins[1])
+        if len(roots) > 1:
+            listed = [_xy(c) for c in el.get("candidates") or []]
+            if len(listed) != len(roots) or any(min(_dist(r, c) for c in listed) > TOL for r in roots):
+                raise Bad(f"the candidates {listed} are not the curves' {len(roots)} intersections")
+            k = el.get("picked")
+            if not isinstance(k, int) or not 0 <= k < len(listed) or _dist(listed[k], p) > TOL:
+                raise Bad("not the candidate it picked")
+        elif not roots or _dist(roots[0], p) > TOL:
+            raise Bad("not the intersection of its curves")
     elif op == "lay_off":
         p, line, start = point(shape), straight(ins[0]), point(ins[1])
         if off_line(p, line) > TOL:
@@ -351,33 +572,9 @@ def check_reading(r: dict[str, Any], seen: dict[str, Any], mpm: float) -> None:
 
 
 def given_points_from_params(doc: Doc) -> list[str]:
-    """The project's rule for given points: each coordinate is a parameter value (or 0), unless
-    the point lies on the Y axis (the ground line, where the frame is set). A construction with
-    no parameters has fixed given data and is exempt."""
-    numbers: set[float] = {0.0}
-
-    def collect(v: Any) -> None:
-        if isinstance(v, bool):
-            return
-        if isinstance(v, (int, float)):
-            numbers.add(float(v))
-        elif isinstance(v, list):
-            for x in v:
-                collect(x)
-
-    for v in doc["params"].values():
-        collect(v)
-    if not doc["params"]:
-        return []
-    out = []
-    for name, v in doc["given"].items():
-        if isinstance(v, list) and len(v) == 3 and not (v[0] == 0 and v[2] == 0):
-            strange = [
-                x for x in v if not any(math.isclose(x, n, rel_tol=1e-12, abs_tol=1e-12) for n in numbers)
-            ]
-            if strange:
-                out.append(f"given point {name} = {v}: {strange} are not parameters")
-    return out
+    """The project's rule for the given data: each follows from the parameters by its stated
+    provenance (:func:`provenance_problems`); frame data only at the frame's own points."""
+    return provenance_problems(doc)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -476,8 +673,21 @@ def test_every_given_length_is_an_expression_of_given_names(hs: Doc) -> None:
         if "given" in e.get(k, {})
     ]
     assert set(exprs) >= {"0.75*Z0", "abs(x)", "abs(y)", "nu", "-nu", "phi", "-phi"}
-    assert evaluate("sqrt(x**2 + y**2)", {"x": 3.0, "y": 4.0}) == 5.0
-    for bad in ("cos(nu)", "__import__('os')", "x.real", "[1][0]", "P[0] if x else y"):
+    assert evaluate("abs(x - y) / 2", {"x": 3.0, "y": 4.0}) == 0.5
+    assert evaluate("-0.75*P[2]", {"P": [1.0, 2.0, 4.0]}) == -3.0
+    for bad in (
+        "cos(nu)",
+        "__import__('os')",
+        "x.real",
+        "[1][0]",
+        "P[0] if x else y",
+        "sqrt(x*x + y*y)",  # a root: drawn (a right triangle), not given
+        "x**2",
+        "x + y + nu",  # three names: a formula
+        "x * 24.975754",  # a computed number smuggled in
+        "P[3]",
+        "+x",
+    ):
         with pytest.raises(Bad):
             evaluate(bad, {"x": 1.0, "nu": 30.0, "P": [1.0, 2.0, 3.0], "y": 2.0})
 

@@ -4,11 +4,23 @@ an image circle, steps i)–v) of §III (:mod:`.construction`), the rays, and th
 
 from constructions.abdel_messih import params
 from constructions.protocol import Construction, Layout, lazy
+from drafting.params import Spec, each
+
+#: the image pencil whose ray nearest 45° the axes plate drafts (unless ``rays`` is set): a
+#: parameter, so that the protocol can name the given θ′ as an element of it
+IMAGE_RAYS = Spec(
+    "image_rays",
+    "floats",
+    tuple(float(10 * i) for i in range(36)),
+    "image ray angles θ′ at H′ from the y′ axis (the pencil drafted unless rays is set)",
+    "deg",
+    check=each(360, "°", "angle"),
+)
 
 ABDEL_MESSIH = Construction(
     name=params.NAME,
     description=params.DESCRIPTION,
-    specs=params.SPECS,
+    specs=(*params.SPECS, IMAGE_RAYS),
     draft=lazy("constructions.abdel_messih.construction:draft"),
     solve=lazy("constructions.abdel_messih.solver:solve"),
     validate=lazy("constructions.abdel_messih.solver:validate"),

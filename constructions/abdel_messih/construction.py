@@ -30,6 +30,7 @@ from typing import Any
 
 from constructions.abdel_messih import distortion
 from drafting import geometry as g
+from drafting import provenance
 from drafting.errors import Parallel, ParamError
 from drafting.geometry import Circle, Ellipse, Line, Point
 from drafting.instruments import EXACT, READINGS, Drafter, GivenValue, Pencil, Span
@@ -91,6 +92,10 @@ class Given:
     dr: float = 0.0
     theta: float | None = None
     theta_image: float | None = None
+    #: where the data come from, by name (:mod:`drafting.provenance`), and the tables they
+    #: interpolate; a name missing: the parameter of that name
+    sources: tuple[tuple[str, Any], ...] = ()
+    tables: tuple[tuple[str, Any], ...] = ()
 
 
 @record
@@ -156,24 +161,25 @@ def _declare(d: Drafter, given: Given, frame: MongeFrame, cm: float) -> None:
     d.declare_scale(cm, "cm")
     d.declare_view(SIDE, (frame.x0, frame.y_elev), {"Y": (1 / cm, 0.0), "Z": (0.0, -1 / cm)})
     d.declare_view(MAP, (frame.x0, frame.y_plan), {"Y": (1 / cm, 0.0), "X": (0.0, 1 / cm)})
-    d.datum("N", (0.0, 0.0, 0.0))
-    d.datum("Y+", (0.0, 10.0 * cm, 0.0))
+    d.datum("N", (0.0, 0.0, 0.0), provenance.frame("origin"))
+    d.datum("Y+", (0.0, 10.0 * cm, 0.0), provenance.frame("Y+"))
+    for table, rows in given.tables:
+        d.table(table, rows)
+    sources = dict(given.sources)
     for name in ("c", "nu", "n", "r", "dr", "theta", "theta_image"):
         if getattr(given, name) is not None:
-            d.datum(name, getattr(given, name))
+            d.datum(name, getattr(given, name), sources.get(name))
 
 
 def _y_plus(d: Drafter, at: Point) -> Point:
     """The given point Y+ (10 mm along +y from N) that sets the ground line: logged, not drawn, exact."""
-    q = at.moved(10.0, 0.0)
-    d.log("place", q, (), given="Y+")
-    return q
+    return d.given_point(at.moved(10.0, 0.0), "Y+")
 
 
 def _ray(d: Drafter, at: Point, along: Line, q: Point | None = None) -> Point:
     """The protractor's zero ray at ``at`` to ``q`` (default 10 mm along ``along``), logged; q."""
     q = _along(along, at, 10.0) if q is None else q
-    d.log("parallel", Line(at, q), (along, at))
+    d.zero_ray(at, q, along)
     return q
 
 
@@ -587,7 +593,23 @@ def plate_given(values: Mapping[str, Any]) -> Given:
     ray = min(pencil.angles, key=lambda t: abs(t - 45.0))
     theta, theta_image = (ray, None) if pencil.given == "map" else (None, ray)
     c, nu, n = float(values["c"]), float(values["nu"]), float(values["n"])
-    return Given(c, nu, n, r, corrected(values, r), theta, theta_image)
+    key = "rays" if pencil.given == "map" else "image_rays"
+    sources: dict[str, Any] = {
+        "r": provenance.value(f"radii[{len(radii) // 2}]"),
+        "theta" if theta is not None else "theta_image": provenance.value(
+            f"{key}[{pencil.angles.index(ray)}]"
+        ),
+        "dr": provenance.value("0"),
+    }
+    tables: tuple[tuple[str, Any], ...] = ()
+    name = values.get("distortion")
+    if name is not None:  # Δr′ tabulated: the table's rows, interpolated at r′, times K
+        curve = distortion.load(name).curve
+        tables = ((str(name), provenance.rows(list(zip(curve.xs, curve.ys, strict=True)))),)
+        factor = "exaggerate" if "exaggerate" in values else None
+        sources["dr"] = provenance.table(str(name), sources["r"]["value"], factor)
+    dr = corrected(values, r)
+    return Given(c, nu, n, r, dr, theta, theta_image, tuple(sources.items()), tables)
 
 
 def principal_point(c: float, nu: float, n: float) -> float:

@@ -27,6 +27,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from drafting import geometry as g
+from drafting import provenance
 from drafting.conics import divide_circle, french_curve
 from drafting.errors import NoIntersection, Tangent
 from drafting.geometry import Line, Point
@@ -101,10 +102,10 @@ class Drawing:
         s = frame.scale
         r1, r2 = GivenValue(G.r1 / s, "r1"), GivenValue(G.r2 / s, "r2")
         (x1, y1), (x2, z2) = G.O1, G.O2  # the given data, placed
-        self.O = frame.place(d, (x1, y1, 0.0), "O")
-        self.T = frame.place(d, (x1, y1, G.h1), "T")
-        self.E = frame.place(d, (x2, G.Y2[0], z2), "E")
-        self.F = frame.place(d, (x2, G.Y2[1], z2), "F")
+        self.O = frame.place(d, (x1, y1, 0.0), "O", source=provenance.point("O1[0]", "O1[1]", "0"))
+        self.T = frame.place(d, (x1, y1, G.h1), "T", source=provenance.point("O1[0]", "O1[1]", "h1"))
+        self.E = frame.place(d, (x2, G.Y2[0], z2), "E", source=provenance.point("O2[0]", "Y2[0]", "O2[1]"))
+        self.F = frame.place(d, (x2, G.Y2[1], z2), "F", source=provenance.point("O2[0]", "Y2[1]", "O2[1]"))
         # ①: its circle in the plan; in the elevation its base, top and contour generators
         self.c1 = d.compass(self.O.plan, r1, C.GIVEN)
         d.ruler(self.O.elev, self.T.elev, C.AXIS)

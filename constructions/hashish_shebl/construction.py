@@ -18,6 +18,7 @@ from __future__ import annotations
 from collections.abc import Iterator, Mapping
 
 from drafting import geometry as g
+from drafting import provenance
 from drafting.errors import GeometryError
 from drafting.geometry import Line, Point
 from drafting.instruments import EXACT, Drafter, GivenValue, Pencil, Span
@@ -76,13 +77,15 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     Y0 = given.P[1]
     ys = [0.0, Y0]
     x, y = given.xy
-    for name, value in (("nu", given.nu), ("phi", given.phi), ("Z0", given.Z0), ("x", x), ("y", y)):
+    for name, value in (("nu", given.nu), ("phi", given.phi), ("Z0", given.Z0)):
         d.datum(name, value)
+    d.datum("x", x, provenance.value("xy[0]"))  # the image coordinates: the parameter xy's
+    d.datum("y", y, provenance.value("xy[1]"))
 
     # -- step 1: O′ and O″ -------------------------------------------------------------------
     frame.draw(d, min(ys) - 0.9 * given.Z0, max(ys) + 0.3 * given.Z0)
     origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
-    O = frame.place(d, (0.0, 0.0, given.Z0), "O")
+    O = frame.place(d, (0.0, 0.0, given.Z0), "O", source=provenance.point("0", "0", "Z0"))
     z_axis = d.ruler(origin, O.elev, C.AXIS, "Z")
     yield d.step(1, TEXTS[1])
 

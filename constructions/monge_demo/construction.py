@@ -13,31 +13,39 @@ from __future__ import annotations
 from collections.abc import Mapping
 from typing import Any
 
+from drafting import provenance
 from drafting.instruments import EXACT, Drafter, Pencil
 from drafting.monge import ELEVATION, PLAN, MongeFrame, Traces, line_plane, rabat
 from drafting.steps import LineClass, Step, readings
 from drafting.surfaces import height_span, true_length
 
 C = LineClass
-A = (10.0, -40.0, 30.0)
-B = (38.0, 28.0, 8.0)
-Q = (30.0, 40.0, 20.0)
-M_Y = -60.0  #: where α's traces meet the ground line
-H = (45.0, -5.0, 0.0)  #: a point of h_α
-V = (0.0, -30.0, 40.0)  #: a point of v_α
 
 
-def steps(frame: MongeFrame, pencil: Pencil = EXACT) -> tuple[tuple[Step, ...], dict[str, float]]:
+def _xyz(v: Any) -> tuple[float, float, float]:
+    return (float(v[0]), float(v[1]), float(v[2]))
+
+
+def steps(
+    values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT
+) -> tuple[tuple[Step, ...], dict[str, float]]:
+    A, B, Q = _xyz(values["A"]), _xyz(values["B"]), _xyz(values["Q"])
+    M_Y = float(values["M"])  # where α's traces meet the ground line
+    H = (float(values["H"][0]), float(values["H"][1]), 0.0)  # a point of h_α
+    V = (0.0, float(values["V"][0]), float(values["V"][1]))  # a point of v_α
     d = Drafter(pencil)
     s = frame.scale
-    frame.draw(d, M_Y - 10, 55)
+    ys = (A[1], B[1], Q[1], M_Y, H[1], V[1])
+    frame.draw(d, min(ys) - 10, max(ys) + 15)
     origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE)
     pa = frame.place(d, A, "A")
     pb = frame.place(d, B, "B")
     d.ruler(pa.plan, pb.plan, C.GIVEN)
     d.ruler(pa.elev, pb.elev, C.GIVEN)
-    for name, xyz in (("M", (0.0, M_Y, 0.0)), ("H", H), ("V", V)):
-        d.datum(name, xyz)  # the plane α: the meeting point M of its traces and a point of each
+    # the plane α: the meeting point M of its traces and a point of each
+    d.datum("M", (0.0, M_Y, 0.0), provenance.point("0", "M", "0"))
+    d.datum("H", H, provenance.point("H[0]", "H[1]", "0"))
+    d.datum("V", V, provenance.point("0", "V[0]", "V[1]"))
     m2 = d.place(frame.x0 + M_Y / s, frame.y_elev, ELEVATION, "M″")
     m1 = d.place(frame.x0 + M_Y / s, frame.y_plan, PLAN, "M′")
     h1 = d.place(frame.x0 + H[1] / s, frame.y_plan + H[0] / s, PLAN)
@@ -75,5 +83,5 @@ def steps(frame: MongeFrame, pencil: Pencil = EXACT) -> tuple[tuple[Step, ...], 
 def draft(
     values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT
 ) -> tuple[tuple[Step, ...], dict[str, float]]:
-    """The construction protocol's ``draft`` (the demo takes no parameters)."""
-    return steps(frame, pencil)
+    """The construction protocol's ``draft``."""
+    return steps(values, frame, pencil)

@@ -27,6 +27,7 @@ from collections.abc import Iterator, Mapping
 from itertools import pairwise
 from typing import Any
 
+from drafting import provenance
 from drafting.geometry import Point
 from drafting.instruments import EXACT, Drafter, GivenValue, Pencil
 from drafting.light import Shadow, lying_on, ray, shadow, shadow_segment
@@ -84,7 +85,7 @@ def steps(values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT) 
     A, B = frame.place(d, A_, "A"), frame.place(d, B_, "B")
     d.segment(A.plan, B.plan, C.GIVEN)
     d.segment(A.elev, B.elev, C.GIVEN)
-    one = frame.place(d, K, "1")
+    one = frame.place(d, K, "1", source=provenance.point("K[0]", "K[1]", "0"))
     plan = base_square(d, frame, one, GivenValue(a / s, "a"), -GivenValue(theta, "theta"))
     base = [one] + [Proj(p, frame.to_elev(d, p, frame.ground_elev)) for p in plan[1:]]
     # the top at the height h: laid off on the recall line of 1, then the parallel to the ground line
