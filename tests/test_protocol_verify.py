@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import ast
 import copy
+import itertools
 import json
 import math
 import random
@@ -293,7 +294,7 @@ def pchip_at(rows: list[list[float]], x: float) -> float:
     slopes, three-point end slopes kept monotone), at ``x`` within the rows."""
     xs, ys = [float(r[0]) for r in rows], [float(r[1]) for r in rows]
     m = len(xs)
-    if m < 2 or any(b <= a for a, b in zip(xs, xs[1:], strict=False)) or not xs[0] <= x <= xs[-1]:
+    if m < 2 or any(b <= a for a, b in itertools.pairwise(xs)) or not xs[0] <= x <= xs[-1]:
         raise Bad(f"no interpolation at {x} in the rows {rows[:3]}…")
     h = [xs[i + 1] - xs[i] for i in range(m - 1)]
     dl = [(ys[i + 1] - ys[i]) / h[i] for i in range(m - 1)]
@@ -357,7 +358,7 @@ def recompute_given(name: str, src: Any, doc: Doc) -> Any:
 
 
 def _linear(rows: list[list[float]], x: float) -> float:
-    for (a, fa), (b, fb) in zip(rows, rows[1:], strict=False):
+    for (a, fa), (b, fb) in itertools.pairwise(rows):
         if a <= x <= b:
             return fa + (fb - fa) * (x - a) / (b - a)
     raise Bad(f"{x} outside the table")
