@@ -62,11 +62,25 @@ class Result:
 
     ``key`` is a flat key of the draft's and the solve's results (``"c"``, ``"P1.X"``: component
     X of the vector ``P1``); ``unit`` is ``""`` for model units or ``"deg"``.
+
+    The value is a reading: :meth:`Construction.run` takes it from the reading ``reading``
+    (default: the key, or ``X_P`` for ``P.X``), or computes the declared ``formula`` of readings
+    (the tiny language of :mod:`constructions.expr`: ``"0.5*c*h_c"``, ``"abs(alpha)"``), whatever
+    number the draft returned for it.
     """
 
     key: str
     unit: str = ""
     label: str = ""  #: as printed on the plate (``"x₁"``); empty: the key
+    reading: str = ""  #: the name of the reading it is; empty: :meth:`reading_name`
+    formula: str = ""  #: a formula of readings it is computed by, instead of one reading
+
+    def reading_name(self) -> str:
+        """The reading this result is (``P.X`` → ``X_P``), unless it has a formula."""
+        if self.reading:
+            return self.reading
+        name, dot, axis = self.key.rpartition(".")
+        return f"{axis}_{name}" if dot and axis in ("X", "Y", "Z") else self.key
 
 
 def point_results(*names: str) -> tuple[Result, ...]:
@@ -170,10 +184,9 @@ class Construction:
 
         if self.draft is None:
             raise TypeError(f"construction {self.name} has no graphical path")
-        draft = self.draft
 
         def run(frame: MongeFrame) -> tuple[tuple[Step, ...], object]:
-            return draft(values, frame, EXACT)
+            return self.run(values, frame, EXACT)
 
         if self.layout.free:
             from drafting.layout import place_free
@@ -220,12 +233,47 @@ class Construction:
     def run(
         self, values: Values, frame: MongeFrame, pencil: Pencil | None = None
     ) -> tuple[tuple[Step, ...], Mapping[str, Any]]:
-        """Draft on ``frame`` (exactly, unless a ``pencil`` is given)."""
+        """Draft on ``frame`` (exactly, unless a ``pencil`` is given); the results are the
+        readings (:class:`Result`), not the numbers the draft returned."""
         from drafting.instruments import EXACT
 
         if self.draft is None:
             raise TypeError(f"construction {self.name} has no graphical path")
-        return self.draft(values, frame, pencil or EXACT)
+        from constructions.guard import drawing
+
+        with drawing(self.name):
+            steps, out = self.draft(values, frame, pencil or EXACT)
+        return steps, read_results(self.results, steps, out)
+
+
+def read_results(results: Sequence[Result], steps: Sequence[Step], out: Mapping[str, Any]) -> dict[str, Any]:
+    """The draft's results ``out`` with every declared result replaced by its reading (or its
+    formula of readings); a declared result without its reading is left out (the drawing did
+    not read it: another kind of section, fewer auxiliary planes)."""
+    from constructions.expr import evaluate
+
+    read = {r.name: r.value for s in steps for r in s.readings}
+    done = {k: (list(v) if isinstance(v, (list, tuple)) else v) for k, v in out.items()}
+    for res in results:
+        if res.formula:
+            try:
+                value: float | None = evaluate(res.formula, read)
+            except Exception:
+                value = None
+        else:
+            value = read.get(res.reading_name())
+        name, dot, axis = res.key.rpartition(".")
+        if dot and axis in "XYZ" and isinstance(done.get(name), list):
+            vec = done[name]
+            k = "XYZ".index(axis)
+            if k < len(vec):
+                vec[k] = value
+            continue
+        if value is None:
+            done.pop(res.key, None)
+        else:
+            done[res.key] = value
+    return done
 
 
 def flat(d: Mapping[str, Any], keys: Sequence[str] | None = None) -> dict[str, float]:

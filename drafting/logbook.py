@@ -20,6 +20,7 @@ from typing import Any
 from drafting import geometry as g
 from drafting.geometry import Line, Point, Shape
 from drafting.record import record
+from drafting.seal import Sealed
 from drafting.steps import Amount, Element, LineClass, OpLog, Reading, Step
 
 C = LineClass
@@ -82,7 +83,7 @@ def sweep(h1: float, h2: float) -> float:
     return 180.0 if turn == -180.0 else turn
 
 
-class Logbook:
+class Logbook(metaclass=Sealed):
     """The record of a drafting: what was drawn and read, step by step, and the protocol log of
     what was done. The base of :class:`~drafting.instruments.Drafter`, which does the drawing.
 

@@ -20,6 +20,7 @@ from typing import Any
 from drafting import geometry as g
 from drafting.geometry import Circle, Ellipse, Line, Point, Shape
 from drafting.record import field, record, replace
+from drafting.seal import Sealed
 
 
 class LineClass(Enum):
@@ -145,7 +146,7 @@ class Step:
         return {e.label: e for e in self.elements if e.label}
 
 
-class OpLog:
+class OpLog(metaclass=Sealed):
     """The log a :class:`~drafting.instruments.Drafter` keeps of its primitive operations, with
     the registry that finds the id of a value it made: a point by its position, a line by its two
     points, a circle by its centre and radius, an ellipse by its semi-diameters. It also holds the

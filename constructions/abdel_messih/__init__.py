@@ -23,7 +23,7 @@ ABDEL_MESSIH = Construction(
     specs=(*params.SPECS, IMAGE_RAYS),
     draft=lazy("constructions.abdel_messih.construction:draft"),
     solve=lazy("constructions.abdel_messih.solver:solve"),
-    validate=lazy("constructions.abdel_messih.solver:validate"),
+    validate=lazy("constructions.abdel_messih.validate:validate"),
     table=lazy("constructions.abdel_messih.solver:table"),
     # the axes plate: the side view over the map, full height beside the title block on A2
     layout=Layout(sheet="A2", table_w=130.0, plan_views=("map",), scratch=(200.0, 150.0, 300.0)),

@@ -20,39 +20,12 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-from constructions.abdel_messih import analytic, distortion
+from constructions.abdel_messih import analytic
 from constructions.abdel_messih.params import DESCRIPTION as DESCRIPTION
 from constructions.abdel_messih.params import NAME as NAME
 from constructions.abdel_messih.params import SPECS as SPECS
-from drafting.errors import ParamError
-
-
-def _table(values: Mapping[str, Any]) -> distortion.DistortionTable | None:
-    name = values["distortion"]
-    return None if name is None else distortion.load(name)
-
-
-def _corrected(
-    values: Mapping[str, Any], table: distortion.DistortionTable | None
-) -> list[tuple[float, float]]:
-    """(r′, r′ − exaggerate·Δr′(r′)) per radius; ParamError if a radius is off the table."""
-    out = []
-    for r in values["radii"]:
-        dr = 0.0 if table is None else table(r)
-        out.append((r, r - values["exaggerate"] * dr))
-    return out
-
-
-def validate(values: Mapping[str, Any]) -> None:
-    """The distortion table loads, covers every radius, and leaves every corrected radius > 0."""
-    for r, rc in _corrected(values, _table(values)):
-        if rc <= 0:
-            raise ParamError(
-                "exaggerate",
-                values["exaggerate"],
-                f"makes the corrected radius r′ − exaggerate·Δr′ = {rc:g} cm ≤ 0 for r′ = {r:g} cm; "
-                "choose a smaller factor",
-            )
+from constructions.abdel_messih.validate import _corrected, _table
+from constructions.abdel_messih.validate import validate as validate
 
 
 def _scale_text(N: float) -> str:

@@ -11,7 +11,7 @@ HASHISH_SHEBL = Construction(
     specs=params.SPECS,
     draft=lazy("constructions.hashish_shebl.construction:draft"),
     solve=lazy("constructions.hashish_shebl.solver:solve"),
-    validate=lazy("constructions.hashish_shebl.solver:validate"),
+    validate=lazy("constructions.hashish_shebl.validate:validate"),
     table=lazy("constructions.hashish_shebl.solver:table"),
     layout=Layout(
         sheet="A3", table_w=88.0, table_h=61.0, free=True, fit_points=True, scratch=(200.0, 150.0, 150.0)
@@ -23,7 +23,7 @@ HASHISH_SHEBL = Construction(
         Result("P1.Z", label="Z_P₁"),
         Result("x1", label="x₁"),
         Result("y1", label="y₁"),
-        Result("theta_deg", "deg", label="θ"),
+        Result("theta_deg", "deg", label="θ", reading="theta"),
     ),
     check=lazy("constructions.hashish_shebl.check:check"),
     sample=lazy("constructions.hashish_shebl.sampler:sample"),

@@ -8,7 +8,6 @@ paper prints (``"paper"``), analytical and graphical.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
@@ -16,7 +15,8 @@ from constructions.hashish_shebl import analytic
 from constructions.hashish_shebl.params import DESCRIPTION as DESCRIPTION
 from constructions.hashish_shebl.params import NAME as NAME
 from constructions.hashish_shebl.params import SPECS as SPECS
-from drafting.errors import ParamError
+from constructions.hashish_shebl.validate import check_cones as check_cones
+from constructions.hashish_shebl.validate import validate as validate
 
 DEFAULTS: dict[str, Any] = {s.key: s.default for s in SPECS}
 
@@ -48,41 +48,6 @@ PAPER: dict[str, dict[str, Any]] = {
         "theta": "19°48′",
     },
 }
-
-
-def check_cones(nu: float, phi: float, key: str = "phi") -> None:
-    """§3.2 step 2: Γ1 and Γ2 share real generators only if ν + φ ≥ 90°."""
-    if nu + phi < 90:
-        raise ParamError(
-            key,
-            phi,
-            f"cones Γ1 (ν = {nu:g}°) and Γ2 (φ = {phi:g}°) share no real generator: "
-            f"ν + φ = {nu + phi:g}° < 90°; choose ν + φ ≥ 90°",
-        )
-
-
-def validate(values: Mapping[str, Any]) -> None:
-    """Cross-parameter checks: the cones, P in front of the camera and off its axis, r > 0."""
-    nu, phi, P, Z0, xy = values["nu"], values["phi"], values["P"], values["Z0"], values["xy"]
-    check_cones(nu, phi)
-    H, E, size = analytic.depth_and_offset(nu, phi, P, Z0)
-    if size == 0 or analytic.EPS * size >= E:
-        raise ParamError(
-            "P",
-            P,
-            "lies on the camera axis: its image is the principal point A for every c; move P off the axis",
-        )
-    if H <= 0:
-        raise ParamError(
-            "P",
-            P,
-            f"lies behind the camera (H = a·OP = {H:g} ≤ 0, so c would be ≤ 0); "
-            "choose P in front of the camera, on the terrain side of O",
-        )
-    if math.hypot(xy[0], xy[1]) == 0:
-        raise ParamError(
-            "xy", xy, "r = √(x² + y²) = 0: P1 would be the principal point; choose (x, y) ≠ (0, 0)"
-        )
 
 
 def _list(v: Sequence[float]) -> list[float]:

@@ -16,9 +16,9 @@ SPHERE_SECTION = Construction(
     layout=Layout(sheet="A3", table_w=112.0, plan_views=("plan", "aux")),
     results=(
         Result("radius", label="ρ"),
-        Result("centre.X", label="X_K"),
-        Result("centre.Y", label="Y_K"),
-        Result("centre.Z", label="Z_K"),
+        Result("centre.X", label="X_K", reading="X_K"),
+        Result("centre.Y", label="Y_K", reading="Y_K"),
+        Result("centre.Z", label="Z_K", reading="Z_K"),
     ),
     sample=lazy("constructions.sphere_section.sampler:sample"),
     title="Plane section of a sphere",

@@ -20,7 +20,7 @@ TRUE_SHAPE = Construction(
         Result("A_deg", "deg", label="angle A"),
         Result("B_deg", "deg", label="angle B"),
         Result("C_deg", "deg", label="angle C"),
-        Result("area", label="area"),
+        Result("area", label="area", formula="0.5*c*h_c"),
     ),
     sample=lazy("constructions.true_shape.sampler:sample"),
     title="True shape of a triangle",

@@ -1,0 +1,87 @@
+"""A construction draws with its analytic solution out of reach.
+
+:func:`drawing` is what :meth:`constructions.protocol.Construction.run` draws in: while it is
+open, importing a module named ``analytic`` (``*.analytic``) is refused, so is opening an analytic
+module's source or compiled file and creating a process (``subprocess``, ``os.system``, ``os.exec*``,
+``os.posix_spawn``, ``os.spawn*``, ``os.fork``), and the kernel is sealed
+(:mod:`drafting.seal`). The import finder and the audit hook are installed once and act only
+while a construction draws; an audit hook cannot be removed, which is why they stay, inert.
+"""
+
+from __future__ import annotations
+
+import importlib.abc
+import os
+import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import Any
+
+from drafting.errors import UserError
+from drafting.seal import drawing as _drawing
+from drafting.seal import sealed
+
+#: the audit events that create a process
+PROCESS_EVENTS = frozenset(
+    {
+        "subprocess.Popen",
+        "os.system",
+        "os.exec",
+        "os.posix_spawn",
+        "os.spawn",
+        "os.fork",
+        "os.forkpty",
+        "pty.spawn",
+    }
+)
+
+
+class AnalyticReached(UserError):
+    """A construction reached for its analytic solution while drawing."""
+
+
+def _analytic_file(p: object) -> bool:
+    if not isinstance(p, (str, bytes, os.PathLike)):
+        return False
+    name = os.path.basename(os.fsdecode(p))
+    return name == "analytic.py" or (name.startswith("analytic.") and name.endswith(".pyc"))
+
+
+class _Finder(importlib.abc.MetaPathFinder):
+    def find_spec(self, fullname: str, path: Any, target: Any = None) -> None:
+        who = _drawing()
+        if who is not None and fullname.rpartition(".")[2] == "analytic":
+            raise AnalyticReached(
+                f"construction {who} imported {fullname} while drawing: the graphical path draws, "
+                "it does not compute the answer"
+            )
+        return None
+
+
+def _hook(event: str, args: tuple[Any, ...]) -> None:
+    who = _drawing()
+    if who is None:
+        return
+    if event == "open" and args and _analytic_file(args[0]):
+        raise AnalyticReached(f"construction {who} opened {args[0]} while drawing: an analytic source")
+    if event in PROCESS_EVENTS:
+        raise AnalyticReached(f"construction {who} started a process ({event}) while drawing")
+
+
+_INSTALLED: list[bool] = []
+
+
+def install() -> None:
+    """Install the finder and the audit hook (once per process)."""
+    if not _INSTALLED:
+        sys.meta_path.insert(0, _Finder())
+        sys.addaudithook(_hook)
+        _INSTALLED.append(True)
+
+
+@contextmanager
+def drawing(construction: str) -> Iterator[None]:
+    """While open, ``construction`` draws with its analytic out of reach and the kernel sealed."""
+    install()
+    with sealed(construction):
+        yield
