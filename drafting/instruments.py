@@ -122,11 +122,12 @@ class Drafter(Logbook):
         triangle, the end of a ground line): the readings must not depend on where."""
         p = self._hand.free(p, on)
         if self._logging:
+            ins = (self.id_of(on),) if on is not None else ()
             p = shifted(self._book.next_id(), p, on)
         if draw:
             self.draw(p, cls, label)
         if self._logging:
-            self._book.record("free", p, (self.id_of(on),) if on is not None else (), label, cls)
+            self._book.record("free", p, ins, label, cls)
         return p
 
     def mark(self, p: Point, label: str | None = None, cls: LineClass = C.RESULT) -> Point:
@@ -448,13 +449,14 @@ class Drafter(Logbook):
         p = self._jitter(on.at(t))
         if self._logging:
             if free:
+                on_id = self.id_of(on)
                 p = shifted(self._book.next_id(), p, on)
             self.extend(on, p)
             if label or cls:
                 self.draw(p, cls or C.CONSTRUCTION, label)
             kind = cls or C.CONSTRUCTION
             if free:
-                self._book.record("free", p, (self.id_of(on),), label, kind)
+                self._book.record("free", p, (on_id,), label, kind)
             else:
                 amount, extra = self._amount(length_mm)
                 self._book.record(

@@ -323,10 +323,10 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
 
         # -- step 4: M by the perpendicular bisector of A₁A₂ -------------------------------------------
         # any opening over half |A₁A₂|: to a point chosen freely on the y axis
-        opening = 0.7 * g.distance(A1, A2)
         F = d.free(A1.moved(0.7 * (A2.x - A1.x), 0.7 * (A2.y - A1.y)), on=su.yaxis)
-        c1 = d.compass(A1, Span(A1, F, opening), draw=False)
-        c2 = d.compass(A2, Span(A1, F, opening), draw=False)
+        opening = Span(A1, F, g.distance(A1, F))  # the compass set to |A₁F|, wherever F is
+        c1 = d.compass(A1, opening, draw=False)
+        c2 = d.compass(A2, opening, draw=False)
         X1 = d.intersect(c1, c2, side_of=(su.yaxis, A1.moved(0.0, -10.0)))
         X2 = d.intersect(c1, c2, side_of=(su.yaxis, A1.moved(0.0, 10.0)))
         for circle in (c1, c2):  # the short arcs a draughtsman swings
