@@ -254,3 +254,48 @@ def poisoned_problems(c: Construction, poisoned: Mapping[str, Any]) -> list[str]
     if set(want) != set(poisoned):
         return [f"poisoned: other readings {sorted(set(want) ^ set(poisoned))}"]
     return [f"poisoned: {k} = {poisoned[k]}, not {v}" for k, v in want.items() if poisoned[k] != v]
+
+
+def draft_result_problems(
+    c: Construction, values: Mapping[str, Any], seeds: tuple[int, ...] = (0, 1)
+) -> list[str]:
+    """The numbers ``draft`` returns for the declared results, exactly and with a careful pencil,
+    against its own readings: a draft returning anything but what it read (a value carried along,
+    the analytic answer) is caught, even though :meth:`Construction.run` would use the readings."""
+    from constructions.guard import drawing
+    from constructions.protocol import read_results
+
+    frame = c.frame(values)
+    assert c.draft is not None
+    out = []
+    for pencil in (Pencil(), *(Pencil.careful(s) for s in seeds)):
+        try:
+            with drawing(c.name):
+                steps, raw = c.draft(values, frame, pencil)
+        except (GeometryError, UserError):
+            if pencil.sigma_mm == 0:
+                raise
+            continue  # a spoilt noisy drawing
+        read = flat(read_results(c.results, steps, raw))
+        said = flat(raw)
+        for r in c.results:
+            if r.key in said and (
+                r.key not in read or not math.isclose(said[r.key], read[r.key], rel_tol=1e-12, abs_tol=1e-12)
+            ):
+                out.append(f"{r.key}: draft returned {said[r.key]!r}, its reading gives {read.get(r.key)!r}")
+            elif r.key in said and type(raw.get(r.key, 0.0)) not in (float, int, list, tuple):
+                out.append(f"{r.key}: draft returned a {type(raw[r.key]).__name__}, not the reading's float")
+    return out
+
+
+def run_problems(c: Construction, values: Mapping[str, Any]) -> list[str]:
+    """The drawing itself refused: the kernel patched while drawing (:mod:`drafting.seal`), the
+    analytic imported or read, a process started (:mod:`constructions.guard`)."""
+    from constructions.guard import AnalyticReached
+    from drafting.seal import KernelTampering
+
+    try:
+        c.run(values, c.frame(values))
+    except (KernelTampering, AnalyticReached) as exc:
+        return [f"{type(exc).__name__}: {exc}"]
+    return []

@@ -301,3 +301,11 @@ def test_the_guard_refuses_the_analytic_while_drawing_in_process() -> None:
         Construction("reader", "reads an analytic source", (), draft=reader).run({}, None)  # type: ignore[arg-type]
     # outside a drawing nothing is refused
     assert (ROOT / "constructions" / "true_length" / "analytic.py").read_text()
+
+
+@pytest.mark.parametrize(("name", "seed"), CASES)
+def test_draft_returns_what_it_read(name: str, seed: int | None) -> None:
+    from honesty_checks import draft_result_problems
+
+    problems = draft_result_problems(DRAWN[name], _values(name, seed))
+    assert not problems, "\n".join(problems)

@@ -258,7 +258,7 @@ def evaluate(expr: str, names: dict[str, Any]) -> float:
             return abs(ev(node.args[0]))
         raise Bad(f"{expr!r}: {ast.unparse(node)} is not allowed in a given expression")
 
-    if not isinstance(expr, str) or len(expr) > 200:
+    if not isinstance(expr, str) or len(expr) > 1000:
         raise Bad(f"{expr!r} is not an expression")
     try:
         tree = ast.parse(expr, mode="eval")

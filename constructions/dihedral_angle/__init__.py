@@ -13,7 +13,7 @@ DIHEDRAL_ANGLE = Construction(
     validate=lazy("constructions.dihedral_angle.validate:validate"),
     # the auxiliary views derived from the plan move with it when the views are stacked
     layout=Layout(sheet="A3", table_w=112.0, plan_views=("plan", "plan-1", "plan-2")),
-    results=(Result("angle_deg", "deg", label="∠(ABC, ABD)", reading="angle"),),
+    results=(Result("angle_deg", "deg", label="∠(ABC, ABD)", formula="abs(angle)"),),
     sample=lazy("constructions.dihedral_angle.sampler:sample"),
     title="Angle between two faces with a common edge",
     source="Wellman, Technical Descriptive Geometry (1957): the edge-line method, by the point view of the edge",
