@@ -250,16 +250,14 @@ def read_results(results: Sequence[Result], steps: Sequence[Step], out: Mapping[
     """The draft's results ``out`` with every declared result replaced by its reading (or its
     formula of readings); a declared result without its reading is left out (the drawing did
     not read it: another kind of section, fewer auxiliary planes)."""
-    from constructions.expr import evaluate
+    from constructions.expr import evaluate, names
 
     read = {r.name: r.value for s in steps for r in s.readings}
     done = {k: (list(v) if isinstance(v, (list, tuple)) else v) for k, v in out.items()}
     for res in results:
-        if res.formula:
-            try:
-                value: float | None = evaluate(res.formula, read)
-            except Exception:
-                value = None
+        if res.formula:  # left out when a reading it needs was not taken; else it must evaluate
+            needed = [n for n in names(res.formula) if n != "abs"]
+            value: float | None = evaluate(res.formula, read) if all(n in read for n in needed) else None
         else:
             value = read.get(res.reading_name())
         name, dot, axis = res.key.rpartition(".")

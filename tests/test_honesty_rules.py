@@ -27,6 +27,8 @@ from honesty_checks import (
     source_problems,
     spread_problems,
 )
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from constructions.protocol import Construction, Result, flat, read_results
 from constructions.registry import all_constructions
@@ -309,3 +311,73 @@ def test_draft_returns_what_it_read(name: str, seed: int | None) -> None:
 
     problems = draft_result_problems(DRAWN[name], _values(name, seed))
     assert not problems, "\n".join(problems)
+
+
+# -- the tiny language and the recorded candidates --------------------------------------------------
+
+
+def test_the_tiny_language_evaluates_without_eval_and_refuses_the_rest() -> None:
+    from constructions.expr import ExprError, evaluate, names
+
+    env = {"c": 3.0, "h_c": 4.0, "P": [1.0, 2.0, 5.0], "alpha": -35.5}
+    assert evaluate("0.5*c*h_c", env) == 6.0
+    assert evaluate("abs(alpha)", env) == 35.5
+    assert evaluate("-(c - P[2]) / 2", env) == 1.0
+    assert names("0.5*c*h_c + P[1]") == ["c", "h_c", "P"]
+    for bad in (
+        "c**2",
+        "sqrt(c)",
+        "c + h_c + P[0]",
+        "__import__('os')",
+        "c.real",
+        "P[3]",
+        "c[0]",
+        "1/0",
+        "(c",
+        "c;1",
+    ):
+        with pytest.raises(ExprError):
+            evaluate(bad, env)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    cx=st.floats(-50, 50),
+    cy=st.floats(-50, 50),
+    r=st.floats(5, 40),
+    angle=st.floats(0, 179),
+    offset=st.floats(-0.9, 0.9),
+)
+def test_a_recorded_intersection_lists_both_roots_and_picks_one(
+    cx: float, cy: float, r: float, angle: float, offset: float
+) -> None:
+    """Against plain vector geometry: the line at ``offset``·r from the centre, in direction
+    ``angle``, cuts the circle in two points at ±√(r² − d²) along it from the foot."""
+    import math
+
+    from drafting.geometry import Circle, Line, Point
+    from drafting.instruments import Drafter
+
+    d = Drafter()
+    u = (math.cos(math.radians(angle)), math.sin(math.radians(angle)))
+    n = (-u[1], u[0])
+    foot = (cx + offset * r * n[0], cy + offset * r * n[1])
+    a = d.place(foot[0] - 30 * u[0], foot[1] - 30 * u[1], "plan")
+    b = d.place(foot[0] + 30 * u[0], foot[1] + 30 * u[1], "plan")
+    o = d.place(cx, cy, "plan")
+    circle = d.compass(o, (a, Point(a.x + r, a.y, "plan")))
+    p = d.intersect(d.ruler(a, b), circle, nearest_to=b)
+    op = [op for op in d._book.ops if op.op == "intersect"][-1]
+    half = math.sqrt(r * r - (offset * r) ** 2)
+    want = sorted([(foot[0] + t * u[0], foot[1] + t * u[1]) for t in (-half, half)])
+    got = sorted((q.x, q.y) for q in op.candidates)
+    assert len(got) == 2 and all(math.dist(w, g) < 1e-9 for w, g in zip(want, got, strict=True))
+    assert op.picked is not None and op.candidates[op.picked] == p
+    assert (
+        math.dist(
+            (p.x, p.y),
+            want[1] if math.dist(want[1], (b.x, b.y)) < math.dist(want[0], (b.x, b.y)) else want[0],
+        )
+        < 1e-9
+    )
+    assert isinstance(circle, Circle) and isinstance(d.ruler(a, b), Line)
