@@ -381,3 +381,29 @@ def test_a_recorded_intersection_lists_both_roots_and_picks_one(
         < 1e-9
     )
     assert isinstance(circle, Circle) and isinstance(d.ruler(a, b), Line)
+
+
+def test_no_module_outside_the_kernel_reaches_its_log() -> None:
+    """``_log``, ``_book``, ``OpLog`` and ``Logbook`` are private to ``drafting``: no module of
+    ``constructions`` or ``plates`` names them (the construction packages are held to the full
+    code check above)."""
+    import ast
+
+    from honesty_checks import PRIVATE, PRIVATE_NAMES
+
+    found = []
+    for pkg in ("constructions", "plates"):
+        for path in sorted((ROOT / pkg).rglob("*.py")):
+            if "out" in path.relative_to(ROOT).parts:
+                continue
+            for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+                name = (
+                    node.attr
+                    if isinstance(node, ast.Attribute)
+                    else node.id
+                    if isinstance(node, ast.Name)
+                    else None
+                )
+                if name in PRIVATE | PRIVATE_NAMES - {"Sealed", "SealedModule"}:
+                    found.append(f"{path.relative_to(ROOT)}:{getattr(node, 'lineno', 0)} {name}")
+    assert found == []
