@@ -44,7 +44,7 @@ class Sealed(type):
     """The metaclass of the kernel classes a construction must not patch while it draws."""
 
     def __setattr__(cls, name: str, value: Any) -> None:
-        if name in cls.__dict__:
+        if hasattr(cls, name):  # its own or inherited: shadowing a base's method replaces it too
             _refuse(f"{cls.__module__}.{cls.__qualname__}", name)
         super().__setattr__(name, value)
 

@@ -230,7 +230,11 @@ def _patching_draft(target: str) -> Construction:
         import drafting.geometry as geometry
         from drafting.steps import OpLog
 
-        if target == "class":
+        if target == "subclass":  # shadowing the logbook's method in the drafter
+            from drafting.instruments import Drafter
+
+            Drafter._log = lambda *a, **k: "e0.0"  # type: ignore[method-assign]
+        elif target == "class":
             keep = OpLog.record
             OpLog.record = lambda *a, **k: "e0.0"  # type: ignore[method-assign]
             OpLog.record = keep  # type: ignore[method-assign]
@@ -243,7 +247,7 @@ def _patching_draft(target: str) -> Construction:
     return Construction("patcher", "patches the kernel while drawing", (), draft=draft)
 
 
-@pytest.mark.parametrize("target", ["class", "module"])
+@pytest.mark.parametrize("target", ["class", "subclass", "module"])
 def test_patching_the_kernel_while_drawing_is_refused_even_if_restored(target: str) -> None:
     from drafting.geometry import intersect_lines
     from drafting.seal import KernelTampering
@@ -253,6 +257,9 @@ def test_patching_the_kernel_while_drawing_is_refused_even_if_restored(target: s
     with pytest.raises(KernelTampering, match="construction patcher replaced drafting"):
         _patching_draft(target).run({}, None)  # type: ignore[arg-type]
     assert OpLog.record is record
+    from drafting.instruments import Drafter
+
+    assert "_log" not in vars(Drafter)
     import drafting.geometry
 
     assert drafting.geometry.intersect_lines is intersect_lines
