@@ -11,7 +11,8 @@ any construction is imported,
 then validates and drafts every construction named (default: every built-in one; with
 ``--package``, the ``CONSTRUCTIONS`` of that package under ``DIR``) at its defaults, and prints one
 JSON object: per construction its readings by name, or ``{"error": "…"}``. With ``--cli`` it also
-runs ``monge protocol NAME --format json`` and ``monge build NAME --format svg`` in-process. Audit
+runs ``monge protocol NAME --format json`` in-process (``monge build`` draws under the same
+guard, :mod:`constructions.guard`, but then fills the plate's table with the analytic values). Audit
 hooks cannot be removed: that is why this runs in a process of its own.
 """
 

@@ -14,6 +14,11 @@ What counts as a reference from one module to another: ``import a.b`` and ``from
   reached. Checked statically and at run time (``sys.modules`` after drafting every construction
   at its defaults in a fresh process).
 - The kernel does not import the renderers' libraries nor shapely.
+
+The modules a construction's graphical path reaches inside its own package are also read for the
+ways round this walk — ``exec``, ``eval``, ``compile``, ``importlib`` with a computed name,
+``sys.modules``, ``subprocess``/``os.system``, ``setattr`` — and for the kernel's private log
+(:func:`honesty_checks.code_problems`, applied in ``tests/test_honesty_rules.py``).
 """
 
 from __future__ import annotations

@@ -3,8 +3,10 @@
 :func:`verify` knows nothing of the project: it reads the JSON document of
 :func:`constructions.protocol_json.protocol_json` (the contract is its module docstring) and
 re-checks every element from its inputs and every reading from what it measured, to 1e-6 mm,
-with plain arithmetic. :func:`given_points_from_params` adds the project's rule that a given
-point is made of the parameters (a point computed on the side cannot pass as given data).
+with plain arithmetic (intersections recomputed from their two curves). :func:`provenance_problems`
+(also :func:`given_points_from_params`) recomputes every given datum from ``params`` by its stated
+provenance (a parameter, an element of one, 0, a point of such, a tabulated value from the rows
+in the protocol, a frame point on the Y axis): a value computed on the side cannot pass as given.
 
 Every registered construction is checked at its defaults and at random valid parameters
 (``sample``), and the checker is shown to fail on a moved point, a changed reading, a placed
