@@ -21,6 +21,7 @@ DEMO = Construction(
     draft=lazy("constructions.monge_demo.construction:draft"),
     layout=Layout(sheet="A3", table_w=0.0, tall=False),
     results=(Result("AB"), Result("QI"), Result("(M)(I)")),
+    sample=lazy("constructions.monge_demo.sampler:sample"),
     title="True length, piercing point, rabatment",
     source="Monge, Géométrie descriptive (1799)",
 )
