@@ -4,7 +4,9 @@
 open, importing a module named ``analytic`` (``*.analytic``) is refused, so is opening an analytic
 module's source or compiled file and creating a process (``subprocess``, ``os.system``, ``os.exec*``,
 ``os.posix_spawn``, ``os.spawn*``, ``os.fork``), and the kernel is sealed
-(:mod:`drafting.seal`). The import finder and the audit hook are installed once and act only
+(:mod:`drafting.seal`). An analytic module loaded before (``monge check`` solves, then draws
+its Monte Carlo) is taken out of ``sys.modules`` and off its package while drawing, so that
+importing it is refused all the same (other threads must not use it meanwhile). The import finder and the audit hook are installed once and act only
 while a construction draws; an audit hook cannot be removed, which is why they stay, inert.
 """
 
@@ -13,6 +15,7 @@ from __future__ import annotations
 import importlib.abc
 import os
 import sys
+import types
 from collections.abc import Iterator
 from contextlib import contextmanager
 from typing import Any
@@ -69,6 +72,7 @@ def _hook(event: str, args: tuple[Any, ...]) -> None:
 
 
 _INSTALLED: list[bool] = []
+_SEEN: list[Any] = [-1, []]  #: len(sys.modules) at the last scan, and the analytic modules found
 
 
 def install() -> None:
@@ -79,9 +83,42 @@ def install() -> None:
         _INSTALLED.append(True)
 
 
+def _hide() -> list[tuple[str, types.ModuleType, types.ModuleType | None]]:
+    """Take every loaded ``*.analytic`` module out of ``sys.modules`` and off its package, so
+    that an import of one while drawing reaches the finder (a process that solved first, then
+    draws, keeps its analytic out of reach too); what was taken, to put back."""
+    hidden: list[tuple[str, types.ModuleType, types.ModuleType | None]] = []
+    if _SEEN[0] != len(sys.modules):  # a scan only when modules were loaded since the last one
+        _SEEN[:] = [len(sys.modules), [n for n in sys.modules if n.rpartition(".")[2] == "analytic"]]
+    for name in _SEEN[1]:
+        found = sys.modules.get(name)
+        if not isinstance(found, types.ModuleType):
+            continue
+        module: types.ModuleType = sys.modules.pop(name)
+        parent = sys.modules.get(name.rpartition(".")[0])
+        leaf = name.rpartition(".")[2]
+        if parent is not None and parent.__dict__.get(leaf) is module:
+            del parent.__dict__[leaf]
+        else:
+            parent = None
+        hidden.append((name, module, parent))
+    return hidden
+
+
+def _restore(hidden: list[tuple[str, types.ModuleType, types.ModuleType | None]]) -> None:
+    for name, module, parent in hidden:
+        sys.modules.setdefault(name, module)
+        if parent is not None:
+            parent.__dict__.setdefault(name.rpartition(".")[2], module)
+
+
 @contextmanager
 def drawing(construction: str) -> Iterator[None]:
     """While open, ``construction`` draws with its analytic out of reach and the kernel sealed."""
     install()
-    with sealed(construction):
-        yield
+    hidden = _hide() if _drawing() is None else []
+    try:
+        with sealed(construction):
+            yield
+    finally:
+        _restore(hidden)

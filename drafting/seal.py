@@ -67,8 +67,15 @@ class SealedModule(types.ModuleType):
         super().__delattr__(name)
 
 
+_SEEN = [-1]  #: len(sys.modules) at the last sealing
+
+
 def seal_modules(prefix: str = "drafting") -> None:
-    """Make every loaded module ``prefix`` or ``prefix.*`` a :class:`SealedModule`."""
+    """Make every loaded module ``prefix`` or ``prefix.*`` a :class:`SealedModule` (a scan only
+    when modules were loaded since the last one)."""
+    if _SEEN[0] == len(sys.modules):
+        return
+    _SEEN[0] = len(sys.modules)
     for name, module in list(sys.modules.items()):
         if (name == prefix or name.startswith(prefix + ".")) and type(module) is types.ModuleType:
             module.__class__ = SealedModule

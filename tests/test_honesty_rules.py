@@ -414,3 +414,22 @@ def test_no_module_outside_the_kernel_reaches_its_log() -> None:
                 if name in PRIVATE | PRIVATE_NAMES - {"Sealed", "SealedModule"}:
                     found.append(f"{path.relative_to(ROOT)}:{getattr(node, 'lineno', 0)} {name}")
     assert found == []
+
+
+def test_an_analytic_module_loaded_before_is_out_of_reach_while_drawing() -> None:
+    """A process that solved first (``monge check``, the API) and then draws: the analytic module
+    is in ``sys.modules``, yet importing it while drawing is refused, and it is back afterwards."""
+    import constructions.true_length.analytic as loaded
+    from constructions.guard import AnalyticReached
+
+    def draft(values: Mapping[str, Any], frame: Any, pencil: Any) -> Any:
+        from constructions.true_length import analytic  # noqa: F401 - the shortcut
+
+        return (), {}
+
+    with pytest.raises(AnalyticReached, match=r"imported constructions\.true_length\.analytic"):
+        Construction("borrower", "imports a loaded analytic", (), draft=draft).run({}, None)  # type: ignore[arg-type]
+    assert sys.modules["constructions.true_length.analytic"] is loaded
+    import constructions.true_length
+
+    assert constructions.true_length.analytic is loaded  # type: ignore[attr-defined]
