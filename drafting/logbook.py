@@ -18,6 +18,7 @@ from contextlib import AbstractContextManager, nullcontext
 from typing import Any
 
 from drafting import geometry as g
+from drafting import provenance
 from drafting.geometry import Line, Point, Shape
 from drafting.record import record
 from drafting.seal import Sealed
@@ -164,6 +165,8 @@ class Logbook(metaclass=Sealed):
         in degrees, and where it comes from (``source``, see :mod:`drafting.provenance`; ``None``:
         the parameter of the datum's own name). Returns ``value``."""
         if self._logging:
+            if source is not None:
+                provenance.check(source)
             self._book.datum(name, value, source)
         return value
 

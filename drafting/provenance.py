@@ -60,6 +60,17 @@ def rows(pairs: Sequence[tuple[float, float]]) -> list[list[float]]:
     return [[float(a), float(b)] for a, b in pairs]
 
 
+def check(source: object) -> None:
+    """TypeError unless ``source`` has one of the forms above (checked where a datum is
+    declared, so that an author learns it there; whether it holds is the verifier's task)."""
+    forms = {"value": str, "point": list, "frame": str, "table": str}
+    if not isinstance(source, dict) or len(set(source) & set(forms)) != 1:
+        raise TypeError(f"a provenance is one of {sorted(forms)} (drafting.provenance), not {source!r}")
+    (key,) = set(source) & set(forms)
+    if not isinstance(source[key], forms[key]):
+        raise TypeError(f"a provenance's {key!r} is a {forms[key].__name__}, not {source[key]!r}")
+
+
 # ----------------------------------------------------------------------------------------------
 # moving the free points (tests)
 

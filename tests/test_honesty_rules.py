@@ -433,3 +433,13 @@ def test_an_analytic_module_loaded_before_is_out_of_reach_while_drawing() -> Non
     import constructions.true_length
 
     assert constructions.true_length.analytic is loaded  # type: ignore[attr-defined]
+
+
+def test_a_datum_declared_with_a_provenance_of_no_known_form_is_refused_at_once() -> None:
+    from drafting.instruments import Drafter
+
+    d = Drafter()
+    d.datum("x", 1.0, {"value": "xy[0]"})
+    for bad in ({"formula": "sqrt(x)"}, {"value": 3.0}, {"value": "a", "frame": "Y+"}, "xy[0]"):
+        with pytest.raises(TypeError, match="provenance"):
+            d.datum("y", 1.0, bad)
