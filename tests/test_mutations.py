@@ -28,7 +28,7 @@ from honesty_checks import (
     source_problems,
 )
 
-from constructions.protocol import Construction
+from constructions.protocol import Construction, flat
 
 Check = Callable[[Construction, dict[str, Any]], list[str]]
 
@@ -319,6 +319,12 @@ def test_the_twelve_kinds_of_the_issue_are_here() -> None:
 def test_the_mutation_fails_its_named_checks(mutant: Any, kind: str) -> None:
     package, patches, checks, says = MUTATIONS[kind]
     c, root, name = mutant(kind, package, patches)
+    if checks[0] in ("protocol", "free", "results") and c.solve is not None:
+        # the shortcut works: it reads the analytic answer (monge check would show gr − an ≈ 0)
+        values = dict(c.defaults)
+        got, an = flat(c.run(values, c.frame(values))[1]), flat(c.solve(values))
+        keys = [r.key for r in c.results if r.key in got and r.key in an]
+        assert keys and all(abs(got[k] - an[k]) < 1e-9 for k in keys), {k: (got[k], an[k]) for k in keys}
     for check in checks:
         problems = _problems(check, c, root, name)
         assert problems, f"{kind}: the {check} check passes the shortcut"
