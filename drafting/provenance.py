@@ -6,8 +6,9 @@ from the parameters, so that a program outside the project can recompute it from
 - ``{"value": REF}``: a parameter (``"P"``, ``"nu"``), a component or list element of one
   (``"xy[0]"``, ``"radii[4]"``) or ``"0"``; the default, for a datum named after its parameter;
 - ``{"point": [REF, REF, REF]}``: a point of such values (``["0", "0", "Z0"]``);
-- ``{"table": NAME, "argument": REF, "factor": REF | None}``: a tabulated value, the table's
-  rows in the protocol (``tables``), interpolated at the argument (``"pchip"``: the monotone
+- ``{"table": NAME, "argument": REF, "factor": REF | None}``: a tabulated value of the table a
+  parameter names (``distortion = "aviogon-infrared-laboratory"``), the table's rows in the
+  protocol (``tables``), interpolated at the argument (``"pchip"``: the monotone
   cubic of Fritsch & Carlson, or ``"linear"``), times the factor;
 - ``{"frame": "origin" | "Y+" | "Y-"}``: a point of the frame on the Y axis, (0, 0, 0) or
   (0, ±10 · model_per_mm, 0): the ground line's points, set by the scale, not by the data.

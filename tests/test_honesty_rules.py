@@ -84,8 +84,15 @@ def test_a_tabulated_given_names_its_table_and_the_rows_are_in_the_protocol() ->
     assert src["factor"] == "exaggerate" and len(doc["tables"][src["table"]]) >= 5
     assert doc["given"]["dr"] != 0 and provenance_problems(doc) == []
     assert doc["provenance"]["r"] == {"value": "radii[4]"} and doc["provenance"]["N"] == {"frame": "origin"}
+    from constructions.abdel_messih import distortion
+
+    curve = distortion.load("aviogon-infrared-laboratory").curve  # the rows are the file's
+    assert doc["tables"][src["table"]] == [[x, y] for x, y in zip(curve.xs, curve.ys, strict=True)]
     doc["tables"][src["table"]][3][1] *= 1.01  # a row changed: the datum no longer follows
     assert any(p.startswith("given number dr") for p in provenance_problems(doc))
+    doc["tables"]["answers"] = doc["tables"].pop(src["table"])  # a table no parameter names
+    src["table"] = "answers"
+    assert any("not one a parameter names" in p for p in provenance_problems(doc))
 
 
 def test_hashish_shebls_image_coordinates_and_the_demos_data_are_parameters() -> None:

@@ -348,6 +348,8 @@ def recompute_given(name: str, src: Any, doc: Doc) -> Any:
     rows = doc.get("tables", {}).get(src["table"])
     if not isinstance(rows, list):
         raise Bad(f"the table {src['table']!r} is not in the protocol")
+    if src["table"] not in [v for v in params.values() if isinstance(v, str)]:
+        raise Bad(f"the table {src['table']!r} is not one a parameter names (a table made up on the side?)")
     if src.get("interpolation", "pchip") not in ("pchip", "linear"):
         raise Bad(f"no interpolation {src.get('interpolation')!r}")
     x = float(reference(src["argument"], params))
