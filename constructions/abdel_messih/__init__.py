@@ -3,19 +3,32 @@ an image circle, steps i)–v) of §III (:mod:`.construction`), the rays, and th
 :mod:`.analytic`, distortion tables in :mod:`.distortion`."""
 
 from constructions.abdel_messih import params
+from constructions.params import Spec, each
 from constructions.protocol import Construction, Layout, lazy
+
+#: the image pencil whose ray nearest 45° the axes plate drafts (unless ``rays`` is set): a
+#: parameter, so that the protocol can name the given θ′ as an element of it
+IMAGE_RAYS = Spec(
+    "image_rays",
+    "floats",
+    tuple(float(10 * i) for i in range(36)),
+    "image ray angles θ′ at H′ from the y′ axis (the pencil drafted unless rays is set)",
+    "deg",
+    check=each(360, "°", "angle"),
+)
 
 ABDEL_MESSIH = Construction(
     name=params.NAME,
     description=params.DESCRIPTION,
-    specs=params.SPECS,
+    specs=(*params.SPECS, IMAGE_RAYS),
     draft=lazy("constructions.abdel_messih.construction:draft"),
     solve=lazy("constructions.abdel_messih.solver:solve"),
-    validate=lazy("constructions.abdel_messih.solver:validate"),
+    validate=lazy("constructions.abdel_messih.validate:validate"),
     table=lazy("constructions.abdel_messih.solver:table"),
     # the axes plate: the side view over the map, full height beside the title block on A2
     layout=Layout(sheet="A2", table_w=130.0, plan_views=("map",), scratch=(200.0, 150.0, 300.0)),
     check=lazy("constructions.abdel_messih.check:check"),
+    sample=lazy("constructions.abdel_messih.sampler:sample"),
     title="Axes of the map ellipse of an image circle",
     source="Abdel-Messih, Projective nets, §III, Fig. 2",
 )

@@ -34,6 +34,7 @@ from drafting.core.errors import Parallel, ParamError
 from drafting.core.geometry import Circle, Ellipse, Line, Point
 from drafting.core.record import record
 from drafting.dg.monge import MongeFrame
+from drafting.tools import provenance
 from drafting.tools.instruments import EXACT, READINGS, Drafter, GivenValue, Pencil, Span
 from drafting.tools.steps import LineClass, Step, readings
 
@@ -91,6 +92,10 @@ class Given:
     dr: float = 0.0
     theta: float | None = None
     theta_image: float | None = None
+    #: where the data come from, by name (:mod:`drafting.tools.provenance`), and the tables they
+    #: interpolate; a name missing: the parameter of that name
+    sources: tuple[tuple[str, Any], ...] = ()
+    tables: tuple[tuple[str, Any], ...] = ()
 
 
 @record
@@ -156,24 +161,25 @@ def _declare(d: Drafter, given: Given, frame: MongeFrame, cm: float) -> None:
     d.declare_scale(cm, "cm")
     d.declare_view(SIDE, (frame.x0, frame.y_elev), {"Y": (1 / cm, 0.0), "Z": (0.0, -1 / cm)})
     d.declare_view(MAP, (frame.x0, frame.y_plan), {"Y": (1 / cm, 0.0), "X": (0.0, 1 / cm)})
-    d.datum("N", (0.0, 0.0, 0.0))
-    d.datum("Y+", (0.0, 10.0 * cm, 0.0))
+    d.datum("N", (0.0, 0.0, 0.0), provenance.frame("origin"))
+    d.datum("Y+", (0.0, 10.0 * cm, 0.0), provenance.frame("Y+"))
+    for table, rows in given.tables:
+        d.table(table, rows)
+    sources = dict(given.sources)
     for name in ("c", "nu", "n", "r", "dr", "theta", "theta_image"):
         if getattr(given, name) is not None:
-            d.datum(name, getattr(given, name))
+            d.datum(name, getattr(given, name), sources.get(name))
 
 
 def _y_plus(d: Drafter, at: Point) -> Point:
     """The given point Y+ (10 mm along +y from N) that sets the ground line: logged, not drawn, exact."""
-    q = at.moved(10.0, 0.0)
-    d.log("place", q, (), given="Y+")
-    return q
+    return d.given_point(at.moved(10.0, 0.0), "Y+")
 
 
 def _ray(d: Drafter, at: Point, along: Line, q: Point | None = None) -> Point:
     """The protractor's zero ray at ``at`` to ``q`` (default 10 mm along ``along``), logged; q."""
     q = _along(along, at, 10.0) if q is None else q
-    d.log("parallel", Line(at, q), (along, at))
+    d.zero_ray(at, q, along)
     return q
 
 
@@ -317,10 +323,10 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
 
         # -- step 4: M by the perpendicular bisector of A₁A₂ -------------------------------------------
         # any opening over half |A₁A₂|: to a point chosen freely on the y axis
-        opening = 0.7 * g.distance(A1, A2)
         F = d.free(A1.moved(0.7 * (A2.x - A1.x), 0.7 * (A2.y - A1.y)), on=su.yaxis)
-        c1 = d.compass(A1, Span(A1, F, opening), draw=False)
-        c2 = d.compass(A2, Span(A1, F, opening), draw=False)
+        opening = Span(A1, F, g.distance(A1, F))  # the compass set to |A₁F|, wherever F is
+        c1 = d.compass(A1, opening, draw=False)
+        c2 = d.compass(A2, opening, draw=False)
         X1 = d.intersect(c1, c2, side_of=(su.yaxis, A1.moved(0.0, -10.0)))
         X2 = d.intersect(c1, c2, side_of=(su.yaxis, A1.moved(0.0, 10.0)))
         for circle in (c1, c2):  # the short arcs a draughtsman swings
@@ -587,7 +593,23 @@ def plate_given(values: Mapping[str, Any]) -> Given:
     ray = min(pencil.angles, key=lambda t: abs(t - 45.0))
     theta, theta_image = (ray, None) if pencil.given == "map" else (None, ray)
     c, nu, n = float(values["c"]), float(values["nu"]), float(values["n"])
-    return Given(c, nu, n, r, corrected(values, r), theta, theta_image)
+    key = "rays" if pencil.given == "map" else "image_rays"
+    sources: dict[str, Any] = {
+        "r": provenance.value(f"radii[{len(radii) // 2}]"),
+        "theta" if theta is not None else "theta_image": provenance.value(
+            f"{key}[{pencil.angles.index(ray)}]"
+        ),
+        "dr": provenance.value("0"),
+    }
+    tables: tuple[tuple[str, Any], ...] = ()
+    name = values.get("distortion")
+    if name is not None:  # Δr′ tabulated: the table's rows, interpolated at r′, times K
+        curve = distortion.load(name).curve
+        tables = ((str(name), provenance.rows(list(zip(curve.xs, curve.ys, strict=True)))),)
+        factor = "exaggerate" if "exaggerate" in values else None
+        sources["dr"] = provenance.table(str(name), sources["r"]["value"], factor)
+    dr = corrected(values, r)
+    return Given(c, nu, n, r, dr, theta, theta_image, tuple(sources.items()), tables)
 
 
 def principal_point(c: float, nu: float, n: float) -> float:

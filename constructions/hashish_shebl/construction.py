@@ -29,6 +29,7 @@ from drafting.dg.surfaces import (
     line_cylinder_by_plane,
     true_length,
 )
+from drafting.tools import provenance
 from drafting.tools.instruments import EXACT, Drafter, GivenValue, Pencil, Span
 from drafting.tools.steps import LineClass, Step, readings
 
@@ -76,13 +77,15 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     Y0 = given.P[1]
     ys = [0.0, Y0]
     x, y = given.xy
-    for name, value in (("nu", given.nu), ("phi", given.phi), ("Z0", given.Z0), ("x", x), ("y", y)):
+    for name, value in (("nu", given.nu), ("phi", given.phi), ("Z0", given.Z0)):
         d.datum(name, value)
+    d.datum("x", x, provenance.value("xy[0]"))  # the image coordinates: the parameter xy's
+    d.datum("y", y, provenance.value("xy[1]"))
 
     # -- step 1: O′ and O″ -------------------------------------------------------------------
     frame.draw(d, min(ys) - 0.9 * given.Z0, max(ys) + 0.3 * given.Z0)
     origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
-    O = frame.place(d, (0.0, 0.0, given.Z0), "O")
+    O = frame.place(d, (0.0, 0.0, given.Z0), "O", source=provenance.point("0", "0", "Z0"))
     z_axis = d.ruler(origin, O.elev, C.AXIS, "Z")
     yield d.step(1, TEXTS[1])
 

@@ -41,6 +41,7 @@ from drafting.tools.pencil import (
     Pencil,
     angle_sigma,
 )
+from drafting.tools.provenance import shifted
 from drafting.tools.steps import Amount, LineClass, Reading, Step
 
 __all__ = [
@@ -147,10 +148,13 @@ class Drafter(Logbook):
         """A point chosen freely — anywhere, or anywhere ``on`` a line (the corner of a helper
         triangle, the end of a ground line): the readings must not depend on where."""
         p = self._hand.free(p, on)
+        if self._logging:
+            ins = (self.id_of(on),) if on is not None else ()
+            p = shifted(self._book.next_id(), p, on)
         if draw:
             self.draw(p, cls, label)
         if self._logging:
-            self._book.record("free", p, (self.id_of(on),) if on is not None else (), label, cls)
+            self._book.record("free", p, ins, label, cls)
         return p
 
     def mark(self, p: Point, label: str | None = None, cls: LineClass = C.RESULT) -> Point:
@@ -471,12 +475,15 @@ class Drafter(Logbook):
         t = on.param(start) + sign * mm
         p = self._jitter(on.at(t))
         if self._logging:
+            if free:
+                on_id = self.id_of(on)
+                p = shifted(self._book.next_id(), p, on)
             self.extend(on, p)
             if label or cls:
                 self.draw(p, cls or C.CONSTRUCTION, label)
             kind = cls or C.CONSTRUCTION
             if free:
-                self._book.record("free", p, (self.id_of(on),), label, kind)
+                self._book.record("free", p, (on_id,), label, kind)
             else:
                 amount, extra = self._amount(length_mm)
                 self._book.record(
@@ -499,6 +506,7 @@ class Drafter(Logbook):
     ) -> Point:
         """The intersection of two drawn elements; for two roots, the one the rule picks."""
         first, second = a, b
+        picked: tuple[tuple[Point, ...], int | None] = ((), None)  # two roots: both, and which
         if isinstance(a, Line) and isinstance(b, Line):
             p = g.intersect_lines(a, b)
         else:
@@ -513,6 +521,7 @@ class Drafter(Logbook):
             else:
                 raise GeometryError(f"no intersection routine for {type(a).__name__} and {type(b).__name__}")
             p = g.pick(roots, nearest_to=nearest_to, side_of=side_of)
+            picked = (tuple(roots), list(roots).index(p))
         p = self._jitter(p)
         if self._logging:
             for el in (a, b):
@@ -521,7 +530,9 @@ class Drafter(Logbook):
             if label or cls:
                 self.draw(p, cls or C.CONSTRUCTION, label)
             ids = (self.id_of(first), self.id_of(second))
-            self._book.record("intersect", p, ids, label, cls or C.CONSTRUCTION)
+            self._book.record(
+                "intersect", p, ids, label, cls or C.CONSTRUCTION, candidates=picked[0], picked=picked[1]
+            )
         return p
 
     def ellipse(

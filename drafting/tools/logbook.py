@@ -20,6 +20,8 @@ from typing import Any
 from drafting.core import geometry as g
 from drafting.core.geometry import Line, Point, Shape
 from drafting.core.record import record
+from drafting.core.seal import Sealed
+from drafting.tools import provenance
 from drafting.tools.steps import Amount, Element, LineClass, OpLog, Reading, Step
 
 C = LineClass
@@ -82,7 +84,7 @@ def sweep(h1: float, h2: float) -> float:
     return 180.0 if turn == -180.0 else turn
 
 
-class Logbook:
+class Logbook(metaclass=Sealed):
     """The record of a drafting: what was drawn and read, step by step, and the protocol log of
     what was done. The base of :class:`~drafting.tools.instruments.Drafter`, which does the drawing.
 
@@ -158,12 +160,34 @@ class Logbook:
 
     # -- declarations: given data, views, scale ------------------------------------------------
 
-    def datum(self, name: str, value: Any) -> Any:
+    def datum(self, name: str, value: Any, source: Any = None) -> Any:
         """Declare a given datum: a point of space as (X, Y, Z), a length in model units, an angle
-        in degrees. Returns ``value``."""
+        in degrees, and where it comes from (``source``, see :mod:`drafting.tools.provenance`; ``None``:
+        the parameter of the datum's own name). Returns ``value``."""
         if self._logging:
-            self._book.datum(name, value)
+            if source is not None:
+                provenance.check(source)
+            self._book.datum(name, value, source)
         return value
+
+    def table(self, name: str, rows: Any) -> None:
+        """Declare a table of given data (its rows ``[[argument, value], …]``) that a datum's
+        provenance interpolates (:func:`drafting.tools.provenance.table`)."""
+        if self._logging:
+            self._book.table(name, rows)
+
+    def given_point(self, p: Point, given: str) -> Point:
+        """The given point ``given`` at ``p`` as a reference of the T-square (a frame point:
+        logged, exact, not drawn)."""
+        self._log("place", p, (), given=given)
+        return p
+
+    def zero_ray(self, at: Point, q: Point, along: Line) -> Line:
+        """The protractor's zero ray from ``at`` to ``q``, set parallel to ``along`` (logged,
+        not drawn)."""
+        ray = Line(at, q)
+        self._log("parallel", ray, (along, at))
+        return ray
 
     def declare_view(
         self, name: str, origin: tuple[float, float], axes: Mapping[str, tuple[float, float]]
@@ -188,7 +212,7 @@ class Logbook:
 
     # -- recording operations ------------------------------------------------------------------
 
-    def log(
+    def _log(
         self,
         op: str,
         shape: Shape,
