@@ -7,15 +7,21 @@ changes nobody else's variant, and the same seed and list give the same files, b
 A drawn configuration is kept when
 
 - it fits the chosen sheet at 1:1 (the construction's own layout, results table beside it),
-- it is well-conditioned: at the careful draughtsman's σ the pencil Monte Carlo's 95 % half-width
-  of every quantity is at most :data:`SHARE` of the quantity's size (its magnitude, but at least
-  :data:`FLOOR_MM` sheet mm for lengths and coordinates, :data:`FLOOR_DEG` for angles),
+- its tolerances grade: the tolerance of a quantity is the 95 % half-width of the pencil Monte
+  Carlo at the careful draughtsman's σ (:data:`TOLERANCE_SAMPLES` noisy drawings), rounded to two
+  significant digits (what the key prints is what grading compares); it is *useful* at ≤ 5 % of
+  the value or ≤ 2 mm for lengths and coordinates, ≤ 5 % for areas, ≤ 3° for angles
+  (:func:`useful`). The variant is drawn at the smallest ISO 5455 scale of :data:`SCALES` (1:1,
+  2:1, 5:1) that fits the sheet and makes every tolerance useful, or else at the largest that
+  fits, where a quantity still too loose is left out and the key says so; fewer than
+  :data:`MIN_GRADED` of the quantities graded and the variant is drawn again,
 - and no earlier student (in the order of the list) has the same values;
 
 otherwise the student's generator draws again (the rejections are counted and reported).
 
-The tolerance a careful draughtsman meets, printed in the key, the CSV and the quiz, is that
-half-width, from :data:`TOLERANCE_SAMPLES` noisy drawings at the sheet's scale.
+The task on the sheet is the drawing's own step texts (the same drawing the key shows), the
+quantities to read with their codes and units; the sheet shows only the given data of step 1
+(and given points of later steps), nothing a step asks for.
 """
 
 from __future__ import annotations
@@ -36,9 +42,6 @@ from drafting.errors import GeometryError, UserError
 from drafting.record import record, replace
 from drafting.render import model as m
 
-SHARE = 0.5  #: the largest pencil half-width a well-conditioned variant allows, as a share
-FLOOR_MM = 5.0  #: … of at least this many sheet mm for lengths and coordinates
-FLOOR_DEG = 30.0  #: … and of at least this many degrees for angles
 TOLERANCE_SAMPLES = 120  #: noisy drawings per variant for its tolerances
 ATTEMPTS = 50  #: configurations drawn per student before giving up
 MAX_STUDENTS = 2000
@@ -73,6 +76,9 @@ class Variant:
     values: dict[str, Any]
     answers: tuple[Answer, ...]
     rejected: int
+    scale: str = "1:1"  #: the ISO 5455 scale the sheet and the key are drawn at
+    #: quantities not graded: code, label, tolerance (too loose) at the variant's scale
+    left_out: tuple[tuple[str, str, str], ...] = ()
 
 
 def careful_sigma() -> float:
@@ -128,30 +134,46 @@ def variant_seed(seed: int, construction: str, student_id: str) -> int:
     return int.from_bytes(digest[:8], "big")
 
 
-def _floor(unit: str, model_per_mm: float) -> float:
-    return FLOOR_DEG if unit == "deg" else FLOOR_MM * model_per_mm
+#: the enlargements (ISO 5455) a variant may be drawn at, so that its tolerances discriminate
+SCALES = ("1:1", "2:1", "5:1")
+USEFUL_SHARE = 0.05  #: a length's tolerance is useful at ≤ 5 % of the value …
+USEFUL_MM = 2.0  #: … or at ≤ 2 mm
+USEFUL_DEG = 3.0  #: an angle's at ≤ 3°
+MIN_GRADED = 0.5  #: a variant is kept when at least this share of its quantities is graded
 
 
-def _answers(
-    c: Construction, values: Mapping[str, Any], sheet: Any, sigma: float
-) -> tuple[Answer, ...] | None:
-    """The analytic answers with their tolerances, or ``None`` when the variant does not fit
-    the sheet at 1:1 or is ill-conditioned."""
+def unit_of(r: Any) -> str:
+    """The unit a quantity is graded in: ``deg``, ``mm²`` (areas) or ``mm`` (lengths, coordinates)."""
+    if r.unit == "deg":
+        return "deg"
+    return "mm²" if "area" in r.key.lower() else (r.unit or "mm")
+
+
+def useful(value: float, tolerance: float, unit: str) -> bool:
+    """Whether a tolerance discriminates: ≤ 3° for an angle, ≤ 5 % of the value (or ≤ 2 mm for a
+    length or coordinate) otherwise."""
+    if unit == "deg":
+        return tolerance <= USEFUL_DEG
+    if unit == "mm":
+        return tolerance <= max(USEFUL_SHARE * abs(value), USEFUL_MM)
+    return tolerance <= USEFUL_SHARE * abs(value)
+
+
+def rounded(tolerance: float) -> float:
+    """A tolerance to two significant digits: what the key prints is what grading compares."""
+    return float(f"{tolerance:.2g}")
+
+
+def _spread(
+    c: Construction, values: Mapping[str, Any], frame: Any, keys: Sequence[str], sigma: float
+) -> dict[str, float] | None:
+    """The pencil Monte Carlo's 95 % half-width per key at ``frame``'s scale (``None``: too many
+    spoilt drawings)."""
     from constructions.checking import monte_carlo
-    from drafting.sheet import Scale
-
-    assert c.solve is not None and c.draft is not None
-    try:
-        placed = c.place(values, sheet, Scale(1.0, "1:1"))
-    except (UserError, GeometryError):
-        return None
-    keys = [r.key for r in c.results]
-    an = flat(c.solve(values))
-    frame = placed.frame
 
     def draw(pencil: Any) -> dict[str, float]:
         got = flat(c.run(values, frame, pencil)[1])
-        return {k: got[k] for k in keys}
+        return {k: got[k] for k in keys if k in got}
 
     try:
         spread = monte_carlo(draw, sigma, TOLERANCE_SAMPLES, 0)
@@ -159,15 +181,72 @@ def _answers(
         return None
     if spread.failed > 0.05 * TOLERANCE_SAMPLES:
         return None
-    out = []
-    for r in c.results:
-        xs = sorted(spread.runs[r.key])
-        lo, hi = xs[int(0.025 * (len(xs) - 1))], xs[math.ceil(0.975 * (len(xs) - 1))]
-        half = (hi - lo) / 2
-        if half > SHARE * max(abs(an[r.key]), _floor(r.unit, frame.scale)):
+    out = {}
+    for k in keys:
+        xs = sorted(spread.runs.get(k, ()))
+        if len(xs) < 0.9 * TOLERANCE_SAMPLES:
             return None
-        out.append(Answer(r.key, r.label or r.key, an[r.key], half, r.unit))
-    return tuple(out)
+        lo, hi = xs[int(0.025 * (len(xs) - 1))], xs[math.ceil(0.975 * (len(xs) - 1))]
+        out[k] = (hi - lo) / 2
+    return out
+
+
+def graded_keys(c: Construction, values: Mapping[str, Any], frame: Any) -> list[Any]:
+    """The construction's results that this variant has: read by the drawing and solved (a cone
+    cut in an ellipse has axes, not a parabola's parameter)."""
+    assert c.solve is not None
+    an = flat(c.solve(values))
+    got = flat(c.run(values, frame)[1])
+    return [r for r in c.results if r.key in an and r.key in got and math.isfinite(an[r.key])]
+
+
+def _answers(
+    c: Construction, values: Mapping[str, Any], sheet: Any, sigma: float
+) -> tuple[str, tuple[Answer, ...], tuple[tuple[str, str, str], ...]] | None:
+    """The scale, the answers with their tolerances and the quantities left out (each with why),
+    or ``None`` when the variant does not fit the sheet at 1:1 or too few of its quantities are
+    graded at any scale of :data:`SCALES` that fits.
+
+    The scale is the smallest of :data:`SCALES` at which every quantity's tolerance is
+    :func:`useful`; where no scale that fits reaches that, the largest that fits, and the
+    quantities still too loose there are left out."""
+    from drafting.sheet import parse_scale
+
+    assert c.solve is not None and c.draft is not None
+    placed: dict[str, Any] = {}
+    for text in SCALES:
+        try:
+            placed[text] = c.place(values, sheet, parse_scale(text))
+        except (UserError, GeometryError):
+            break
+    if "1:1" not in placed:
+        return None
+    an = flat(c.solve(values))
+    results = graded_keys(c, values, placed["1:1"].frame)
+    if not results:
+        return None
+    keys = [r.key for r in results]
+    units = {r.key: unit_of(r) for r in results}
+    chosen, half = "1:1", _spread(c, values, placed["1:1"].frame, keys, sigma)
+    if half is None:
+        return None
+    for text in list(placed)[1:]:
+        if all(useful(an[k], rounded(half[k]), units[k]) for k in keys):
+            break
+        better = _spread(c, values, placed[text].frame, keys, sigma)
+        if better is None:
+            break
+        chosen, half = text, better
+    out, left = [], []
+    for r in results:
+        tol = rounded(half[r.key])
+        if useful(an[r.key], tol, units[r.key]) and tol > 0:
+            out.append(Answer(r.key, r.label or r.key, an[r.key], tol, units[r.key]))
+        else:
+            left.append((r.key, r.label or r.key, _fmt(tol, units[r.key])))
+    if len(out) < MIN_GRADED * len(results):
+        return None
+    return chosen, tuple(out), tuple(left)
 
 
 def _code(c: Construction, student: Student, seed: int) -> str:
@@ -189,12 +268,14 @@ def make_variant(
     rng = random.Random(variant_seed(seed, c.name, student.id))
     for rejected in range(ATTEMPTS):
         values = c.sample(rng)
-        answers = None if taken(values) else _answers(c, values, sheet, sigma)
-        if answers is not None:
-            return Variant(student, c.name, _code(c, student, seed), dict(values), answers, rejected)
+        got = None if taken(values) else _answers(c, values, sheet, sigma)
+        if got is not None:
+            scale, answers, left = got
+            code = _code(c, student, seed)
+            return Variant(student, c.name, code, dict(values), answers, rejected, scale, left)
     raise UserError(
-        f"{c.name}: no variant for student {student.id} fits a {sheet.size} sheet at 1:1 and is "
-        f"well-conditioned in {ATTEMPTS} draws; try a larger sheet"
+        f"{c.name}: no variant for student {student.id} fits a {sheet.size} sheet at 1:1 with "
+        f"tolerances that grade in {ATTEMPTS} draws; try the A3 sheet"
     )
 
 
@@ -287,8 +368,13 @@ def variants(
 # --- the sheets ------------------------------------------------------------------------------
 
 
-def _fmt(v: float, unit: str) -> str:
-    return (f"{v:.2f}°" if unit == "deg" else f"{v:.2f}").replace("-", "−")
+def _fmt(v: float, unit: str, d: int = 2) -> str:
+    return (f"{v:.{d}f}°" if unit == "deg" else f"{v:.{d}f}").replace("-", "−")
+
+
+def shown_unit(unit: str) -> str:
+    """A unit as the sheet prints it (``°`` for degrees)."""
+    return "°" if unit == "deg" else unit
 
 
 def _given_rows(c: Construction, values: Mapping[str, Any]) -> tuple[tuple[str, ...], ...]:
@@ -314,26 +400,37 @@ def _title(c: Construction, v: Variant, seed: int, title: str | None, key: bool)
     )
 
 
+def given_elements(steps: Sequence[Any]) -> list[Any]:
+    """What the student's sheet shows of a drawing: step 1's given data, ground line and axes,
+    and the given points placed in later steps (Hashish & Shebl's P) — nothing a step constructs."""
+    from drafting.steps import LineClass
+
+    keep = []
+    for s in steps:
+        for e in s.elements:
+            point = type(e.shape).__name__ == "Point"
+            if (s.number == 1 and e.cls in (LineClass.GIVEN, LineClass.REFERENCE, LineClass.AXIS)) or (
+                e.cls is LineClass.GIVEN and point
+            ):
+                keep.append(e)
+    return keep
+
+
 def worksheet_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: str | None) -> Any:
-    """The student's sheet: the given data placed in the views (points and the ground line
-    only), a data box, the task in words and empty answer boxes."""
+    """The student's sheet at the variant's scale: the given data placed in the views
+    (:func:`given_elements`), a data box, the task in words and the answer boxes (code, quantity,
+    unit)."""
     from drafting.layout import monge_views, tall_drawing_area
     from drafting.plate import Plate, Table
-    from drafting.sheet import Scale, default_scale_bar
-    from drafting.steps import LineClass, Step
+    from drafting.sheet import default_scale_bar, parse_scale
+    from drafting.steps import Step
 
-    placed = c.place(v.values, sheet, Scale(1.0, "1:1"))
-    keep = [
-        e
-        for s in placed.steps
-        for e in s.elements
-        if e.cls is LineClass.REFERENCE or (e.cls is LineClass.GIVEN and type(e.shape).__name__ == "Point")
-    ]
-    given = Step(1, "Given data", tuple(replace(e, step=1) for e in keep))
+    placed = c.place(v.values, sheet, parse_scale(v.scale))
+    given = Step(1, "Given data", tuple(replace(e, step=1) for e in given_elements(placed.steps)))
     at = tall_drawing_area(sheet, c.layout.table_w)[1] if c.layout.tall else "auto"
     task = Table(
         "Task",
-        tuple((line,) for line in _task(c)),
+        tuple((line,) for line in task_lines(placed.steps, v)),
         at="auto",
         height=2.5,
         header=False,
@@ -343,8 +440,8 @@ def worksheet_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: s
     answers = Table(
         "Your answers (read on the sheet)",
         (
-            ("quantity", "unit", "answer"),
-            *((a.label, "°" if a.unit == "deg" else "–", " " * 24) for a in v.answers),
+            ("code", "quantity", "unit", "answer"),
+            *((a.quantity, a.label, shown_unit(a.unit), " " * 20) for a in v.answers),
         ),
         at="auto",
         height=2.5,
@@ -362,54 +459,117 @@ def worksheet_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: s
     )
 
 
-def _task(c: Construction) -> list[str]:
+def task_words(steps: Sequence[Any], v: Variant) -> list[str]:
+    """The task: the drawing's own steps after the given one, in its words, then what to read."""
+    words = [f"Drawn at {v.scale}: construct, step by step:"]
+    words += [f"{s.number - 1}. {s.text}" for s in steps if s.number > 1]
+    reads = ", ".join(f"{a.label} [{shown_unit(a.unit)}]" for a in v.answers)
+    words.append(f"Read {reads} on the sheet (lengths in model mm: the scale bar's).")
+    return words
+
+
+def task_lines(steps: Sequence[Any], v: Variant) -> list[str]:
     from drafting.lettering import wrap
 
-    words = [*(c.steps_text or [c.description + "."])]
-    words.append("Read " + ", ".join(r.label or r.key for r in c.results) + " on the sheet.")
-    return wrap(words, 90.0, 2.5, indent="")  # 90 mm of 2.5 mm lettering
+    return wrap(task_words(steps, v), 90.0, 2.5, indent="   ")  # 90 mm of 2.5 mm lettering
 
 
 def key_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: str | None) -> Any:
-    """The solved plate at 1:1 with the answer table: analytic value and tolerance."""
+    """The solved plate at the variant's scale with the answer table: code, analytic value and
+    tolerance at the precision grading compares, and the quantities left out."""
     from drafting.plate import Table
-    from drafting.sheet import Scale
+    from drafting.sheet import parse_scale
     from plates.catalogue import PLATES, generic_def
+    from plates.grading import decimals
 
     pdef = next(
         (p for p in PLATES.values() if p.construction is c and p.sheet and p.series), None
     ) or generic_def(c)
-    plate = pdef.load()(v.values, sheet, Scale(1.0, "1:1"), _title(c, v, seed, title, key=True))
-    table = Table(
-        "Answer key (± what a careful draughtsman meets)",
-        (
-            ("quantity", "value", "±"),
-            *((a.label, _fmt(a.value, a.unit), _fmt(a.tolerance, a.unit)) for a in v.answers),
-        ),
-        at="auto",
-        height=2.5,
-        id="key",
-    )
+    scale = parse_scale(v.scale)
+    plate = pdef.load()(v.values, sheet, scale, _title(c, v, seed, title, key=True))
+    rows: list[tuple[str, ...]] = [("code", "quantity", "value", "±", "unit")]
+    for a in v.answers:
+        d = decimals(a.tolerance)
+        rows.append(
+            (a.quantity, a.label, _fmt(a.value, a.unit, d), _fmt(a.tolerance, a.unit, d), shown_unit(a.unit))
+        )
+    for code, label, tol in v.left_out:
+        rows.append((code, label, "not graded", tol, ""))
+    title = "Answer key (± what a careful draughtsman meets)"
+    table = Table(title, tuple(rows), at="auto", height=2.5, id="key")
+    table = replace(table, at=beside_tables(plate, table))
+    if v.left_out:
+        note = Table(
+            "Not graded",
+            (("± the 95 % pencil spread at the largest scale that fits: too loose to grade",),),
+            at="auto",
+            height=2.5,
+            header=False,
+            id="key-note",
+        )
+        plate = replace(plate, tables=(*plate.tables, table))
+        table = replace(note, at=beside_tables(plate, note))
     return replace(plate, tables=(*plate.tables, table), name=f"{c.name}-key")
+
+
+def beside_tables(plate: Any, table: Any) -> tuple[float, float] | str:
+    """Where ``table`` goes on ``plate``: below or beside one of its tables, or in a corner of the
+    drawing area, wholly inside the area, on no table, title block or scale bar, and on the least
+    line work; ``"auto"`` when no such place is free."""
+    from drafting.labels import Obstacles, shape_coords
+    from drafting.render.scene import layout_plate, table_size
+    from drafting.sheet import drawing_area
+
+    placement = layout_plate(plate)
+    area = drawing_area(plate.sheet)  # the whole sheet's, not the construction's fitted part
+    w, h, _ = table_size(table)
+    g = 4.0
+    cands = []
+    for r in placement.tables:
+        cands += [(r.right - w, r.bottom + g), (r.x, r.bottom + g), (r.x - g - w, r.y), (r.x, r.y - g - h)]
+    cands += [
+        (area.right - w, area.y),
+        (area.x, area.y),
+        (area.x, area.bottom - h),
+        (area.right - w, area.bottom - h),
+    ]
+    from drafting.sheet import Rect
+
+    rects = [Rect(x, y, w, h) for x, y in cands]
+    ok = [r for r in rects if area.contains(r) and not any(r.intersects(k) for k in placement.keep_out)]
+    if not ok:
+        return "auto"
+    lines = [pts for st in plate.steps for e in st.elements for pts in shape_coords(e.shape, plate.area)]
+    hits = Obstacles(lines, ()).hits([(r.x - 1, r.y - 1, r.right + 1, r.bottom + 1) for r in ok])
+    best = ok[min(range(len(ok)), key=lambda i: (hits[i], i))]
+    return (best.x, best.y)
 
 
 # --- the files -------------------------------------------------------------------------------
 
+ANSWERS_HEADER = (
+    "student", "name", "variant", "construction", "scale", "quantity", "label", "value", "tolerance", "unit"
+)  # fmt: skip
+
 
 def answers_csv(vs: Sequence[Variant]) -> str:
+    """The key as a CSV (what ``monge grade`` reads): a row per student and graded quantity."""
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["student", "variant", "construction", "quantity", "value", "tolerance", "unit"])
+    w.writerow(ANSWERS_HEADER)
     for v in vs:
         for a in v.answers:
             w.writerow(
                 [
                     v.student.id,
+                    v.student.name,
                     v.code,
                     v.construction,
+                    v.scale,
                     a.quantity,
+                    a.label,
                     f"{a.value:.6f}",
-                    f"{a.tolerance:.6f}",
+                    f"{a.tolerance:g}",
                     a.unit,
                 ]
             )
@@ -417,7 +577,10 @@ def answers_csv(vs: Sequence[Variant]) -> str:
 
 
 def quiz_xml(vs: Sequence[Variant], seed: int) -> str:
-    """A Moodle XML question bank: one numerical question per student and quantity."""
+    """A Moodle XML question bank: one numerical question per student and quantity. Moodle shows
+    a unit next to the answer box only as a separate unit field: ``showunits`` 1 (its one unit as a
+    choice on the right of the box, ``unitsleft`` 0), without penalty (``unitpenalty`` 0); the
+    question text names the unit too."""
     out = ['<?xml version="1.0" encoding="UTF-8"?>', "<quiz>"]
     out.append(
         f'  <question type="category"><category><text>$course$/Monge/seed {seed}</text></category></question>'
@@ -425,11 +588,11 @@ def quiz_xml(vs: Sequence[Variant], seed: int) -> str:
     for v in vs:
         for a in v.answers:
             name = escape(f"{v.student.id} {v.code} {a.quantity}")
+            unit = "°" if a.unit == "deg" else a.unit
             text = escape(
-                f"<p>{v.student.who}, variant {v.code} ({v.construction}): "
-                f"read {a.label} on your sheet{' in degrees' if a.unit == 'deg' else ''}.</p>"
+                f"<p>{v.student.who}, variant {v.code} ({v.construction}, drawn at {v.scale}): "
+                f"read {a.label} (code {a.quantity}) on your sheet, in {unit}.</p>"
             )
-            unit = "deg" if a.unit == "deg" else "mm"
             out += [
                 '  <question type="numerical">',
                 f"    <name><text>{name}</text></name>",
@@ -437,16 +600,30 @@ def quiz_xml(vs: Sequence[Variant], seed: int) -> str:
                 "    <defaultgrade>1</defaultgrade>",
                 "    <penalty>0</penalty>",
                 f'    <answer fraction="100"><text>{a.value:.6f}</text>'
-                f"<tolerance>{a.tolerance:.6f}</tolerance><feedback><text></text></feedback></answer>",
-                f"    <units><unit><multiplier>1</multiplier><unit_name>{unit}</unit_name></unit></units>",
+                f"<tolerance>{a.tolerance:g}</tolerance><feedback><text></text></feedback></answer>",
+                f"    <units><unit><multiplier>1</multiplier><unit_name>{escape(unit)}</unit_name></unit></units>",
                 "    <unitgradingtype>0</unitgradingtype>",
                 "    <unitpenalty>0</unitpenalty>",
-                "    <showunits>3</showunits>",
+                "    <showunits>1</showunits>",
                 "    <unitsleft>0</unitsleft>",
                 "  </question>",
             ]
     out.append("</quiz>")
     return "\n".join(out) + "\n"
+
+
+def distinct_names(names: Sequence[str]) -> list[str]:
+    """The constructions named, each once; a name given twice is refused (one student, one
+    variant of each construction, one key row per quantity)."""
+    seen: list[str] = []
+    for n in names:
+        if n in seen:
+            raise UserError(
+                f"worksheet: {n} is named twice; name each construction once (a student gets one "
+                f"variant of each, e.g. {','.join(dict.fromkeys(names))})"
+            )
+        seen.append(n)
+    return seen
 
 
 def build_worksheets(
@@ -463,7 +640,9 @@ def build_worksheets(
     from constructions.registry import get
     from drafting.render.pdf import docs_to_pdf
 
-    cs = [get(n) for n in names]
+    cs = [get(n) for n in distinct_names(names)]
+    if len({c.name for c in cs}) < len(cs):
+        distinct_names([c.name for c in cs])
     for c in cs:
         if c.sample is None or c.solve is None or not c.results:
             raise UserError(f"{c.name} has no sampler, analytic solution and results: no worksheets for it")

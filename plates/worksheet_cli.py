@@ -54,7 +54,11 @@ def subcommands(
         p.add_argument(
             "answers", metavar="DIR/answers.csv", help="the answers.csv that monge worksheet wrote"
         )
-        p.add_argument("submissions", metavar="SUBMISSIONS.csv", help="columns student,quantity,value")
+        p.add_argument(
+            "submissions",
+            metavar="SUBMISSIONS.csv",
+            help="columns student,quantity,value (and optionally variant); exit status 1 when lines are refused",
+        )
         p.add_argument(
             "--format",
             type=str.lower,
@@ -106,6 +110,17 @@ def cmd_grade(args: argparse.Namespace) -> int:
     from plates import grading
     from plates.cli import emit
 
-    marks = grading.grade(args.answers, args.submissions)
-    emit(grading.grade_csv(marks).rstrip("\n") if args.format == "csv" else grading.grade_table(marks))
+    g = grading.grade(args.answers, args.submissions)
+    for note in g.notes:
+        print(f"monge: {note}", file=sys.stderr)
+    for p in g.problems:
+        print(f"monge: submissions {args.submissions}: line {p.line}: {p.message}", file=sys.stderr)
+    emit(grading.grade_csv(g).rstrip("\n") if args.format == "csv" else grading.grade_table(g))
+    if g.problems:
+        print(
+            f"monge: {len(g.problems)} line(s) of {args.submissions} refused (above); every other line is "
+            "graded; exit status 1",
+            file=sys.stderr,
+        )
+        return 1
     return 0

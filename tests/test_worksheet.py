@@ -39,15 +39,16 @@ def test_the_four_files_and_their_pages(four: tuple[dict[str, bytes | str], list
         text = reader.pages[1].extract_text()
         assert "Blaise (s2)" in text and vs[1].code in text and "seed 7" in text
     sheet_text = pypdf.PdfReader(io.BytesIO(files["worksheets.pdf"])).pages[0].extract_text()  # type: ignore[arg-type]
-    assert "Your answers" in sheet_text and "(A)" not in sheet_text  # given data only, no construction
+    assert "Your answers" in sheet_text and "Task" in sheet_text  # no step drawn: test_worksheet_rules
     assert len({ws._frozen(v.values) for v in vs}) == 4  # distinct
 
 
 def test_answers_csv_and_quiz_agree(four: tuple[dict[str, bytes | str], list[ws.Variant]]) -> None:
     files, vs = four
     rows = list(csv.DictReader(io.StringIO(str(files["answers.csv"]))))
-    assert list(rows[0]) == ["student", "variant", "construction", "quantity", "value", "tolerance", "unit"]
-    assert len(rows) == 4 * 7
+    assert tuple(rows[0]) == ws.ANSWERS_HEADER
+    assert len(rows) == sum(len(v.answers) for v in vs)
+    assert {r["unit"] for r in rows} <= {"mm", "deg"}
     quiz = ET.fromstring(str(files["quiz.xml"]).encode())
     assert quiz.tag == "quiz"
     questions = [q for q in quiz.findall("question") if q.get("type") == "numerical"]
@@ -58,7 +59,8 @@ def test_answers_csv_and_quiz_agree(four: tuple[dict[str, bytes | str], list[ws.
         assert float(ans.findtext("text") or "nan") == pytest.approx(float(row["value"]))
         assert float(ans.findtext("tolerance") or "nan") == pytest.approx(float(row["tolerance"]))
         assert row["student"] in (q.findtext("name/text") or "")
-        assert q.findtext("units/unit/unit_name") == ("deg" if row["unit"] == "deg" else "mm")
+        assert q.findtext("units/unit/unit_name") == ("°" if row["unit"] == "deg" else "mm")
+        assert q.findtext("showunits") == "1"  # a unit field Moodle shows beside the answer box
     for v in vs:  # the key's values are the analytic solution of the student's variant
         from constructions.hashish_shebl import HASHISH_SHEBL
         from constructions.protocol import flat
@@ -84,7 +86,7 @@ def test_grading_a_submission(tmp_path: Path, four: tuple[dict[str, bytes | str]
     files, vs = four
     answers = tmp_path / "answers.csv"
     answers.write_text(str(files["answers.csv"]), encoding="utf-8")
-    a, b = vs[0].answers[0], vs[1].answers[6]
+    a, b = vs[0].answers[0], vs[1].answers[-1]
     sub = tmp_path / "sub.csv"
     sub.write_text(
         "student,quantity,value\n"
@@ -92,18 +94,13 @@ def test_grading_a_submission(tmp_path: Path, four: tuple[dict[str, bytes | str]
         f"s2,{b.quantity},{b.value + 2 * b.tolerance + 1}\n",
         encoding="utf-8",
     )
-    marks = grading.grade(answers, sub)
-    assert [m.ok for m in marks] == [True, False]
-    assert marks[1].off == pytest.approx(2 * b.tolerance + 1)
-    table = grading.grade_table(marks)
-    assert "within tolerance" in table and "off by +" in table
-    bad = tmp_path / "bad.csv"
-    bad.write_text("student,quantity,value\ns9,c,1\n", encoding="utf-8")
-    with pytest.raises(UserError, match="unknown student 's9'"):
-        grading.grade(answers, bad)
-    bad.write_text("student,quantity,value\ns1,zz,1\n", encoding="utf-8")
-    with pytest.raises(UserError, match="no quantity 'zz'"):
-        grading.grade(answers, bad)
+    g = grading.grade(answers, sub)
+    got = {(m.student, m.quantity): m for m in g.marks}
+    assert got[("s1", a.quantity)].ok and not got[("s2", b.quantity)].ok
+    assert got[("s2", b.quantity)].off == pytest.approx(2 * b.tolerance + 1)
+    assert len(g.marks) == sum(len(v.answers) for v in vs)  # every quantity of every student
+    table = grading.grade_table(g)
+    assert "within" in table and "off by +" in table and "no submission" in table
 
 
 @pytest.mark.parametrize(

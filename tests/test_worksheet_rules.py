@@ -1,0 +1,140 @@
+"""Worksheet rules, over every construction of the registry that has a sampler: worksheets build
+at several seeds; their tolerances grade; the task, the drawing and the key come from one
+drawing; the student's sheet gives away no step; every table lies on the sheet."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from constructions.protocol import flat
+from constructions.registry import builtin
+from drafting.errors import UserError
+from drafting.render.scene import layout_plate
+from drafting.sheet import Sheet, drawing_area, parse_scale
+from drafting.steps import LineClass
+from plates import worksheet as ws
+
+A3 = Sheet("A3", "landscape")
+SAMPLED = sorted(n for n, c in builtin().items() if c.sample is not None and c.solve is not None)
+SEEDS = (1, 2, 3)
+
+
+def test_the_registry_has_samplers() -> None:
+    assert {"cone-section", "cylinders-intersection", "hashish-shebl", "skew-lines"} <= set(SAMPLED)
+
+
+@pytest.fixture(scope="module", params=SAMPLED)
+def built(request: pytest.FixtureRequest) -> tuple[str, list[ws.Pages]]:
+    name = request.param
+    c = builtin()[name]
+    students = [ws.Student(f"s{k}") for k in SEEDS]
+    pages = ws.variants([c], students, 11, A3, ws.careful_sigma())
+    return name, pages
+
+
+def test_every_sampler_makes_worksheets_and_their_tolerances_grade(built: tuple[str, list[ws.Pages]]) -> None:
+    name, pages = built
+    c = builtin()[name]
+    assert len(pages) == len(SEEDS)
+    for p in pages:
+        v = p.variant
+        an = flat(c.solve(v.values))  # type: ignore[misc]
+        assert v.scale in ws.SCALES
+        assert len(v.answers) >= ws.MIN_GRADED * (len(v.answers) + len(v.left_out))
+        for a in v.answers:
+            assert a.unit in ("mm", "deg", "mm²")
+            assert a.value == pytest.approx(an[a.quantity], abs=1e-9)
+            if a.unit == "deg":
+                assert 0 < a.tolerance <= 3.0
+            elif a.unit == "mm":
+                assert 0 < a.tolerance <= max(0.05 * abs(a.value), 2.0)
+            else:
+                assert 0 < a.tolerance <= 0.05 * abs(a.value)
+            assert a.tolerance == float(f"{a.tolerance:.2g}")  # printed = compared
+
+
+def test_task_drawing_and_key_agree(built: tuple[str, list[ws.Pages]]) -> None:
+    """The task is the drawing's own steps, the quantities it asks for are the key's rows."""
+    name, pages = built
+    c = builtin()[name]
+    for p in pages:
+        v = p.variant
+        key = ws.key_plate(c, v, 11, A3, None)
+        placed = c.place(v.values, A3, parse_scale(v.scale))
+        words = ws.task_words(placed.steps, v)
+        drawn = [s.text for s in key.steps if s.number > 1]
+        assert [re.sub(r"^\d+\. ", "", w) for w in words[1:-1]] == drawn
+        assert v.scale in words[0] and key.scale.text == v.scale
+        for a in v.answers:
+            assert f"{a.label} [{ws.shown_unit(a.unit)}]" in words[-1]
+        table = next(t for t in key.tables if t.id == "key")
+        assert [r[0] for r in table.rows[1 : 1 + len(v.answers)]] == [a.quantity for a in v.answers]
+
+
+def test_the_sheet_gives_away_no_step(built: tuple[str, list[ws.Pages]]) -> None:
+    name, pages = built
+    c = builtin()[name]
+    for p in pages:
+        v = p.variant
+        sheet = ws.worksheet_plate(c, v, 11, A3, None)
+        placed = c.place(v.values, A3, parse_scale(v.scale))
+        later = {
+            e.id
+            for s in placed.steps
+            if s.number > 1
+            for e in s.elements
+            if not (e.cls is LineClass.GIVEN and type(e.shape).__name__ == "Point")
+        }
+        shown = [e for s in sheet.steps for e in s.elements]
+        assert shown and not [e.id for e in shown if e.id in later]
+        assert not [e for e in shown if e.cls in (LineClass.RESULT, LineClass.CONSTRUCTION, LineClass.RECALL)]
+
+
+def test_every_table_lies_on_the_sheet(built: tuple[str, list[ws.Pages]]) -> None:
+    name, pages = built
+    c = builtin()[name]
+    area = drawing_area(A3)
+    for p in pages[:1]:
+        for plate in (
+            ws.key_plate(c, p.variant, 11, A3, None),
+            ws.worksheet_plate(c, p.variant, 11, A3, None),
+        ):
+            for r in layout_plate(plate).tables:
+                assert area.contains(r, tol=0.01), (plate.name, r)
+
+
+def test_a_construction_named_twice_is_refused() -> None:
+    with pytest.raises(UserError, match="skew-lines is named twice"):
+        ws.build_worksheets(["skew-lines", "true-length", "skew-lines"], [ws.Student("1")], 1, A3)
+
+
+def test_hashish_shebl_tolerances_discriminate() -> None:
+    """The trial: at 1:1 the key accepted θ within ±24.5° and c within ±5.3 mm (13 %). Now a
+    quantity is graded only within the rule, else it is listed as not graded on the key (θ, read
+    with the protractor on a drawing that fits A3 only at 1:1, mostly is)."""
+    c = builtin()["hashish-shebl"]
+    vs = [ws.make_variant(c, ws.Student(str(k)), 5, A3, ws.careful_sigma()) for k in range(6)]
+    for v in vs:
+        graded = {a.quantity: a for a in v.answers}
+        left = {code for code, _, _ in v.left_out}
+        assert set(graded) | left == {r.key for r in c.results} and not set(graded) & left
+        if "theta_deg" in graded:
+            assert graded["theta_deg"].tolerance <= 3.0
+        if "c" in graded:
+            assert graded["c"].tolerance <= max(0.05 * graded["c"].value, 2.0)
+    key = ws.key_plate(c, vs[0], 5, A3, None)
+    rows = next(t for t in key.tables if t.id == "key").rows
+    assert [r[0] for r in rows if r[2] == "not graded"] == [code for code, _, _ in vs[0].left_out]
+
+
+def test_a_variant_is_enlarged_until_it_grades() -> None:
+    """A variant stays at 1:1 only when every quantity grades there or 2:1 does not fit the sheet;
+    some Hashish & Shebl variants are enlarged."""
+    c = builtin()["hashish-shebl"]
+    vs = [ws.make_variant(c, ws.Student(str(k)), 1, A3, ws.careful_sigma()) for k in range(1, 7)]
+    for v in vs:
+        if v.scale == "1:1":
+            assert not v.left_out or not c.fits(v.values, "2:1", A3)
+    assert {v.scale for v in vs} - {"1:1"}
