@@ -190,9 +190,41 @@ class Report:
     reference_name: str
     scale: str
     pencil: dict[str, Any] | None
+    #: result keys that only ``draft`` reads, and that only ``solve`` returns (not compared)
+    draft_only: tuple[str, ...] = ()
+    solve_only: tuple[str, ...] = ()
+
+    def disagreements(self) -> list[str]:
+        """Keys whose exact graphical value differs from the reference by more than
+        :func:`agree_tolerance`; with an analytic solution only (the 2× scale check is a
+        consistency report)."""
+        if self.analytic is None:
+            return []
+        return [
+            k
+            for k in self.reference
+            if k in self.graphical
+            and not abs(self.graphical[k] - self.reference[k]) <= agree_tolerance(self.reference[k])
+        ]
+
+    def verdict(self) -> list[str]:
+        """The lines after the table: DISAGREE per key beyond tolerance, the keys not shared."""
+        out = [
+            f"DISAGREE {k}: graphical {self.graphical[k]:.6f}, analytic {self.reference[k]:.6f}, "
+            f"difference {self.graphical[k] - self.reference[k]:.3g} beyond ±{agree_tolerance(self.reference[k]):.1g}"
+            for k in self.disagreements()
+        ]
+        if self.draft_only:
+            out.append(f"not compared: draft reads {', '.join(self.draft_only)}, which solve does not return")
+        if self.solve_only:
+            out.append(f"not compared: solve returns {', '.join(self.solve_only)}, which draft does not read")
+        return out
 
     def as_json(self) -> dict[str, Any]:
         return {
+            "disagree": self.disagreements(),
+            "draft_only": list(self.draft_only),
+            "solve_only": list(self.solve_only),
             "construction": self.construction,
             "scale": self.scale,
             "analytic": self.analytic,
@@ -217,6 +249,7 @@ class Report:
         for k in keys:
             a, g = cells[k]
             lines.append(f"{k:<{kw}}{a:>{w}}{g:>{w}}{self.graphical[k] - self.reference[k]:>11.1e}")
+        lines += self.verdict()
         if self.pencil:
             lines += ["", *pencil_lines(self.pencil, kw)]
         return "\n".join(lines)
@@ -246,10 +279,15 @@ def check(
         return {k: got[k] for k in keys if k in got} if keys else got
 
     graphical = read(frame)
+    draft_only: tuple[str, ...] = ()
+    solve_only: tuple[str, ...] = ()
     if c.solve is not None:
         an = flat(c.solve(values))
         analytic: dict[str, float] | None = {k: an[k] for k in graphical if k in an}
         reference, ref_name = dict(analytic or {}), "analytic"
+        drawn = flat(c.run(values, frame)[1])
+        draft_only = tuple(k for k in drawn if k not in an)
+        solve_only = tuple(k for k in an if k not in drawn)
     else:
         analytic = None
         double = MongeFrame(frame.x0, frame.y_elev, frame.y_plan, frame.scale / 2)
@@ -266,7 +304,18 @@ def check(
             analytic,
         )
         mc = pencil_report(st, pencil, samples, seed, frame)
-    return Report(c.name, analytic, graphical, reference, ref_name, scale_text(frame), mc)
+    return Report(
+        c.name, analytic, graphical, reference, ref_name, scale_text(frame), mc, draft_only, solve_only
+    )
+
+
+AGREE_ABS = 1e-6  #: exact drafting agrees with the analytic solution to 1e-9; this is the check's bar
+
+
+def agree_tolerance(value: float) -> float:
+    """How far an exact graphical value may lie from the analytic one and still agree: 1e-6,
+    relative to the value's size when that is larger than 1."""
+    return AGREE_ABS * max(1.0, abs(value))
 
 
 def study(c: Construction, values: Mapping[str, Any]) -> Study:

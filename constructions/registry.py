@@ -108,26 +108,51 @@ def from_file(name: str) -> Construction:
         raise UserError(f"{path}: not a Python file")
     module = importlib.util.module_from_spec(spec)
     sys.modules[module_name] = module
+    from constructions.guard import failure
+
     try:
         spec.loader.exec_module(module)
     except UserError:
         raise
-    except Exception as exc:
-        raise UserError(f"{path}: error while loading it: {type(exc).__name__}: {exc}") from None
-    found = {v.name: v for v in vars(module).values() if isinstance(v, Construction)}
+    except (Exception, SystemExit) as exc:
+        raise failure(path, "loading it", exc) from None
+    found = {v.name: _guard(path, v) for v in vars(module).values() if isinstance(v, Construction)}
     if wanted:
         if wanted not in found:
             raise UserError(
                 f"{path} defines no construction {wanted!r}; it defines: {', '.join(found) or 'none'}"
             )
-        return found[wanted]
+        return _not_shadowing(path, found[wanted])
     if len(found) != 1:
         names = ", ".join(found) or "none"
         raise UserError(
             f"{path}: expected one Construction at top level, found {len(found)} ({names}); "
             f"name one as {path}:NAME"
         )
-    return next(iter(found.values()))
+    return _not_shadowing(path, next(iter(found.values())))
+
+
+def _guard(path: Path, c: Construction) -> Construction:
+    """``c`` with its callables' failures blamed on the file (:mod:`constructions.guard`)."""
+    from constructions.guard import guarded
+    from drafting.record import replace
+
+    keys = ("draft", "solve", "validate", "sample", "table", "check")
+    changes = {k: guarded(path, c.name, k, getattr(c, k)) for k in keys if getattr(c, k) is not None}
+    return replace(c, **changes)
+
+
+def _not_shadowing(path: Path, c: Construction) -> Construction:
+    """Refuse a file's construction that takes a shipped construction's (or plate's) name: which
+    one a plate, a worksheet or a key names would depend on how it was called."""
+    from plates.catalogue import PLATES
+
+    if c.name in all_constructions() or c.name in PLATES:
+        raise UserError(
+            f"{path}: its construction is named {c.name!r}, the name of a shipped construction; "
+            f'give it a name of its own (e.g. name="my-{c.name}")'
+        )
+    return c
 
 
 def _by_package_name(name: str) -> Construction | None:

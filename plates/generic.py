@@ -103,6 +103,9 @@ def build(
     placed = c.place(values, sheet, scale)
     room = c.drawing_room(sheet)
     graphical: Mapping[str, Any] = placed.result  # type: ignore[assignment]
+    from constructions.guard import refuse_non_finite
+
+    refuse_non_finite(c.name, graphical)  # a plate never shows nan or inf
     rows = result_rows(c, values, graphical)
     keys = [r.key for r in c.results if r.key in flat(graphical)]
     row_steps = _reading_steps(placed.steps, keys, len(rows) - 1 - len(keys))
