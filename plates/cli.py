@@ -467,7 +467,7 @@ def cmd_check(args: argparse.Namespace) -> int:
         emit(_formatted(report.as_json(), args.format, None))
     if warning:
         print(f"monge: {warning}", file=sys.stderr)  # exit 0: the drawing is possible, just rough
-    disagree = getattr(report, "disagreements", lambda: [])()
+    disagree: list[str] = getattr(report, "disagreements", list)()
     if disagree:
         print(f"monge: DISAGREE: graphical and analytic differ in {', '.join(disagree)}", file=sys.stderr)
         return 1
