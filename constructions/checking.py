@@ -303,7 +303,11 @@ def check(
             {r.key: r.unit for r in c.results},
             analytic,
         )
-        mc = pencil_report(st, pencil, samples, seed, frame)
+        import sys
+
+        # a terminal shows the command's own ticker; a log gets a line now and then
+        quiet = bool(getattr(sys.stderr, "isatty", lambda: False)())
+        mc = pencil_report(st, pencil, samples, seed, frame, progress=None if quiet else StderrProgress())
     return Report(
         c.name, analytic, graphical, reference, ref_name, scale_text(frame), mc, draft_only, solve_only
     )

@@ -5,8 +5,8 @@ a file (``monge build ./mine.py``): an exception it raises, a ``sys.exit`` it ca
 the wrong type or a result that is not a finite number becomes a
 :class:`~drafting.errors.UserError` naming the file, the line in it and the exception, instead
 of "a bug in Monge". A :class:`~drafting.errors.GeometryError` (a drafting operation that
-failed: parallel lines, a missed intersection) passes through: the command line reports it with
-the parameters that caused it. :func:`refuse_non_finite` is the check every plate makes of its
+failed: parallel lines, a missed intersection) and any other ``ArithmeticError`` (a division by
+zero) pass through: the command line reports them with the parameters that caused them. :func:`refuse_non_finite` is the check every plate makes of its
 readings before it is drawn.
 """
 
@@ -14,12 +14,12 @@ from __future__ import annotations
 
 import math
 import traceback
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from types import TracebackType
 from typing import Any
 
-from drafting.errors import GeometryError, UserError
+from drafting.errors import UserError
 
 #: the draughtsman's word for what each callable does
 WHAT = {
@@ -34,6 +34,17 @@ WHAT = {
 
 class ConstructionFileError(UserError):
     """A construction read from a file failed in its own code."""
+
+
+def did_you_mean(name: str, known: Iterable[str]) -> str:
+    """``"; did you mean 'hashish-shebl'?"`` for the closest known names (difflib), or ``";"``:
+    what follows an unknown name before the list of known ones."""
+    import difflib
+
+    close = difflib.get_close_matches(name, list(known), n=2, cutoff=0.6)
+    if not close:
+        return ";"
+    return "; did you mean " + " or ".join(repr(c) for c in close) + "?"
 
 
 def where(tb: TracebackType | None, path: Path) -> str:
@@ -127,7 +138,7 @@ def guarded(path: Path, name: str, key: str, fn: Callable[..., Any]) -> Callable
     def call(*args: Any, **kwargs: Any) -> Any:
         try:
             out = fn(*args, **kwargs)
-        except (UserError, GeometryError):
+        except (UserError, ArithmeticError):  # GeometryError is one: named with the parameters
             raise
         except (Exception, SystemExit) as exc:
             raise failure(path, what, exc) from None

@@ -20,6 +20,7 @@ conditioning warning — is in :mod:`constructions.checking` and :mod:`construct
 
 from __future__ import annotations
 
+import math
 import sys
 import time
 from collections.abc import Callable, Mapping
@@ -69,14 +70,22 @@ class StderrProgress:
     """Progress of a long Monte Carlo on stderr: nothing during the first second, then the count
     of samples drawn, on one line."""
 
-    def __init__(self, what: str = "pencil Monte Carlo", after_s: float = 1.0) -> None:
+    def __init__(self, what: str = "pencil Monte Carlo", after_s: float = 1.0, every_s: float = 10.0) -> None:
         self.what, self.after_s, self.t0, self.shown = what, after_s, time.perf_counter(), False
+        self.every_s, self.last = every_s, -math.inf
+        self.tty = bool(getattr(sys.stderr, "isatty", lambda: False)())
 
     def __call__(self, done: int, total: int) -> None:
-        if time.perf_counter() - self.t0 < self.after_s:
+        now = time.perf_counter() - self.t0
+        if now < self.after_s:
             return
-        end = "\n" if done == total else ""
-        print(f"\r{self.what}: {done}/{total} samples", end=end, file=sys.stderr, flush=True)
+        if self.tty:  # one line, rewritten in place
+            end = "\n" if done == total else ""
+            print(f"\r{self.what}: {done}/{total} samples", end=end, file=sys.stderr, flush=True)
+        elif now - self.last >= self.every_s or (done == total and self.last > -math.inf):
+            # a log or a pipe: a plain line every every_s seconds, and the last one
+            print(f"{self.what}: {done}/{total} samples, {now:.0f} s", file=sys.stderr, flush=True)
+            self.last = now
         self.shown = done < total
 
 

@@ -145,9 +145,7 @@ def _guard(path: Path, c: Construction) -> Construction:
 def _not_shadowing(path: Path, c: Construction) -> Construction:
     """Refuse a file's construction that takes a shipped construction's (or plate's) name: which
     one a plate, a worksheet or a key names would depend on how it was called."""
-    from plates.catalogue import PLATES
-
-    if c.name in all_constructions() or c.name in PLATES:
+    if c.name in all_constructions():
         raise UserError(
             f"{path}: its construction is named {c.name!r}, the name of a shipped construction; "
             f'give it a name of its own (e.g. name="my-{c.name}")'
@@ -196,4 +194,9 @@ def get(name: str) -> Construction:
     table = all_constructions()
     if name in table:
         return table[name]
-    raise UserError(f"unknown construction {name!r}; choose one of: {', '.join(table)} (see 'monge list')")
+    from constructions.guard import did_you_mean
+
+    raise UserError(
+        f"unknown construction {name!r}{did_you_mean(name, table)} choose one of: {', '.join(table)} "
+        "(see 'monge list')"
+    )

@@ -115,7 +115,7 @@ _NON_FINITE = re.compile(r"[+-]?(?:nan|inf|infinity)", re.IGNORECASE)
 
 def parse_number(text: str) -> float | None:
     """``"42.5"``, ``"-1e3"`` → the float; ``None`` for anything else (``"6_0"``, ``"٣"``, ``"nan"``)."""
-    t = text.strip()
+    t = text.strip().replace("\u2212", "-")  # U+2212, the minus Monge itself prints
     return float(t) if _NUMBER.fullmatch(t) else None
 
 
@@ -202,12 +202,17 @@ def parse_value(spec: Spec, raw: object) -> Any:
 
 def parse_assignments(items: Iterable[str]) -> dict[str, str]:
     """``["nu=60", "P=40,30,42.5"]`` → ``{"nu": "60", "P": "40,30,42.5"}`` (one item per
-    ``--param KEY=VALUE``; a later item of a key wins)."""
+    ``--param KEY=VALUE``; a key given twice is refused: which one was meant?)."""
     out: dict[str, str] = {}
     for item in items:
         key, sep, value = item.partition("=")
         if not sep or not key.strip():
             raise UserError(f"parameter assignment {item!r}: expected KEY=VALUE, e.g. nu=60")
+        if key.strip() in out:
+            raise UserError(
+                f"parameter assignment {item!r}: {key.strip()} is given twice "
+                f"({key.strip()}={out[key.strip()]} and {item.strip()}); give it once"
+            )
         out[key.strip()] = value.strip()
     return out
 

@@ -250,5 +250,10 @@ PLATES = Catalogue(_PAPERS)
 
 def plate(name: str) -> PlateDef:
     if name not in PLATES:
-        raise UserError(f"unknown plate {name!r}; choose one of: {', '.join(PLATES)} (see 'monge list')")
+        from plates.odd_input import did_you_mean
+
+        raise UserError(
+            f"unknown plate {name!r}{did_you_mean(name, PLATES)} choose one of: {', '.join(PLATES)} "
+            "(see 'monge list')"
+        )
     return PLATES[name]

@@ -427,6 +427,8 @@ def cmd_check(args: argparse.Namespace) -> int:
     _drawable(c, "check")
     sigma = pencil_sigma(args.pencil)
     noisy = sigma is not None and sigma > 0
+    if args.target is not None and not args.target.strip():
+        raise UserError("--target '': give NAME=HALF_WIDTH pairs, e.g. --target c=1,theta=5")
     studies = bool(args.budget or args.target)
     for option, value in (("--samples", args.samples), ("--seed", args.seed)):
         if value is not None and not noisy and not studies:
@@ -558,6 +560,11 @@ def _usage_hint(argv: Sequence[str], message: str) -> str:
         return f"; --param took {taken[0]!r} as its KEY=VALUE: was that NAME? (--param takes one KEY=VALUE)"
     if "unrecognized arguments" in message and any("=" in a and not a.startswith("-") for a in argv):
         return "; --param takes one KEY=VALUE: repeat it for more (--param nu=35 --param phi=70)"
+    wrong = re.search(r"invalid choice: '([^']*)'", message)
+    if wrong and "COMMAND" in message:
+        from plates.odd_input import did_you_mean
+
+        return did_you_mean(wrong.group(1), COMMANDS).removeprefix(";")
     return ""
 
 
@@ -571,6 +578,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"{prog}: {exc.message}{_usage_hint(argv, exc.message)} (see '{prog} --help')", file=sys.stderr)
         return 2
     try:
+        from plates.odd_input import check_source_date_epoch
+
+        check_source_date_epoch()
         return COMMANDS[args.command](args)
     except UserError as exc:
         print(f"monge: {cli_words(' '.join(str(exc).split()))}", file=sys.stderr)

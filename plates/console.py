@@ -28,6 +28,8 @@ class _OutputLost(Exception):
 def emit(text: str) -> None:
     """Write ``text`` and a newline to standard output, flushed, so that a full disk or a closed
     pipe is noticed here (and reported in one line by :func:`main`)."""
+    if sys.stdout is None:  # `monge list >&-`: no standard output to write to, nothing to say
+        return
     try:
         sys.stdout.write(text + "\n")
         sys.stdout.flush()

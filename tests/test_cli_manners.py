@@ -234,10 +234,30 @@ def test_geometry_error_names_the_parameters_given(
     assert not (tmp_path / "out").exists()
 
 
-def test_a_bug_is_one_line_with_its_own_status(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_a_bug_in_a_construction_file_is_the_files(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A user's file that raises is a user error naming the file and line (issue 28.4), not a bug."""
     mine = tmp_path / "mine.py"
     mine.write_text(MINE, encoding="utf-8")
     code, _, err = run(capsys, "check", str(mine), "--param", "k=13")
+    assert code == 2
+    line = one_line(err)
+    assert (
+        f"{mine}, line 9, in draft" in line and "ValueError: a bug" in line and "internal error" not in line
+    )
+
+
+def test_a_bug_is_one_line_with_its_own_status(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from plates import cli
+
+    def broken(args: object) -> int:
+        raise ValueError("a bug")
+
+    monkeypatch.setitem(cli.COMMANDS, "list", broken)
+    code, _, err = run(capsys, "list")
     assert code == 70
     line = one_line(err)
     assert "internal error" in line and "ValueError: a bug" in line and "MONGE_DEBUG=1" in line

@@ -374,7 +374,7 @@ def _validate(**overrides: str) -> None:
             [
                 "cones Γ1 (ν = 30°) and Γ2 (φ = 40°) share no real generator",
                 "ν + φ = 70° < 90°",
-                "ν + φ ≥ 90°",
+                "choose ν + φ > 90° (at ν + φ = 90° it solves but cannot be drawn)",
             ],
         ),
         ({"Z0": "0"}, "Z0", ["Z0=0", "> 0"]),

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
 
+from constructions.hashish_shebl.params import BOUND
 from drafting import geometry as g
 from drafting.errors import GeometryError
 from drafting.geometry import Line, Point
@@ -97,7 +98,7 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
     except NoCommonGenerator:  # in the paper's words
         raise NoCommonGenerator(
             f"cones Γ1 (ν = {given.nu:g}°) and Γ2 (φ = {given.phi:g}°) share no real generator: "
-            f"ν + φ = {given.nu + given.phi:g}° < 90°; choose ν + φ ≥ 90°"
+            f"ν + φ = {given.nu + given.phi:g}° < 90°; {BOUND}"
         ) from None
     D = cut.D
     if d.logging:  # the camera axis, drawn: the construction goes on from D
@@ -169,7 +170,7 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
         raise GeometryError(
             f"ν + φ = {given.nu + given.phi:g}°: the camera axis lies in the YZ plane, so the image plane ρ "
             "is seen edge-on in the elevation and step 8 cannot revolve it about v_ρ into YZ "
-            "(either way is a quarter turn); choose ν + φ > 90°"
+            f"(either way is a quarter turn); {BOUND}"
         )
     rA = rabat(d, rho.v, A.elev, xa_mm, "(A)")
     rP1 = rabat(d, rho.v, P1.elev, xp_mm, "(P₁)")

@@ -11,6 +11,9 @@ from __future__ import annotations
 
 from drafting.params import Spec, between, each, half_open_interval, open_interval
 
+#: the ν + φ bound, in the words of the parameter check and of the drawing alike
+BOUND = "choose ν + φ > 90° (at ν + φ = 90° it solves but cannot be drawn)"
+
 NAME = "hashish-shebl"
 DESCRIPTION = "Hashish & Shebl (1989): focal length c, image point P1, (x1, y1) and swing θ of a tilted photo"
 
@@ -32,7 +35,7 @@ SPECS: tuple[Spec, ...] = (
         "phi",
         "float",
         40.0,
-        "angle φ of the camera axis with the Y axis (ν + φ ≥ 90°)",
+        "angle φ of the camera axis with the Y axis (ν + φ ≥ 90°; > 90° to draw)",
         "deg",
         check=half_open_interval(0, 90),
     ),

@@ -13,6 +13,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from constructions.hashish_shebl import analytic
+from constructions.hashish_shebl.params import BOUND
 from constructions.hashish_shebl.params import DESCRIPTION as DESCRIPTION
 from constructions.hashish_shebl.params import NAME as NAME
 from constructions.hashish_shebl.params import SPECS as SPECS
@@ -51,13 +52,15 @@ PAPER: dict[str, dict[str, Any]] = {
 
 
 def check_cones(nu: float, phi: float, key: str = "phi") -> None:
-    """§3.2 step 2: Γ1 and Γ2 share real generators only if ν + φ ≥ 90°."""
+    """§3.2 step 2: Γ1 and Γ2 share real generators only if ν + φ ≥ 90°. At ν + φ = 90° the
+    analytic solution exists (the camera axis in the YZ plane) but step 8 cannot draw it: the
+    bound is stated alike here, on the parameter and in the drawing (:data:`params.BOUND`)."""
     if nu + phi < 90:
         raise ParamError(
             key,
             phi,
             f"cones Γ1 (ν = {nu:g}°) and Γ2 (φ = {phi:g}°) share no real generator: "
-            f"ν + φ = {nu + phi:g}° < 90°; choose ν + φ ≥ 90°",
+            f"ν + φ = {nu + phi:g}° < 90°; {BOUND}",
         )
 
 
