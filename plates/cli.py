@@ -564,7 +564,8 @@ def _usage_hint(argv: Sequence[str], message: str) -> str:
     if wrong and "COMMAND" in message:
         from plates.odd_input import did_you_mean
 
-        return did_you_mean(wrong.group(1), COMMANDS).removeprefix(";")
+        hint = did_you_mean(wrong.group(1), COMMANDS)
+        return "" if hint == ";" else hint
     return ""
 
 
