@@ -14,7 +14,10 @@ of position, while the same comparison with the last step missing must exceed it
 from __future__ import annotations
 
 import io
+import os
 import re
+import shutil
+import subprocess
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -213,12 +216,13 @@ def test_labels_are_text_where_placed() -> None:
         at = t.dxf.align_point
         assert t.dxf.height == pytest.approx(lab.height * p.scale.model_per_mm)
         assert (at.x, at.y) == pytest.approx((X, Y), abs=1e-9), lab.text
-    # the markup of h_ρ becomes a Unicode subscript: plain TEXT every viewer draws
-    assert dxf.dxf_text("h_ρ") == "hᵨ"
-    assert dxf.dxf_text("x_{12}") == "x₁₂"
-    assert dxf.dxf_text("P₁″") == "P₁″"
-    assert dxf.dxf_text("X_P₁") == "X_P₁"  # no Unicode subscript P: the markup as written
-    assert "hᵨ" in {t.dxf.text for t in doc.modelspace().query("TEXT")}
+    # the markup and the characters LibreCAD's fonts lack are written on the line, in ASCII
+    assert dxf.dxf_text("h_ρ") == "hρ"
+    assert dxf.dxf_text("x_{12}") == "x12"
+    assert dxf.dxf_text("P₁″") == 'P1"'
+    assert dxf.dxf_text("X_P₁") == "XP1"
+    assert dxf.dxf_text("A′ −5 H|1") == "A' -5 H/1"
+    assert "hρ" in {t.dxf.text for t in doc.modelspace().query("TEXT")}
 
 
 def test_oa_of_fig5_measures_c() -> None:
@@ -375,3 +379,56 @@ def test_dxf_bytes_identical_across_hash_seeds(tmp_path: Path) -> None:
         )
         outs.append((out / "demo.dxf").read_bytes())
     assert outs[0] == outs[1]
+
+
+# -- outside readers: LibreCAD ---------------------------------------------------------------------
+
+LFF = Path("/usr/share/librecad/fonts/iso3098.lff")
+READERS = ("hashish-shebl", "true-length", "skew-lines", "abdel-messih-axes", "hashish-shebl-fig1")
+
+
+def _texts(doc: Any) -> set[str]:
+    out: set[str] = set()
+    for layout in [doc.modelspace(), *doc.layouts]:
+        for t in layout.query("TEXT MTEXT"):
+            out.add(t.dxf.text if t.dxftype() == "TEXT" else t.text)
+    return out
+
+
+@pytest.mark.skipif(not LFF.is_file(), reason="LibreCAD's fonts are not installed (apt install librecad)")
+@pytest.mark.parametrize("name", READERS)
+def test_every_character_is_in_librecads_font(name: str) -> None:
+    """LibreCAD draws ◆ for a character its font lacks: every TEXT is in iso3098.lff's glyphs."""
+    import re
+
+    glyphs = {int(h, 16) for h in re.findall(r"^\[#?([0-9A-Fa-f]{4,5})\]", LFF.read_text("utf-8"), re.M)}
+    missing = {ch for text in _texts(read(name)) for ch in text if ch != " " and ord(ch) not in glyphs}
+    assert not missing, "".join(sorted(missing))
+
+
+def test_header_extents_and_limits_are_the_sheet() -> None:
+    p = plate("hashish-shebl")
+    doc = read("hashish-shebl")
+    k = p.scale.model_per_mm
+    w, h = k * p.sheet.width, k * p.sheet.height
+    assert tuple(doc.header["$EXTMIN"])[:2] == (0.0, 0.0)
+    assert tuple(doc.header["$EXTMAX"])[:2] == pytest.approx((w, h))
+    assert tuple(doc.header["$LIMMAX"]) == pytest.approx((w, h))
+    assert tuple(doc.header["$PLIMMAX"]) == pytest.approx((p.sheet.width, p.sheet.height))
+
+
+@pytest.mark.skipif(
+    shutil.which("librecad") is None, reason="LibreCAD is not installed (apt install librecad)"
+)
+def test_librecad_prints_the_plate_to_an_a3_pdf(tmp_path: Path) -> None:
+    src = tmp_path / "hs.dxf"
+    src.write_text(dxf_text("hashish-shebl"), encoding="utf-8")
+    env = {**os.environ, "QT_QPA_PLATFORM": "offscreen", "XDG_RUNTIME_DIR": str(tmp_path)}
+    subprocess.run(
+        ["librecad", "dxf2pdf", "-a", str(src)], cwd=tmp_path, env=env, capture_output=True, timeout=120
+    )
+    pdf = tmp_path / "hs.pdf"
+    assert pdf.is_file() and pdf.stat().st_size > 20_000  # the drawing, not an empty page
+    if shutil.which("pdfinfo"):
+        info = subprocess.run(["pdfinfo", str(pdf)], capture_output=True, text=True).stdout
+        assert "(A3)" in info

@@ -25,9 +25,10 @@ What the drawing holds
   2.54 mm dash) 24 d / 2.54 · k, the auxiliary lines' ``DOT`` (a 0.508 mm period) 4.1 d / 0.508 · k;
   ``$LTSCALE`` = 1 and ``$PSLTSCALE`` = 0, so the dashes have
   their ISO length on paper both in model space and through the viewport.
-- **Labels** are TEXT (the ``_x`` subscript markup of :mod:`drafting.lettering` as Unicode
-  subscripts: :func:`dxf_text`) in the text style ``MONGE`` (DejaVu Sans, which has every Greek
-  letter, prime and subscript digit the papers use), at the labels' cap height, centred where
+- **Labels** are TEXT in characters LibreCAD's fonts have (:func:`dxf_text`: subscripts on the
+  line, primes as ``'`` ``"``, U+2212 as ``-``) in the text style ``ISO3098`` (LibreCAD draws it
+  with its ``iso3098`` font, which has the Greek letters; other readers with the style's font,
+  DejaVu Sans), at the labels' cap height, centred where
   :mod:`drafting.labels` placed them. The sheet's lettering is TEXT in paper space.
 - **Points** are a cross (and a ring for a result) as on the sheet, plus a POINT entity at the
   exact position; every labelled element's entities carry XDATA ``MONGE``: the element's id and
@@ -58,7 +59,9 @@ if TYPE_CHECKING:
 __all__ = ["APPID", "FONT", "STYLE", "backend", "dxf_document", "layer_name", "write_dxf"]
 
 APPID = "MONGE"  #: XDATA application id: (element id, label) of labelled elements
-STYLE = "MONGE"  #: the text style of labels and lettering
+#: the text style of labels and lettering: LibreCAD draws a style by the name of its own font
+#: (``iso3098.lff``, ISO 3098 lettering with Greek), other readers by :data:`FONT`
+STYLE = "ISO3098"
 FONT = "DejaVuSans.ttf"
 #: per line class: ezdxf's metric standard linetype (pattern × 2.54), the ISO 128 length (in
 #: line widths d) of its first dash (DOT: of its period), and that length in the linetype, mm
@@ -116,21 +119,37 @@ def _aci(colour: str) -> int:
     return min(range(1, 256), key=lambda i: (dist(i), i))
 
 
-_SUB = dict(
-    zip("0123456789+-=()aehijklmnoprstuvxβγρφχ−", "₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓᵦᵧᵨᵩᵪ₋", strict=True)
-)
-_SUP = dict(zip("0123456789+-=()ni−", "⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿⁱ⁻", strict=True))
+#: characters Monge letters that LibreCAD's ``iso3098`` font lacks (it draws ◆ for them), and
+#: what the DXF writes instead; subscripts and superscripts are written on the line
+READER_SAFE = {
+    "′": "'",
+    "″": '"',
+    "‴": "'\"",
+    "−": "-",
+    "–": "-",
+    "—": "-",
+    "|": "/",
+    "·": "×",
+    "§": "S",
+    "∠": "<",
+    "…": "...",
+    "⊥": "perp.",
+    "∥": "//",
+    **dict(
+        zip("₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓᵦᵧᵨᵩᵪ", "0123456789+-=()aehijklmnoprstuvxβγρφχ", strict=True)
+    ),
+    **dict(zip("⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁿⁱ", "0123456789+-=()ni", strict=True)),
+}
 
 
 def dxf_text(text: str) -> str:
-    """A label's text for DXF TEXT: the ``_x`` / ``_{xy}`` markup of :mod:`drafting.lettering` as
-    Unicode subscripts (``h_ρ`` → ``hᵨ``, ``P₁`` stays), which every viewer draws; a subscript
-    without a Unicode form keeps its markup as written (``X_P₁``: MTEXT stacking would be the
-    alternative, but ezdxf's own viewer draws it wrong)."""
-    levels = lettering.runs(text)
-    if all(level == 0 or ch in (_SUB if level < 0 else _SUP) for ch, level in levels):
-        return "".join(ch if level == 0 else (_SUB if level < 0 else _SUP)[ch] for ch, level in levels)
-    return text
+    """A label's or the sheet's text for DXF TEXT, in characters LibreCAD's fonts have: the
+    ``_x`` / ``_{xy}`` markup of :mod:`drafting.lettering` written on the line (``h_ρ`` → ``hρ``),
+    primes as ``'`` and ``"``, U+2212 as ``-`` (:data:`READER_SAFE`); Greek, ° and ± stay. The
+    exact label is in the entity's XDATA. (MTEXT's stacking would keep subscripts, but LibreCAD
+    draws its codes as text and ezdxf's own viewer draws them wrong.)"""
+    flat = "".join(ch for ch, _ in lettering.runs(text))
+    return "".join(READER_SAFE.get(ch, ch) for ch in flat)
 
 
 @contextmanager
@@ -407,6 +426,16 @@ def _build(plate: Plate, cache: dict[str, Any] | None) -> Drawing:
     doc.layers.get("VIEWPORT").dxf.plot = 0
     msp.reset_extents((0.0, 0.0, 0.0), (k * doc_m.width, k * doc_m.height, 0.0))
     psp.reset_extents((0.0, 0.0, 0.0), (doc_m.width, doc_m.height, 0.0))
+    # the header's extents and limits, which readers zoom and print to: the sheet (model space: at
+    # the plate's scale); ezdxf leaves $EXTMIN/$EXTMAX at ±1e20 and $LIMMAX at 420 × 297
+    doc.header["$EXTMIN"] = (0.0, 0.0, 0.0)
+    doc.header["$EXTMAX"] = (k * doc_m.width, k * doc_m.height, 0.0)
+    doc.header["$LIMMIN"] = (0.0, 0.0)
+    doc.header["$LIMMAX"] = (k * doc_m.width, k * doc_m.height)
+    doc.header["$PEXTMIN"] = (0.0, 0.0, 0.0)
+    doc.header["$PEXTMAX"] = (doc_m.width, doc_m.height, 0.0)
+    doc.header["$PLIMMIN"] = (0.0, 0.0)
+    doc.header["$PLIMMAX"] = (doc_m.width, doc_m.height)
     doc.set_modelspace_vport(height=k * doc_m.height, center=(k * doc_m.width / 2, k * doc_m.height / 2))
     return doc
 
