@@ -255,7 +255,8 @@ class _Painter:
 def docs_to_pdf(
     docs: Sequence[m.Doc], *, title: str = "", author: str = "", subject: str = "", keywords: str = ""
 ) -> bytes:
-    """One PDF, a page per render-model document, each page the size of its document (mm)."""
+    """One PDF, a page per render-model document, each page the size of its document (mm), with
+    ``/ViewerPreferences << /PrintScaling /None >>`` (print at 100 %, not fitted to the paper)."""
     if not docs:
         raise ValueError("a PDF needs at least one page")
     from reportlab import rl_config
@@ -273,6 +274,8 @@ def docs_to_pdf(
     c.setKeywords(keywords)
     c.setCreator(CREATOR)
     c.setProducer(CREATOR)
+    # a plate is at its scale only when printed at 100 %: ask viewers not to fit it to the page
+    c.setViewerPreference("PrintScaling", "None")
     for doc in docs:
         c.setPageSize((doc.width * PT_PER_MM, doc.height * PT_PER_MM))
         c.saveState()
