@@ -73,17 +73,19 @@ class Table:
     height: float = 2.5
     header: bool = True
     id: str = ""  #: stable id; empty: ``table-K`` by position in :attr:`Plate.tables`
-    #: per row, the step whose reading fills it (0: known from the start); with ``read_column``
-    #: the cells a step series has not read yet show "…" (see :meth:`upto`)
+    #: per row, the step whose reading fills it (0: known from the start); the value cells (from
+    #: ``read_column`` on) of a row a step series has not read yet show "…" (see :meth:`upto`)
     row_steps: tuple[int, ...] = ()
     read_column: int = 1
 
     def upto(self, k: int) -> Table:
-        """The table as it stands after step ``k``: readings of later steps not yet taken."""
+        """The table as it stands after step ``k``: rows read in later steps show "…" in every
+        value column — the graphical reading not yet taken, and the analytic and the paper's
+        value, which would give the answer away before the step that reads it."""
         if not self.row_steps:
             return self
         rows = tuple(
-            row if step <= k else tuple("…" if i == self.read_column else c for i, c in enumerate(row))
+            row if step <= k else tuple("…" if i >= self.read_column and c else c for i, c in enumerate(row))
             for row, step in zip(self.rows, self.row_steps, strict=True)
         )
         return replace(self, rows=rows)

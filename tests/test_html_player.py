@@ -245,7 +245,7 @@ def test_results_table_fills_in_per_step() -> None:
     for k, g in states.items():
         letters = [e.attrs.get("aria-label") for e in g.iter()]
         assert (letters.count(c) == 2) is (k >= 8), k  # graphical and analytic once read
-        assert (letters.count(c) == 1) is (k < 8), k
+        assert (letters.count(c) == 0) is (k < 8), k  # neither before: no answer shown early
     cells = [e for e in by_id(tree(HS), "protocol").iter() if "data-read-step" in e.attrs]
     assert {(e.attrs["data-read-step"], e.attrs["data-value"]) for e in cells} >= {("8", c), ("9", "20.03°")}
 
@@ -425,6 +425,35 @@ def test_toggles(page: Any, browser: Browser) -> None:
     hidden = fig.evaluate(TOGGLED, "hidden")
     assert hidden["n"] > 0 and hidden["hidden"] == hidden["n"]
     fig.close()
+
+
+def test_space_ticks_a_focused_checkbox(page: Any) -> None:
+    """Space on a focused toggle ticks it (and does not start the player)."""
+    page.keyboard.press("End")
+    box = 'input[data-toggle="construction"]'
+    page.focus(box)
+    page.keyboard.press("Space")
+    assert not page.is_checked(box)
+    assert page.get_attribute("#play", "aria-pressed") == "false"
+    assert page.evaluate(TOGGLED, "construction")["hidden"] > 0
+    page.keyboard.press("Space")
+    assert page.is_checked(box)
+    page.focus("#slider")
+
+
+def test_no_answer_shows_before_its_step(page: Any) -> None:
+    """The pane's results table shows no value of a row, analytic or graphical, before the step
+    that reads it."""
+    values = """() => [...document.querySelectorAll("#protocol table.results tr")].map(
+        (tr) => [...tr.children].map((td) => td.textContent))"""
+    page.keyboard.press("Home")
+    rows = page.evaluate(values)
+    c_row = next(r for r in rows if r and r[0] == "c")
+    assert all(cell == "…" for cell in c_row[1:] if cell), c_row
+    assert "24.976" not in " ".join(" ".join(r) for r in rows)
+    page.keyboard.press("End")
+    c_row = next(r for r in page.evaluate(values) if r and r[0] == "c")
+    assert c_row.count("24.976") == 2, c_row
 
 
 def _viewbox(page: Any) -> list[float]:

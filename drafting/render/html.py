@@ -9,11 +9,13 @@ results table, a small script and its CSS. No external reference, no network, no
 What it does
 ------------
 - First / previous / next / last, play at :data:`PACE_MS` (1.5 s) a step, a slider; keys ← → Home
-  End and Space. Step k shows steps 1…k with step k highlighted as on step plate k (stroke
+  End and Space (Space on a focused checkbox ticks it). Step k shows steps 1…k with step k highlighted as on step plate k (stroke
   :data:`~drafting.render.style.HIGHLIGHT`); later steps are not displayed (``display: none``).
 - The pane ``#protocol`` beside the drawing shows the protocol of steps 1…k, the current one
-  marked, and the results table with the readings taken so far (the rest "…"); the sheet's own
-  results table fills in the same way (:meth:`drafting.plate.Table.upto`: one copy per step).
+  marked, and the results table with the readings taken so far: a row read in a later step shows
+  "…" in every value column, analytic and paper's too, so no answer shows before its step; the
+  sheet's own results table fills in the same way (:meth:`drafting.plate.Table.upto`, as on
+  the step plates: one copy per step).
 - Toggles for construction, auxiliary, hidden and recall lines and for labels; zoom by wheel and
   pan by drag, with a reset (button ``#reset`` or key 0).
 - Printing prints the full plate at scale: every step, no highlight, the SVG ``W mm × H mm`` on
@@ -148,7 +150,7 @@ def _results(tables: tuple[Table, ...]) -> str:
             cells = []
             for j, cell in enumerate(row):
                 text = _marked(cell)
-                if step > 0 and j == t.read_column:
+                if step > 0 and j >= t.read_column and cell:  # every value, hidden until its step
                     value = html.escape(cell)
                     cells.append(f'<{tag} data-read-step="{step}" data-value="{value}">{text}</{tag}>')
                 else:
@@ -288,12 +290,14 @@ _JS = """
   document.addEventListener("keydown", function (e) {
     if (e.altKey || e.ctrlKey || e.metaKey) { return; }
     if (e.target === slider && e.key !== " ") { return; }  // the slider moves itself
+    if (e.key === " " && e.target && e.target.type === "checkbox") { return; }  // Space ticks it
     var act = {ArrowLeft: function () { go(pos - 1); }, ArrowRight: function () { go(pos + 1); },
       Home: function () { go(1); }, End: function () { go(n); }, " ": toggle, "0": reset}[e.key];
     if (act) { e.preventDefault(); act(); }
   });
   document.addEventListener("keyup", function (e) {
-    if (e.key === " ") { e.preventDefault(); }  // a focused button must not click on Space too
+    // a focused button must not click on Space too; a focused checkbox toggles on Space's keyup
+    if (e.key === " " && !(e.target && e.target.type === "checkbox")) { e.preventDefault(); }
   });
 
   Array.prototype.forEach.call(document.querySelectorAll("input[data-toggle]"), function (box) {
