@@ -163,5 +163,5 @@ def test_series_table_shows_only_what_has_been_read() -> None:
     seventh = {r[0]: r for r in plate.prefix(7).tables[0].rows}
     assert seventh["c"][1] == "…" and seventh["θ"][1] == "…"
     assert seventh["X_P₁"][1] == rows["X_P₁"][1] != "…"
-    assert seventh["c"][2] == rows["c"][2]  # the analytic column is known from the start
+    assert seventh["c"][2] == "…" != rows["c"][2]  # nor the analytic value: no answer before its step
     assert plate.prefix(9).tables == plate.tables
