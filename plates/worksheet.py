@@ -383,7 +383,12 @@ def _given_rows(c: Construction, values: Mapping[str, Any]) -> tuple[tuple[str, 
             return ", ".join(g(x) for x in v)
         return f"{v:g}".replace("-", "−") if isinstance(v, float) else str(v)
 
-    return (("given", "value", "unit"), *((s.key, g(values[s.key]), s.unit or "–") for s in c.specs))
+    def unit(s: Any) -> str:  # model lengths are mm on a worksheet; counts have no unit
+        if s.unit:
+            return shown_unit(s.unit)
+        return "mm" if s.kind in ("vector", "float", "floats") else "–"
+
+    return (("given", "value", "unit"), *((s.key, g(values[s.key]), unit(s)) for s in c.specs))
 
 
 def _title(c: Construction, v: Variant, seed: int, title: str | None, key: bool) -> Any:
