@@ -405,18 +405,20 @@ def _title(c: Construction, v: Variant, seed: int, title: str | None, key: bool)
     )
 
 
-def given_elements(steps: Sequence[Any]) -> list[Any]:
+def given_elements(steps: Sequence[Any], keys: Sequence[str] = ()) -> list[Any]:
     """What the student's sheet shows of a drawing: step 1's given data, ground line and axes,
-    and the given points placed in later steps (Hashish & Shebl's P) — nothing a step constructs."""
+    and a given point of a later step only in plan or elevation (its label a parameter's name
+    with primes: Hashish & Shebl's P′, P″) — nothing a step constructs, no auxiliary view (S₁)."""
     from drafting.steps import LineClass
+
+    def placed_given(e: Any) -> bool:
+        label = (e.label or "").rstrip("′″")
+        return e.cls is LineClass.GIVEN and type(e.shape).__name__ == "Point" and label in keys
 
     keep = []
     for s in steps:
         for e in s.elements:
-            point = type(e.shape).__name__ == "Point"
-            if (s.number == 1 and e.cls in (LineClass.GIVEN, LineClass.REFERENCE, LineClass.AXIS)) or (
-                e.cls is LineClass.GIVEN and point
-            ):
+            if (s.number == 1 and e.cls in (LineClass.GIVEN, LineClass.REFERENCE, LineClass.AXIS)) or (placed_given(e) and e.label != (e.label or "").rstrip("′″")):
                 keep.append(e)
     return keep
 
@@ -431,16 +433,9 @@ def worksheet_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: s
     from drafting.steps import Step
 
     placed = c.place(v.values, sheet, parse_scale(v.scale))
-    given = Step(1, "Given data", tuple(replace(e, step=1) for e in given_elements(placed.steps)))
+    keys = [sp.key for sp in c.specs]
+    given = Step(1, "Given data", tuple(replace(e, step=1) for e in given_elements(placed.steps, keys)))
     at = tall_drawing_area(sheet, c.layout.table_w)[1] if c.layout.tall else "auto"
-    task = Table(
-        "Task",
-        tuple((line,) for line in task_lines(placed.steps, v)),
-        at="auto",
-        height=2.5,
-        header=False,
-        id="task",
-    )
     data = Table("Given", _given_rows(c, v.values), at=at, height=2.5, id="given")  # type: ignore[arg-type]
     answers = Table(
         "Your answers (read on the sheet)",
@@ -452,16 +447,53 @@ def worksheet_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: s
         height=2.5,
         id="answers",
     )
-    return Plate(
+    plate = Plate(
         sheet=sheet,
         title_block=_title(c, v, seed, title, key=False),
         scale=placed.scale,
         steps=(given,),
         views=monge_views(placed.frame),
-        tables=(data, answers, task),
+        tables=(data,),
         scale_bar=default_scale_bar(sheet, placed.scale),
         name=f"{c.name}-worksheet",
     )
+    room = placed.extent.inset(-4.0)  # where the student draws: the key's line work
+    plate = replace(plate, tables=(*plate.tables, replace(answers, at=beside_tables(plate, answers, room))))
+    return replace(plate, tables=(*plate.tables, task_table(plate, task_words(placed.steps, v), room)))
+
+
+def task_table(plate: Any, words: Sequence[str], room: Any) -> Any:
+    """The task, wrapped to the widest free strip beside the drawing's ``room`` (right of it
+    first, then left), below the tables already in that strip; else 90 mm wide, placed like
+    the other tables."""
+    from drafting.lettering import wrap
+    from drafting.plate import Table
+    from drafting.render.scene import layout_plate, table_size
+    from drafting.sheet import Rect, drawing_area
+
+    def make(width: float) -> Any:
+        lines = wrap(list(words), width - 6.0, 2.5, indent="   ")
+        return Table("Task", tuple((ln,) for ln in lines), at="auto", height=2.5, header=False, id="task")
+
+    area = drawing_area(plate.sheet)
+    placement = layout_plate(plate)
+    keep = (*placement.keep_out, *placement.tables, room)
+    g = 4.0
+    for x0, x1 in ((max(room.right + g, area.x), area.right), (area.x, min(room.x - g, area.right))):
+        inside = [r for r in placement.tables if r.x >= x0 - 1e-9 and r.right <= x1 + 1e-9]
+        if inside:
+            x0 = min(r.x for r in inside)
+        width = min(170.0, x1 - x0)
+        if width < 60.0:
+            continue
+        t = make(width)
+        w, h, _ = table_size(t)
+        for y in sorted({area.y, *(r.bottom + g for r in inside)}):
+            r = Rect(x0, y, w, h)
+            if area.contains(r) and not any(r.intersects(k) for k in keep):
+                return replace(t, at=(x0, y))
+    t = make(90.0)
+    return replace(t, at=beside_tables(plate, t, room))
 
 
 def task_words(steps: Sequence[Any], v: Variant) -> list[str]:
@@ -471,12 +503,6 @@ def task_words(steps: Sequence[Any], v: Variant) -> list[str]:
     reads = ", ".join(f"{a.label} [{shown_unit(a.unit)}]" for a in v.answers)
     words.append(f"Read {reads} on the sheet (lengths in model mm: the scale bar's).")
     return words
-
-
-def task_lines(steps: Sequence[Any], v: Variant) -> list[str]:
-    from drafting.lettering import wrap
-
-    return wrap(task_words(steps, v), 90.0, 2.5, indent="   ")  # 90 mm of 2.5 mm lettering
 
 
 def key_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: str | None) -> Any:
@@ -517,7 +543,7 @@ def key_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: str | N
     return replace(plate, tables=(*plate.tables, table), name=f"{c.name}-key")
 
 
-def beside_tables(plate: Any, table: Any) -> tuple[float, float] | str:
+def beside_tables(plate: Any, table: Any, avoid: Any = None) -> tuple[float, float] | str:
     """Where ``table`` goes on ``plate``: below or beside one of its tables, or in a corner of the
     drawing area, wholly inside the area, on no table, title block or scale bar, and on the least
     line work; ``"auto"`` when no such place is free."""
@@ -541,7 +567,10 @@ def beside_tables(plate: Any, table: Any) -> tuple[float, float] | str:
     from drafting.sheet import Rect
 
     rects = [Rect(x, y, w, h) for x, y in cands]
-    ok = [r for r in rects if area.contains(r) and not any(r.intersects(k) for k in placement.keep_out)]
+    keep = (*placement.keep_out, *placement.tables)
+    ok = [r for r in rects if area.contains(r) and not any(r.intersects(k) for k in keep)]
+    if avoid is not None:  # the room the construction is drawn in, when another place is free
+        ok = [r for r in ok if not r.intersects(avoid)] or ok
     if not ok:
         return "auto"
     lines = [pts for st in plate.steps for e in st.elements for pts in shape_coords(e.shape, plate.area)]

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from collections import Counter
 from collections.abc import Callable
 from pathlib import Path
 
@@ -97,10 +98,14 @@ def cmd_worksheet(args: argparse.Namespace) -> int:
     for name in files:
         emit(str(Path(out) / name))
     rejected = sum(v.rejected for v in vs)
+    scales = ", ".join(f"{n} at {s}" for s, n in sorted(Counter(v.scale for v in vs).items()))
+    left = sum(len(v.left_out) for v in vs)
+    graded = sum(len(v.answers) for v in vs)
     print(
-        f"monge: {len(vs)} variants ({len(students)} students × {len(names)} constructions), "
-        f"{rejected} drawn configurations rejected (not at 1:1 on {sheet.size}, ill-conditioned or a repeat), "
-        f"{time.perf_counter() - t:.1f} s",
+        f"monge: {len(vs)} variants ({len(students)} students × {len(names)} constructions; {scales}), "
+        f"{graded} quantities graded, {left} too loose to grade (listed on the key), "
+        f"{rejected} drawn configurations rejected (not at 1:1 on {sheet.size}, too few quantities "
+        f"to grade, or a repeat), {time.perf_counter() - t:.1f} s",
         file=sys.stderr,
     )
     return 0

@@ -80,13 +80,17 @@ def test_the_sheet_gives_away_no_step(built: tuple[str, list[ws.Pages]]) -> None
         v = p.variant
         sheet = ws.worksheet_plate(c, v, 11, A3, None)
         placed = c.place(v.values, A3, parse_scale(v.scale))
-        later = {
-            e.id
-            for s in placed.steps
-            if s.number > 1
-            for e in s.elements
-            if not (e.cls is LineClass.GIVEN and type(e.shape).__name__ == "Point")
-        }
+        keys = {sp.key for sp in c.specs}
+
+        def given_point(e: object, keys: set[str] = keys) -> bool:  # a parameter's P′, P″
+            label = getattr(e, "label", "") or ""
+            return (
+                getattr(e, "cls", None) is LineClass.GIVEN
+                and label != label.rstrip("′″")
+                and label.rstrip("′″") in keys
+            )
+
+        later = {e.id for s in placed.steps if s.number > 1 for e in s.elements if not given_point(e)}
         shown = [e for s in sheet.steps for e in s.elements]
         assert shown and not [e.id for e in shown if e.id in later]
         assert not [e for e in shown if e.cls in (LineClass.RESULT, LineClass.CONSTRUCTION, LineClass.RECALL)]
