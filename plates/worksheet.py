@@ -418,7 +418,9 @@ def given_elements(steps: Sequence[Any], keys: Sequence[str] = ()) -> list[Any]:
     keep = []
     for s in steps:
         for e in s.elements:
-            if (s.number == 1 and e.cls in (LineClass.GIVEN, LineClass.REFERENCE, LineClass.AXIS)) or (placed_given(e) and e.label != (e.label or "").rstrip("′″")):
+            if (s.number == 1 and e.cls in (LineClass.GIVEN, LineClass.REFERENCE, LineClass.AXIS)) or (
+                placed_given(e) and e.label != (e.label or "").rstrip("′″")
+            ):
                 keep.append(e)
     return keep
 
@@ -435,13 +437,14 @@ def worksheet_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: s
     placed = c.place(v.values, sheet, parse_scale(v.scale))
     keys = [sp.key for sp in c.specs]
     given = Step(1, "Given data", tuple(replace(e, step=1) for e in given_elements(placed.steps, keys)))
-    at = tall_drawing_area(sheet, c.layout.table_w)[1] if c.layout.tall else "auto"
+    tall = c.layout.tall and not c.layout.free  # the free layout (HS) draws in that column
+    at = tall_drawing_area(sheet, c.layout.table_w)[1] if tall else "auto"
     data = Table("Given", _given_rows(c, v.values), at=at, height=2.5, id="given")  # type: ignore[arg-type]
     answers = Table(
         "Your answers (read on the sheet)",
         (
             ("code", "quantity", "unit", "answer"),
-            *((a.quantity, a.label, shown_unit(a.unit), " " * 20) for a in v.answers),
+            *((literal(a.quantity), a.label, shown_unit(a.unit), " " * 20) for a in v.answers),
         ),
         at="auto",
         height=2.5,
@@ -458,6 +461,14 @@ def worksheet_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: s
         name=f"{c.name}-worksheet",
     )
     room = placed.extent.inset(-4.0)  # where the student draws: the key's line work
+    if not tall:  # the tables in a column right of the drawing, if there is one
+        from drafting.render.scene import table_size
+        from drafting.sheet import drawing_area
+
+        area, x = drawing_area(sheet), room.right + 4.0
+        fits = x + table_size(data)[0] <= area.right
+        spot = (x, area.y) if fits else beside_tables(replace(plate, tables=()), data, room)
+        plate = replace(plate, tables=(replace(data, at=spot),))
     plate = replace(plate, tables=(*plate.tables, replace(answers, at=beside_tables(plate, answers, room))))
     return replace(plate, tables=(*plate.tables, task_table(plate, task_words(placed.steps, v), room)))
 
@@ -492,6 +503,13 @@ def task_table(plate: Any, words: Sequence[str], room: Any) -> Any:
             r = Rect(x0, y, w, h)
             if area.contains(r) and not any(r.intersects(k) for k in keep):
                 return replace(t, at=(x0, y))
+        for r in sorted(inside, key=lambda r: -r.right):  # beside a tall table, in what is left
+            if x1 - (r.right + g) >= 60.0:
+                t = make(x1 - (r.right + g))
+                w, h, _ = table_size(t)
+                q = Rect(r.right + g, r.y, w, h)
+                if area.contains(q) and not any(q.intersects(k) for k in keep):
+                    return replace(t, at=(q.x, q.y))
     t = make(90.0)
     return replace(t, at=beside_tables(plate, t, room))
 
@@ -518,17 +536,19 @@ def key_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: str | N
     ) or generic_def(c)
     scale = parse_scale(v.scale)
     plate = pdef.load()(v.values, sheet, scale, _title(c, v, seed, title, key=True))
-    rows: list[tuple[str, ...]] = [("code", "quantity", "value", "±", "unit")]
-    for a in v.answers:
-        d = decimals(a.tolerance)
-        rows.append(
-            (a.quantity, a.label, _fmt(a.value, a.unit, d), _fmt(a.tolerance, a.unit, d), shown_unit(a.unit))
-        )
-    for code, label, tol in v.left_out:
-        rows.append((code, label, "not graded", tol, ""))
-    title = "Answer key (± what a careful draughtsman meets)"
-    table = Table(title, tuple(rows), at="auto", height=2.5, id="key")
-    table = replace(table, at=beside_tables(plate, table))
+    merged = _key_in_results(plate, v)
+    if merged is not None:
+        plate = merged
+    else:  # no results table names every quantity: the key as a table of its own
+        rows: list[tuple[str, ...]] = [("code", "quantity", "value", "±", "unit")]
+        for a in v.answers:
+            d = decimals(a.tolerance)
+            value, tol = _fmt(a.value, a.unit, d), _fmt(a.tolerance, a.unit, d)
+            rows.append((literal(a.quantity), a.label, value, tol, shown_unit(a.unit)))
+        for code, label, tol in v.left_out:
+            rows.append((literal(code), label, "not graded", tol, ""))
+        table = Table(KEY_TITLE, tuple(rows), at="auto", height=2.5, id="key")
+        plate = replace(plate, tables=(*plate.tables, replace(table, at=beside_tables(plate, table))))
     if v.left_out:
         note = Table(
             "Not graded",
@@ -538,9 +558,51 @@ def key_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: str | N
             header=False,
             id="key-note",
         )
-        plate = replace(plate, tables=(*plate.tables, table))
-        table = replace(note, at=beside_tables(plate, note))
-    return replace(plate, tables=(*plate.tables, table), name=f"{c.name}-key")
+        plate = replace(plate, tables=(*plate.tables, replace(note, at=beside_tables(plate, note))))
+    return replace(plate, name=f"{c.name}-key")
+
+
+def literal(code: str) -> str:
+    """A quantity's code as the lettering prints it verbatim (``theta_deg``, not θ subscript
+    deg): ``_`` escaped."""
+    return code.replace("_", "\\_")
+
+
+KEY_TITLE = "Answer key (± what a careful draughtsman meets)"
+
+
+def _key_in_results(plate: Any, v: Variant) -> Any:
+    """``plate`` with its results table turned into the key: a ± column (the tolerance, or "not
+    graded") and the code, on the row of each quantity; ``None`` when the table does not name
+    every quantity by its label."""
+    from drafting.render.scene import table_size
+    from drafting.sheet import drawing_area
+    from plates.grading import decimals
+
+    at = next((i for i, t in enumerate(plate.tables) if t.id == "results"), None)
+    if at is None:
+        return None
+    t = plate.tables[at]
+    by_label = {a.label: a for a in v.answers}
+    left = {label: (code, tol) for code, label, tol in v.left_out}
+    labels = [r[0] for r in t.rows[1:]]
+    if not all(lab in labels for lab in [*by_label, *left]):
+        return None
+    rows = [(*t.rows[0], "±", "code")]
+    for r in t.rows[1:]:
+        if r[0] in by_label:
+            a = by_label[r[0]]
+            rows.append((*r, _fmt(a.tolerance, a.unit, decimals(a.tolerance)), literal(a.quantity)))
+        elif r[0] in left:
+            rows.append((*r, "not graded", literal(left[r[0]][0])))
+        else:
+            rows.append((*r, "", ""))
+    key = replace(t, title=KEY_TITLE, rows=tuple(rows), id="key", row_steps=())
+    if isinstance(key.at, tuple):  # keep it on the sheet: widened to the left where need be
+        right = drawing_area(plate.sheet).right
+        w = table_size(key)[0]
+        key = replace(key, at=(min(key.at[0], right - w), key.at[1]))
+    return replace(plate, tables=(*plate.tables[:at], key, *plate.tables[at + 1 :]))
 
 
 def beside_tables(plate: Any, table: Any, avoid: Any = None) -> tuple[float, float] | str:

@@ -70,7 +70,13 @@ def test_task_drawing_and_key_agree(built: tuple[str, list[ws.Pages]]) -> None:
         for a in v.answers:
             assert f"{a.label} [{ws.shown_unit(a.unit)}]" in words[-1]
         table = next(t for t in key.tables if t.id == "key")
-        assert [r[0] for r in table.rows[1 : 1 + len(v.answers)]] == [a.quantity for a in v.answers]
+        col = -1 if table.rows[0][-1] == "code" else 0
+        coded = {r[col].replace("\\_", "_"): r for r in table.rows[1:]}
+        for a in v.answers:  # every graded quantity on the key, with its tolerance as printed
+            row = coded[a.quantity]
+            assert a.label in row and any(f"{a.tolerance:g}" in cell for cell in row), row
+        for code, _, _ in v.left_out:
+            assert "not graded" in coded[code]
 
 
 def test_the_sheet_gives_away_no_step(built: tuple[str, list[ws.Pages]]) -> None:
@@ -109,6 +115,17 @@ def test_every_table_lies_on_the_sheet(built: tuple[str, list[ws.Pages]]) -> Non
                 assert area.contains(r, tol=0.01), (plate.name, r)
 
 
+def test_the_sheets_tables_keep_off_the_students_drawing(built: tuple[str, list[ws.Pages]]) -> None:
+    """The answers and the task never cover where the key draws: the student draws there."""
+    name, pages = built
+    c = builtin()[name]
+    for p in pages:
+        sheet = ws.worksheet_plate(c, p.variant, 11, A3, None)
+        room = c.place(p.variant.values, A3, parse_scale(p.variant.scale)).extent
+        for t, r in zip(sheet.tables, layout_plate(sheet).tables, strict=True):
+            assert not r.intersects(room), (name, t.id, r, room)
+
+
 def test_a_construction_named_twice_is_refused() -> None:
     with pytest.raises(UserError, match="skew-lines is named twice"):
         ws.build_worksheets(["skew-lines", "true-length", "skew-lines"], [ws.Student("1")], 1, A3)
@@ -130,7 +147,9 @@ def test_hashish_shebl_tolerances_discriminate() -> None:
             assert graded["c"].tolerance <= max(0.05 * graded["c"].value, 2.0)
     key = ws.key_plate(c, vs[0], 5, A3, None)
     rows = next(t for t in key.tables if t.id == "key").rows
-    assert [r[0] for r in rows if r[2] == "not graded"] == [code for code, _, _ in vs[0].left_out]
+    assert [r[-1].replace("\\_", "_") for r in rows if "not graded" in r] == [
+        code for code, _, _ in vs[0].left_out
+    ]
 
 
 def test_a_variant_is_enlarged_until_it_grades() -> None:
