@@ -155,7 +155,10 @@ def test_cli_reports_bad_lines_on_stderr_and_exits_1(
 @pytest.fixture(scope="module")
 def klass(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[ws.Variant]]:
     d = tmp_path_factory.mktemp("class")
-    names = ["Ada", "Blaise", "Carl", "Dora", "Emil", "Fatima", "Gaspard", "Hana", "Ivo", "Jana"]
+    # Latin names with the diacritics the stroke lettering draws today (ß, ø, Ł … and other
+    # scripts come with issue 28.3, free text in any script)
+    names = ["Ada", "Émilie Dubois", "José Núñez", "Zoë Brontë", "François Çelik", "Ştefan Ionescu",
+             "Åsa Öberg", "Jiří Dvořák", "Anaïs", "Ilse Müller"]  # fmt: skip
     students = [ws.Student(f"s{k:02d}", f"{names[k % 10]} {k}") for k in range(30)]
     files, vs = ws.build_worksheets(["true-length", "line-traces"], students, 2026, Sheet("A3", "landscape"))
     (d / "answers.csv").write_text(str(files["answers.csv"]), encoding="utf-8")
@@ -215,4 +218,5 @@ def test_a_class_of_30_graded_in_one_run(klass: tuple[Path, list[ws.Variant]]) -
     for v in vs:
         assert per[v.student.id][1] == sum(len(w.answers) for w in vs if w.student.id == v.student.id)
     table = grading.grade_table(g)
-    assert "no submission from 3 student(s)" in table and "Ada 0" in table
+    assert "no submission from 3 student(s)" in table
+    assert all(v.student.name in table for v in vs)  # the score table names every student
