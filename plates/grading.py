@@ -68,7 +68,7 @@ class Problem:
 
 @record
 class Grades:
-    marks: tuple[Mark, ...]  #: every quantity of every student of the key, in the key's order
+    marks: tuple[Mark, ...]  #: every quantity of every student of the key, student by student
     problems: tuple[Problem, ...]  #: the lines refused, in line order
     submissions: str  #: the file's name, for messages
     notes: tuple[str, ...] = ()  #: e.g. the separator a file was read with
@@ -239,6 +239,8 @@ def grade(answers_path: str | Path, submissions_path: str | Path) -> Grades:
             continue
         ok = abs(x - mk.value) <= mk.tolerance * (1 + 1e-12)
         marks[k] = replace(mk, submitted=x, status=WITHIN if ok else OFF, note="")
+    first = {sid: i for i, sid in reversed(list(enumerate(k[0] for k in order)))}
+    order.sort(key=lambda k: first[k[0]])  # stable: by student, then in the key's order
     out = []
     for k in order:
         mk = marks[k]
