@@ -239,8 +239,8 @@ def grade(answers_path: str | Path, submissions_path: str | Path) -> Grades:
             continue
         ok = abs(x - mk.value) <= mk.tolerance * (1 + 1e-12)
         marks[k] = replace(mk, submitted=x, status=WITHIN if ok else OFF, note="")
-    first = {sid: i for i, sid in reversed(list(enumerate(k[0] for k in order)))}
-    order.sort(key=lambda k: first[k[0]])  # stable: by student, then in the key's order
+    rank = {sid: i for i, sid in reversed(list(enumerate(k[0] for k in order)))}
+    order.sort(key=lambda k: rank[k[0]])  # stable: by student, then in the key's order
     out = []
     for k in order:
         mk = marks[k]
