@@ -13,13 +13,14 @@ readings before it is drawn.
 from __future__ import annotations
 
 import math
-import traceback
 from collections.abc import Callable, Iterable, Mapping
-from pathlib import Path
-from types import TracebackType
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from drafting.errors import UserError
+
+if TYPE_CHECKING:  # kept out of the command line's start-up (pathlib: ~15 ms)
+    from pathlib import Path
+    from types import TracebackType
 
 #: the draughtsman's word for what each callable does
 WHAT = {
@@ -49,6 +50,9 @@ def did_you_mean(name: str, known: Iterable[str]) -> str:
 
 def where(tb: TracebackType | None, path: Path) -> str:
     """``line N, in FUNC`` of the innermost frame of ``tb`` in the file ``path`` ('' if none)."""
+    import traceback
+    from pathlib import Path
+
     target = path.resolve()
     found = ""
     for fs in traceback.extract_tb(tb):

@@ -25,6 +25,7 @@ from typing import TYPE_CHECKING, Any, NoReturn
 
 from drafting import __version__
 from drafting.errors import GeometryError, UserError
+from plates import odd_input
 from plates.console import Progress as Progress
 from plates.console import _json, _OutputLost, _silence_stdout, to_csv
 from plates.console import emit as emit
@@ -427,9 +428,7 @@ def cmd_check(args: argparse.Namespace) -> int:
     _drawable(c, "check")
     sigma = pencil_sigma(args.pencil)
     noisy = sigma is not None and sigma > 0
-    if args.target is not None and not args.target.strip():
-        raise UserError("--target '': give NAME=HALF_WIDTH pairs, e.g. --target c=1,theta=5")
-    studies = bool(args.budget or args.target)
+    studies = bool(args.budget or args.target is not None)  # an empty --target is refused
     for option, value in (("--samples", args.samples), ("--seed", args.seed)):
         if value is not None and not noisy and not studies:
             raise UserError(
@@ -455,7 +454,7 @@ def cmd_check(args: argparse.Namespace) -> int:
             extra.append(
                 checking.budget(st, sig, samples, seed, at, progress=checking.StderrProgress("error budget"))
             )
-        if args.target:
+        if args.target is not None:
             extra.append(
                 checking.target(st, checking.parse_targets(args.target, st), sig, min(samples, 400), seed)
             )
@@ -469,11 +468,7 @@ def cmd_check(args: argparse.Namespace) -> int:
         emit(_formatted(report.as_json(), args.format, None))
     if warning:
         print(f"monge: {warning}", file=sys.stderr)  # exit 0: the drawing is possible, just rough
-    disagree: list[str] = getattr(report, "disagreements", list)()
-    if disagree:
-        print(f"monge: DISAGREE: graphical and analytic differ in {', '.join(disagree)}", file=sys.stderr)
-        return 1
-    return 0
+    return odd_input.disagree_status(report)
 
 
 def cmd_protocol(args: argparse.Namespace) -> int:
@@ -560,13 +555,7 @@ def _usage_hint(argv: Sequence[str], message: str) -> str:
         return f"; --param took {taken[0]!r} as its KEY=VALUE: was that NAME? (--param takes one KEY=VALUE)"
     if "unrecognized arguments" in message and any("=" in a and not a.startswith("-") for a in argv):
         return "; --param takes one KEY=VALUE: repeat it for more (--param nu=35 --param phi=70)"
-    wrong = re.search(r"invalid choice: '([^']*)'", message)
-    if wrong and "COMMAND" in message:
-        from plates.odd_input import did_you_mean
-
-        hint = did_you_mean(wrong.group(1), COMMANDS)
-        return "" if hint == ";" else hint
-    return ""
+    return odd_input.command_hint(message, COMMANDS)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -579,9 +568,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"{prog}: {exc.message}{_usage_hint(argv, exc.message)} (see '{prog} --help')", file=sys.stderr)
         return 2
     try:
-        from plates.odd_input import check_source_date_epoch
-
-        check_source_date_epoch()
+        odd_input.check_source_date_epoch()
         return COMMANDS[args.command](args)
     except UserError as exc:
         print(f"monge: {cli_words(' '.join(str(exc).split()))}", file=sys.stderr)

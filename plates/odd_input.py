@@ -1,9 +1,14 @@
-"""Odd input met early, in one line each: a ``SOURCE_DATE_EPOCH`` that is not a sane integer
-(reportlab would die on it deep inside a PDF), and the "did you mean" for a misspelt name."""
+"""The command line's small verdicts, in one line each: a ``SOURCE_DATE_EPOCH`` that is not a
+sane integer (reportlab would die on it deep inside a PDF), the "did you mean" for a misspelt
+command, and the exit status of a check whose graphical and analytic values disagree."""
 
 from __future__ import annotations
 
 import os
+import re
+import sys
+from collections.abc import Iterable
+from typing import Any
 
 from constructions.guard import did_you_mean as did_you_mean  # re-exported for the CLI
 from drafting.errors import UserError
@@ -23,3 +28,22 @@ def check_source_date_epoch() -> None:
             f"SOURCE_DATE_EPOCH={text!r}: must be a whole number of seconds since 1970-01-01 UTC, "
             f"0 to {MAX_EPOCH} (e.g. 1700000000), or unset"
         )
+
+
+def command_hint(message: str, commands: Iterable[str]) -> str:
+    """``"; did you mean 'build'?"`` for argparse's "invalid choice" of a command, else ``""``."""
+    wrong = re.search(r"invalid choice: '([^']*)'", message)
+    if not wrong or "COMMAND" not in message:
+        return ""
+    hint = did_you_mean(wrong.group(1), commands)
+    return "" if hint == ";" else hint
+
+
+def disagree_status(report: Any) -> int:
+    """1, with a ``DISAGREE`` line on stderr, when a check's graphical and analytic values differ
+    beyond its tolerance (:meth:`constructions.checking.Report.disagreements`); else 0."""
+    keys: list[str] = getattr(report, "disagreements", list)()
+    if keys:
+        print(f"monge: DISAGREE: graphical and analytic differ in {', '.join(keys)}", file=sys.stderr)
+        return 1
+    return 0

@@ -34,7 +34,7 @@ def test_unicode_minus_is_a_minus(capsys: pytest.CaptureFixture[str]) -> None:
             ["solve", "hashish-shebl", "--param", "nu=30", "--param", "nu=40"],
             "nu is given twice (nu=30 and nu=40)",
         ),
-        (["check", "hashish-shebl", "--target", ""], "--target '': give NAME=HALF_WIDTH"),
+        (["check", "hashish-shebl", "--target", ""], "no targets in ''"),
         (["build", "hashish-shebbl"], "did you mean 'hashish-shebl'"),
         (["solve", "skew-line"], "did you mean 'skew-lines'"),
         (["biuld", "demo"], "did you mean 'build'"),
