@@ -67,3 +67,26 @@ def test_check_says_disagree_and_exits_1(tmp_path: Path, capsys: pytest.CaptureF
     assert "solve returns only_solve, which draft does not read" in out
     assert main(["check", _file(tmp_path, "ok")]) == 0
     assert "DISAGREE" not in capsys.readouterr().out
+
+
+def test_a_plate_refuses_non_finite_readings() -> None:
+    """Not only a file's construction: any plate refuses inf/nan before it is drawn."""
+    import math
+
+    from constructions.registry import builtin
+    from drafting.errors import UserError
+    from drafting.record import replace
+    from drafting.sheet import Sheet, TitleBlock
+    from plates import generic
+
+    c = builtin()["true-length"]
+    draft = c.draft
+    assert draft is not None
+
+    def broken(values, frame, pencil):  # type: ignore[no-untyped-def]
+        steps, results = draft(values, frame, pencil)
+        return steps, {**results, "true_length": math.inf}
+
+    bad = replace(c, draft=broken)
+    with pytest.raises(UserError, match="true_length = inf, not a finite number"):
+        generic.build(bad, dict(c.defaults), Sheet("A3", "landscape"), None, TitleBlock("t"))
