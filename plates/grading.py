@@ -3,7 +3,9 @@
 
 Every student of the key is graded, out of the quantities of their own variants: a quantity is
 *within* tolerance, *off* by how much, *not answered* (no line, or a blank value), or *refused*
-(submitted twice: both line numbers are reported and neither value counts). A bad line of the
+(submitted twice: both line numbers are reported and neither value counts). A quantity the key
+leaves out (its tolerance too loose to grade, an empty row of ``answers.csv``) is not counted,
+and a submitted value for it is read without complaint. A bad line of the
 submissions (an unknown student or quantity, a value that is not a finite number) is reported
 with its line number, all of them at once, and the good lines are graded all the same.
 
@@ -30,6 +32,7 @@ MAX_CSV_BYTES = 16 << 20
 KEY_FIELDS = ("student", "quantity", "value", "tolerance", "unit")
 SUBMISSION_FIELDS = ("student", "quantity", "value")
 WITHIN, OFF, NOT_ANSWERED, REFUSED = "within", "off", "not answered", "refused"
+NOT_GRADED = "not graded"  #: a quantity the key leaves out (too loose): not in the score
 
 
 @record
@@ -141,7 +144,15 @@ def grade(answers_path: str | Path, submissions_path: str | Path) -> Grades:
     key_rows, _ = _read(answers_path, "answers", KEY_FIELDS)
     marks: dict[tuple[str, str, str], Mark] = {}  # (student, construction, quantity)
     order: list[tuple[str, str, str]] = []
+    ungraded: set[tuple[str, str, str]] = set()
     for line, r in key_rows:
+        if not r["tolerance"] and not r["value"]:  # too loose to grade (the key says so)
+            ungraded.add((r["student"], r.get("construction", ""), r["quantity"]))
+            k = (r["student"], r.get("construction", ""), r["quantity"])
+            marks[k] = Mark(r["student"], r.get("name", ""), r.get("variant", ""), k[1], k[2],
+                            r.get("label", "") or k[2], math.nan, math.nan, "", status=NOT_GRADED)  # fmt: skip
+            order.append(k)
+            continue
         try:
             value, tol = float(r["value"]), float(r["tolerance"])
         except ValueError:
@@ -214,6 +225,8 @@ def grade(answers_path: str | Path, submissions_path: str | Path) -> Grades:
             continue
         k = found
         mk = marks[k]
+        if k in ungraded:  # a quantity the key does not grade: read, and left out
+            continue
         if k in seen:
             first = seen[k]
             problems.append(
@@ -241,6 +254,7 @@ def grade(answers_path: str | Path, submissions_path: str | Path) -> Grades:
         marks[k] = replace(mk, submitted=x, status=WITHIN if ok else OFF, note="")
     rank = {sid: i for i, sid in reversed(list(enumerate(k[0] for k in order)))}
     order.sort(key=lambda k: rank[k[0]])  # stable: by student, then in the key's order
+    order = [k for k in order if k not in ungraded]
     out = []
     for k in order:
         mk = marks[k]

@@ -383,7 +383,8 @@ ANSWERS_HEADER = (
 
 
 def answers_csv(vs: Sequence[Variant]) -> str:
-    """The key as a CSV (what ``monge grade`` reads): a row per student and graded quantity."""
+    """The key as a CSV (what ``monge grade`` reads): a row per student and graded quantity, and
+    one with an empty value and tolerance per quantity too loose to grade."""
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(ANSWERS_HEADER)
@@ -402,6 +403,10 @@ def answers_csv(vs: Sequence[Variant]) -> str:
                     f"{a.tolerance:g}",
                     a.unit,
                 ]
+            )
+        for code, label, _ in v.left_out:  # on the sheet's key as not graded: grade skips them
+            w.writerow(
+                [v.student.id, v.student.name, v.code, v.construction, v.scale, code, label, "", "", ""]
             )
     return buf.getvalue()
 

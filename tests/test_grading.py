@@ -47,6 +47,13 @@ def test_each_student_out_of_their_own_quantities(tmp_path: Path) -> None:
     assert "no submission from 1 student(s): 1" in table
 
 
+def test_a_quantity_the_key_leaves_out_is_not_counted(tmp_path: Path) -> None:
+    key = KEY + "2,Blaise,SL-2,skew-lines,2:1,M.X,X_M,,,\n"
+    g = _grade(tmp_path, "student,quantity,value\n2,M.X,40\n2,distance,18.8\n", key)
+    assert not g.problems  # a value for it is read without complaint
+    assert [(m.quantity, m.status) for m in g.marks if m.student == "2"] == [("distance", grading.WITHIN)]
+
+
 def test_blank_is_not_answered_and_not_an_error(tmp_path: Path) -> None:
     g = _grade(tmp_path, "student,quantity,value\n3,distance,\n3,N.Z,17.5\n")
     assert not g.problems

@@ -45,7 +45,9 @@ def test_the_four_files_and_their_pages(four: tuple[dict[str, bytes | str], list
 
 def test_answers_csv_and_quiz_agree(four: tuple[dict[str, bytes | str], list[ws.Variant]]) -> None:
     files, vs = four
-    rows = list(csv.DictReader(io.StringIO(str(files["answers.csv"]))))
+    every = list(csv.DictReader(io.StringIO(str(files["answers.csv"]))))
+    rows = [r for r in every if r["tolerance"]]  # graded; the others: left out, value empty
+    assert len(every) - len(rows) == sum(len(v.left_out) for v in vs)
     assert tuple(rows[0]) == ws.ANSWERS_HEADER
     assert len(rows) == sum(len(v.answers) for v in vs)
     assert {r["unit"] for r in rows} <= {"mm", "deg"}
