@@ -108,7 +108,7 @@ def from_file(name: str) -> Construction:
         raise UserError(f"{path}: not a Python file")
     module = importlib.util.module_from_spec(spec)
     sys.modules[module_name] = module
-    from constructions.guard import failure
+    from constructions.user_code import failure
 
     try:
         spec.loader.exec_module(module)
@@ -133,8 +133,8 @@ def from_file(name: str) -> Construction:
 
 
 def _guard(path: Path, c: Construction) -> Construction:
-    """``c`` with its callables' failures blamed on the file (:mod:`constructions.guard`)."""
-    from constructions.guard import guarded
+    """``c`` with its callables' failures blamed on the file (:mod:`constructions.user_code`)."""
+    from constructions.user_code import guarded
     from drafting.record import replace
 
     keys = ("draft", "solve", "validate", "sample", "table", "check")
@@ -194,7 +194,7 @@ def get(name: str) -> Construction:
     table = all_constructions()
     if name in table:
         return table[name]
-    from constructions.guard import did_you_mean
+    from constructions.user_code import did_you_mean
 
     raise UserError(
         f"unknown construction {name!r}{did_you_mean(name, table)} choose one of: {', '.join(table)} "

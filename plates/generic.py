@@ -103,7 +103,7 @@ def build(
     placed = c.place(values, sheet, scale)
     room = c.drawing_room(sheet)
     graphical: Mapping[str, Any] = placed.result  # type: ignore[assignment]
-    from constructions.guard import refuse_non_finite
+    from constructions.user_code import refuse_non_finite
 
     refuse_non_finite(c.name, graphical)  # a plate never shows nan or inf
     rows = result_rows(c, values, graphical)

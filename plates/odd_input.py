@@ -10,7 +10,7 @@ import sys
 from collections.abc import Iterable
 from typing import Any
 
-from constructions.guard import did_you_mean as did_you_mean  # re-exported for the CLI
+from constructions.user_code import did_you_mean as did_you_mean  # re-exported for the CLI
 from drafting.errors import UserError
 
 #: 9999-12-31T23:59:59Z: the last second a PDF date (and reportlab) can hold
