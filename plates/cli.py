@@ -25,6 +25,7 @@ from typing import TYPE_CHECKING, Any, NoReturn
 
 from drafting import __version__
 from drafting.core.errors import GeometryError, UserError
+from plates import odd_input
 from plates.console import OutputLost, json_text, silence_stdout, to_csv
 from plates.console import Progress as Progress
 from plates.console import emit as emit
@@ -385,7 +386,7 @@ def cmd_check(args: argparse.Namespace) -> int:
     _drawable(c, "check")
     sigma = pencil_sigma(args.pencil)
     noisy = sigma is not None and sigma > 0
-    studies = bool(args.budget or args.target)
+    studies = bool(args.budget or args.target is not None)  # an empty --target is refused
     for option, value in (("--samples", args.samples), ("--seed", args.seed)):
         if value is not None and not noisy and not studies:
             raise UserError(
@@ -411,7 +412,7 @@ def cmd_check(args: argparse.Namespace) -> int:
             extra.append(
                 checking.budget(st, sig, samples, seed, at, progress=checking.StderrProgress("error budget"))
             )
-        if args.target:
+        if args.target is not None:
             extra.append(
                 checking.target(st, checking.parse_targets(args.target, st), sig, min(samples, 400), seed)
             )
@@ -425,7 +426,7 @@ def cmd_check(args: argparse.Namespace) -> int:
         emit(_formatted(report.as_json(), args.format, None))
     if warning:
         print(f"monge: {warning}", file=sys.stderr)  # exit 0: the drawing is possible, just rough
-    return 0
+    return odd_input.disagree_status(report)
 
 
 def cmd_protocol(args: argparse.Namespace) -> int:
@@ -548,7 +549,7 @@ def _usage_hint(argv: Sequence[str], message: str) -> str:
         return f"; --param took {taken[0]!r} as its KEY=VALUE: was that NAME? (--param takes one KEY=VALUE)"
     if "unrecognized arguments" in message and any("=" in a and not a.startswith("-") for a in argv):
         return "; --param takes one KEY=VALUE: repeat it for more (--param nu=35 --param phi=70)"
-    return ""
+    return odd_input.command_hint(message, COMMANDS)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -561,6 +562,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"{prog}: {exc.message}{_usage_hint(argv, exc.message)} (see '{prog} --help')", file=sys.stderr)
         return 2
     try:
+        odd_input.check_source_date_epoch()
         return COMMANDS[args.command](args)
     except UserError as exc:
         print(f"monge: {cli_words(' '.join(str(exc).split()))}", file=sys.stderr)

@@ -7,15 +7,21 @@ changes nobody else's variant, and the same seed and list give the same files, b
 A drawn configuration is kept when
 
 - it fits the chosen sheet at 1:1 (the construction's own layout, results table beside it),
-- it is well-conditioned: at the careful draughtsman's σ the pencil Monte Carlo's 95 % half-width
-  of every quantity is at most :data:`SHARE` of the quantity's size (its magnitude, but at least
-  :data:`FLOOR_MM` sheet mm for lengths and coordinates, :data:`FLOOR_DEG` for angles),
+- its tolerances grade: the tolerance of a quantity is the 95 % half-width of the pencil Monte
+  Carlo at the careful draughtsman's σ (:data:`TOLERANCE_SAMPLES` noisy drawings), rounded to two
+  significant digits (what the key prints is what grading compares); it is *useful* at ≤ 5 % of
+  the value or ≤ 2 mm for lengths and coordinates, ≤ 5 % for areas, ≤ 3° for angles
+  (:func:`useful`). The variant is drawn at the smallest ISO 5455 scale of :data:`SCALES` (1:1,
+  2:1, 5:1) that fits the sheet and makes every tolerance useful, or else at the largest that
+  fits, where a quantity still too loose is left out and the key says so; fewer than
+  :data:`MIN_GRADED` of the quantities graded and the variant is drawn again,
 - and no earlier student (in the order of the list) has the same values;
 
 otherwise the student's generator draws again (the rejections are counted and reported).
 
-The tolerance a careful draughtsman meets, printed in the key, the CSV and the quiz, is that
-half-width, from :data:`TOLERANCE_SAMPLES` noisy drawings at the sheet's scale.
+The task on the sheet is the drawing's own step texts (the same drawing the key shows), the
+quantities to read with their codes and units; the sheet shows only the given data of step 1
+(and given points of later steps), nothing a step asks for.
 """
 
 from __future__ import annotations
@@ -33,12 +39,19 @@ from xml.sax.saxutils import escape
 
 from constructions.protocol import Construction, flat
 from drafting.core.errors import GeometryError, UserError
-from drafting.core.record import record, replace
+from drafting.core.record import record
 from drafting.render import model as m
+from plates.worksheet_pages import (  # re-exported: the pages are part of this module's API
+    KEY_TITLE as KEY_TITLE,
+)
+from plates.worksheet_pages import beside_tables as beside_tables
+from plates.worksheet_pages import fmt_value, key_plate, worksheet_plate
+from plates.worksheet_pages import given_elements as given_elements
+from plates.worksheet_pages import literal as literal
+from plates.worksheet_pages import shown_unit as shown_unit
+from plates.worksheet_pages import task_table as task_table
+from plates.worksheet_pages import task_words as task_words
 
-SHARE = 0.5  #: the largest pencil half-width a well-conditioned variant allows, as a share
-FLOOR_MM = 5.0  #: … of at least this many sheet mm for lengths and coordinates
-FLOOR_DEG = 30.0  #: … and of at least this many degrees for angles
 TOLERANCE_SAMPLES = 120  #: noisy drawings per variant for its tolerances
 ATTEMPTS = 50  #: configurations drawn per student before giving up
 MAX_STUDENTS = 2000
@@ -73,6 +86,9 @@ class Variant:
     values: dict[str, Any]
     answers: tuple[Answer, ...]
     rejected: int
+    scale: str = "1:1"  #: the ISO 5455 scale the sheet and the key are drawn at
+    #: quantities not graded: code, label, tolerance (too loose) at the variant's scale
+    left_out: tuple[tuple[str, str, str], ...] = ()
 
 
 def careful_sigma() -> float:
@@ -141,30 +157,46 @@ def variant_seed(seed: int, construction: str, student_id: str) -> int:
     return int.from_bytes(digest[:8], "big")
 
 
-def _floor(unit: str, model_per_mm: float) -> float:
-    return FLOOR_DEG if unit == "deg" else FLOOR_MM * model_per_mm
+#: the enlargements (ISO 5455) a variant may be drawn at, so that its tolerances discriminate
+SCALES = ("1:1", "2:1", "5:1")
+USEFUL_SHARE = 0.05  #: a length's tolerance is useful at ≤ 5 % of the value …
+USEFUL_MM = 2.0  #: … or at ≤ 2 mm
+USEFUL_DEG = 3.0  #: an angle's at ≤ 3°
+MIN_GRADED = 0.5  #: a variant is kept when at least this share of its quantities is graded
 
 
-def _answers(
-    c: Construction, values: Mapping[str, Any], sheet: Any, sigma: float
-) -> tuple[Answer, ...] | None:
-    """The analytic answers with their tolerances, or ``None`` when the variant does not fit
-    the sheet at 1:1 or is ill-conditioned."""
+def unit_of(r: Any) -> str:
+    """The unit a quantity is graded in: ``deg``, ``mm²`` (areas) or ``mm`` (lengths, coordinates)."""
+    if r.unit == "deg":
+        return "deg"
+    return "mm²" if "area" in r.key.lower() else (r.unit or "mm")
+
+
+def useful(value: float, tolerance: float, unit: str) -> bool:
+    """Whether a tolerance discriminates: ≤ 3° for an angle, ≤ 5 % of the value (or ≤ 2 mm for a
+    length or coordinate) otherwise."""
+    if unit == "deg":
+        return tolerance <= USEFUL_DEG
+    if unit == "mm":
+        return tolerance <= max(USEFUL_SHARE * abs(value), USEFUL_MM)
+    return tolerance <= USEFUL_SHARE * abs(value)
+
+
+def rounded(tolerance: float) -> float:
+    """A tolerance to two significant digits: what the key prints is what grading compares."""
+    return float(f"{tolerance:.2g}")
+
+
+def _spread(
+    c: Construction, values: Mapping[str, Any], frame: Any, keys: Sequence[str], sigma: float
+) -> dict[str, float] | None:
+    """The pencil Monte Carlo's 95 % half-width per key at ``frame``'s scale (``None``: too many
+    spoilt drawings)."""
     from constructions.checking import monte_carlo
-    from drafting.sheet import Scale
-
-    assert c.solve is not None and c.draft is not None
-    try:
-        placed = c.place(values, sheet, Scale(1.0, "1:1"))
-    except (UserError, GeometryError):
-        return None
-    keys = [r.key for r in c.results]
-    an = flat(c.solve(values))
-    frame = placed.frame
 
     def draw(pencil: Any) -> dict[str, float]:
         got = flat(c.run(values, frame, pencil)[1])
-        return {k: got[k] for k in keys}
+        return {k: got[k] for k in keys if k in got}
 
     try:
         spread = monte_carlo(draw, sigma, TOLERANCE_SAMPLES, 0)
@@ -172,15 +204,72 @@ def _answers(
         return None
     if spread.failed > 0.05 * TOLERANCE_SAMPLES:
         return None
-    out = []
-    for r in c.results:
-        xs = sorted(spread.runs[r.key])
-        lo, hi = xs[int(0.025 * (len(xs) - 1))], xs[math.ceil(0.975 * (len(xs) - 1))]
-        half = (hi - lo) / 2
-        if half > SHARE * max(abs(an[r.key]), _floor(r.unit, frame.scale)):
+    out = {}
+    for k in keys:
+        xs = sorted(spread.runs.get(k, ()))
+        if len(xs) < 0.9 * TOLERANCE_SAMPLES:
             return None
-        out.append(Answer(r.key, r.label or r.key, an[r.key], half, r.unit))
-    return tuple(out)
+        lo, hi = xs[int(0.025 * (len(xs) - 1))], xs[math.ceil(0.975 * (len(xs) - 1))]
+        out[k] = (hi - lo) / 2
+    return out
+
+
+def graded_keys(c: Construction, values: Mapping[str, Any], frame: Any) -> list[Any]:
+    """The construction's results that this variant has: read by the drawing and solved (a cone
+    cut in an ellipse has axes, not a parabola's parameter)."""
+    assert c.solve is not None
+    an = flat(c.solve(values))
+    got = flat(c.run(values, frame)[1])
+    return [r for r in c.results if r.key in an and r.key in got and math.isfinite(an[r.key])]
+
+
+def _answers(
+    c: Construction, values: Mapping[str, Any], sheet: Any, sigma: float
+) -> tuple[str, tuple[Answer, ...], tuple[tuple[str, str, str], ...]] | None:
+    """The scale, the answers with their tolerances and the quantities left out (each with why),
+    or ``None`` when the variant does not fit the sheet at 1:1 or too few of its quantities are
+    graded at any scale of :data:`SCALES` that fits.
+
+    The scale is the smallest of :data:`SCALES` at which every quantity's tolerance is
+    :func:`useful`; where no scale that fits reaches that, the largest that fits, and the
+    quantities still too loose there are left out."""
+    from drafting.sheet import parse_scale
+
+    assert c.solve is not None and c.draft is not None
+    placed: dict[str, Any] = {}
+    for text in SCALES:
+        try:
+            placed[text] = c.place(values, sheet, parse_scale(text))
+        except (UserError, GeometryError):
+            break
+    if "1:1" not in placed:
+        return None
+    an = flat(c.solve(values))
+    results = graded_keys(c, values, placed["1:1"].frame)
+    if not results:
+        return None
+    keys = [r.key for r in results]
+    units = {r.key: unit_of(r) for r in results}
+    chosen, half = "1:1", _spread(c, values, placed["1:1"].frame, keys, sigma)
+    if half is None:
+        return None
+    for text in list(placed)[1:]:
+        if all(useful(an[k], rounded(half[k]), units[k]) for k in keys):
+            break
+        better = _spread(c, values, placed[text].frame, keys, sigma)
+        if better is None:
+            break
+        chosen, half = text, better
+    out, left = [], []
+    for r in results:
+        tol = rounded(half[r.key])
+        if useful(an[r.key], tol, units[r.key]) and tol > 0:
+            out.append(Answer(r.key, r.label or r.key, an[r.key], tol, units[r.key]))
+        else:
+            left.append((r.key, r.label or r.key, fmt_value(tol, units[r.key])))
+    if len(out) < MIN_GRADED * len(results):
+        return None
+    return chosen, tuple(out), tuple(left)
 
 
 def _code(c: Construction, student: Student, seed: int) -> str:
@@ -202,12 +291,14 @@ def make_variant(
     rng = random.Random(variant_seed(seed, c.name, student.id))
     for rejected in range(ATTEMPTS):
         values = c.sample(rng)
-        answers = None if taken(values) else _answers(c, values, sheet, sigma)
-        if answers is not None:
-            return Variant(student, c.name, _code(c, student, seed), dict(values), answers, rejected)
+        got = None if taken(values) else _answers(c, values, sheet, sigma)
+        if got is not None:
+            scale, answers, left = got
+            code = _code(c, student, seed)
+            return Variant(student, c.name, code, dict(values), answers, rejected, scale, left)
     raise UserError(
-        f"{c.name}: no variant for student {student.id} fits a {sheet.size} sheet at 1:1 and is "
-        f"well-conditioned in {ATTEMPTS} draws; try a larger sheet"
+        f"{c.name}: no variant for student {student.id} fits a {sheet.size} sheet at 1:1 with "
+        f"tolerances that grade in {ATTEMPTS} draws; try the A3 sheet"
     )
 
 
@@ -297,140 +388,47 @@ def variants(
     return out
 
 
-# --- the sheets ------------------------------------------------------------------------------
-
-
-def _fmt(v: float, unit: str) -> str:
-    return (f"{v:.2f}°" if unit == "deg" else f"{v:.2f}").replace("-", "−")
-
-
-def _given_rows(c: Construction, values: Mapping[str, Any]) -> tuple[tuple[str, ...], ...]:
-    def g(v: Any) -> str:
-        if isinstance(v, (list, tuple)):
-            return ", ".join(g(x) for x in v)
-        return f"{v:g}".replace("-", "−") if isinstance(v, float) else str(v)
-
-    return (("given", "value", "unit"), *((s.key, g(values[s.key]), s.unit or "–") for s in c.specs))
-
-
-def _title(c: Construction, v: Variant, seed: int, title: str | None, key: bool) -> Any:
-    from drafting.sheet import TitleBlock
-
-    what = "Answer key" if key else "Worksheet"
-    return TitleBlock(
-        title=title or f"{what}: {c.title or c.description}",
-        construction=c.name,
-        source=f"variant {v.code}, seed {seed}",
-        drawing_number=v.code,
-        author=v.student.who,
-        institution="",
-    )
-
-
-def worksheet_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: str | None) -> Any:
-    """The student's sheet: the given data placed in the views (points and the ground line
-    only), a data box, the task in words and empty answer boxes."""
-    from drafting.sheet import Scale, default_scale_bar
-    from drafting.sheet.layout import monge_views, tall_drawing_area
-    from drafting.sheet.plate import Plate, Table
-    from drafting.tools.steps import LineClass, Step
-
-    placed = c.place(v.values, sheet, Scale(1.0, "1:1"))
-    keep = [
-        e
-        for s in placed.steps
-        for e in s.elements
-        if e.cls is LineClass.REFERENCE or (e.cls is LineClass.GIVEN and type(e.shape).__name__ == "Point")
-    ]
-    given = Step(1, "Given data", tuple(replace(e, step=1) for e in keep))
-    at = tall_drawing_area(sheet, c.layout.table_w)[1] if c.layout.tall else "auto"
-    task = Table(
-        "Task",
-        tuple((line,) for line in _task(c)),
-        at="auto",
-        height=2.5,
-        header=False,
-        id="task",
-    )
-    data = Table("Given", _given_rows(c, v.values), at=at, height=2.5, id="given")  # type: ignore[arg-type]
-    answers = Table(
-        "Your answers (read on the sheet)",
-        (
-            ("quantity", "unit", "answer"),
-            *((a.label, "°" if a.unit == "deg" else "–", " " * 24) for a in v.answers),
-        ),
-        at="auto",
-        height=2.5,
-        id="answers",
-    )
-    return Plate(
-        sheet=sheet,
-        title_block=_title(c, v, seed, title, key=False),
-        scale=placed.scale,
-        steps=(given,),
-        views=monge_views(placed.frame),
-        tables=(data, answers, task),
-        scale_bar=default_scale_bar(sheet, placed.scale),
-        name=f"{c.name}-worksheet",
-    )
-
-
-def _task(c: Construction) -> list[str]:
-    from drafting.sheet.freetext import wrap
-
-    words = [*(c.steps_text or [c.description + "."])]
-    words.append("Read " + ", ".join(r.label or r.key for r in c.results) + " on the sheet.")
-    return wrap(words, 90.0, 2.5, indent="")  # 90 mm of 2.5 mm lettering
-
-
-def key_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: str | None) -> Any:
-    """The solved plate at 1:1 with the answer table: analytic value and tolerance."""
-    from drafting.sheet import Scale
-    from drafting.sheet.plate import Table
-    from plates.catalogue import PLATES, generic_def
-
-    pdef = next(
-        (p for p in PLATES.values() if p.construction is c and p.sheet and p.series), None
-    ) or generic_def(c)
-    plate = pdef.load()(v.values, sheet, Scale(1.0, "1:1"), _title(c, v, seed, title, key=True))
-    table = Table(
-        "Answer key (± what a careful draughtsman meets)",
-        (
-            ("quantity", "value", "±"),
-            *((a.label, _fmt(a.value, a.unit), _fmt(a.tolerance, a.unit)) for a in v.answers),
-        ),
-        at="auto",
-        height=2.5,
-        id="key",
-    )
-    return replace(plate, tables=(*plate.tables, table), name=f"{c.name}-key")
-
-
 # --- the files -------------------------------------------------------------------------------
+
+ANSWERS_HEADER = (
+    "student", "name", "variant", "construction", "scale", "quantity", "label", "value", "tolerance", "unit"
+)  # fmt: skip
 
 
 def answers_csv(vs: Sequence[Variant]) -> str:
+    """The key as a CSV (what ``monge grade`` reads): a row per student and graded quantity, and
+    one with an empty value and tolerance per quantity too loose to grade."""
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["student", "variant", "construction", "quantity", "value", "tolerance", "unit"])
+    w.writerow(ANSWERS_HEADER)
     for v in vs:
         for a in v.answers:
             w.writerow(
                 [
                     v.student.id,
+                    v.student.name,
                     v.code,
                     v.construction,
+                    v.scale,
                     a.quantity,
+                    a.label,
                     f"{a.value:.6f}",
-                    f"{a.tolerance:.6f}",
+                    f"{a.tolerance:g}",
                     a.unit,
                 ]
+            )
+        for code, label, _ in v.left_out:  # on the sheet's key as not graded: grade skips them
+            w.writerow(
+                [v.student.id, v.student.name, v.code, v.construction, v.scale, code, label, "", "", ""]
             )
     return buf.getvalue()
 
 
 def quiz_xml(vs: Sequence[Variant], seed: int) -> str:
-    """A Moodle XML question bank: one numerical question per student and quantity."""
+    """A Moodle XML question bank: one numerical question per student and quantity. Moodle shows
+    a unit next to the answer box only as a separate unit field: ``showunits`` 1 (its one unit as a
+    choice on the right of the box, ``unitsleft`` 0), without penalty (``unitpenalty`` 0); the
+    question text names the unit too."""
     out = ['<?xml version="1.0" encoding="UTF-8"?>', "<quiz>"]
     out.append(
         f'  <question type="category"><category><text>$course$/Monge/seed {seed}</text></category></question>'
@@ -438,11 +436,11 @@ def quiz_xml(vs: Sequence[Variant], seed: int) -> str:
     for v in vs:
         for a in v.answers:
             name = escape(f"{v.student.id} {v.code} {a.quantity}")
+            unit = "°" if a.unit == "deg" else a.unit
             text = escape(
-                f"<p>{v.student.who}, variant {v.code} ({v.construction}): "
-                f"read {a.label} on your sheet{' in degrees' if a.unit == 'deg' else ''}.</p>"
+                f"<p>{v.student.who}, variant {v.code} ({v.construction}, drawn at {v.scale}): "
+                f"read {a.label} (code {a.quantity}) on your sheet, in {unit}.</p>"
             )
-            unit = "deg" if a.unit == "deg" else "mm"
             out += [
                 '  <question type="numerical">',
                 f"    <name><text>{name}</text></name>",
@@ -450,16 +448,30 @@ def quiz_xml(vs: Sequence[Variant], seed: int) -> str:
                 "    <defaultgrade>1</defaultgrade>",
                 "    <penalty>0</penalty>",
                 f'    <answer fraction="100"><text>{a.value:.6f}</text>'
-                f"<tolerance>{a.tolerance:.6f}</tolerance><feedback><text></text></feedback></answer>",
-                f"    <units><unit><multiplier>1</multiplier><unit_name>{unit}</unit_name></unit></units>",
+                f"<tolerance>{a.tolerance:g}</tolerance><feedback><text></text></feedback></answer>",
+                f"    <units><unit><multiplier>1</multiplier><unit_name>{escape(unit)}</unit_name></unit></units>",
                 "    <unitgradingtype>0</unitgradingtype>",
                 "    <unitpenalty>0</unitpenalty>",
-                "    <showunits>3</showunits>",
+                "    <showunits>1</showunits>",
                 "    <unitsleft>0</unitsleft>",
                 "  </question>",
             ]
     out.append("</quiz>")
     return "\n".join(out) + "\n"
+
+
+def distinct_names(names: Sequence[str]) -> list[str]:
+    """The constructions named, each once; a name given twice is refused (one student, one
+    variant of each construction, one key row per quantity)."""
+    seen: list[str] = []
+    for n in names:
+        if n in seen:
+            raise UserError(
+                f"worksheet: {n} is named twice; name each construction once (a student gets one "
+                f"variant of each, e.g. {','.join(dict.fromkeys(names))})"
+            )
+        seen.append(n)
+    return seen
 
 
 def build_worksheets(
@@ -476,7 +488,9 @@ def build_worksheets(
     from constructions.registry import get
     from drafting.render.pdf import docs_to_pdf
 
-    cs = [get(n) for n in names]
+    cs = [get(n) for n in distinct_names(names)]
+    if len({c.name for c in cs}) < len(cs):
+        distinct_names([c.name for c in cs])
     for c in cs:
         if c.sample is None or c.solve is None or not c.results:
             raise UserError(f"{c.name} has no sampler, analytic solution and results: no worksheets for it")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+from collections import Counter
 from collections.abc import Callable
 from pathlib import Path
 
@@ -54,7 +55,11 @@ def subcommands(
         p.add_argument(
             "answers", metavar="DIR/answers.csv", help="the answers.csv that monge worksheet wrote"
         )
-        p.add_argument("submissions", metavar="SUBMISSIONS.csv", help="columns student,quantity,value")
+        p.add_argument(
+            "submissions",
+            metavar="SUBMISSIONS.csv",
+            help="columns student,quantity,value (and optionally variant); exit status 1 when lines are refused",
+        )
         p.add_argument(
             "--format",
             type=str.lower,
@@ -93,10 +98,14 @@ def cmd_worksheet(args: argparse.Namespace) -> int:
     for name in files:
         emit(str(Path(out) / name))
     rejected = sum(v.rejected for v in vs)
+    scales = ", ".join(f"{n} at {s}" for s, n in sorted(Counter(v.scale for v in vs).items()))
+    left = sum(len(v.left_out) for v in vs)
+    graded = sum(len(v.answers) for v in vs)
     print(
-        f"monge: {len(vs)} variants ({len(students)} students × {len(names)} constructions), "
-        f"{rejected} drawn configurations rejected (not at 1:1 on {sheet.size}, ill-conditioned or a repeat), "
-        f"{time.perf_counter() - t:.1f} s",
+        f"monge: {len(vs)} variants ({len(students)} students × {len(names)} constructions; {scales}), "
+        f"{graded} quantities graded, {left} too loose to grade (listed on the key), "
+        f"{rejected} drawn configurations rejected (not at 1:1 on {sheet.size}, too few quantities "
+        f"to grade, or a repeat), {time.perf_counter() - t:.1f} s",
         file=sys.stderr,
     )
     return 0
@@ -106,6 +115,17 @@ def cmd_grade(args: argparse.Namespace) -> int:
     from plates import grading
     from plates.console import emit
 
-    marks = grading.grade(args.answers, args.submissions)
-    emit(grading.grade_csv(marks).rstrip("\n") if args.format == "csv" else grading.grade_table(marks))
+    g = grading.grade(args.answers, args.submissions)
+    for note in g.notes:
+        print(f"monge: {note}", file=sys.stderr)
+    for p in g.problems:
+        print(f"monge: submissions {args.submissions}: line {p.line}: {p.message}", file=sys.stderr)
+    emit(grading.grade_csv(g).rstrip("\n") if args.format == "csv" else grading.grade_table(g))
+    if g.problems:
+        print(
+            f"monge: {len(g.problems)} line(s) of {args.submissions} refused (above); every other line is "
+            "graded; exit status 1",
+            file=sys.stderr,
+        )
+        return 1
     return 0

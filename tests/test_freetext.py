@@ -522,6 +522,7 @@ def test_ascii_plates_do_not_load_the_shaper() -> None:
 def test_a_worksheet_set_for_a_class_list_in_every_script(tmp_path: Path) -> None:
     from constructions.registry import get
     from plates import worksheet as ws
+    from plates import worksheet_pages
 
     pdfium = pytest.importorskip("pypdfium2")
     csv_text = "id,name\n" + "".join(f"s{i},{name}\n" for i, name in enumerate(NAMES.values(), 1))
@@ -539,7 +540,7 @@ def test_a_worksheet_set_for_a_class_list_in_every_script(tmp_path: Path) -> Non
         doc = pdfium.PdfDocument(files[pdf_name])
         assert len(doc) == 9
         for i, student in enumerate(students):
-            block = ws._title(get("true-length"), variants[i], 11, None, pdf_name == "key.pdf")
+            block = worksheet_pages._title(get("true-length"), variants[i], 11, None, pdf_name == "key.pdf")
             group = title_block(A3, block)
             value = next(g for g in group.items if getattr(g, "id", "") == "tb-author").items[1]
             assert isinstance(value, FilledPath if student.name in NAMES.values() else Lettering)

@@ -22,6 +22,24 @@ def modules() -> dict[str, Path]:
     return out
 
 
+def _runtime_nodes(tree: ast.AST) -> list[ast.AST]:
+    """Every node that runs: the bodies of ``if TYPE_CHECKING:`` are read by type checkers only
+    (their imports are annotations, not imports)."""
+    out: list[ast.AST] = []
+    todo = [tree]
+    while todo:
+        node = todo.pop()
+        out.append(node)
+        if isinstance(node, ast.If) and (
+            (isinstance(node.test, ast.Name) and node.test.id == "TYPE_CHECKING")
+            or (isinstance(node.test, ast.Attribute) and node.test.attr == "TYPE_CHECKING")
+        ):
+            todo.extend(node.orelse)
+            continue
+        todo.extend(ast.iter_child_nodes(node))
+    return out
+
+
 def imports(name: str, path: Path, known: dict[str, Path]) -> set[str]:
     """The project modules ``name`` imports anywhere in its file; ``from pkg import sub`` is an
     import of the submodule ``pkg.sub``, a name from a module an import of that module."""
@@ -36,7 +54,7 @@ def imports(name: str, path: Path, known: dict[str, Path]) -> set[str]:
 
     package = name if path.name == "__init__.py" else name.rpartition(".")[0]
     found: set[str] = set()
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+    for node in _runtime_nodes(ast.parse(path.read_text(encoding="utf-8"))):
         if isinstance(node, ast.Import):
             targets = [a.name for a in node.names]
         elif isinstance(node, ast.ImportFrom):
@@ -96,6 +114,10 @@ def test_the_walk_sees_the_imports() -> None:
     assert "drafting.core.geometry" in graph["drafting.tools.instruments"]
     assert "plates.build" in graph["plates.api"]  # a function-level import counts too
     assert cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
+    typed = ast.parse(
+        "from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n    import plates.cli\nimport plates.api\n"
+    )
+    assert {n.names[0].name for n in _runtime_nodes(typed) if isinstance(n, ast.Import)} == {"plates.api"}
 
 
 def test_no_import_cycle_between_modules() -> None:
