@@ -39,6 +39,7 @@ from constructions.abdel_messih import distortion as dist
 from drafting.errors import UserError
 
 Array = npt.NDArray[np.float64]
+Index = npt.NDArray[np.intp]
 
 #: a point this close to the horizon (relative, in y′/(c·cot ν)) is refused: its map runs off to infinity
 HORIZON_MARGIN = 1e-9
@@ -219,11 +220,11 @@ class Net:
         )
 
     @staticmethod
-    def _cell(rays: Array, theta: Array) -> tuple[Array, Array, Array]:
+    def _cell(rays: Array, theta: Array) -> tuple[Index, Array, Array]:
         """Index j of the ray at or before each θ (cyclic), the start angle and the cell's width."""
         m = len(rays)
-        j = np.searchsorted(rays, theta, side="right") - 1  # −1: before the first ray
-        j = np.where(j < 0, m - 1, j)
+        j: Index = np.searchsorted(rays, theta, side="right") - 1  # −1: before the first ray
+        j = np.where(j < 0, m - 1, j).astype(np.intp)
         start = rays[j]
         start = np.where(start > theta, start - 360.0, start)
         nxt = rays[(j + 1) % m]
@@ -231,7 +232,7 @@ class Net:
         nxt = np.where(nxt - start > 360.0, nxt - 360.0, nxt)
         return j, start, nxt - start
 
-    def _ellipse_distance(self, i: Array, ux: Array, uy: Array) -> Array:
+    def _ellipse_distance(self, i: Index, ux: Array, uy: Array) -> Array:
         """Distance from H along the unit direction (ux, uy) (ground x, y) to the ellipse of knot i
         (0 for knot 0, H itself): the positive root of the ray–ellipse quadratic."""
         _, yM, a, b = self._knots()
@@ -276,7 +277,7 @@ class Net:
         m1 = np.where(m1 <= m0, m1 + 360.0, m1)
         theta = np.radians(m0 + f_t * (m1 - m0))
         knots_r = self._knots()[0]
-        i = np.clip(np.searchsorted(knots_r, r, side="right") - 1, 0, len(knots_r) - 2)
+        i: Index = np.clip(np.searchsorted(knots_r, r, side="right") - 1, 0, len(knots_r) - 2).astype(np.intp)
         f_r = (r - knots_r[i]) / (knots_r[i + 1] - knots_r[i])
         ux, uy = np.sin(theta), np.cos(theta)
         d0 = self._ellipse_distance(i, ux, uy)
@@ -312,8 +313,8 @@ class Net:
         for _ in range(math.ceil(math.log2(n - 1)) if n > 2 else 0):
             mid = (lo + hi) // 2
             beyond = d >= self._ellipse_distance(mid, ux, uy)
-            lo = np.where(beyond, mid, lo)
-            hi = np.where(beyond, hi, mid)
+            lo = np.where(beyond, mid, lo).astype(np.intp)
+            hi = np.where(beyond, hi, mid).astype(np.intp)
         d0 = self._ellipse_distance(lo, ux, uy)
         d1 = self._ellipse_distance(hi, ux, uy)
         f_r = (d - d0) / (d1 - d0)
