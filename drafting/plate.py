@@ -148,6 +148,10 @@ class Plate:
     figure: Figure | None = None  #: a pictorial figure without a sheet (see :class:`Figure`)
     #: the part of the drawing area the drawing was fitted into (beside its table); ``None``: all
     room: Rect | None = None
+    #: the sheet point (mm) that is the model's origin in a CAD export (DXF): model (x, y) =
+    #: scale × (sheet x − x₀, y₀ − sheet y), e.g. a map's nadir N, so that the model is in ground
+    #: units; ``None``: the sheet's lower-left corner
+    model_origin: tuple[float, float] | None = None
 
     @property
     def area(self) -> Rect:

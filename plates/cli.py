@@ -250,7 +250,14 @@ def _subcommands() -> tuple[tuple[str, str, Callable[[argparse.ArgumentParser], 
         ("protocol", "the construction protocol: what each step drew", _fill_protocol),
         ("build", "build plates to SVG, PDF and PNG", _fill_build),
         *subcommands(whole_number),
+        ("rectify", "image points and photographs to the map through the nets", _fill_rectify),
     )
+
+
+def _fill_rectify(p: argparse.ArgumentParser) -> None:
+    from plates.rectify import fill
+
+    fill(p)
 
 
 def build_parser(command: str | None = None) -> argparse.ArgumentParser:
@@ -513,7 +520,14 @@ def cmd_grade(args: argparse.Namespace) -> int:
     return run(args)
 
 
+def cmd_rectify(args: argparse.Namespace) -> int:
+    from plates.rectify import cmd_rectify as run
+
+    return run(args)
+
+
 COMMANDS = {
+    "rectify": cmd_rectify,
     "list": cmd_list,
     "worksheet": cmd_worksheet,
     "grade": cmd_grade,

@@ -149,14 +149,15 @@ def _fixed_metadata() -> Iterator[None]:
 class _Writer:
     """Turns render-model nodes into entities of one ezdxf layout, sheet (x, y) → (k·x, k·(H − y))."""
 
-    def __init__(self, doc: Drawing, space: BaseLayout, k: float, height: float) -> None:
+    def __init__(self, doc: Drawing, space: BaseLayout, k: float, height: float, x0: float = 0.0) -> None:
         self.doc = doc
         self.space = space
         self.k = k
-        self.height = height
+        self.height = height  #: the sheet y of the model's origin (the sheet's bottom by default)
+        self.x0 = x0  #: the sheet x of the model's origin
 
     def xy(self, p: m.XY) -> tuple[float, float]:
-        return (self.k * p[0], self.k * (self.height - p[1]))
+        return (self.k * (p[0] - self.x0), self.k * (self.height - p[1]))
 
     def attribs(self, layer: str, meta: m.Meta = (), **extra: Any) -> dict[str, Any]:
         a: dict[str, Any] = {"layer": layer, **extra}
@@ -379,7 +380,9 @@ def _build(plate: Plate, cache: dict[str, Any] | None) -> Drawing:
     lw = plate.line_width
     thin = lw / 2
     msp = doc.modelspace()
-    model = _Writer(doc, msp, k, doc_m.height)
+    # the model's origin: the sheet's lower-left corner, or the plate's (a map's N: ground units)
+    x0, y0 = (0.0, doc_m.height) if plate.model_origin is None else plate.model_origin
+    model = _Writer(doc, msp, k, y0, x0)
     paper_name = f"{plate.sheet.size} {plate.sheet.orientation}" if plate.figure is None else "Figure"
     doc.layouts.rename("Layout1", paper_name)
     psp = doc.paperspace(paper_name)
@@ -399,15 +402,16 @@ def _build(plate: Plate, cache: dict[str, Any] | None) -> Drawing:
     vp = psp.add_viewport(
         center=(doc_m.width / 2, doc_m.height / 2),
         size=(doc_m.width, doc_m.height),
-        view_center_point=(k * doc_m.width / 2, k * doc_m.height / 2),
+        view_center_point=(k * (doc_m.width / 2 - x0), k * (y0 - doc_m.height / 2)),
         view_height=k * doc_m.height,
         dxfattribs={"layer": "VIEWPORT"},
     )
     vp.dxf.flags = vp.dxf.flags | 16384  # locked: the scale cannot be changed by accident
     doc.layers.get("VIEWPORT").dxf.plot = 0
-    msp.reset_extents((0.0, 0.0, 0.0), (k * doc_m.width, k * doc_m.height, 0.0))
+    lo, hi = model.xy((0.0, doc_m.height)), model.xy((doc_m.width, 0.0))
+    msp.reset_extents((lo[0], lo[1], 0.0), (hi[0], hi[1], 0.0))
     psp.reset_extents((0.0, 0.0, 0.0), (doc_m.width, doc_m.height, 0.0))
-    doc.set_modelspace_vport(height=k * doc_m.height, center=(k * doc_m.width / 2, k * doc_m.height / 2))
+    doc.set_modelspace_vport(height=k * doc_m.height, center=((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2))
     return doc
 
 

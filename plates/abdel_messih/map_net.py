@@ -133,6 +133,7 @@ def build_map_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, tit
         scale_bar=default_scale_bar(sheet, plate_scale, unit="m"),
         label_height=NET_LABEL_H,
         name="abdel-messih-map-net",
+        model_origin=(drafted.N.x, drafted.N.y),  # DXF in ground metres, N at the origin
     )
 
 
