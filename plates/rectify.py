@@ -253,8 +253,8 @@ def cmd_rectify(args: argparse.Namespace) -> int:
     if args.study:
         from plates.rectify_study import study_outputs
 
-        text, files = study_outputs(values, out)
-        write(files)
+        text, found = study_outputs(values, out)
+        write(found)
         emit(text)
         return 0
     if args.points is not None:

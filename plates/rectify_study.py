@@ -99,7 +99,7 @@ def study_plate(rows: list[dict[str, Any]], values: Mapping[str, Any]) -> Any:
 
     sheet = Sheet("A4", "landscape")
     area = drawing_area(sheet)
-    box = Rect(area.x + 30.0, area.y + 18.0, area.w - 120.0, area.h - 70.0)
+    box = Rect(area.x + 30.0, area.y + 18.0, area.w - 90.0, 75.0)
     cells = [r["rays"] * r["circles"] for r in rows]
     ys = [r[k] for r in rows for k in ("rms_corrected_m", "rms_uncorrected_m", "rms_floor_m")]
     lx0, lx1 = math.floor(math.log10(min(cells))), math.ceil(math.log10(max(cells)))
@@ -127,8 +127,8 @@ def study_plate(rows: list[dict[str, Any]], values: Mapping[str, Any]) -> Any:
         ):
             pts = tuple(at(a, r[key]) for a, r in zip(n, sel, strict=True))
             d.draw(Polyline(pts), cls, None)
-            for p in pts:
-                d.mark(p, None, C.GIVEN)
+            for q in pts:
+                d.mark(q, None, C.GIVEN)
             d.mark(pts[-1], f"{short[name]} {tag}", C.GIVEN)
         fl = sel[0]["rms_floor_m"]
         d.draw(Polyline((at(n[0], fl), at(n[-1], fl))), C.AUXILIARY, f"{short[name]} Δr′ floor")
@@ -147,7 +147,7 @@ def study_plate(rows: list[dict[str, Any]], values: Mapping[str, Any]) -> Any:
         scale=Scale(1.0, "—"),
         steps=d.steps,
         notes=notes,
-        notes_at=(box.right + 12.0, area.y + 20.0),
+        notes_at=(box.x - 20.0, box.bottom + 14.0),
         label_height=2.5,
         name="rectify-study",
     )
