@@ -283,7 +283,7 @@ class Net:
         d0 = self._ellipse_distance(i, ux, uy)
         d1 = self._ellipse_distance(i + 1, ux, uy)
         dd = d0 + f_r * (d1 - d0)
-        ok = (r <= knots_r[-1]) & (width < 180.0)
+        ok = (r <= knots_r[-1] * (1 + 1e-12)) & (width < 180.0)  # on the outermost circle: inside
         return dd * ux, self.yH + dd * uy, ok
 
     # -- map → image --------------------------------------------------------------------------------
@@ -309,7 +309,7 @@ class Net:
         # bisection over the knots: the ellipses are nested about H, so d_i grows with i
         lo = np.zeros(d.shape, dtype=np.intp)  # invariant: d_lo ≤ d < d_hi (inside the nets)
         hi = np.full(d.shape, n - 1, dtype=np.intp)
-        inside = d <= self._ellipse_distance(hi, ux, uy)
+        inside = d <= self._ellipse_distance(hi, ux, uy) * (1 + 1e-12)
         for _ in range(math.ceil(math.log2(n - 1)) if n > 2 else 0):
             mid = (lo + hi) // 2
             beyond = d >= self._ellipse_distance(mid, ux, uy)
