@@ -6,8 +6,6 @@ from __future__ import annotations
 
 import ast
 import math
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -101,7 +99,9 @@ def test_points_beyond_the_horizon_are_refused() -> None:
 # --- the net method --------------------------------------------------------------------------------
 
 
-def net_rms(cam: rc.Camera, radii: list[float], rays: list[float], corrected: bool = True) -> tuple[float, float]:
+def net_rms(
+    cam: rc.Camera, radii: list[float], rays: list[float], corrected: bool = True
+) -> tuple[float, float]:
     x, y = disk(3000)
     ex, ey = cam.to_ground(x, y)
     gx, gy = rc.net_of(cam, radii, rays, corrected).to_ground(x, y)
@@ -112,7 +112,7 @@ def net_rms(cam: rc.Camera, radii: list[float], rays: list[float], corrected: bo
 def test_the_default_nets_rectify_within_5_m_at_1_10000() -> None:
     rms, worst = net_rms(rc.Camera(20.0, 1e5, 45.0), RADII, RAYS)
     assert rms <= 5.0, (rms, worst)
-    assert 0.5 < rms  # a net is an approximation: an exact one would be a bug
+    assert rms > 0.5  # a net is an approximation: an exact one would be a bug
 
 
 def test_doubling_rays_and_circles_divides_the_error_by_at_least_2_5() -> None:
