@@ -195,16 +195,16 @@ def rectify_photo(photo: Photo, camera: rc.Camera, grid: Grid, net: rc.Net | Non
     through the nets' cells (:meth:`.rectify.Net.to_image`) — and sampled bilinearly; alpha 0
     outside the photo (and outside the nets)."""
     gx, gy = grid.centres()
+    gx *= 100.0
+    gy *= 100.0
     if net is None:
-        x, y = camera.to_image(gx * 100.0, gy * 100.0)
-        valid = np.isfinite(x) & camera.below_horizon(np.where(np.isfinite(y), y, 0.0))
+        x, y = camera.to_image(gx, gy, lookup=True)
+        valid = np.isfinite(x)  # in front of the camera and within the distortion table
     else:
-        x, y, valid = net.to_image(gx * 100.0, gy * 100.0)
+        x, y, valid = net.to_image(gx, gy)
     col, row = photo.to_pixels(np.where(valid, x, -1e9), np.where(valid, y, -1e9))
-    rgba, inside = bilinear(photo.rgba, col, row)
-    keep = inside & valid
-    rgba[..., 3] = np.where(keep, rgba[..., 3], 0)
-    rgba[~keep] = 0
+    rgba, inside = bilinear(photo.rgba, col, row)  # 0 outside the photo
+    rgba[..., 3] *= valid  # transparent outside the footprint (the photo's, the nets')
     return rgba
 
 

@@ -201,3 +201,14 @@ def test_the_drafted_transfer_imports_neither_the_analytic_nor_the_vectorised_mo
         f"{n.module}.{a.name}" for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) for a in n.names
     }
     assert not any(s.endswith(("analytic", "rectify", "solver")) for s in names), names
+
+
+@pytest.mark.parametrize("table", list(dist.SHIPPED))
+def test_the_rasters_distortion_lookup_matches_newtons_method(table: str) -> None:
+    """The raster path's interpolated inverse of the distortion against Newton's: below 1e-7 cm
+    (a 10 µm pixel is 1e-3 cm)."""
+    cam = rc.Camera(20.0, 1e5, 45.0, dist.load(table))
+    x, y = disk(5000, 0.99 * cam.table.r_max)  # type: ignore[union-attr]
+    a = cam.distort(x, y)
+    b = cam.distort_lookup(x, y)
+    assert np.max(np.hypot(a[0] - b[0], a[1] - b[1])) < 1e-7

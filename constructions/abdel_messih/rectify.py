@@ -162,10 +162,26 @@ class Camera:
             gx = xu / c * (h * math.cos(nu) + gy * math.sin(nu))  # eq. (4)
         return np.where(ok, gx, np.nan), np.where(ok, gy, np.nan)
 
-    def to_image(self, gx: Array, gy: Array) -> tuple[Array, Array]:
+    def distort_lookup(self, xu: Array, yu: Array, nodes: int = 4097) -> tuple[Array, Array]:
+        """:meth:`distort` for rasters: r′ of r_u interpolated linearly in a table of ``nodes``
+        exact pairs (r′, r′ − K·Δr′(r′)) over the calibration's range, with no iteration. The
+        inverse is smooth (its curvature is that of K·Δr′), so the interpolation's error is
+        about h²/8·K·|Δr′″| ≈ 1e-8 cm for the shipped tables (a test bounds it against Newton's);
+        beyond the table the point is NaN."""
+        if self.table is None:
+            return xu, yu
+        rd = np.linspace(0.0, self.table.r_max, nodes)
+        ru_nodes = rd - self.k * pchip_values(self.table.curve, rd)
+        ru = np.hypot(xu, yu)
+        r = np.interp(ru, ru_nodes, rd, right=np.nan)
+        s = np.divide(r, ru, out=np.ones_like(r), where=ru > 0)
+        return xu * s, yu * s
+
+    def to_image(self, gx: Array, gy: Array, lookup: bool = False) -> tuple[Array, Array]:
         """Forward projection of ground points (cm from N) to measured image points (cm about
-        H′): eqs. (1)–(2), then the distortion added (:meth:`distort`). A ground point behind
-        the camera's vanishing plane (h + y tan ν ≤ 0) gives NaN."""
+        H′): eqs. (1)–(2), then the distortion added (:meth:`distort`; with ``lookup``,
+        :meth:`distort_lookup`, for rasters). A ground point behind the camera's vanishing plane
+        (h + y tan ν ≤ 0), or imaged beyond the distortion table, gives NaN."""
         c, h, nu = self.c, self.h, math.radians(self.nu)
         t = math.tan(nu)
         gx, gy = np.asarray(gx, dtype=float), np.asarray(gy, dtype=float)
@@ -176,6 +192,8 @@ class Camera:
             x = np.where(ok, c * gx / (h * math.cos(nu) + gy * math.sin(nu)), np.nan)  # eq. (2)
         if self.table is None:
             return x, y
+        if lookup:
+            return self.distort_lookup(x, y)
         good = ok & (np.hypot(x, y) <= self.table.r_max)
         xd, yd = np.full_like(x, np.nan), np.full_like(y, np.nan)
         xd[good], yd[good] = self.distort(x[good], y[good])
@@ -306,15 +324,19 @@ class Net:
         ux, uy = np.where(d > 0, gx / safe, 0.0), np.where(d > 0, ey / safe, 1.0)
         knots_r = self._knots()[0]
         n = len(knots_r)
-        # bisection over the knots: the ellipses are nested about H, so d_i grows with i
-        lo = np.zeros(d.shape, dtype=np.intp)  # invariant: d_lo ≤ d < d_hi (inside the nets)
-        hi = np.full(d.shape, n - 1, dtype=np.intp)
-        inside = d <= self._ellipse_distance(hi, ux, uy) * (1 + 1e-12)
-        for _ in range(math.ceil(math.log2(n - 1)) if n > 2 else 0):
-            mid = (lo + hi) // 2
-            beyond = d >= self._ellipse_distance(mid, ux, uy)
-            lo = np.where(beyond, mid, lo).astype(np.intp)
-            hi = np.where(beyond, hi, mid).astype(np.intp)
+        # the cell: the ellipses are nested about H, so the number of them holding the point
+        # names its inner knot (all n − 1 of them: the cell about H; none: outside the nets)
+        held = np.zeros(d.shape, dtype=np.intp)
+        gx2 = gx * gx
+        for yM, a, b in zip(self.yM.tolist(), self.a.tolist(), self.b.tolist(), strict=True):
+            q = gy - yM
+            q *= q
+            q *= 1.0 / (a * a)
+            q += gx2 * (1.0 / (b * b))
+            held += q <= 1.0 + 1e-12
+        inside = held > 0
+        lo = np.minimum((n - 1) - held, n - 2).astype(np.intp)
+        hi = lo + 1
         d0 = self._ellipse_distance(lo, ux, uy)
         d1 = self._ellipse_distance(hi, ux, uy)
         f_r = (d - d0) / (d1 - d0)
