@@ -203,7 +203,7 @@ def rectify_photo(photo: Photo, camera: rc.Camera, grid: Grid, net: rc.Net | Non
     else:
         x, y, valid = net.to_image(gx, gy)
     col, row = photo.to_pixels(np.where(valid, x, -1e9), np.where(valid, y, -1e9))
-    rgba, inside = bilinear(photo.rgba, col, row)  # 0 outside the photo
+    rgba, _ = bilinear(photo.rgba, col, row)  # 0 outside the photo
     rgba[..., 3] *= valid  # transparent outside the footprint (the photo's, the nets')
     return rgba
 
