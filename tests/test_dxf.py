@@ -66,9 +66,11 @@ def read(name: str) -> Any:
 
 
 def model_xy(p: Plate, x: float, y: float) -> tuple[float, float]:
-    """Where the module docstring says a sheet point goes: (k·x, k·(H − y))."""
+    """Where the module docstring says a sheet point goes: (k·x, k·(H − y)), or, for a plate
+    with a model origin (x₀, y₀) (a map's N), (k·(x − x₀), k·(y₀ − y))."""
     k = p.scale.model_per_mm
-    return k * x, k * (p.sheet.height - y)
+    x0, y0 = p.model_origin or (0.0, p.sheet.height)
+    return k * (x - x0), k * (y0 - y)
 
 
 def test_backend_signature_and_determinism() -> None:
@@ -256,7 +258,8 @@ def test_paper_space_sheet_and_viewport(name: str) -> None:
     assert vp.dxf.layer == "VIEWPORT"
     assert (vp.dxf.width, vp.dxf.height) == pytest.approx((W, H))
     assert vp.dxf.view_height == pytest.approx(k * H)  # one paper mm shows k model units
-    assert (vp.dxf.view_center_point.x, vp.dxf.view_center_point.y) == pytest.approx((k * W / 2, k * H / 2))
+    centre = model_xy(p, W / 2, H / 2)  # the viewport shows the sheet's middle
+    assert (vp.dxf.view_center_point.x, vp.dxf.view_center_point.y) == pytest.approx(centre)
     layers = {e.dxf.layer for e in layout}
     assert {"SHEET", "ANNOTATIONS", "VIEWPORT"} <= layers
     texts = {e.dxf.text for e in layout.query('TEXT[layer=="SHEET"]')}
@@ -336,7 +339,7 @@ def _dxf_render(p: Plate, doc: Any) -> bytes:
     )
     Frontend(RenderContext(doc), backend, config=cfg).draw_layout(doc.modelspace())
     page = layout.Page(W, H, layout.Units.mm, margins=layout.Margins.all(0))
-    box = ezdxf.math.BoundingBox2d([(0, 0), (k * W, k * H)])
+    box = ezdxf.math.BoundingBox2d([model_xy(p, 0.0, H), model_xy(p, W, 0.0)])
     text = backend.get_string(page, settings=layout.Settings(fit_page=False, scale=1 / k), render_box=box)
     out = cairosvg.svg2png(bytestring=text.encode(), dpi=DPI, background_color="white")
     assert isinstance(out, bytes)

@@ -7,7 +7,9 @@ What the drawing holds
   scale implies, mm for a plate drawn 1:1 at one unit a mm, cm or m for the nets (:func:`model_unit`);
   ``$MEASUREMENT`` metric). One coordinate system for every view, the sheet's scaled: a point at
   sheet (x, y) mm (y down) is at model (k·x, k·(H − y)) with k = :attr:`Scale.model_per_mm` and H
-  the sheet's height, so up is up and the sheet's lower-left corner is the origin.
+  the sheet's height, so up is up and the sheet's lower-left corner is the origin; a plate with
+  a :attr:`~drafting.plate.Plate.model_origin` (x₀, y₀) puts that sheet point at the origin
+  instead, model (k·(x − x₀), k·(y₀ − y)): the map net's N, so that its model is in ground metres.
 - **Paper space**: a layout named after the sheet (``A3 landscape``) of the sheet's size in mm,
   holding the frame and title block (layer ``SHEET``), the scale bar, tables and notes
   (``ANNOTATIONS``), and one viewport (``VIEWPORT``) showing the model space at the plate's
