@@ -41,6 +41,9 @@ The ops, and what makes each legitimate
     - ``lay_off_angle``: a line through the input point (first) at the ``angle`` from the input
       line (second; from its direction, counter-clockwise as seen), ``{"given": EXPR}``
       (degrees) or ``{"between": [line id, line id]}``.
+    - A length or an angle may also be ``{"readings": EXPR}``: the same arithmetic of the names
+      of readings taken in that step or before (a protractor's proportion of two angles read,
+      laid off again; readings of the scale in model units).
     - ``ellipse`` from its centre and the ends of two conjugate semi-diameters (inputs, in that
       order).
     - Compound operations (auxiliary views, rabatment, cone ∩ cone by a sphere, line ∩
@@ -147,6 +150,8 @@ def amount(a: Amount) -> dict[str, Any]:
         return {"given": a.given}
     if a.between is not None:
         return {"between": list(a.between)}
+    if a.readings is not None:
+        return {"readings": a.readings}
     return {"number": a.number}
 
 

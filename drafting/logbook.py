@@ -39,6 +39,16 @@ class GivenValue:
 
 
 @record
+class FromReadings:
+    """A length (sheet mm) or an angle (degrees) computed from readings taken before it: ``value``
+    as laid off, ``expr`` the arithmetic expression of the readings' names it stands for (model
+    units or degrees): the protractor's proportion of two angles read, laid off again."""
+
+    value: float
+    expr: str
+
+
+@record
 class Span:
     """A compass or divider opening between two drawn points; ``mm`` its length as set (their
     distance, computed where the opening was taken)."""
@@ -49,14 +59,14 @@ class Span:
 
 
 #: a length: a bare number (unjustified), given data, or an opening between two drawn points
-Length = float | GivenValue | Span | tuple[Point, Point]
+Length = float | GivenValue | FromReadings | Span | tuple[Point, Point]
 #: an angle: a bare number (unjustified), given data, or the angle between two drawn lines
-Angle = float | GivenValue | tuple[Line, Line]
+Angle = float | GivenValue | FromReadings | tuple[Line, Line]
 
 
 def mm_of(x: Length) -> float:
     """The number of sheet mm a length stands for."""
-    if isinstance(x, GivenValue):
+    if isinstance(x, (GivenValue, FromReadings)):
         return x.value
     if isinstance(x, Span):
         return x.mm
@@ -68,7 +78,7 @@ def mm_of(x: Length) -> float:
 def deg_of(x: Angle) -> float:
     """The number of degrees an angle stands for (between two lines: from the first's direction
     to the second's, counter-clockwise as seen, in (−180°, 180°])."""
-    if isinstance(x, GivenValue):
+    if isinstance(x, (GivenValue, FromReadings)):
         return x.value
     if isinstance(x, tuple):
         return sweep(g.heading(x[0].p, x[0].q), g.heading(x[1].p, x[1].q))
@@ -217,6 +227,8 @@ class Logbook:
         """The log's account of a length or an angle, and the ids it adds to the inputs."""
         if isinstance(x, GivenValue):
             return Amount(given=x.expr), ()
+        if isinstance(x, FromReadings):
+            return Amount(readings=x.expr), ()
         if isinstance(x, Span):
             x = (x.a, x.b)
         if isinstance(x, tuple):

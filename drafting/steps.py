@@ -60,11 +60,14 @@ class Amount:
     """How an operation got a length or an angle: from the given data (``given``: an arithmetic
     expression of given names, in model units or degrees), as a compass, divider or protractor
     opening between two drawn elements (``between``: two point ids for a length, two line ids for
-    an angle), or — unjustified, and rejected by every checker — as a bare ``number``."""
+    an angle), from readings taken before (``readings``: an arithmetic expression of reading
+    names, e.g. a protractor's proportion ``"alpha*delta_map/delta_image"``), or — unjustified,
+    and rejected by every checker — as a bare ``number``."""
 
     given: str | None = None
     between: tuple[str, str] | None = None
     number: float | None = None
+    readings: str | None = None
 
 
 @record

@@ -36,7 +36,7 @@ GREEK = {name: chr(0x3B1 + i) for i, name in enumerate(_GREEK_NAMES.split())}  #
 
 def _symbol(key: str) -> str:
     """How the table names a parameter: its Greek letter, if it is named after one, else its key."""
-    return GREEK.get(key, key)
+    return GREEK.get(key, key.replace("_", " "))  # "_" would letter a subscript
 
 
 def _given(v: Any) -> str:
@@ -67,7 +67,8 @@ def result_rows(
             other = full.get(k)
             rows.append((*row, ", ".join(other) if isinstance(other, (list, tuple)) else "") if an else row)
     for s in c.specs:
-        row = (_symbol(s.key), _given(values[s.key]))
+        text = _given(values[s.key])  # a long list (36 ray angles) cut short: the table stays narrow
+        row = (_symbol(s.key), text if len(text) <= 40 else text[:39].rstrip(", ") + " …")
         rows.append((*row, "") if an else row)
     return tuple(rows)
 

@@ -188,6 +188,7 @@ def verify(doc: Doc) -> list[str]:
         return problems
     mpm = float(doc["model_per_mm"])
     given, views = doc["given"], doc["views"]
+    taken = [r for r in doc["readings"] if isinstance(r, dict)]
     seen: dict[str, dict[str, Any]] = {}
     for el in doc["elements"]:
         eid = el.get("id")
@@ -197,7 +198,7 @@ def verify(doc: Doc) -> list[str]:
             for i in el["inputs"]:
                 if i not in seen:
                     raise Bad(f"input {i!r} is not an earlier element")
-            check_element(el, [seen[i]["shape"] for i in el["inputs"]], seen, given, views, mpm)
+            check_element(el, [seen[i]["shape"] for i in el["inputs"]], seen, given, views, mpm, taken)
         except (Bad, KeyError, TypeError, ValueError, IndexError, ZeroDivisionError) as exc:
             problems.append(
                 f"element {eid} ({el.get('op')}, step {el.get('step')}, {el.get('label')!r}): {exc}"
@@ -211,13 +212,29 @@ def verify(doc: Doc) -> list[str]:
     return problems
 
 
-def _length(el: dict[str, Any], key: str, seen: dict[str, Any], given: dict[str, Any], mpm: float) -> float:
-    """The length (mm) an element states: given data or an opening between two input points."""
+def _from_readings(expr: str, el: dict[str, Any], taken: list[dict[str, Any]]) -> float:
+    """The value of ``expr`` from the readings taken in the element's step or before."""
+    before = {r["name"]: r["value"] for r in taken if r.get("step", math.inf) <= el["step"]}
+    return evaluate(expr, before)
+
+
+def _length(
+    el: dict[str, Any],
+    key: str,
+    seen: dict[str, Any],
+    given: dict[str, Any],
+    mpm: float,
+    taken: list[dict[str, Any]] = [],  # noqa: B006 (read only)
+) -> float:
+    """The length (mm) an element states: given data, readings taken before, or an opening
+    between two input points."""
     how = el.get(key)
     if not isinstance(how, dict):
         raise Bad(f"no {key}")
     if "given" in how:
         return abs(evaluate(how["given"], given)) / mpm
+    if "readings" in how:
+        return abs(_from_readings(how["readings"], el, taken)) / mpm
     if "between" in how:
         a, b = how["between"]
         if a not in el["inputs"] or b not in el["inputs"]:
@@ -233,6 +250,7 @@ def check_element(
     given: dict[str, Any],
     views: dict[str, Any],
     mpm: float,
+    taken: list[dict[str, Any]] = [],  # noqa: B006 (read only)
 ) -> None:
     op, shape = el["op"], el["shape"]
     if op == "place":
@@ -281,7 +299,7 @@ def check_element(
         c, r = shape.get("circle") or shape["arc"][:2]
         if _dist(_xy(c), point(ins[0])) > TOL:
             raise Bad("not about its centre")
-        want = _length(el, "radius", seen, given, mpm)
+        want = _length(el, "radius", seen, given, mpm, taken)
         if abs(float(r) - want) > TOL:
             raise Bad(f"radius {r} mm, stated {want} mm")
     elif op == "intersect":
@@ -295,7 +313,7 @@ def check_element(
         p, line, start = point(shape), straight(ins[0]), point(ins[1])
         if off_line(p, line) > TOL:
             raise Bad("not on its line")
-        want = _length(el, "length", seen, given, mpm)
+        want = _length(el, "length", seen, given, mpm, taken)
         if abs(_dist(start, p) - want) > TOL:
             raise Bad(f"{_dist(start, p)} mm from its start, stated {want} mm")
     elif op == "lay_off_angle":
@@ -305,6 +323,8 @@ def check_element(
         how = el.get("angle") or {}
         if "given" in how:
             want = evaluate(how["given"], given)
+        elif "readings" in how:
+            want = _from_readings(how["readings"], el, taken)
         elif "between" in how:
             l1, l2 = (straight(seen[i]["shape"]) for i in how["between"])
             want = _heading(_unit(*l2)) - _heading(_unit(*l1))

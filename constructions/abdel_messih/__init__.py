@@ -2,8 +2,8 @@
 an image circle, steps i)–v) of §III (:mod:`.construction`), the rays, and the nets; analytic in
 :mod:`.analytic`, distortion tables in :mod:`.distortion`."""
 
-from constructions.abdel_messih import params
-from constructions.protocol import Construction, Layout, lazy
+from constructions.abdel_messih import params, transfer_params
+from constructions.protocol import Construction, Layout, Result, lazy
 
 ABDEL_MESSIH = Construction(
     name=params.NAME,
@@ -20,4 +20,18 @@ ABDEL_MESSIH = Construction(
     source="Abdel-Messih, Projective nets, §III, Fig. 2",
 )
 
-CONSTRUCTIONS = (ABDEL_MESSIH,)
+TRANSFER = Construction(
+    name=transfer_params.NAME,
+    description=transfer_params.DESCRIPTION,
+    specs=transfer_params.SPECS,
+    draft=lazy("constructions.abdel_messih.transfer_point:draft"),
+    solve=lazy("constructions.abdel_messih.rectify:solve_transfer"),
+    validate=lazy("constructions.abdel_messih.rectify:validate_transfer"),
+    layout=Layout(sheet="A2", table_w=130.0, plan_views=("map",), scratch=(200.0, 150.0, 300.0)),
+    results=(Result("x_map", label="x (map cm)"), Result("y_map", label="y (map cm)")),
+    sample=transfer_params.sample,
+    title="An image point carried over through its net cell",
+    source="Abdel-Messih, Projective nets, §I, §III",
+)
+
+CONSTRUCTIONS = (ABDEL_MESSIH, TRANSFER)

@@ -28,8 +28,9 @@ y (y′) axis towards x (x′), in [0°, 360°).
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
@@ -410,3 +411,39 @@ def image_angles_of(map_rays: Sequence[float], nu: float) -> list[float]:
     return [
         math.degrees(am.eq5_image_angle(math.radians(float(t)), math.radians(nu))) % 360.0 for t in map_rays
     ]
+
+
+# --- the construction abdel-messih-transfer: its analytic solution -------------------------------
+
+
+def solve_transfer(values: Mapping[str, Any]) -> dict[str, Any]:
+    """The net transfer of ``point`` (image cm) by :class:`Net` (analytic ellipses, eq. 5 rays):
+    ``x_map``, ``y_map`` (map cm), ``x_m``, ``y_m`` (ground m); and the exact ``x_exact_m``,
+    ``y_exact_m`` for comparison."""
+    c, h, nu, n = (float(values[k]) for k in ("c", "h", "nu", "n"))
+    name = values.get("distortion")
+    cam = Camera(c, h, nu, None if name is None else dist.load(name), float(values.get("exaggerate", 1.0)))
+    net = net_of(cam, values["radii"], values["image_rays"], bool(values.get("corrected", True)))
+    x, y = (np.array([float(v)]) for v in values["point"])
+    gx, gy = net.to_ground(x, y)
+    ex, ey = cam.to_ground(x, y)
+    to_map = n * c / h
+    return {
+        "x_map": float(gx[0]) * to_map,
+        "y_map": float(gy[0]) * to_map,
+        "x_m": float(gx[0]) / 100.0,
+        "y_m": float(gy[0]) / 100.0,
+        "x_exact_m": float(ex[0]) / 100.0,
+        "y_exact_m": float(ey[0]) / 100.0,
+    }
+
+
+def validate_transfer(values: Mapping[str, Any]) -> None:
+    """The point lies inside the nets, below the horizon, and its cell's circles map to ellipses
+    (a ParamError on ``point`` or ``radii`` otherwise)."""
+    from drafting.errors import ParamError
+
+    try:
+        solve_transfer(values)
+    except RectifyError as exc:
+        raise ParamError("point", values["point"], str(exc)) from None
