@@ -32,14 +32,14 @@ _COL = re.compile(r"^([xy])_(mm|cm|um|µm)$")
 
 def fill(p: argparse.ArgumentParser) -> None:
     """The command's arguments (see :func:`plates.cli.build_parser`)."""
-    from plates.cli import _add_params
-
     p.add_argument("name", metavar="NAME", choices=("abdel-messih",), help="the nets: abdel-messih")
     what = p.add_mutually_exclusive_group(required=True)
     what.add_argument("--points", metavar="FILE.csv", help="image points: header id,x_mm,y_mm (or x_cm,y_cm)")
     what.add_argument("--image", metavar="PHOTO", help="a photograph (PNG, JPEG, TIFF) to rectify")
     what.add_argument("--study", action="store_true", help="the net method's error against net density")
-    _add_params(p)
+    p.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
+                   help="set one of the nets' parameters (see 'monge params abdel-messih'); repeat for more")  # fmt: skip
+    p.add_argument("--params", metavar="FILE.toml", help="read the parameters from a TOML table")
     p.add_argument("--out", default="rectified", metavar="DIR", help="output folder (default rectified)")
     p.add_argument("--method", type=str.lower, choices=("exact", "net"), default="exact",
                    help="photographs: exact (eqs. 3–4, default) or net (cell by cell)")  # fmt: skip

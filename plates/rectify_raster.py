@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import io
 import math
-from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -19,6 +18,7 @@ import numpy.typing as npt
 
 from constructions.abdel_messih import rectify as rc
 from drafting.errors import UserError
+from drafting.record import record
 
 if TYPE_CHECKING:
     from collections.abc import Callable
@@ -30,7 +30,7 @@ MAX_PIXELS = 40_000_000
 MAX_PHOTO_PIXELS = 400_000_000
 
 
-@dataclass(frozen=True)
+@record
 class Photo:
     """A photograph as an RGBA array (rows top down), its pixel size (mm) and the principal
     point's offset from the image centre (mm, x′ right, y′ up)."""
@@ -130,7 +130,7 @@ def default_gsd(camera: rc.Camera, pixel_mm: float) -> float:
     return nice_gsd(pixel_mm / 10.0 * oh / camera.c / 100.0)
 
 
-@dataclass(frozen=True)
+@record
 class Grid:
     """The map raster: its upper-left corner (ground m), the sample distance and its size."""
 

@@ -184,3 +184,20 @@ def test_a_failed_run_leaves_earlier_outputs_untouched(
     assert main(["rectify", "abdel-messih", "--points", str(bad), "--out", str(out)]) == 2
     assert (out / "rectified.csv").read_bytes() == before
     capsys.readouterr()
+
+
+def test_the_same_input_gives_the_same_bytes(photo: Path, tmp_path: Path) -> None:
+    pts = tmp_path / "p.csv"
+    pts.write_text("id,x_mm,y_mm\nA,10,20\nB,-35,60\n", encoding="utf-8")
+    outs = []
+    for k in (1, 2):
+        out = tmp_path / f"o{k}"
+        assert (
+            main(["rectify", "abdel-messih", "--points", str(pts), "--out", str(out), "--format", "svg"]) == 0
+        )
+        assert (
+            main(["rectify", "abdel-messih", "--image", str(photo), "--dpi", "127", "--out", str(out)]) == 0
+        )
+        outs.append({p.name: p.read_bytes() for p in sorted(out.iterdir())})
+    assert set(outs[0]) == {"rectified.csv", "rectified.svg", "map.png", "map.pgw"}
+    assert outs[0] == outs[1]

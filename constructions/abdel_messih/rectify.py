@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -38,6 +37,7 @@ import numpy.typing as npt
 from constructions.abdel_messih import analytic as am
 from constructions.abdel_messih import distortion as dist
 from drafting.errors import UserError
+from drafting.record import record
 
 Array = npt.NDArray[np.float64]
 Index = npt.NDArray[np.intp]
@@ -82,7 +82,7 @@ def pchip_slopes(curve: dist.Pchip, x: Array) -> Array:
     )
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Camera:
     """The camera of eqs. (1)–(4): camera constant ``c`` and flying height ``h`` (cm), the nadir
     distance ``nu`` (degrees), and the lens's distortion table (None: distortion-free) times
@@ -209,7 +209,7 @@ def _cyclic(angles: Sequence[float]) -> Array:
     return np.mod(np.asarray(angles, dtype=float), 360.0)
 
 
-@dataclass(frozen=True)
+@record
 class Net:
     """A pair of projective nets: ``radii`` (image circles r′ about H′, cm, increasing),
     ``image_rays`` θ′ and ``map_rays`` θ (degrees, pairwise: ray j of the image maps to ray j of

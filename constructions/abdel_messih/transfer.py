@@ -25,13 +25,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from typing import Any
 
 from constructions.abdel_messih.nets import MapNetData, NetRays, map_net_data
 from drafting.errors import UserError
 from drafting.geometry import Circle, Ellipse, Line, Point
 from drafting.instruments import EXACT, Drafter, GivenValue, Pencil
+from drafting.record import record
 from drafting.steps import LineClass, Step
 
 C = LineClass
@@ -41,7 +41,7 @@ H1_AT = (130.0, 130.0)  #: H′ on the scratch sheet
 N_AT = (420.0, 330.0)  #: N on the scratch sheet
 
 
-@dataclass(frozen=True)
+@record
 class Transferred:
     """One point carried over: its id, the image point given (cm), the map point read (ground m),
     and its cell (ray j, circle i: the inner ray and circle, 0 = H′)."""
@@ -55,7 +55,7 @@ class Transferred:
     circle: int
 
 
-@dataclass(frozen=True)
+@record
 class NetSheet:
     """The two nets as drawn on the scratch sheet, ready for transfers."""
 
