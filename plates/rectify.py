@@ -164,6 +164,7 @@ def rectify_points(
     cam, net, plain = nets_of(values)
     x = np.array([p[1] for p in points])
     y = np.array([p[2] for p in points])
+    _check_points(cam, net, points, x, y)
     ex, ey = cam.to_ground(x, y)
     nx, ny = net.to_ground(x, y)
     ux, uy = plain.to_ground(x, y)
@@ -185,6 +186,31 @@ def rectify_points(
             }
         )
     return rows
+
+
+def _check_points(cam: Any, net: Any, points: Sequence[tuple[str, float, float]], x: Any, y: Any) -> None:
+    """A UserError naming the first point beyond the distortion table, the horizon or the nets."""
+    import numpy as np
+
+    def fail(mask: Any, why: str) -> None:
+        if not np.all(mask):
+            k = int(np.argmin(mask))
+            pid, xi, yi = points[k]
+            raise UserError(f"point {pid} ({xi * 10:g}, {yi * 10:g}) mm {why}")
+
+    r = np.hypot(x, y)
+    if cam.table is not None:
+        fail(
+            r <= cam.table.r_max,
+            f"lies beyond the distortion table {cam.table.source} (r′ ≤ {cam.table.r_max * 10:g} mm)",
+        )
+    _, yu = cam.undistort(x, y)
+    fail(
+        cam.below_horizon(yu),
+        f"lies on or beyond the horizon y′ = c·cot ν = {cam.horizon * 10:.4g} mm: it does not see the ground",
+    )
+    fail(net.transfer(x, y)[2], f"lies outside the nets (circles up to r′ = {float(net.radii[-1]) * 10:g} mm): "
+         "add circles (--param radii=…) or leave the point out")  # fmt: skip
 
 
 COLUMNS = (
