@@ -201,3 +201,52 @@ def test_the_same_input_gives_the_same_bytes(photo: Path, tmp_path: Path) -> Non
         outs.append({p.name: p.read_bytes() for p in sorted(out.iterdir())})
     assert set(outs[0]) == {"rectified.csv", "rectified.svg", "map.png", "map.pgw"}
     assert outs[0] == outs[1]
+
+
+def test_the_principal_point_offset_moves_h_prime_in_the_photo() -> None:
+    """H′ 2 mm right of and 1 mm below the photo's centre: its pixel, and the round trip."""
+    from plates.rectify_raster import Photo
+
+    photo = Photo(np.zeros((100, 200, 4), np.uint8), 0.1, (2.0, -1.0))
+    col, row = photo.to_pixels(np.array([0.0]), np.array([0.0]))
+    assert (col[0], row[0]) == pytest.approx((100 - 0.5 + 20.0, 50 - 0.5 + 10.0))
+    x, y = photo.to_image(col, row)
+    assert (x[0], y[0]) == pytest.approx((0.0, 0.0), abs=1e-12)
+
+
+def test_a_photo_with_its_principal_point_off_centre_rectifies(tmp_path: Path) -> None:
+    cam = rc.Camera(20.0, 1e5, 45.0)
+    n, p, off = 400, 0.4, (3.0, -2.0)  # mm: H′ right of and below the photo's centre
+    cols, rows = np.meshgrid(np.arange(n), np.arange(n))
+    x = ((cols + 0.5 - n / 2) * p - off[0]) / 10.0
+    y = ((n / 2 - rows - 0.5) * p - off[1]) / 10.0
+    gx, gy = cam.to_ground(x, y)
+    rgb = np.where(checker(gx / 100.0, gy / 100.0)[..., None], 255, 0).astype(np.uint8).repeat(3, axis=2)
+    Image.fromarray(rgb, "RGB").save(tmp_path / "pp.png")
+    out = tmp_path / "out"
+    argv = ["rectify", "abdel-messih", "--image", str(tmp_path / "pp.png"), "--pixel-mm", str(p)]
+    assert main([*argv, "--principal-point", "3,-2", "--gsd", "5", "--out", str(out)]) == 0
+    rgba, mx, my = read_map(out)
+    edge = np.minimum(
+        np.abs(mx - SQUARE * np.round(mx / SQUARE)), np.abs(my - SQUARE * np.round(my / SQUARE))
+    )
+    away = (rgba[..., 3] == 255) & (edge > 10.0)
+    assert float(np.mean((rgba[..., 0] > 127)[away] == checker(mx, my)[away])) >= 0.97
+
+
+def test_the_study_prints_writes_and_shows_the_convergence(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert main(["rectify", "abdel-messih", "--study", "--out", str(tmp_path)]) == 0
+    text = capsys.readouterr().out
+    assert "aviogon-infrared-laboratory" in text and "usgs-osl3221-wild-rc30-uag" in text
+    assert {p.name for p in tmp_path.iterdir()} == {"study.csv", "study.svg", "study.png"}
+    lines = (tmp_path / "study.csv").read_text().splitlines()
+    head = lines[0].split(",")
+    rows = [dict(zip(head, ln.split(","), strict=True)) for ln in lines[1:]]
+    lab = [r for r in rows if r["table"] == "aviogon-infrared-laboratory"]
+    rms = [float(r["rms_corrected_m"]) for r in lab]
+    assert all(a / b >= 2.5 for a, b in zip(rms[2:], rms[3:], strict=False))  # from the default nets on
+    floor = float(lab[0]["rms_floor_m"])
+    assert float(lab[-1]["rms_uncorrected_m"]) == pytest.approx(floor, rel=0.05)  # stalls at the distortion
+    assert float(lab[-1]["rms_corrected_m"]) < 0.05 * floor
