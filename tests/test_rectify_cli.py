@@ -4,6 +4,7 @@ CSV and the plate, the map net's DXF in ground metres, and one-line errors with 
 
 from __future__ import annotations
 
+import itertools
 import math
 from pathlib import Path
 
@@ -246,7 +247,7 @@ def test_the_study_prints_writes_and_shows_the_convergence(
     rows = [dict(zip(head, ln.split(","), strict=True)) for ln in lines[1:]]
     lab = [r for r in rows if r["table"] == "aviogon-infrared-laboratory"]
     rms = [float(r["rms_corrected_m"]) for r in lab]
-    assert all(a / b >= 2.5 for a, b in zip(rms[2:], rms[3:], strict=False))  # from the default nets on
+    assert all(a / b >= 2.5 for a, b in itertools.pairwise(rms[2:]))  # doublings from the default nets on
     floor = float(lab[0]["rms_floor_m"])
     assert float(lab[-1]["rms_uncorrected_m"]) == pytest.approx(floor, rel=0.05)  # stalls at the distortion
     assert float(lab[-1]["rms_corrected_m"]) < 0.05 * floor
