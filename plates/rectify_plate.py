@@ -1,7 +1,9 @@
 """The plate of ``monge rectify abdel-messih --points``: the map net at the map scale (the plate
-``abdel-messih-map-net``), each image point carried over through the nets by the drafted transfer
-(:mod:`constructions.abdel_messih.transfer`, on its scratch sheet, read with the scale) and marked
-with its id, and a table of the net method's RMS and worst errors against the exact solution."""
+``abdel-messih-map-net``), each image point carried over through its net cell by the construction
+``abdel-messih-transfer`` (:mod:`constructions.abdel_messih.transfer_point`: drafted from the given
+data on a scratch sheet, read with the scale; its protocol verifies like every construction's) and
+marked with its id, and a table of the net method's RMS and worst errors against the exact
+solution."""
 
 from __future__ import annotations
 
@@ -21,6 +23,28 @@ from drafting.title_block import TitleBlock
 C = LineClass
 #: more points than this are listed in rectified.csv only: their ids would crowd the plate
 MAX_LABELLED = 60
+#: more points than this are drafted up to this many (2.3 ms each); the rest are marked where the
+#: vectorised transfer puts them, and a note says so
+MAX_DRAFTED = 2000
+
+
+def drafted_points(
+    values: Mapping[str, Any], points: Sequence[tuple[str, float, float]], corrected: bool = True
+) -> list[tuple[float, float]]:
+    """(x_m, y_m) of each point by the construction ``abdel-messih-transfer``, drafted exactly."""
+    from constructions.abdel_messih.construction import SCRATCH
+    from constructions.abdel_messih.transfer_point import draft
+    from drafting.instruments import READINGS
+    from plates.rectify import image_rays
+
+    base = {k: values[k] for k in ("c", "h", "nu", "n", "radii", "distortion", "exaggerate")}
+    base["image_rays"] = tuple(image_rays(values))
+    base["corrected"] = corrected
+    out = []
+    for _pid, x, y in points:
+        res = draft({**base, "point": (x, y)}, SCRATCH, READINGS)[1]
+        out.append((float(res["x_m"]), float(res["y_m"])))  # type: ignore[arg-type]
+    return out
 
 
 def _rms(values: Sequence[float]) -> float:
@@ -31,13 +55,12 @@ def build_plate(
     values: Mapping[str, Any], points: Sequence[tuple[str, float, float]], rows: Sequence[Mapping[str, Any]]
 ) -> tuple[Plate, float]:
     """The plate, and the largest distance (m) between a drafted point and the computed one."""
-    from constructions.abdel_messih.transfer import draft_transfer
     from plates.abdel_messih.map_net import build_map_net
 
     sheet = Sheet("A1", "landscape")
     title = TitleBlock("Rectified points", "abdel-messih", "Abdel-Messih, Projective nets, §I, §III–IV")
     base = build_map_net(dict(values), sheet, None, title)
-    _, drafted = draft_transfer(values, points, corrected=True)
+    drafted = drafted_points(values, points[:MAX_DRAFTED])
     k = base.scale.model_per_mm  # ground m per sheet mm
     nx, ny = base.views[0].origin
     last = max((s.number for s in base.steps), default=0)
@@ -45,10 +68,11 @@ def build_plate(
     for number in range(1, last + 1):  # the map net's steps are drawn: this drafter continues after them
         d.step(number, "")
     worst = 0.0
-    for t, r in zip(drafted, rows, strict=True):
-        worst = max(worst, abs(t.x_m - r["x_m"]), abs(t.y_m - r["y_m"]))
-        label = t.id if len(points) <= MAX_LABELLED else None
-        d.mark(Point(nx + t.x_m / k, ny - t.y_m / k, "map"), label, C.RESULT)
+    for n_, (p, r) in enumerate(zip(points, rows, strict=True)):
+        xm, ym = drafted[n_] if n_ < len(drafted) else (float(r["x_m"]), float(r["y_m"]))
+        worst = max(worst, abs(xm - r["x_m"]), abs(ym - r["y_m"]))
+        label = p[0] if len(points) <= MAX_LABELLED else None
+        d.mark(Point(nx + xm / k, ny - ym / k, "map"), label, C.RESULT)
     d.step(
         last + 1, "The image points carried over through the nets, cell by cell (drafted), with their ids."
     )
@@ -68,7 +92,11 @@ def build_plate(
     from drafting.sheet import drawing_area
 
     notes_at = base.notes_at
-    extra = [f"Points: drafted through the nets and read; drafted − computed ≤ {worst:.1e} m."]
+    extra = [
+        f"Points: each drafted through its net cell (abdel-messih-transfer) and read; drafted − computed ≤ {worst:.1e} m."
+    ]
+    if len(points) > MAX_DRAFTED:
+        extra.append(f"Points beyond the first {MAX_DRAFTED}: by the vectorised transfer.")
     if notes_at is not None:
         extra = lettering.wrap(extra, drawing_area(sheet).right - notes_at[0] - 2.0)
         notes_at = (notes_at[0], notes_at[1] + 8.0 + 4.9 * len(table.rows) + 10.0)

@@ -4,9 +4,7 @@ against the vectorised one, photographs rectified, one-line errors with nothing 
 
 from __future__ import annotations
 
-import ast
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -16,11 +14,7 @@ from hypothesis import strategies as st
 from constructions.abdel_messih import analytic as am
 from constructions.abdel_messih import distortion as dist
 from constructions.abdel_messih import rectify as rc
-from constructions.abdel_messih.transfer import draft_transfer
-from drafting.params import resolve
-from plates import abdel_messih as pam
 
-ROOT = Path(__file__).resolve().parents[1]
 RADII = [float(r) for r in range(1, 10)]
 RAYS = [10.0 * j for j in range(36)]
 LAB = "aviogon-infrared-laboratory"
@@ -172,35 +166,6 @@ def test_points_outside_the_nets_are_refused() -> None:
     net = rc.net_of(rc.Camera(20.0, 1e5, 45.0), RADII, RAYS)
     with pytest.raises(rc.RectifyError, match="outside the nets"):
         net.to_ground(np.array([9.5]), np.array([0.0]))
-
-
-# --- the drafted transfer --------------------------------------------------------------------------
-
-
-@pytest.mark.parametrize("table", [None, LAB])
-@pytest.mark.parametrize("corrected", [True, False])
-def test_the_drafted_transfer_agrees_with_the_vectorised_one(table: str | None, corrected: bool) -> None:
-    values = resolve(pam.SPECS, {} if table is None else {"distortion": table})
-    x, y = disk(25, 8.99, seed=7)
-    pts = [(f"P{k}", float(x[k]), float(y[k])) for k in range(25)] + [("H", 0.0, 0.0), ("on", 0.0, 3.0)]
-    _, out = draft_transfer(values, pts, corrected)
-    cam = rc.Camera(20.0, 1e5, 45.0, None if table is None else dist.load(table))
-    gx, gy = rc.net_of(cam, RADII, RAYS, corrected).to_ground(
-        np.array([p[1] for p in pts]), np.array([p[2] for p in pts])
-    )
-    for t, a, b in zip(out, gx / 100, gy / 100, strict=True):
-        assert t.x_m == pytest.approx(a, rel=1e-9, abs=1e-9 * 1000)
-        assert t.y_m == pytest.approx(b, rel=1e-9)
-
-
-def test_the_drafted_transfer_imports_neither_the_analytic_nor_the_vectorised_module() -> None:
-    tree = ast.parse((ROOT / "constructions/abdel_messih/transfer.py").read_text(encoding="utf-8"))
-    names = {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
-    names |= {n.module or "" for n in ast.walk(tree) if isinstance(n, ast.ImportFrom)}
-    names |= {
-        f"{n.module}.{a.name}" for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) for a in n.names
-    }
-    assert not any(s.endswith(("analytic", "rectify", "solver")) for s in names), names
 
 
 @pytest.mark.parametrize("table", list(dist.SHIPPED))

@@ -18,8 +18,9 @@ Transferring a point of an oblique photograph over a plane terrain onto the map,
   (*corrected*) or of rᵢ (*uncorrected*). :meth:`Net.to_image` runs the same transfer from a map
   cell back to the image cell (exactly its inverse), for rasters.
 
-The drafted transfer (:mod:`.transfer`) does :class:`Net`'s transfer with the instruments; the
-two agree to 1e-9 with exact drafting (a test). Ground coordinates are in cm here (the paper's
+The construction ``abdel-messih-transfer`` (:mod:`.transfer_point`) drafts :class:`Net`'s transfer
+of one point with the instruments from the given data; the two agree to 1e-9 with exact drafting
+(a test), and this module is its analytic solution (:func:`solve_transfer`). Ground coordinates are in cm here (the paper's
 unit: origin the nadir N, y along the principal direction); image coordinates in cm about H′,
 x′ to the right, y′ up (the positive as the camera sees it). Angles of rays are degrees from the
 y (y′) axis towards x (x′), in [0°, 360°).
@@ -216,7 +217,7 @@ class Net:
     the map, both increasing), and for each circle its map ellipse: centre at ground y ``yM``,
     semi-axes ``a`` (along y) and ``b`` (along x), ground cm; ``yH`` the ground y of H.
 
-    Build one with :func:`net_of` (analytic ellipses) or from drafted readings (:mod:`.transfer`).
+    Build one with :func:`net_of` (analytic ellipses, eq. (5) rays).
     """
 
     radii: Array
