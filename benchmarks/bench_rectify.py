@@ -20,13 +20,10 @@ from constructions.abdel_messih import rectify as rc
 from plates import rectify_raster as rr
 
 
-def best(fn, runs: int = 3) -> float:  # type: ignore[no-untyped-def]
-    t = []
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        fn()
-        t.append(time.perf_counter() - t0)
-    return min(t)
+def timed(fn) -> float:  # type: ignore[no-untyped-def]
+    t0 = time.perf_counter()
+    fn()
+    return time.perf_counter() - t0
 
 
 def main() -> None:
@@ -38,11 +35,14 @@ def main() -> None:
     gx, gy = grid.centres()
     col = (gx - gx.min()) / (gx.max() - gx.min()) * 1999
     row = (gy.max() - gy) / (gy.max() - gy.min()) * 1999
-    bare = best(lambda: rr.bilinear(photo.rgba, col, row))
-    exact = best(lambda: rr.rectify_photo(photo, cam, grid, None))
-    by_net = best(lambda: rr.rectify_photo(photo, cam, grid, net))
+    runs: dict[str, list[float]] = {"bare": [], "exact": [], "net": []}
+    for _ in range(5):  # interleaved, so that a busy machine slows all three alike
+        runs["bare"].append(timed(lambda: rr.bilinear(photo.rgba, col, row)))
+        runs["exact"].append(timed(lambda: rr.rectify_photo(photo, cam, grid, None)))
+        runs["net"].append(timed(lambda: rr.rectify_photo(photo, cam, grid, net)))
+    bare, exact, by_net = (min(runs[k]) for k in ("bare", "exact", "net"))
     n = grid.cols * grid.rows
-    print(f"{n} output pixels from a 2000 × 2000 RGBA photo (best of 3)")
+    print(f"{n} output pixels from a 2000 × 2000 RGBA photo (best of 5, interleaved)")
     print(f"bare numpy bilinear remap   {bare * 1e3:8.1f} ms")
     print(f"rectify --method exact      {exact * 1e3:8.1f} ms   {exact / bare:5.2f} ×")
     print(f"rectify --method net        {by_net * 1e3:8.1f} ms   {by_net / bare:5.2f} ×")

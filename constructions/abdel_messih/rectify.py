@@ -240,32 +240,35 @@ class Net:
         )
 
     @staticmethod
-    def _cell(rays: Array, theta: Array) -> tuple[Index, Array, Array]:
-        """Index j of the ray at or before each θ (cyclic), the start angle and the cell's width."""
-        m = len(rays)
-        j: Index = np.searchsorted(rays, theta, side="right") - 1  # −1: before the first ray
-        j = np.where(j < 0, m - 1, j).astype(np.intp)
-        start = rays[j]
-        start = np.where(start > theta, start - 360.0, start)
-        nxt = rays[(j + 1) % m]
-        nxt = np.where(nxt <= start, nxt + 360.0, nxt)
-        nxt = np.where(nxt - start > 360.0, nxt - 360.0, nxt)
-        return j, start, nxt - start
+    def _across(rays: Array, other: Array, theta: Array) -> tuple[Array, npt.NDArray[np.bool_]]:
+        """The angle fraction carried over: for each θ (degrees, [0, 360)) of the pencil ``rays``,
+        its cell's fraction (θ − θⱼ)/(θⱼ₊₁ − θⱼ) laid off between the paired rays of ``other``;
+        and whether the cell is narrower than 180°. Both pencils are extended by a turn at each
+        end, so that the cell of any θ is found by one search, with no wrapping."""
+        ext = np.concatenate(([rays[-1] - 360.0], rays, [rays[0] + 360.0]))
+        paired = np.concatenate(([other[-1] - 360.0], other, [other[0] + 360.0]))
+        k = np.searchsorted(ext, theta, side="right") - 1
+        start, width = ext[k], ext[k + 1] - ext[k]
+        p0 = paired[k]
+        return p0 + (theta - start) / width * (paired[k + 1] - p0), width < 180.0
 
     def _ellipse_distance(self, i: Index, ux: Array, uy: Array) -> Array:
         """Distance from H along the unit direction (ux, uy) (ground x, y) to the ellipse of knot i
-        (0 for knot 0, H itself): the positive root of the ray–ellipse quadratic."""
+        (0 for knot 0, H itself): the positive root of the ray–ellipse quadratic
+        A t² + B t + C = 0, C < 0 (H inside every ellipse), taken without cancellation as the
+        larger of q/A and C/q, q = −(B + sign(B)·√(B² − 4AC))/2."""
         _, yM, a, b = self._knots()
-        ai, bi, e = a[i], b[i], self.yH - yM[i]
-        zero = ai == 0
-        ai = np.where(zero, 1.0, ai)
-        bi = np.where(zero, 1.0, bi)
-        A = (ux / bi) ** 2 + (uy / ai) ** 2
-        B = 2 * e * uy / ai**2
-        C = (e / ai) ** 2 - 1.0  # < 0: H inside every ellipse
-        root = np.sqrt(B * B - 4 * A * C)
-        t = np.where(B > 0, -2 * C / (B + root), (root - B) / (2 * A))  # no cancellation either way
-        return np.where(zero, 0.0, t)
+        first = a == 0  # knot 0: a unit circle about H stands in, its distance multiplied by 0
+        ia2 = 1.0 / np.where(first, 1.0, a) ** 2
+        ib2 = 1.0 / np.where(first, 1.0, b) ** 2
+        e = np.where(first, 0.0, self.yH - yM)
+        A = ux * ux * ib2[i] + uy * uy * ia2[i]
+        ei = e[i]
+        B = 2.0 * ei * uy * ia2[i]
+        C = ei * ei * ia2[i] - 1.0
+        q = -0.5 * (B + np.copysign(np.sqrt(B * B - 4.0 * A * C), B))
+        t = np.maximum(q / A, C / q)
+        return t * (i > 0)
 
     # -- image → map --------------------------------------------------------------------------------
 
@@ -290,12 +293,8 @@ class Net:
         """The transfer of :meth:`to_ground` without the check: (ground x, y, inside the nets)."""
         r = np.hypot(x, y)
         tp = np.mod(np.degrees(np.arctan2(x, y)), 360.0)
-        j, start, width = self._cell(self.image_rays, tp)
-        f_t = (tp - start) / width
-        m0, m1 = self.map_rays[j], self.map_rays[(j + 1) % len(self.map_rays)]
-        m0 = np.where(self.image_rays[j] > tp, m0 - 360.0, m0)
-        m1 = np.where(m1 <= m0, m1 + 360.0, m1)
-        theta = np.radians(m0 + f_t * (m1 - m0))
+        theta_deg, narrow = self._across(self.image_rays, self.map_rays, tp)
+        theta = np.radians(theta_deg)
         knots_r = self._knots()[0]
         i: Index = np.clip(np.searchsorted(knots_r, r, side="right") - 1, 0, len(knots_r) - 2).astype(np.intp)
         f_r = (r - knots_r[i]) / (knots_r[i + 1] - knots_r[i])
@@ -303,7 +302,7 @@ class Net:
         d0 = self._ellipse_distance(i, ux, uy)
         d1 = self._ellipse_distance(i + 1, ux, uy)
         dd = d0 + f_r * (d1 - d0)
-        ok = (r <= knots_r[-1] * (1 + 1e-12)) & (width < 180.0)  # on the outermost circle: inside
+        ok = (r <= knots_r[-1] * (1 + 1e-12)) & narrow  # on the outermost circle: inside
         return dd * ux, self.yH + dd * uy, ok
 
     # -- map → image --------------------------------------------------------------------------------
@@ -316,26 +315,25 @@ class Net:
         ey = gy - self.yH
         d = np.hypot(gx, ey)
         th = np.mod(np.degrees(np.arctan2(gx, ey)), 360.0)
-        j, start, width = self._cell(self.map_rays, th)
-        f_t = (th - start) / width
-        i0, i1 = self.image_rays[j], self.image_rays[(j + 1) % len(self.image_rays)]
-        i0 = np.where(self.map_rays[j] > th, i0 - 360.0, i0)
-        i1 = np.where(i1 <= i0, i1 + 360.0, i1)
-        tp = np.radians(i0 + f_t * (i1 - i0))
+        tp_deg, narrow = self._across(self.map_rays, self.image_rays, th)
+        tp = np.radians(tp_deg)
         safe = np.where(d > 0, d, 1.0)
         ux, uy = np.where(d > 0, gx / safe, 0.0), np.where(d > 0, ey / safe, 1.0)
         knots_r = self._knots()[0]
         n = len(knots_r)
         # the cell: the ellipses are nested about H, so the number of them holding the point
         # names its inner knot (all n − 1 of them: the cell about H; none: outside the nets)
+        # (in single precision: the transfer is continuous across a cell's boundary, so a point a
+        # rounding off it gives the same result from the cell next door)
         held = np.zeros(d.shape, dtype=np.intp)
-        gx2 = gx * gx
+        gx2 = (gx * gx).astype(np.float32)
+        gy32 = gy.astype(np.float32)
         for yM, a, b in zip(self.yM.tolist(), self.a.tolist(), self.b.tolist(), strict=True):
-            q = gy - yM
+            q = gy32 - np.float32(yM)
             q *= q
-            q *= 1.0 / (a * a)
-            q += gx2 * (1.0 / (b * b))
-            held += q <= 1.0 + 1e-12
+            q *= np.float32(1.0 / (a * a))
+            q += gx2 * np.float32(1.0 / (b * b))
+            held += q <= np.float32(1.0 + 1e-6)
         inside = held > 0
         lo = np.minimum((n - 1) - held, n - 2).astype(np.intp)
         hi = lo + 1
@@ -343,7 +341,7 @@ class Net:
         d1 = self._ellipse_distance(hi, ux, uy)
         f_r = (d - d0) / (d1 - d0)
         r = knots_r[lo] + f_r * (knots_r[hi] - knots_r[lo])
-        ok = inside & (width < 180.0)
+        ok = inside & narrow
         x, y = r * np.sin(tp), r * np.cos(tp)
         return np.where(ok, x, np.nan), np.where(ok, y, np.nan), ok
 
