@@ -251,3 +251,18 @@ def test_the_study_prints_writes_and_shows_the_convergence(
     floor = float(lab[0]["rms_floor_m"])
     assert float(lab[-1]["rms_uncorrected_m"]) == pytest.approx(floor, rel=0.05)  # stalls at the distortion
     assert float(lab[-1]["rms_corrected_m"]) < 0.05 * floor
+
+
+@pytest.mark.parametrize("fmt", ["JPEG", "TIFF"])
+def test_jpeg_and_tiff_photos_are_read(photo: Path, tmp_path: Path, fmt: str) -> None:
+    other = tmp_path / f"photo.{fmt.lower()}"
+    Image.open(photo).save(other, format=fmt)
+    out = tmp_path / "out"
+    argv = ["rectify", "abdel-messih", "--image", str(other), "--pixel-mm", str(PIXEL_MM), "--gsd", "10"]
+    assert main([*argv, "--out", str(out)]) == 0
+    rgba, gx, gy = read_map(out)
+    edge = np.minimum(
+        np.abs(gx - SQUARE * np.round(gx / SQUARE)), np.abs(gy - SQUARE * np.round(gy / SQUARE))
+    )
+    away = (rgba[..., 3] == 255) & (edge > 20.0)
+    assert float(np.mean((rgba[..., 0] > 127)[away] == checker(gx, gy)[away])) >= 0.97
