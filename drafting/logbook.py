@@ -47,6 +47,9 @@ class FromReadings:
     value: float
     expr: str
 
+    def __neg__(self) -> FromReadings:
+        return FromReadings(-self.value, f"-({self.expr})")
+
 
 @record
 class Span:

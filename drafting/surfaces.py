@@ -21,7 +21,7 @@ from __future__ import annotations
 from drafting import geometry as g
 from drafting.errors import GeometryError, NoIntersection, Parallel, Tangent, UserError
 from drafting.geometry import Circle, Line, Point
-from drafting.instruments import Angle, Drafter, GivenValue, Length, Span, deg_of, mm_of
+from drafting.instruments import Angle, Drafter, Length, Span, deg_of, mm_of
 from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, View, aux_view, back, project, rabat
 from drafting.record import record
 from drafting.steps import LineClass
@@ -34,7 +34,7 @@ class NoCommonGenerator(UserError, GeometryError):
 
 
 def _neg(x: Angle) -> Angle:
-    return -x if isinstance(x, (float, int, GivenValue)) else (x[1], x[0])
+    return (x[1], x[0]) if isinstance(x, tuple) else -x
 
 
 # ----------------------------------------------------------------------------------------------
