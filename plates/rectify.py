@@ -324,7 +324,8 @@ def _photo(
         return np.where(keep, gx, np.nan), np.where(keep, gy, np.nan)
 
     gsd = args.gsd if args.gsd is not None else rr.default_gsd(cam, photo.pixel_mm)
-    grid = rr.footprint_grid(photo, ground, gsd)
+    grid = rr.footprint_grid(photo, ground, gsd, fit=args.gsd is None)
+    gsd = grid.gsd
     rgba = rr.rectify_photo(photo, cam, grid, net)
     write(rr.outputs(out, rgba, grid))
     covered = int(np.count_nonzero(rgba[..., 3]))

@@ -117,6 +117,12 @@ def bilinear(
     return np.rint(out).astype(np.uint8), inside
 
 
+def _coarser(g: float) -> float:
+    """The next round GSD above ``g`` (1, 2, 2.5, 5 × 10ᵏ)."""
+    k = 10.0 ** math.floor(math.log10(g) + 1e-12)
+    return next(m * k for m in (1.0, 2.0, 2.5, 5.0, 10.0) if m * k > g * (1 + 1e-9))
+
+
 def nice_gsd(g: float) -> float:
     """The largest of 1, 2, 2.5, 5 × 10ᵏ not above ``g`` (m): a round ground sample distance."""
     k = 10.0 ** math.floor(math.log10(g))
@@ -161,10 +167,11 @@ def _num(v: float) -> str:
 
 
 def footprint_grid(
-    photo: Photo, to_ground: Callable[[Array, Array], tuple[Array, Array]], gsd: float
+    photo: Photo, to_ground: Callable[[Array, Array], tuple[Array, Array]], gsd: float, fit: bool = False
 ) -> Grid:
     """The grid covering the ground footprint of every photo pixel ``to_ground`` maps (NaN: none),
-    its corner on multiples of ``gsd``."""
+    its corner on multiples of ``gsd``; with ``fit`` (a chosen, not a given GSD) coarsened to the
+    finest round GSD whose map holds :data:`MAX_PIXELS`, else a UserError beyond them."""
     n = 400
     cols = np.linspace(-0.5, photo.width - 0.5, n)
     rows = np.linspace(-0.5, photo.height - 0.5, n)
@@ -175,6 +182,10 @@ def footprint_grid(
     if not np.any(ok):
         raise UserError("no pixel of the photo maps to the ground (is the photo beyond the horizon?)")
     gx, gy = gx[ok] / 100.0, gy[ok] / 100.0
+    if fit:
+        area = (float(gx.max()) - float(gx.min())) * (float(gy.max()) - float(gy.min()))
+        while area / (gsd * gsd) > MAX_PIXELS * 0.98:
+            gsd = _coarser(gsd)
     x0 = math.floor(float(gx.min()) / gsd) * gsd
     x1 = math.ceil(float(gx.max()) / gsd) * gsd
     y0 = math.floor(float(gy.min()) / gsd) * gsd

@@ -266,3 +266,18 @@ def test_jpeg_and_tiff_photos_are_read(photo: Path, tmp_path: Path, fmt: str) ->
     )
     away = (rgba[..., 3] == 255) & (edge > 20.0)
     assert float(np.mean((rgba[..., 0] > 127)[away] == checker(gx, gy)[away])) >= 0.97
+
+
+def test_a_chosen_gsd_coarsens_to_fit_and_a_given_one_is_refused() -> None:
+    from drafting.errors import UserError
+    from plates import rectify_raster as rr
+
+    photo = rr.Photo(np.zeros((10, 10, 4), np.uint8), 0.1)
+
+    def ground(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:  # 10 km a side, in cm
+        return (x - x.min()) / np.ptp(x) * 1e6, (y - y.min()) / np.ptp(y) * 1e6
+
+    grid = rr.footprint_grid(photo, ground, 0.1, fit=True)
+    assert grid.gsd == 2.0 and grid.cols * grid.rows <= rr.MAX_PIXELS
+    with pytest.raises(UserError, match="--gsd 0.1 m: the map would be"):
+        rr.footprint_grid(photo, ground, 0.1)
