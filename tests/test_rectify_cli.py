@@ -279,5 +279,5 @@ def test_a_chosen_gsd_coarsens_to_fit_and_a_given_one_is_refused() -> None:
 
     grid = rr.footprint_grid(photo, ground, 0.1, fit=True)
     assert grid.gsd == 2.0 and grid.cols * grid.rows <= rr.MAX_PIXELS
-    with pytest.raises(UserError, match="--gsd 0.1 m: the map would be"):
+    with pytest.raises(UserError, match=r"--gsd 0\.1 m: the map would be"):
         rr.footprint_grid(photo, ground, 0.1)
