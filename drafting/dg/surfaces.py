@@ -23,7 +23,7 @@ from drafting.core.errors import GeometryError, NoIntersection, Parallel, Tangen
 from drafting.core.geometry import Circle, Line, Point
 from drafting.core.record import record
 from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj, View, aux_view, back, project, rabat
-from drafting.tools.instruments import Angle, Drafter, GivenValue, Length, Span, deg_of, mm_of
+from drafting.tools.instruments import Angle, Drafter, Length, Span, deg_of, mm_of
 from drafting.tools.steps import LineClass
 
 C = LineClass
@@ -34,7 +34,7 @@ class NoCommonGenerator(UserError, GeometryError):
 
 
 def _neg(x: Angle) -> Angle:
-    return -x if isinstance(x, (float, int, GivenValue)) else (x[1], x[0])
+    return (x[1], x[0]) if isinstance(x, tuple) else -x
 
 
 # ----------------------------------------------------------------------------------------------
