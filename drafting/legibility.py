@@ -20,6 +20,7 @@ Every figure is a count or a share, so that tests and goals can be stated on the
 from __future__ import annotations
 
 import itertools
+from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
 from drafting.labels import CLEARANCE, _seg_crosses_box, seg_box_distance, shape_coords
@@ -174,3 +175,166 @@ def report(plate: Plate, layout: Any) -> Report:
         small,
         tuple(near),
     )
+
+
+# --- leaders: the measures of issue 24 ---------------------------------------------------------
+
+Seg = tuple[float, float, float, float]
+Box4 = tuple[float, float, float, float]
+
+
+def segments_cross(s: Seg, t: Seg) -> bool:
+    """Whether two segments cross properly (each one's ends strictly on either side of the other:
+    leaders that merely meet at an end do not cross)."""
+    ax, ay, bx, by = s
+    cx, cy, dx, dy = t
+
+    def o(px: float, py: float, qx: float, qy: float, rx: float, ry: float) -> float:
+        return (qx - px) * (ry - py) - (qy - py) * (rx - px)
+
+    return (
+        o(ax, ay, bx, by, cx, cy) * o(ax, ay, bx, by, dx, dy) < 0
+        and o(cx, cy, dx, dy, ax, ay) * o(cx, cy, dx, dy, bx, by) < 0
+    )
+
+
+def _seg_circle_distance(s: Seg, cx: float, cy: float) -> float:
+    ax, ay, bx, by = s
+    dx, dy = bx - ax, by - ay
+    L2 = dx * dx + dy * dy
+    t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((cx - ax) * dx + (cy - ay) * dy) / L2))
+    return float(((ax + t * dx - cx) ** 2 + (ay + t * dy - cy) ** 2) ** 0.5)
+
+
+@record
+class LeaderStats:
+    """Issue 24's measures of a plate's labels and leaders, in sheet mm.
+
+    ``leaders``: every leader (a label's and a step number's), as (owner, segment);
+    ``crossing_pairs``: pairs of leaders that cross; ``through``: (leader owner, label or step
+    number it runs through); ``contacts`` and ``crossed`` as :class:`Report`'s.
+    """
+
+    leaders: tuple[tuple[str, Seg], ...]
+    crossing_pairs: tuple[tuple[str, str], ...]
+    through: tuple[tuple[str, str], ...]
+    contacts: int = 0
+    crossed: int = 0
+
+    @property
+    def lengths(self) -> tuple[float, ...]:
+        return tuple(((s[2] - s[0]) ** 2 + (s[3] - s[1]) ** 2) ** 0.5 for _, s in self.leaders)
+
+    @property
+    def mean(self) -> float:
+        n = len(self.leaders)
+        return sum(self.lengths) / n if n else 0.0
+
+    @property
+    def longest(self) -> float:
+        return max(self.lengths, default=0.0)
+
+    def as_json(self) -> dict[str, Any]:
+        return {
+            "leaders": len(self.leaders),
+            "leader_crossings": len(self.crossing_pairs),
+            "crossing_leaders": [list(p) for p in self.crossing_pairs],
+            "leaders_through_labels": len(self.through),
+            "leaders_through": [list(p) for p in self.through],
+            "mean_leader_mm": round(self.mean, 2),
+            "longest_leader_mm": round(self.longest, 2),
+        }
+
+    def row(self) -> str:
+        """One line of a table: contacts, crossed labels, leader crossings, leaders through
+        labels, leaders, mean and longest (mm)."""
+        return (
+            f"{self.contacts:3d} {self.crossed:3d} {len(self.crossing_pairs):3d} {len(self.through):3d} "
+            f"{len(self.leaders):3d} {self.mean:5.1f} {self.longest:5.1f}"
+        )
+
+    @property
+    def clean(self) -> bool:
+        """Issue 24's goal: nothing touches or crosses, leaders short (mean ≤ 8, longest ≤ 25 mm)."""
+        return (
+            not self.contacts
+            and not self.crossed
+            and not self.crossing_pairs
+            and not self.through
+            and self.mean <= MEAN_LEADER + 1e-9
+            and self.longest <= LONGEST_LEADER + 1e-9
+        )
+
+
+#: Issue 24's goals (mm): the mean and the longest leader.
+MEAN_LEADER = 8.0
+LONGEST_LEADER = 25.0
+#: a leader must reach this far (mm) into a label's box to run through it: not a graze
+THROUGH_INSET = 0.1
+
+
+def leader_measures(
+    labels: Sequence[tuple[str, Box4, Seg | None]],
+    markers: Sequence[tuple[str, float, float, float, Seg | None]],
+    contacts: int = 0,
+    crossed: int = 0,
+) -> LeaderStats:
+    """The leader measures from plain data (a laid-out plate, or an SVG read back):
+    ``labels`` (name, box (x0, y0, x1, y1), leader or ``None``), ``markers`` (name, centre x, y,
+    radius, leader or ``None``). A leader runs through a label when it meets the label's box
+    shrunk by :data:`THROUGH_INSET`, through a step number when it comes inside its circle."""
+    leaders = [(n, s) for n, _, s in labels if s is not None]
+    leaders += [(n, s) for n, _, _, _, s in markers if s is not None]
+    leaders.sort(key=lambda t: (t[0], t[1]))
+    pairs = []
+    for i, (n1, s1) in enumerate(leaders):
+        for n2, s2 in leaders[i + 1 :]:
+            if segments_cross(s1, s2):
+                pairs.append((n1, n2))
+    through = []
+    k = THROUGH_INSET
+    for owner, s in leaders:
+        for name, b, _ in labels:
+            if name == owner:
+                continue
+            if (
+                b[2] - b[0] > 2 * k
+                and b[3] - b[1] > 2 * k
+                and _seg_crosses_box(s[0], s[1], s[2], s[3], (b[0] + k, b[1] + k, b[2] - k, b[3] - k))
+            ):
+                through.append((owner, name))
+        for name, cx, cy, r, _ in markers:
+            if name != owner and _seg_circle_distance(s, cx, cy) < r - k:
+                through.append((owner, name))
+    return LeaderStats(tuple(leaders), tuple(pairs), tuple(through), contacts, crossed)
+
+
+def plate_leader_measures(plate: Plate, layout: Any, rep: Report | None = None) -> LeaderStats:
+    """:func:`leader_measures` of a laid-out plate (labels by their text, step numbers as
+    ``step N``); ``rep``, the plate's :func:`report` when made already (for the contacts)."""
+    rep = rep if rep is not None else report(plate, layout)
+    labels = [
+        (
+            lab.text,
+            (lab.bbox[0], lab.bbox[1], lab.bbox[0] + lab.bbox[2], lab.bbox[1] + lab.bbox[3]),
+            (lab.leader[0][0], lab.leader[0][1], lab.leader[1][0], lab.leader[1][1]) if lab.leader else None,
+        )
+        for lab in layout.labels.values()
+    ]
+    markers = [
+        (
+            f"step {mk.step}",
+            mk.x,
+            mk.y,
+            MARKER_R,
+            (mk.leader[0][0], mk.leader[0][1], mk.leader[1][0], mk.leader[1][1]) if mk.leader else None,
+        )
+        for mk in _markers(plate, layout)
+    ]
+    return leader_measures(labels, markers, len(rep.contacts), len(rep.crossings))
+
+
+def _markers(plate: Plate, layout: Any) -> Sequence[Any]:
+    """The step numbers as laid out (a layout may re-place them)."""
+    got = getattr(layout, "step_numbers", None)
+    return got if got is not None else plate.step_numbers
