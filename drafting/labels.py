@@ -29,7 +29,6 @@ import re
 from collections.abc import Iterable, Iterator, Sequence
 from typing import TYPE_CHECKING, Literal
 
-from drafting import lettering
 from drafting.clipping import clip_line as clip_line  # re-exported: drafting.render.svg imports it here
 from drafting.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment, Shape
 from drafting.record import record
@@ -627,90 +626,15 @@ def place_labels(
     *,
     fixed: Iterable[PlacedLabel] = (),
     leaders: bool = True,
+    fixed_leaders: Sequence[tuple[tuple[float, float], tuple[float, float]]] = (),
 ) -> list[PlacedLabel]:
-    """Place every label (see the module docstring), in a deterministic order.
+    """Place every label: candidates around each element, chosen together by
+    :func:`drafting.placer.place` (see there); the result depends only on the input.
 
-    ``frame`` bounds every label box; ``fixed`` labels are already placed and are kept clear of.
-    ``leaders=False``: the caller draws no leader from these boxes (step numbers draw their own),
-    so a leader's course does not decide between candidates.
-    Returns the placed labels in placement order. A label for which no candidate inside the
-    frame and clear of other labels exists is left out.
+    ``frame`` bounds every label box; ``fixed`` labels are already placed and are kept clear of;
+    ``fixed_leaders``, leaders already drawn, are not crossed where it can be helped.
+    ``leaders=False``: the caller draws no leader from these boxes.
     """
-    placed: list[PlacedLabel] = list(fixed)
-    boxes: list[tuple[float, float, float, float]] = [
-        (p.bbox[0], p.bbox[1], p.bbox[0] + p.bbox[2], p.bbox[1] + p.bbox[3]) for p in placed
-    ]
-    keep = [(r.x, r.y, r.right, r.bottom) for r in obstacles.keep_out]
-    out: list[PlacedLabel] = []
-    gap = LABEL_GAP
-    for req in sorted(requests, key=lambda r: (_ORDER[r.kind], _natural(r.id), r.text)):
-        w, h = lettering.measure(req.text, req.height)
-        if w == 0:
-            continue
-        valid: list[tuple[float, float, float, float, float]] = []  # cx, cy, ring distance, ax, ay
-        cand_boxes: list[tuple[float, float, float, float]] = []
-        best = along_best = graze_best = -1
-        limit = math.inf  # once a leader grazes a label: how far on to look for one that does not
-        boxes_keep = boxes + keep  # a leader runs through no label, step number, table …
-        axs = [a[0] for a in req.anchors]
-        ays = [a[1] for a in req.anchors]
-        for rings, far in ((RINGS, False), (FAR_RINGS, True)):
-            # only the labels and keep-outs within reach of this pass's candidates can meet them
-            r = rings[-1] + w + h + gap + 1.0
-            x0, y0, x1, y1 = min(axs) - r, min(ays) - r, max(axs) + r, max(ays) + r
-            near_keep = [k for k in keep if k[0] < x1 and x0 < k[2] and k[1] < y1 and y0 < k[3]]
-            near_boxes = [o for o in boxes if o[0] < x1 and x0 < o[2] and o[1] < y1 and y0 < o[3]]
-            stop = False
-            for cand in _candidates(req, w, h, rings, far):
-                if cand[2] > limit:
-                    stop = True
-                    break
-                cx, cy = cand[0], cand[1]
-                b = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
-                if b[0] < frame.x or b[1] < frame.y or b[2] > frame.right or b[3] > frame.bottom:
-                    continue
-                if _meets_any(b, near_keep, 0.0) or _meets_any(b, near_boxes, gap, WORD_GAP):
-                    continue
-                valid.append(cand)
-                cand_boxes.append(b)
-                if obstacles.count(b, stop_at=1) == 0 and not _leader_crosses(cand, b, boxes_keep):
-                    if leaders and _leader_runs_along(cand, b, obstacles):
-                        if along_best < 0:
-                            along_best = len(valid) - 1  # clear, but its leader would run along a line
-                    elif not leaders or not _leader_crosses(cand, b, boxes_keep, REACH):
-                        best = len(valid) - 1  # the first clear candidate, its leader clear of other labels
-                        break
-                    elif graze_best < 0:
-                        graze_best = len(valid) - 1  # clear, but its leader would graze a label
-                        limit = _next_ring(rings, cand[2])
-            if best >= 0 or stop:
-                break
-        if not valid:
-            continue
-        if best < 0:  # better a leader grazing a label, or along a line, than a label on one
-            best = graze_best if graze_best >= 0 else along_best
-        clear = best >= 0
-        if not clear:
-            # no clear candidate: the one touching the fewest strokes, the nearest among equals
-            hits = obstacles.hits(cand_boxes)
-            crossed = [_leader_crosses(c, cb, boxes_keep) for c, cb in zip(valid, cand_boxes, strict=True)]
-            best = min(range(len(valid)), key=lambda j: (hits[j] + crossed[j], j))
-        cx, cy, d, ax, ay = valid[best]
-        b = cand_boxes[best]
-        leader = _leader(ax, ay, b, d)
-        lab = PlacedLabel(
-            req.id,
-            req.text,
-            req.kind,
-            round(cx, 3),
-            round(cy, 3),
-            (round(b[0], 3), round(b[1], 3), round(w, 3), round(h, 3)),
-            req.height,
-            leader,
-            clear,
-        )
-        out.append(lab)
-        boxes.append(b)
-        if leader:
-            obstacles.add_lines([list(leader)])
-    return out
+    from drafting.placer import place
+
+    return place(requests, obstacles, frame, fixed=fixed, fixed_leaders=fixed_leaders, leaders=leaders)

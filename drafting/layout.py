@@ -265,7 +265,7 @@ def step_markers(
     """Circled step numbers near the element each step is known by (``anchor_labels``: step →
     label), placed like labels: clear of the line work, of each other and of ``keep_out``,
     inside ``area``."""
-    from drafting.labels import Obstacles, place_labels, point_label
+    from drafting.labels import Obstacles, point_label
 
     elements = [e for s in steps for e in s.elements]
     requests = []
@@ -279,15 +279,30 @@ def step_markers(
                 # "88" at 6 mm boxes the 6 mm circle: the labels' gap then keeps circles apart
                 requests.append(point_label(f"step-{s.number}", "88", x, y, height))
                 break
-    placed = place_labels(requests, Obstacles.from_elements(elements, area, keep_out), area, leaders=False)
+    from drafting.placer import place
+
+    r = height / 2
+
+    def lead(ax: float, ay: float, b: tuple[float, float, float, float], d: float) -> Seg2 | None:
+        return marker_leader((b[0] + b[2]) / 2, (b[1] + b[3]) / 2, ax, ay, r)
+
+    obstacles = Obstacles.from_elements(elements, area, keep_out)
+    placed = place(requests, obstacles, area, leaders=False, leader_fn=lead)
     anchors = {r.id: r.anchors[0][:2] for r in requests}
     out = [
-        StepMarker(int(p.id.split("-")[1]), p.x, p.y, marker_leader(p.x, p.y, *anchors[p.id], height / 2))
+        StepMarker(
+            int(p.id.split("-")[1]),
+            p.x,
+            p.y,
+            marker_leader(p.x, p.y, *anchors[p.id], height / 2),
+            anchors[p.id],
+        )
         for p in placed
     ]
     return tuple(sorted(out, key=lambda m: m.step))
 
 
+Seg2 = tuple[tuple[float, float], tuple[float, float]]
 #: a step number's leader leaves this much (mm) between itself and its circle and its element
 MARKER_LEADER_GAP = 0.5
 

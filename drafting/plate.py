@@ -114,6 +114,8 @@ class StepMarker:
     x: float
     y: float
     leader: tuple[tuple[float, float], tuple[float, float]] | None = None
+    #: the point of the element it stands for (sheet mm), when known
+    anchor: tuple[float, float] | None = None
 
 
 @record
@@ -148,6 +150,8 @@ class Plate:
     figure: Figure | None = None  #: a pictorial figure without a sheet (see :class:`Figure`)
     #: the part of the drawing area the drawing was fitted into (beside its table); ``None``: all
     room: Rect | None = None
+    #: ISO detail views of crowded regions: ``"auto"`` (where labels crowd) or ``"none"``
+    details: str = "auto"
 
     @property
     def area(self) -> Rect:

@@ -96,6 +96,10 @@ class Placement:
     tables: tuple[Rect, ...]
     notes: Rect | None
     keep_out: tuple[Rect, ...]
+    #: the detail views (:class:`drafting.detail_plan.DetailPlan`), and the view's step numbers
+    #: when details took some (``None``: the plate's)
+    details: tuple[object, ...] = ()
+    step_numbers: tuple[object, ...] | None = None
 
 
 def _line_h(h: float) -> float:
@@ -205,12 +209,14 @@ def layout_plate(plate: Plate) -> Placement:
     sb = _scale_bar_rect(plate)
     if sb is not None:
         keep.append(sb)
+    base_keep = list(keep)
     keep += [_marker_rect(m.x, m.y) for m in plate.step_numbers]
     polylines: list[list[tuple[float, float]]] = []
     if requests or auto:  # the line work is needed only to keep labels and tables off it
         for e in elements:
             polylines.extend(shape_coords(e.shape, area))
-        polylines.extend([list(mk.leader) for mk in plate.step_numbers if mk.leader])
+    view_lines = list(polylines)
+    polylines.extend([list(mk.leader) for mk in plate.step_numbers if mk.leader])
     obstacles = Obstacles(polylines, keep)
     ext = _extent(polylines, area) if auto else area
     tables: list[Rect] = []
@@ -234,8 +240,34 @@ def layout_plate(plate: Plate) -> Placement:
         keep.append(notes)
     obstacles.keep_out = tuple(keep)
     frame_box = sheet.frame.inset(1.0)
-    placed = place_labels(requests, obstacles, frame_box) if requests else []
-    return Placement({p.id: p for p in placed}, tuple(tables), notes, tuple(keep))
+    markers = plate.step_numbers
+    details: tuple[object, ...] = ()
+    if requests and plate.details != "none":
+        from drafting.detail_plan import plan_details
+
+        furniture = [*base_keep, *tables, *([notes] if notes is not None else [])]
+        planned = plan_details(
+            plate, elements, requests, view_lines, [*furniture, *(_marker_rect(m.x, m.y) for m in markers)]
+        )
+        if planned.plans:
+            details, requests, markers = planned.plans, list(planned.requests), planned.markers
+            keep = [*furniture, *(_marker_rect(m.x, m.y) for m in markers), *planned.keep_out]
+            lines = [
+                *view_lines,
+                *(list(mk.leader) for mk in markers if mk.leader),
+                *(list(c) for c in planned.lines),
+            ]
+            obstacles = Obstacles(lines, keep)
+    fixed_leaders = [mk.leader for mk in markers if mk.leader]
+    placed = place_labels(requests, obstacles, frame_box, fixed_leaders=fixed_leaders) if requests else []
+    return Placement(
+        {p.id: p for p in placed},
+        tuple(tables),
+        notes,
+        tuple(keep),
+        details,
+        markers if details else None,
+    )
 
 
 def _check_finite(e: Element) -> None:
@@ -387,7 +419,8 @@ def step_layer(
             )
         )
     labs = [layout.labels[e.id] for e in step.elements if e.label and e.id in layout.labels]
-    markers = [mk for mk in plate.step_numbers if mk.step == step.number]
+    shown = layout.step_numbers if layout.step_numbers is not None else plate.step_numbers
+    markers = [mk for mk in shown if mk.step == step.number]  # type: ignore[attr-defined]
     if labs or markers:
         colour = HIGHLIGHT if highlighted else LABEL_COLOUR
         items = [label_node(lab, ids(lab.id, "label-"), colour) for lab in labs]
@@ -508,6 +541,12 @@ def scene(plate: Plate, layout: Placement | None = None, *, merge_strokes: bool 
     for step in plate.steps:
         layer = step_layer(step, plate, layout, ids, plate.highlight_step == step.number, merge_strokes)
         layers.append(m.Layer(layer.kind, layer.attrs, layer.items, layer.style, layer.step, tail="\n"))
+    if layout.details:
+        from drafting.render.detail_scene import detail_layer, mark_layer
+
+        for plan in layout.details:
+            layers.append(mark_layer(plan, plate, layout))  # type: ignore[arg-type]
+            layers.append(detail_layer(plan, plate, layout))  # type: ignore[arg-type]
     extras: list[Prim] = []
     if plate.scale_bar is not None:
         extras.append(scale_bar(plate.scale_bar, plate.scale))

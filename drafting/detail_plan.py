@@ -1,0 +1,185 @@
+"""The detail views of a plate laid out: which labels and step numbers move into each detail,
+where they stand there, and what the view keeps clear of (:func:`plan_details`).
+
+A labelled point inside a detail's region is labelled in the detail, not on the view; so is the
+step number of an element there. The detail's labels are placed by the same search as the
+view's (:func:`drafting.placer.place`) among the detail's own line work (the view's enlarged,
+:func:`drafting.details.enlarge`) and inside its circle; on the view the region keeps only its
+mark, a thin circle and its letter, which is placed like a label.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+from drafting.details import Detail, enlarge, find_details
+from drafting.geometry import Point
+from drafting.labels import POINT_MARK, LabelRequest, Obstacles, PlacedLabel, circle_label, point_label
+from drafting.plate import Plate, StepMarker
+from drafting.record import record
+from drafting.sheet import Rect
+from drafting.steps import Element
+
+#: cap height (mm) of a step number's circle box, as :func:`drafting.layout.step_markers` sets it
+MARKER_H = 6.0
+#: mm a label box keeps inside a detail's circle
+INSIDE = 0.8
+
+
+@record
+class DetailPlan:
+    """One detail laid out: the detail, its labels and step numbers (sheet mm, in the detail),
+    its line work by element id (polylines and points, sheet mm)."""
+
+    detail: Detail
+    labels: tuple[PlacedLabel, ...]
+    markers: tuple[StepMarker, ...]
+    lines: tuple[
+        tuple[str, tuple[tuple[tuple[float, float], ...], ...], tuple[tuple[float, float], ...]], ...
+    ]
+
+    def frame_polyline(self, n: int = 180) -> list[tuple[float, float]]:
+        (cx, cy), R = self.detail.centre, self.detail.radius
+        return [
+            (cx + R * math.cos(2 * math.pi * i / n), cy + R * math.sin(2 * math.pi * i / n))
+            for i in range(n + 1)
+        ]
+
+
+@record
+class Planned:
+    """What :func:`plan_details` hands back to the layout."""
+
+    plans: tuple[DetailPlan, ...]
+    requests: tuple[LabelRequest, ...]  #: the view's label requests (the detail marks' letters too)
+    markers: tuple[StepMarker, ...]  #: the view's step numbers
+    keep_out: tuple[Rect, ...]  #: the details' room, for the view's labels
+    lines: tuple[tuple[tuple[float, float], ...], ...]  #: the marks' circles on the view
+
+
+def _anchor(mk: StepMarker) -> tuple[float, float] | None:
+    if mk.anchor is not None:
+        return mk.anchor
+    if mk.leader is not None:
+        return mk.leader[1]
+    return None
+
+
+def plan_details(
+    plate: Plate,
+    elements: Sequence[Element],
+    requests: Sequence[LabelRequest],
+    polylines: Sequence[Sequence[tuple[float, float]]],
+    keep_out: Sequence[Rect],
+) -> Planned:
+    """The plate's details (:func:`drafting.details.find_details`) and what moves into them."""
+    from drafting.layout import marker_leader
+    from drafting.placer import place
+
+    markers = tuple(plate.step_numbers)
+    if plate.details == "none" or plate.figure is not None:
+        return Planned((), tuple(requests), markers, (), ())
+    points = [(e.label, e.shape.x, e.shape.y) for e in elements if e.label and isinstance(e.shape, Point)]
+    points += [(f"step {mk.step}", *a) for mk in markers if (a := _anchor(mk)) is not None]
+    room = plate.sheet.frame.inset(3.0)
+    details = find_details(points, polylines, room, keep_out)
+    if not details:
+        return Planned((), tuple(requests), markers, (), ())
+    area = plate.area
+    by_id = {e.id: e for e in elements}
+    moved: set[str] = set()
+    moved_markers: set[int] = set()
+    plans = []
+    for d in details:
+        lines = []
+        polys: list[list[tuple[float, float]]] = []
+        for e in elements:
+            if e.fill is not None:
+                continue
+            pts, chains = enlarge(e.shape, d, area)
+            if pts or chains:
+                lines.append((e.id, tuple(tuple(c) for c in chains), tuple(pts)))
+                polys.extend(chains)
+                for x, y in pts:
+                    polys += [
+                        [(x - POINT_MARK, y), (x + POINT_MARK, y)],
+                        [(x, y - POINT_MARK), (x, y + POINT_MARK)],
+                    ]
+        (cx, cy), R = d.centre, d.radius
+        frame_pl = [
+            (cx + R * math.cos(2 * math.pi * i / 180), cy + R * math.sin(2 * math.pi * i / 180))
+            for i in range(181)
+        ]
+        obstacles = Obstacles([*polys, frame_pl])
+        box = Rect(cx - R, cy - R, 2 * R, 2 * R)
+
+        def inside(
+            b: tuple[float, float, float, float], cx: float = cx, cy: float = cy, R: float = R
+        ) -> bool:
+            lim = (R - INSIDE) ** 2
+            return all((x - cx) ** 2 + (y - cy) ** 2 <= lim for x in (b[0], b[2]) for y in (b[1], b[3]))
+
+        mreqs = []
+        anchors: dict[str, tuple[float, float]] = {}
+        for mk in markers:
+            a = _anchor(mk)
+            if a is not None and mk.step not in moved_markers and d.holds(*a):
+                p = d.to_detail(*a)
+                anchors[f"step-{mk.step}"] = p
+                mreqs.append(point_label(f"step-{mk.step}", "88", p[0], p[1], MARKER_H))
+                moved_markers.add(mk.step)
+
+        def lead(
+            ax: float, ay: float, b: tuple[float, float, float, float], _d: float
+        ) -> tuple[tuple[float, float], tuple[float, float]] | None:
+            return marker_leader((b[0] + b[2]) / 2, (b[1] + b[3]) / 2, ax, ay, MARKER_H / 2)
+
+        placed_m = place(mreqs, obstacles, box, leaders=False, leader_fn=lead, region=inside)
+        dmarkers = tuple(
+            sorted(
+                (
+                    StepMarker(
+                        int(p.id.split("-")[1]),
+                        p.x,
+                        p.y,
+                        marker_leader(p.x, p.y, *anchors[p.id], MARKER_H / 2),
+                        anchors[p.id],
+                    )
+                    for p in placed_m
+                ),
+                key=lambda m: m.step,
+            )
+        )
+        lreqs = []
+        for r in requests:
+            e = by_id.get(r.id)
+            if (
+                e is None
+                or r.id in moved
+                or not isinstance(e.shape, Point)
+                or not d.holds(e.shape.x, e.shape.y)
+            ):
+                continue
+            x, y = d.to_detail(e.shape.x, e.shape.y)
+            lreqs.append(point_label(r.id, r.text, x, y, r.height))
+            moved.add(r.id)
+        mkeep = [Rect(m.x - 5.0, m.y - 5.0, 10.0, 10.0) for m in dmarkers]
+        obstacles = Obstacles([*polys, frame_pl, *[list(m.leader) for m in dmarkers if m.leader]], mkeep)
+        fixed_leaders = [m.leader for m in dmarkers if m.leader]
+        labels = place(lreqs, obstacles, box, fixed_leaders=fixed_leaders, region=inside)
+        plans.append(DetailPlan(d, tuple(labels), dmarkers, tuple(lines)))
+    view_requests = [r for r in requests if r.id not in moved]
+    marks: list[tuple[tuple[float, float], ...]] = []
+    for d in details:
+        (sx, sy), r = d.source, d.r
+        view_requests.append(circle_label(f"detail-{d.letter}", d.letter, sx, sy, r, 3.5))
+        marks.append(
+            tuple(
+                (sx + r * math.cos(2 * math.pi * i / 90), sy + r * math.sin(2 * math.pi * i / 90))
+                for i in range(91)
+            )
+        )
+    keep = tuple(Rect.from_bounds(*d.box()).inset(-2.0) for d in details)
+    view_markers = tuple(mk for mk in markers if mk.step not in moved_markers)
+    return Planned(tuple(plans), tuple(view_requests), view_markers, keep, tuple(marks))

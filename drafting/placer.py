@@ -1,0 +1,340 @@
+"""Label placement as an optimisation: candidates, a conflict graph, a deterministic search.
+
+After QGIS's PAL engine and Christensen, Marks & Shieber (1995): every label (a step number too)
+gets candidate positions around its point or along its line (:func:`drafting.labels._candidates`:
+the compass positions on rings of growing distance, sixteen directions from every anchor
+further out), each with a cost of its own (:func:`_unary`: its leader's length, its distance
+from the element, strokes it touches, a leader running along a line, a leader crossing a step
+number's leader), and pairs of candidates of two labels conflict (:func:`_pair`: boxes closer
+than the labels' gap, leaders that cross, a leader through the other's box). The search
+(:func:`place`) takes for each label, hardest first, the candidate of least cost against those
+already taken, then sweeps over the labels again and again, each time moving a label to its
+best candidate against all the others (iterated conditional modes), until no move lowers the
+total. A crossing of two straight leaders is never the cheapest: swapping their ends shortens
+both (the uncrossing argument of boundary labelling), so a search that weighs leader length
+removes crossings as well as it can. Everything runs in a fixed order: the result depends only
+on the input.
+
+Hard limits: a label box inside the frame, clear of the keep-out rectangles (title block, tables,
+step numbers, the scale bar), its leader through none of them and at most :data:`MAX_LEADER` mm
+long; a label with no such candidate is looked for on the far rings
+(:data:`drafting.labels.FAR_RINGS`), so that no label is lost.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterable, Sequence
+
+from drafting import lettering
+from drafting.labels import (
+    FAR_RINGS,
+    LABEL_GAP,
+    REACH,
+    WORD_GAP,
+    LabelRequest,
+    Obstacles,
+    PlacedLabel,
+    _candidates,
+    _leader,
+    _leader_runs_along,
+    _meets,
+    _natural,
+    _near_box,
+)
+from drafting.record import record
+from drafting.sheet import Rect
+
+Box4 = tuple[float, float, float, float]
+Seg = tuple[tuple[float, float], tuple[float, float]]
+#: A leader for a candidate: (anchor x, anchor y, box, ring distance) → the leader or ``None``.
+LeaderFn = Callable[[float, float, Box4, float], "Seg | None"]
+
+#: Rings (mm) of the first search, and the longest leader it allows: issue 24's 25 mm less a margin.
+RINGS = (1.2, 2.0, 3.0, 4.5, 6.5, 8.0, 10.0, 12.0, 14.5, 17.0, 20.0, 23.0)
+MAX_LEADER = 24.0
+#: Clear candidates kept per label (the nearest), and candidates touching line work kept when
+#: fewer than :data:`MIN_CLEAR` are clear.
+KEEP = 24
+MIN_CLEAR = 6
+KEEP_DIRTY = 8
+#: Costs: per mm of leader, per mm of distance, per stroke touched, a leader along a line, a
+#: leader crossing a fixed leader; pairs: a contact, a leader crossing, a leader through a label.
+PER_LEADER_MM = 1.0
+PER_MM = 0.35
+LEADER = 3.0
+TOUCH = 60.0
+ALONG = 25.0
+CONTACT = 1000.0
+CROSS = 200.0
+THROUGH = 200.0
+#: Sweeps of the search at most (it stops when a sweep moves nothing).
+SWEEPS = 8
+
+
+@record
+class Cand:
+    """A candidate: its label box's centre and box, ring distance, anchor, leader, own cost and
+    envelope (box and leader's bounding box, grown by the word gap)."""
+
+    cx: float
+    cy: float
+    box: Box4
+    d: float
+    ax: float
+    ay: float
+    leader: Seg | None
+    cost: float
+    env: Box4
+
+
+def _cross(s: Seg, t: Seg) -> bool:
+    (ax, ay), (bx, by) = s
+    (cx, cy), (dx, dy) = t
+    d1 = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+    d2 = (bx - ax) * (dy - ay) - (by - ay) * (dx - ax)
+    if d1 * d2 >= 0:
+        return False
+    d3 = (dx - cx) * (ay - cy) - (dy - cy) * (ax - cx)
+    d4 = (dx - cx) * (by - cy) - (dy - cy) * (bx - cx)
+    return d3 * d4 < 0
+
+
+def _seg_near(s: Seg, b: Box4, r: float) -> bool:
+    (x0, y0), (x1, y1) = s
+    if min(x0, x1) > b[2] + r or max(x0, x1) < b[0] - r or min(y0, y1) > b[3] + r or max(y0, y1) < b[1] - r:
+        return False
+    return _near_box(x0, y0, x1, y1, b[0], b[1], b[2], b[3], r)
+
+
+def _pair(a: Cand, b: Cand) -> float:
+    """The conflict cost of two labels' candidates (0 when they are far apart)."""
+    ea, eb = a.env, b.env
+    if ea[0] > eb[2] or eb[0] > ea[2] or ea[1] > eb[3] or eb[1] > ea[3]:
+        return 0.0
+    c = 0.0
+    ba, bb = a.box, b.box
+    if (
+        ba[0] - WORD_GAP < bb[2]
+        and bb[0] < ba[2] + WORD_GAP
+        and ba[1] - LABEL_GAP < bb[3]
+        and bb[1] < ba[3] + LABEL_GAP
+    ):
+        c += CONTACT
+    la, lb = a.leader, b.leader
+    if la is not None:
+        if lb is not None and _cross(la, lb):
+            c += CROSS
+        if _seg_near(la, bb, REACH):
+            c += THROUGH
+    if lb is not None and _seg_near(lb, ba, REACH):
+        c += THROUGH
+    return c
+
+
+def _envelope(box: Box4, leader: Seg | None) -> Box4:
+    g = WORD_GAP + REACH
+    x0, y0, x1, y1 = box
+    if leader is not None:
+        (p, q) = leader
+        x0, x1 = min(x0, p[0], q[0]), max(x1, p[0], q[0])
+        y0, y1 = min(y0, p[1], q[1]), max(y1, p[1], q[1])
+    return (x0 - g, y0 - g, x1 + g, y1 + g)
+
+
+def _candidate_list(
+    req: LabelRequest,
+    w: float,
+    h: float,
+    obstacles: Obstacles,
+    frame: Rect,
+    keep: Sequence[Box4],
+    fixed_leaders: Sequence[Seg],
+    leader_fn: LeaderFn,
+    along: bool,
+    region: Callable[[Box4], bool] | None = None,
+) -> list[Cand]:
+    """The label's candidates, cheapest first (see the module docstring for the limits)."""
+    out: list[Cand] = []
+    dirty: list[Cand] = []
+    seen: set[tuple[float, float]] = set()
+    fx0, fy0, fx1, fy1 = frame.x, frame.y, frame.right, frame.bottom
+    axs = [a[0] for a in req.anchors]
+    ays = [a[1] for a in req.anchors]
+    reach = FAR_RINGS[-1] + w + h
+    x0, y0, x1, y1 = min(axs) - reach, min(ays) - reach, max(axs) + reach, max(ays) + reach
+    keep = [k for k in keep if k[0] < x1 and x0 < k[2] and k[1] < y1 and y0 < k[3]]
+    for rings, far, limit in (
+        (RINGS, False, MAX_LEADER),
+        (RINGS[4:], True, MAX_LEADER),
+        (FAR_RINGS, True, 1e9),
+    ):
+        for cx, cy, d, ax, ay in _candidates(req, w, h, rings, far):
+            key = (round(cx, 2), round(cy, 2))
+            if key in seen:
+                continue
+            seen.add(key)
+            b = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
+            if b[0] < fx0 or b[1] < fy0 or b[2] > fx1 or b[3] > fy1:
+                continue
+            if any(b[0] < k[2] and k[0] < b[2] and b[1] < k[3] and k[1] < b[3] for k in keep):
+                continue
+            if region is not None and not region(b):
+                continue
+            leader = leader_fn(ax, ay, b, d)
+            length = 0.0
+            if leader is not None:
+                (p, q) = leader
+                length = math.hypot(q[0] - p[0], q[1] - p[1])
+                if length > limit:
+                    continue
+                if any(_meets(p[0], p[1], q[0], q[1], k[0], k[1], k[2], k[3]) for k in keep):
+                    continue
+            cost = PER_MM * d + (LEADER + PER_LEADER_MM * length if leader is not None else 0.0)
+            if leader is not None:
+                cost += CROSS * sum(1 for f in fixed_leaders if _cross(leader, f))
+            hits = obstacles.count(b, stop_at=1)
+            if (
+                hits == 0
+                and leader is not None
+                and along
+                and _leader_runs_along((cx, cy, d, ax, ay), b, obstacles)
+            ):
+                cost += ALONG
+            c = Cand(cx, cy, b, d, ax, ay, leader, cost, _envelope(b, leader))
+            if hits == 0:
+                out.append(c)
+                if len(out) >= KEEP:
+                    break
+            elif len(dirty) < KEEP_DIRTY:
+                dirty.append(c)
+        if len(out) >= MIN_CLEAR:
+            break
+    if len(out) < MIN_CLEAR:
+        for c in dirty:
+            n = obstacles.count(c.box, stop_at=4)
+            out.append(Cand(c.cx, c.cy, c.box, c.d, c.ax, c.ay, c.leader, c.cost + TOUCH * n, c.env))
+    out.sort(key=lambda c: c.cost)  # stable: equal costs keep the preference order
+    return out
+
+
+def place(
+    requests: Iterable[LabelRequest],
+    obstacles: Obstacles,
+    frame: Rect,
+    *,
+    fixed: Iterable[PlacedLabel] = (),
+    fixed_leaders: Sequence[Seg] = (),
+    leaders: bool = True,
+    leader_fn: LeaderFn | None = None,
+    region: Callable[[Box4], bool] | None = None,
+) -> list[PlacedLabel]:
+    """Place every label (see the module docstring); the placed labels in a fixed order.
+
+    ``fixed``: labels already placed (kept clear of, as keep-outs); ``fixed_leaders``: leaders
+    already drawn (a step number's), which a label's leader should not cross; ``leaders=False``:
+    the caller draws its own leaders (with ``leader_fn``, else none), ``leader_fn`` gives the
+    leader of a candidate (default: :func:`drafting.labels._leader`, for labels); ``region``,
+    when given, says which label boxes are allowed (a detail view's: those inside its circle).
+    """
+    fixed = list(fixed)
+    keep: list[Box4] = [(r.x, r.y, r.right, r.bottom) for r in obstacles.keep_out]
+    keep += [
+        (
+            p.bbox[0] - LABEL_GAP,
+            p.bbox[1] - LABEL_GAP,
+            p.bbox[0] + p.bbox[2] + LABEL_GAP,
+            p.bbox[1] + p.bbox[3] + LABEL_GAP,
+        )
+        for p in fixed
+    ]
+    fn: LeaderFn
+    if leader_fn is not None:
+        fn = leader_fn
+    elif leaders:
+        fn = _leader
+    else:
+        fn = _no_leader
+    reqs = sorted(requests, key=lambda r: (_natural(r.id), r.text, r.kind))
+    items: list[tuple[LabelRequest, float, float, list[Cand]]] = []
+    for req in reqs:
+        w, h = lettering.measure(req.text, req.height)
+        if w == 0:
+            continue
+        cands = _candidate_list(
+            req, w, h, obstacles, frame, keep, fixed_leaders, fn, leaders or leader_fn is not None, region
+        )
+        if cands:
+            items.append((req, w, h, cands))
+    n = len(items)
+    # the conflict graph, label by label: which labels' candidates may meet
+    env = [_union(c.env for c in it[3]) for it in items]
+    nbrs: list[list[int]] = [[] for _ in range(n)]
+    for i in range(n):
+        ei = env[i]
+        for j in range(i + 1, n):
+            ej = env[j]
+            if ei[0] <= ej[2] and ej[0] <= ei[2] and ei[1] <= ej[3] and ej[1] <= ei[3]:
+                nbrs[i].append(j)
+                nbrs[j].append(i)
+    choice: list[int] = [-1] * n
+
+    def best(i: int) -> tuple[int, float]:
+        cands = items[i][3]
+        others = [items[j][3][choice[j]] for j in nbrs[i] if choice[j] >= 0]
+        top, top_cost = 0, math.inf
+        for k, c in enumerate(cands):
+            cost = c.cost
+            if cost >= top_cost:
+                break  # sorted by own cost: no later candidate can beat it
+            for o in others:
+                cost += _pair(c, o)
+                if cost >= top_cost:
+                    break
+            if cost < top_cost:
+                top, top_cost = k, cost
+        return top, top_cost
+
+    # greedy start, the labels with the fewest candidates first (then the fixed order)
+    for i in sorted(range(n), key=lambda i: (len(items[i][3]), i)):
+        choice[i] = best(i)[0]
+    for _ in range(SWEEPS):
+        moved = False
+        for i in range(n):
+            k, _cost = best(i)
+            if k != choice[i]:
+                choice[i] = k
+                moved = True
+        if not moved:
+            break
+    out: list[PlacedLabel] = []
+    for i, (req, w, h, cands) in enumerate(items):
+        c = cands[choice[i]]
+        b = c.box
+        clear = c.cost < TOUCH
+        out.append(
+            PlacedLabel(
+                req.id,
+                req.text,
+                req.kind,
+                round(c.cx, 3),
+                round(c.cy, 3),
+                (round(b[0], 3), round(b[1], 3), round(w, 3), round(h, 3)),
+                req.height,
+                c.leader if leaders else None,
+                clear,
+            )
+        )
+    return out
+
+
+def _no_leader(ax: float, ay: float, b: Box4, d: float) -> Seg | None:
+    return None
+
+
+def _union(boxes: Iterable[Box4]) -> Box4:
+    x0 = y0 = math.inf
+    x1 = y1 = -math.inf
+    for b in boxes:
+        x0, y0, x1, y1 = min(x0, b[0]), min(y0, b[1]), max(x1, b[2]), max(y1, b[3])
+    return (x0, y0, x1, y1)
