@@ -15,6 +15,7 @@ sampled finely enough to stay within :data:`SAGITTA` mm of the true curve.
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Sequence
 
@@ -27,13 +28,13 @@ from drafting.sheet import Rect
 SCALES = (2, 5, 10, 20, 50)
 #: a crowd: this many labelled points besides one within CROWD_MM mm of it
 CROWD = 4
-CROWD_MM = 9.0
+CROWD_MM = 12.0
 #: the detail's scale sets the region's closest two points at least this far apart (mm)
 SPREAD_MM = 9.0
 #: the enlarged circle's radius (mm) at most, and the region's on the view
-MAX_RADIUS = 60.0
+MAX_RADIUS = 75.0
 MIN_REGION = 4.0
-MAX_REGION = 14.0
+MAX_REGION = 16.0
 #: room (mm) kept round the region's points inside its circle
 REGION_PAD = 2.5
 #: the caption's cap height and the gap (mm) between circle and caption
@@ -98,7 +99,7 @@ class Room:
         grid = [[0] * nx for _ in range(ny)]
         x0, y0 = frame.x, frame.y
         for pl in polylines:
-            for (ax, ay), (bx, by) in zip(pl, pl[1:], strict=False):
+            for (ax, ay), (bx, by) in itertools.pairwise(pl):
                 n = max(1, math.ceil(math.hypot(bx - ax, by - ay) / (CELL / 2)))
                 for i in range(n + 1):
                     t = i / n
@@ -170,7 +171,12 @@ def find_details(
         r = max(math.hypot(pts[j][1] - sx, pts[j][2] - sy) for j in crowd) + REGION_PAD
         r = min(max(r, MIN_REGION), MAX_REGION)
         closest = min(
-            (math.hypot(pts[a][1] - pts[b][1], pts[a][2] - pts[b][2]) for a in crowd for b in crowd if a < b),
+            (
+                math.hypot(pts[a][1] - pts[b][1], pts[a][2] - pts[b][2])
+                for a in crowd
+                for b in crowd
+                if a < b and math.hypot(pts[a][1] - pts[b][1], pts[a][2] - pts[b][2]) > 0.5
+            ),
             default=CROWD_MM,
         )
         want = next((k for k in SCALES if k * max(closest, 0.5) >= SPREAD_MM), SCALES[-1])
@@ -300,7 +306,7 @@ def enlarge(
         if min(xs) > sx + d.r or max(xs) < sx - d.r or min(ys) > sy + d.r or max(ys) < sy - d.r:
             continue
         run: list[tuple[float, float]] = []
-        for a, b in zip(chain, chain[1:], strict=False):
+        for a, b in itertools.pairwise(chain):
             got = _clip_segment(d.to_detail(*a), d.to_detail(*b), c, R)
             if got is None:
                 if len(run) > 1:

@@ -97,7 +97,8 @@ def report(plate: Plate, layout: Any) -> Report:
     """The legibility report of ``plate`` laid out as ``layout`` (see the module docstring)."""
     area = plate.area
     elements = [e for s in plate.steps for e in s.elements]
-    labels = list(layout.labels.values())
+    plans = tuple(getattr(layout, "details", ()) or ())
+    labels = list(layout.labels.values()) + [lab for pl in plans for lab in pl.labels]
     boxes = {
         lab.id: (lab.bbox[0], lab.bbox[1], lab.bbox[0] + lab.bbox[2], lab.bbox[1] + lab.bbox[3])
         for lab in labels
@@ -109,7 +110,7 @@ def report(plate: Plate, layout: Any) -> Report:
             gap = _box_gap(boxes[a.id], boxes[b.id])
             if gap < MIN_GAP:
                 contacts.append((a.text, b.text, gap))
-    markers = plate.step_numbers
+    markers = list(_markers(plate, layout)) + [mk for pl in plans for mk in pl.markers]
     for m in markers:
         for lab in labels:
             gap = _circle_box_gap(m.x, m.y, MARKER_R, boxes[lab.id])
@@ -124,6 +125,9 @@ def report(plate: Plate, layout: Any) -> Report:
     owned: list[tuple[str, list[list[tuple[float, float]]]]] = [
         (e.id, shape_coords(e.shape, area)) for e in elements if e.fill is None
     ]
+    for pl in plans:  # a detail's line work is its elements' own, enlarged; its frame is no one's
+        owned += [(eid, [list(c) for c in chains]) for eid, chains, _ in pl.lines if chains]
+        owned.append((f"detail:{pl.detail.letter}", [pl.frame_polyline()]))
     owned += [(f"leader:{lab.id}", [list(lab.leader)]) for lab in labels if lab.leader]
     owned += [(f"marker:{mk.step}", [list(mk.leader)]) for mk in markers if mk.leader]
     crossings: list[tuple[str, int]] = []
@@ -319,7 +323,7 @@ def plate_leader_measures(plate: Plate, layout: Any, rep: Report | None = None) 
             (lab.bbox[0], lab.bbox[1], lab.bbox[0] + lab.bbox[2], lab.bbox[1] + lab.bbox[3]),
             (lab.leader[0][0], lab.leader[0][1], lab.leader[1][0], lab.leader[1][1]) if lab.leader else None,
         )
-        for lab in layout.labels.values()
+        for lab in [*layout.labels.values(), *(x for pl in getattr(layout, "details", ()) for x in pl.labels)]
     ]
     markers = [
         (
@@ -329,7 +333,10 @@ def plate_leader_measures(plate: Plate, layout: Any, rep: Report | None = None) 
             MARKER_R,
             (mk.leader[0][0], mk.leader[0][1], mk.leader[1][0], mk.leader[1][1]) if mk.leader else None,
         )
-        for mk in _markers(plate, layout)
+        for mk in [
+            *_markers(plate, layout),
+            *(x for pl in getattr(layout, "details", ()) for x in pl.markers),
+        ]
     ]
     return leader_measures(labels, markers, len(rep.contacts), len(rep.crossings))
 

@@ -80,6 +80,7 @@ class Options:
     width: float | None = None  #: --width of a figure, in mm
     report: bool = False  #: --report: PLATE-report.json, the legibility report
     auto: bool = False  #: --sheet auto: ``sheet`` is a first candidate; :func:`choose_sheet` picks one
+    details: str = "auto"  #: --details: ISO detail views where labels crowd (auto) or none
 
 
 def parse_formats(text: str) -> tuple[str, ...]:
@@ -107,6 +108,8 @@ def make_plate(pdef: PlateDef, values: dict[str, Any], opts: Options) -> Plate:
     builder = pdef.load()
     block = title_block(pdef, opts, pdef.title or pdef.description, pdef.source)
     p = builder(values, opts.sheet, opts.scale, block)
+    if opts.details != p.details:
+        p = replace(p, details=opts.details)
     if opts.width is not None and p.figure is not None:
         from drafting.render.figure import with_width
 
@@ -164,7 +167,25 @@ def legibility_json(p: Plate, choice: SheetChoice | None = None) -> str:
     else:
         from drafting.render.scene import layout_plate
 
-        data = report(p, layout_plate(p)).as_json()
+        from drafting.legibility import plate_leader_measures
+
+        layout = layout_plate(p)
+        rep = report(p, layout)
+        data = rep.as_json()
+        data.update(plate_leader_measures(p, layout, rep).as_json())
+        data["details"] = [
+            {
+                "detail": pl.detail.letter,
+                "scale": pl.detail.scale_text,
+                "centre": list(pl.detail.centre),
+                "source_centre": list(pl.detail.source),
+                "radius_mm": pl.detail.radius,
+                "labels": len(pl.labels),
+                "step_numbers": len(pl.markers),
+                "reason": pl.detail.reason,
+            }
+            for pl in layout.details  # type: ignore[attr-defined]
+        ]
     if choice is not None:
         data["sheet"] = choice.as_json()
     return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
@@ -559,6 +580,7 @@ def _options(pdef: PlateDef, args: argparse.Namespace, common: Common) -> Option
         common.width,
         bool(getattr(args, "report", False)),
         auto,
+        getattr(args, "details", None) or "auto",
     )
 
 

@@ -221,6 +221,13 @@ def _fill_build(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--report", action="store_true", help="also write PLATE-report.json, the plate's legibility report"
     )
+    p.add_argument(
+        "--details",
+        type=str.lower,
+        choices=("auto", "none"),
+        default="auto",
+        help="ISO detail views (2:1 … 50:1) where labels crowd: auto, or none (default auto)",
+    )
     p.add_argument("--dpi", type=whole_number, default=150, help="PNG resolution (default 150)")
     p.add_argument("--out", default="plates/out", metavar="DIR", help="output folder (default plates/out)")
     p.add_argument(

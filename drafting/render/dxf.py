@@ -390,6 +390,8 @@ def _build(plate: Plate, cache: dict[str, Any] | None) -> Drawing:
             for sub in layer.items:
                 assert isinstance(sub, m.Layer) and sub.step is not None
                 _step_sublayer(doc, model, sub, thin)
+        elif layer.kind in ("detail", "detail-mark"):
+            _detail_layer(doc, model, paper, layer, thin)
         else:
             name = {"sheet": "SHEET"}.get(layer.kind, "ANNOTATIONS")
             _new_layer(doc, name, "#000000", thin)
@@ -421,6 +423,29 @@ def _step_sublayer(doc: Drawing, w: _Writer, sub: m.Layer, thin: float) -> None:
     _new_layer(doc, name, colour, width, linetype)
     for n in sub.items:
         w.node(n, name)
+
+
+def _detail_layer(doc: Drawing, model: _Writer, paper: _Writer, layer: m.Layer, thin: float) -> None:
+    """A detail view or its mark: its enlarged line work in model space (where the sheet puts it:
+    the model space is the sheet at the plate's scale), its caption in paper space."""
+    name = (
+        "DETAIL_MARKS"
+        if layer.kind == "detail-mark"
+        else f"DETAIL_{dict(layer.attrs).get('data-detail', '')}"
+    )
+    _new_layer(doc, name, "#000000", thin)
+    subs = [n for n in layer.items if isinstance(n, m.Layer)] or [layer]
+    for sub in subs:
+        for n in sub.items:
+            if isinstance(n, m.Layer):
+                continue
+            if isinstance(
+                n,
+                (m.Mark, m.Line, m.Circle, m.Arc, m.Ellipse, m.Poly, m.Reading, m.Merged, m.Label, m.Marker),
+            ):
+                model.node(n, name)
+            else:
+                paper.prim(n, name)  # type: ignore[arg-type]
 
 
 def write_dxf(doc: Drawing) -> str:

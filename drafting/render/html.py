@@ -192,7 +192,7 @@ table.results caption { text-align: left; font-weight: 600; }
 table.results th, table.results td { border: 1px solid #bbb; padding: .1rem .4rem; text-align: right; }
 table.results td.fresh { color: var(--hl); font-weight: 600; }
 @media screen {
-  svg g.step.later, svg g.upto { display: none; }
+  svg g.step.later, svg g.upto, svg g.detail-step.later { display: none; }
   svg g.upto.now { display: inline; }
   svg g.step.current > g:not(.labels), svg g.step.current g.labels, svg g.step.current g.label { stroke: var(--hl); }
   svg g.step.current .arrowhead { fill: var(--hl); }
@@ -239,6 +239,10 @@ _JS = """
     groups.forEach(function (g, j) {
       g.classList.toggle("later", j >= pos);
       g.classList.toggle("current", j === pos - 1);
+    });
+    Array.prototype.forEach.call(svg.querySelectorAll("g.detail-step"), function (g) {
+      var k = numbers.indexOf(Number(g.getAttribute("data-step"))) + 1;
+      g.classList.toggle("later", k > pos);
     });
     Array.prototype.forEach.call(uptos, function (g) {
       g.classList.toggle("now", Number(g.getAttribute("data-upto")) === cur);
