@@ -136,6 +136,9 @@ def plan_details(
             return marker_leader((b[0] + b[2]) / 2, (b[1] + b[3]) / 2, ax, ay, MARKER_H / 2)
 
         placed_m = place(mreqs, obstacles, box, leaders=False, leader_fn=lead, region=inside)
+        moved_markers -= {int(r.id.split("-")[1]) for r in mreqs} - {
+            int(p.id.split("-")[1]) for p in placed_m
+        }
         dmarkers = tuple(
             sorted(
                 (
@@ -168,6 +171,7 @@ def plan_details(
         obstacles = Obstacles([*polys, frame_pl, *[list(m.leader) for m in dmarkers if m.leader]], mkeep)
         fixed_leaders = [m.leader for m in dmarkers if m.leader]
         labels = place(lreqs, obstacles, box, fixed_leaders=fixed_leaders, region=inside)
+        moved -= {r.id for r in lreqs} - {lab.id for lab in labels}  # no room in the detail: on the view
         plans.append(DetailPlan(d, tuple(labels), dmarkers, tuple(lines)))
     view_requests = [r for r in requests if r.id not in moved]
     marks: list[tuple[tuple[float, float], ...]] = []

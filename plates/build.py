@@ -165,9 +165,8 @@ def legibility_json(p: Plate, choice: SheetChoice | None = None) -> str:
         fl = layout_figure(p)
         data = report(fl.plate, fl.layout).as_json()
     else:
-        from drafting.render.scene import layout_plate
-
         from drafting.legibility import plate_leader_measures
+        from drafting.render.scene import layout_plate
 
         layout = layout_plate(p)
         rep = report(p, layout)
