@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
-from drafting.details import Detail, enlarge, find_details
+from drafting.details import MAX_DETAILS, Detail, enlarge, find_details
 from drafting.geometry import Point
 from drafting.labels import POINT_MARK, LabelRequest, Obstacles, PlacedLabel, circle_label, point_label
 from drafting.plate import Plate, StepMarker
@@ -72,8 +72,10 @@ def plan_details(
     requests: Sequence[LabelRequest],
     polylines: Sequence[Sequence[tuple[float, float]]],
     keep_out: Sequence[Rect],
+    most: int = MAX_DETAILS,
 ) -> Planned:
-    """The plate's details (:func:`drafting.details.find_details`) and what moves into them."""
+    """The plate's details (:func:`drafting.details.find_details`, ``most`` of them at most) and
+    what moves into them."""
     from drafting.layout import marker_leader
     from drafting.placer import place
 
@@ -83,7 +85,7 @@ def plan_details(
     points = [(e.label, e.shape.x, e.shape.y) for e in elements if e.label and isinstance(e.shape, Point)]
     points += [(f"step {mk.step}", *a) for mk in markers if (a := _anchor(mk)) is not None]
     room = plate.sheet.frame.inset(3.0)
-    details = find_details(points, polylines, room, keep_out)
+    details = find_details(points, polylines, room, keep_out, most)
     if not details:
         return Planned((), tuple(requests), markers, (), ())
     area = plate.area
@@ -135,7 +137,14 @@ def plan_details(
         ) -> tuple[tuple[float, float], tuple[float, float]] | None:
             return marker_leader((b[0] + b[2]) / 2, (b[1] + b[3]) / 2, ax, ay, MARKER_H / 2)
 
-        placed_m = place(mreqs, obstacles, box, leaders=False, leader_fn=lead, region=inside)
+        placed_m = _apart(
+            [
+                p
+                for p in place(mreqs, obstacles, box, leaders=False, leader_fn=lead, region=inside)
+                if p.clear
+            ],
+            [],
+        )
         moved_markers -= {int(r.id.split("-")[1]) for r in mreqs} - {
             int(p.id.split("-")[1]) for p in placed_m
         }
@@ -167,11 +176,23 @@ def plan_details(
             x, y = d.to_detail(e.shape.x, e.shape.y)
             lreqs.append(point_label(r.id, r.text, x, y, r.height))
             moved.add(r.id)
-        mkeep = [Rect(m.x - 5.0, m.y - 5.0, 10.0, 10.0) for m in dmarkers]
-        obstacles = Obstacles([*polys, frame_pl, *[list(m.leader) for m in dmarkers if m.leader]], mkeep)
+        obstacles.add_lines([list(m.leader) for m in dmarkers if m.leader])
+        obstacles.keep_out = tuple(Rect(m.x - 5.0, m.y - 5.0, 10.0, 10.0) for m in dmarkers)
         fixed_leaders = [m.leader for m in dmarkers if m.leader]
-        labels = place(lreqs, obstacles, box, fixed_leaders=fixed_leaders, region=inside)
-        moved -= {r.id for r in lreqs} - {lab.id for lab in labels}  # no room in the detail: on the view
+        labels = _apart(
+            [
+                lab
+                for lab in place(lreqs, obstacles, box, fixed_leaders=fixed_leaders, region=inside)
+                if lab.clear
+            ],
+            [
+                (m.x - MARKER_H / 2, m.y - MARKER_H / 2, m.x + MARKER_H / 2, m.y + MARKER_H / 2)
+                for m in dmarkers
+            ],
+        )
+        moved -= {r.id for r in lreqs} - {
+            lab.id for lab in labels
+        }  # no clear room in the detail: on the view
         plans.append(DetailPlan(d, tuple(labels), dmarkers, tuple(lines)))
     view_requests = [r for r in requests if r.id not in moved]
     marks: list[tuple[tuple[float, float], ...]] = []
@@ -187,3 +208,37 @@ def plan_details(
     keep = tuple(Rect.from_bounds(*d.box()).inset(-2.0) for d in details)
     view_markers = tuple(mk for mk in markers if mk.step not in moved_markers)
     return Planned(tuple(plans), tuple(view_requests), view_markers, keep, tuple(marks))
+
+
+#: the least gap (mm) between two labels of a detail (the legibility report's, and a margin)
+APART = 1.3
+
+
+def _apart(
+    labels: Sequence[PlacedLabel], taken: Sequence[tuple[float, float, float, float]]
+) -> list[PlacedLabel]:
+    """The labels that keep :data:`APART` mm from each other and from ``taken`` boxes, and whose
+    leaders run through none of them, in order; the others are labelled on the view instead."""
+    from drafting.labels import REACH, seg_box_distance_le
+
+    boxes = list(taken)
+    out: list[PlacedLabel] = []
+    for lab in labels:
+        x, y, w, h = lab.bbox
+        b = (x, y, x + w, y + h)
+        if any(
+            b[0] - APART < o[2] and o[0] < b[2] + APART and b[1] - APART < o[3] and o[1] < b[3] + APART
+            for o in boxes
+        ):
+            continue
+        if lab.leader is not None:
+            (ax, ay), (bx, by) = lab.leader
+            if any(seg_box_distance_le(ax, ay, bx, by, o, REACH) for o in boxes):
+                continue
+        if any(
+            o.leader is not None and seg_box_distance_le(*o.leader[0], *o.leader[1], b, REACH) for o in out
+        ):
+            continue
+        boxes.append(b)
+        out.append(lab)
+    return out

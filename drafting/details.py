@@ -137,16 +137,18 @@ def find_details(
     polylines: Sequence[Sequence[tuple[float, float]]],
     frame: Rect,
     keep_out: Sequence[Rect],
+    most: int = MAX_DETAILS,
 ) -> list[Detail]:
-    """The detail views a plate needs (see the module docstring): ``points`` are the labelled
-    points and step numbers' elements (name, x, y) on the sheet, ``polylines`` the view's line
-    work, ``frame`` where details may go, ``keep_out`` what they keep clear of."""
+    """The detail views a plate needs (see the module docstring), ``most`` of them at most:
+    ``points`` are the labelled points and step numbers' elements (name, x, y) on the sheet,
+    ``polylines`` the view's line work, ``frame`` where details may go, ``keep_out`` what they
+    keep clear of."""
     room = Room(polylines, frame)
     keep = [(r.x - GAP, r.y - GAP, r.right + GAP, r.bottom + GAP) for r in keep_out]
     taken: set[int] = set()
     out: list[Detail] = []
     pts = sorted(points, key=lambda p: (p[1], p[2], p[0]))
-    for letter in "ABCDEFGH"[:MAX_DETAILS]:
+    for letter in "ABCDEFGH"[:most]:
         best: tuple[int, float, int] | None = None
         for i, (_, x, y) in enumerate(pts):
             if i in taken:
@@ -211,20 +213,22 @@ def _spot(
     """The nearest centre to ``source`` for a detail circle of radius ``R`` (with its caption)
     where no line passes and nothing kept out stands; ``None`` when there is none."""
     f = room.frame
-    step = 2.0
-    best: tuple[float, float, float] | None = None
+    step = 3.0
     top = R + CAPTION_GAP + CAPTION_H + GAP
+    spots = []
     y = f.y + top
     while y <= f.bottom - R - GAP + 1e-9:
         x = f.x + R + GAP
         while x <= f.right - R - GAP + 1e-9:
-            b = (x - R - GAP, y - top, x + R + GAP, y + R + GAP)
-            d = math.hypot(x - source[0], y - source[1])
-            if (best is None or d < best[0]) and room.clear(b) and not any(_meets(b, k) for k in keep):
-                best = (d, x, y)
+            spots.append((math.hypot(x - source[0], y - source[1]), x, y))
             x += step
         y += step
-    return None if best is None else (round(best[1], 3), round(best[2], 3))
+    spots.sort()
+    for _, x, y in spots:  # the nearest first: the first clear one wins
+        b = (x - R - GAP, y - top, x + R + GAP, y + R + GAP)
+        if room.clear(b) and not any(_meets(b, k) for k in keep):
+            return (round(x, 3), round(y, 3))
+    return None
 
 
 # --- the enlarged line work ----------------------------------------------------------------

@@ -8,8 +8,9 @@ For a plate and its layout (:func:`drafting.render.scene.layout_plate`):
   their own leader (other labels' leaders count as line work);
 - ``near``: labels not crossed but closer than :data:`NEAR` mm to such line work, from the
   line's centre (a thin line then leaves under 0.4 mm of white), with the least gap;
-- ``fill``: the drawing's bounding box (its line work inside its room: the part of the drawing
-  area it was fitted into, :attr:`Plate.room`) as a share of that room, across and down;
+- ``fill``: the drawing's bounding box (its line work and lettering inside its room: the part
+  of the drawing area it was fitted into, :attr:`Plate.room`) as a share of that room, across
+  and down;
   ``fill_best`` the larger of the two;
 - ``scale``, the plate's, and ``outside``: labelled elements wholly outside the drawing area;
 - ``small_lettering``: labels lettered below 2.5 mm (ISO 3098).
@@ -158,6 +159,10 @@ def report(plate: Plate, layout: Any) -> Report:
             near.append((names[lab.id], gap))
     room = plate.room if plate.room is not None else area
     inside = [p for _, pls in owned for pl in pls for p in pl if _inside(p[0], p[1], room)]
+    # the drawing's lettering is part of it (its footprint keeps room for it, drafting.layout)
+    inside += [
+        (x, y) for b in boxes.values() for x in (b[0], b[2]) for y in (b[1], b[3]) if _inside(x, y, room)
+    ]
     xs, ys = [p[0] for p in inside], [p[1] for p in inside]
     fill = ((max(xs) - min(xs)) / room.w, (max(ys) - min(ys)) / room.h) if xs else (0.0, 0.0)
     outside = []

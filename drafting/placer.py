@@ -24,7 +24,7 @@ long; a label with no such candidate is looked for on the far rings
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 
 from drafting import lettering
 from drafting.labels import (
@@ -42,7 +42,7 @@ from drafting.labels import (
     _natural,
     _near_box,
 )
-from drafting.record import record
+from drafting.record import record, replace
 from drafting.sheet import Rect
 
 Box4 = tuple[float, float, float, float]
@@ -55,19 +55,31 @@ RINGS = (1.2, 2.0, 3.0, 4.5, 6.5, 8.0, 10.0, 12.0, 14.5, 17.0, 20.0, 23.0)
 MAX_LEADER = 24.0
 #: Clear candidates kept per label (the nearest), and candidates touching line work kept when
 #: fewer than :data:`MIN_CLEAR` are clear.
-KEEP = 24
-MIN_CLEAR = 6
+KEEP = 6
+#: places (passing the hard limits) looked at for them at first
+BUDGET = 48
 KEEP_DIRTY = 8
 #: Costs: per mm of leader, per mm of distance, per stroke touched, a leader along a line, a
 #: leader crossing a fixed leader; pairs: a contact, a leader crossing, a leader through a label.
 PER_LEADER_MM = 1.0
 PER_MM = 0.35
 LEADER = 3.0
-TOUCH = 60.0
+TOUCH = 5000.0
 ALONG = 25.0
-CONTACT = 1000.0
-CROSS = 200.0
-THROUGH = 200.0
+CONTACT = 20000.0
+CROSS = 300.0
+THROUGH = 5000.0
+#: a leader longer than MAX_LEADER (found only on the far rings): its cost and per mm beyond
+LONG = 300.0
+LONG_PER_MM = 5.0
+#: Clear candidates more a label still touching another after the search looks through, each round
+REPAIR_STEP = 48
+REPAIR_BUDGET = 160
+#: places looked at, per place found, by the last resort (it stops when the stream runs dry)
+LEGAL_BUDGET = 100000
+REPAIRS = 3
+#: labels are taken points first, then lines, then circles (each by natural order of id)
+_KIND_ORDER = {"point": 0, "line": 1, "circle": 2}
 #: Sweeps of the search at most (it stops when a sweep moves nothing).
 SWEEPS = 8
 
@@ -86,6 +98,7 @@ class Cand:
     leader: Seg | None
     cost: float
     env: Box4
+    hits: int = 0  #: strokes the box touches
 
 
 def _cross(s: Seg, t: Seg) -> bool:
@@ -142,80 +155,118 @@ def _envelope(box: Box4, leader: Seg | None) -> Box4:
     return (x0 - g, y0 - g, x1 + g, y1 + g)
 
 
-def _candidate_list(
-    req: LabelRequest,
-    w: float,
-    h: float,
-    obstacles: Obstacles,
-    frame: Rect,
-    keep: Sequence[Box4],
-    fixed_leaders: Sequence[Seg],
-    leader_fn: LeaderFn,
-    along: bool,
-    region: Callable[[Box4], bool] | None = None,
-) -> list[Cand]:
-    """The label's candidates, cheapest first (see the module docstring for the limits)."""
-    out: list[Cand] = []
-    dirty: list[Cand] = []
-    seen: set[tuple[float, float]] = set()
-    fx0, fy0, fx1, fy1 = frame.x, frame.y, frame.right, frame.bottom
-    axs = [a[0] for a in req.anchors]
-    ays = [a[1] for a in req.anchors]
-    reach = FAR_RINGS[-1] + w + h
-    x0, y0, x1, y1 = min(axs) - reach, min(ays) - reach, max(axs) + reach, max(ays) + reach
-    keep = [k for k in keep if k[0] < x1 and x0 < k[2] and k[1] < y1 and y0 < k[3]]
-    for rings, far, limit in (
-        (RINGS, False, MAX_LEADER),
-        (RINGS[4:], True, MAX_LEADER),
-        (FAR_RINGS, True, 1e9),
-    ):
-        for cx, cy, d, ax, ay in _candidates(req, w, h, rings, far):
-            key = (round(cx, 2), round(cy, 2))
-            if key in seen:
-                continue
-            seen.add(key)
-            b = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
-            if b[0] < fx0 or b[1] < fy0 or b[2] > fx1 or b[3] > fy1:
-                continue
-            if any(b[0] < k[2] and k[0] < b[2] and b[1] < k[3] and k[1] < b[3] for k in keep):
-                continue
-            if region is not None and not region(b):
-                continue
-            leader = leader_fn(ax, ay, b, d)
-            length = 0.0
-            if leader is not None:
-                (p, q) = leader
-                length = math.hypot(q[0] - p[0], q[1] - p[1])
-                if length > limit:
-                    continue
-                if any(_meets(p[0], p[1], q[0], q[1], k[0], k[1], k[2], k[3]) for k in keep):
-                    continue
-            cost = PER_MM * d + (LEADER + PER_LEADER_MM * length if leader is not None else 0.0)
-            if leader is not None:
-                cost += CROSS * sum(1 for f in fixed_leaders if _cross(leader, f))
-            hits = obstacles.count(b, stop_at=1)
-            if (
-                hits == 0
-                and leader is not None
-                and along
-                and _leader_runs_along((cx, cy, d, ax, ay), b, obstacles)
-            ):
-                cost += ALONG
-            c = Cand(cx, cy, b, d, ax, ay, leader, cost, _envelope(b, leader))
-            if hits == 0:
+class _Stream:
+    """A label's candidates, produced lazily in preference order (nearest ring first), with the
+    hard limits applied (see the module docstring): :meth:`take` finds more clear ones."""
+
+    def __init__(
+        self,
+        req: LabelRequest,
+        w: float,
+        h: float,
+        obstacles: Obstacles,
+        frame: Rect,
+        keep: Sequence[Box4],
+        fixed_leaders: Sequence[Seg],
+        leader_fn: LeaderFn,
+        along: bool,
+        region: Callable[[Box4], bool] | None,
+    ) -> None:
+        self.req, self.w, self.h = req, w, h
+        self.obstacles, self.frame, self.all_keep = obstacles, frame, keep
+        self.fixed_leaders, self.leader_fn, self.along, self.region = fixed_leaders, leader_fn, along, region
+        self.dirty: list[Cand] = []
+        self.done = False
+        self.tired = False  #: the repair found nothing more within its budget
+        self._it = self._run()
+
+    def take(self, n: int, budget: int) -> list[Cand]:
+        """Up to ``n`` more clear candidates, looking at no more than ``budget`` places that pass
+        the hard limits (fewer when the stream runs dry)."""
+        out: list[Cand] = []
+        while len(out) < n and budget > 0 and not self.done:
+            c = next(self._it, False)
+            if c is False:
+                self.done = True
+                break
+            budget -= 1
+            if c is not None:
                 out.append(c)
-                if len(out) >= KEEP:
-                    break
-            elif len(dirty) < KEEP_DIRTY:
-                dirty.append(c)
-        if len(out) >= MIN_CLEAR:
-            break
-    if len(out) < MIN_CLEAR:
-        for c in dirty:
-            n = obstacles.count(c.box, stop_at=4)
-            out.append(Cand(c.cx, c.cy, c.box, c.d, c.ax, c.ay, c.leader, c.cost + TOUCH * n, c.env))
-    out.sort(key=lambda c: c.cost)  # stable: equal costs keep the preference order
-    return out
+        return out
+
+    def _run(self) -> Iterator[Cand | None]:
+        """Clear candidates, and ``None`` for each place looked at that touches line work."""
+        req, w, h = self.req, self.w, self.h
+        obstacles, region, leader_fn, fixed_leaders = (
+            self.obstacles,
+            self.region,
+            self.leader_fn,
+            self.fixed_leaders,
+        )
+        seen: set[tuple[int, int]] = set()
+        f = self.frame
+        fx0, fy0, fx1, fy1 = f.x, f.y, f.right, f.bottom
+        axs = [a[0] for a in req.anchors]
+        ays = [a[1] for a in req.anchors]
+        # the far passes go out in sixteen directions from each distinct point of the element
+        # (the two sides of a line share their points)
+        far_req = replace(req, anchors=tuple(dict.fromkeys((a[0], a[1], 0.0, 0.0) for a in req.anchors)))
+        for rings, far, limit in (
+            (RINGS, False, MAX_LEADER),
+            (RINGS[4:], True, MAX_LEADER),
+            (FAR_RINGS, True, 1e9),
+        ):
+            reach = rings[-1] + w + h + 1.0  # only what this pass's candidates can meet
+            x0, y0, x1, y1 = min(axs) - reach, min(ays) - reach, max(axs) + reach, max(ays) + reach
+            keep = [k for k in self.all_keep if k[0] < x1 and x0 < k[2] and k[1] < y1 and y0 < k[3]]
+            for cx, cy, d, ax, ay in _candidates(far_req if far else req, w, h, rings, far):
+                key = (int(cx * 100), int(cy * 100))
+                if key in seen:
+                    continue
+                seen.add(key)
+                b = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
+                if b[0] < fx0 or b[1] < fy0 or b[2] > fx1 or b[3] > fy1:
+                    continue
+                if any(b[0] < k[2] and k[0] < b[2] and b[1] < k[3] and k[1] < b[3] for k in keep):
+                    continue
+                if region is not None and not region(b):
+                    continue
+                dirty = obstacles.count(b, stop_at=1) > 0
+                if dirty and len(self.dirty) >= KEEP_DIRTY:
+                    yield None
+                    continue
+                leader = leader_fn(ax, ay, b, d)
+                cost = PER_MM * d
+                if leader is not None:
+                    (p, q) = leader
+                    length = math.hypot(q[0] - p[0], q[1] - p[1])
+                    if length > limit:
+                        continue
+                    if any(_meets(p[0], p[1], q[0], q[1], k[0], k[1], k[2], k[3]) for k in keep):
+                        continue
+                    cost += LEADER + PER_LEADER_MM * length
+                    if length > MAX_LEADER:
+                        cost += LONG + LONG_PER_MM * (length - MAX_LEADER)
+                    cost += CROSS * sum(1 for fl in fixed_leaders if _cross(leader, fl))
+                if dirty:
+                    self.dirty.append(Cand(cx, cy, b, d, ax, ay, leader, cost, _envelope(b, leader), 1))
+                    yield None
+                    continue
+                if (
+                    leader is not None
+                    and self.along
+                    and _leader_runs_along((cx, cy, d, ax, ay), b, obstacles)
+                ):
+                    cost += ALONG
+                yield Cand(cx, cy, b, d, ax, ay, leader, cost, _envelope(b, leader))
+
+    def dirty_ones(self) -> list[Cand]:
+        """The candidates touching line work, with their cost (for a label with no clear one)."""
+        out = []
+        for c in self.dirty:
+            n = self.obstacles.count(c.box, stop_at=4)
+            out.append(Cand(c.cx, c.cy, c.box, c.d, c.ax, c.ay, c.leader, c.cost + TOUCH * n, c.env, n))
+        return out
 
 
 def place(
@@ -255,17 +306,23 @@ def place(
         fn = _leader
     else:
         fn = _no_leader
-    reqs = sorted(requests, key=lambda r: (_natural(r.id), r.text, r.kind))
+    reqs = sorted(requests, key=lambda r: (_KIND_ORDER[r.kind], _natural(r.id), r.text))
     items: list[tuple[LabelRequest, float, float, list[Cand]]] = []
+    streams: list[_Stream] = []
     for req in reqs:
         w, h = lettering.measure(req.text, req.height)
         if w == 0:
             continue
-        cands = _candidate_list(
+        st = _Stream(
             req, w, h, obstacles, frame, keep, fixed_leaders, fn, leaders or leader_fn is not None, region
         )
+        cands = st.take(KEEP, BUDGET)
+        if not cands:
+            cands = st.dirty_ones()
         if cands:
+            cands.sort(key=lambda c: c.cost)  # stable: equal costs keep the preference order
             items.append((req, w, h, cands))
+            streams.append(st)
     n = len(items)
     # the conflict graph, label by label: which labels' candidates may meet
     env = [_union(c.env for c in it[3]) for it in items]
@@ -295,23 +352,103 @@ def place(
                 top, top_cost = k, cost
         return top, top_cost
 
+    def grow(i: int, new: Sequence[Cand]) -> None:
+        """More candidates for label ``i``: the conflict graph grows with their reach."""
+        if not new:
+            return
+        items[i][3].extend(new)
+        env[i] = _union([env[i], *(c.env for c in new)])
+        for j in range(n):
+            if j != i and j not in nbrs[i] and _overlap(env[i], env[j]):
+                nbrs[i].append(j)
+                nbrs[j].append(i)
+
     # greedy start, the labels with the fewest candidates first (then the fixed order)
     for i in sorted(range(n), key=lambda i: (len(items[i][3]), i)):
         choice[i] = best(i)[0]
-    for _ in range(SWEEPS):
-        moved = False
-        for i in range(n):
-            k, _cost = best(i)
-            if k != choice[i]:
-                choice[i] = k
-                moved = True
-        if not moved:
-            break
+
+    def sweep() -> None:
+        for _ in range(SWEEPS):
+            moved = False
+            for i in range(n):
+                k, _cost = best(i)
+                if k != choice[i]:
+                    choice[i] = k
+                    moved = True
+            if not moved:
+                break
+
+    sweep()
+    # repair: a label still touching another is moved to the cheapest place touching none, from
+    # all its candidates (two labels never touch; a far place is better than a contact)
+    for i in [i for _ in range(REPAIRS) for i in range(n)]:
+        cands = items[i][3]
+        c = cands[choice[i]]
+        others = [items[j][3][choice[j]] for j in nbrs[i] if choice[j] >= 0]
+        if c.hits == 0 and not any(_pair(c, o) >= THROUGH for o in others):
+            continue
+        if streams[i].tired:
+            continue
+        got = streams[i].take(REPAIR_STEP, REPAIR_BUDGET)
+        if not got:
+            streams[i].tired = True  # nothing clear within the budget: no use looking again here
+        more = cands + got
+        everyone = [items[j][3][choice[j]] for j in range(n) if j != i]
+        ok = [(x.cost + sum(_pair(x, o) for o in everyone), k) for k, x in enumerate(more)]
+        if ok and min(ok)[0] < c.cost + sum(_pair(c, o) for o in everyone):
+            grow(i, more[len(cands) :])
+            choice[i] = min(ok)[1]
+    # the lists grown by the repair sorted again, and a last search over them
+    for i, it in enumerate(items):
+        chosen = it[3][choice[i]]
+        it[3].sort(key=lambda c: c.cost)
+        choice[i] = next(k for k, c in enumerate(it[3]) if c is chosen)
+    sweep()
+    # legalise, in the fixed order, as a sequential placer would: a label that touches a label
+    # before it, or line work, or whose leader runs through one of them (or theirs through it),
+    # takes its cheapest place that does none of these, from its list and then down its stream,
+    # however far: the hard goals before the soft ones
+    done: list[Cand] = []
+    for i in range(n):
+        cands = items[i][3]
+        c = cands[choice[i]]
+        if c.hits == 0 and not any(_pair(c, o) >= THROUGH for o in done):
+            done.append(c)
+            continue
+        legal = [
+            (x.cost, k)
+            for k, x in enumerate(cands)
+            if x.hits == 0 and not any(_pair(x, o) >= THROUGH for o in done)
+        ]
+        if legal:
+            choice[i] = min(legal)[1]
+        else:
+            # none: the first legal place down the stream; failing that the least bad place
+            # met (touching no label first, then the fewest strokes, then no leader through one)
+            def badness(x: Cand) -> tuple[int, int, int, float]:
+                pairs = [_pair(x, o) for o in done]
+                return (sum(p >= CONTACT for p in pairs), x.hits, sum(p >= THROUGH for p in pairs), x.cost)
+
+            least = min(range(len(cands)), key=lambda k: badness(cands[k]))
+            worst = badness(cands[least])
+            st = streams[i]
+            while not st.done:
+                got = st.take(1, LEGAL_BUDGET)
+                if not got:
+                    break
+                bad = badness(got[0])
+                if bad < worst:
+                    grow(i, got)
+                    least, worst = len(cands) - 1, bad
+                    if bad[:3] == (0, 0, 0):
+                        break
+            choice[i] = least
+        done.append(cands[choice[i]])
     out: list[PlacedLabel] = []
     for i, (req, w, h, cands) in enumerate(items):
         c = cands[choice[i]]
         b = c.box
-        clear = c.cost < TOUCH
+        clear = c.hits == 0
         out.append(
             PlacedLabel(
                 req.id,
@@ -326,6 +463,10 @@ def place(
             )
         )
     return out
+
+
+def _overlap(a: Box4, b: Box4) -> bool:
+    return a[0] <= b[2] and b[0] <= a[2] and a[1] <= b[3] and b[1] <= a[3]
 
 
 def _no_leader(ax: float, ay: float, b: Box4, d: float) -> Seg | None:

@@ -115,8 +115,12 @@ def test_the_backends_draw_the_leaders(tmp_path: Any) -> None:
 
     from plates.cli import main
 
-    assert main(["build", "hashish-shebl", "--format", "svg,pdf,dxf", "--out", str(tmp_path)]) == 0
-    plate = _plate("hashish-shebl")
+    from drafting.record import replace as _replace
+
+    # without detail views: every step number and label in its step's layers (details: test_details.py)
+    args = ["build", "hashish-shebl", "--format", "svg,pdf,dxf", "--details", "none", "--out", str(tmp_path)]
+    assert main(args) == 0
+    plate = _replace(_plate("hashish-shebl"), details="none")
     leaders = [mk for mk in plate.step_numbers if mk.leader]
     svg = (tmp_path / "hashish-shebl.svg").read_text(encoding="utf-8")
     groups = re.findall(r'<g id="step-number-[^"]*" class="step-number"[^>]*>(.*?)</g>', svg)
