@@ -34,6 +34,8 @@ SPREAD_MM = 9.0
 #: the enlarged circle's radius (mm) at most, and the region's on the view
 MAX_RADIUS = 75.0
 MIN_REGION = 4.0
+#: mm the region shrinks by, each time its enlargement finds no room
+SHRINK = 1.5
 MAX_REGION = 16.0
 #: room (mm) kept round the region's points inside its circle
 REGION_PAD = 2.5
@@ -184,16 +186,24 @@ def find_details(
         want = next((k for k in SCALES if k * max(closest, 0.5) >= SPREAD_MM), SCALES[-1])
         detail = None
         for k in [s for s in SCALES if s <= want][::-1]:
-            if k * r > MAX_RADIUS:
-                continue
-            spot = _spot(room, keep + [d.box() for d in out], (sx, sy), k * r)
-            if spot is not None:
-                names = ", ".join(sorted({pts[j][0] for j in crowd}))
+            # at a larger scale the region may shrink to fit the sheet, while it holds a crowd
+            rk = min(r, MAX_RADIUS / k)
+            while detail is None:
+                held = [j for j in crowd if math.hypot(pts[j][1] - sx, pts[j][2] - sy) <= rk - 1.0]
+                if rk < MIN_REGION or len(held) <= CROWD:
+                    break
+                spot = _spot(room, keep + [d.box() for d in out], (sx, sy), k * rk)
+                if spot is None:
+                    rk -= SHRINK
+                    continue
+                names = ", ".join(sorted({pts[j][0] for j in held}))
                 reason = (
-                    f"{len(crowd)} labelled points within {CROWD_MM:g} mm on the view ({names}), "
+                    f"{len(held)} labelled points within {rk:.1f} mm on the view ({names}), "
                     f"the closest {closest:.1f} mm apart: {k * closest:.1f} mm at {k}:1"
                 )
-                detail = Detail(letter, k, (round(sx, 3), round(sy, 3)), round(r, 3), spot, reason)
+                detail = Detail(letter, k, (round(sx, 3), round(sy, 3)), round(rk, 3), spot, reason)
+                r = rk
+            if detail is not None:
                 break
         if detail is None:
             break

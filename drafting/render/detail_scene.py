@@ -92,14 +92,15 @@ def detail_layer(plan: DetailPlan, plate: Plate, layout: object) -> m.Layer:
             m.Style(LABEL_COLOUR, thin),
         )
     )
-    labs: list[object] = []
+    by_step: dict[int, list[object]] = {}
     for lab in plan.labels:
         step = cls_of.get(lab.id, (None, None))[1]
         if step in present:
-            labs.append(label_node(lab, f"detail-{letter}-label-{lab.id}", LABEL_COLOUR))
+            colour = HIGHLIGHT if plate.highlight_step == step else LABEL_COLOUR
+            by_step.setdefault(step, []).append(label_node(lab, f"detail-{letter}-label-{lab.id}", colour))
     for k, mk in enumerate(plan.markers):
         if mk.step in present:
-            labs.append(
+            by_step.setdefault(mk.step, []).append(
                 m.Marker(
                     f"detail-{letter}-step-number-{mk.step}-{k + 1}",
                     mk.step,
@@ -110,13 +111,19 @@ def detail_layer(plan: DetailPlan, plate: Plate, layout: object) -> m.Layer:
                     mk.leader,
                 )
             )
-    if labs:
+    for step in sorted(by_step):
+        colour = HIGHLIGHT if plate.highlight_step == step else LABEL_COLOUR
         layers.append(
             m.Layer(
                 "labels",
-                (("id", f"detail-{letter}-labels"), ("class", "labels")),
-                tuple(labs),
-                m.Style(LABEL_COLOUR),
+                (
+                    ("id", f"detail-{letter}-step-{step}-labels"),
+                    ("class", "labels detail-step"),
+                    ("data-step", str(step)),
+                ),
+                tuple(by_step[step]),
+                m.Style(colour),
+                None,
             )
         )
     attrs = (

@@ -196,6 +196,7 @@ table.results td.fresh { color: var(--hl); font-weight: 600; }
   svg g.upto.now { display: inline; }
   svg g.step.current > g:not(.labels), svg g.step.current g.labels, svg g.step.current g.label { stroke: var(--hl); }
   svg g.step.current .arrowhead { fill: var(--hl); }
+  svg g.detail-step.current, svg g.detail-step.current g.label { stroke: var(--hl); }
   html.hide-construction svg g.construction, html.hide-auxiliary svg g.auxiliary,
   html.hide-hidden svg g.hidden, html.hide-recall svg g.recall,
   html.hide-labels svg g.labels { display: none; }
@@ -243,6 +244,7 @@ _JS = """
     Array.prototype.forEach.call(svg.querySelectorAll("g.detail-step"), function (g) {
       var k = numbers.indexOf(Number(g.getAttribute("data-step"))) + 1;
       g.classList.toggle("later", k > pos);
+      g.classList.toggle("current", k === pos);
     });
     Array.prototype.forEach.call(uptos, function (g) {
       g.classList.toggle("now", Number(g.getAttribute("data-upto")) === cur);
