@@ -223,7 +223,7 @@ def _spot(
     """The nearest centre to ``source`` for a detail circle of radius ``R`` (with its caption)
     where no line passes and nothing kept out stands; ``None`` when there is none."""
     f = room.frame
-    step = 3.0
+    step = max(3.0, R / 6)
     top = R + CAPTION_GAP + CAPTION_H + GAP
     spots = []
     y = f.y + top

@@ -100,6 +100,7 @@ def report(plate: Plate, layout: Any) -> Report:
     elements = [e for s in plate.steps for e in s.elements]
     plans = tuple(getattr(layout, "details", ()) or ())
     labels = list(layout.labels.values()) + [lab for pl in plans for lab in pl.labels]
+    labels += list(getattr(layout, "marks", ()))
     boxes = {
         lab.id: (lab.bbox[0], lab.bbox[1], lab.bbox[0] + lab.bbox[2], lab.bbox[1] + lab.bbox[3])
         for lab in labels
@@ -328,7 +329,11 @@ def plate_leader_measures(plate: Plate, layout: Any, rep: Report | None = None) 
             (lab.bbox[0], lab.bbox[1], lab.bbox[0] + lab.bbox[2], lab.bbox[1] + lab.bbox[3]),
             (lab.leader[0][0], lab.leader[0][1], lab.leader[1][0], lab.leader[1][1]) if lab.leader else None,
         )
-        for lab in [*layout.labels.values(), *(x for pl in getattr(layout, "details", ()) for x in pl.labels)]
+        for lab in [
+            *layout.labels.values(),
+            *(x for pl in getattr(layout, "details", ()) for x in pl.labels),
+            *getattr(layout, "marks", ()),
+        ]
     ]
     markers = [
         (

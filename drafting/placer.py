@@ -74,14 +74,14 @@ LONG = 300.0
 LONG_PER_MM = 5.0
 #: Clear candidates more a label still touching another after the search looks through, each round
 REPAIR_STEP = 48
-REPAIR_BUDGET = 160
+REPAIR_BUDGET = 40
 #: places looked at, per place found, by the last resort (it stops when the stream runs dry)
 LEGAL_BUDGET = 100000
-REPAIRS = 3
+REPAIRS = 2
 #: labels are taken points first, then lines, then circles (each by natural order of id)
 _KIND_ORDER = {"point": 0, "line": 1, "circle": 2}
 #: Sweeps of the search at most (it stops when a sweep moves nothing).
-SWEEPS = 8
+SWEEPS = 4
 
 
 @record

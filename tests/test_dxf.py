@@ -325,8 +325,8 @@ def _dxf_render(p: Plate, doc: Any) -> bytes:
     import cairosvg
     from ezdxf.addons.drawing import Frontend, RenderContext, config, layout, svg
 
-    for layer in doc.layers:
-        if layer.dxf.name.endswith("-LABELS"):
+    for layer in doc.layers:  # the views' line work only (detail views: their own DETAIL_* layers)
+        if layer.dxf.name.endswith("-LABELS") or layer.dxf.name.startswith("DETAIL"):
             layer.off()
     k = p.scale.model_per_mm
     W, H = p.sheet.width, p.sheet.height

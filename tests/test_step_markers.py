@@ -113,9 +113,8 @@ def test_marker_leader_geometry() -> None:
 def test_the_backends_draw_the_leaders(tmp_path: Any) -> None:
     import ezdxf
 
-    from plates.cli import main
-
     from drafting.record import replace as _replace
+    from plates.cli import main
 
     # without detail views: every step number and label in its step's layers (details: test_details.py)
     args = ["build", "hashish-shebl", "--format", "svg,pdf,dxf", "--details", "none", "--out", str(tmp_path)]

@@ -148,7 +148,7 @@ def mark_layer(plan: DetailPlan, plate: Plate, layout: object) -> m.Layer:
     d = plan.detail
     thin = plate.line_width / 2
     items: list[object] = [m.Circle(f"detail-mark-{d.letter}-circle", (), d.source, d.r)]
-    lab = getattr(layout, "labels", {}).get(f"detail-{d.letter}")
+    lab = next((x for x in getattr(layout, "marks", ()) if x.id == f"detail-{d.letter}"), None)
     if lab is not None:
         items.append(label_node(lab, f"detail-mark-{d.letter}-letter", LABEL_COLOUR))
     attrs = (

@@ -100,6 +100,8 @@ class Placement:
     #: when details took some (``None``: the plate's)
     details: tuple[object, ...] = ()
     step_numbers: tuple[object, ...] | None = None
+    #: the letters of the details' marks on the view (placed with the view's labels)
+    marks: tuple[PlacedLabel, ...] = ()
 
 
 def _line_h(h: float) -> float:
@@ -291,13 +293,18 @@ def layout_plate(plate: Plate) -> Placement:
         fixed_leaders = [mk.leader for mk in markers if mk.leader]
         placed = place_labels(requests, obstacles, frame_box, fixed_leaders=fixed_leaders) if requests else []
     return Placement(
-        {p.id: p for p in placed},
+        {p.id: p for p in placed if not p.id.startswith(MARK_PREFIX)},
         tuple(tables),
         notes,
         tuple(keep),
         details,
         markers if details else None,
+        tuple(p for p in placed if p.id.startswith(MARK_PREFIX)),
     )
+
+
+#: the id prefix of a detail mark's letter among the view's labels
+MARK_PREFIX = "detail-"
 
 
 def _check_finite(e: Element) -> None:
