@@ -165,15 +165,15 @@ def plan_details(
         )
         lreqs = []
         for r in requests:
-            e = by_id.get(r.id)
+            el = by_id.get(r.id)
             if (
-                e is None
+                el is None
                 or r.id in moved
-                or not isinstance(e.shape, Point)
-                or not d.holds(e.shape.x, e.shape.y)
+                or not isinstance(el.shape, Point)
+                or not d.holds(el.shape.x, el.shape.y)
             ):
                 continue
-            x, y = d.to_detail(e.shape.x, e.shape.y)
+            x, y = d.to_detail(el.shape.x, el.shape.y)
             lreqs.append(point_label(r.id, r.text, x, y, r.height))
             moved.add(r.id)
         obstacles.add_lines([list(m.leader) for m in dmarkers if m.leader])
@@ -197,11 +197,11 @@ def plan_details(
     view_requests = [r for r in requests if r.id not in moved]
     marks: list[tuple[tuple[float, float], ...]] = []
     for d in details:
-        (sx, sy), r = d.source, d.r
-        view_requests.append(circle_label(f"detail-{d.letter}", d.letter, sx, sy, r, 3.5))
+        (sx, sy), rr = d.source, d.r
+        view_requests.append(circle_label(f"detail-{d.letter}", d.letter, sx, sy, rr, 3.5))
         marks.append(
             tuple(
-                (sx + r * math.cos(2 * math.pi * i / 90), sy + r * math.sin(2 * math.pi * i / 90))
+                (sx + rr * math.cos(2 * math.pi * i / 90), sy + rr * math.sin(2 * math.pi * i / 90))
                 for i in range(91)
             )
         )

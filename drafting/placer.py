@@ -155,6 +155,10 @@ def _envelope(box: Box4, leader: Seg | None) -> Box4:
     return (x0 - g, y0 - g, x1 + g, y1 + g)
 
 
+#: the end of a candidate stream
+_END = object()
+
+
 class _Stream:
     """A label's candidates, produced lazily in preference order (nearest ring first), with the
     hard limits applied (see the module docstring): :meth:`take` finds more clear ones."""
@@ -185,12 +189,12 @@ class _Stream:
         the hard limits (fewer when the stream runs dry)."""
         out: list[Cand] = []
         while len(out) < n and budget > 0 and not self.done:
-            c = next(self._it, False)
-            if c is False:
+            c = next(self._it, _END)
+            if c is _END:
                 self.done = True
                 break
             budget -= 1
-            if c is not None:
+            if isinstance(c, Cand):
                 out.append(c)
         return out
 

@@ -183,7 +183,7 @@ def legibility_json(p: Plate, choice: SheetChoice | None = None) -> str:
                 "step_numbers": len(pl.markers),
                 "reason": pl.detail.reason,
             }
-            for pl in layout.details  # type: ignore[attr-defined]
+            for pl in layout.details
         ]
     if choice is not None:
         data["sheet"] = choice.as_json()

@@ -94,8 +94,9 @@ def detail_layer(plan: DetailPlan, plate: Plate, layout: object) -> m.Layer:
     )
     by_step: dict[int, list[object]] = {}
     for lab in plan.labels:
-        step = cls_of.get(lab.id, (None, None))[1]
-        if step in present:
+        got = cls_of.get(lab.id)
+        if got is not None and got[1] in present:
+            step = got[1]
             colour = HIGHLIGHT if plate.highlight_step == step else LABEL_COLOUR
             by_step.setdefault(step, []).append(label_node(lab, f"detail-{letter}-label-{lab.id}", colour))
     for k, mk in enumerate(plan.markers):

@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 from drafting import lettering
 from drafting.clipping import clip_line
@@ -32,7 +33,7 @@ from drafting.labels import (
     request_for,
     shape_coords,
 )
-from drafting.plate import Plate, Table
+from drafting.plate import Plate, StepMarker, Table
 from drafting.record import record
 from drafting.render import model as m
 from drafting.render.style import (
@@ -61,6 +62,9 @@ from drafting.sheet import (
     title_block_rect,
 )
 from drafting.steps import Element, LineClass, Step
+
+if TYPE_CHECKING:
+    from drafting.detail_plan import DetailPlan
 
 _MARKER_R = MARKER_RADIUS
 _ID_BAD = re.compile(r"[^A-Za-z0-9_.-]")
@@ -98,8 +102,8 @@ class Placement:
     keep_out: tuple[Rect, ...]
     #: the detail views (:class:`drafting.detail_plan.DetailPlan`), and the view's step numbers
     #: when details took some (``None``: the plate's)
-    details: tuple[object, ...] = ()
-    step_numbers: tuple[object, ...] | None = None
+    details: tuple[DetailPlan, ...] = ()
+    step_numbers: tuple[StepMarker, ...] | None = None
     #: the letters of the details' marks on the view (placed with the view's labels)
     marks: tuple[PlacedLabel, ...] = ()
 
@@ -243,7 +247,7 @@ def layout_plate(plate: Plate) -> Placement:
     obstacles.keep_out = tuple(keep)
     frame_box = sheet.frame.inset(1.0)
     markers = plate.step_numbers
-    details: tuple[object, ...] = ()
+    details: tuple[DetailPlan, ...] = ()
     placed: list[PlacedLabel] | None = None
     if requests and plate.details != "none":
         from drafting.detail_plan import MAX_DETAILS, plan_details
@@ -457,7 +461,7 @@ def step_layer(
         )
     labs = [layout.labels[e.id] for e in step.elements if e.label and e.id in layout.labels]
     shown = layout.step_numbers if layout.step_numbers is not None else plate.step_numbers
-    markers = [mk for mk in shown if mk.step == step.number]  # type: ignore[attr-defined]
+    markers = [mk for mk in shown if mk.step == step.number]
     if labs or markers:
         colour = HIGHLIGHT if highlighted else LABEL_COLOUR
         items = [label_node(lab, ids(lab.id, "label-"), colour) for lab in labs]
@@ -582,8 +586,8 @@ def scene(plate: Plate, layout: Placement | None = None, *, merge_strokes: bool 
         from drafting.render.detail_scene import detail_layer, mark_layer
 
         for plan in layout.details:
-            layers.append(mark_layer(plan, plate, layout))  # type: ignore[arg-type]
-            layers.append(detail_layer(plan, plate, layout))  # type: ignore[arg-type]
+            layers.append(mark_layer(plan, plate, layout))
+            layers.append(detail_layer(plan, plate, layout))
     extras: list[Prim] = []
     if plate.scale_bar is not None:
         extras.append(scale_bar(plate.scale_bar, plate.scale))
