@@ -28,6 +28,7 @@ from collections.abc import Callable, Iterable, Iterator, Sequence
 
 from drafting import lettering
 from drafting.labels import (
+    ALONG_FROM,
     FAR_RINGS,
     LABEL_GAP,
     REACH,
@@ -99,6 +100,7 @@ class Cand:
     cost: float
     env: Box4
     hits: int = 0  #: strokes the box touches
+    check: bool = False  #: its leader may run along a line: :meth:`_Stream.cost` asks
 
 
 def _cross(s: Seg, t: Seg) -> bool:
@@ -182,6 +184,7 @@ class _Stream:
         self.dirty: list[Cand] = []
         self.done = False
         self.tired = False  #: the repair found nothing more within its budget
+        self._along: dict[int, bool] = {}
         self._it = self._run()
 
     def take(self, n: int, budget: int) -> list[Cand]:
@@ -256,13 +259,21 @@ class _Stream:
                     self.dirty.append(Cand(cx, cy, b, d, ax, ay, leader, cost, _envelope(b, leader), 1))
                     yield None
                     continue
-                if (
-                    leader is not None
-                    and self.along
-                    and _leader_runs_along((cx, cy, d, ax, ay), b, obstacles)
-                ):
-                    cost += ALONG
-                yield Cand(cx, cy, b, d, ax, ay, leader, cost, _envelope(b, leader))
+                # whether a long leader runs along a line is asked only of the places the search
+                # weighs (:meth:`along`): the test is dear, and most places are never weighed
+                check = leader is not None and self.along and d >= ALONG_FROM - 1.0
+                yield Cand(cx, cy, b, d, ax, ay, leader, cost, _envelope(b, leader), 0, check)
+
+    def cost(self, c: Cand) -> float:
+        """A candidate's own cost, with :data:`ALONG` when its leader runs along a line (asked
+        once, when first weighed)."""
+        if not c.check:
+            return c.cost
+        got = self._along.get(id(c))
+        if got is None:
+            got = _leader_runs_along((c.cx, c.cy, c.d, c.ax, c.ay), c.box, self.obstacles)
+            self._along[id(c)] = got
+        return c.cost + ALONG if got else c.cost
 
     def dirty_ones(self) -> list[Cand]:
         """The candidates touching line work, with their cost (for a label with no clear one)."""
@@ -344,10 +355,11 @@ def place(
         cands = items[i][3]
         others = [items[j][3][choice[j]] for j in nbrs[i] if choice[j] >= 0]
         top, top_cost = 0, math.inf
+        st = streams[i]
         for k, c in enumerate(cands):
-            cost = c.cost
-            if cost >= top_cost:
-                break  # sorted by own cost: no later candidate can beat it
+            if c.cost >= top_cost:
+                break  # sorted by own cost (a lower bound): no later candidate can beat it
+            cost = st.cost(c)
             for o in others:
                 cost += _pair(c, o)
                 if cost >= top_cost:
@@ -398,8 +410,9 @@ def place(
             streams[i].tired = True  # nothing clear within the budget: no use looking again here
         more = cands + got
         everyone = [items[j][3][choice[j]] for j in range(n) if j != i]
-        ok = [(x.cost + sum(_pair(x, o) for o in everyone), k) for k, x in enumerate(more)]
-        if ok and min(ok)[0] < c.cost + sum(_pair(c, o) for o in everyone):
+        st = streams[i]
+        ok = [(st.cost(x) + sum(_pair(x, o) for o in everyone), k) for k, x in enumerate(more)]
+        if ok and min(ok)[0] < st.cost(c) + sum(_pair(c, o) for o in everyone):
             grow(i, more[len(cands) :])
             choice[i] = min(ok)[1]
     # the lists grown by the repair sorted again, and a last search over them
@@ -412,42 +425,49 @@ def place(
     # before it, or line work, or whose leader runs through one of them (or theirs through it),
     # takes its cheapest place that does none of these, from its list and then down its stream,
     # however far: the hard goals before the soft ones
-    done: list[Cand] = []
-    for i in range(n):
+
+    def legalise(i: int, done: Sequence[Cand]) -> None:
         cands = items[i][3]
         c = cands[choice[i]]
         if c.hits == 0 and not any(_pair(c, o) >= THROUGH for o in done):
-            done.append(c)
-            continue
+            return
+        st = streams[i]
         legal = [
-            (x.cost, k)
+            (st.cost(x), k)
             for k, x in enumerate(cands)
             if x.hits == 0 and not any(_pair(x, o) >= THROUGH for o in done)
         ]
         if legal:
             choice[i] = min(legal)[1]
-        else:
-            # none: the first legal place down the stream; failing that the least bad place
-            # met (touching no label first, then the fewest strokes, then no leader through one)
-            def badness(x: Cand) -> tuple[int, int, int, float]:
-                pairs = [_pair(x, o) for o in done]
-                return (sum(p >= CONTACT for p in pairs), x.hits, sum(p >= THROUGH for p in pairs), x.cost)
+            return
 
-            least = min(range(len(cands)), key=lambda k: badness(cands[k]))
-            worst = badness(cands[least])
-            st = streams[i]
-            while not st.done:
-                got = st.take(1, LEGAL_BUDGET)
-                if not got:
+        # none: the first legal place down the stream; failing that the least bad place met
+        # (touching no label first, then the fewest strokes, then no leader through one)
+        def badness(x: Cand) -> tuple[int, int, int, float]:
+            pairs = [_pair(x, o) for o in done]
+            return (sum(p >= CONTACT for p in pairs), x.hits, sum(p >= THROUGH for p in pairs), st.cost(x))
+
+        least = min(range(len(cands)), key=lambda k: badness(cands[k]))
+        worst = badness(cands[least])
+        while not st.done:
+            got = st.take(1, LEGAL_BUDGET)
+            if not got:
+                break
+            bad = badness(got[0])
+            if bad < worst:
+                grow(i, got)
+                least, worst = len(cands) - 1, bad
+                if bad[:3] == (0, 0, 0):
                     break
-                bad = badness(got[0])
-                if bad < worst:
-                    grow(i, got)
-                    least, worst = len(cands) - 1, bad
-                    if bad[:3] == (0, 0, 0):
-                        break
-            choice[i] = least
-        done.append(cands[choice[i]])
+        choice[i] = least
+
+    done: list[Cand] = []
+    for i in range(n):
+        legalise(i, done)
+        done.append(items[i][3][choice[i]])
+    # a label a later one could not keep clear of moves in its turn, against all the others
+    for i in range(n):
+        legalise(i, [items[j][3][choice[j]] for j in range(n) if j != i])
     out: list[PlacedLabel] = []
     for i, (req, w, h, cands) in enumerate(items):
         c = cands[choice[i]]

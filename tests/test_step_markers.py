@@ -87,11 +87,19 @@ def test_labels_keep_off_the_step_numbers_leaders() -> None:
     for sheet in (None, Sheet("A4", "landscape")):
         plate = _plate("hashish-shebl", sheet)
         layout = layout_plate(plate)
-        for mk in plate.step_numbers:
+        # the step numbers as drawn: on the view, and in the detail views with their labels
+        drawn = [
+            (
+                layout.step_numbers if layout.step_numbers is not None else plate.step_numbers,
+                layout.labels.values(),
+            )
+        ]
+        drawn += [(pl.markers, pl.labels) for pl in layout.details]
+        for mk, labels in ((mk, labels) for markers, labels in drawn for mk in markers):
             if mk.leader is None:
                 continue
             (x0, y0), (x1, y1) = mk.leader
-            for lab in layout.labels.values():
+            for lab in labels:
                 bx, by, bw, bh = lab.bbox
                 assert not _seg_crosses_box(
                     x0, y0, x1, y1, (bx + 0.15, by + 0.15, bx + bw - 0.15, by + bh - 0.15)
