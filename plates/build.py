@@ -598,9 +598,24 @@ def _build_one(
     values, given = _values(pdef, args)
     with drawing(given, f"plate {pdef.name} cannot be drawn", args.scale):
         if not opts.auto:
-            return render_files(pdef, make_plate(pdef, values, opts), opts), ""
+            p = make_plate(pdef, values, opts)
+            return render_files(pdef, p, opts), _scale_note(pdef, values, p, common)
         choice = choose_sheet(pdef, values, opts, args.orientation)
         return render_files(pdef, choice.plate, replace(opts, sheet=choice.sheet), choice), choice.note()
+
+
+def _scale_note(pdef: PlateDef, values: Mapping[str, Any], p: Plate, common: Common) -> str:
+    """When the automatic scale of a plate on its sheet is below the plate's own (a drawing
+    that does not fit the sheet at 1:1): a note saying so, for stderr; else ""."""
+    if common.scale is not None or p.figure is not None or not pdef.sheet:
+        return ""
+    full = full_scale(pdef, values)
+    if _at_least(p.scale, full):
+        return ""
+    return (
+        f"note: {pdef.name} is drawn at {p.scale.text} on {sheet_text(p.sheet)}: it does not fit at "
+        f"{full.text} (detail views enlarge where labels crowd; --sheet auto finds a sheet for {full.text})"
+    )
 
 
 def _job(name: str, args: argparse.Namespace, common: Common) -> tuple[str, Any, float]:
@@ -687,6 +702,8 @@ def _build_all(defs: list[PlateDef], args: argparse.Namespace, common: Common) -
             results[i], note = _build_one(pdef, args, common)
             if args.all:
                 _progress(i + 1, len(defs), pdef.name, time.perf_counter() - t, tty, note)
+            elif note.startswith("note: "):  # the scale fell below the plate's own
+                print(f"monge: {note}", file=sys.stderr)
             elif note:
                 print(f"monge: --sheet auto: {pdef.name} on {note}", file=sys.stderr)
     else:

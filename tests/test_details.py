@@ -236,3 +236,13 @@ def test_build_details_none_and_report(tmp_path: Path) -> None:
     assert main(["build", "hashish-shebl", "--format", "svg", "--details", "none", "--out", str(out)]) == 0
     assert 'class="detail"' not in (out / "hashish-shebl.svg").read_text()
     assert 'class="detail"' in (tmp_path / "hashish-shebl.svg").read_text()
+
+
+def test_a_scale_below_1_to_1_is_said_on_stderr(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    crowded = ["--param", "nu=67.3", "--param", "phi=49.0", "--param", "P=31.7,36.7,32.1"]
+    crowded += ["--param", "Z0=38.8", "--param", "xy=-9.6,-17.4"]
+    args = ["build", "hashish-shebl", *crowded, "--sheet", "A4", "--format", "svg", "--out", str(tmp_path)]
+    assert main(args) == 0
+    assert "drawn at 1:2 on A4 landscape" in capsys.readouterr().err
+    assert main(["build", "hashish-shebl", "--sheet", "A4", "--format", "svg", "--out", str(tmp_path)]) == 0
+    assert "drawn at" not in capsys.readouterr().err  # the paper's example: 1:1 on A4
