@@ -246,3 +246,28 @@ def test_a_scale_below_1_to_1_is_said_on_stderr(tmp_path: Path, capsys: pytest.C
     assert "drawn at 1:2 on A4 landscape" in capsys.readouterr().err
     assert main(["build", "hashish-shebl", "--sheet", "A4", "--format", "svg", "--out", str(tmp_path)]) == 0
     assert "drawn at" not in capsys.readouterr().err  # the paper's example: 1:1 on A4
+
+
+@pytest.mark.parametrize("sheet", [("A3", "landscape"), ("A4", "landscape"), ("A4", "portrait")])
+def test_random_hs_configurations_keep_labels_and_leaders_clear(sheet: tuple[str, str]) -> None:
+    """Hypothesis-drawn valid configurations (the worksheet sampler, ν + φ > 90°): no label
+    touches another, none is crossed by line work or a leader, no leader runs through a label or
+    a step number (issue 24's hard goals; its leader lengths are in benchmarks/measure_leaders.py)."""
+    import random
+
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    from constructions.hashish_shebl import HASHISH_SHEBL
+
+    @given(st.integers(0, 10**6))
+    @settings(max_examples=4, deadline=None)
+    def check(seed: int) -> None:
+        values = HASHISH_SHEBL.sample(random.Random(seed))  # type: ignore[misc]
+        assert values["nu"] + values["phi"] > 90
+        p = _plate("hashish-shebl", *sheet, **values)
+        st_ = plate_leader_measures(p, layout_plate(p))
+        assert st_.contacts == 0 and st_.crossed == 0, (seed, st_.contacts, st_.crossed)
+        assert not st_.through, (seed, st_.through)
+
+    check()
