@@ -101,6 +101,7 @@ class PlacedLabel:
     height: float
     leader: tuple[tuple[float, float], tuple[float, float]] | None = None
     clear: bool = True  #: False when no candidate kept clear of the line work
+    anchor: tuple[float, float] | None = None  #: the point of the element it stands for
 
 
 # --- requests ------------------------------------------------------------------------------

@@ -265,7 +265,7 @@ def step_markers(
     """Circled step numbers near the element each step is known by (``anchor_labels``: step →
     label), placed like labels: clear of the line work, of each other and of ``keep_out``,
     inside ``area``."""
-    from drafting.labels import Obstacles, point_label
+    from drafting.labels import Obstacles, point_label, request_for_shape
 
     elements = [e for s in steps for e in s.elements]
     requests = []
@@ -273,11 +273,16 @@ def step_markers(
         want = anchor_labels.get(s.number)
         for e in s.elements:
             if want is not None and e.label == want:
-                pts = shape_points(e.shape)
-                x = sum(p[0] for p in pts) / len(pts)
-                y = sum(p[1] for p in pts) / len(pts)
-                # "88" at 6 mm boxes the 6 mm circle: the labels' gap then keeps circles apart
-                requests.append(point_label(f"step-{s.number}", "88", x, y, height))
+                # "88" at 6 mm boxes the 6 mm circle: the labels' gap then keeps circles apart;
+                # it may stand by any point of the element (a line's several), in any direction
+                req = request_for_shape(f"step-{s.number}", "88", e.shape, height, area)
+                if req is None:
+                    pts = shape_points(e.shape)
+                    x = sum(p[0] for p in pts) / len(pts)
+                    y = sum(p[1] for p in pts) / len(pts)
+                    req = point_label(f"step-{s.number}", "88", x, y, height)
+                anchors = tuple(dict.fromkeys((a[0], a[1], 0.0, 0.0) for a in req.anchors))
+                requests.append(replace(req, kind="point", anchors=anchors))
                 break
     from drafting.placer import place
 
@@ -288,17 +293,12 @@ def step_markers(
 
     obstacles = Obstacles.from_elements(elements, area, keep_out)
     placed = place(requests, obstacles, area, leaders=False, leader_fn=lead)
-    anchors = {r.id: r.anchors[0][:2] for r in requests}
-    out = [
-        StepMarker(
-            int(p.id.split("-")[1]),
-            p.x,
-            p.y,
-            marker_leader(p.x, p.y, *anchors[p.id], height / 2),
-            anchors[p.id],
+    out = []
+    for p in placed:
+        at = p.anchor if p.anchor is not None else (p.x, p.y)
+        out.append(
+            StepMarker(int(p.id.split("-")[1]), p.x, p.y, marker_leader(p.x, p.y, *at, height / 2), at)
         )
-        for p in placed
-    ]
     return tuple(sorted(out, key=lambda m: m.step))
 
 

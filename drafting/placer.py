@@ -484,6 +484,7 @@ def place(
                 req.height,
                 c.leader if leaders else None,
                 clear,
+                (round(c.ax, 3), round(c.ay, 3)),
             )
         )
     return out
