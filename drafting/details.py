@@ -145,11 +145,13 @@ def find_details(
     ``points`` are the labelled points and step numbers' elements (name, x, y) on the sheet,
     ``polylines`` the view's line work, ``frame`` where details may go, ``keep_out`` what they
     keep clear of."""
+    pts = sorted(points, key=lambda p: (p[1], p[2], p[0]))
+    if not any(sum(1 for q in pts if math.hypot(q[1] - p[1], q[2] - p[2]) <= CROWD_MM) > CROWD for p in pts):
+        return []  # no crowd: the line work need not be indexed
     room = Room(polylines, frame)
     keep = [(r.x - GAP, r.y - GAP, r.right + GAP, r.bottom + GAP) for r in keep_out]
     taken: set[int] = set()
     out: list[Detail] = []
-    pts = sorted(points, key=lambda p: (p[1], p[2], p[0]))
     for letter in "ABCDEFGH"[:most]:
         best: tuple[int, float, int] | None = None
         for i, (_, x, y) in enumerate(pts):
