@@ -11,7 +11,7 @@ mark, a thin circle and its letter, which is placed like a label.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from drafting.details import MAX_DETAILS, Detail, enlarge, find_details
 from drafting.geometry import Point
@@ -242,3 +242,60 @@ def _apart(
         boxes.append(b)
         out.append(lab)
     return out
+
+
+def with_details(
+    plate: Plate,
+    elements: Sequence[Element],
+    requests: Sequence[LabelRequest],
+    view_lines: Sequence[Sequence[tuple[float, float]]],
+    furniture: Sequence[Rect],
+    obstacles: Obstacles,
+    frame_box: Rect,
+    marker_rect: Callable[[float, float], Rect],
+) -> tuple[tuple[DetailPlan, ...], tuple[StepMarker, ...], list[PlacedLabel], list[Rect]] | None:
+    """The view's labels placed with the plate's detail views: (details, the view's step numbers,
+    its labels, its keep-out rectangles), or ``None`` when the plate takes no detail.
+
+    Details are kept only where every label of the view stays clear of line work, or where the
+    view without them does no better; else one detail fewer is tried. ``obstacles`` are the
+    view's line work and keep-outs without details; ``marker_rect`` a step number's keep-out."""
+    from drafting.labels import place_labels
+
+    markers = plate.step_numbers
+    most = MAX_DETAILS
+    while most > 0:
+        planned = plan_details(
+            plate,
+            elements,
+            requests,
+            view_lines,
+            [*furniture, *(marker_rect(m.x, m.y) for m in markers)],
+            most,
+        )
+        if not planned.plans:
+            return None
+        d_markers = planned.markers
+        d_keep = [*furniture, *(marker_rect(m.x, m.y) for m in d_markers), *planned.keep_out]
+        d_lines = [
+            *view_lines,
+            *(list(mk.leader) for mk in d_markers if mk.leader),
+            *(list(c) for c in planned.lines),
+        ]
+        d_placed = place_labels(
+            planned.requests,
+            Obstacles(d_lines, d_keep),
+            frame_box,
+            fixed_leaders=[mk.leader for mk in d_markers if mk.leader],
+        )
+        if all(p.clear for p in d_placed):
+            return planned.plans, d_markers, d_placed, d_keep
+        if most == 1:
+            bare = place_labels(
+                requests, obstacles, frame_box, fixed_leaders=[mk.leader for mk in markers if mk.leader]
+            )
+            if not all(p.clear for p in bare):
+                return planned.plans, d_markers, d_placed, d_keep
+            return (), tuple(markers), bare, list(obstacles.keep_out)
+        most = len(planned.plans) - 1
+    return None

@@ -250,49 +250,14 @@ def layout_plate(plate: Plate) -> Placement:
     details: tuple[DetailPlan, ...] = ()
     placed: list[PlacedLabel] | None = None
     if requests and plate.details != "none":
-        from drafting.detail_plan import MAX_DETAILS, plan_details
+        from drafting.detail_plan import with_details
 
         furniture = [*base_keep, *tables, *([notes] if notes is not None else [])]
-        most = MAX_DETAILS
-        while most > 0:
-            planned = plan_details(
-                plate,
-                elements,
-                requests,
-                view_lines,
-                [*furniture, *(_marker_rect(m.x, m.y) for m in markers)],
-                most,
-            )
-            if not planned.plans:
-                break
-            d_markers = planned.markers
-            d_keep = [*furniture, *(_marker_rect(m.x, m.y) for m in d_markers), *planned.keep_out]
-            d_lines = [
-                *view_lines,
-                *(list(mk.leader) for mk in d_markers if mk.leader),
-                *(list(c) for c in planned.lines),
-            ]
-            d_placed = place_labels(
-                planned.requests,
-                Obstacles(d_lines, d_keep),
-                frame_box,
-                fixed_leaders=[mk.leader for mk in d_markers if mk.leader],
-            )
-            # details only where they leave every label of the view clear of line work (or where
-            # the view without them does no better)
-            if all(p.clear for p in d_placed):
-                details, markers, placed, keep = planned.plans, d_markers, d_placed, d_keep
-                break
-            if most == 1:
-                bare = place_labels(
-                    requests, obstacles, frame_box, fixed_leaders=[mk.leader for mk in markers if mk.leader]
-                )
-                if not all(p.clear for p in bare):
-                    details, markers, placed, keep = planned.plans, d_markers, d_placed, d_keep
-                else:
-                    placed = bare
-                break
-            most = len(planned.plans) - 1
+        got = with_details(
+            plate, elements, requests, view_lines, furniture, obstacles, frame_box, _marker_rect
+        )
+        if got is not None:
+            details, markers, placed, keep = got
     if placed is None:
         fixed_leaders = [mk.leader for mk in markers if mk.leader]
         placed = place_labels(requests, obstacles, frame_box, fixed_leaders=fixed_leaders) if requests else []
