@@ -81,6 +81,13 @@ def _spec(
     )
 
 
+def _details(text: str) -> str:
+    """``details``: ``"auto"`` (ISO detail views where labels crowd) or ``"none"``."""
+    if text.lower() not in ("auto", "none"):
+        raise UserError(f"details {text!r}: allowed are auto (detail views where labels crowd) or none")
+    return text.lower()
+
+
 class Plate:
     """One plate built in memory: its definition, the parameter values, the sheet's plate.
 
@@ -204,6 +211,7 @@ def make(
     scale: str = "auto",
     width: str | float | None = None,
     zones: bool = False,
+    details: str = "auto",
     title: str | None = None,
     author: str | None = None,
     institution: str | None = None,
@@ -214,7 +222,8 @@ def make(
     """The plate ``name`` (a catalogue name, or a construction file ``./mine.py``) built in
     memory with the parameters ``params`` (``nu=35``, ``P=(40, 30, 42.5)``) over those of
     ``params_file`` (TOML). ``sheet``: ``"A4"`` … ``"A0"`` or ``"auto"``; ``scale``: ``"auto"``,
-    ``"1:2"``; ``width``: a figure's width in mm; the title block's fields as keywords."""
+    ``"1:2"``; ``width``: a figure's width in mm; ``details``: ``"auto"`` or ``"none"`` (ISO
+    detail views where labels crowd); the title block's fields as keywords."""
     spec = _spec(
         sheet=sheet,
         orientation=orientation,
@@ -227,6 +236,7 @@ def make(
         date=date,
         params_file=params_file,
         params=params,
+        details=_details(details),
     )
     pdef = plate_def(name)
     common: Common = common_options(spec, out=False)
@@ -249,6 +259,7 @@ def build(
     scale: str = "auto",
     width: str | float | None = None,
     zones: bool = False,
+    details: str = "auto",
     title: str | None = None,
     author: str | None = None,
     institution: str | None = None,
@@ -281,6 +292,7 @@ def build(
         report=report,
         every=len(listed) > 1,
         jobs=jobs,
+        details=_details(details),
     )
     return run(listed, spec)
 

@@ -24,7 +24,7 @@ from __future__ import annotations
 import math
 import sys
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -35,7 +35,7 @@ from drafting.sheet.plate import Plate
 from plates.catalogue import PLATES, PlateDef, generic_def, plate
 from plates.files import check_out, render_files
 from plates.options import Options, make_plate
-from plates.sheet_choice import AUTO, SheetChoice, choose_sheet
+from plates.sheet_choice import AUTO, SheetChoice, at_least, choose_sheet, full_scale, sheet_text
 
 #: the most processes ``--jobs`` starts
 MAX_JOBS = 64
@@ -71,6 +71,7 @@ class BuildSpec:
     report: bool = False
     every: bool = False
     jobs: int = 1
+    details: str = "auto"  #: ISO detail views where labels crowd (``"auto"``) or ``"none"``
 
 
 def formats() -> tuple[str, ...]:
@@ -208,6 +209,7 @@ def _options(pdef: PlateDef, spec: BuildSpec, common: Common) -> Options:
         common.width,
         spec.report,
         auto,
+        spec.details,
     )
 
 
@@ -245,9 +247,24 @@ def build_one(pdef: PlateDef, spec: BuildSpec, common: Common) -> tuple[dict[Pat
     made = prepare(pdef, spec, common)
     with drawing(made.given, f"plate {pdef.name} cannot be drawn", spec.scale):
         if made.choice is None:
-            return render_files(pdef, made.plate, made.options), ""
+            note = _scale_note(pdef, made.values, made.plate, common)
+            return render_files(pdef, made.plate, made.options), note
         opts = replace(made.options, sheet=made.choice.sheet)
         return render_files(pdef, made.plate, opts, made.choice), made.choice.note()
+
+
+def _scale_note(pdef: PlateDef, values: Mapping[str, Any], p: Plate, common: Common) -> str:
+    """When the automatic scale of a plate on its sheet is below the plate's own (a drawing
+    that does not fit the sheet at 1:1): a note saying so, for stderr; else ""."""
+    if common.scale is not None or p.figure is not None or not pdef.sheet:
+        return ""
+    full = full_scale(pdef, values)
+    if at_least(p.scale, full):
+        return ""
+    return (
+        f"note: {pdef.name} is drawn at {p.scale.text} on {sheet_text(p.sheet)}: it does not fit at "
+        f"{full.text} (detail views enlarge where labels crowd; --sheet auto finds a sheet for {full.text})"
+    )
 
 
 def _job(name: str, spec: BuildSpec, common: Common) -> tuple[str, Any, float]:
@@ -309,6 +326,8 @@ def build_all(defs: list[PlateDef], spec: BuildSpec, common: Common) -> dict[Pat
             results[i], note = build_one(pdef, spec, common)
             if spec.every:
                 _progress(i + 1, len(defs), pdef.name, time.perf_counter() - t, tty, note)
+            elif note.startswith("note: "):  # the scale fell below the plate's own
+                print(f"monge: {note}", file=sys.stderr)
             elif note:
                 print(f"monge: --sheet auto: {pdef.name} on {note}", file=sys.stderr)
     else:

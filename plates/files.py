@@ -67,8 +67,25 @@ def legibility_json(p: Plate, choice: SheetChoice | None = None) -> str:
         data = report(fl.plate, fl.layout).as_json()
     else:
         from drafting.render.scene import layout_plate
+        from drafting.sheet.legibility import plate_leader_measures
 
-        data = report(p, layout_plate(p)).as_json()
+        layout = layout_plate(p)
+        rep = report(p, layout)
+        data = rep.as_json()
+        data.update(plate_leader_measures(p, layout, rep).as_json())
+        data["details"] = [
+            {
+                "detail": pl.detail.letter,
+                "scale": pl.detail.scale_text,
+                "centre": list(pl.detail.centre),
+                "source_centre": list(pl.detail.source),
+                "radius_mm": pl.detail.radius,
+                "labels": len(pl.labels),
+                "step_numbers": len(pl.markers),
+                "reason": pl.detail.reason,
+            }
+            for pl in layout.details
+        ]
     if choice is not None:
         data["sheet"] = choice.as_json()
     return json.dumps(data, indent=2, ensure_ascii=False) + "\n"

@@ -6,7 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from drafting.core.record import record
+from drafting.core.record import record, replace
 from drafting.sheet import Scale, Sheet, TitleBlock
 from drafting.sheet.plate import Plate
 from plates.catalogue import PLATES, PlateDef
@@ -27,6 +27,7 @@ class Options:
     width: float | None = None  #: --width of a figure, in mm
     report: bool = False  #: --report: PLATE-report.json, the legibility report
     auto: bool = False  #: --sheet auto: ``sheet`` is a first candidate; :func:`choose_sheet` picks one
+    details: str = "auto"  #: --details: ISO detail views where labels crowd (auto) or none
 
 
 def title_block(pdef: PlateDef, opts: Options, plate_title: str, source: str) -> TitleBlock:
@@ -46,6 +47,8 @@ def make_plate(pdef: PlateDef, values: dict[str, Any], opts: Options) -> Plate:
     builder = pdef.load()
     block = title_block(pdef, opts, pdef.title or pdef.description, pdef.source)
     p = builder(values, opts.sheet, opts.scale, block)
+    if opts.details != p.details:
+        p = replace(p, details=opts.details)
     if opts.width is not None and p.figure is not None:
         from drafting.render.figure import with_width
 

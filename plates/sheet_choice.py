@@ -63,7 +63,7 @@ def _ratio(scale: Scale) -> float:
     return parsed.model_per_mm if parsed is not None else scale.model_per_mm
 
 
-def _at_least(scale: Scale, full: Scale) -> bool:
+def at_least(scale: Scale, full: Scale) -> bool:
     """``scale`` is ``full`` or an enlargement of it."""
     return _ratio(scale) <= _ratio(full) * (1 + 1e-9)
 
@@ -189,14 +189,14 @@ def _try(
     try:
         if probe is not None:
             scale, outside = probe(opts.sheet, opts.scale)
-            if opts.scale is None and not _at_least(scale, full):
+            if opts.scale is None and not at_least(scale, full):
                 return None, Trial(opts.sheet, scale.text)
             if outside:
                 return None, Trial(opts.sheet, scale.text, outside)
         p = make_plate(pdef, values, opts)
     except UserError as exc:  # it does not fit this sheet (at the forced scale)
         return None, Trial(opts.sheet, "", error=" ".join(str(exc).split()))
-    if opts.scale is None and not _at_least(p.scale, full):
+    if opts.scale is None and not at_least(p.scale, full):
         return p, Trial(opts.sheet, p.scale.text)  # too small: no need to look for what is outside
     outside = _outside(p, drafted)
     return p, Trial(opts.sheet, p.scale.text, outside, holds=not outside)

@@ -17,12 +17,13 @@ from typing import Any
 
 import pytest
 
+from drafting.core.boxes import seg_box_distance_le
 from drafting.core.geometry import Ellipse, Point
 from drafting.core.record import replace
 from drafting.render.figure import FigureLayout, layout_figure, with_width
 from drafting.render.style import RESULT_RING, weight
 from drafting.sheet import TitleBlock
-from drafting.sheet.labels import seg_box_distance_le, shape_coords
+from drafting.sheet.labels import shape_coords
 from drafting.sheet.legibility import report
 from drafting.tools.steps import LineClass
 from plates.catalogue import PLATES

@@ -243,7 +243,8 @@ def test_the_table_room_holds_every_table() -> None:
 def test_a_label_with_no_room_near_is_led_in_from_further() -> None:
     """A point inside a hatch of lines 50 mm around: no near candidate is clear, so the label is
     placed clear of the hatch (drafting/sheet/labels.py: FAR_RINGS) with a leader to the point."""
-    from drafting.sheet.labels import Obstacles, place_labels, point_label
+    from drafting.sheet.labels import Obstacles, point_label
+    from drafting.sheet.placer import place_labels
 
     hatch = [[(50.0, y), (150.0, y)] for y in [50.0 + 2.0 * k for k in range(51)]]
     (lab,) = place_labels([point_label("p", "P", 100.0, 101.0)], Obstacles(hatch), Rect(0, 0, 300, 300))

@@ -10,6 +10,7 @@ import shapely
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from drafting.core.boxes import seg_box_distance, seg_box_distance_le
 from drafting.core.geometry import Circle, Line, Point, Segment
 from drafting.sheet import Rect
 from drafting.sheet.labels import (
@@ -18,13 +19,11 @@ from drafting.sheet.labels import (
     Obstacles,
     PlacedLabel,
     circle_label,
-    place_labels,
     point_label,
     request_for,
-    seg_box_distance,
-    seg_box_distance_le,
     segment_label,
 )
+from drafting.sheet.placer import place_labels
 from drafting.tools.steps import Element, LineClass
 
 FRAME = Rect(20, 10, 390, 277)
@@ -82,7 +81,7 @@ def test_segment_meets_box_as_shapely_says(
 ) -> None:
     """The written-out Liang–Barsky of the label placer, axis-parallel and point segments and
     boxes of no width included (``None``: the end shares the start's coordinate)."""
-    from drafting.sheet.labels import _seg_crosses_box
+    from drafting.core.boxes import seg_crosses_box
 
     bx = ax if bx is None else bx
     by = ay if by is None else by
@@ -94,7 +93,7 @@ def test_segment_meets_box_as_shapely_says(
         or shapely.intersection(seg, rect).length > 1e-7
         or shapely.within(seg, rect)
     ):
-        assert _seg_crosses_box(ax, ay, bx, by, b) == shapely.intersects(seg, rect)
+        assert seg_crosses_box(ax, ay, bx, by, b) == shapely.intersects(seg, rect)
 
 
 @given(*SEGMENT_AND_CORNER, mm(0, 15), mm(0, 15))

@@ -10,9 +10,10 @@ from typing import Any
 
 import pytest
 
+from drafting.core.boxes import seg_box_distance_le
 from drafting.render.scene import layout_plate
 from drafting.sheet import Sheet, TitleBlock
-from drafting.sheet.labels import seg_box_distance_le, shape_coords
+from drafting.sheet.labels import shape_coords
 from drafting.sheet.layout import MARKER_LEADER_GAP, marker_leader
 from drafting.sheet.plate import Plate
 from plates.catalogue import PLATES
@@ -82,18 +83,26 @@ def test_the_hashish_shebl_markers_all_have_leaders_on_a3() -> None:
 
 def test_labels_keep_off_the_step_numbers_leaders() -> None:
     """Labels are placed with the step numbers' leaders as line work: none crosses one."""
-    from drafting.sheet.labels import _seg_crosses_box
+    from drafting.core.boxes import seg_crosses_box
 
     for sheet in (None, Sheet("A4", "landscape")):
         plate = _plate("hashish-shebl", sheet)
         layout = layout_plate(plate)
-        for mk in plate.step_numbers:
+        # the step numbers as drawn: on the view, and in the detail views with their labels
+        drawn = [
+            (
+                layout.step_numbers if layout.step_numbers is not None else plate.step_numbers,
+                layout.labels.values(),
+            )
+        ]
+        drawn += [(pl.markers, pl.labels) for pl in layout.details]
+        for mk, labels in ((mk, labels) for markers, labels in drawn for mk in markers):
             if mk.leader is None:
                 continue
             (x0, y0), (x1, y1) = mk.leader
-            for lab in layout.labels.values():
+            for lab in labels:
                 bx, by, bw, bh = lab.bbox
-                assert not _seg_crosses_box(
+                assert not seg_crosses_box(
                     x0, y0, x1, y1, (bx + 0.15, by + 0.15, bx + bw - 0.15, by + bh - 0.15)
                 ), (
                     mk.step,
@@ -113,10 +122,13 @@ def test_marker_leader_geometry() -> None:
 def test_the_backends_draw_the_leaders(tmp_path: Any) -> None:
     import ezdxf
 
+    from drafting.core.record import replace as _replace
     from plates.cli import main
 
-    assert main(["build", "hashish-shebl", "--format", "svg,pdf,dxf", "--out", str(tmp_path)]) == 0
-    plate = _plate("hashish-shebl")
+    # without detail views: every step number and label in its step's layers (details: test_details.py)
+    args = ["build", "hashish-shebl", "--format", "svg,pdf,dxf", "--details", "none", "--out", str(tmp_path)]
+    assert main(args) == 0
+    plate = _replace(_plate("hashish-shebl"), details="none")
     leaders = [mk for mk in plate.step_numbers if mk.leader]
     svg = (tmp_path / "hashish-shebl.svg").read_text(encoding="utf-8")
     groups = re.findall(r'<g id="step-number-[^"]*" class="step-number"[^>]*>(.*?)</g>', svg)

@@ -35,7 +35,8 @@ from drafting.render.scene import Ids, Placement, step_layer
 from drafting.render.style import RESULT_RING, weight
 from drafting.render.svg import emit, num
 from drafting.sheet import Rect, Scale, parse_scale
-from drafting.sheet.labels import Obstacles, PlacedLabel, place_labels, request_for, shape_coords
+from drafting.sheet.labels import Obstacles, PlacedLabel, request_for, shape_coords
+from drafting.sheet.placer import place_labels
 from drafting.sheet.plate import Figure, Plate
 from drafting.tools.steps import LineClass, Step
 

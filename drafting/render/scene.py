@@ -20,11 +20,13 @@ from __future__ import annotations
 import math
 import re
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 from drafting.core.clipping import clip_line
 from drafting.core.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment
 from drafting.core.record import record
 from drafting.render import model as m
+from drafting.render.nodes import label_node as label_node
 from drafting.render.style import (
     ARROW_HALF_ANGLE,
     ARROW_LENGTH,
@@ -45,7 +47,6 @@ from drafting.sheet import (
     Stroke,
     frame,
     freetext,
-    lettering,
     scale_bar,
     scale_bar_extent,
     title_block,
@@ -55,12 +56,15 @@ from drafting.sheet.labels import (
     LabelRequest,
     Obstacles,
     PlacedLabel,
-    place_labels,
     request_for,
     shape_coords,
 )
-from drafting.sheet.plate import Plate, Table
+from drafting.sheet.placer import place_labels
+from drafting.sheet.plate import Plate, StepMarker, Table
 from drafting.tools.steps import Element, LineClass, Step
+
+if TYPE_CHECKING:
+    from drafting.sheet.detail_plan import DetailPlan
 
 _MARKER_R = MARKER_RADIUS
 _ID_BAD = re.compile(r"[^A-Za-z0-9_.-]")
@@ -96,6 +100,12 @@ class Placement:
     tables: tuple[Rect, ...]
     notes: Rect | None
     keep_out: tuple[Rect, ...]
+    #: the detail views (:class:`drafting.sheet.detail_plan.DetailPlan`), and the view's step numbers
+    #: when details took some (``None``: the plate's)
+    details: tuple[DetailPlan, ...] = ()
+    step_numbers: tuple[StepMarker, ...] | None = None
+    #: the letters of the details' marks on the view (placed with the view's labels)
+    marks: tuple[PlacedLabel, ...] = ()
 
 
 def _line_h(h: float) -> float:
@@ -205,12 +215,14 @@ def layout_plate(plate: Plate) -> Placement:
     sb = _scale_bar_rect(plate)
     if sb is not None:
         keep.append(sb)
+    base_keep = list(keep)
     keep += [_marker_rect(m.x, m.y) for m in plate.step_numbers]
     polylines: list[list[tuple[float, float]]] = []
     if requests or auto:  # the line work is needed only to keep labels and tables off it
         for e in elements:
             polylines.extend(shape_coords(e.shape, area))
-        polylines.extend([list(mk.leader) for mk in plate.step_numbers if mk.leader])
+    view_lines = list(polylines)
+    polylines.extend([list(mk.leader) for mk in plate.step_numbers if mk.leader])
     obstacles = Obstacles(polylines, keep)
     ext = _extent(polylines, area) if auto else area
     tables: list[Rect] = []
@@ -234,8 +246,34 @@ def layout_plate(plate: Plate) -> Placement:
         keep.append(notes)
     obstacles.keep_out = tuple(keep)
     frame_box = sheet.frame.inset(1.0)
-    placed = place_labels(requests, obstacles, frame_box) if requests else []
-    return Placement({p.id: p for p in placed}, tuple(tables), notes, tuple(keep))
+    markers = plate.step_numbers
+    details: tuple[DetailPlan, ...] = ()
+    placed: list[PlacedLabel] | None = None
+    if requests and plate.details != "none":
+        from drafting.sheet.detail_plan import with_details
+
+        furniture = [*base_keep, *tables, *([notes] if notes is not None else [])]
+        got = with_details(
+            plate, elements, requests, view_lines, furniture, obstacles, frame_box, _marker_rect
+        )
+        if got is not None:
+            details, markers, placed, keep = got
+    if placed is None:
+        fixed_leaders = [mk.leader for mk in markers if mk.leader]
+        placed = place_labels(requests, obstacles, frame_box, fixed_leaders=fixed_leaders) if requests else []
+    return Placement(
+        {p.id: p for p in placed if not p.id.startswith(MARK_PREFIX)},
+        tuple(tables),
+        notes,
+        tuple(keep),
+        details,
+        markers if details else None,
+        tuple(p for p in placed if p.id.startswith(MARK_PREFIX)),
+    )
+
+
+#: the id prefix of a detail mark's letter among the view's labels
+MARK_PREFIX = "detail-"
 
 
 def _check_finite(e: Element) -> None:
@@ -326,12 +364,6 @@ def element_node(e: Element, eid: str, area: Rect, thin: float, colour: str) -> 
     raise TypeError(f"cannot draw a {type(s).__name__}")
 
 
-def label_node(lab: PlacedLabel, lid: str, colour: str) -> m.Label:
-    bbox = lettering.place(lab.text, lab.x, lab.y, lab.height, "c").bbox
-    w = lettering.stroke_width(lab.height) if lab.height < 5 else 0.25
-    return m.Label(lid, lab.id, lab.text, lab.x, lab.y, lab.height, bbox, lab.leader, w, colour)
-
-
 def _short(text: str, n: int = 60) -> str:
     text = " ".join(text.split())
     return text if len(text) <= n else text[: n - 1].rstrip() + "…"
@@ -385,7 +417,8 @@ def step_layer(
             )
         )
     labs = [layout.labels[e.id] for e in step.elements if e.label and e.id in layout.labels]
-    markers = [mk for mk in plate.step_numbers if mk.step == step.number]
+    shown = layout.step_numbers if layout.step_numbers is not None else plate.step_numbers
+    markers = [mk for mk in shown if mk.step == step.number]
     if labs or markers:
         colour = HIGHLIGHT if highlighted else LABEL_COLOUR
         items = [label_node(lab, ids(lab.id, "label-"), colour) for lab in labs]
@@ -507,6 +540,12 @@ def scene(plate: Plate, layout: Placement | None = None, *, merge_strokes: bool 
                 layer.kind, layer.attrs, layer.items, layer.style, layer.step, tail="\n", title=layer.title
             )
         )
+    if layout.details:
+        from drafting.render.detail_scene import detail_layer, mark_layer
+
+        for plan in layout.details:
+            layers.append(mark_layer(plan, plate, layout))
+            layers.append(detail_layer(plan, plate, layout))
     extras: list[Prim] = []
     if plate.scale_bar is not None:
         extras.append(scale_bar(plate.scale_bar, plate.scale))

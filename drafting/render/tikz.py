@@ -177,7 +177,7 @@ class _Writer:
 
     def layer(self, layer: m.Layer, wrap: Callable[[m.Layer], tuple[str, str]] | None = None) -> None:
         before, after = wrap(layer) if wrap is not None else ("", "")
-        label = dict(layer.attrs).get("inkscape:label", "")
+        label = layer.title
         if label:
             self.out.append("% " + " ".join(label.split()))
         if before:

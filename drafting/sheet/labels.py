@@ -29,10 +29,15 @@ import re
 from collections.abc import Iterable, Iterator, Sequence
 from typing import TYPE_CHECKING, Literal
 
+from drafting.core.boxes import (
+    seg_box_distance_le,
+    seg_crosses_box,
+    seg_near_box,
+)
 from drafting.core.clipping import clip_line as clip_line  # re-exported: drafting.render.svg imports it here
 from drafting.core.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment, Shape
 from drafting.core.record import record
-from drafting.sheet import Rect, lettering
+from drafting.sheet import Rect
 
 if TYPE_CHECKING:
     from drafting.tools.steps import Element
@@ -101,6 +106,7 @@ class PlacedLabel:
     height: float
     leader: tuple[tuple[float, float], tuple[float, float]] | None = None
     clear: bool = True  #: False when no candidate kept clear of the line work
+    anchor: tuple[float, float] | None = None  #: the point of the element it stands for
 
 
 # --- requests ------------------------------------------------------------------------------
@@ -248,109 +254,6 @@ def shape_coords(shape: Shape, area: Rect) -> list[list[tuple[float, float]]]:
     raise TypeError(f"cannot draw a {type(shape).__name__}")
 
 
-def _seg_crosses_box(
-    ax: float, ay: float, bx: float, by: float, b: tuple[float, float, float, float]
-) -> bool:
-    """Liang–Barsky: whether the segment meets the closed box."""
-    return _meets(ax, ay, bx, by, b[0], b[1], b[2], b[3])
-
-
-def _meets(ax: float, ay: float, bx: float, by: float, x0: float, y0: float, x1: float, y1: float) -> bool:
-    """Liang–Barsky, written out (it runs for every stroke near every label candidate): whether
-    the segment a–b meets the closed box x0 ≤ x ≤ x1, y0 ≤ y ≤ y1. The segment's parameter
-    interval [t0, t1] is cut by the slabs of x, then of y."""
-    dx, dy = bx - ax, by - ay
-    if dx == 0:
-        if ax - x0 < 0 or x1 - ax < 0:
-            return False
-        t0, t1 = 0.0, 1.0
-    else:
-        t, u = (ax - x0) / -dx, (x1 - ax) / dx  # where the lines x = x0 and x = x1 are crossed
-        if dx > 0:
-            t0, t1 = (t if t > 0.0 else 0.0), (u if u < 1.0 else 1.0)
-        else:
-            t0, t1 = (u if u > 0.0 else 0.0), (t if t < 1.0 else 1.0)
-        if t0 > t1:
-            return False
-    if dy == 0:
-        return ay - y0 >= 0 and y1 - ay >= 0
-    t, u = (ay - y0) / -dy, (y1 - ay) / dy
-    if dy > 0:
-        return (t if t > t0 else t0) <= (u if u < t1 else t1)
-    return (u if u > t0 else t0) <= (t if t < t1 else t1)
-
-
-def seg_box_distance_le(
-    ax: float, ay: float, bx: float, by: float, b: tuple[float, float, float, float], r: float
-) -> bool:
-    """Whether the segment a–b comes within ``r`` of the box ``b`` = (x0, y0, x1, y1) (exact)."""
-    if min(ax, bx) > b[2] + r or max(ax, bx) < b[0] - r or min(ay, by) > b[3] + r or max(ay, by) < b[1] - r:
-        return False
-    return _near_box(ax, ay, bx, by, b[0], b[1], b[2], b[3], r)
-
-
-def seg_box_distance(
-    ax: float, ay: float, bx: float, by: float, b: tuple[float, float, float, float]
-) -> float:
-    """The distance between the segment a–b and the box ``b`` = (x0, y0, x1, y1): 0 when they
-    meet, else the least of the ends' distances to the box and the corners' to the segment."""
-    if _meets(ax, ay, bx, by, b[0], b[1], b[2], b[3]):
-        return 0.0
-    d = math.inf
-    for px, py in ((ax, ay), (bx, by)):
-        d = min(d, math.hypot(max(b[0] - px, 0.0, px - b[2]), max(b[1] - py, 0.0, py - b[3])))
-    dx, dy = bx - ax, by - ay
-    L2 = dx * dx + dy * dy
-    for cx, cy in ((b[0], b[1]), (b[2], b[1]), (b[0], b[3]), (b[2], b[3])):
-        t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((cx - ax) * dx + (cy - ay) * dy) / L2))
-        d = min(d, math.hypot(ax + t * dx - cx, ay + t * dy - cy))
-    return d
-
-
-#: mm beyond the reach by which a line must miss a box for :func:`_near_box` to say no at once
-#: (far above rounding: the exact tests decide everything nearer)
-_SURE = 1e-7
-
-
-def _near_box(
-    ax: float, ay: float, bx: float, by: float, x0: float, y0: float, x1: float, y1: float, r: float
-) -> bool:
-    """:func:`seg_box_distance_le` past its bounding-box test, written out: it runs for every
-    stroke near every label candidate. The segment meets the box (:func:`_meets`), or an end
-    lies within ``r`` of it, or a corner of the box lies within ``r`` of the segment."""
-    if _meets(ax, ay, bx, by, x0, y0, x1, y1):
-        return True
-    dx, dy = bx - ax, by - ay
-    n = math.hypot(dx, dy)
-    if n > 0:  # the whole line farther than r from the box, all four corners on one side: no
-        nx, ny = -dy / n, dx / n
-        d = (x0 - ax) * nx + (y0 - ay) * ny  # the corners' distances: d, + ex and/or + ey
-        ex, ey = (x1 - x0) * nx, (y1 - y0) * ny
-        lo = d + (ex if ex < 0 else 0.0) + (ey if ey < 0 else 0.0)
-        hi = d + (ex if ex > 0 else 0.0) + (ey if ey > 0 else 0.0)
-        if lo > r + _SURE or hi < -r - _SURE:
-            return False
-    r2 = r * r
-    for px, py in ((ax, ay), (bx, by)):  # an end within r of the box
-        ex = x0 - px if x0 - px > 0.0 else 0.0
-        if px - x1 > ex:
-            ex = px - x1
-        ey = y0 - py if y0 - py > 0.0 else 0.0
-        if py - y1 > ey:
-            ey = py - y1
-        if ex * ex + ey * ey <= r2:
-            return True
-    # a corner of the box within r of the segment (the point–segment distance for the four,
-    # the segment's direction and length worked out once)
-    L2 = dx * dx + dy * dy
-    for cx, cy in ((x0, y0), (x1, y0), (x0, y1), (x1, y1)):
-        t = 0.0 if L2 == 0 else max(0.0, min(1.0, ((cx - ax) * dx + (cy - ay) * dy) / L2))
-        ex, ey = ax + t * dx - cx, ay + t * dy - cy
-        if ex * ex + ey * ey <= r2:
-            return True
-    return False
-
-
 class Obstacles:
     """Line work indexed for distance queries, and rectangles labels must keep out of.
 
@@ -438,7 +341,7 @@ class Obstacles:
                         if sx0 > x1 or sx1 < x0 or sy0 > y1 or sy1 < y0:
                             continue
                         ax, ay, bx, by = segs[k]
-                        if _near_box(ax, ay, bx, by, box[0], box[1], box[2], box[3], r):
+                        if seg_near_box(ax, ay, bx, by, box[0], box[1], box[2], box[3], r):
                             return 1
             return 0
         n = 0
@@ -447,7 +350,7 @@ class Obstacles:
             if sx0 > x1 or sx1 < x0 or sy0 > y1 or sy1 < y0:
                 continue  # the first, cheapest test of seg_box_distance_le, without the call
             ax, ay, bx, by = segs[k]
-            if _near_box(ax, ay, bx, by, box[0], box[1], box[2], box[3], r):
+            if seg_near_box(ax, ay, bx, by, box[0], box[1], box[2], box[3], r):
                 n += 1
                 if stop_at and n >= stop_at:
                     break
@@ -474,7 +377,7 @@ class Obstacles:
 # --- placement -----------------------------------------------------------------------------
 
 
-def _natural(key: str) -> tuple[tuple[int, int | str], ...]:
+def natural_order(key: str) -> tuple[tuple[int, int | str], ...]:
     return tuple((0, int(t)) if t.isdigit() else (1, t) for t in re.findall(r"\d+|\D+", key))
 
 
@@ -494,7 +397,7 @@ def _box_for(x: float, y: float, ux: float, uy: float, d: float, w: float, h: fl
     return x + d * ux + sx * w / 2, y + d * uy + sy * h / 2
 
 
-def _leader(
+def leader_for(
     ax: float, ay: float, b: tuple[float, float, float, float], d: float
 ) -> tuple[tuple[float, float], tuple[float, float]] | None:
     """The leader of a label placed ``d`` mm from its anchor: from the element's anchor to the
@@ -523,13 +426,13 @@ ALONG_FROM = 10
 ALONG_SIN = math.sin(math.radians(25.0))
 
 
-def _leader_runs_along(
+def leader_runs_along(
     cand: tuple[float, float, float, float, float], b: tuple[float, float, float, float], obstacles: Obstacles
 ) -> bool:
     """Whether the leader a candidate would need runs along a drawn line, where it would read as
     part of that line (a θ led in 30 mm along the line beside it), past its first 2 mm."""
     _, _, d, ax, ay = cand
-    leader = _leader(ax, ay, b, d)
+    leader = leader_for(ax, ay, b, d)
     if leader is None:
         return False
     (x0, y0), (x1, y1) = leader
@@ -570,7 +473,7 @@ def _leader_crosses(
     placed before it, the step numbers and the other keep-out rectangles); with ``reach``,
     whether it comes nearer to one than that (a leader grazing a label reads as its underline)."""
     _, _, d, ax, ay = cand
-    leader = _leader(ax, ay, b, d)
+    leader = leader_for(ax, ay, b, d)
     if leader is None:
         return False
     (x0, y0), (x1, y1) = leader
@@ -580,7 +483,11 @@ def _leader_crosses(
     for o in boxes:  # a box apart from the leader's own box cannot meet it: skipped inline
         if o[0] > lx1 or o[2] < lx0 or o[1] > ly1 or o[3] < ly0:
             continue
-        if _near_box(x0, y0, x1, y1, o[0], o[1], o[2], o[3], r) if r else _seg_crosses_box(x0, y0, x1, y1, o):
+        if (
+            seg_near_box(x0, y0, x1, y1, o[0], o[1], o[2], o[3], r)
+            if r
+            else seg_crosses_box(x0, y0, x1, y1, o)
+        ):
             return True
     return False
 
@@ -591,7 +498,7 @@ def _next_ring(rings: Sequence[float], d: float) -> float:
     return later[min(GRAZE_RINGS, len(later)) - 1] if later else d
 
 
-def _candidates(
+def candidates(
     req: LabelRequest, w: float, h: float, rings: Sequence[float], far: bool
 ) -> Iterator[tuple[float, float, float, float, float]]:
     """A label's candidate centres (cx, cy, ring distance, anchor x, anchor y), nearest ring first;
@@ -617,99 +524,3 @@ def _meets_any(
         if x0 < o[2] and o[0] < x1 and y0 < o[3] and o[1] < y1:
             return True
     return False
-
-
-def place_labels(
-    requests: Iterable[LabelRequest],
-    obstacles: Obstacles,
-    frame: Rect,
-    *,
-    fixed: Iterable[PlacedLabel] = (),
-    leaders: bool = True,
-) -> list[PlacedLabel]:
-    """Place every label (see the module docstring), in a deterministic order.
-
-    ``frame`` bounds every label box; ``fixed`` labels are already placed and are kept clear of.
-    ``leaders=False``: the caller draws no leader from these boxes (step numbers draw their own),
-    so a leader's course does not decide between candidates.
-    Returns the placed labels in placement order. A label for which no candidate inside the
-    frame and clear of other labels exists is left out.
-    """
-    placed: list[PlacedLabel] = list(fixed)
-    boxes: list[tuple[float, float, float, float]] = [
-        (p.bbox[0], p.bbox[1], p.bbox[0] + p.bbox[2], p.bbox[1] + p.bbox[3]) for p in placed
-    ]
-    keep = [(r.x, r.y, r.right, r.bottom) for r in obstacles.keep_out]
-    out: list[PlacedLabel] = []
-    gap = LABEL_GAP
-    for req in sorted(requests, key=lambda r: (_ORDER[r.kind], _natural(r.id), r.text)):
-        w, h = lettering.measure(req.text, req.height)
-        if w == 0:
-            continue
-        valid: list[tuple[float, float, float, float, float]] = []  # cx, cy, ring distance, ax, ay
-        cand_boxes: list[tuple[float, float, float, float]] = []
-        best = along_best = graze_best = -1
-        limit = math.inf  # once a leader grazes a label: how far on to look for one that does not
-        boxes_keep = boxes + keep  # a leader runs through no label, step number, table …
-        axs = [a[0] for a in req.anchors]
-        ays = [a[1] for a in req.anchors]
-        for rings, far in ((RINGS, False), (FAR_RINGS, True)):
-            # only the labels and keep-outs within reach of this pass's candidates can meet them
-            r = rings[-1] + w + h + gap + 1.0
-            x0, y0, x1, y1 = min(axs) - r, min(ays) - r, max(axs) + r, max(ays) + r
-            near_keep = [k for k in keep if k[0] < x1 and x0 < k[2] and k[1] < y1 and y0 < k[3]]
-            near_boxes = [o for o in boxes if o[0] < x1 and x0 < o[2] and o[1] < y1 and y0 < o[3]]
-            stop = False
-            for cand in _candidates(req, w, h, rings, far):
-                if cand[2] > limit:
-                    stop = True
-                    break
-                cx, cy = cand[0], cand[1]
-                b = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
-                if b[0] < frame.x or b[1] < frame.y or b[2] > frame.right or b[3] > frame.bottom:
-                    continue
-                if _meets_any(b, near_keep, 0.0) or _meets_any(b, near_boxes, gap, WORD_GAP):
-                    continue
-                valid.append(cand)
-                cand_boxes.append(b)
-                if obstacles.count(b, stop_at=1) == 0 and not _leader_crosses(cand, b, boxes_keep):
-                    if leaders and _leader_runs_along(cand, b, obstacles):
-                        if along_best < 0:
-                            along_best = len(valid) - 1  # clear, but its leader would run along a line
-                    elif not leaders or not _leader_crosses(cand, b, boxes_keep, REACH):
-                        best = len(valid) - 1  # the first clear candidate, its leader clear of other labels
-                        break
-                    elif graze_best < 0:
-                        graze_best = len(valid) - 1  # clear, but its leader would graze a label
-                        limit = _next_ring(rings, cand[2])
-            if best >= 0 or stop:
-                break
-        if not valid:
-            continue
-        if best < 0:  # better a leader grazing a label, or along a line, than a label on one
-            best = graze_best if graze_best >= 0 else along_best
-        clear = best >= 0
-        if not clear:
-            # no clear candidate: the one touching the fewest strokes, the nearest among equals
-            hits = obstacles.hits(cand_boxes)
-            crossed = [_leader_crosses(c, cb, boxes_keep) for c, cb in zip(valid, cand_boxes, strict=True)]
-            best = min(range(len(valid)), key=lambda j: (hits[j] + crossed[j], j))
-        cx, cy, d, ax, ay = valid[best]
-        b = cand_boxes[best]
-        leader = _leader(ax, ay, b, d)
-        lab = PlacedLabel(
-            req.id,
-            req.text,
-            req.kind,
-            round(cx, 3),
-            round(cy, 3),
-            (round(b[0], 3), round(b[1], 3), round(w, 3), round(h, 3)),
-            req.height,
-            leader,
-            clear,
-        )
-        out.append(lab)
-        boxes.append(b)
-        if leader:
-            obstacles.add_lines([list(leader)])
-    return out

@@ -116,6 +116,8 @@ class StepMarker:
     x: float
     y: float
     leader: tuple[tuple[float, float], tuple[float, float]] | None = None
+    #: the point of the element it stands for (sheet mm), when known
+    anchor: tuple[float, float] | None = None
 
 
 @record
@@ -154,6 +156,8 @@ class Plate:
     #: scale × (sheet x − x₀, y₀ − sheet y), e.g. a map's nadir N, so that the model is in ground
     #: units; ``None``: the sheet's lower-left corner
     model_origin: tuple[float, float] | None = None
+    #: ISO detail views of crowded regions: ``"auto"`` (where labels crowd) or ``"none"``
+    details: str = "auto"
 
     @property
     def area(self) -> Rect:
