@@ -34,6 +34,11 @@ class LineClass(Enum):
     AXIS = "axis"  #: thin chain (long dash, dot): axes and centre lines
     DIMENSION = "dimension"  #: thin continuous with arrowheads: readings
     REFERENCE = "reference"  #: ground lines and fold lines: thin continuous
+    #: the folds of a development (where the cut-out model is folded): ISO 128-20 type 05, thin
+    #: long-dashed double-dotted, as ISO 128-24 draws bend lines on developed blanks (05.1)
+    FOLD = "fold"
+    #: the outline of a glue tab beside a development's seam: thin continuous (a cut line)
+    GLUE_TAB = "glue_tab"
 
 
 @record

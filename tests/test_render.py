@@ -126,6 +126,8 @@ def test_stroke_widths_and_dashes_per_line_class(sample_root: ET.Element) -> Non
                 assert dash == "2.75 1"  # 12d, 3d with d = 0.25 mm, less/more one d for the round caps
             elif c is C.AXIS:
                 assert dash == "5.75 1 0.025 1"
+            elif c is C.FOLD:
+                assert dash == "5.75 1 0.025 1 0.025 1"  # ISO 128 type 05: long dash, two dots
             elif c is C.AUXILIARY:
                 assert dash == "0.025 1"  # dotted: a dot of 0.1d, drawn round by its caps, every 4.1d
             else:

@@ -65,6 +65,7 @@ FONT = "DejaVuSans.ttf"
 LINETYPES = {
     "hidden": ("DASHED", 12.0, 1.27),
     "axis": ("DASHDOT", 24.0, 2.54),
+    "fold": ("DIVIDE", 24.0, 2.54),
     "auxiliary": ("DOT", 4.1, 0.508),
 }
 

@@ -62,6 +62,13 @@ def sample_steps(x0: float = 60.0, gl: float = 125.0) -> tuple[Step, ...]:
     s2.add(Segment(ra, b1), C.RESULT, "(A)B′")
     s2.add(Segment(_p(x0 + 150, gl - 90), _p(x0 + 150, gl + 95)), C.AXIS, "v_ρ")
     s2.add(Segment(_p(x0 + 150, gl + 20), _p(x0 + 245, gl + 95)), C.HIDDEN, "h_ρ")
+    s2.add(Segment(_p(x0 + 230, gl - 90), _p(x0 + 230, gl - 60)), C.FOLD)
+    s2.add(
+        Polyline(
+            (_p(x0 + 230, gl - 90), _p(x0 + 238, gl - 82), _p(x0 + 238, gl - 68), _p(x0 + 230, gl - 60))
+        ),
+        C.GLUE_TAB,
+    )
     step2 = s2.step("The trace circle Γ₁ and the rabatment of A about the plan: the point (A).")
 
     s3 = _Step(3)

@@ -26,6 +26,8 @@ _ORDER = (
     "construction",
     "auxiliary",
     "hidden",
+    "fold",
+    "glue_tab",
     "dimension",
     "given",
     "result",
@@ -33,7 +35,7 @@ _ORDER = (
 #: Draw order of the line classes inside a step (wide lines last, on top); a class this module
 #: does not know is drawn thin, after the thin ones it knows.
 CLASS_ORDER = tuple(
-    sorted(LineClass, key=lambda c: (_ORDER.index(c.value) if c.value in _ORDER else 6.5, c.value))
+    sorted(LineClass, key=lambda c: (_ORDER.index(c.value) if c.value in _ORDER else _ORDER.index("dimension") - 0.5, c.value))
 )
 WIDE_CLASSES = frozenset({LineClass.GIVEN, LineClass.RESULT})
 _COLOURS = {
@@ -42,6 +44,7 @@ _COLOURS = {
     "construction": "#707070",
     "recall": "#707070",
     "auxiliary": "#707070",
+    "glue_tab": "#707070",
 }
 COLOURS = {c: _COLOURS.get(c.value, "#000000") for c in LineClass}
 HIGHLIGHT = "#b0001e"  #: the newest step of a series: dark red, printing about 78 % grey
@@ -72,6 +75,9 @@ def dash_array(cls: LineClass, line_width: float = 0.5) -> tuple[float, ...]:
     if cls is LineClass.AXIS:
         # the dot: a dash of 0.1 d, drawn as a round dot by its caps (renderers drop 0-length dashes)
         return (24 * d - d, 3 * d + d, 0.1 * d, 3 * d + d)
+    if cls is LineClass.FOLD:
+        # ISO 128-20 type 05: long dash, gap, dot, gap, dot, gap
+        return (24 * d - d, 3 * d + d, 0.1 * d, 3 * d + d, 0.1 * d, 3 * d + d)
     if cls is LineClass.AUXILIARY:
         return (0.1 * d, 3 * d + d)  # a dot every 4.1 d: 3 d of white between the round dots
     return ()
