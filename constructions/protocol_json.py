@@ -38,6 +38,10 @@ The ops, and what makes each legitimate
     - ``intersect``: a point on both input curves.
     - ``lay_off``: a point on the input line (first) at the ``length`` from the input point
       (second), ``{"given": EXPR}`` or ``{"between": [id, id]}`` (a divider opening).
+    - ``lay_off_arc``: the paper strip of a development (:mod:`drafting.developments`): a point
+      on the input line or circle (first) whose distance from the input point (second) along
+      it equals the length of the arc about the third input from the fourth counter-clockwise
+      (as seen) to the fifth.
     - ``lay_off_angle``: a line through the input point (first) at the ``angle`` from the input
       line (second; from its direction, counter-clockwise as seen), ``{"given": EXPR}``
       (degrees) or ``{"between": [line id, line id]}``.

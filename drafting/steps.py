@@ -77,7 +77,7 @@ class Op:
     """One primitive drafting operation: what the checkable protocol lists as an element.
 
     ``op`` is one of ``place``, ``free``, ``line``, ``parallel``, ``perpendicular``, ``segment``,
-    ``circle``, ``arc``, ``intersect``, ``lay_off``, ``lay_off_angle``, ``ellipse`` (and
+    ``circle``, ``arc``, ``intersect``, ``lay_off``, ``lay_off_arc``, ``lay_off_angle``, ``ellipse`` (and
     ``unlogged`` for a value the drafter was handed but did not make: a checker rejects it).
     ``inputs`` are the ids of earlier operations whose results it used; ``shape`` its result;
     ``group`` the compound operation it belongs to, in words; ``given`` the datum a ``place``

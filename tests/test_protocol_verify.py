@@ -298,6 +298,27 @@ def check_element(
         want = _length(el, "length", seen, given, mpm)
         if abs(_dist(start, p) - want) > TOL:
             raise Bad(f"{_dist(start, p)} mm from its start, stated {want} mm")
+    elif op == "lay_off_arc":
+        # the paper strip: the length of the arc about the centre (third) from its start (fourth)
+        # counter-clockwise to its end (fifth), carried from the start (second) along the target
+        # line or circle (first)
+        p, start = point(shape), point(ins[1])
+        centre, a, b = (point(s) for s in ins[2:5])
+        turn = (_heading(_sub(b, centre)) - _heading(_sub(a, centre))) % 360.0
+        want = _dist(centre, a) * math.radians(turn)
+        target = ins[0]
+        if off_curve(p, target) > TOL or off_curve(start, target) > TOL:
+            raise Bad("it or its start is not on its target")
+        if "circle" in target:
+            c, r = _xy(target["circle"][0]), float(target["circle"][1])
+            t = (_heading(_sub(p, c)) - _heading(_sub(start, c))) % 360.0
+            got = r * math.radians(min(t, 360.0 - t))
+            if want > math.pi * r:  # more than half the circle: the long way round
+                got = r * math.radians(max(t, 360.0 - t))
+        else:
+            got = _dist(start, p)
+        if abs(got - want) > TOL:
+            raise Bad(f"{got} mm from its start along its target, the arc is {want} mm")
     elif op == "lay_off_angle":
         vertex, ref, line = point(ins[0]), straight(ins[1]), straight(shape)
         if off_line(vertex, line) > TOL:

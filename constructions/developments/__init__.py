@@ -1,0 +1,60 @@
+"""The developments: a right prism, pyramid, cylinder and cone of revolution cut by a
+frontal-projecting plane α — the section in both views and in true shape, the true lengths of the
+edges (generators) below the cut, and the development of the part below the cut with the cut line
+on it, to print at 1:1 (``--tile A4``), cut out and fold (:mod:`.upright`, :mod:`.apex`; the
+exact values in :mod:`.analytic`)."""
+
+from constructions.developments import params
+from constructions.protocol import Construction, Layout, Result, lazy
+
+_LENGTHS = tuple(Result(f"l{i}", label=f"l{i} (edge {i} below the cut)") for i in range(1, params.MAX_N + 1))
+_CURVED = tuple(Result(f"l{i}", label=f"l{i} (generator {i})") for i in range(1, params.MAX_N + 1))
+#: the drawing fitted into the whole frame less the title block and the results table in a corner
+LAYOUT = Layout(sheet="A3", table_w=112.0, free=True, tall=False, table_h=95.0)
+SOURCE = "Monge, Géométrie descriptive (1799); Wellman, Technical Descriptive Geometry (1948), ch. 16"
+
+
+def _validate(solid: str):  # type: ignore[no-untyped-def]
+    check = lazy("constructions.developments.validate:validate")
+    return lambda values: check(values, solid)
+
+
+DEVELOPMENT_PRISM = Construction(
+    name="development-prism",
+    description="Development of a right prism cut by an oblique plane: the section, its true shape, the net",
+    specs=params.PRISM,
+    draft=lazy("constructions.developments.upright:draft_prism"),
+    solve=lazy("constructions.developments.analytic:solve_prism"),
+    validate=_validate("prism"),
+    layout=LAYOUT,
+    results=(*_LENGTHS, Result("perimeter", label="perimeter (stretch-out)")),
+    sample=lazy("constructions.developments.sampler:sample_prism"),
+    title="Development of a truncated right prism",
+    source=SOURCE,
+    steps_text=(
+        "Draw the prism in plan and elevation and the plane α by its traces.",
+        "Find the cut points of the edges on v_α and the true shape of the section in an auxiliary view ∥ v_α.",
+        "Develop the part below the cut on the stretch-out line; read the edges' lengths and the perimeter.",
+    ),
+)
+
+DEVELOPMENT_CYLINDER = Construction(
+    name="development-cylinder",
+    description="Development of a cylinder of revolution cut by an oblique plane: the section, its true shape, the net",
+    specs=params.CYLINDER,
+    draft=lazy("constructions.developments.upright:draft_cylinder"),
+    solve=lazy("constructions.developments.analytic:solve_cylinder"),
+    validate=_validate("cylinder"),
+    layout=LAYOUT,
+    results=(*_CURVED, Result("width", label="width (2πr)")),
+    sample=lazy("constructions.developments.sampler:sample_cylinder"),
+    title="Development of a truncated cylinder",
+    source=SOURCE,
+    steps_text=(
+        "Draw the cylinder in plan and elevation, divide its base into n equal parts, draw α by its traces.",
+        "Find the cut generators on v_α and the true shape of the section in an auxiliary view ∥ v_α.",
+        "Develop the part below the cut (the arcs rectified); read the generators' lengths and the width.",
+    ),
+)
+
+CONSTRUCTIONS = (DEVELOPMENT_PRISM, DEVELOPMENT_CYLINDER)

@@ -1,0 +1,56 @@
+"""The parameters of the four developments: a right solid of revolution or a regular right prism
+or pyramid standing on the horizontal plane, cut by a frontal-projecting plane α given by its
+traces. Light on purpose: the package's ``__init__`` reads them without loading the drafting or
+analytic modules.
+
+The solid: its base centre O = (X, Y) on Z = 0, the base radius r (a prism's or a pyramid's base
+is the regular n-gon inscribed in that circle, one vertex on the frontal line through O, at the
+−Y side), the height H (of the prism or cylinder; of the apex above O for the pyramid and cone);
+n sides, or n equal parts of the base circle for the cylinder and the cone.
+
+The plane α: its traces meet the ground line in M = (0, M, 0); V = (0, Y, Z) is a second point
+of the vertical trace v_α; the horizontal trace h_α is the perpendicular to the ground line at M
+(α ⊥ V, so that the elevation shows α edge-on as v_α, as the textbooks' development problems do).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from drafting.params import Spec, positive
+
+
+def whole_range(lo: int, hi: int) -> Callable[[int], str | None]:
+    """A check for a whole number in lo … hi."""
+
+    def check(v: int) -> str | None:
+        return None if lo <= v <= hi else f"must lie in {lo} … {hi}"
+
+    check.allowed = f"{lo} … {hi}"  # type: ignore[attr-defined]
+    return check
+
+
+#: the largest number of sides or parts (the results l1 … l24)
+MAX_N = 24
+
+
+def specs(
+    o: tuple[float, float], r: float, h: float, n: int, n_lo: int, n_hi: int, m: float, v: tuple[float, float], solid: str
+) -> tuple[Spec, ...]:
+    """The parameters of one development, with its defaults."""
+    top = "of the apex above O" if solid in ("pyramid", "cone") else f"of the {solid}"
+    parts = "sides of the regular base polygon" if solid in ("prism", "pyramid") else "equal parts of the base circle"
+    return (
+        Spec("O", "vector", o, "base centre O = (X, Y) on the horizontal plane Z = 0", size=2),
+        Spec("r", "float", r, "radius of the base circle (of the circle through the base's vertices)", check=positive),
+        Spec("H", "float", h, f"height {top}", check=positive),
+        Spec("n", "int", n, parts, check=whole_range(n_lo, n_hi)),
+        Spec("M", "float", m, "Y of the point M where the traces h_α and v_α meet the ground line"),
+        Spec("V", "vector", v, "a second point (Y, Z) of the vertical trace v_α; h_α ⊥ the ground line at M", size=2),
+    )
+
+
+PRISM = specs((40.0, 40.0), 25.0, 70.0, 6, 3, 12, -20.0, (80.0, 60.0), "prism")
+CYLINDER = specs((40.0, 40.0), 20.0, 70.0, 12, 6, MAX_N, -20.0, (80.0, 60.0), "cylinder")
+PYRAMID = specs((40.0, 40.0), 30.0, 80.0, 4, 3, 12, -10.0, (90.0, 50.0), "pyramid")
+CONE = specs((40.0, 40.0), 30.0, 80.0, 12, 6, MAX_N, -10.0, (90.0, 50.0), "cone")

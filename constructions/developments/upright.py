@@ -1,0 +1,195 @@
+"""Constructions ``development-prism`` and ``development-cylinder``: a right prism (regular
+n-gon base) or cylinder of revolution standing on H, cut by a frontal-projecting plane α, and the
+development of the part below the cut. The steps, as a textbook lays them out:
+
+1. the given data: the base in the plan (the circle divided into n equal parts, or the polygon
+   of its n points), the solid's elevation, α by its traces h_α and v_α;
+2. the section: v_α cuts the edges (generators) in the elevation in 1″ … n″; the vertical
+   edges are frontal, so the elevation shows their parts below the cut in true length; the
+   section's plan is the base;
+3. the true shape of the section in an auxiliary view with its fold V/1 parallel to v_α: each
+   point i₁ on the recall line through i″, at its depth (taken from the plan) beyond the fold;
+4. the development: the stretch-out line is the ground line produced; the base's sides laid off
+   on it with the divider (prism), or the base circle's arcs carried with the paper strip
+   (cylinder, :func:`drafting.developments.lay_off_arc`); at each point the edge (generator)
+   erected, the cut point's height carried across from the elevation by a parallel to the
+   ground line; the cut line through them, the fold lines, a glue tab on the seam. The true
+   lengths and the development's length are read on it with the scale.
+
+Only drafting operations; this module never imports :mod:`constructions.developments.analytic`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+from constructions.developments.common import (
+    Plane,
+    Solid,
+    base_name,
+    begin,
+    elevation_point,
+    hidden_in_elevation,
+    place_alpha,
+    place_solid,
+    right_of,
+    true_shape,
+)
+from drafting.conics import french_curve
+from drafting.developments import glue_tab, lay_off_arc
+from drafting.geometry import Point
+from drafting.instruments import EXACT, Drafter, Pencil
+from drafting.monge import MongeFrame, Proj
+from drafting.steps import LineClass, Step, readings
+
+C = LineClass
+
+WORDS = {
+    "prism": (
+        "Given: the right prism on its base, the regular {n}-gon A′B′… inscribed in the circle of radius r about "
+        "O′, its edges of height H; the plane α ⊥ V by its traces h_α and v_α.",
+        "v_α cuts the edges in 1″ … {n}″. The edges are vertical, hence frontal: the elevation shows their parts "
+        "below the cut in true length. The section's plan is the base polygon.",
+        "The true shape of the section: an auxiliary view with its fold V/1 ∥ v_α; i₁ on the recall line "
+        "through i″, at the depth of i′ (from the plan) beyond the fold.",
+        "The development: the ground line produced is the stretch-out line; the sides AB, BC, … laid off on it "
+        "with the divider; at each point the edge erected and the height of its cut point carried across from "
+        "the elevation. The cut line 1 2 … 1, the edges as fold lines, a glue tab on the seam; the true lengths "
+        "read with the scale.",
+    ),
+    "cylinder": (
+        "Given: the cylinder of revolution on its base circle of radius r about O′, divided into {n} equal parts "
+        "1′ … {n}′, its generators of height H; the plane α ⊥ V by its traces h_α and v_α.",
+        "v_α cuts the generators in the elevation; they are vertical, hence frontal: the elevation shows their "
+        "parts below the cut in true length. The section's plan is the base circle.",
+        "The true shape of the section (an ellipse): an auxiliary view with its fold V/1 ∥ v_α; each point on "
+        "the recall line through its elevation, at the depth of its plan beyond the fold.",
+        "The development: the ground line produced is the stretch-out line; the base circle's {n} arcs carried "
+        "onto it with a paper strip (rectified, so that the width is the circumference); at each point the "
+        "generator erected and its cut height carried across from the elevation. The cut line, a glue tab on "
+        "the seam; the true lengths read with the scale.",
+    ),
+}
+
+
+def _section(d: Drafter, frame: MongeFrame, sol: Solid, alpha: Plane, curved: bool) -> list[Proj]:
+    """The cut points of the edges (generators) in the elevation, on v_α; their plans are the
+    base points. Draws the edges below the cut (hidden behind the solid) and, thin, above."""
+    cuts = []
+    top_level = d.parallel(frame.ground_elev, sol.top, C.CONSTRUCTION, draw=False)
+    for i, (p1, p2) in enumerate(zip(sol.plan, sol.elev, strict=True)):
+        edge = frame.recall(d, p1)
+        front = not hidden_in_elevation(sol, i)
+        K2 = d.intersect(edge, alpha.v, label=f"{i + 1}″" if front and not curved else None, cls=C.RESULT)
+        top = d.intersect(edge, top_level)
+        below = C.GIVEN if front else C.HIDDEN
+        d.segment(p2, K2, C.CONSTRUCTION if curved else below)
+        d.segment(K2, top, C.CONSTRUCTION)
+        cuts.append(Proj(p1, K2))
+    return cuts
+
+
+def _contour(d: Drafter, frame: MongeFrame, sol: Solid, alpha: Plane) -> None:
+    """A cylinder's elevation: the base on the ground line between its contour generators, and
+    those up to the cut (wide), the top thin; the section edge-on on v_α."""
+    left = d.lay_off(sol.frontal, sol.O.plan, (sol.O.plan, sol.plan[0]), sign=1.0)
+    right = d.lay_off(sol.frontal, sol.O.plan, (sol.O.plan, sol.plan[0]), sign=-1.0)
+    ends = []
+    for p in (left, right):
+        gen = frame.recall(d, p)
+        foot = d.intersect(gen, frame.ground_elev)
+        K2 = d.intersect(gen, alpha.v)
+        d.segment(foot, K2, C.GIVEN)
+        ends.append((foot, K2))
+    d.segment(ends[0][0], ends[1][0], C.GIVEN)
+    d.segment(ends[0][1], ends[1][1], C.RESULT)
+
+
+def draft(
+    values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT, solid: str = "prism"
+) -> tuple[tuple[Step, ...], dict[str, Any]]:
+    """The construction protocol's ``draft``: the four steps and the readings."""
+    curved = solid == "cylinder"
+    words = WORDS[solid]
+    G, d = begin(values, frame, pencil)
+    s = frame.scale
+    n = G.n
+    done: list[Step] = []
+
+    # -- 1: the given data -------------------------------------------------------------------------
+    sol = place_solid(d, frame, G, curved, "T")
+    if not curved:
+        for i in range(n):
+            d.segment(sol.plan[i], sol.plan[(i + 1) % n], C.GIVEN)
+    alpha = place_alpha(d, frame, G)
+    done.append(d.step(1, words[0].format(n=n)))
+
+    # -- 2: the section in the elevation; the edges below it in true length ------------------------
+    cuts = _section(d, frame, sol, alpha, curved)
+    if curved:
+        _contour(d, frame, sol, alpha)
+    else:
+        low = min(cuts, key=lambda K: K.elev.x)
+        high = max(cuts, key=lambda K: K.elev.x)
+        d.segment(low.elev, high.elev, C.RESULT)
+        for i in range(n):  # the section's plan: the base polygon, its vertices the cut points
+            d.mark(sol.plan[i], None, C.RESULT)
+    done.append(d.step(2, words[1].format(n=n)))
+
+    # -- 3: the true shape in an auxiliary view ∥ v_α-----------------------------------------------
+    names = [None if curved else f"{i + 1}₁" for i in range(n)]
+    shape = true_shape(d, frame, alpha, cuts, sol.O.elev, names)
+    if curved:
+        french_curve(d, shape, C.RESULT, closed=True)
+    else:
+        for i in range(n):
+            d.segment(shape[i], shape[(i + 1) % n], C.RESULT)
+    done.append(d.step(3, words[2].format(n=n)))
+
+    # -- 4: the development --------------------------------------------------------------------------
+    ground = frame.ground_elev
+    x = right_of([*shape, *sol.plan, *(K.elev for K in cuts), alpha.V.elev, alpha.M.elev])
+    D = [d.free(elevation_point(x, ground.p.y), on=ground, label="A" if not curved else "1", cls=C.RESULT, draw=True)]
+    for i in range(n):
+        a, b = sol.plan[i], sol.plan[(i + 1) % n]
+        name = base_name((i + 1) % n, curved)
+        if curved:
+            D.append(lay_off_arc(d, ground, D[-1], sol.O.plan, a, b, label=name, cls=C.RESULT))
+        else:
+            D.append(d.divider(a, b, ground, D[-1], label=name, cls=C.RESULT))
+    E: list[Point] = []
+    for i in range(n + 1):
+        K = cuts[i % n]
+        up = d.perpendicular(ground, D[i], C.CONSTRUCTION, draw=False)
+        across = d.parallel(ground, K.elev, C.CONSTRUCTION)
+        label = None if curved else str(i % n + 1)
+        E.append(d.intersect(up, across, label=label, cls=C.RESULT))
+        seam = i in (0, n)
+        d.segment(D[i], E[i], C.RESULT if seam else (C.CONSTRUCTION if curved else C.FOLD))
+    d.segment(D[0], D[n], C.RESULT)
+    if curved:
+        french_curve(d, E, C.RESULT)
+    else:
+        for i in range(n):
+            d.segment(E[i], E[i + 1], C.RESULT)
+    glue_tab(d, D[n], E[n], D[n - 1])
+    for i in range(n):
+        d.read_length(f"l{i + 1}", D[i], E[i], s)
+    d.read_length("width" if curved else "perimeter", D[0], D[n], s)
+    done.append(d.step(4, words[3].format(n=n)))
+    return tuple(done), {k: v.value for k, v in readings(done).items()}
+
+
+def draft_prism(
+    values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT
+) -> tuple[tuple[Step, ...], dict[str, Any]]:
+    """``development-prism``'s draft."""
+    return draft(values, frame, pencil, "prism")
+
+
+def draft_cylinder(
+    values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT
+) -> tuple[tuple[Step, ...], dict[str, Any]]:
+    """``development-cylinder``'s draft."""
+    return draft(values, frame, pencil, "cylinder")
