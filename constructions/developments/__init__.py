@@ -57,4 +57,42 @@ DEVELOPMENT_CYLINDER = Construction(
     ),
 )
 
-CONSTRUCTIONS = (DEVELOPMENT_PRISM, DEVELOPMENT_CYLINDER)
+DEVELOPMENT_PYRAMID = Construction(
+    name="development-pyramid",
+    description="Development of a right pyramid cut by an oblique plane: true lengths by revolution, the section, the net",
+    specs=params.PYRAMID,
+    draft=lazy("constructions.developments.apex:draft_pyramid"),
+    solve=lazy("constructions.developments.analytic:solve_pyramid"),
+    validate=_validate("pyramid"),
+    layout=LAYOUT,
+    results=(*_LENGTHS, Result("edge", label="lateral edge |SA|")),
+    sample=lazy("constructions.developments.sampler:sample_pyramid"),
+    title="Development of a truncated right pyramid",
+    source=SOURCE,
+    steps_text=(
+        "Draw the pyramid in plan and elevation and the plane α by its traces.",
+        "Find the true lengths of the edges below the cut by revolution about the axis, and the section in the plan.",
+        "Draw the true shape of the section; develop the part below the cut; read the edges' lengths.",
+    ),
+)
+
+DEVELOPMENT_CONE = Construction(
+    name="development-cone",
+    description="Development of a cone of revolution cut by an oblique plane: true lengths by revolution, the section, the net",
+    specs=params.CONE,
+    draft=lazy("constructions.developments.apex:draft_cone"),
+    solve=lazy("constructions.developments.analytic:solve_cone"),
+    validate=_validate("cone"),
+    layout=LAYOUT,
+    results=(*_CURVED, Result("slant", label="slant |SA| = √(r² + H²)"), Result("sector_deg", "deg", label="sector θ")),
+    sample=lazy("constructions.developments.sampler:sample_cone"),
+    title="Development of a truncated cone",
+    source=SOURCE,
+    steps_text=(
+        "Draw the cone in plan and elevation, divide its base into n equal parts, draw α by its traces.",
+        "Find the generators' true lengths below the cut by revolution, the section in the plan and in true shape.",
+        "Develop the part below the cut as a sector; read the generators' lengths, the slant and the sector's angle θ.",
+    ),
+)
+
+CONSTRUCTIONS = (DEVELOPMENT_PRISM, DEVELOPMENT_PYRAMID, DEVELOPMENT_CYLINDER, DEVELOPMENT_CONE)
