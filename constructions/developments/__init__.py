@@ -4,17 +4,23 @@ edges (generators) below the cut, and the development of the part below the cut 
 on it, to print at 1:1 (``--tile A4``), cut out and fold (:mod:`.upright`, :mod:`.apex`; the
 exact values in :mod:`.analytic`)."""
 
+from collections.abc import Callable, Mapping
+from typing import Any
+
 from constructions.developments import params
 from constructions.protocol import Construction, Layout, Result, lazy
 
-_LENGTHS = tuple(Result(f"l{i}", label=f"l{i} (edge {i} below the cut)") for i in range(1, params.MAX_N + 1))
-_CURVED = tuple(Result(f"l{i}", label=f"l{i} (generator {i})") for i in range(1, params.MAX_N + 1))
+#: the true lengths below the cut, as the development shows them: edge A from its base point A to
+#: its cut point 1 (a polygon's at most 12 vertices), generator i (a circle's at most 24 parts)
+_LENGTHS = tuple(Result(f"l{i}", label=f"|{'ABCDEFGHIJKL'[i - 1]}{i}|") for i in range(1, 13))
+_CURVED = tuple(Result(f"l{i}", label=f"l{i}") for i in range(1, params.MAX_N + 1))
 #: the drawing fitted into the whole frame less the title block and the results table in a corner
 LAYOUT = Layout(sheet="A3", table_w=112.0, free=True, tall=False, table_h=95.0)
 SOURCE = "Monge, Géométrie descriptive (1799); Wellman, Technical Descriptive Geometry (1948), ch. 16"
 
 
-def _validate(solid: str):  # type: ignore[no-untyped-def]
+def _validate(solid: str) -> Callable[[Mapping[str, Any]], None]:
+    """The validation of ``development-SOLID`` (the validate module imported on first call)."""
     check = lazy("constructions.developments.validate:validate")
     return lambda values: check(values, solid)
 
@@ -23,7 +29,7 @@ DEVELOPMENT_PRISM = Construction(
     name="development-prism",
     description="Development of a right prism cut by an oblique plane: the section, its true shape, the net",
     specs=params.PRISM,
-    draft=lazy("constructions.developments.upright:draft_prism"),
+    draft=lazy("constructions.developments.construction:draft_prism"),
     solve=lazy("constructions.developments.analytic:solve_prism"),
     validate=_validate("prism"),
     layout=LAYOUT,
@@ -42,7 +48,7 @@ DEVELOPMENT_CYLINDER = Construction(
     name="development-cylinder",
     description="Development of a cylinder of revolution cut by an oblique plane: the section, its true shape, the net",
     specs=params.CYLINDER,
-    draft=lazy("constructions.developments.upright:draft_cylinder"),
+    draft=lazy("constructions.developments.construction:draft_cylinder"),
     solve=lazy("constructions.developments.analytic:solve_cylinder"),
     validate=_validate("cylinder"),
     layout=LAYOUT,
@@ -61,7 +67,7 @@ DEVELOPMENT_PYRAMID = Construction(
     name="development-pyramid",
     description="Development of a right pyramid cut by an oblique plane: true lengths by revolution, the section, the net",
     specs=params.PYRAMID,
-    draft=lazy("constructions.developments.apex:draft_pyramid"),
+    draft=lazy("constructions.developments.construction:draft_pyramid"),
     solve=lazy("constructions.developments.analytic:solve_pyramid"),
     validate=_validate("pyramid"),
     layout=LAYOUT,
@@ -80,11 +86,15 @@ DEVELOPMENT_CONE = Construction(
     name="development-cone",
     description="Development of a cone of revolution cut by an oblique plane: true lengths by revolution, the section, the net",
     specs=params.CONE,
-    draft=lazy("constructions.developments.apex:draft_cone"),
+    draft=lazy("constructions.developments.construction:draft_cone"),
     solve=lazy("constructions.developments.analytic:solve_cone"),
     validate=_validate("cone"),
     layout=LAYOUT,
-    results=(*_CURVED, Result("slant", label="slant |SA| = √(r² + H²)"), Result("sector_deg", "deg", label="sector θ")),
+    results=(
+        *_CURVED,
+        Result("slant", label="slant |SA| = √(r² + H²)"),
+        Result("sector_deg", "deg", label="sector θ"),
+    ),
     sample=lazy("constructions.developments.sampler:sample_cone"),
     title="Development of a truncated cone",
     source=SOURCE,

@@ -51,7 +51,10 @@ def cut_points(values: Mapping[str, Any], apex: bool) -> list[tuple[float, float
 
 def _lengths(values: Mapping[str, Any], apex: bool) -> dict[str, float]:
     cuts = cut_points(values, apex)
-    return {f"l{i + 1}": v3.norm(v3.sub(k, p)) for i, (p, k) in enumerate(zip(base_points(values), cuts, strict=True))}
+    return {
+        f"l{i + 1}": v3.norm(v3.sub(k, p))
+        for i, (p, k) in enumerate(zip(base_points(values), cuts, strict=True))
+    }
 
 
 def solve_prism(values: Mapping[str, Any]) -> dict[str, Any]:

@@ -113,7 +113,9 @@ def draft(
     cuts2, revolved = [], []
     for i in range(n):
         front = not hidden_in_elevation(sol, i)
-        K2 = d.intersect(edges2[i], alpha.v, label=f"{i + 1}″" if front and not curved else None, cls=C.RESULT)
+        K2 = d.intersect(
+            edges2[i], alpha.v, label=f"{i + 1}″" if front and not curved else None, cls=C.RESULT
+        )
         if not curved:
             d.segment(sol.elev[i], K2, C.GIVEN if front else C.HIDDEN)
         level = d.parallel(frame.ground_elev, K2, C.CONSTRUCTION, reach=A2)
@@ -140,9 +142,9 @@ def draft(
         if i == 0:
             K1 = R1
         else:
-            turn = d.compass(S1, (S1, R1), draw=False)
-            K1 = d.intersect(turn, edges1[i], nearest_to=sol.plan[i])
-            d.arc_mark(turn, K1)
+            back = d.compass(S1, (S1, R1), draw=False)
+            K1 = d.intersect(back, edges1[i], nearest_to=sol.plan[i])
+            d.arc_mark(back, K1)
         d.mark(K1, None if curved else f"{i + 1}′", C.RESULT)
         if not curved:
             d.segment(sol.plan[i], K1, C.GIVEN)
@@ -188,7 +190,9 @@ def draft(
     for i in range(n + 1):
         radius = d.ruler(D[i], Sd, C.CONSTRUCTION)
         j = i % n
-        E.append(d.lay_off(radius, D[i], (A2, revolved[j]), label=None if curved else str(j + 1), cls=C.RESULT))
+        E.append(
+            d.lay_off(radius, D[i], (A2, revolved[j]), label=None if curved else str(j + 1), cls=C.RESULT)
+        )
         seam = i in (0, n)
         d.segment(D[i], E[i], C.RESULT if seam else (C.CONSTRUCTION if curved else C.FOLD))
     if curved:

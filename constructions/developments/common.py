@@ -131,7 +131,12 @@ def hidden_in_elevation(sol: Solid, i: int) -> bool:
 
 
 def true_shape(
-    d: Drafter, frame: MongeFrame, alpha: Plane, cuts: Sequence[Proj], away: Point, labels: Sequence[str | None]
+    d: Drafter,
+    frame: MongeFrame,
+    alpha: Plane,
+    cuts: Sequence[Proj],
+    away: Point,
+    labels: Sequence[str | None],
 ) -> list[Point]:
     """The section's points in an auxiliary view with its fold V/1 parallel to v_α, on the side
     away from ``away`` (the solid), ``FOLD_GAP`` from v_α: each on the recall line ⊥ the fold

@@ -35,18 +35,42 @@ MAX_N = 24
 
 
 def specs(
-    o: tuple[float, float], r: float, h: float, n: int, n_lo: int, n_hi: int, m: float, v: tuple[float, float], solid: str
+    o: tuple[float, float],
+    r: float,
+    h: float,
+    n: int,
+    n_lo: int,
+    n_hi: int,
+    m: float,
+    v: tuple[float, float],
+    solid: str,
 ) -> tuple[Spec, ...]:
     """The parameters of one development, with its defaults."""
     top = "of the apex above O" if solid in ("pyramid", "cone") else f"of the {solid}"
-    parts = "sides of the regular base polygon" if solid in ("prism", "pyramid") else "equal parts of the base circle"
+    parts = (
+        "sides of the regular base polygon"
+        if solid in ("prism", "pyramid")
+        else "equal parts of the base circle"
+    )
     return (
         Spec("O", "vector", o, "base centre O = (X, Y) on the horizontal plane Z = 0", size=2),
-        Spec("r", "float", r, "radius of the base circle (of the circle through the base's vertices)", check=positive),
+        Spec(
+            "r",
+            "float",
+            r,
+            "radius of the base circle (of the circle through the base's vertices)",
+            check=positive,
+        ),
         Spec("H", "float", h, f"height {top}", check=positive),
         Spec("n", "int", n, parts, check=whole_range(n_lo, n_hi)),
         Spec("M", "float", m, "Y of the point M where the traces h_α and v_α meet the ground line"),
-        Spec("V", "vector", v, "a second point (Y, Z) of the vertical trace v_α; h_α ⊥ the ground line at M", size=2),
+        Spec(
+            "V",
+            "vector",
+            v,
+            "a second point (Y, Z) of the vertical trace v_α; h_α ⊥ the ground line at M",
+            size=2,
+        ),
     )
 
 

@@ -150,7 +150,15 @@ def draft(
     # -- 4: the development --------------------------------------------------------------------------
     ground = frame.ground_elev
     x = right_of([*shape, *sol.plan, *(K.elev for K in cuts), alpha.V.elev, alpha.M.elev])
-    D = [d.free(elevation_point(x, ground.p.y), on=ground, label="A" if not curved else "1", cls=C.RESULT, draw=True)]
+    D = [
+        d.free(
+            elevation_point(x, ground.p.y),
+            on=ground,
+            label="A" if not curved else "1",
+            cls=C.RESULT,
+            draw=True,
+        )
+    ]
     for i in range(n):
         a, b = sol.plan[i], sol.plan[(i + 1) % n]
         name = base_name((i + 1) % n, curved)

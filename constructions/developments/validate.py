@@ -52,7 +52,11 @@ def validate(values: Mapping[str, Any], solid: str) -> None:
     ox, oy = (float(t) for t in values["O"])
     r, h = float(values["r"]), float(values["H"])
     if not ox > r:
-        raise ParamError("O", values["O"], f"the base must lie in front of the vertical plane: X_O = {ox:g} must exceed r = {r:g}")
+        raise ParamError(
+            "O",
+            values["O"],
+            f"the base must lie in front of the vertical plane: X_O = {ox:g} must exceed r = {r:g}",
+        )
     check_plane(values)
     k = slope(values)
     m = float(values["M"])
