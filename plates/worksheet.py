@@ -391,7 +391,9 @@ def key_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: str | N
         height=2.5,
         id="key",
     )
-    return replace(plate, tables=(*plate.tables, table), name=f"{c.name}-key")
+    # a free layout keeps room for one table beside its drawing: the key's takes the results' place
+    tables = (table,) if c.layout.free else (*plate.tables, table)
+    return replace(plate, tables=tables, name=f"{c.name}-key")
 
 
 # --- the files -------------------------------------------------------------------------------

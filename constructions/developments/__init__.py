@@ -14,8 +14,10 @@ from constructions.protocol import Construction, Layout, Result, lazy
 #: its cut point 1 (a polygon's at most 12 vertices), generator i (a circle's at most 24 parts)
 _LENGTHS = tuple(Result(f"l{i}", label=f"|{'ABCDEFGHIJKL'[i - 1]}{i}|") for i in range(1, 13))
 _CURVED = tuple(Result(f"l{i}", label=f"l{i}") for i in range(1, params.MAX_N + 1))
-#: the drawing fitted into the whole frame less the title block and the results table in a corner
-LAYOUT = Layout(sheet="A3", table_w=112.0, free=True, tall=False, table_h=95.0)
+#: the drawing fitted into the whole frame less the title block and a column 140 × 150 mm in a
+#: corner for the results table (and, on a worksheet's key, the answer table under it): the
+#: development needs the width at 1:1
+LAYOUT = Layout(sheet="A3", table_w=140.0, free=True, tall=False, table_h=150.0)
 SOURCE = "Monge, Géométrie descriptive (1799); Wellman, Technical Descriptive Geometry (1948), ch. 16"
 
 
