@@ -577,9 +577,17 @@ def _build_one(
     values, given = _values(pdef, args)
     with drawing(given, f"plate {pdef.name} cannot be drawn", args.scale):
         if not opts.auto:
-            return render_files(pdef, make_plate(pdef, values, opts), opts), ""
-        choice = choose_sheet(pdef, values, opts, args.orientation)
-        return render_files(pdef, choice.plate, replace(opts, sheet=choice.sheet), choice), choice.note()
+            plate, note = make_plate(pdef, values, opts), ""
+            files = render_files(pdef, plate, opts)
+        else:
+            choice = choose_sheet(pdef, values, opts, args.orientation)
+            plate, note = choice.plate, choice.note()
+            files = render_files(pdef, plate, replace(opts, sheet=choice.sheet), choice)
+        if getattr(args, "tile", None):  # --tile A4: the plate at full scale over A4 pages
+            from plates.tile import tiled_files
+
+            files.update(tiled_files(pdef, plate, values, opts, args.tile))
+        return files, note
 
 
 def _job(name: str, args: argparse.Namespace, common: Common) -> tuple[str, Any, float]:
@@ -621,6 +629,12 @@ def build_command(args: argparse.Namespace) -> int:
             f"--sheet {args.sheet!r}: allowed sizes are {', '.join(SIZES)}, or auto "
             "(the smallest that holds the plate at 1:1)"
         )
+    tile = getattr(args, "tile", None)
+    if tile is not None:
+        from plates.tile import TILE_SIZES
+
+        if tile not in TILE_SIZES:
+            raise UserError(f"--tile {tile}: allowed page sizes are {', '.join(TILE_SIZES)}")
     scale = parse_scale(args.scale)
     width = None
     if args.width is not None:

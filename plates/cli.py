@@ -221,6 +221,14 @@ def _fill_build(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--report", action="store_true", help="also write PLATE-report.json, the plate's legibility report"
     )
+    p.add_argument(
+        "--tile",
+        type=str.upper,
+        default=None,
+        metavar="A4",
+        help="also write PLATE-tiles.pdf: the plate at full scale over A4 (or A3) pages, with overlap, "
+        "registration marks, page numbers and a 100 mm bar on each, to print at 100 %% and assemble",
+    )
     p.add_argument("--dpi", type=whole_number, default=150, help="PNG resolution (default 150)")
     p.add_argument("--out", default="plates/out", metavar="DIR", help="output folder (default plates/out)")
     p.add_argument(
