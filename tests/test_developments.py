@@ -38,6 +38,8 @@ def assert_results_match(c: Construction, solve: Any, values: dict[str, Any], to
     assert len(keys) >= int(values["n"]) + 1
     for k in keys:
         assert got[k] == pytest.approx(want[k], abs=tol), k
+
+
 SOLIDS = ("prism", "pyramid", "cylinder", "cone")
 
 # ----------------------------------------------------------------------------------------------
@@ -207,7 +209,9 @@ def test_the_development_closes_as_the_model_needs(solid: str) -> None:
     if solid == "cylinder":
         assert got["width"] == pytest.approx(2 * math.pi * v["r"], abs=1e-9)
     if solid in ("pyramid", "cone"):
-        assert got["edge" if solid == "pyramid" else "slant"] == pytest.approx(math.hypot(v["r"], v["H"]), abs=1e-9)
+        assert got["edge" if solid == "pyramid" else "slant"] == pytest.approx(
+            math.hypot(v["r"], v["H"]), abs=1e-9
+        )
     if solid == "cone":
         assert got["sector_deg"] == pytest.approx(360 * v["r"] / math.hypot(v["r"], v["H"]), abs=1e-9)
 
@@ -250,7 +254,9 @@ def test_the_protocol_verifies(solid: str) -> None:
     assert any(e["op"] == "lay_off_arc" for e in doc["elements"]) == (solid in ("cylinder", "cone"))
 
 
-def test_the_plate_is_at_1_to_1_on_a3_with_its_line_classes(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_the_plate_is_at_1_to_1_on_a3_with_its_line_classes(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     code, _, _ = run_cli(capsys, "build", "development-cone", "--format", "svg", "--out", str(tmp_path))
     assert code == 0
     root = ET.parse(tmp_path / "development-cone.svg").getroot()
