@@ -187,9 +187,11 @@ class Construction:
 
     def drawing_room(self, sheet: Sheet) -> Rect:
         """The part of the sheet's drawing area the construction is fitted into."""
-        from drafting.layout import tall_drawing_area
+        from drafting.layout import FIT_INSET, tall_drawing_area
         from drafting.sheet import Rect, drawing_area
 
+        if self.layout.free:  # fitted into the frame less the title block and a table's corner
+            return sheet.frame.inset(FIT_INSET)
         if self.layout.tall:
             return tall_drawing_area(sheet, self.layout.table_w)[0]
         a = drawing_area(sheet)

@@ -229,7 +229,7 @@ def test_the_development_draws_fold_lines_and_a_glue_tab(solid: str) -> None:
     ("solid", "change", "words"),
     [
         ("prism", {"V": "80,0"}, "V lies on the ground line"),
-        ("prism", {"V": "-20,30"}, "profile plane"),
+        ("prism", {"V": "-5,30"}, "profile plane"),  # Y_V = M
         ("prism", {"O": "20,40"}, "in front of the vertical plane"),
         ("prism", {"V": "80,200"}, "not between the base"),
         ("cone", {"M": "35"}, "not between the base"),
