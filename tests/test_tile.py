@@ -131,7 +131,9 @@ def test_a_page_shows_the_plate_at_its_own_size(tmp_path: Path, capsys: pytest.C
     db = {(x, y) for x in range(w) for y in range(h) if b.getpixel((x, y)) < 100}
     assert len(db) > 2000, "the compared part of the plate is nearly empty"
     near = {(x + dx, y + dy) for x, y in db for dx in (-1, 0, 1) for dy in (-1, 0, 1)}
-    assert len(da - near) < 0.05 * len(da) and len(da & db) > 0.8 * len(db)  # the marks and trim lines are extra
+    assert len(da - near) < 0.05 * len(da) and len(da & db) > 0.8 * len(
+        db
+    )  # the marks and trim lines are extra
     # scaled by 2 % (a "fit to page" print), the same test fails
     c = page.resize((round(page.width * 1.02), round(page.height * 1.02))).crop((o, o, o + w, o + h))
     dc = {(x, y) for x in range(w) for y in range(h) if c.getpixel((x, y)) < 100}
