@@ -35,7 +35,13 @@ _ORDER = (
 #: Draw order of the line classes inside a step (wide lines last, on top); a class this module
 #: does not know is drawn thin, after the thin ones it knows.
 CLASS_ORDER = tuple(
-    sorted(LineClass, key=lambda c: (_ORDER.index(c.value) if c.value in _ORDER else _ORDER.index("dimension") - 0.5, c.value))
+    sorted(
+        LineClass,
+        key=lambda c: (
+            _ORDER.index(c.value) if c.value in _ORDER else _ORDER.index("dimension") - 0.5,
+            c.value,
+        ),
+    )
 )
 WIDE_CLASSES = frozenset({LineClass.GIVEN, LineClass.RESULT})
 _COLOURS = {
