@@ -150,7 +150,15 @@ def test_a_tab_lies_on_the_far_side_of_its_seam() -> None:
 def test_prism_by_hand() -> None:
     """The square prism r = 10√2 (vertices at Y = O_Y ± 10√2 and O_Y), cut by Z = (Y + 20)/2: the
     edges at Y = 20 − 10√2, 20, 20 + 10√2 are cut at (40 ∓ 10√2)/2, 20; the perimeter is 4·20."""
-    v = {"O": (30.0, 20.0), "r": 10 * math.sqrt(2), "H": 50.0, "n": 4, "M": -20.0, "V": (60.0, 40.0)}
+    v = {
+        "O": (30.0, 20.0),
+        "r": 10 * math.sqrt(2),
+        "H": 50.0,
+        "n": 4,
+        "M": -20.0,
+        "P": (50.0, -20.0),
+        "V": (60.0, 40.0),
+    }
     r = an.solve_prism(v)
     assert r["l1"] == pytest.approx((40 - 10 * math.sqrt(2)) / 2, abs=1e-12)
     assert r["l2"] == pytest.approx(20.0, abs=1e-12) and r["l4"] == pytest.approx(20.0, abs=1e-12)
@@ -158,12 +166,43 @@ def test_prism_by_hand() -> None:
     assert r["perimeter"] == pytest.approx(80.0, abs=1e-12)
 
 
+def test_prism_cut_by_a_general_plane_by_hand() -> None:
+    """Z = (X + Y)/2 + 5 (traces through M = (0, −10, 0), P = (60, −70, 0), V = (0, 70, 40)) on the
+    square prism about (30, 20) with r = 10: its vertices (30, 10), (40, 20), (30, 30), (20, 20)
+    are cut at 25, 35, 35, 25; the drafting, through the auxiliary elevation, reads the same."""
+    v = {"O": (30.0, 20.0), "r": 10.0, "H": 50.0, "n": 4, "M": -10.0, "P": (60.0, -70.0), "V": (70.0, 40.0)}
+    r = an.solve_prism(v)
+    for key, want in (("l1", 25.0), ("l2", 35.0), ("l3", 35.0), ("l4", 25.0)):
+        assert r[key] == pytest.approx(want, abs=1e-12), key
+    assert_results_match(BY_NAME["development-prism"], an.solve_prism, v, 1e-9)
+
+
+#: planes not ⊥ V: the edge view is an auxiliary elevation
+GENERAL = {
+    "prism": {"M": -24.0, "P": (60.0, -60.0), "V": (65.0, 44.5)},
+    "cylinder": {"M": -24.0, "P": (60.0, -60.0), "V": (65.0, 44.5)},
+    "pyramid": {"M": -12.0, "P": (70.0, -96.0), "V": (90.0, 25.5)},
+    "cone": {"M": -12.0, "P": (70.0, -96.0), "V": (90.0, 25.5)},
+}
+
+
+@pytest.mark.parametrize("solid", SOLIDS)
+def test_a_general_plane_is_drafted_in_an_auxiliary_elevation(solid: str) -> None:
+    c = BY_NAME[f"development-{solid}"]
+    assert c.solve is not None
+    v = {**c.defaults, **GENERAL[solid]}
+    assert_results_match(c, c.solve, v, 1e-9)
+    steps, _ = c.run(v, c.frame(v))
+    assert "aux" in {e.shape.view for e in elements(steps)}
+    assert verify(protocol_json(c, v)) == []
+
+
 def test_cone_by_hand() -> None:
     """r = 30, H = 40: the slant is 50 and the sector 360·30/50 = 216°; a plane through the
     contour generators' midpoints at the same height (Z = 20) would be horizontal, so cut by
     Z = (Y − M)/2 instead and check the left contour generator: from (Y 10, Z 0) to (40, 40), it
     meets Z = (Y + 10)/2 at t with 40t = (10 + 30t + 10)/2, t = 0.4: 0.4·50 = 20 below the cut."""
-    v = {"O": (50.0, 40.0), "r": 30.0, "H": 40.0, "n": 12, "M": -10.0, "V": (70.0, 40.0)}
+    v = {"O": (50.0, 40.0), "r": 30.0, "H": 40.0, "n": 12, "M": -10.0, "P": (60.0, -10.0), "V": (70.0, 40.0)}
     r = an.solve_cone(v)
     assert r["slant"] == pytest.approx(50.0, abs=1e-12)
     assert r["sector_deg"] == pytest.approx(216.0, abs=1e-12)
@@ -184,7 +223,7 @@ def test_the_drafted_development_reads_the_analytic_values(solid: str) -> None:
 def test_the_flat_cone_over_180_degrees_reads_its_sector() -> None:
     """H = 40, r = 30: θ = 216° (the protractor reads the reflex angle)."""
     c = BY_NAME["development-cone"]
-    v = {"O": (50.0, 40.0), "r": 30.0, "H": 40.0, "n": 12, "M": -10.0, "V": (70.0, 40.0)}
+    v = {"O": (50.0, 40.0), "r": 30.0, "H": 40.0, "n": 12, "M": -10.0, "P": (60.0, -10.0), "V": (70.0, 40.0)}
     assert c.solve is not None
     assert_results_match(c, c.solve, v, 1e-9)
 
@@ -229,7 +268,8 @@ def test_the_development_draws_fold_lines_and_a_glue_tab(solid: str) -> None:
     ("solid", "change", "words"),
     [
         ("prism", {"V": "80,0"}, "V lies on the ground line"),
-        ("prism", {"V": "-5,30"}, "profile plane"),  # Y_V = M
+        ("prism", {"V": "-5,30"}, "α is vertical"),  # Y_V = M
+        ("prism", {"P": "0,10"}, "P lies on the ground line"),
         ("prism", {"O": "20,40"}, "in front of the vertical plane"),
         ("prism", {"V": "80,200"}, "not between the base"),
         ("cone", {"M": "35"}, "not between the base"),

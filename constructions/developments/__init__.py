@@ -17,7 +17,9 @@ _CURVED = tuple(Result(f"l{i}", label=f"l{i}") for i in range(1, params.MAX_N + 
 #: the drawing fitted into the whole frame less the title block and a column 140 × 150 mm in a
 #: corner for the results table (and, on a worksheet's key, the answer table under it): the
 #: development needs the width at 1:1
-LAYOUT = Layout(sheet="A3", table_w=140.0, free=True, tall=False, table_h=150.0)
+LAYOUT = Layout(
+    sheet="A3", table_w=140.0, free=True, tall=False, table_h=150.0, plan_views=("plan", "aux", "true1")
+)
 SOURCE = "Monge, Géométrie descriptive (1799); Wellman, Technical Descriptive Geometry (1948), ch. 16"
 
 

@@ -3,7 +3,7 @@
 
 A base point P_i (i = 0 … n − 1) is O + r (−cos 2πi/n, … ) in the plan's turning sense: Y = Y_O +
 r cos(π + 2πi/n), X = X_O − r sin(π + 2πi/n) (counter-clockwise as seen in the plan, whose X
-runs down the sheet). α is Z = k (Y − M). Results, as the plate reads them:
+runs down the sheet). α is the plane of M, P, V. Results, as the plate reads them:
 
 - ``l1`` … ``ln``: the true length of edge (generator) i below the cut: the height of the cut
   point (prism, cylinder), or its distance from P_i along P_iS (pyramid, cone);
@@ -19,32 +19,27 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-from constructions.developments.validate import slope, validate
+from constructions.developments.validate import base_points as base_points_of
+from constructions.developments.validate import plane, validate
 from drafting import vec3 as v3
 
 
 def base_points(values: Mapping[str, Any]) -> list[tuple[float, float, float]]:
     """The base points P_i as 3D points."""
-    ox, oy = (float(t) for t in values["O"])
-    r, n = float(values["r"]), int(values["n"])
-    out = []
-    for i in range(n):
-        a = math.pi + 2 * math.pi * i / n
-        out.append((ox - r * math.sin(a), oy + r * math.cos(a), 0.0))
-    return out
+    n = int(values["n"])
+    return base_points_of(values, False)[:n]
 
 
 def cut_points(values: Mapping[str, Any], apex: bool) -> list[tuple[float, float, float]]:
     """Where α cuts the vertical edge over P_i, or the edge P_iS, as 3D points (line ∩ plane)."""
     ox, oy = (float(t) for t in values["O"])
-    h, m = float(values["H"]), float(values["M"])
-    k = slope(values)
-    n_vec = (0.0, -k, 1.0)  # α: −k Y + Z = −k M
+    h = float(values["H"])
+    M, n_vec = plane(values)
     out = []
     for p in base_points(values):
         top = (ox, oy, h) if apex else (p[0], p[1], h)
         d = v3.sub(top, p)
-        t = (-k * m - v3.dot(n_vec, p)) / v3.dot(n_vec, d)
+        t = v3.dot(n_vec, v3.sub(M, p)) / v3.dot(n_vec, d)
         out.append(v3.add(p, v3.mul(t, d)))
     return out
 

@@ -5,13 +5,14 @@ development of the part below the cut. The steps, as a textbook lays them out:
 1. the given data: the base in the plan (the polygon of n points on the circle of radius r, or
    the circle divided into n equal parts), the apex S at the height H, the edges (generators) in
    both views; α by its traces h_α and v_α;
-2. the true lengths by revolution about the axis: the edge (generator) SA through the base point
-   A on the frontal line through O′ is frontal, so S″A″ is its true length, and every other edge
-   (generator) revolves onto it; v_α cuts edge i in i″, and the horizontal through i″ meets S″A″
-   in i₀″, so |A″i₀″| is the true length below the cut;
-3. the section in the plan: i₀″ recalled to the frontal line in i₀′, turned back about O′ onto
-   the edge's plan: i′;
-4. the true shape of the section in an auxiliary view with its fold V/1 parallel to v_α;
+2. α edge-on (v_α in the elevation for α ⊥ V, else α₁ in an auxiliary elevation with its fold
+   x₁ ⊥ h_α, where the axis stays vertical) cuts edge i in i; the true lengths by revolution
+   about the axis: the edge (generator) SA whose plan is parallel to that view's fold (the
+   frontal one, in the elevation) shows in true length, and every other revolves onto it: the
+   level through i meets SA in i₀, so |Ai₀| is the true length below the cut;
+3. the section in the plan: i₀ recalled to the plan of SA, turned back about O′ onto the edge's
+   plan: i′; in the elevation at the height of i;
+4. the true shape of the section in an auxiliary view with its fold parallel to α's edge;
 5. the development: a sector about a point S of radius |S″A″|; the pyramid's base sides stepped
    round it with the compass (their chords are the sides), the cone's base arcs carried round it
    with the paper strip (:func:`drafting.developments.lay_off_arc`); on each radius the true
@@ -30,11 +31,14 @@ from typing import Any
 from constructions.developments.common import (
     base_name,
     begin,
+    edge_words,
     elevation_point,
     hidden_in_elevation,
+    in_edge_view,
     place_alpha,
     place_solid,
     right_of,
+    section_classes,
     true_shape,
 )
 from drafting import geometry as g
@@ -43,8 +47,8 @@ from drafting.developments import glue_tab, lay_off_arc
 from drafting.geometry import Line, Point
 from drafting.instruments import EXACT, Pencil
 from drafting.logbook import sweep
-from drafting.monge import MongeFrame, Proj
-from drafting.sections import beside
+from drafting.monge import MongeFrame
+from drafting.sections import beside, elevation_of, recall_to_plan
 from drafting.steps import LineClass, Step, readings
 
 C = LineClass
@@ -52,28 +56,28 @@ C = LineClass
 WORDS = {
     "pyramid": (
         "Given: the right pyramid on the regular {n}-gon A′B′… inscribed in the circle of radius r about O′, its "
-        "apex S at the height H; the plane α ⊥ V by its traces h_α and v_α.",
-        "True lengths by revolution about the axis: SA is frontal, S″A″ its true length, and every lateral edge "
-        "revolves onto it. v_α cuts the edges in 1″ … {n}″; the horizontal through i″ meets S″A″ in i₀″: "
-        "|A″i₀″| is edge i's true length below the cut.",
-        "The section in the plan: i₀″ recalled to the frontal line through O′ in i₀′, turned back about O′ onto "
-        "the edge's plan in i′.",
-        "The true shape of the section: an auxiliary view with its fold V/1 ∥ v_α; i₁ on the recall line through "
-        "i″, at the depth of i′ (from the plan) beyond the fold.",
-        "The development: the sector about S of radius |S″A″|; the base sides stepped round it with the compass; "
+        "apex S at the height H; the plane α by its traces h_α and v_α.",
+        "{edge} it cuts the edges in 1, 2, … {n}. True lengths by revolution about the axis: the edge SA whose "
+        "plan is parallel to that view's fold shows in true length there, and every lateral edge revolves onto "
+        "it: the level through i meets SA in i₀, and |Ai₀| is edge i's true length below the cut.",
+        "The section in the plan: i₀ recalled to the plan of SA, turned back about O′ onto the edge's plan in i′; "
+        "its elevation i″ at the height of i.",
+        "The true shape of the section: an auxiliary view with its fold ∥ α's edge; i₂ on the recall line "
+        "through i, at the distance of i′ from the edge view's fold, taken from the plan.",
+        "The development: the sector about S of radius |SA|; the base sides stepped round it with the compass; "
         "on each radius the true length below the cut laid off with the divider. The cut line 1 2 … 1, the edges "
         "as fold lines, a glue tab on the seam; the true lengths read with the scale.",
     ),
     "cone": (
         "Given: the cone of revolution on its base circle of radius r about O′, divided into {n} equal parts "
-        "1′ … {n}′, its apex S at the height H; the plane α ⊥ V by its traces h_α and v_α.",
-        "True lengths by revolution about the axis: the contour generator S1 is frontal, S″1″ its true length "
-        "(the slant), and every generator revolves onto it; the horizontal through each cut point on v_α meets "
-        "S″1″ where the generator's true length below the cut ends.",
-        "The section in the plan (an ellipse): each revolved cut point recalled to the frontal line through O′, "
-        "turned back about O′ onto its generator's plan.",
-        "The true shape of the section (an ellipse): an auxiliary view with its fold V/1 ∥ v_α; each point on the "
-        "recall line through its elevation, at the depth of its plan beyond the fold.",
+        "1′ … {n}′, its apex S at the height H; the plane α by its traces h_α and v_α.",
+        "{edge} it cuts the generators. True lengths by revolution about the axis: the contour generator of "
+        "that view shows in true length (the slant), and every generator revolves onto it: the level through "
+        "each cut point meets it where the generator's true length below the cut ends.",
+        "The section in the plan (an ellipse): each revolved cut point recalled to the contour generator's "
+        "plan, turned back about O′ onto its generator's plan; its elevation at its height.",
+        "The true shape of the section (an ellipse): an auxiliary view with its fold ∥ α's edge; each point on "
+        "the recall line through its edge-view point, at its plan's distance from the edge view's fold.",
         "The development: the sector about S of radius the slant; the base circle's {n} arcs carried round it "
         "with a paper strip; on each radius the generator's true length below the cut laid off with the divider. "
         "The cut line, a glue tab on the seam; the true lengths with the scale, the sector's angle with the "
@@ -104,42 +108,60 @@ def draft(
     for i in range(n):
         edges2.append(d.ruler(sol.elev[i], S2, C.CONSTRUCTION))
         edges1.append(d.ruler(sol.plan[i], S1, C.CONSTRUCTION))
-    alpha = place_alpha(d, frame, G)
+    alpha = place_alpha(d, frame, G, sol)
     done.append(d.step(1, words[0].format(n=n)))
 
-    # -- 2: the true lengths by revolution onto the frontal edge SA ---------------------------------
-    A2 = sol.elev[0]
-    true_line = d.ruler(A2, S2, C.GIVEN if curved else C.CONSTRUCTION)
-    cuts2, revolved = [], []
+    # -- 2: α edge-on; the true lengths by revolution onto the edge parallel to that view -------
+    ev = alpha.ev
+    if ev.is_elevation:  # SA is frontal: its elevation is its true length
+        A1, A2e, Se = sol.plan[0], sol.elev[0], S2
+        edges_e = edges2
+        along = sol.frontal
+    else:  # the edge whose plan is parallel to the fold x₁: in true length in the auxiliary view
+        Se = in_edge_view(d, frame, ev, S1, S2)
+        d.mark(Se, "S₁", C.GIVEN)
+        along = d.parallel(ev.view.fold_base, S1, C.CONSTRUCTION, draw=False)
+        A1 = d.intersect(along, sol.circle, nearest_to=sol.plan[0], cls=C.CONSTRUCTION)
+        A2e = in_edge_view(d, frame, ev, A1, frame.to_elev(d, A1, frame.ground_elev))
+        edges_e = []
+        for i in range(n):
+            b = in_edge_view(d, frame, ev, sol.plan[i], sol.elev[i])
+            edges_e.append(d.ruler(b, Se, C.AUXILIARY))
+    true_line = d.ruler(A2e, Se, C.GIVEN if curved and ev.is_elevation else C.CONSTRUCTION)
+    cuts_e, revolved = [], []
     for i in range(n):
         front = not hidden_in_elevation(sol, i)
-        K2 = d.intersect(
-            edges2[i], alpha.v, label=f"{i + 1}″" if front and not curved else None, cls=C.RESULT
-        )
-        if not curved:
-            d.segment(sol.elev[i], K2, C.GIVEN if front else C.HIDDEN)
-        level = d.parallel(frame.ground_elev, K2, C.CONSTRUCTION, reach=A2)
-        R2 = K2 if i == 0 else d.intersect(level, true_line, label=None if curved else f"{i + 1}₀″")
-        cuts2.append(K2)
-        revolved.append(R2)
-    if curved:  # the contour generators below the cut, the base, the section edge-on
+        label = f"{i + 1}″" if front and not curved and ev.is_elevation else None
+        Ke = d.intersect(edges_e[i], ev.edge, label=label, cls=C.RESULT if label else C.CONSTRUCTION)
+        level = d.parallel(ev.fold, Ke, C.CONSTRUCTION, reach=A2e)
+        on_true = ev.is_elevation and i == 0
+        Re = Ke if on_true else d.intersect(level, true_line, label=None if curved else f"{i + 1}₀")
+        cuts_e.append(Ke)
+        revolved.append(Re)
+    if curved and ev.is_elevation:  # the contour generators below the cut, the base, the section edge-on
         right = d.lay_off(sol.frontal, sol.O.plan, (sol.O.plan, sol.plan[0]), sign=-1.0)
         B2 = frame.to_elev(d, right, frame.ground_elev)
         other = d.ruler(B2, S2, C.GIVEN)
         KB = d.intersect(other, alpha.v)
-        d.segment(A2, B2, C.GIVEN)
-        d.segment(cuts2[0], KB, C.RESULT)
-    else:
-        low = min(cuts2, key=lambda p: p.x)
-        high = max(cuts2, key=lambda p: p.x)
+        d.segment(A2e, B2, C.GIVEN)
+        d.segment(cuts_e[0], KB, C.RESULT)
+    elif curved:  # the contour generators and the base in the elevation (the section comes in step 3)
+        right = d.lay_off(sol.frontal, sol.O.plan, (sol.O.plan, sol.plan[0]), sign=-1.0)
+        B2 = frame.to_elev(d, right, frame.ground_elev)
+        d.segment(sol.elev[0], B2, C.GIVEN)
+        d.ruler(sol.elev[0], S2, C.GIVEN)
+        d.ruler(B2, S2, C.GIVEN)
+    elif ev.is_elevation:
+        low = min(cuts_e, key=lambda p: p.x)
+        high = max(cuts_e, key=lambda p: p.x)
         d.segment(low, high, C.RESULT)
-    done.append(d.step(2, words[1].format(n=n)))
+    done.append(d.step(2, words[1].format(n=n, edge=edge_words(alpha))))
 
-    # -- 3: the section in the plan, by turning back about the axis -------------------------------
+    # -- 3: the section in the plan, by turning back about the axis, and in the elevation --------
     cuts1 = []
     for i in range(n):
-        R1 = frame.to_plan(d, revolved[i], sol.frontal)
-        if i == 0:
+        R1 = d.intersect(recall_to_plan(d, ev, revolved[i]), along)
+        if ev.is_elevation and i == 0:
             K1 = R1
         else:
             back = d.compass(S1, (S1, R1), draw=False)
@@ -154,12 +176,30 @@ def draft(
     else:
         for i in range(n):
             d.segment(cuts1[i], cuts1[(i + 1) % n], C.RESULT)
-    cuts = [Proj(p1, p2) for p1, p2 in zip(cuts1, cuts2, strict=True)]
+    if ev.is_elevation:
+        cuts2 = cuts_e
+    else:  # the elevation from the plan and the height in the edge view
+        cuts2 = []
+        for i in range(n):
+            front = not hidden_in_elevation(sol, i)
+            name = str(i + 1) if front and not curved else None
+            K2 = elevation_of(d, ev, cuts_e[i], cuts1[i], name, C.RESULT)
+            cuts2.append(K2)
+        kinds = section_classes(cuts1, sol.O.plan, True)
+        if curved:
+            french_curve(d, cuts2, closed=True, classes=kinds)
+        else:
+            for i in range(n):
+                d.segment(cuts2[i], cuts2[(i + 1) % n], kinds[i])
+    if not curved:
+        for i in range(n):
+            d.segment(sol.elev[i], cuts2[i], C.GIVEN if not hidden_in_elevation(sol, i) else C.HIDDEN)
     done.append(d.step(3, words[2].format(n=n)))
 
     # -- 4: the true shape -------------------------------------------------------------------------
-    names = [None if curved else f"{i + 1}₁" for i in range(n)]
-    shape = true_shape(d, frame, alpha, cuts, sol.O.elev, names)
+    names = [None if curved else f"{i + 1}₂" for i in range(n)]
+    away = in_edge_view(d, frame, ev, sol.O.plan, sol.O.elev)
+    shape = true_shape(d, frame, ev, cuts_e, cuts1, away, names)
     if curved:
         french_curve(d, shape, C.RESULT, closed=True)
     else:
@@ -168,11 +208,11 @@ def draft(
     done.append(d.step(4, words[3].format(n=n)))
 
     # -- 5: the development --------------------------------------------------------------------------
-    x = right_of([*shape, *sol.plan, *cuts2, alpha.V.elev, alpha.M.elev])
+    x = right_of(frame, [*shape, *sol.plan, *cuts_e, *cuts2, alpha.V.elev, alpha.M.elev])
     Sd = d.free(elevation_point(x, S2.y), label="S", cls=C.RESULT, draw=True)
     first = d.perpendicular(frame.ground_elev, Sd, C.CONSTRUCTION, draw=False)  # directed down
-    D = [d.lay_off(first, Sd, (S2, A2), label=base_name(0, curved), cls=C.RESULT)]
-    sector = d.compass(Sd, (S2, A2), draw=False)
+    D = [d.lay_off(first, Sd, (Se, A2e), label=base_name(0, curved), cls=C.RESULT)]
+    sector = d.compass(Sd, (Se, A2e), draw=False)
     for i in range(n):
         a, b = sol.plan[i], sol.plan[(i + 1) % n]
         name = base_name((i + 1) % n, curved)
@@ -191,7 +231,7 @@ def draft(
         radius = d.ruler(D[i], Sd, C.CONSTRUCTION)
         j = i % n
         E.append(
-            d.lay_off(radius, D[i], (A2, revolved[j]), label=None if curved else str(j + 1), cls=C.RESULT)
+            d.lay_off(radius, D[i], (A2e, revolved[j]), label=None if curved else str(j + 1), cls=C.RESULT)
         )
         seam = i in (0, n)
         d.segment(D[i], E[i], C.RESULT if seam else (C.CONSTRUCTION if curved else C.FOLD))

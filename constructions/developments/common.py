@@ -1,10 +1,15 @@
-"""What the four developments draw alike: the given solid and plane, the true shape of the section
-in an auxiliary view, and where the development goes on the sheet. Only drafting operations; this module
-never imports :mod:`constructions.developments.analytic`.
+"""What the four developments draw alike: the given solid and plane, the view that shows α
+edge-on, the true shape of the section, and where the development goes on the sheet. Only
+drafting operations; this module never imports :mod:`constructions.developments.analytic`.
 
-Labels: a base point A′ (plan), A″ (elevation); the cut point of its edge 1′, 1″; the revolved
-cut point 1₀″; in the true shape 1₁; in the development A, 1. The curved solids number their base's
-parts 1 … n and leave the elevation's points unlabelled.
+α is given by its traces (M, P on h_α, V on v_α). A plane ⊥ V (h_α ⊥ the ground line) is edge-on
+in the elevation: the edge view is the elevation, its fold the ground line. Any other α is
+edge-on in an auxiliary elevation with its fold x₁ ⊥ h_α (:func:`drafting.sections.edge_view`),
+where the solid keeps its vertical axis: the same construction runs in that view.
+
+Labels: a base point A′ (plan), A″ (elevation), A₁ (auxiliary elevation); the cut point of its
+edge 1′, 1″, 1₁; the revolved cut point 1₀; in the true shape 1₂; in the development A, 1. The
+curved solids number their base's parts 1 … n and leave the other views' points unlabelled.
 """
 
 from __future__ import annotations
@@ -15,16 +20,21 @@ from typing import Any
 from drafting.conics import divide_circle
 from drafting.geometry import Circle, Line, Point
 from drafting.instruments import Drafter, GivenValue, Pencil
-from drafting.monge import ELEVATION, MongeFrame, Proj, aux_view, project
+from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, Traces, aux_view, project
 from drafting.record import record
+from drafting.sections import EdgeView, GivenPlane, edge_view_clear_of, is_frontal_projecting, to_edge
 from drafting.steps import LineClass
 
 C = LineClass
 
-#: sheet mm between the drawing so far and the development
-GAP_MM = 15.0
-#: sheet mm between v_α and the fold of the true shape's auxiliary view
-FOLD_GAP_MM = 10.0
+# The gaps are model lengths (sheet mm at 1:1), so that the whole drawing scales with the scale:
+# the layout fits it at one scale and predicts it at the others.
+#: between the drawing so far and the development
+GAP = 15.0
+#: between α's edge and the fold of the true shape's auxiliary view
+FOLD_GAP = 10.0
+#: between the base circle and the fold x₁ of the auxiliary edge view
+EDGE_GAP = 12.0
 
 LETTERS = "ABCDEFGHIJKL"
 
@@ -36,20 +46,22 @@ def base_name(i: int, curved: bool) -> str:
 
 @record
 class Given:
-    """The given data: base centre (X, Y), r, H, n, and α by M and V = (Y, Z)."""
+    """The given data: base centre (X, Y), r, H, n, and α by M, P = (X, Y) and V = (Y, Z)."""
 
     O: tuple[float, float]
     r: float
     H: float
     n: int
     m: float
+    P: tuple[float, float]
     V: tuple[float, float]
 
     @classmethod
     def from_values(cls, v: Mapping[str, Any]) -> Given:
         ox, oy = (float(t) for t in v["O"])
+        px, py = (float(t) for t in v["P"])
         vy, vz = (float(t) for t in v["V"])
-        return cls((ox, oy), float(v["r"]), float(v["H"]), int(v["n"]), float(v["M"]), (vy, vz))
+        return cls((ox, oy), float(v["r"]), float(v["H"]), int(v["n"]), float(v["M"]), (px, py), (vy, vz))
 
 
 @record
@@ -70,12 +82,15 @@ class Solid:
 
 @record
 class Plane:
-    """α as drawn: M and V, the traces v_α (elevation) and h_α (plan)."""
+    """α as drawn: M, P (plan only) and V, the traces v_α (elevation) and h_α (plan), and the
+    view that shows it edge-on."""
 
     M: Proj
+    P: Point
     V: Proj
     v: Line
     h: Line
+    ev: EdgeView
 
 
 def begin(values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil) -> tuple[Given, Drafter]:
@@ -85,7 +100,7 @@ def begin(values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil) -> tuple
     d = Drafter(pencil)
     d.datum("r", G.r)
     d.datum("H", G.H)
-    ys = [G.O[1] - G.r, G.O[1] + G.r, G.m, G.V[0]]
+    ys = [G.O[1] - G.r, G.O[1] + G.r, G.m, G.V[0], G.P[1]]
     frame.draw(d, min(ys) - 0.3 * G.r, max(ys) + 0.3 * G.r)
     return G, d
 
@@ -111,13 +126,36 @@ def place_solid(d: Drafter, frame: MongeFrame, G: Given, curved: bool, top: str)
     return Solid(O, circle, frontal, tuple(plan), elev, axis, T)
 
 
-def place_alpha(d: Drafter, frame: MongeFrame, G: Given) -> Plane:
-    """α by its traces: M and V placed, v_α = M″V″, h_α ⊥ the ground line at M′."""
+def place_alpha(d: Drafter, frame: MongeFrame, G: Given, sol: Solid) -> Plane:
+    """α by its traces: M, P′ and V placed, h_α = M′P′, v_α = M″V″; the edge view: the elevation
+    for α ⊥ V, else an auxiliary elevation with its fold ⊥ h_α, clear of the base."""
     M = frame.place(d, (0.0, G.m, 0.0), "M")
+    d.datum("P", (G.P[0], G.P[1], 0.0))
+    s = frame.scale
+    P = d.place(frame.x0 + G.P[1] / s, frame.y_plan + G.P[0] / s, PLAN, "P′", C.GIVEN, given="P")
     V = frame.place(d, (0.0, G.V[0], G.V[1]), "V")
+    h = d.ruler(M.plan, P, C.GIVEN, "h_α")
     v = d.ruler(M.elev, V.elev, C.GIVEN, "v_α")
-    h = d.perpendicular(frame.ground_plan, M.plan, C.GIVEN, "h_α")
-    return Plane(M, V, v, h)
+    given = GivenPlane(Traces(h, v), M, Proj(P, M.elev), V)
+    if is_frontal_projecting(frame, given.traces):
+        ev = edge_view_clear_of(d, frame, given, sol.O.plan, sol.frontal, 0.0)
+    else:
+        sym = d.perpendicular(h, sol.O.plan, C.AXIS)  # the plan of α's plane of symmetry through the axis
+        ev = edge_view_clear_of(d, frame, given, sol.O.plan, sym, (G.r + EDGE_GAP) / s)
+    return Plane(M, P, V, v, h, ev)
+
+
+def in_edge_view(d: Drafter, frame: MongeFrame, ev: EdgeView, plan: Point, elev: Point) -> Point:
+    """A point of the base (on H) or of the axis in the edge view: its elevation, or its
+    projection into the auxiliary elevation."""
+    return elev if ev.is_elevation else to_edge(d, ev, Proj(plan, elev))
+
+
+def edge_words(alpha: Plane) -> str:
+    """How α is seen edge-on, in words."""
+    if alpha.ev.is_elevation:
+        return "α ⊥ V shows edge-on in the elevation: v_α"
+    return "α shows edge-on as α₁ in the auxiliary elevation with its fold x₁ ⊥ h_α, where the axis stays vertical:"
 
 
 def hidden_in_elevation(sol: Solid, i: int) -> bool:
@@ -133,37 +171,54 @@ def hidden_in_elevation(sol: Solid, i: int) -> bool:
 def true_shape(
     d: Drafter,
     frame: MongeFrame,
-    alpha: Plane,
-    cuts: Sequence[Proj],
+    ev: EdgeView,
+    edge_points: Sequence[Point],
+    plans: Sequence[Point],
     away: Point,
     labels: Sequence[str | None],
 ) -> list[Point]:
-    """The section's points in an auxiliary view with its fold V/1 parallel to v_α, on the side
-    away from ``away`` (the solid), ``FOLD_GAP`` from v_α: each on the recall line ⊥ the fold
-    through its elevation, at its depth X (from the plan) beyond the fold — the true shape."""
-    K0 = cuts[0].elev
-    normal = d.perpendicular(alpha.v, K0, draw=False)
-    ahead = 1.0 if alpha.v.side(normal.at(normal.param(K0) + 1.0)) > 0 else -1.0
-    side = -1.0 if alpha.v.side(away) > 0 else 1.0
-    F = d.lay_off(normal, K0, side * ahead * FOLD_GAP_MM, free=True)
-    fold = d.parallel(alpha.v, F, C.REFERENCE, draw=False)
-    new = aux_view("aux", frame.elevation, fold.p, fold.q, away_from=away)
+    """The section's points in an auxiliary view with its fold parallel to α's edge (in the edge
+    view ``ev``), on the side away from ``away`` (the solid in that view), ``FOLD_GAP`` from
+    the edge: each on the recall line ⊥ the fold through its edge-view point, at its distance
+    from the edge view's fold in the view before (the plan's depth, from the plan) — the true
+    shape."""
+    edge = ev.edge
+    K0 = edge_points[0]
+    normal = d.perpendicular(edge, K0, draw=False)
+    ahead = 1.0 if edge.side(normal.at(normal.param(K0) + 1.0)) > 0 else -1.0
+    side = -1.0 if edge.side(away) > 0 else 1.0
+    F = d.lay_off(normal, K0, side * ahead * FOLD_GAP / frame.scale, free=True)
+    fold = d.parallel(edge, F, C.REFERENCE, draw=False)
+    name = "true" if ev.is_elevation else "true1"  # from the elevation, or from the plan's aux view
+    base = frame.elevation if ev.is_elevation else ev.view
+    new = aux_view(name, base, fold.p, fold.q, away_from=away)
     out = [
-        project(d, new, frame.elevation, K.elev, K.plan, label, C.RESULT if label else C.CONSTRUCTION)
-        for K, label in zip(cuts, labels, strict=True)
+        project(d, new, base, k, p, label, C.RESULT if label else C.CONSTRUCTION)
+        for k, p, label in zip(edge_points, plans, labels, strict=True)
     ]
-    ts = sorted(fold.param(K.elev) for K in cuts)
+    ts = sorted(fold.param(k) for k in edge_points)
     a = d.free(fold.at(ts[0] - 8.0), on=fold)
     b = d.free(fold.at(ts[-1] + 8.0), on=fold)
-    d.segment(a, b, C.REFERENCE, "V/1")
+    d.segment(a, b, C.REFERENCE, "V/2" if ev.is_elevation else "1/2")
     return out
 
 
-def right_of(points: Sequence[Point]) -> float:
-    """The sheet x beyond which the development is drawn: GAP_MM right of ``points``."""
-    return max(p.x for p in points) + GAP_MM
+def right_of(frame: MongeFrame, points: Sequence[Point]) -> float:
+    """The sheet x beyond which the development is drawn: ``GAP`` right of ``points``."""
+    return max(p.x for p in points) + GAP / frame.scale
 
 
 def elevation_point(x: float, y: float) -> Point:
     """A sheet point of the elevation (for a free point's position)."""
     return Point(x, y, ELEVATION)
+
+
+def section_classes(points: Sequence[Point], centre: Point, closed: bool) -> list[LineClass]:
+    """The section's spans in the elevation, visible or hidden: a span is hidden where both its
+    ends lie behind the frontal plane through the axis (their plans above the plan of the axis
+    on the sheet, X less than the axis's)."""
+    tol = 1e-9 * max(1.0, abs(centre.x), abs(centre.y))
+    m = len(points)
+    count = m if closed else m - 1
+    back = [p.y < centre.y - tol for p in points]
+    return [C.HIDDEN if back[i] and back[(i + 1) % m] else C.RESULT for i in range(count)]

@@ -8,9 +8,10 @@ is the regular n-gon inscribed in that circle, one vertex on the frontal line th
 −Y side), the height H (of the prism or cylinder; of the apex above O for the pyramid and cone);
 n sides, or n equal parts of the base circle for the cylinder and the cone.
 
-The plane α: its traces meet the ground line in M = (0, M, 0); V = (0, Y, Z) is a second point
-of the vertical trace v_α; the horizontal trace h_α is the perpendicular to the ground line at M
-(α ⊥ V, so that the elevation shows α edge-on as v_α, as the textbooks' development problems do).
+The plane α by its traces: they meet the ground line in M = (0, M, 0); P = (X, Y, 0) is a second
+point of the horizontal trace h_α, V = (0, Y, Z) one of the vertical trace v_α. With Y_P = M, h_α ⊥
+the ground line: α ⊥ V shows edge-on in the elevation as v_α, the textbooks' usual case (the
+defaults); any other α is shown edge-on in an auxiliary elevation with its fold ⊥ h_α.
 """
 
 from __future__ import annotations
@@ -64,6 +65,13 @@ def specs(
         Spec("H", "float", h, f"height {top}", check=positive),
         Spec("n", "int", n, parts, check=whole_range(n_lo, n_hi)),
         Spec("M", "float", m, "Y of the point M where the traces h_α and v_α meet the ground line"),
+        Spec(
+            "P",
+            "vector",
+            (60.0, m),
+            "a second point (X, Y) of the horizontal trace h_α (Z = 0); Y = M: α is ⊥ V (frontal-projecting)",
+            size=2,
+        ),
         Spec(
             "V",
             "vector",

@@ -1,11 +1,12 @@
 """Random well-conditioned data for the developments (worksheets, property tests): a solid of a
-size that keeps its development on an A3 sheet at 1:1, and α through two chosen cut points on
-the contour edges (generators) of the elevation, rising or falling, clear of the base and the top
-(apex), never near horizontal. Values that fail validation or do not fit A3 at 1:1 are drawn
+size that keeps its development on an A3 sheet at 1:1, and α through a point of its axis, half
+of them ⊥ V, the others turned 20°–55° from it, rising either way, clear of the base and the
+top (apex), never near horizontal. Values that fail validation or do not fit A3 at 1:1 are drawn
 again."""
 
 from __future__ import annotations
 
+import math
 import random
 from typing import Any
 
@@ -19,19 +20,31 @@ def _draw(rng: random.Random, solid: str) -> dict[str, Any] | None:
     h = round(rng.uniform(max(55.0, 1.6 * r), 90.0), 1)
     o = (round(rng.uniform(r + 5.0, r + 25.0), 1), round(rng.uniform(0.0, 50.0), 1))
     n = rng.choice((8, 12, 16)) if curved else rng.randint(3, 8)
-    y_l, y_r = o[1] - r, o[1] + r
-    if apex:
-        t_l, t_r = rng.uniform(0.12, 0.6), rng.uniform(0.12, 0.6)
-        p1, p2 = (y_l + t_l * r, t_l * h), (y_r - t_r * r, t_r * h)
-    else:
-        p1, p2 = (y_l, rng.uniform(0.12, 0.85) * h), (y_r, rng.uniform(0.12, 0.85) * h)
-    k = (p2[1] - p1[1]) / (p2[0] - p1[0])
-    if abs(k) < 0.2:
+    # α through a point of the axis, rising along (gx, gy) at the slope g: half ⊥ V (gx = 0)
+    frontal = rng.random() < 0.5
+    phi = 0.0 if frontal else math.radians(rng.uniform(20.0, 55.0)) * rng.choice((-1.0, 1.0))
+    gx, gy = math.sin(phi), math.cos(phi) * rng.choice((-1.0, 1.0))
+    z0 = rng.uniform(0.3, 0.55) * h
+    reach = (0.75 if apex else 0.88) * h - z0  # how far the cut may rise over the base's radius
+    g = rng.uniform(0.25, 1.0) * min(reach, z0 - 0.12 * h) / r
+    if g < 0.2:
         return None
-    m = round(p1[0] - p1[1] / k, 1)
-    vy = round(max(p1[0], p2[0]) + 15.0 if k > 0 else min(p1[0], p2[0]) - 15.0, 1)
-    vz = round(k * (vy - m), 1)
-    return {"O": o, "r": r, "H": h, "n": n, "M": m, "V": (vy, vz)}
+    x0, y0 = o
+    m = y0 + (-z0 / g + x0 * gx) / gy
+    x_p = round(x0 + 30.0, 1)
+    y_p = m if frontal else y0 + (-z0 / g - (x_p - x0) * gx) / gy
+    y_v = y0 + 1.5 * r * (1.0 if gy > 0 else -1.0)
+    z_v = z0 + g * (-x0 * gx + (y_v - y0) * gy)
+    m = round(m, 1)
+    return {
+        "O": o,
+        "r": r,
+        "H": h,
+        "n": n,
+        "M": m,
+        "P": (x_p, m if frontal else round(y_p, 1)),
+        "V": (round(y_v, 1), round(z_v, 1)),
+    }
 
 
 def sample(rng: random.Random, solid: str) -> dict[str, Any]:

@@ -4,11 +4,13 @@ development of the part below the cut. The steps, as a textbook lays them out:
 
 1. the given data: the base in the plan (the circle divided into n equal parts, or the polygon
    of its n points), the solid's elevation, α by its traces h_α and v_α;
-2. the section: v_α cuts the edges (generators) in the elevation in 1″ … n″; the vertical
-   edges are frontal, so the elevation shows their parts below the cut in true length; the
-   section's plan is the base;
-3. the true shape of the section in an auxiliary view with its fold V/1 parallel to v_α: each
-   point i₁ on the recall line through i″, at its depth (taken from the plan) beyond the fold;
+2. the section: α edge-on (v_α in the elevation for α ⊥ V, else α₁ in an auxiliary elevation
+   with its fold x₁ ⊥ h_α) cuts the edges (generators) in 1, 2, … n, recalled to the elevation
+   at their heights; the vertical edges are frontal, so the elevation shows their parts below
+   the cut in true length; the section's plan is the base;
+3. the true shape of the section in an auxiliary view with its fold parallel to α's edge: each
+   point i₂ on the recall line through its edge-view point, at its distance from the edge view's
+   fold in the plan beyond the new fold;
 4. the development: the stretch-out line is the ground line produced; the base's sides laid off
    on it with the divider (prism), or the base circle's arcs carried with the paper strip
    (cylinder, :func:`drafting.developments.lay_off_arc`); at each point the edge (generator)
@@ -29,11 +31,14 @@ from constructions.developments.common import (
     Solid,
     base_name,
     begin,
+    edge_words,
     elevation_point,
     hidden_in_elevation,
+    in_edge_view,
     place_alpha,
     place_solid,
     right_of,
+    section_classes,
     true_shape,
 )
 from drafting.conics import french_curve
@@ -41,6 +46,7 @@ from drafting.developments import glue_tab, lay_off_arc
 from drafting.geometry import Point
 from drafting.instruments import EXACT, Drafter, Pencil
 from drafting.monge import MongeFrame, Proj
+from drafting.sections import elevation_of, to_edge
 from drafting.steps import LineClass, Step, readings
 
 C = LineClass
@@ -49,10 +55,11 @@ WORDS = {
     "prism": (
         "Given: the right prism on its base, the regular {n}-gon A′B′… inscribed in the circle of radius r about "
         "O′, its edges of height H; the plane α ⊥ V by its traces h_α and v_α.",
-        "v_α cuts the edges in 1″ … {n}″. The edges are vertical, hence frontal: the elevation shows their parts "
-        "below the cut in true length. The section's plan is the base polygon.",
-        "The true shape of the section: an auxiliary view with its fold V/1 ∥ v_α; i₁ on the recall line "
-        "through i″, at the depth of i′ (from the plan) beyond the fold.",
+        "{edge} cuts the edges in 1, 2, … {n}, recalled to the elevation at their heights. The edges are "
+        "vertical, hence frontal: the elevation shows their parts below the cut in true length. The section's "
+        "plan is the base polygon.",
+        "The true shape of the section: an auxiliary view with its fold ∥ α's edge; i₂ on the recall line "
+        "through i's edge-view point, at the distance of i′ from that view's fold, taken from the plan.",
         "The development: the ground line produced is the stretch-out line; the sides AB, BC, … laid off on it "
         "with the divider; at each point the edge erected and the height of its cut point carried across from "
         "the elevation. The cut line 1 2 … 1, the edges as fold lines, a glue tab on the seam; the true lengths "
@@ -61,10 +68,11 @@ WORDS = {
     "cylinder": (
         "Given: the cylinder of revolution on its base circle of radius r about O′, divided into {n} equal parts "
         "1′ … {n}′, its generators of height H; the plane α ⊥ V by its traces h_α and v_α.",
-        "v_α cuts the generators in the elevation; they are vertical, hence frontal: the elevation shows their "
-        "parts below the cut in true length. The section's plan is the base circle.",
-        "The true shape of the section (an ellipse): an auxiliary view with its fold V/1 ∥ v_α; each point on "
-        "the recall line through its elevation, at the depth of its plan beyond the fold.",
+        "{edge} cuts the generators, recalled to the elevation at their heights; they are vertical, hence "
+        "frontal: the elevation shows their parts below the cut in true length. The section's plan is the base "
+        "circle.",
+        "The true shape of the section (an ellipse): an auxiliary view with its fold ∥ α's edge; each point "
+        "on the recall line through its edge-view point, at its plan's distance from that view's fold.",
         "The development: the ground line produced is the stretch-out line; the base circle's {n} arcs carried "
         "onto it with a paper strip (rectified, so that the width is the circumference); at each point the "
         "generator erected and its cut height carried across from the elevation. The cut line, a glue tab on "
@@ -73,37 +81,70 @@ WORDS = {
 }
 
 
-def _section(d: Drafter, frame: MongeFrame, sol: Solid, alpha: Plane, curved: bool) -> list[Proj]:
-    """The cut points of the edges (generators) in the elevation, on v_α; their plans are the
-    base points. Draws the edges below the cut (hidden behind the solid) and, thin, above."""
-    cuts = []
-    top_level = d.parallel(frame.ground_elev, sol.top, C.CONSTRUCTION, draw=False)
+def _section(
+    d: Drafter, frame: MongeFrame, sol: Solid, alpha: Plane, curved: bool
+) -> tuple[list[Proj], list[Point]]:
+    """The cut points of the edges (generators): in the edge view on α's edge, then in the
+    elevation on the edge's recall line at that height; their plans are the base points. Draws
+    the edges below the cut (hidden behind the solid) and, thin, above. Returns the cut points
+    (plan, elevation) and their edge-view points."""
+    ev = alpha.ev
+    cuts, edge_points = [], []
+    T1 = in_edge_view(d, frame, ev, sol.O.plan, sol.top)
+    top_level = d.parallel(ev.fold, T1, C.CONSTRUCTION, draw=False)
+    top_elev = d.parallel(frame.ground_elev, sol.top, C.CONSTRUCTION, draw=False)
     for i, (p1, p2) in enumerate(zip(sol.plan, sol.elev, strict=True)):
-        edge = frame.recall(d, p1)
         front = not hidden_in_elevation(sol, i)
-        K2 = d.intersect(edge, alpha.v, label=f"{i + 1}″" if front and not curved else None, cls=C.RESULT)
+        label = f"{i + 1}″" if front and not curved else None
+        if ev.is_elevation:
+            edge = frame.recall(d, p1)
+            K1 = K2 = d.intersect(edge, alpha.v, label=label, cls=C.RESULT)
+        else:
+            b1 = to_edge(d, ev, Proj(p1, p2))
+            edge = d.perpendicular(ev.fold, b1, C.AUXILIARY, draw=False)  # the vertical edge, in the aux view
+            K1 = d.intersect(edge, ev.edge, cls=C.CONSTRUCTION)
+            d.segment(b1, K1, C.AUXILIARY)
+            K2 = elevation_of(d, ev, K1, p1, None, C.RESULT)
+            if label:
+                d.mark(K2, label, C.RESULT)
         top = d.intersect(edge, top_level)
+        d.segment(K1, top, C.CONSTRUCTION)
+        if not ev.is_elevation:
+            d.segment(K2, d.intersect(frame.recall(d, p1), top_elev), C.CONSTRUCTION)
         below = C.GIVEN if front else C.HIDDEN
         d.segment(p2, K2, C.CONSTRUCTION if curved else below)
-        d.segment(K2, top, C.CONSTRUCTION)
         cuts.append(Proj(p1, K2))
-    return cuts
+        edge_points.append(K1)
+    return cuts, edge_points
 
 
-def _contour(d: Drafter, frame: MongeFrame, sol: Solid, alpha: Plane) -> None:
+def _contour(d: Drafter, frame: MongeFrame, sol: Solid, alpha: Plane, cuts: list[Proj]) -> None:
     """A cylinder's elevation: the base on the ground line between its contour generators, and
-    those up to the cut (wide), the top thin; the section edge-on on v_α."""
+    those up to the cut (wide); the section edge-on on v_α, or its ellipse through the cut
+    points, dashed behind the frontal plane through the axis."""
     left = d.lay_off(sol.frontal, sol.O.plan, (sol.O.plan, sol.plan[0]), sign=1.0)
     right = d.lay_off(sol.frontal, sol.O.plan, (sol.O.plan, sol.plan[0]), sign=-1.0)
     ends = []
     for p in (left, right):
         gen = frame.recall(d, p)
         foot = d.intersect(gen, frame.ground_elev)
-        K2 = d.intersect(gen, alpha.v)
-        d.segment(foot, K2, C.GIVEN)
+        K2 = d.intersect(gen, alpha.v) if alpha.ev.is_elevation else None
         ends.append((foot, K2))
     d.segment(ends[0][0], ends[1][0], C.GIVEN)
-    d.segment(ends[0][1], ends[1][1], C.RESULT)
+    if alpha.ev.is_elevation:
+        for foot, K2 in ends:
+            assert K2 is not None
+            d.segment(foot, K2, C.GIVEN)
+        assert ends[0][1] is not None and ends[1][1] is not None
+        d.segment(ends[0][1], ends[1][1], C.RESULT)
+        return
+    n = len(cuts)
+    tops = (cuts[0].elev, cuts[n // 2].elev if n % 2 == 0 else None)  # the contour parts' cut points
+    top_level = d.parallel(frame.ground_elev, sol.top, draw=False)
+    for p, (foot, _), top in zip((left, right), ends, tops, strict=True):
+        d.segment(foot, top if top is not None else d.intersect(frame.recall(d, p), top_level), C.GIVEN)
+    pts = [K.elev for K in cuts]
+    french_curve(d, pts, closed=True, classes=section_classes([K.plan for K in cuts], sol.O.plan, True))
 
 
 def draft(
@@ -122,24 +163,30 @@ def draft(
     if not curved:
         for i in range(n):
             d.segment(sol.plan[i], sol.plan[(i + 1) % n], C.GIVEN)
-    alpha = place_alpha(d, frame, G)
+    alpha = place_alpha(d, frame, G, sol)
     done.append(d.step(1, words[0].format(n=n)))
 
-    # -- 2: the section in the elevation; the edges below it in true length ------------------------
-    cuts = _section(d, frame, sol, alpha, curved)
+    # -- 2: the section in the edge view and the elevation; the edges below it in true length ---
+    cuts, edge_points = _section(d, frame, sol, alpha, curved)
     if curved:
-        _contour(d, frame, sol, alpha)
-    else:
+        _contour(d, frame, sol, alpha, cuts)
+    elif alpha.ev.is_elevation:
         low = min(cuts, key=lambda K: K.elev.x)
         high = max(cuts, key=lambda K: K.elev.x)
         d.segment(low.elev, high.elev, C.RESULT)
+    else:
+        kinds = section_classes([K.plan for K in cuts], sol.O.plan, True)
+        for i in range(n):
+            d.segment(cuts[i].elev, cuts[(i + 1) % n].elev, kinds[i])
+    if not curved:
         for i in range(n):  # the section's plan: the base polygon, its vertices the cut points
             d.mark(sol.plan[i], None, C.RESULT)
-    done.append(d.step(2, words[1].format(n=n)))
+    done.append(d.step(2, words[1].format(n=n, edge=edge_words(alpha))))
 
-    # -- 3: the true shape in an auxiliary view ∥ v_α-----------------------------------------------
-    names = [None if curved else f"{i + 1}₁" for i in range(n)]
-    shape = true_shape(d, frame, alpha, cuts, sol.O.elev, names)
+    # -- 3: the true shape in an auxiliary view ∥ α's edge ----------------------------------------
+    names = [None if curved else f"{i + 1}₂" for i in range(n)]
+    away = in_edge_view(d, frame, alpha.ev, sol.O.plan, sol.O.elev)
+    shape = true_shape(d, frame, alpha.ev, edge_points, [K.plan for K in cuts], away, names)
     if curved:
         french_curve(d, shape, C.RESULT, closed=True)
     else:
@@ -149,7 +196,9 @@ def draft(
 
     # -- 4: the development --------------------------------------------------------------------------
     ground = frame.ground_elev
-    x = right_of([*shape, *sol.plan, *(K.elev for K in cuts), alpha.V.elev, alpha.M.elev])
+    x = right_of(
+        frame, [*shape, *sol.plan, *edge_points, *(K.elev for K in cuts), alpha.V.elev, alpha.M.elev]
+    )
     D = [
         d.free(
             elevation_point(x, ground.p.y),

@@ -2,9 +2,10 @@
 named :class:`ParamError`. Pure Python (no numpy, no analytic module): ``monge solve`` and
 ``monge build`` call it before anything heavy is imported.
 
-The cut heights here are the textbook's: α ⊥ V, so a point of α at Y has Z = k (Y − M) with
-k = Z_V / (Y_V − M); a vertical edge at Y is cut at that height, an edge from a base point at Y
-to the apex at the parameter t = k (Y − M) / (H − k (Y_O − Y)) (0 at the base, 1 at the apex).
+α is the plane through M = (0, M, 0), P = (X, Y, 0) and V = (0, Y, Z), its normal n = (P − M) ×
+(V − M) turned up. A vertical edge over (X, Y) is cut at the height z = −(n_X X + n_Y (Y − M)) /
+n_Z; an edge from a base point B to the apex S at the parameter t = n·(M − B) / n·(S − B) (0 at
+the base, 1 at the apex).
 """
 
 from __future__ import annotations
@@ -13,43 +14,73 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
+from drafting import vec3 as v3
 from drafting.errors import ParamError
+from drafting.vec3 import Vec3
 
 
-def slope(values: Mapping[str, Any]) -> float:
-    """k of v_α: Z = k (Y − M)."""
+def plane(values: Mapping[str, Any]) -> tuple[Vec3, Vec3]:
+    """α as (M, n): a point and its unit normal, pointing up."""
+    m = float(values["M"])
+    px, py = (float(t) for t in values["P"])
     vy, vz = (float(t) for t in values["V"])
-    return vz / (vy - float(values["M"]))
+    M = (0.0, m, 0.0)
+    n = v3.unit(v3.cross(v3.sub((px, py, 0.0), M), v3.sub((0.0, vy, vz), M)))
+    return M, (n if n[2] > 0 else v3.mul(-1.0, n))
 
 
-def base_ys(values: Mapping[str, Any], curved: bool) -> list[float]:
-    """The Y of the base points to be cut: the n vertices (or parts) from the −Y end of the frontal
-    line through O counter-clockwise as seen in the plan; for a curved solid also its two contour
-    points, where the section reaches furthest."""
+def base_points(values: Mapping[str, Any], curved: bool) -> list[Vec3]:
+    """The base points to be cut: the n vertices (or parts) from the −Y end of the frontal line
+    through O counter-clockwise as seen in the plan (whose X runs down the sheet); for a curved
+    solid also the ends of its diameter along α's line of steepest slope, where the section
+    reaches highest and lowest."""
     r, n = float(values["r"]), int(values["n"])
-    oy = float(values["O"][1])
-    ys = [oy + r * math.cos(math.pi + 2 * math.pi * i / n) for i in range(n)]
-    return [*ys, oy - r, oy + r] if curved else ys
+    ox, oy = (float(t) for t in values["O"])
+    out = []
+    for i in range(n):
+        a = math.pi + 2 * math.pi * i / n
+        out.append((ox - r * math.sin(a), oy + r * math.cos(a), 0.0))
+    if curved:
+        _, nrm = plane(values)
+        gx, gy = nrm[0], nrm[1]
+        k = math.hypot(gx, gy)
+        if k > 0:
+            out += [(ox + s * r * gx / k, oy + s * r * gy / k, 0.0) for s in (1.0, -1.0)]
+    return out
 
 
 def check_plane(values: Mapping[str, Any]) -> None:
-    """α by its traces: not the horizontal plane, not a profile plane."""
+    """α by its traces: h_α and v_α leave the ground line, and α is not vertical."""
+    px, _ = values["P"]
     vy, vz = values["V"]
     m = values["M"]
+    if px == 0:
+        raise ParamError("P", values["P"], "P lies on the ground line (X = 0): h_α must leave it; give X ≠ 0")
     if vz == 0:
         raise ParamError("V", values["V"], "V lies on the ground line (Z = 0): v_α must leave it; give Z ≠ 0")
     if vy == m:
         raise ParamError(
             "V",
             values["V"],
-            f"α is a profile plane (v_α ⊥ the ground line at Y = {m:g}): it cuts no edge at a slant; give V a Y other than M",
+            f"α is vertical (v_α ⊥ the ground line at Y = {m:g}): it cuts no edge at a slant; give V a Y other than M",
         )
+
+
+def cut(values: Mapping[str, Any], b: Vec3, apex: bool) -> float:
+    """The height Z at which α cuts the edge (generator) from base point ``b``."""
+    M, n = plane(values)
+    ox, oy = (float(t) for t in values["O"])
+    h = float(values["H"])
+    top = (ox, oy, h) if apex else (b[0], b[1], h)
+    den = v3.dot(n, v3.sub(top, b))
+    t = v3.dot(n, v3.sub(M, b)) / den if den != 0 else math.inf
+    return t * h
 
 
 def validate(values: Mapping[str, Any], solid: str) -> None:
     """The solid stands on H in front of V, and α cuts every edge (generator) between its base and
     its top (apex), so that the part below the cut is one piece with the whole section on it."""
-    ox, oy = (float(t) for t in values["O"])
+    ox, _ = (float(t) for t in values["O"])
     r, h = float(values["r"]), float(values["H"])
     if not ox > r:
         raise ParamError(
@@ -58,23 +89,16 @@ def validate(values: Mapping[str, Any], solid: str) -> None:
             f"the base must lie in front of the vertical plane: X_O = {ox:g} must exceed r = {r:g}",
         )
     check_plane(values)
-    k = slope(values)
-    m = float(values["M"])
     apex = solid in ("pyramid", "cone")
     curved = solid in ("cylinder", "cone")
     what = "generator" if curved else "edge"
-    for y in base_ys(values, curved):
-        if apex:
-            den = h - k * (oy - y)
-            t = k * (y - m) / den if den > 0 else -1.0
-            z = t * h
-        else:
-            z = k * (y - m)
+    for b in base_points(values, curved):
+        z = cut(values, b, apex)
         if not 0 < z < h:
             raise ParamError(
                 "V",
                 values["V"],
-                f"α cuts the {what} at Y = {y:.4g} at Z = {z:.4g}, not between the base (Z = 0) and "
-                f"{'the apex' if apex else 'the top'} (Z = {h:g}): move v_α (M or V) so that it crosses "
-                f"every {what} above the base",
+                f"α cuts the {what} at (X {b[0]:.4g}, Y {b[1]:.4g}) at Z = {z:.4g}, not between the base "
+                f"(Z = 0) and {'the apex' if apex else 'the top'} (Z = {h:g}): move α (M, P or V) so that "
+                f"it crosses every {what} above the base",
             )
