@@ -76,7 +76,7 @@ def specs(
             "V",
             "vector",
             v,
-            "a second point (Y, Z) of the vertical trace v_α; h_α ⊥ the ground line at M",
+            "a second point (Y, Z) of the vertical trace v_α (X = 0)",
             size=2,
         ),
     )
