@@ -583,7 +583,8 @@ def _build_one(
             choice = choose_sheet(pdef, values, opts, args.orientation)
             plate, note = choice.plate, choice.note()
             files = render_files(pdef, plate, replace(opts, sheet=choice.sheet), choice)
-        if getattr(args, "tile", None):  # --tile A4: the plate at full scale over A4 pages
+        # --tile A4: the plate at full scale over A4 pages (with --all: the plates on a sheet)
+        if getattr(args, "tile", None) and (pdef.sheet or not args.all):
             from plates.tile import tiled_files
 
             files.update(tiled_files(pdef, plate, values, opts, args.tile))
