@@ -214,6 +214,11 @@ def _at_least(scale: Scale, full: Scale) -> bool:
     return _ratio(scale) <= _ratio(full) * (1 + 1e-9)
 
 
+def at_least(scale: Scale, full: Scale) -> bool:
+    """``scale`` is ``full`` or an enlargement of it (:func:`_at_least`; ``--tile`` asks it)."""
+    return _at_least(scale, full)
+
+
 @record
 class Trial:
     """One sheet ``--sheet auto`` tried: the scale the plate came out at (``""``: it was not

@@ -119,7 +119,7 @@ def tile_pdf(plate: Plate, name: str, size: str = "A4") -> bytes:
     from reportlab import rl_config
     from reportlab.pdfgen.canvas import Canvas
 
-    from drafting.render.pdf import CREATOR, PT_PER_MM, _Painter, plate_metadata
+    from drafting.render.pdf import CREATOR, PT_PER_MM, Painter, plate_metadata
     from drafting.render.scene import scene
 
     doc = scene(plate, merge_strokes=True)
@@ -148,7 +148,7 @@ def tile_pdf(plate: Plate, name: str, size: str = "A4") -> bytes:
         clip.rect(MARGIN_MM, MARGIN_MM, win.w, win.h)
         c.clipPath(clip, stroke=0, fill=0)
         c.translate(MARGIN_MM - win.x, MARGIN_MM - win.y)
-        painter = _Painter(c)
+        painter = Painter(c)
         for layer in doc.layers:
             painter.layer(layer)
         _marks(c, [p for p in marks if _inside(p, win)])
@@ -196,10 +196,10 @@ def _frame(c: Any, t: Tiling, col: int, row: int) -> None:
 
 def _text(c: Any, x: float, y: float, h: float, text: str, anchor: str = "start") -> None:
     """The plate's stroke lettering at (x, y) on the base line, with its searchable copy."""
-    from drafting.render.pdf import _Painter
+    from drafting.render.pdf import Painter
 
     c.setStrokeColorRGB(0, 0, 0)
-    _Painter(c).letters(text, x, y, h, anchor)
+    Painter(c).letters(text, x, y, h, anchor)
 
 
 def _strip(c: Any, t: Tiling, plate: Plate, name: str, k: int, total: int, col: int, row: int) -> None:
@@ -233,14 +233,14 @@ def tiled_files(
     it so, when it came out smaller) tiled on pages of ``size``."""
     from drafting.record import replace
     from drafting.sheet import Sheet
-    from plates.build import _at_least, choose_sheet, full_scale
+    from plates.build import at_least, choose_sheet, full_scale
 
     if opts.sheet is None or not pdef.sheet:
         raise UserError(
             f"--tile: {pdef.name} is a figure without a sheet or scale to print at; build a plate"
         )
     full = full_scale(pdef, values)
-    if not _at_least(plate.scale, full):
+    if not at_least(plate.scale, full):
         sheet = Sheet(opts.sheet.size, opts.sheet.orientation, zones=opts.sheet.zones)
         plate = choose_sheet(pdef, dict(values), replace(opts, sheet=sheet, scale=None), None).plate
     return {opts.out / f"{pdef.name}-tiles.pdf": tile_pdf(plate, pdef.name, size)}

@@ -252,6 +252,10 @@ class _Painter:
             raise TypeError(f"unknown primitive {n!r}")
 
 
+#: the painter under its public name, for other pages drawn from the render model (``--tile``)
+Painter = _Painter
+
+
 def docs_to_pdf(
     docs: Sequence[m.Doc], *, title: str = "", author: str = "", subject: str = "", keywords: str = ""
 ) -> bytes:
