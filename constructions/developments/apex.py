@@ -37,6 +37,7 @@ from constructions.developments.common import (
     in_edge_view,
     place_alpha,
     place_solid,
+    place_traces,
     right_of,
     section_classes,
     true_shape,
@@ -98,6 +99,7 @@ def draft(
     done: list[Step] = []
 
     # -- 1: the given data -------------------------------------------------------------------------
+    traces = place_traces(d, frame, G)  # first: M″ at the ground line's end anchors step 1's number
     sol = place_solid(d, frame, G, curved, "S")
     S2 = sol.top
     S1 = sol.O.plan  # the apex's plan is the base centre's
@@ -108,7 +110,7 @@ def draft(
     for i in range(n):
         edges2.append(d.ruler(sol.elev[i], S2, C.CONSTRUCTION))
         edges1.append(d.ruler(sol.plan[i], S1, C.CONSTRUCTION))
-    alpha = place_alpha(d, frame, G, sol)
+    alpha = place_alpha(d, frame, G, sol, traces)
     done.append(d.step(1, words[0].format(n=n)))
 
     # -- 2: α edge-on; the true lengths by revolution onto the edge parallel to that view -------
@@ -197,7 +199,7 @@ def draft(
     done.append(d.step(3, words[2].format(n=n)))
 
     # -- 4: the true shape -------------------------------------------------------------------------
-    names = [None if curved else f"{i + 1}₂" for i in range(n)]
+    names = [f"{i + 1}₂" if not curved or i == 0 else None for i in range(n)]  # a curve: its first point
     away = in_edge_view(d, frame, ev, sol.O.plan, sol.O.elev)
     shape = true_shape(d, frame, ev, cuts_e, cuts1, away, names)
     if curved:

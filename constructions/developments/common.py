@@ -126,9 +126,19 @@ def place_solid(d: Drafter, frame: MongeFrame, G: Given, curved: bool, top: str)
     return Solid(O, circle, frontal, tuple(plan), elev, axis, T)
 
 
-def place_alpha(d: Drafter, frame: MongeFrame, G: Given, sol: Solid) -> Plane:
-    """α by its traces: M, P′ and V placed, h_α = M′P′, v_α = M″V″; the edge view: the elevation
-    for α ⊥ V, else an auxiliary elevation with its fold ⊥ h_α, clear of the base."""
+@record
+class Traces3:
+    """α's given points and traces as drawn, before its edge view: M, P′, V, v_α, h_α."""
+
+    M: Proj
+    P: Point
+    V: Proj
+    v: Line
+    h: Line
+
+
+def place_traces(d: Drafter, frame: MongeFrame, G: Given) -> Traces3:
+    """α by its traces: M, P′ and V placed, h_α = M′P′, v_α = M″V″."""
     M = frame.place(d, (0.0, G.m, 0.0), "M")
     d.datum("P", (G.P[0], G.P[1], 0.0))
     s = frame.scale
@@ -136,13 +146,20 @@ def place_alpha(d: Drafter, frame: MongeFrame, G: Given, sol: Solid) -> Plane:
     V = frame.place(d, (0.0, G.V[0], G.V[1]), "V")
     h = d.ruler(M.plan, P, C.GIVEN, "h_α")
     v = d.ruler(M.elev, V.elev, C.GIVEN, "v_α")
-    given = GivenPlane(Traces(h, v), M, Proj(P, M.elev), V)
+    return Traces3(M, P, V, v, h)
+
+
+def place_alpha(d: Drafter, frame: MongeFrame, G: Given, sol: Solid, t: Traces3) -> Plane:
+    """α's edge view: the elevation for α ⊥ V, else an auxiliary elevation with its fold ⊥ h_α,
+    clear of the base."""
+    s = frame.scale
+    given = GivenPlane(Traces(t.h, t.v), t.M, Proj(t.P, t.M.elev), t.V)
     if is_frontal_projecting(frame, given.traces):
         ev = edge_view_clear_of(d, frame, given, sol.O.plan, sol.frontal, 0.0)
     else:
-        sym = d.perpendicular(h, sol.O.plan, C.AXIS)  # the plan of α's plane of symmetry through the axis
+        sym = d.perpendicular(t.h, sol.O.plan, C.AXIS)  # the plan of α's plane of symmetry through the axis
         ev = edge_view_clear_of(d, frame, given, sol.O.plan, sym, (G.r + EDGE_GAP) / s)
-    return Plane(M, P, V, v, h, ev)
+    return Plane(t.M, t.P, t.V, t.v, t.h, ev)
 
 
 def in_edge_view(d: Drafter, frame: MongeFrame, ev: EdgeView, plan: Point, elev: Point) -> Point:

@@ -37,6 +37,7 @@ from constructions.developments.common import (
     in_edge_view,
     place_alpha,
     place_solid,
+    place_traces,
     right_of,
     section_classes,
     true_shape,
@@ -159,11 +160,12 @@ def draft(
     done: list[Step] = []
 
     # -- 1: the given data -------------------------------------------------------------------------
+    traces = place_traces(d, frame, G)  # first: M″ at the ground line's end anchors step 1's number
     sol = place_solid(d, frame, G, curved, "T")
     if not curved:
         for i in range(n):
             d.segment(sol.plan[i], sol.plan[(i + 1) % n], C.GIVEN)
-    alpha = place_alpha(d, frame, G, sol)
+    alpha = place_alpha(d, frame, G, sol, traces)
     done.append(d.step(1, words[0].format(n=n)))
 
     # -- 2: the section in the edge view and the elevation; the edges below it in true length ---
@@ -184,7 +186,7 @@ def draft(
     done.append(d.step(2, words[1].format(n=n, edge=edge_words(alpha))))
 
     # -- 3: the true shape in an auxiliary view ∥ α's edge ----------------------------------------
-    names = [None if curved else f"{i + 1}₂" for i in range(n)]
+    names = [f"{i + 1}₂" if not curved or i == 0 else None for i in range(n)]  # a curve: its first point
     away = in_edge_view(d, frame, alpha.ev, sol.O.plan, sol.O.elev)
     shape = true_shape(d, frame, alpha.ev, edge_points, [K.plan for K in cuts], away, names)
     if curved:
