@@ -134,6 +134,8 @@ def draft(
     for i in range(n):
         front = not hidden_in_elevation(sol, i)
         label = f"{i + 1}″" if front and not curved and ev.is_elevation else None
+        if curved and i == 0 and not ev.is_elevation:
+            label = "1₁"  # the first cut point in the auxiliary elevation
         Ke = d.intersect(edges_e[i], ev.edge, label=label, cls=C.RESULT if label else C.CONSTRUCTION)
         level = d.parallel(ev.fold, Ke, C.CONSTRUCTION, reach=A2e)
         on_true = ev.is_elevation and i == 0
@@ -146,7 +148,7 @@ def draft(
         other = d.ruler(B2, S2, C.GIVEN)
         KB = d.intersect(other, alpha.v)
         d.segment(A2e, B2, C.GIVEN)
-        d.segment(cuts_e[0], KB, C.RESULT)
+        d.segment(cuts_e[0], KB, C.RESULT, "s″")  # the section s edge-on
     elif curved:  # the contour generators and the base in the elevation (the section comes in step 3)
         right = d.lay_off(sol.frontal, sol.O.plan, (sol.O.plan, sol.plan[0]), sign=-1.0)
         B2 = frame.to_elev(d, right, frame.ground_elev)
@@ -174,7 +176,7 @@ def draft(
             d.segment(sol.plan[i], K1, C.GIVEN)
         cuts1.append(K1)
     if curved:
-        french_curve(d, cuts1, C.RESULT, closed=True)
+        french_curve(d, cuts1, C.RESULT, "s′", closed=True)
     else:
         for i in range(n):
             d.segment(cuts1[i], cuts1[(i + 1) % n], C.RESULT)
@@ -189,7 +191,7 @@ def draft(
             cuts2.append(K2)
         kinds = section_classes(cuts1, sol.O.plan, True)
         if curved:
-            french_curve(d, cuts2, closed=True, classes=kinds)
+            french_curve(d, cuts2, label="s″", closed=True, classes=kinds)
         else:
             for i in range(n):
                 d.segment(cuts2[i], cuts2[(i + 1) % n], kinds[i])

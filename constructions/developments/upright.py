@@ -137,7 +137,7 @@ def _contour(d: Drafter, frame: MongeFrame, sol: Solid, alpha: Plane, cuts: list
             assert K2 is not None
             d.segment(foot, K2, C.GIVEN)
         assert ends[0][1] is not None and ends[1][1] is not None
-        d.segment(ends[0][1], ends[1][1], C.RESULT)
+        d.segment(ends[0][1], ends[1][1], C.RESULT, "s″")  # the section s edge-on
         return
     n = len(cuts)
     tops = (cuts[0].elev, cuts[n // 2].elev if n % 2 == 0 else None)  # the contour parts' cut points
@@ -145,7 +145,9 @@ def _contour(d: Drafter, frame: MongeFrame, sol: Solid, alpha: Plane, cuts: list
     for p, (foot, _), top in zip((left, right), ends, tops, strict=True):
         d.segment(foot, top if top is not None else d.intersect(frame.recall(d, p), top_level), C.GIVEN)
     pts = [K.elev for K in cuts]
-    french_curve(d, pts, closed=True, classes=section_classes([K.plan for K in cuts], sol.O.plan, True))
+    french_curve(
+        d, pts, label="s″", closed=True, classes=section_classes([K.plan for K in cuts], sol.O.plan, True)
+    )
 
 
 def draft(
