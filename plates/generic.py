@@ -126,4 +126,6 @@ def build(
         step_numbers=step_markers(placed.steps, _anchors(placed.steps), room),
         name=c.name,
         room=room,
+        # a free layout's drawing may reach down beside the title block: its area is its room
+        drawing_area=room if c.layout.free else None,
     )

@@ -175,8 +175,9 @@ def draft(
         if not curved:
             d.segment(sol.plan[i], K1, C.GIVEN)
         cuts1.append(K1)
-    if curved:
-        french_curve(d, cuts1, C.RESULT, "s′", closed=True)
+    if curved:  # the section s′, named at its point on generator 1 (a closed curve's label sits inside)
+        french_curve(d, cuts1, C.RESULT, closed=True)
+        d.mark(cuts1[0], "s′", C.RESULT)
     else:
         for i in range(n):
             d.segment(cuts1[i], cuts1[(i + 1) % n], C.RESULT)
@@ -191,7 +192,8 @@ def draft(
             cuts2.append(K2)
         kinds = section_classes(cuts1, sol.O.plan, True)
         if curved:
-            french_curve(d, cuts2, label="s″", closed=True, classes=kinds)
+            french_curve(d, cuts2, closed=True, classes=kinds)
+            d.mark(cuts2[0], "s″", C.RESULT)
         else:
             for i in range(n):
                 d.segment(cuts2[i], cuts2[(i + 1) % n], kinds[i])

@@ -145,9 +145,8 @@ def _contour(d: Drafter, frame: MongeFrame, sol: Solid, alpha: Plane, cuts: list
     for p, (foot, _), top in zip((left, right), ends, tops, strict=True):
         d.segment(foot, top if top is not None else d.intersect(frame.recall(d, p), top_level), C.GIVEN)
     pts = [K.elev for K in cuts]
-    french_curve(
-        d, pts, label="s″", closed=True, classes=section_classes([K.plan for K in cuts], sol.O.plan, True)
-    )
+    french_curve(d, pts, closed=True, classes=section_classes([K.plan for K in cuts], sol.O.plan, True))
+    d.mark(pts[0], "s″", C.RESULT)  # the section s″, named at its point on generator 1
 
 
 def draft(
