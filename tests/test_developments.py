@@ -197,6 +197,61 @@ def test_a_general_plane_is_drafted_in_an_auxiliary_elevation(solid: str) -> Non
     assert verify(protocol_json(c, v)) == []
 
 
+#: Z = (X + Y)/2 + 5 by three of its points, one side a profile line (Q, U at Y = 10)
+BY_POINTS = {"plane": "points", "Q": (20.0, 10.0, 20.0), "R": (40.0, 30.0, 40.0), "U": (30.0, 10.0, 25.0)}
+
+
+def test_a_plane_by_three_points_is_the_plane_of_its_traces() -> None:
+    """The prism of the hand-worked general plane, α now by three of its points: the traces are
+    drafted through the sides' traces and the same lengths are read."""
+    c = BY_NAME["development-prism"]
+    v = {**c.defaults, "O": (30.0, 20.0), "r": 10.0, "H": 50.0, "n": 4, **BY_POINTS}
+    got = flat(c.run(v, c.frame(v))[1])
+    for key, want in (("l1", 25.0), ("l2", 35.0), ("l3", 35.0), ("l4", 25.0)):
+        assert got[key] == pytest.approx(want, abs=1e-9), key
+    assert verify(protocol_json(c, v)) == []
+
+
+@pytest.mark.parametrize("solid", SOLIDS)
+@pytest.mark.parametrize(
+    "points",
+    [
+        BY_POINTS,
+        {
+            "plane": "points",
+            "Q": (20.0, 10.0, 30.0),
+            "R": (40.0, 30.0, 30.0),
+            "U": (30.0, 50.0, 40.0),
+        },  # QR horizontal
+        {
+            "plane": "points",
+            "Q": (20.0, 10.0, 20.0),
+            "R": (20.0, 40.0, 35.0),
+            "U": (40.0, 30.0, 40.0),
+        },  # QR frontal
+    ],
+    ids=["profile side", "horizontal side", "frontal side"],
+)
+def test_three_points_draft_as_their_analytic_plane(solid: str, points: dict[str, Any]) -> None:
+    c = BY_NAME[f"development-{solid}"]
+    assert c.solve is not None
+    v = {**c.defaults, **points}
+    want = flat(c.solve(v))
+    got = flat(c.run(v, c.frame(v))[1])
+    for k in want:
+        assert got[k] == pytest.approx(want[k], abs=1e-9), k
+    assert verify(protocol_json(c, v)) == []
+
+
+@pytest.mark.parametrize("solid", SOLIDS)
+def test_the_default_traces_and_the_default_points_are_one_plane(solid: str) -> None:
+    c = BY_NAME[f"development-{solid}"]
+    assert c.solve is not None
+    assert flat(c.solve({**c.defaults, "plane": "points"})) == pytest.approx(
+        flat(c.solve(c.defaults)), abs=1e-9
+    )
+
+
 def test_cone_by_hand() -> None:
     """r = 30, H = 40: the slant is 50 and the sector 360·30/50 = 216°; a plane through the
     contour generators' midpoints at the same height (Z = 20) would be horizontal, so cut by
@@ -275,6 +330,14 @@ def test_the_development_draws_fold_lines_and_a_glue_tab(solid: str) -> None:
         ("cone", {"M": "35"}, "not between the base"),
         ("pyramid", {"n": "2"}, "must lie in 3 … 12"),
         ("cylinder", {"r": "-1"}, "must be > 0"),
+        ("prism", {"plane": "points", "U": "35,30,30"}, "vertical"),
+        ("prism", {"plane": "points", "U": "35,30,26.25"}, "lie on one line"),  # the midpoint of QR
+        (
+            "prism",
+            {"plane": "points", "Q": "20,15,10", "R": "50,45,10", "U": "10,15,10"},
+            "parallel to the ground line",
+        ),
+        ("prism", {"plane": "lines"}, "must be traces or points"),
     ],
 )
 def test_bad_input_is_one_line_and_exit_2(

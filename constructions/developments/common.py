@@ -18,9 +18,10 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from drafting.conics import divide_circle
+from drafting.errors import UserError
 from drafting.geometry import Circle, Line, Point
 from drafting.instruments import Drafter, GivenValue, Pencil
-from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, Traces, aux_view, project
+from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj, Traces, aux_view, project, trace_h, trace_v
 from drafting.record import record
 from drafting.sections import EdgeView, GivenPlane, edge_view_clear_of, is_frontal_projecting, to_edge
 from drafting.steps import LineClass
@@ -55,13 +56,19 @@ class Given:
     m: float
     P: tuple[float, float]
     V: tuple[float, float]
+    points: tuple[tuple[float, float, float], ...] = ()  #: Q, R, U with plane=points, else ()
 
     @classmethod
     def from_values(cls, v: Mapping[str, Any]) -> Given:
         ox, oy = (float(t) for t in v["O"])
         px, py = (float(t) for t in v["P"])
         vy, vz = (float(t) for t in v["V"])
-        return cls((ox, oy), float(v["r"]), float(v["H"]), int(v["n"]), float(v["M"]), (px, py), (vy, vz))
+        pts: tuple[tuple[float, float, float], ...] = ()
+        if v.get("plane", "traces") == "points":
+            pts = tuple((float(a), float(b), float(c)) for a, b, c in (v[k] for k in "QRU"))
+        return cls(
+            (ox, oy), float(v["r"]), float(v["H"]), int(v["n"]), float(v["M"]), (px, py), (vy, vz), pts
+        )
 
 
 @record
@@ -100,7 +107,7 @@ def begin(values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil) -> tuple
     d = Drafter(pencil)
     d.datum("r", G.r)
     d.datum("H", G.H)
-    ys = [G.O[1] - G.r, G.O[1] + G.r, G.m, G.V[0], G.P[1]]
+    ys = [G.O[1] - G.r, G.O[1] + G.r, *((p[1] for p in G.points) if G.points else (G.m, G.V[0], G.P[1]))]
     frame.draw(d, min(ys) - 0.3 * G.r, max(ys) + 0.3 * G.r)
     return G, d
 
@@ -138,7 +145,10 @@ class Traces3:
 
 
 def place_traces(d: Drafter, frame: MongeFrame, G: Given) -> Traces3:
-    """α by its traces: M, P′ and V placed, h_α = M′P′, v_α = M″V″."""
+    """α by its traces: M, P′ and V placed, h_α = M′P′, v_α = M″V″ (or, given by three points,
+    :func:`traces_of_points`)."""
+    if G.points:
+        return traces_of_points(d, frame, G)
     M = frame.place(d, (0.0, G.m, 0.0), "M")
     d.datum("P", (G.P[0], G.P[1], 0.0))
     s = frame.scale
@@ -147,6 +157,65 @@ def place_traces(d: Drafter, frame: MongeFrame, G: Given) -> Traces3:
     h = d.ruler(M.plan, P, C.GIVEN, "h_α")
     v = d.ruler(M.elev, V.elev, C.GIVEN, "v_α")
     return Traces3(M, P, V, v, h)
+
+
+def traces_of_points(d: Drafter, frame: MongeFrame, G: Given) -> Traces3:
+    """α by three points Q, R, U (placed, the triangle drawn): h_α through the horizontal traces
+    of two of its sides (not horizontal ones, two distinct points), M′ where h_α meets the ground
+    line and M″ on its recall line; v_α from M″ through the vertical trace of a side (one that is
+    not frontal, its trace other than M)."""
+    pts = [frame.place(d, xyz, name) for xyz, name in zip(G.points, "QRU", strict=True)]
+    sides = [(pts[0], pts[1]), (pts[1], pts[2]), (pts[2], pts[0])]
+    for a, b in sides:
+        d.segment(a.plan, b.plan, C.GIVEN)
+        d.segment(a.elev, b.elev, C.GIVEN)
+    tol = 1e-9 * max(1.0, *(abs(t) for p in pts for t in (p.plan.x, p.plan.y, p.elev.y)))
+
+    def profile(a: Proj, b: Proj) -> bool:  # in a plane ⊥ the ground line: its traces need a profile view
+        return abs(a.plan.x - b.plan.x) <= tol
+
+    def horizontal(a: Proj, b: Proj) -> bool:
+        return abs(a.elev.y - b.elev.y) <= tol
+
+    def frontal(a: Proj, b: Proj) -> bool:
+        return abs(a.plan.y - b.plan.y) <= tol
+
+    hs: list[Proj] = []
+    for a, b in sides:
+        if profile(a, b) or horizontal(a, b):
+            continue
+        t = trace_h(d, frame, a, b)
+        if all(abs(t.plan.x - q.plan.x) + abs(t.plan.y - q.plan.y) > 1e-6 for q in hs):
+            hs.append(t)
+    if len(hs) >= 2:
+        h = d.ruler(hs[0].plan, hs[1].plan, C.GIVEN, "h_α")
+    else:  # one trace, and a horizontal side: a horizontal line of α, parallel to h_α
+        a, b = next(s for s in sides if horizontal(*s))
+        h = d.parallel(d.line_through(a.plan, b.plan, draw=False), hs[0].plan, C.GIVEN, "h_α")
+    M1 = d.intersect(h, frame.ground_plan, label="M′", cls=C.CONSTRUCTION)
+    M2 = d.intersect(frame.recall(d, M1), frame.ground_elev, label="M″", cls=C.CONSTRUCTION)
+    V: Proj | None = None
+    for a, b in sides:
+        if profile(a, b) or frontal(a, b):
+            continue
+        t = trace_v(d, frame, a, b)
+        if abs(t.elev.x - M2.x) + abs(t.elev.y - M2.y) > 1e-6:
+            V = t
+            break
+    if V is not None:
+        v = d.ruler(M2, V.elev, C.GIVEN, "v_α")
+    else:  # a frontal side: a frontal line of α, parallel to v_α
+        fr = [s for s in sides if frontal(*s) and not horizontal(*s)]
+        if not fr:
+            raise UserError(
+                "the sides of Q, R, U give α's vertical trace only at M: move one point off the ground line"
+            )
+        a, b = fr[0]
+        v = d.parallel(d.line_through(a.elev, b.elev, draw=False), M2, C.GIVEN, "v_α")
+        far = a if abs(a.plan.x - M1.x) > abs(b.plan.x - M1.x) else b  # a second point of v_α: over it
+        V2 = d.intersect(v, frame.recall(d, far.plan))
+        V = Proj(d.intersect(frame.recall(d, V2), frame.ground_plan), V2)
+    return Traces3(Proj(M1, M2), hs[0].plan, V, v, h)
 
 
 def place_alpha(d: Drafter, frame: MongeFrame, G: Given, sol: Solid, t: Traces3) -> Plane:

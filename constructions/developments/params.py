@@ -11,7 +11,9 @@ n sides, or n equal parts of the base circle for the cylinder and the cone.
 The plane α by its traces: they meet the ground line in M = (0, M, 0); P = (X, Y, 0) is a second
 point of the horizontal trace h_α, V = (0, Y, Z) one of the vertical trace v_α. With Y_P = M, h_α ⊥
 the ground line: α ⊥ V shows edge-on in the elevation as v_α, the textbooks' usual case (the
-defaults); any other α is shown edge-on in an auxiliary elevation with its fold ⊥ h_α.
+defaults); any other α is shown edge-on in an auxiliary elevation with its fold ⊥ h_α. With
+``plane=points`` α is given by three of its points Q, R, U instead (A, B, … name the base's
+vertices), and its traces are drawn through the traces of the lines QR, RU, UQ.
 """
 
 from __future__ import annotations
@@ -31,6 +33,17 @@ def whole_range(lo: int, hi: int) -> Callable[[int], str | None]:
     return check
 
 
+def by(v: str) -> str | None:
+    """``plane``: ``traces`` or ``points``."""
+    return None if v in ("traces", "points") else "must be traces or points"
+
+
+by.allowed = "traces, points"  # type: ignore[attr-defined]
+
+#: three points of each default plane, for plane=points (the same α as the traces)
+FRONT_PRISM = ((20.0, 15.0, 15.0), (50.0, 45.0, 37.5), (50.0, 25.0, 22.5))  #: Z = 0.75 (Y + 5)
+FRONT_PYRAMID = ((20.0, 10.0, 10.0), (60.0, 50.0, 30.0), (60.0, 30.0, 20.0))  #: Z = 0.5 (Y + 10)
+
 #: the largest number of sides or parts (the results l1 … l24)
 MAX_N = 24
 
@@ -45,6 +58,7 @@ def specs(
     m: float,
     v: tuple[float, float],
     solid: str,
+    points: tuple[tuple[float, float, float], ...],
 ) -> tuple[Spec, ...]:
     """The parameters of one development, with its defaults."""
     top = "of the apex above O" if solid in ("pyramid", "cone") else f"of the {solid}"
@@ -64,6 +78,9 @@ def specs(
         ),
         Spec("H", "float", h, f"height {top}", check=positive),
         Spec("n", "int", n, parts, check=whole_range(n_lo, n_hi)),
+        Spec(
+            "plane", "str", "traces", "α given by its traces (M, P, V) or by three points (Q, R, U)", check=by
+        ),
         Spec("M", "float", m, "Y of the point M where the traces h_α and v_α meet the ground line"),
         Spec(
             "P",
@@ -79,10 +96,14 @@ def specs(
             "a second point (Y, Z) of the vertical trace v_α (X = 0)",
             size=2,
         ),
+        *(
+            Spec(name, "vector", xyz, f"with plane=points: point {name} = (X, Y, Z) of α", size=3)
+            for name, xyz in zip("QRU", points, strict=True)  # A, B, … name the base's vertices
+        ),
     )
 
 
-PRISM = specs((35.0, 35.0), 22.0, 80.0, 6, 3, 12, -5.0, (65.0, 52.5), "prism")
-CYLINDER = specs((35.0, 35.0), 21.0, 85.0, 12, 6, MAX_N, -5.0, (65.0, 52.5), "cylinder")
-PYRAMID = specs((40.0, 40.0), 30.0, 80.0, 4, 3, 12, -10.0, (90.0, 50.0), "pyramid")
-CONE = specs((40.0, 40.0), 30.0, 80.0, 12, 6, MAX_N, -10.0, (90.0, 50.0), "cone")
+PRISM = specs((35.0, 35.0), 22.0, 80.0, 6, 3, 12, -5.0, (65.0, 52.5), "prism", FRONT_PRISM)
+CYLINDER = specs((35.0, 35.0), 21.0, 85.0, 12, 6, MAX_N, -5.0, (65.0, 52.5), "cylinder", FRONT_PRISM)
+PYRAMID = specs((40.0, 40.0), 30.0, 80.0, 4, 3, 12, -10.0, (90.0, 50.0), "pyramid", FRONT_PYRAMID)
+CONE = specs((40.0, 40.0), 30.0, 80.0, 12, 6, MAX_N, -10.0, (90.0, 50.0), "cone", FRONT_PYRAMID)

@@ -19,8 +19,22 @@ from drafting.errors import ParamError
 from drafting.vec3 import Vec3
 
 
+def points(values: Mapping[str, Any]) -> tuple[Vec3, Vec3, Vec3]:
+    """Q, R, U of ``plane=points``."""
+    q, r, u = (tuple(float(t) for t in values[k]) for k in "QRU")
+    return q, r, u  # type: ignore[return-value]
+
+
+def by_points(values: Mapping[str, Any]) -> bool:
+    return values.get("plane", "traces") == "points"
+
+
 def plane(values: Mapping[str, Any]) -> tuple[Vec3, Vec3]:
-    """α as (M, n): a point and its unit normal, pointing up."""
+    """α as (a point of it, its unit normal pointing up): M by the traces, or Q of Q, R, U."""
+    if by_points(values):
+        q, r, u = points(values)
+        n = v3.unit(v3.cross(v3.sub(r, q), v3.sub(u, q)))
+        return q, (n if n[2] > 0 else v3.mul(-1.0, n))
     m = float(values["M"])
     px, py = (float(t) for t in values["P"])
     vy, vz = (float(t) for t in values["V"])
@@ -49,8 +63,32 @@ def base_points(values: Mapping[str, Any], curved: bool) -> list[Vec3]:
     return out
 
 
+def check_points(values: Mapping[str, Any]) -> None:
+    """α by three points: they span a plane, which is neither vertical nor parallel to the ground
+    line (its traces meet it in M)."""
+    q, r, u = points(values)
+    n = v3.cross(v3.sub(r, q), v3.sub(u, q))
+    size = max(1.0, *(abs(t) for p in (q, r, u) for t in p))
+    if v3.norm(n) <= 1e-9 * size * size:
+        raise ParamError("U", values["U"], "Q, R and U lie on one line: they give no plane; move U off QR")
+    n = v3.unit(n)
+    if abs(n[2]) <= 1e-9:
+        raise ParamError(
+            "U", values["U"], "the plane of Q, R, U is vertical: it cuts no edge at a slant; move U"
+        )
+    if abs(n[1]) <= 1e-9:
+        raise ParamError(
+            "U",
+            values["U"],
+            "the plane of Q, R, U is parallel to the ground line: its traces never meet it; give it a slope along Y",
+        )
+
+
 def check_plane(values: Mapping[str, Any]) -> None:
     """α by its traces: h_α and v_α leave the ground line, and α is not vertical."""
+    if by_points(values):
+        check_points(values)
+        return
     px, _ = values["P"]
     vy, vz = values["V"]
     m = values["M"]
@@ -92,13 +130,14 @@ def validate(values: Mapping[str, Any], solid: str) -> None:
     apex = solid in ("pyramid", "cone")
     curved = solid in ("cylinder", "cone")
     what = "generator" if curved else "edge"
+    key, moved = ("U", "Q, R or U") if by_points(values) else ("V", "M, P or V")
     for b in base_points(values, curved):
         z = cut(values, b, apex)
         if not 0 < z < h:
             raise ParamError(
-                "V",
-                values["V"],
+                key,
+                values[key],
                 f"α cuts the {what} at (X {b[0]:.4g}, Y {b[1]:.4g}) at Z = {z:.4g}, not between the base "
-                f"(Z = 0) and {'the apex' if apex else 'the top'} (Z = {h:g}): move α (M, P or V) so that "
+                f"(Z = 0) and {'the apex' if apex else 'the top'} (Z = {h:g}): move α ({moved}) so that "
                 f"it crosses every {what} above the base",
             )
