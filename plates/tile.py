@@ -2,8 +2,8 @@
 over as many A4 (or A3) pages as it needs, to be trimmed, laid edge to edge and glued: a
 development cut out and folded into its model.
 
-Each page shows a window of the sheet (its frame and everything inside) at the plate's scale,
-unscaled: one sheet millimetre is one millimetre on the page, so that a page printed at 100 %
+Each page shows a window of the drawing (:func:`drawing_region`: its line work, labels and step
+numbers; not the tables and the title block) at the plate's scale, unscaled: one sheet millimetre is one millimetre on the page, so that a page printed at 100 %
 ("actual size", no "fit to page") is at the plate's scale. Around the window:
 
 - **overlap**: neighbouring windows share a strip of :data:`OVERLAP_MM`; its inner edge is drawn
@@ -52,6 +52,8 @@ OVERLAP_MM = 12.0
 MARK_MM = 3.0
 #: the scale bar's length on the page, mm
 BAR_MM = 100.0
+#: the margin kept round the drawing's line work and labels, mm
+REGION_PAD_MM = 6.0
 
 
 @record
@@ -113,8 +115,37 @@ def tiling(region: Rect, size: str = "A4") -> Tiling:
     return best
 
 
+def drawing_region(plate: Plate) -> Rect:
+    """The part of the sheet the drawing takes: its line work, its labels and step numbers, with
+    :data:`REGION_PAD_MM` round them, inside the frame (the tables and the title block are left
+    out: what is cut out is the drawing)."""
+    from drafting.labels import shape_coords
+    from drafting.render.scene import layout_plate
+
+    xs: list[float] = []
+    ys: list[float] = []
+    for s in plate.steps:
+        for e in s.elements:
+            for pl in shape_coords(e.shape, plate.area):
+                xs += [p[0] for p in pl]
+                ys += [p[1] for p in pl]
+    for lab in layout_plate(plate).labels.values():
+        bx, by, bw, bh = lab.bbox
+        xs += [bx, bx + bw]
+        ys += [by, by + bh]
+    for mk in plate.step_numbers:
+        xs += [mk.x - 4.0, mk.x + 4.0]
+        ys += [mk.y - 4.0, mk.y + 4.0]
+    f = plate.sheet.frame
+    if not xs:
+        return f
+    x0, y0 = max(f.x, min(xs) - REGION_PAD_MM), max(f.y, min(ys) - REGION_PAD_MM)
+    x1, y1 = min(f.right, max(xs) + REGION_PAD_MM), min(f.bottom, max(ys) + REGION_PAD_MM)
+    return Rect(x0, y0, x1 - x0, y1 - y0)
+
+
 def tile_pdf(plate: Plate, name: str, size: str = "A4") -> bytes:
-    """The plate's sheet (its frame and all inside it) over pages of ``size`` (see the module
+    """The plate's drawing (:func:`drawing_region`) over pages of ``size`` (see the module
     docstring); the plate as it is, at its scale."""
     from reportlab import rl_config
     from reportlab.pdfgen.canvas import Canvas
@@ -123,7 +154,7 @@ def tile_pdf(plate: Plate, name: str, size: str = "A4") -> bytes:
     from drafting.render.scene import scene
 
     doc = scene(plate, merge_strokes=True)
-    t = tiling(plate.sheet.frame, size)
+    t = tiling(drawing_region(plate), size)
     rl_config.useA85 = 0
     buf = io.BytesIO()
     pw, ph = t.page

@@ -15,11 +15,24 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from PIL import Image
 
-from drafting.sheet import Rect, Sheet
-from plates.tile import BAR_MM, MARGIN_MM, OVERLAP_MM, Tiling, tiling
+from drafting.sheet import Rect, Sheet, TitleBlock
+from plates.catalogue import PLATES
+from plates.tile import BAR_MM, MARGIN_MM, OVERLAP_MM, Tiling, drawing_region, tiling
 
 A4 = (210.0, 297.0)
 FRAME = Sheet("A3", "landscape").frame  #: the developments' plates' frame
+
+
+def _region(name: str) -> Rect:
+    """The drawing region the catalogue plate ``name`` is tiled over."""
+    pdef = PLATES[name]
+    assert pdef.construction is not None
+    sheet = Sheet(pdef.sheet, pdef.orientation)  # type: ignore[arg-type]
+    block = TitleBlock(pdef.title, pdef.name, pdef.source)
+    plate = pdef.load()(dict(pdef.construction.defaults), sheet, None, block)
+    return drawing_region(plate)
+
+
 poppler = pytest.mark.skipif(
     shutil.which("pdftoppm") is None, reason="poppler-utils (pdftoppm) not installed"
 )
@@ -85,11 +98,12 @@ def test_a_tiled_development_is_a4_pages_whose_bar_measures_100_mm(
     assert code == 0
     pdf = tmp_path / "development-cone-tiles.pdf"
     info = subprocess.run(["pdfinfo", str(pdf)], capture_output=True, text=True, check=True).stdout
-    assert "Pages:           4" in info and "(A4)" in info
+    t = tiling(_region("development-cone"))
+    assert t.cols * t.rows == 2  # the drawing, not the A3 sheet (which takes 4)
+    assert "Pages:           2" in info and "(A4)" in info
     dpi = 254  # 10 pixels a millimetre
     pages = _pages(pdf, dpi, tmp_path)
-    assert len(pages) == 4
-    t = tiling(FRAME)
+    assert len(pages) == 2
     strip = round((MARGIN_MM + t.window[1]) * 10) + 2
     for k, im in enumerate(pages, start=1):
         assert [round(v, -1) for v in sorted((im.width, im.height))] == [2100, 2970]  # poppler rounds up
@@ -120,12 +134,13 @@ def test_a_page_shows_the_plate_at_its_own_size(tmp_path: Path, capsys: pytest.C
         check=True,
     )
     sheet = Image.open(next(tmp_path.glob("s-*.png"))).convert("L")
-    t: Tiling = tiling(FRAME)
+    region = _region("development-prism")
+    t: Tiling = tiling(region)
     k = dpi / 25.4
     w, h = int((t.window[0] - 2) * k), int((t.window[1] - 2) * k)
     o = int((MARGIN_MM + 1) * k)
     a = page.crop((o, o, o + w, o + h))
-    x0, y0 = int((FRAME.x + 1) * k), int((FRAME.y + 1) * k)
+    x0, y0 = int((region.x + 1) * k), int((region.y + 1) * k)
     b = sheet.crop((x0, y0, x0 + w, y0 + h))
     da = {(x, y) for x in range(w) for y in range(h) if a.getpixel((x, y)) < 100}
     db = {(x, y) for x in range(w) for y in range(h) if b.getpixel((x, y)) < 100}
