@@ -254,6 +254,7 @@ def build(
     steps: bool = False,
     dpi: int = 150,
     report: bool = False,
+    tile: str | None = None,
     sheet: str | None = None,
     orientation: str | None = None,
     scale: str = "auto",
@@ -269,7 +270,8 @@ def build(
 ) -> list[Path]:
     """Build the plates ``names`` into the folder ``out`` as ``monge build`` does (all files
     written or none); returns the paths written, sorted. With several plates each takes the
-    options that apply to it, and ``jobs`` processes build them side by side."""
+    options that apply to it, and ``jobs`` processes build them side by side. ``tile``:
+    ``"A4"`` or ``"A3"`` adds ``PLATE-tiles.pdf``, the drawing at full scale over such pages."""
     listed = [names] if isinstance(names, str) else list(names)
     if not listed:
         raise UserError("build: name at least one plate (plates.api.catalogue() lists them)")
@@ -293,6 +295,7 @@ def build(
         every=len(listed) > 1,
         jobs=jobs,
         details=_details(details),
+        tile=tile.upper() if tile else None,
     )
     return run(listed, spec)
 

@@ -72,6 +72,7 @@ class BuildSpec:
     every: bool = False
     jobs: int = 1
     details: str = "auto"  #: ISO detail views where labels crowd (``"auto"``) or ``"none"``
+    tile: str | None = None  #: also the plate at full scale over pages of this size (``"A4"``)
 
 
 def formats() -> tuple[str, ...]:
@@ -159,6 +160,11 @@ def common_options(spec: BuildSpec, out: bool = True) -> Common:
             f"--sheet {spec.sheet!r}: allowed sizes are {', '.join(SIZES)}, or auto "
             "(the smallest that holds the plate at 1:1)"
         )
+    if spec.tile is not None:
+        from plates.tile import TILE_SIZES
+
+        if spec.tile not in TILE_SIZES:
+            raise UserError(f"--tile {spec.tile}: allowed page sizes are {', '.join(TILE_SIZES)}")
     scale = parse_scale(spec.scale)
     width = None
     if spec.width is not None:
@@ -247,10 +253,17 @@ def build_one(pdef: PlateDef, spec: BuildSpec, common: Common) -> tuple[dict[Pat
     made = prepare(pdef, spec, common)
     with drawing(made.given, f"plate {pdef.name} cannot be drawn", spec.scale):
         if made.choice is None:
-            note = _scale_note(pdef, made.values, made.plate, common)
-            return render_files(pdef, made.plate, made.options), note
-        opts = replace(made.options, sheet=made.choice.sheet)
-        return render_files(pdef, made.plate, opts, made.choice), made.choice.note()
+            opts, note = made.options, _scale_note(pdef, made.values, made.plate, common)
+            files = render_files(pdef, made.plate, opts)
+        else:
+            opts, note = replace(made.options, sheet=made.choice.sheet), made.choice.note()
+            files = render_files(pdef, made.plate, opts, made.choice)
+        # --tile A4: the plate at full scale over A4 pages (with --all: the plates on a sheet)
+        if spec.tile and (pdef.sheet or not spec.every):
+            from plates.tile import tiled_files
+
+            files.update(tiled_files(pdef, made.plate, made.values, opts, spec.tile))
+        return files, note
 
 
 def _scale_note(pdef: PlateDef, values: Mapping[str, Any], p: Plate, common: Common) -> str:

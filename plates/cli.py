@@ -238,6 +238,14 @@ def _fill_build(p: argparse.ArgumentParser) -> None:
         default="auto",
         help="ISO detail views (2:1 … 50:1) where labels crowd: auto, or none (default auto)",
     )
+    p.add_argument(
+        "--tile",
+        type=str.upper,
+        default=None,
+        metavar="A4",
+        help="also write PLATE-tiles.pdf: the plate at full scale over A4 (or A3) pages, with overlap, "
+        "registration marks, page numbers and a 100 mm bar on each, to print at 100 %% and assemble",
+    )
     p.add_argument("--dpi", type=whole_number, default=150, help="PNG resolution (default 150)")
     p.add_argument("--out", default="plates/out", metavar="DIR", help="output folder (default plates/out)")
     p.add_argument(
@@ -508,6 +516,7 @@ def build_spec(args: argparse.Namespace) -> BuildSpec:
         every=args.all,
         jobs=args.jobs,
         details=args.details,
+        tile=args.tile,
     )
 
 

@@ -35,6 +35,11 @@ class LineClass(Enum):
     AXIS = "axis"  #: thin chain (long dash, dot): axes and centre lines
     DIMENSION = "dimension"  #: thin continuous with arrowheads: readings
     REFERENCE = "reference"  #: ground lines and fold lines: thin continuous
+    #: the folds of a development (where the cut-out model is folded): ISO 128-20 type 05, thin
+    #: long-dashed double-dotted, as ISO 128-24 draws bend lines on developed blanks (05.1)
+    FOLD = "fold"
+    #: the outline of a glue tab beside a development's seam: thin continuous (a cut line)
+    GLUE_TAB = "glue_tab"
 
 
 @record
@@ -76,7 +81,7 @@ class Op:
     """One primitive drafting operation: what the checkable protocol lists as an element.
 
     ``op`` is one of ``place``, ``free``, ``line``, ``parallel``, ``perpendicular``, ``segment``,
-    ``circle``, ``arc``, ``intersect``, ``lay_off``, ``lay_off_angle``, ``ellipse`` (and
+    ``circle``, ``arc``, ``intersect``, ``lay_off``, ``lay_off_arc``, ``lay_off_angle``, ``ellipse`` (and
     ``unlogged`` for a value the drafter was handed but did not make: a checker rejects it).
     ``inputs`` are the ids of earlier operations whose results it used; ``shape`` its result;
     ``group`` the compound operation it belongs to, in words; ``given`` the datum a ``place``
