@@ -85,11 +85,14 @@ def right_triangle_leg(
     """The right triangle with its right angle at ``foot``, one leg ``foot``–``apex`` and the
     hypotenuse as long as the opening ``hypotenuse``: the perpendicular to foot–apex at ``foot``
     (set square) cut by the circle about ``apex`` of that opening. Returns the third vertex (the
-    root nearer ``near``, if given); its distance from ``foot`` is the other leg."""
+    root nearer ``near``, if given, else the one to the left of foot→apex); its distance from
+    ``foot`` is the other leg."""
     leg = d.line_through(foot, apex)
     across = d.perpendicular(leg, foot, cls)
     arc = d.compass(apex, hypotenuse, draw=False)
-    p = d.intersect(across, arc, nearest_to=near, label=label, cls=cls if label else None)
+    ux, uy = leg.direction
+    rule = {"nearest_to": near} if near is not None else {"side_of": (leg, foot.moved(uy, -ux))}
+    p = d.intersect(across, arc, **rule, label=label, cls=cls if label else None)
     d.arc_mark(arc, p, cls=cls)
     return p
 

@@ -28,7 +28,7 @@ def vanishing_points(
 def sample(rng: random.Random) -> dict[str, Any]:
     """A camera with c 30–70 mm, tilt 35°–65°, walls at 25°–65° to the principal plane, swing
     within ±20°, H within 8 mm of the fiducial centre; its vanishing points rounded to 0.1 mm,
-    all within 110 mm of the centre (the drawing fits A3 at 1:1) and the triangle's angles ≥ 20°."""
+    all within 110 mm of the centre, the drawing (the circle on V1V2 too) on A3 at 1:1, and the triangle's angles ≥ 20°."""
     while True:
         V = vanishing_points(
             rng.uniform(30, 70),
@@ -40,4 +40,12 @@ def sample(rng: random.Random) -> dict[str, Any]:
         pts = [(round(x, 1), round(y, 1)) for x, y in V]
         if max(abs(v) for p in pts for v in p) > 110 or min(angles(pts)) < 20:
             continue
-        return {"V1": pts[0], "V2": pts[1], "V3": pts[2]}
+        values = {"V1": pts[0], "V2": pts[1], "V3": pts[2]}
+        if _fits(values):
+            return values
+
+
+def _fits(values: dict[str, Any]) -> bool:
+    from constructions.vanishing_points import VANISHING_POINTS
+
+    return VANISHING_POINTS.fits(values)

@@ -49,6 +49,7 @@ def validate(values: Mapping[str, Any]) -> None:
                 "of three perpendicular directions make an acute triangle (no real principal distance); "
                 f"move {keys[k]} or check the directions",
             )
+    for k, a in enumerate(A):
         if a < MIN_ANGLE_DEG:
             raise ParamError(
                 keys[k],
