@@ -91,6 +91,8 @@ def draft(
     (xa, ya), (xb, yb) = (tuple(map(float, values[k])) for k in ("A", "B"))
     S_ = tuple(map(float, values["S"]))
     w, h, p = (float(values[k]) for k in ("w", "h", "p"))
+    for name, value in (("w", w), ("h", h), ("p", p)):
+        d.datum(name, value)
     frame.draw(d, min(0.0, ya, yb, S_[1]) - 15.0, max(ya, yb, S_[1]) + 15.0)
     steps: list[Step] = []
 
