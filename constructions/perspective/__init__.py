@@ -21,9 +21,9 @@ PERSPECTIVE = Construction(
     validate=lazy("constructions.perspective.validate:validate"),
     layout=Layout(sheet="A3", table_w=112.0, plan_views=("plan", "perspective")),
     results=(
-        *(Result(f"{k}.{c}", label=f"{c}_{_label(k)}") for k in _CORNERS for c in "xy"),
-        Result("V1.x", label="x_V₁"),
-        Result("V2.x", label="x_V₂"),
+        *(Result(f"{k}.{c}", label=f"{c}_{{{_label(k)}}}") for k in _CORNERS for c in "xy"),
+        Result("V1.x", label="x_{V1}"),
+        Result("V2.x", label="x_{V2}"),
     ),
     sample=lazy("constructions.perspective.sampler:sample"),
     title="Perspective of a box by visual rays",
