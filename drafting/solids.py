@@ -29,7 +29,7 @@ from drafting.monge import PLAN, MongeFrame, Proj
 from drafting.record import record
 from drafting.steps import LineClass
 
-__all__ = ["Convex", "Part", "draw_seen", "sheet_xyz"]
+__all__ = ["Convex", "Part", "draw_seen", "generator_seen", "sheet_xyz"]
 
 C = LineClass
 Vec = tuple[float, float, float]
@@ -178,3 +178,20 @@ def draw_seen(
             d.segment(a, b, C.HIDDEN if hidden else cls)
             drawn.append((Part(_at(part.a, part.b, t0 / length), _at(part.a, part.b, t1 / length)), hidden))
     return drawn
+
+
+def generator_seen(frame: MongeFrame, centre: Proj, foot: Proj, other: Proj, view: str) -> bool:
+    """Whether the generator of a cone or cylinder standing on a circle of the ground is seen in
+    ``view`` (a look at the sheet): ``centre`` is the base circle's centre, ``foot`` the
+    generator's point on the circle, ``other`` another point of it (the apex, or the point above
+    ``foot`` on the top circle). The tangent plane along the generator holds the circle's tangent
+    at ``foot`` and the generator; the generator is seen when that plane's outward normal points
+    towards the viewer (up for the plan, to the front for the elevation)."""
+    o, c, a = sheet_xyz(frame, centre), sheet_xyz(frame, foot), sheet_xyz(frame, other)
+    out = _sub(c, o)
+    tangent = (-out[1], out[0], 0.0)
+    n = _cross(tangent, _sub(a, c))
+    if _dot(n, out) < 0:
+        n = (-n[0], -n[1], -n[2])
+    toward: Vec = (0.0, 0.0, 1.0) if view == PLAN else (1.0, 0.0, 0.0)
+    return _dot(n, toward) > 0
