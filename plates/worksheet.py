@@ -145,8 +145,9 @@ def _answers(
         placed = c.place(values, sheet, Scale(1.0, "1:1"))
     except (UserError, GeometryError):
         return None
-    keys = [r.key for r in c.results]
     an = flat(c.solve(values))
+    # the results this variant has (a penetration line's points vary in number)
+    keys = [r.key for r in c.results if r.key in an]
     frame = placed.frame
 
     def draw(pencil: Any) -> dict[str, float]:
@@ -160,7 +161,7 @@ def _answers(
     if spread.failed > 0.05 * TOLERANCE_SAMPLES:
         return None
     out = []
-    for r in c.results:
+    for r in (r for r in c.results if r.key in an):
         xs = sorted(spread.runs[r.key])
         lo, hi = xs[int(0.025 * (len(xs) - 1))], xs[math.ceil(0.975 * (len(xs) - 1))]
         half = (hi - lo) / 2
@@ -333,7 +334,7 @@ def worksheet_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: s
     at = tall_drawing_area(sheet, c.layout.table_w)[1] if c.layout.tall else "auto"
     task = Table(
         "Task",
-        tuple((line,) for line in _task(c)),
+        tuple((line,) for line in _task(c, v.answers)),
         at="auto",
         height=2.5,
         header=False,
@@ -362,11 +363,13 @@ def worksheet_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: s
     )
 
 
-def _task(c: Construction) -> list[str]:
+def _task(c: Construction, answers: Sequence[Any] | None = None) -> list[str]:
     from drafting.lettering import wrap
 
     words = [*(c.steps_text or [c.description + "."])]
-    words.append("Read " + ", ".join(r.label or r.key for r in c.results) + " on the sheet.")
+    # the quantities this variant asks for (a penetration line's points vary in number)
+    asked = [a.label for a in answers] if answers else [r.label or r.key for r in c.results]
+    words.append("Read " + ", ".join(asked) + " on the sheet.")
     return wrap(words, 90.0, 2.5, indent="")  # 90 mm of 2.5 mm lettering
 
 
