@@ -102,7 +102,7 @@ class Convex:
         lo, hi = tol, float("inf")
         for n, c in self.planes:
             rate, gap = _dot(n, toward), c - _dot(n, x)
-            if abs(rate) <= 1e-15:
+            if abs(rate) <= 1e-9:  # the ray runs along the face (unit normals): a face seen edge-on
                 if gap <= tol:
                     return False
                 continue

@@ -133,8 +133,9 @@ def blocked(x: np.ndarray, toward: np.ndarray, solid: list[tuple[np.ndarray, flo
 
 
 def check_visibility(values: dict[str, Any], placed: Any) -> int:
-    """Every part drawn in step 5 in the elevation is dashed exactly when the ray towards the viewer
-    from its midpoint runs through a solid; returns the number of hidden parts."""
+    """Every part drawn in step 5 is dashed exactly when the ray towards the viewer from its
+    midpoint runs through a solid (up from the plan, to the front from the elevation); returns
+    the number of hidden parts."""
     __tracebackhide__ = True
     frame, s = placed.frame, placed.frame.scale
     pyr, pri = halfspaces(values)
@@ -148,29 +149,35 @@ def check_visibility(values: dict[str, Any], placed: Any) -> int:
         ):
             continue
         p, q = el.shape.p, el.shape.q
-        if p.view != "elevation" or (p.y == frame.y_elev and q.y == frame.y_elev):
+        plan = p.view == "plan"
+        if not plan and p.y == frame.y_elev and q.y == frame.y_elev:
             continue  # the ground line's parts are drawn without visibility
-        m = np.array([((p.x + q.x) / 2 - frame.x0) * s, (frame.y_elev - (p.y + q.y) / 2) * s])
-        # the line of space it belongs to: its elevation runs through both ends
+        if plan:  # (Y, X) of the midpoint; the lines' plans
+            m = np.array([((p.x + q.x) / 2 - frame.x0) * s, ((p.y + q.y) / 2 - frame.y_plan) * s])
+            axes, toward = [1, 0], np.array([0, 0, 1.0])
+        else:  # (Y, Z); the lines' elevations
+            m = np.array([((p.x + q.x) / 2 - frame.x0) * s, (frame.y_elev - (p.y + q.y) / 2) * s])
+            axes, toward = [1, 2], np.array([1.0, 0, 0])
         xs = []
         for a, b in lines3:
-            a2, b2 = a[[1, 2]], b[[1, 2]]
+            a2, b2 = a[axes], b[axes]
             d = b2 - a2
             if np.linalg.norm(d) < 1e-9:
                 continue
             t = (m - a2) @ d / (d @ d)
             if -1e-9 <= t <= 1 + 1e-9 and np.linalg.norm(a2 + t * d - m) < 1e-6:
                 xs.append(a + t * (b - a))
-        assert xs, f"no line of the solids is drawn at {m}"
-        x = max(xs, key=lambda v: v[0])  # of lines drawn one over the other, the front one
-        want = blocked(x, np.array([1.0, 0, 0]), pyr) or blocked(x, np.array([1.0, 0, 0]), pri)
-        assert (el.cls is LineClass.HIDDEN) == want, (el.cls, x)
+        assert xs, f"no line of the solids is drawn at {m} in the {p.view}"
+        # lines drawn one over the other (a wall's penetration line under the prism's top edge
+        # in the plan): the part drawn is one of them, seen or hidden as that one is
+        hides = {bool(blocked(x, toward, pyr) or blocked(x, toward, pri)) for x in xs}
+        assert (el.cls is LineClass.HIDDEN) in hides, (p.view, el.cls, xs)
         hidden += el.cls is LineClass.HIDDEN
     return hidden
 
 
 @pytest.mark.parametrize("values", [C.defaults, THROUGH], ids=["defaults", "through"])
-def test_visibility_in_the_elevation(values: dict[str, Any]) -> None:
+def test_visibility_in_both_views(values: dict[str, Any]) -> None:
     assert check_visibility(values, C.place(values)) >= 3
 
 

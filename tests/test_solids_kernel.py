@@ -73,6 +73,11 @@ def test_blocks_is_a_ray_through_the_inside(
         parts = sum(volume(*[q if k == i else pts[k] for k in range(4)]) for i in range(4))
         return parts <= volume(*pts) * (1 + 1e-9)
 
+    for i, j, k in ((0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)):
+        n = np.cross(pts[j] - pts[i], pts[k] - pts[i])
+        n = n / np.linalg.norm(n)
+        # a ray along a face's plane runs on the boundary: inside or not is moot
+        assume(abs(n @ u) > 1e-6 or abs(n @ (np.array(x) - pts[i])) > 1e-6 * size)
     hits = [inside(q) for q in samples]
     # keep the cases the sampling resolves: the ray misses, or runs inside over several samples
     assume(not any(hits) or sum(hits) >= 5)
