@@ -77,8 +77,8 @@ def test_analytic_points_lie_on_both_solids_and_join_on_common_faces(values: dic
 
 def test_the_cases_by_hand() -> None:
     assert solve(C.defaults)["keys"] == ["BC×DE", "VC×DE", "D×VCA", "VC×FD", "BC×FD"]
-    # VC meets FD at t = 9/16 from V: Z = 65·7/16
-    assert solve(C.defaults)["I4"] == pytest.approx([26.5625, 82.5, 28.4375])
+    # VC meets FD at t = 7/13 from V: (35 − 15t, 60 + 40t, 65(1 − t))
+    assert solve(C.defaults)["I4"] == pytest.approx([35 - 105 / 13, 60 + 280 / 13, 30.0])
     through = solve(THROUGH)
     assert through["count"] == 7 and len(chains([tuple(k.split("×")) for k in through["keys"]])) == 2
 

@@ -45,7 +45,7 @@ from drafting.errors import Parallel
 from drafting.geometry import Line, Point
 from drafting.instruments import EXACT, Drafter, GivenValue, Pencil
 from drafting.monge import ELEVATION, MongeFrame, Proj
-from drafting.solids import Convex, Part, draw_seen
+from drafting.solids import Convex, Part, draw_seen, sheet_xyz
 from drafting.steps import LineClass, Step
 
 C = LineClass
@@ -236,8 +236,6 @@ def _mid(a: Proj, b: Proj) -> Proj:
 def _lifted(frame: MongeFrame, p: Proj, size: float) -> tuple[float, float, float]:
     """A point's sheet position, raised a little off the ground for a part that lies on it (so
     that its being under the other solid's base counts as inside)."""
-    from drafting.solids import sheet_xyz
-
     x, y, z = sheet_xyz(frame, p)
     return (x, y, z + 1e-4 * size)
 

@@ -22,6 +22,6 @@ SPECS: tuple[Spec, ...] = (
     Spec("C", "vector", (20.0, 100.0), f"base vertex C of the pyramid {_XY}", size=2),
     Spec("D", "vector", (25.0, 70.0), f"base vertex D of the vertical prism {_XY}", size=2),
     Spec("E", "vector", (50.0, 80.0), f"base vertex E of the prism {_XY}", size=2),
-    Spec("F", "vector", (30.0, 110.0), f"base vertex F of the prism {_XY}", size=2),
+    Spec("F", "vector", (32.0, 112.0), f"base vertex F of the prism {_XY}", size=2),
     Spec("k", "float", 75.0, "height of the prism (above the apex V)", check=positive),
 )
