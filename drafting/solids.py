@@ -148,7 +148,8 @@ def draw_seen(
     lines = []
     for part, _ in parts:
         p, q = _pair(part.a, view), _pair(part.b, view)
-        lines.append(None if g.distance(p, q) <= g.TOL * g._scale(p, q) else Line(p, q))
+        size = max(1.0, abs(p.x), abs(p.y), abs(q.x), abs(q.y))  # seen as a point: no length on the sheet
+        lines.append(None if g.distance(p, q) <= g.TOL * size else Line(p, q))
     for i, (part, cls) in enumerate(parts):
         line = lines[i]
         if line is None:
