@@ -29,7 +29,7 @@ from drafting.monge import PLAN, MongeFrame, Proj
 from drafting.record import record
 from drafting.steps import LineClass
 
-__all__ = ["Convex", "Part", "draw_seen", "generator_seen", "sheet_xyz"]
+__all__ = ["Convex", "Part", "Standing", "draw_seen", "generator_seen", "sheet_xyz"]
 
 C = LineClass
 Vec = tuple[float, float, float]
@@ -196,3 +196,57 @@ def generator_seen(frame: MongeFrame, centre: Proj, foot: Proj, other: Proj, vie
         n = (-n[0], -n[1], -n[2])
     toward: Vec = (0.0, 0.0, 1.0) if view == PLAN else (1.0, 0.0, 0.0)
     return _dot(n, toward) > 0
+
+
+def _disk_run(a: float, b: float, k: float, r: float) -> tuple[float, float] | None:
+    """The t with (a + k t)² + b² < r²: an open interval, or None."""
+    if b * b >= r * r:
+        return None
+    h = (r * r - b * b) ** 0.5
+    lo, hi = (-a - h) / k, (-a + h) / k
+    return (min(lo, hi), max(lo, hi))
+
+
+@record
+class Standing:
+    """A cone (``apex``) or a cylinder (``top``: the centre of its top circle) standing on a circle
+    of the ground (``centre``, ``radius`` in sheet mm), for looks at the sheet: what lies inside
+    it, and what it hides from the front."""
+
+    centre: Proj
+    radius: float
+    apex: Proj | None = None
+    top: Proj | None = None
+
+    def _foot(self, frame: MongeFrame, x: Vec) -> tuple[float, float, float, float] | None:
+        """(a_x, a_y, k, height): x's foot on the ground along the solid's generator through it is
+        (a_x + k·t, a_y) for the point x + t·(1, 0, 0), relative to the centre; None beyond its height."""
+        o = sheet_xyz(frame, self.centre)
+        if self.apex is not None:
+            s = sheet_xyz(frame, self.apex)
+            if not 0 <= x[2] < s[2]:
+                return None
+            k = s[2] / (s[2] - x[2])
+            return (s[0] + (x[0] - s[0]) * k - o[0], s[1] + (x[1] - s[1]) * k - o[1], k, s[2])
+        assert self.top is not None
+        t = sheet_xyz(frame, self.top)
+        gx, gy, gz = t[0] - o[0], t[1] - o[1], t[2]
+        if not 0 <= x[2] <= gz:
+            return None
+        return (x[0] - gx * x[2] / gz - o[0], x[1] - gy * x[2] / gz - o[1], 1.0, gz)
+
+    def contains(self, frame: MongeFrame, P: Proj) -> bool:
+        """Whether P lies strictly inside."""
+        foot = self._foot(frame, sheet_xyz(frame, P))
+        if foot is None:
+            return False
+        a, b, _, _ = foot
+        return a * a + b * b < self.radius**2 * (1 - 1e-9)
+
+    def hides(self, frame: MongeFrame, P: Proj) -> bool:
+        """Whether the solid lies in front of P (the elevation's viewer looks along −X)."""
+        foot = self._foot(frame, sheet_xyz(frame, P))
+        if foot is None:
+            return False
+        run = _disk_run(foot[0], foot[1], foot[2], self.radius)
+        return run is not None and run[1] > 1e-7 * max(1.0, self.radius)

@@ -133,3 +133,70 @@ def test_the_protocol_log_is_checkable() -> None:
     steps, _ = C.run(C.defaults, C.frame(C.defaults))
     assert unchecked_operations(steps) == []
     assert len(steps) == 5
+
+
+# -- the contours of the elevation, cut and hidden -------------------------------------------------
+
+
+def inside_cone(values: dict[str, Any], P: np.ndarray) -> bool:
+    S = np.array(values["S"], dtype=float)
+    if not 0 < P[2] < S[2]:
+        return False
+    foot = S + (P - S) * (S[2] / (S[2] - P[2]))
+    return math.dist(foot[:2], values["O1"]) < float(values["r1"]) * (1 - 1e-9)
+
+
+def inside_cylinder(values: dict[str, Any], P: np.ndarray) -> bool:
+    O2 = np.array([*values["O2"], 0.0])
+    gv = np.array(values["G"], dtype=float) - O2
+    if not 0 < P[2] < gv[2]:
+        return False
+    foot = P - gv * (P[2] / gv[2])
+    return math.dist(foot[:2], values["O2"]) < float(values["r2"]) * (1 - 1e-9)
+
+
+def check_contours(values: dict[str, Any]) -> int:
+    """Every straight part drawn in step 5 of the elevation is a part of a contour generator
+    outside the other solid, dashed exactly when the other solid lies in front of it (sampled
+    along the ray to the viewer); returns the number of dashed parts."""
+    __tracebackhide__ = True
+    from drafting.geometry import Segment
+    from drafting.steps import LineClass
+
+    placed = C.place(values)
+    frame, s = placed.frame, placed.frame.scale
+    S = np.array(values["S"], dtype=float)
+    O1, O2 = np.array([*values["O1"], 0.0]), np.array([*values["O2"], 0.0])
+    gv = np.array(values["G"], dtype=float) - O2
+    r1, r2 = float(values["r1"]), float(values["r2"])
+    gens = [  # (start, end, the other solid's inside)
+        (S, O1 - [0, r1, 0], inside_cylinder),
+        (S, O1 + [0, r1, 0], inside_cylinder),
+        (O2 - [0, r2, 0], O2 - [0, r2, 0] + gv, inside_cone),
+        (O2 + [0, r2, 0], O2 + [0, r2, 0] + gv, inside_cone),
+    ]
+    hidden = 0
+    for el in placed.steps[4].elements:
+        if not isinstance(el.shape, Segment) or el.shape.p.view != "elevation":
+            continue
+        p, q = el.shape.p, el.shape.q
+        m = np.array([((p.x + q.x) / 2 - frame.x0) * s, (frame.y_elev - (p.y + q.y) / 2) * s])
+        found = []
+        for a, b, inside in gens:
+            d2 = b[[1, 2]] - a[[1, 2]]
+            t = (m - a[[1, 2]]) @ d2 / (d2 @ d2)
+            if -1e-9 <= t <= 1 + 1e-9 and np.linalg.norm(a[[1, 2]] + t * d2 - m) < 1e-6:
+                found.append((a + t * (b - a), inside))
+        assert len(found) == 1, f"the part at {m} is on {len(found)} contour generators"
+        X, inside = found[0]
+        assert not inside(values, X), f"a contour part at {X} inside the other solid"
+        behind = any(inside(values, X + np.array([t, 0, 0])) for t in np.linspace(1e-3, 300, 6000))
+        assert (el.cls is LineClass.HIDDEN) == behind, (el.cls, X)
+        hidden += el.cls is LineClass.HIDDEN
+    return hidden
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_contours_are_cut_and_hidden(seed: int) -> None:
+    values = C.defaults if seed == 0 else C.sample(random.Random(seed))  # type: ignore[misc]
+    check_contours(values)

@@ -25,6 +25,7 @@ outlines are drawn without their mutual hiding. This module never imports :mod:`
 from __future__ import annotations
 
 from collections.abc import Mapping
+from itertools import pairwise
 from typing import Any
 
 from drafting import geometry as g
@@ -33,7 +34,7 @@ from drafting.geometry import Line, Point
 from drafting.instruments import EXACT, Drafter, GivenValue, Pencil
 from drafting.monge import ELEVATION, PLAN, MongeFrame, Proj
 from drafting.perspective import thales_circle
-from drafting.solids import generator_seen
+from drafting.solids import Standing, generator_seen
 from drafting.steps import LineClass, Step
 
 C = LineClass
@@ -58,18 +59,18 @@ def _sin(a: Line, b: Line) -> float:
 
 
 def _outline_cone(d: Drafter, frame: MongeFrame, S: Proj, O1: Proj, r1: GivenValue) -> Any:
+    """The cone's base circle and, in the plan, its outline; returns the circle and the ends of
+    the base in the elevation (the contour generators from S″ are drawn in step 5)."""
     c1 = d.compass(O1.plan, r1, C.GIVEN)
     gl = frame.ground_elev
     b1, b2 = d.lay_off(gl, O1.elev, r1, sign=-1.0), d.lay_off(gl, O1.elev, r1)
     d.segment(b1, b2, C.GIVEN)
-    d.segment(S.elev, b1, C.GIVEN)
-    d.segment(S.elev, b2, C.GIVEN)
     if g.distance(S.plan, O1.plan) > c1.radius:  # the apex's plan outside the base: the tangents
         thales, _ = thales_circle(d, S.plan, O1.plan)
         for sign in (1.0, -1.0):
             t = d.intersect(thales, c1, side_of=(Line(S.plan, O1.plan), _beside(S.plan, O1.plan, sign)))
             d.segment(S.plan, t, C.GIVEN)
-    return c1
+    return c1, (b1, b2)
 
 
 def _beside(p: Point, q: Point, sign: float) -> Point:
@@ -79,6 +80,8 @@ def _beside(p: Point, q: Point, sign: float) -> Point:
 
 
 def _outline_cylinder(d: Drafter, frame: MongeFrame, O2: Proj, G: Proj, r2: GivenValue) -> Any:
+    """The cylinder's circles and plan outline, its base and top in the elevation; returns the base
+    circle and the ends of the base and the top in the elevation (the contours: step 5)."""
     c2 = d.compass(O2.plan, r2, C.GIVEN)
     d.compass(G.plan, r2, C.GIVEN)
     axis = d.line_through(O2.plan, G.plan)
@@ -94,9 +97,7 @@ def _outline_cylinder(d: Drafter, frame: MongeFrame, O2: Proj, G: Proj, r2: Give
     t = (d.lay_off(top, G.elev, r2, sign=-1.0), d.lay_off(top, G.elev, r2))
     d.segment(*b, C.GIVEN)
     d.segment(*t, C.GIVEN)
-    d.segment(b[0], t[0], C.GIVEN)
-    d.segment(b[1], t[1], C.GIVEN)
-    return c2
+    return c2, b, t
 
 
 def draft(
@@ -123,8 +124,8 @@ def draft(
     O2 = frame.place(d, (O2_[0], O2_[1], 0.0), "O₂")
     G = frame.place(d, G_, "G")  # type: ignore[arg-type]
     r1, r2 = GivenValue(r1_ / s, "r1"), GivenValue(r2_ / s, "r2")
-    c1 = _outline_cone(d, frame, S, O1, r1)
-    c2 = _outline_cylinder(d, frame, O2, G, r2)
+    c1, cone_ends = _outline_cone(d, frame, S, O1, r1)
+    c2, cyl_base, cyl_top = _outline_cylinder(d, frame, O2, G, r2)
     steps.append(d.step(1, TEXTS[1]))
 
     # -- 2: the line l through S parallel to the generators, and its trace T --------------------------
@@ -158,8 +159,9 @@ def draft(
     pts: dict[str, Proj] = {}
     feet: dict[str, tuple[Proj, Proj]] = {}  # the cone's and the cylinder's feet of each point
     top = min(frame.ground_elev.side(S.elev), frame.ground_elev.side(G.elev))
+    Kps: dict[int, Proj] = {}
     for k, (A, B) in roots.items():
-        Kp = Proj(K[k], frame.to_elev(d, K[k], frame.ground_elev))
+        Kp = Kps[k] = Proj(K[k], frame.to_elev(d, K[k], frame.ground_elev))
         cyl = (
             d.parallel(axis_plan, Kp.plan, C.CONSTRUCTION, draw=False),
             d.parallel(axis_elev, Kp.elev, C.CONSTRUCTION, draw=False),
@@ -186,9 +188,48 @@ def draft(
                 d.mark(pts[key].plan, f"{key}′", C.CONSTRUCTION)
                 d.mark(pts[key].elev, f"{key}″", C.CONSTRUCTION)
                 results[f"P{key}"] = list(frame.read_xyz(d, f"P{key}", pts[key], origin))
+
+    # the cone's contour generators in the elevation (through its base's ends in Y) meet the
+    # cylinder where the planes through l and them cut it
+    level1 = d.parallel(frame.ground_plan, O1.plan, C.CONSTRUCTION, draw=False)
+    cone_contours: list[tuple[Proj, Proj, list[Proj]]] = []
+    for end, sign in zip(cone_ends, (-1.0, 1.0), strict=True):
+        foot = d.intersect(level1, c1, nearest_to=O1.plan.moved(sign * 10.0 * r1_ / s, 0.0))
+        Bc = Proj(foot, end)
+        cone = (
+            d.line_through(S.plan, Bc.plan, C.CONSTRUCTION, draw=False),
+            d.line_through(S.elev, Bc.elev, draw=False),
+        )
+        cuts: list[Proj] = []
+        trace = d.line_through(T1, Bc.plan, C.AUXILIARY)
+        if abs(trace.side(O2.plan)) < c2.radius:  # a look: the plane cuts the cylinder
+            far = 4.0 * (g.distance(T1, O2.plan) + c2.radius)
+            for at in (trace.at(-far), trace.at(far)):
+                root = d.intersect(trace, c2, nearest_to=at, cls=C.CONSTRUCTION)
+                Rp = Proj(root, frame.to_elev(d, root, frame.ground_elev))
+                cyl = (
+                    d.parallel(axis_plan, Rp.plan, C.CONSTRUCTION, draw=False),
+                    d.parallel(axis_elev, Rp.elev, C.CONSTRUCTION, draw=False),
+                )
+                Pc = _meet(d, frame, cone, cyl)
+                if -1e-9 <= frame.ground_elev.side(Pc.elev) <= top + 1e-9:
+                    d.mark(Pc.elev, None, C.CONSTRUCTION)
+                    cuts.append(Pc)
+        cone_contours.append((Bc, S, cuts))
+    cyl_contours: list[tuple[Proj, Proj, list[Proj]]] = []
+    for i, k in enumerate((0, n // 2)):
+        bottom = Proj(K[k], cyl_base[i])
+        # the top of that generator in the plan, for the look only: K′ moved as O₂′ to G′
+        up = Proj(K[k].moved(G.plan.x - O2.plan.x, G.plan.y - O2.plan.y), cyl_top[i])
+        cyl_contours.append((bottom, up, [pts[f"{k}{tag}"] for tag in "ab" if f"{k}{tag}" in pts]))
     steps.append(d.step(4, TEXTS[4]))
 
-    # -- 5: the curve with its visibility --------------------------------------------------------------
+    # -- 5: the contours and the curve with their visibility ---------------------------------------------
+    cone_solid = Standing(O1, c1.radius, apex=S)
+    cyl_solid = Standing(O2, c2.radius, top=G)
+    for contours, other in ((cone_contours, cyl_solid), (cyl_contours, cone_solid)):
+        for bottom, up, cuts in contours:
+            _contour(d, frame, bottom, up, cuts, other)
     for view in (PLAN, ELEVATION):
         seen = {
             key: generator_seen(frame, O1, feet[key][0], S, view)
@@ -206,6 +247,34 @@ def draft(
             french_curve(d, drawn, closed=closed, classes=classes)
     steps.append(d.step(5, TEXTS[5]))
     return tuple(steps), results
+
+
+def _contour(
+    d: Drafter, frame: MongeFrame, bottom: Proj, up: Proj, cuts: list[Proj], other: Standing
+) -> None:
+    """A contour generator of the elevation from ``bottom`` to ``up``, cut at its points of the
+    curve: the parts inside the other solid left out, those it hides dashed (a look)."""
+    h0, h1 = (frame.ground_elev.side(P.elev) for P in (bottom, up))
+    ends = [bottom, *sorted(cuts, key=lambda P: frame.ground_elev.side(P.elev)), up]
+    for u, w in pairwise(ends):
+        f = ((frame.ground_elev.side(u.elev) + frame.ground_elev.side(w.elev)) / 2 - h0) / (h1 - h0)
+        mid = Proj(
+            Point(
+                bottom.plan.x + f * (up.plan.x - bottom.plan.x),
+                bottom.plan.y + f * (up.plan.y - bottom.plan.y),
+                PLAN,
+            ),
+            Point(
+                bottom.elev.x + f * (up.elev.x - bottom.elev.x),
+                bottom.elev.y + f * (up.elev.y - bottom.elev.y),
+                ELEVATION,
+            ),
+        )
+        if g.distance(u.elev, w.elev) <= 1e-9 * max(1.0, g.distance(bottom.elev, up.elev)) or other.contains(
+            frame, mid
+        ):
+            continue
+        d.segment(u.elev, w.elev, C.HIDDEN if other.hides(frame, mid) else C.GIVEN)
 
 
 def _meet(d: Drafter, frame: MongeFrame, cone: tuple[Line, Line], cyl: tuple[Line, Line]) -> Proj:
