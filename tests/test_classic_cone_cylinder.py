@@ -169,11 +169,12 @@ def check_contours(values: dict[str, Any]) -> int:
     O1, O2 = np.array([*values["O1"], 0.0]), np.array([*values["O2"], 0.0])
     gv = np.array(values["G"], dtype=float) - O2
     r1, r2 = float(values["r1"]), float(values["r2"])
+    e1, e2 = np.array([0, r1, 0]), np.array([0, r2, 0])
     gens = [  # (start, end, the other solid's inside)
-        (S, O1 - [0, r1, 0], inside_cylinder),
-        (S, O1 + [0, r1, 0], inside_cylinder),
-        (O2 - [0, r2, 0], O2 - [0, r2, 0] + gv, inside_cone),
-        (O2 + [0, r2, 0], O2 + [0, r2, 0] + gv, inside_cone),
+        (S, O1 - e1, inside_cylinder),
+        (S, O1 + e1, inside_cylinder),
+        (O2 - e2, O2 - e2 + gv, inside_cone),
+        (O2 + e2, O2 + e2 + gv, inside_cone),
     ]
     hidden = 0
     for el in placed.steps[4].elements:
