@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from drafting.instruments import Drafter
 from drafting.monge import MongeFrame, Proj
-from drafting.solids import Convex, generator_seen, sheet_xyz
+from drafting.solids import Convex, Standing, generator_seen, sheet_xyz
 
 FRAME = MongeFrame(200.0, 150.0, 160.0, 2.0)
 xyz = st.tuples(st.floats(5, 80), st.floats(-60, 60), st.floats(5, 80))
@@ -110,3 +110,42 @@ def test_a_generator_is_seen_when_its_tangent_plane_faces_the_viewer(
         FRAME, placed(d, (O[0], O[1], 0.0), "O"), placed(d, foot, "F"), placed(d, apex, "A"), view
     )
     assert got == (facing > 0)
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    st.tuples(st.floats(20, 60), st.floats(-40, 40)),
+    st.floats(10, 40),
+    xyz,
+    st.booleans(),
+    st.tuples(st.floats(-20, 100), st.floats(-80, 80), st.floats(0.5, 80)),
+)
+def test_a_standing_cone_or_cylinder_inside_and_in_front(
+    O: tuple, r: float, far: tuple, is_cone: bool, x: tuple
+) -> None:
+    """Standing.contains and .hides against the solid's inside in numpy, sampled along +X."""
+    O3, F, X = np.array([*O, 0.0]), np.array(far), np.array(x)
+
+    def inside(P: np.ndarray) -> bool:
+        if not 0 < P[2] < F[2]:
+            return False
+        if is_cone:
+            foot = F + (P - F) * (F[2] / (F[2] - P[2]))
+        else:
+            foot = P - (F - O3) * (P[2] / F[2])
+        return float(np.hypot(*(foot[:2] - O3[:2]))) < r
+
+    d = Drafter()
+    Op, Fp, Xp = placed(d, (O[0], O[1], 0.0), "O"), placed(d, far, "F"), placed(d, x, "X")
+    solid = Standing(Op, r / FRAME.scale, apex=Fp) if is_cone else Standing(Op, r / FRAME.scale, top=Fp)
+    ts = np.linspace(0.0, 400.0, 8001)[1:]
+    hits = [inside(X + np.array([t, 0, 0])) for t in ts]
+    assume(not any(hits) or sum(hits) >= 5)  # what the sampling resolves
+    assume(abs(X[2] - F[2]) > 1e-6)
+    assert solid.hides(FRAME, Xp) == any(hits)
+    margin = 1e-6 * r
+    near = [
+        inside(X + np.array(v)) for v in ((margin, 0, 0), (-margin, 0, 0), (0, margin, 0), (0, -margin, 0))
+    ]
+    assume(len(set(near)) == 1)  # not on the surface
+    assert solid.contains(FRAME, Xp) == inside(X)
