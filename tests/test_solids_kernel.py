@@ -129,10 +129,8 @@ def test_a_standing_cone_or_cylinder_inside_and_in_front(
     def inside(P: np.ndarray) -> bool:
         if not 0 < P[2] < F[2]:
             return False
-        if is_cone:
-            foot = F + (P - F) * (F[2] / (F[2] - P[2]))
-        else:
-            foot = P - (F - O3) * (P[2] / F[2])
+        # the foot on the ground: from the apex, or along the generators
+        foot = F + (P - F) * (F[2] / (F[2] - P[2])) if is_cone else P - (F - O3) * (P[2] / F[2])
         return float(np.hypot(*(foot[:2] - O3[:2]))) < r
 
     d = Drafter()
