@@ -201,3 +201,25 @@ def check_contours(values: dict[str, Any]) -> int:
 def test_the_contours_are_cut_and_hidden(seed: int) -> None:
     values = C.defaults if seed == 0 else C.sample(random.Random(seed))  # type: ignore[misc]
     check_contours(values)
+
+
+#: the cylinder leans past the cone: only the planes 11, 0 … 4 cut it, the curve is one loop
+BITE = {**C.defaults, "G": (10.0, 37.0, 71.0)}
+
+
+def test_a_bite_drafted() -> None:
+    from constructions.cone_cylinder.construction import curve_runs as runs
+
+    assert solve(BITE)["count"] == 12
+    compare(BITE)
+    steps, _ = C.run(BITE, C.frame(BITE))
+    curves = [el for el in steps[4].elements if type(el.shape).__name__ == "Polyline"]
+    assert curves, "the curve is drawn"
+    assert runs(
+        12,
+        {k: None for k in (11, 0, 1, 2, 3, 4)},
+        {f"{k}{t}": None for k in (11, 0, 1, 2, 3, 4) for t in "ab"},
+    ) == [  # type: ignore[arg-type]
+        (["11a", "0a", "1a", "2a", "3a", "4a", "4b", "3b", "2b", "1b", "0b", "11b"], True)
+    ]
+    check_contours(BITE)
