@@ -117,7 +117,7 @@ class Layout:
     fit_points: bool = False
     tall: bool = True  #: the table as a column of the full height beside the drawing
     #: the drawing fitted into the frame less the title block and a ``table_w`` × ``table_h``
-    #: table in a corner (:func:`drafting.sheet.layout.place_free`, the Hashish & Shebl plate's layout)
+    #: table in a corner (:func:`drafting.sheet.free_layout.place_free`, the Hashish & Shebl plate's layout)
     free: bool = False
     table_h: float = 0.0
     scratch: tuple[float, float, float] = (200.0, 150.0, 150.0)
@@ -173,7 +173,7 @@ class Construction:
             return self.run(values, frame, EXACT)
 
         if self.layout.free:
-            from drafting.sheet.layout import place_free
+            from drafting.sheet.free_layout import place_free
 
             lay = self.layout
             return place_free(
@@ -185,7 +185,8 @@ class Construction:
     def drawing_room(self, sheet: Sheet) -> Rect:
         """The part of the sheet's drawing area the construction is fitted into."""
         from drafting.sheet import Rect, drawing_area
-        from drafting.sheet.layout import FIT_INSET, tall_drawing_area
+        from drafting.sheet.free_layout import FIT_INSET
+        from drafting.sheet.layout import tall_drawing_area
 
         if self.layout.free:  # fitted into the frame less the title block and a table's corner
             return sheet.frame.inset(FIT_INSET)

@@ -7,7 +7,8 @@ from typing import Any
 
 from constructions.monge_demo import DEMO
 from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar, drawing_area
-from drafting.sheet.layout import monge_views, step_markers
+from drafting.sheet.layout import monge_views
+from drafting.sheet.markers import step_markers
 from drafting.sheet.plate import Plate, Table
 
 

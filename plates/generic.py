@@ -13,7 +13,8 @@ from typing import Any
 
 from constructions.protocol import Construction, flat
 from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar
-from drafting.sheet.layout import monge_views, step_markers, tall_drawing_area
+from drafting.sheet.layout import monge_views, tall_drawing_area
+from drafting.sheet.markers import step_markers
 from drafting.sheet.plate import Plate, Table
 from drafting.tools.steps import Step
 

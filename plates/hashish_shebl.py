@@ -25,7 +25,9 @@ from drafting.sheet import (
     round_length,
     scale_bar_extent,
 )
-from drafting.sheet.layout import BAR_UNDER, TRIAL_FRAME, FreePlacement, monge_views, place_free, step_markers
+from drafting.sheet.free_layout import BAR_UNDER, FreePlacement, place_free
+from drafting.sheet.layout import TRIAL_FRAME, monge_views
+from drafting.sheet.markers import step_markers
 from drafting.sheet.plate import Plate, Table
 from drafting.tools.steps import Step
 
@@ -41,7 +43,7 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
     """The full plate for parameters ``values`` (keys of ``monge solve hashish-shebl``).
 
     The drawing is fitted into the frame less the title block and the results table
-    (:func:`drafting.sheet.layout.place_free`): at the largest ISO 5455 scale at which its points,
+    (:func:`drafting.sheet.free_layout.place_free`): at the largest ISO 5455 scale at which its points,
     circles and a piece of every labelled line fit, centred in the room it has; the table, the
     scale bar and the notes stand together in a corner of the frame."""
     from drafting.render.scene import table_size
@@ -97,7 +99,7 @@ def layout_probe(
     run: Callable[[MongeFrame], tuple[tuple[Step, ...], object]], trial: tuple[Step, ...]
 ) -> Callable[[Sheet, Scale | None], tuple[Scale, tuple[str, ...]]]:
     """For ``--sheet auto`` (:data:`plates.build.Probe`): the plate's layout on a sheet, as
-    :func:`build` lays it out (:func:`drafting.sheet.layout.place_free`, from the one trial drawing),
+    :func:`build` lays it out (:func:`drafting.sheet.free_layout.place_free`, from the one trial drawing),
     without the notes and step numbers; its scale and the labelled lines it leaves outside."""
 
     def probe(sheet: Sheet, scale: Scale | None) -> tuple[Scale, tuple[str, ...]]:

@@ -17,7 +17,8 @@ from constructions.hashish_shebl import HASHISH_SHEBL
 from drafting.core.geometry import Point, Segment
 from drafting.render.scene import layout_plate, notes_size, table_size
 from drafting.sheet import AREA_INSET, Rect, Sheet, TitleBlock, parse_scale, title_block_rect
-from drafting.sheet.layout import TRIAL_FRAME, block_corners, fit_footprint, footprint, place_free
+from drafting.sheet.free_layout import block_corners, fit_footprint, footprint, place_free
+from drafting.sheet.layout import TRIAL_FRAME
 from drafting.sheet.legibility import report
 from plates.catalogue import PLATES
 from plates.cli import main

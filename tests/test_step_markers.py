@@ -14,7 +14,7 @@ from drafting.core.boxes import seg_box_distance_le
 from drafting.render.scene import layout_plate
 from drafting.sheet import Sheet, TitleBlock
 from drafting.sheet.labels import shape_coords
-from drafting.sheet.layout import MARKER_LEADER_GAP, marker_leader
+from drafting.sheet.markers import MARKER_LEADER_GAP, marker_leader
 from drafting.sheet.plate import Plate
 from plates.catalogue import PLATES
 

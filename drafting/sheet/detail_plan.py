@@ -21,7 +21,7 @@ from drafting.sheet.labels import POINT_MARK, LabelRequest, Obstacles, PlacedLab
 from drafting.sheet.plate import Plate, StepMarker
 from drafting.tools.steps import Element
 
-#: cap height (mm) of a step number's circle box, as :func:`drafting.sheet.layout.step_markers` sets it
+#: cap height (mm) of a step number's circle box, as :func:`drafting.sheet.markers.step_markers` sets it
 MARKER_H = 6.0
 #: mm a label box keeps inside a detail's circle
 INSIDE = 0.8
@@ -76,7 +76,7 @@ def plan_details(
 ) -> Planned:
     """The plate's details (:func:`drafting.sheet.details.find_details`, ``most`` of them at most) and
     what moves into them."""
-    from drafting.sheet.layout import marker_leader
+    from drafting.sheet.markers import marker_leader
     from drafting.sheet.placer import place
 
     markers = tuple(plate.step_numbers)

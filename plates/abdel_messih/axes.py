@@ -12,7 +12,8 @@ from drafting.core.geometry import Circle, Ellipse, Point, Segment
 from drafting.dg.monge import MongeFrame
 from drafting.render.style import MARKER_RADIUS as MARKER_R
 from drafting.sheet import Scale, Sheet, TitleBlock, default_scale_bar
-from drafting.sheet.layout import marker_leader, monge_views, place_monge, tall_drawing_area
+from drafting.sheet.layout import monge_views, place_monge, tall_drawing_area
+from drafting.sheet.markers import marker_leader
 from drafting.sheet.plate import Plate, StepMarker, Table
 from drafting.tools.steps import Step
 from plates.abdel_messih.shared import cm_scale, exaggeration_note, fmt
