@@ -48,7 +48,9 @@ The ops, and what makes each legitimate
       (degrees) or ``{"between": [line id, line id]}``.
     - A length or an angle may also be ``{"readings": EXPR}``: the same arithmetic of the names
       of readings taken in that step or before (a protractor's proportion of two angles read,
-      laid off again; readings of the scale in model units).
+      laid off again; readings of the scale in model units). Not a given expression: every name
+      is such a reading (at least one), any number of them (the limit of two names is the given
+      data's); a checker evaluates it from the readings it re-measured.
     - ``ellipse`` from its centre and the ends of two conjugate semi-diameters (inputs, in that
       order).
     - Compound operations (auxiliary views, rabatment, cone ∩ cone by a sphere, line ∩

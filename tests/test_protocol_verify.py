@@ -202,11 +202,15 @@ def _digits(x: float) -> int:
     return len(text.replace("-", "").replace(".", "").strip("0")) or 1
 
 
-def evaluate(expr: str, names: dict[str, Any]) -> float:
+def evaluate(
+    expr: str, names: dict[str, Any], *, max_names: int | None = MAX_NAMES, of: str = "given"
+) -> float:
     """The value of ``expr`` from ``names`` (the given data, or the parameters); :class:`Bad` for
     anything but names, ``name[i]``, numbers of at most :data:`MAX_DIGITS` significant digits,
-    unary minus, ``+ - * /``, ``abs`` and at most :data:`MAX_NAMES` names. Evaluated by walking
-    the parse tree, never by ``eval``."""
+    unary minus, ``+ - * /``, ``abs`` and at most ``max_names`` names (:data:`MAX_NAMES`, a
+    given expression's limit; ``None``: any number, for a formula of readings, which
+    :func:`evaluate_readings` evaluates). ``of`` names what the names stand for, in the messages.
+    Evaluated by walking the parse tree, never by ``eval``."""
     used = [0]
 
     def ev(node: ast.AST) -> float:
@@ -220,12 +224,12 @@ def evaluate(expr: str, names: dict[str, Any]) -> float:
             return float(node.value)
         if isinstance(node, (ast.Name, ast.Subscript)):
             used[0] += 1
-            if used[0] > MAX_NAMES:
-                raise Bad(f"{expr!r}: more than {MAX_NAMES} names: a formula, not a given")
+            if max_names is not None and used[0] > max_names:
+                raise Bad(f"{expr!r}: more than {max_names} names: a formula, not a given")
         if isinstance(node, ast.Name):
             v = names.get(node.id)
             if not isinstance(v, (int, float)) or isinstance(v, bool):
-                raise Bad(f"{expr!r}: {node.id!r} is not a given number")
+                raise Bad(f"{expr!r}: {node.id!r} is not a {of} number")
             return float(v)
         if isinstance(node, ast.Subscript) and isinstance(node.value, ast.Name):
             v = names.get(node.value.id)
@@ -237,7 +241,7 @@ def evaluate(expr: str, names: dict[str, Any]) -> float:
                 or not 0 <= index.value < len(v)
                 or not isinstance(v[index.value], (int, float))
             ):
-                raise Bad(f"{expr!r}: {ast.unparse(node)} is not a component of a given point or list")
+                raise Bad(f"{expr!r}: {ast.unparse(node)} is not a component of a {of} point or list")
             return float(v[index.value])
         if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
             return -ev(node.operand)
@@ -258,7 +262,7 @@ def evaluate(expr: str, names: dict[str, Any]) -> float:
             and not node.keywords
         ):
             return abs(ev(node.args[0]))
-        raise Bad(f"{expr!r}: {ast.unparse(node)} is not allowed in a given expression")
+        raise Bad(f"{expr!r}: {ast.unparse(node)} is not allowed in a {of} expression")
 
     if not isinstance(expr, str) or len(expr) > 1000:
         raise Bad(f"{expr!r} is not an expression")
@@ -267,6 +271,28 @@ def evaluate(expr: str, names: dict[str, Any]) -> float:
     except SyntaxError:
         raise Bad(f"{expr!r} is not an expression") from None
     return ev(tree)
+
+
+def evaluate_readings(expr: str, readings: dict[str, Any]) -> float:
+    """The value of a formula of readings (an amount ``{"readings": EXPR}``): the language of
+    :func:`evaluate` with names that are all among ``readings`` (those taken by then), at least
+    one of them, and no limit on their number — a formula of what was measured is arithmetic on
+    the drawing (the protractor's proportion α·Δ/Δ′), not given data; a given name, a parameter
+    or a reading not taken yet is :class:`Bad`, and so is a formula of numbers alone."""
+    if not isinstance(expr, str):
+        raise Bad(f"{expr!r} is not an expression")
+    try:
+        tree = ast.parse(expr, mode="eval")
+    except SyntaxError:
+        raise Bad(f"{expr!r} is not an expression") from None
+    called = {id(n.func) for n in ast.walk(tree) if isinstance(n, ast.Call)}  # abs: the grammar's
+    used = {n.id for n in ast.walk(tree) if isinstance(n, ast.Name) and id(n) not in called}
+    if not used:
+        raise Bad(f"{expr!r}: a formula of readings names at least one reading (a bare number is no amount)")
+    for name in sorted(used):
+        if name not in readings:
+            raise Bad(f"{expr!r}: {name!r} is not a reading taken in this step or before")
+    return evaluate(expr, readings, max_names=None, of="reading")
 
 
 def reference(ref: str, params: dict[str, Any]) -> Any:
@@ -430,7 +456,7 @@ def verify(doc: Doc) -> list[str]:
 def _from_readings(expr: str, el: dict[str, Any], taken: list[dict[str, Any]]) -> float:
     """The value of ``expr`` from the readings taken in the element's step or before."""
     before = {r["name"]: r["value"] for r in taken if r.get("step", math.inf) <= el["step"]}
-    return evaluate(expr, before)
+    return evaluate_readings(expr, before)
 
 
 def _length(
@@ -715,6 +741,27 @@ def test_every_given_length_is_an_expression_of_given_names(hs: Doc) -> None:
     ):
         with pytest.raises(Bad):
             evaluate(bad, {"x": 1.0, "nu": 30.0, "P": [1.0, 2.0, 3.0], "y": 2.0})
+
+
+def test_a_formula_of_readings_is_checked_as_one_not_as_a_given_expression() -> None:
+    """An amount ``{"readings": EXPR}`` is arithmetic of readings taken by then, any number of
+    them; a given expression keeps its limit of two names, and neither kind passes as the other."""
+    read = {"alpha": -3.0, "delta_map": -8.0, "delta_image": -10.0, "beta": 2.0}
+    assert evaluate_readings("alpha*delta_map/delta_image", read) == pytest.approx(-2.4)
+    assert evaluate_readings("abs(alpha) + beta * delta_map / delta_image", read) == pytest.approx(4.6)
+    with pytest.raises(Bad, match="more than 2 names"):
+        evaluate("alpha*delta_map/delta_image", read)  # as given data: a formula
+    for bad, why in (
+        ("alpha*nu/delta_image", "'nu' is not a reading"),  # a given name, or a parameter
+        ("alpha*gamma", "'gamma' is not a reading"),  # a reading not taken by then
+        ("12.5", "at least one reading"),  # a bare number
+        ("2*abs(3)", "at least one reading"),
+        ("alpha * 24.975754", "no constant of a method"),  # a computed number smuggled in
+        ("sqrt(alpha*beta)", "not allowed"),
+        ("alpha**2", "not allowed"),
+    ):
+        with pytest.raises(Bad, match=why):
+            evaluate_readings(bad, read)
 
 
 # ----------------------------------------------------------------------------------------------
