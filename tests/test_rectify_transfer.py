@@ -19,6 +19,7 @@ from test_protocol_verify import given_points_from_params, verify
 from constructions.abdel_messih import TRANSFER
 from constructions.abdel_messih import rectify as rc
 from constructions.abdel_messih.construction import SCRATCH
+from constructions.abdel_messih.transfer_params import EVERY_10
 from constructions.abdel_messih.transfer_point import draft
 from constructions.protocol_json import protocol_json
 
@@ -99,3 +100,63 @@ def test_the_construction_imports_no_analytic_module() -> None:
     }
     names |= {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
     assert not any(s.endswith(("analytic", "rectify", "solver")) for s in names), names
+
+
+def test_every_given_of_the_cell_is_an_element_of_a_parameter() -> None:
+    doc = doc_of(values(distortion="aviogon-infrared-laboratory", point=(-3.0, -4.5)))
+    prov = doc["provenance"]
+    assert prov["r"] == {"value": "radii[5]"} and prov["r_in"] == {"value": "radii[4]"}
+    assert prov["dr"]["table"] == "aviogon-infrared-laboratory" and prov["dr"]["argument"] == "radii[5]"
+    assert prov["x_image"] == {"value": "point[0]"} and prov["y_image"] == {"value": "point[1]"}
+    assert {prov["theta_j"]["value"], prov["theta_j1"]["value"]} == {"image_rays[21]", "image_rays[22]"}
+    assert not given_points_from_params(doc)
+
+
+def test_the_cell_is_named_by_its_index_in_the_parameters_as_given() -> None:
+    """Radii out of order and rays given as θ′ ± 360°: the cell's data are the parameters'
+    elements as given (the verifier recomputes them), and the point lands where it did."""
+    base = values(point=(-0.7, 2.3))
+    radii = (9.0, 2.0, 5.0, 1.0, 3.0, 8.0, 4.0, 7.0, 6.0)
+    rays = tuple(
+        t + 360.0 if k % 3 == 0 else t - 360.0 if k % 3 == 1 else t for k, t in enumerate(EVERY_10[::-1])
+    )
+    shuffled = values(point=(-0.7, 2.3), radii=radii, image_rays=rays)
+    doc = doc_of(shuffled)
+    assert not verify(doc) + given_points_from_params(doc)
+    _, want = draft(base, SCRATCH)
+    _, got = draft(shuffled, SCRATCH)
+    assert got["x_map"] == pytest.approx(want["x_map"], rel=1e-9, abs=1e-9)
+    assert got["y_map"] == pytest.approx(want["y_map"], rel=1e-9)
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    x=st.floats(-10.0, 10.0),
+    y=st.floats(-10.0, 20.0),
+    nu=st.sampled_from([45.0, 60.0, 75.0]),
+    table=st.sampled_from([None, "aviogon-infrared-laboratory"]),
+    corrected=st.booleans(),
+)
+def test_validation_refuses_exactly_what_the_vectorised_transfer_refuses(
+    x: float, y: float, nu: float, table: str | None, corrected: bool
+) -> None:
+    """validate_transfer (apart from the analytic module) and solve_transfer agree on which points
+    can be carried over."""
+    from constructions.abdel_messih.validate import validate_transfer
+    from drafting.core.errors import ParamError
+
+    v = {**TRANSFER.defaults, "point": (x, y), "nu": nu, "distortion": table, "corrected": corrected}
+    try:
+        validate_transfer(v)
+        ok = True
+    except ParamError:
+        ok = False
+    try:
+        rc.solve_transfer(v)
+        want = True
+    except (rc.RectifyError, ParamError):
+        want = False
+    assert ok == want
+    if ok and math.hypot(x, y) > 0.01:  # (a point within rounding of H′ is no cell to draft)
+        _, got = draft(v, SCRATCH)
+        assert got["y_map"] == pytest.approx(rc.solve_transfer(v)["y_map"], rel=1e-9)

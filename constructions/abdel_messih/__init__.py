@@ -39,7 +39,7 @@ TRANSFER = Construction(
     specs=transfer_params.SPECS,
     draft=lazy("constructions.abdel_messih.transfer_point:draft"),
     solve=lazy("constructions.abdel_messih.rectify:solve_transfer"),
-    validate=lazy("constructions.abdel_messih.rectify:validate_transfer"),
+    validate=lazy("constructions.abdel_messih.validate:validate_transfer"),
     layout=Layout(sheet="A2", table_w=130.0, plan_views=("map",), scratch=(200.0, 150.0, 300.0)),
     results=(Result("x_map", label="x (map cm)"), Result("y_map", label="y (map cm)")),
     sample=transfer_params.sample,

@@ -435,14 +435,3 @@ def solve_transfer(values: Mapping[str, Any]) -> dict[str, Any]:
         "x_exact_m": float(ex[0]) / 100.0,
         "y_exact_m": float(ey[0]) / 100.0,
     }
-
-
-def validate_transfer(values: Mapping[str, Any]) -> None:
-    """The point lies inside the nets, below the horizon, and its cell's circles map to ellipses
-    (a ParamError on ``point`` or ``radii`` otherwise)."""
-    from drafting.core.errors import ParamError
-
-    try:
-        solve_transfer(values)
-    except RectifyError as exc:
-        raise ParamError("point", values["point"], str(exc)) from None

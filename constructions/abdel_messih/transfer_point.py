@@ -6,7 +6,10 @@ The sheet of :mod:`.construction` (the side view with O at n·c above N, the pic
 revolved about its trace y′, the map below): the given data are c, ν, n, the point P′ (x′, y′)
 of the photograph, the two circles r′ᵢ, r′ᵢ₊₁ of its cell (with their distortions Δr′ from the
 table, §IV), and the two image rays θ′ⱼ, θ′ⱼ₊₁ of its cell. Which cell holds P′ is the
-draughtsman's eye (computed here from the numbers); everything else is drafted:
+draughtsman's eye (:func:`.transfer_cell.cell`: a choice of which given data to draw); each
+number placed is declared with its provenance, an element of ``radii``, ``image_rays`` or
+``point``, or the distortion table's value at an element of ``radii`` (:func:`cell_data`), so
+that the verifier recomputes it from the parameters; everything else is drafted:
 
 1. the side view, the trace y′, H′ and H (:func:`.construction.setup`);
 2. the picture plane: the circles (k′ᵢ), (k′ᵢ₊₁) about H′, the rays θ′ⱼ, θ′ⱼ₊₁ from y′
@@ -31,65 +34,56 @@ from collections.abc import Mapping
 from typing import Any
 
 from constructions.abdel_messih import construction as cn
-from constructions.abdel_messih import distortion
-from drafting.core.errors import ParamError
+from constructions.abdel_messih import distortion, transfer_cell
 from drafting.core.geometry import Circle, Ellipse, Line, Point
 from drafting.dg.monge import MongeFrame
+from drafting.tools import provenance
 from drafting.tools.instruments import EXACT, Drafter, GivenValue, Pencil
 from drafting.tools.logbook import FromReadings
+from drafting.tools.provenance import Source
 from drafting.tools.steps import LineClass, Step
 
 C = LineClass
 SIDE, MAP = cn.SIDE, cn.MAP
 
 
-def cell(values: Mapping[str, Any]) -> tuple[int, int]:
-    """The cell of the point: (i, j), i the index of its outer circle in the sorted radii (the
-    inner one is i − 1, or H′ for i = 0), j that of the image ray at or before its angle θ′ in the
-    sorted rays (the next one closes the cell). ParamError outside the nets."""
-    x, y = (float(v) for v in values["point"])
-    radii = sorted(float(r) for r in values["radii"])
-    r = math.hypot(x, y)
-    if r > radii[-1] * (1 + 1e-12):
-        raise ParamError(
-            "point",
-            values["point"],
-            f"lies outside the nets (r′ = {r:.4g} cm > {radii[-1]:g} cm); give a point within them",
-        )
-    i = min(sum(1 for rr in radii if rr <= r), len(radii) - 1)
-    rays = sorted({float(t) % 360.0 for t in values["image_rays"]})
-    tp = math.degrees(math.atan2(x, y)) % 360.0
-    j = max((k for k, t in enumerate(rays) if t <= tp), default=len(rays) - 1)
-    return i, j
-
-
-def cell_data(values: Mapping[str, Any]) -> dict[str, float]:
-    """The given data of the cell: r_in, r_out (cm; r_in = 0 for the cell about H′), their
-    distortions dr_in, dr_out (K·Δr′ with a table and ``corrected``, else 0) and the rays'
-    angles theta_j, theta_j1 (degrees, θ′ⱼ₊₁ > θ′ⱼ)."""
-    i, j = cell(values)
-    radii = sorted(float(r) for r in values["radii"])
-    rays = sorted({float(t) % 360.0 for t in values["image_rays"]})
-    r_in, r_out = (0.0 if i == 0 else radii[i - 1]), radii[i]
+def cell_data(
+    values: Mapping[str, Any],
+) -> tuple[dict[str, float], dict[str, Source], tuple[tuple[str, Any], ...]]:
+    """The given data of the point's cell (:func:`.transfer_cell.cell`), their provenance and the
+    table it interpolates: ``r_in``, ``r`` (cm; the inner and the outer circle, elements of
+    ``radii``; ``r_in`` = 0 for the cell about H′), their distortions ``dr_in``, ``dr`` (K·Δr′, the
+    distortion table's value at that element of ``radii`` times ``exaggerate``, with a table and
+    ``corrected``; else 0), the rays' angles ``theta_j``, ``theta_j1`` (degrees, elements of
+    ``image_rays`` as given: laid off, θ′ and θ′ + 360° are one ray)."""
+    cl = transfer_cell.cell(values)
+    radii = [float(r) for r in values["radii"]]
+    rays = [float(t) for t in values["image_rays"]]
     name = values.get("distortion")
+    use = name is not None and bool(values.get("corrected", True))
+    table = distortion.load(str(name)) if use else None
     k = float(values.get("exaggerate", 1.0))
-    table = None if name is None or not values.get("corrected", True) else distortion.load(name)
-
-    def dr(r: float) -> float:
-        return 0.0 if table is None or r == 0 else k * table(r)
-
-    t0 = rays[j]
-    t1 = rays[(j + 1) % len(rays)]
-    if t1 <= t0:
-        t1 += 360.0
-    return {
-        "r_in": r_in,
-        "r_out": r_out,
-        "dr_in": dr(r_in),
-        "dr_out": dr(r_out),
-        "theta_j": t0,
-        "theta_j1": t1,
-    }
+    factor = "exaggerate" if "exaggerate" in values else None
+    data: dict[str, float] = {}
+    sources: dict[str, Source] = {}
+    for key, index in (("r_in", cl.inner), ("r", cl.outer)):
+        dkey = "d" + key
+        if index is None:  # H′: the circle of radius 0, undisplaced
+            data[key], sources[key] = 0.0, provenance.value("0")
+            data[dkey], sources[dkey] = 0.0, provenance.value("0")
+            continue
+        ref = f"radii[{index}]"
+        data[key], sources[key] = radii[index], provenance.value(ref)
+        if table is None:
+            data[dkey], sources[dkey] = 0.0, provenance.value("0")
+        else:
+            data[dkey], sources[dkey] = k * table(radii[index]), provenance.table(str(name), ref, factor)
+    for key, index in (("theta_j", cl.ray), ("theta_j1", cl.next_ray)):
+        data[key], sources[key] = rays[index], provenance.value(f"image_rays[{index}]")
+    tables: tuple[tuple[str, Any], ...] = ()
+    if table is not None:  # Δr′ tabulated: the table's rows, interpolated at r′, times K
+        tables = ((str(name), provenance.rows(list(zip(table.curve.xs, table.curve.ys, strict=True)))),)
+    return data, sources, tables
 
 
 # --- drafting helpers: the construction's, without its labels ---------------------------------------
@@ -175,19 +169,20 @@ def draft(
     ``y_map`` (map cm, read) and ``x_m``, ``y_m`` (ground metres)."""
     c, h, nu, n = (float(values[k]) for k in ("c", "h", "nu", "n"))
     x, y = (float(v) for v in values["point"])
-    cd = cell_data(values)
+    cd, sources, tables = cell_data(values)
     d = Drafter(pencil)
-    su = cn.setup(d, cn.Given(c, nu, n, cd["r_out"], cd["dr_out"]), frame)
+    given = cn.Given(c, nu, n, cd["r"], cd["dr"], sources=tuple(sources.items()), tables=tables)
+    su = cn.setup(d, given, frame)  # declares c, ν, n, r, Δr′ (and the table)
     for key in ("r_in", "dr_in", "theta_j", "theta_j1"):
-        d.datum(key, cd[key])
-    d.datum("x_image", x)
-    d.datum("y_image", y)
+        d.datum(key, cd[key], sources[key])
+    d.datum("x_image", x, provenance.value("point[0]"))
+    d.datum("y_image", y, provenance.value("point[1]"))
     d.step(1, cn.TEXTS[1])
     cm = su.cm
 
     # -- 2: the picture plane: the cell's circles and rays, and (P′) -----------------------------------
     circles: list[Circle | None] = []
-    for r_key, r in (("r_in", cd["r_in"]), ("r", cd["r_out"])):
+    for r_key, r in (("r_in", cd["r_in"]), ("r", cd["r"])):
         if r == 0:
             circles.append(None)
             continue
@@ -208,9 +203,9 @@ def draft(
 
     # -- 4: the ellipses of the cell ------------------------------------------------------------------------
     e_in = None if cd["r_in"] == 0 else _ellipse(d, su, "r_in", "dr_in", cd["r_in"], cd["dr_in"])
-    e_out = _ellipse(d, su, "r", "dr", cd["r_out"], cd["dr_out"])
+    e_out = _ellipse(d, su, "r", "dr", cd["r"], cd["dr"])
     d.step(4, "The map ellipses of the cell's circles by steps i)–v)"
-           + (" (of r′ − Δr′, corrected for distortion)." if cd["dr_out"] else "."))  # fmt: skip
+           + (" (of r′ − Δr′, corrected for distortion)." if cd["dr"] else "."))  # fmt: skip
 
     # -- 5: the transfer ---------------------------------------------------------------------------------------
     if math.hypot(x, y) == 0.0:
