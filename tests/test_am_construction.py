@@ -13,7 +13,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from constructions.abdel_messih import analytic as am
-from constructions.abdel_messih import check, construction, solver
+from constructions.abdel_messih import check, construction, scratch, solver
 from constructions.abdel_messih.construction import Given, solve
 from constructions.params import resolve
 from drafting.core.errors import GeometryError, ParamError
@@ -204,7 +204,7 @@ def _eq5(theta: float, nu: float) -> float:
 
 def test_default_rays_to_1e9() -> None:
     thetas = [float(t) for t in DEFAULTS["rays"]]
-    got = construction.image_angles(C, NU, N, thetas)
+    got = scratch.image_angles(C, NU, N, thetas)
     for t, g in zip(thetas, got, strict=True):
         assert g == pytest.approx(_eq5(t, NU), abs=1e-9), t
 
@@ -217,7 +217,7 @@ def test_default_rays_to_1e9() -> None:
     thetas=st.lists(st.floats(-360.0, 720.0), min_size=1, max_size=6),
 )
 def test_rays_graphical_equals_eq5(c: float, nu: float, n: float, thetas: list[float]) -> None:
-    got = construction.image_angles(c, nu, n, thetas)
+    got = scratch.image_angles(c, nu, n, thetas)
     for t, g in zip(thetas, got, strict=True):
         assert g == pytest.approx(_eq5(t, nu), abs=1e-9), t
 
@@ -232,7 +232,7 @@ def _eq5_map(theta_image: float, nu: float) -> float:
 
 def test_default_image_rays_to_1e9() -> None:
     """The paper's direction: the image pencil every 10° (the plates' default) drafted to the map."""
-    got = construction.map_angles(C, NU, N, construction.EVERY_10)
+    got = scratch.map_angles(C, NU, N, construction.EVERY_10)
     for t, g in zip(construction.EVERY_10, got, strict=True):
         assert g == pytest.approx(_eq5_map(t, NU), abs=1e-9), t
         assert g == pytest.approx(check.eq5_map_angle(t, NU), abs=1e-9), t
@@ -249,7 +249,7 @@ def test_default_image_rays_to_1e9() -> None:
 )
 def test_image_rays_graphical_equals_eq5(c: float, nu: float, n: float, thetas: list[float]) -> None:
     """Image → map: θ drafted from θ′ through the side view, read at H, agrees with eq. (5)."""
-    got = construction.map_angles(c, nu, n, thetas)
+    got = scratch.map_angles(c, nu, n, thetas)
     for t, g in zip(thetas, got, strict=True):
         assert g == pytest.approx(_eq5_map(t, nu), abs=1e-9), t
         assert _eq5(g, nu) == pytest.approx(t, abs=1e-9), t
@@ -297,11 +297,11 @@ def test_ray_pencil_rule() -> None:
 def test_map_points_agree_with_eqs_3_and_4() -> None:
     pts = [(11.5, 11.5), (-11.5, -11.5), (0.0, 0.0), (3.0, 0.0), (-2.0, 7.0)]
     nu = math.radians(NU)
-    for (xi, yi), got in zip(pts, construction.map_points(C, NU, N, pts), strict=True):
+    for (xi, yi), got in zip(pts, scratch.map_points(C, NU, N, pts), strict=True):
         assert got is not None
         y = am.eq3_ground_y(yi, C, N * C, nu)
         assert got == pytest.approx((am.eq4_ground_x(xi, y, C, N * C, nu), y), abs=1e-9)
-    assert construction.map_points(C, NU, N, [(0.0, 20.0), (1.0, 25.0)]) == [None, None]
+    assert scratch.map_points(C, NU, N, [(0.0, 20.0), (1.0, 25.0)]) == [None, None]
     assert construction.principal_point(C, NU, N) == pytest.approx(N * C * math.tan(nu), abs=1e-12)
 
 
@@ -387,7 +387,7 @@ def test_scratch_readings_are_those_of_the_logged_drawing(
             return
         assert f(*args) == logged
 
-    both(construction.map_angles, c, nu, n, [theta, (theta + 97.0) % 360])
-    both(construction.image_angles, c, nu, n, [theta])
-    both(construction.map_points, c, nu, n, [(r * 0.7, -r * 0.7), (-r, 0.3)])
+    both(scratch.map_angles, c, nu, n, [theta, (theta + 97.0) % 360])
+    both(scratch.image_angles, c, nu, n, [theta])
+    both(scratch.map_points, c, nu, n, [(r * 0.7, -r * 0.7), (-r, 0.3)])
     both(construction.axes, Given(c, nu, n, r, 0.01 * r))

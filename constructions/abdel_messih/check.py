@@ -34,7 +34,7 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-from constructions.abdel_messih import analytic, construction, solver
+from constructions.abdel_messih import analytic, construction, scratch, solver
 from constructions.checking import SPOILT, Study, conditioning, pencil_report
 from constructions.protocol import flat
 from drafting.core.errors import GeometryError, UserError
@@ -221,7 +221,7 @@ def check(
             }
         )
     thetas = [float(t) for t in vals["rays"]]
-    drafted = construction.image_angles(c, nu, n, thetas)
+    drafted = scratch.image_angles(c, nu, n, thetas)
     rays = [
         {
             "theta_map_deg": t,
@@ -232,7 +232,7 @@ def check(
         for t, g, ray in zip(thetas, drafted, an["rays"], strict=True)
     ]
     images = [float(t) for t in vals.get("image_rays", construction.EVERY_10)]
-    drafted_map = construction.map_angles(c, nu, n, images)
+    drafted_map = scratch.map_angles(c, nu, n, images)
     image_rays = []
     for t, g in zip(images, drafted_map, strict=True):
         want = eq5_map_angle(t, float(vals["nu"]))

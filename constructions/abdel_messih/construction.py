@@ -192,7 +192,7 @@ def _clockwise(raw: float, near: float) -> float:
 # the two point maps: map → image and image → map, through the side view
 
 
-def _plus_x(su: Setup, at: Point, d: Drafter | None = None) -> Line:
+def plus_x(su: Setup, at: Point, d: Drafter | None = None) -> Line:
     """The parallel to x′ through a point of y′ in the revolved picture plane, directed +x′
     (with ``d``: set with the set square on y′, not drawn)."""
     ux, uy = su.trace.direction
@@ -241,7 +241,7 @@ def to_image(d: Drafter, su: Setup, R: Point, name: str = "") -> tuple[Point, Po
     U = _similar(d, su.O, R2, R1, F, R)
     sign = 1.0 if su.yaxis.side(R) < 0 else -1.0  # +x lies below the y axis (right of +y)
     chord = d.perpendicular(su.trace, R1)
-    Rr = d.divider(R1, U, on=_plus_x(su, R1, d), start=R1, sign=sign, label=lab(f"({name}′)"), cls=C.RESULT)
+    Rr = d.divider(R1, U, on=plus_x(su, R1, d), start=R1, sign=sign, label=lab(f"({name}′)"), cls=C.RESULT)
     d.extend(chord, Rr)
     return R1, Rr
 
@@ -260,7 +260,7 @@ def to_map(d: Drafter, su: Setup, Pr: Point, name: str = "") -> Point:
     if _zero(su, P1, Pr):
         return d.mark(F, name or None, C.RESULT)
     U = _similar(d, su.O, P1, P2, P1, Pr)
-    sign = 1.0 if _plus_x(su, P1).param(Pr) > 0 else -1.0
+    sign = 1.0 if plus_x(su, P1).param(Pr) > 0 else -1.0
     xpar = d.perpendicular(su.yaxis, F)
     P = d.divider(P2, U, on=_x_line_map(d, su, F), start=F, sign=sign, label=name or None, cls=C.RESULT)
     d.extend(xpar, P)
@@ -346,7 +346,7 @@ def steps(given: Given, frame: MongeFrame, pencil: Pencil = EXACT) -> Iterator[S
 
         # -- step 6: the chord through M′ parallel to x′, and (B′) ------------------------------------------
         chord = d.perpendicular(su.trace, M1, C.CONSTRUCTION)
-        probe = _along(_plus_x(su, M1), M1, 10.0)
+        probe = _along(plus_x(su, M1), M1, 10.0)
         Br = d.intersect(chord, k1, side_of=(su.trace, probe), label="(B′)", cls=C.RESULT)
         d.read_length("xB_image", M1, Br, cm, "cm")
         yield d.step(6, TEXTS[6])
@@ -496,52 +496,6 @@ def axes(given: Given, pencil: Pencil = READINGS, frame: MongeFrame = SCRATCH) -
     """The results of steps i)–v) for one circle, drafted on a scratch sheet (no ray); by default
     exactly and without the drawing (:data:`~drafting.tools.pencil.READINGS`): only the readings count."""
     return solve(Given(given.c, given.nu, given.n, given.r, given.dr), frame, pencil)[1]
-
-
-def image_angles(
-    c: float, nu: float, n: float, thetas: Floats, pencil: Pencil = READINGS, frame: MongeFrame = SCRATCH
-) -> list[float]:
-    """θ′ (degrees) for each map ray θ, each drafted and read on one scratch sheet (:func:`ray_image`)."""
-    d = Drafter(pencil)
-    su = setup(d, Given(c, nu, n, 1.0), frame)
-    return [ray_image(d, su, t, f"theta_image[{i}]") for i, t in enumerate(thetas)]
-
-
-def map_angles(
-    c: float,
-    nu: float,
-    n: float,
-    thetas_image: Floats,
-    pencil: Pencil = READINGS,
-    frame: MongeFrame = SCRATCH,
-) -> list[float]:
-    """θ (degrees) for each image ray θ′, each drafted and read on one scratch sheet (:func:`ray_map`)."""
-    d = Drafter(pencil)
-    su = setup(d, Given(c, nu, n, 1.0), frame)
-    return [ray_map(d, su, t, f"theta_map[{i}]") for i, t in enumerate(thetas_image)]
-
-
-def map_points(
-    c: float, nu: float, n: float, points: Sequence[tuple[float, float]], pencil: Pencil = READINGS
-) -> list[tuple[float, float] | None]:
-    """Map (x, y) in map cm of image points (x′, y′) in cm, each drafted on a scratch sheet
-    (:func:`to_map`) and read with the scale; ``None`` for a point whose ray from O does not
-    reach the ground in front of O (on or beyond the horizon of the picture)."""
-    d = Drafter(pencil)
-    su = setup(d, Given(c, nu, n, 1.0), SCRATCH)
-    down = Line(su.yaxis.q, su.yaxis.p)  # read x as the offset to the left of −y: +x downwards
-    out: list[tuple[float, float] | None] = []
-    for i, (xi, yi) in enumerate(points):
-        on_y = d.lay_off(su.trace, su.H1, yi / su.cm)
-        if meets_ground(su, on_y) != "ellipse":
-            out.append(None)
-            continue
-        Pr = d.lay_off(_plus_x(su, on_y), on_y, xi / su.cm) if xi else on_y
-        P = to_map(d, su, Pr)
-        x = d.read_offset(f"x[{i}]", P, down, su.cm, "cm")
-        y = d.read_along(f"y[{i}]", su.N, P, su.yaxis, su.cm, "cm")
-        out.append((x, y))
-    return out
 
 
 def corrected(values: Mapping[str, Any], r: float) -> float:

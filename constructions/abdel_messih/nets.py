@@ -25,6 +25,7 @@ from typing import Any
 
 from constructions.abdel_messih import construction as cn
 from constructions.abdel_messih import distortion as dist
+from constructions.abdel_messih import scratch as sc
 from drafting.core.clipping import clip_circle, clip_ellipse, polygon_edges, ray_exit
 from drafting.core.geometry import Ellipse, Line, Point, Polyline, intersect_line_ellipse
 from drafting.core.geometry import distance as g_distance
@@ -66,13 +67,13 @@ class NetRays:
 
     @cached_property
     def image(self) -> list[float]:
-        """θ′ per ray (degrees): given, or drafted from θ and read (:func:`cn.image_angles`)."""
-        return self._angles if self.given == "image" else cn.image_angles(*self._cnn, self._angles)
+        """θ′ per ray (degrees): given, or drafted from θ and read (:func:`sc.image_angles`)."""
+        return self._angles if self.given == "image" else sc.image_angles(*self._cnn, self._angles)
 
     @cached_property
     def map(self) -> list[float]:
-        """θ per ray (degrees): given, or drafted from θ′ and read (:func:`cn.map_angles`)."""
-        return self._angles if self.given == "map" else cn.map_angles(*self._cnn, self._angles)
+        """θ per ray (degrees): given, or drafted from θ′ and read (:func:`sc.map_angles`)."""
+        return self._angles if self.given == "map" else sc.map_angles(*self._cnn, self._angles)
 
     def image_labels(self) -> list[str]:
         """The rays' labels in the image: θ′ as given, or as read to 0.1°."""
@@ -289,7 +290,7 @@ def map_net_data(values: Mapping[str, Any]) -> MapNetData:
     half = FORMAT / 2
     cut = frame_cut(c, nu)
     top = half if cut is None else cut
-    corners = cn.map_points(c, nu, n, [(-half, -half), (half, -half), (half, top), (-half, top)])
+    corners = sc.map_points(c, nu, n, [(-half, -half), (half, -half), (half, top), (-half, top)])
     footprint = [p for p in corners if p is not None]
     ellipses: list[tuple[float, float, dict[str, Any]]] = []
     plain: list[dict[str, Any]] = []
@@ -308,12 +309,12 @@ def map_net_data(values: Mapping[str, Any]) -> MapNetData:
 
 def conic_arc(c: float, nu: float, n: float, r: float, top: float) -> list[list[tuple[float, float]]]:
     """The map of the circle r′ where it is not an ellipse: points of the circle within the
-    photograph frame (cut at y′ = ``top``), each mapped by the drafting of :func:`cn.map_points`,
+    photograph frame (cut at y′ = ``top``), each mapped by the drafting of :func:`sc.map_points`,
     in runs."""
     m = 240
     pts = [(r * math.sin(2 * math.pi * i / m), -r * math.cos(2 * math.pi * i / m)) for i in range(m + 1)]
     keep = [(x, y) if abs(x) <= FORMAT / 2 and -FORMAT / 2 <= y <= top else None for x, y in pts]
-    mapped = cn.map_points(c, nu, n, [p for p in keep if p is not None])
+    mapped = sc.map_points(c, nu, n, [p for p in keep if p is not None])
     it = iter(mapped)
     runs: list[list[tuple[float, float]]] = [[]]
     for p in keep:

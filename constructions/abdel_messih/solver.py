@@ -24,7 +24,7 @@ from constructions.abdel_messih import analytic
 from constructions.abdel_messih.params import DESCRIPTION as DESCRIPTION
 from constructions.abdel_messih.params import NAME as NAME
 from constructions.abdel_messih.params import SPECS as SPECS
-from constructions.abdel_messih.validate import _corrected, _table
+from constructions.abdel_messih.validate import corrected_radii, distortion_of
 from constructions.abdel_messih.validate import validate as validate
 
 
@@ -37,7 +37,7 @@ def solve(values: Mapping[str, Any]) -> dict[str, Any]:
     c, h, n = values["c"], values["h"], values["n"]
     nu = math.radians(values["nu"])
     ellipses = []
-    for r, rc in _corrected(values, _table(values)):
+    for r, rc in corrected_radii(values, distortion_of(values)):
         e = analytic.axes_map(c, nu, n, rc)
         ellipses.append(
             {

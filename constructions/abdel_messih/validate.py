@@ -11,12 +11,12 @@ from constructions.abdel_messih import distortion
 from drafting.core.errors import ParamError
 
 
-def _table(values: Mapping[str, Any]) -> distortion.DistortionTable | None:
+def distortion_of(values: Mapping[str, Any]) -> distortion.DistortionTable | None:
     name = values["distortion"]
     return None if name is None else distortion.load(name)
 
 
-def _corrected(
+def corrected_radii(
     values: Mapping[str, Any], table: distortion.DistortionTable | None
 ) -> list[tuple[float, float]]:
     """(r′, r′ − exaggerate·Δr′(r′)) per radius; ParamError if a radius is off the table."""
@@ -29,7 +29,7 @@ def _corrected(
 
 def validate(values: Mapping[str, Any]) -> None:
     """The distortion table loads, covers every radius, and leaves every corrected radius > 0."""
-    for r, rc in _corrected(values, _table(values)):
+    for r, rc in corrected_radii(values, distortion_of(values)):
         if rc <= 0:
             raise ParamError(
                 "exaggerate",

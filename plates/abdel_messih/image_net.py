@@ -29,9 +29,9 @@ def build_image_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, t
     The circles r′ about H′ and the rays through H′ at θ′ (``image_rays``, labelled with θ′)
     are the given net, drawn with the compass and the protractor; the rays table lists each θ′
     beside the map angle θ drafted from it through the side view and read
-    (:func:`constructions.abdel_messih.construction.map_angles`). With ``rays`` set (package
+    (:func:`constructions.abdel_messih.scratch.map_angles`). With ``rays`` set (package
     docstring) each ray is instead the image of a map ray θ, its angle θ′ drafted and read
-    (:func:`~constructions.abdel_messih.construction.image_angles`), then laid off at H′.
+    (:func:`~constructions.abdel_messih.scratch.image_angles`), then laid off at H′.
 
     ``overlay=true``: the net for printing on film and laying over a 23 × 23 cm contact print. It
     keeps the sheet's frame and title block, which identify the film and lie outside the

@@ -64,7 +64,7 @@ def build_map_net(values: dict[str, Any], sheet: Sheet, scale: Scale | None, tit
     """Plate ``abdel-messih-map-net``: the map net at the paper's scale 1 : h/(n·c).
 
     N and the axes; H from the side view; the rays θ through H — each drafted from its image ray
-    θ′ of ``image_rays`` and read (:func:`constructions.abdel_messih.construction.map_angles`),
+    θ′ of ``image_rays`` and read (:func:`constructions.abdel_messih.scratch.map_angles`),
     or given by ``rays`` (package docstring) —, labelled with θ, clipped to the footprint of the
     photograph frame (its corners mapped through the side view); the ellipse of each circle r′,
     placed from the axes drafted for it (one scratch construction per ellipse, steps i)–v),
