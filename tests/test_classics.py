@@ -213,7 +213,7 @@ CASES: dict[str, Case] = {
 }
 
 #: the papers' constructions draw on their own plates and frames (their own tests)
-PAPERS = {"hashish-shebl", "hashish-shebl-transform", "abdel-messih", "demo"}
+PAPERS = {"hashish-shebl", "hashish-shebl-transform", "abdel-messih", "abdel-messih-transfer", "demo"}
 
 
 def _drawn_and_solved() -> list[str]:

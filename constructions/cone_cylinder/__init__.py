@@ -2,24 +2,17 @@
 ground, their curve of intersection by auxiliary planes through the apex parallel to the
 cylinder's generators (:mod:`.construction`), against the exact points (:mod:`.analytic`)."""
 
-from constructions.cone_cylinder import params
-from constructions.protocol import Construction, Layout, Result, lazy
+from constructions.protocol import Construction, Layout, Result
 
 #: the most listed division points whose points are read
 MAX_READ = 6
 
-CONE_CYLINDER = Construction(
-    name=params.NAME,
-    description=params.DESCRIPTION,
-    specs=params.SPECS,
-    draft=lazy("constructions.cone_cylinder.construction:draft"),
-    solve=lazy("constructions.cone_cylinder.analytic:solve"),
-    validate=lazy("constructions.cone_cylinder.validate:validate"),
+CONE_CYLINDER = Construction.from_package(
+    __name__,
     layout=Layout(sheet="A3", table_w=112.0),
     results=tuple(
         Result(f"P{k}{tag}.{a}", label=f"{a}_{{{k}{tag}}}") for k in range(24) for tag in "ab" for a in "XYZ"
     ),
-    sample=lazy("constructions.cone_cylinder.sampler:sample"),
     title="Intersection of a cone and a cylinder",
     source="Monge, Géométrie descriptive (1799), III",
     steps_text=(

@@ -2,16 +2,10 @@
 the section (ellipse, parabola or hyperbola) in plan and elevation by auxiliary horizontal planes,
 and its true shape by rabatment (:mod:`.construction`; exact solution in :mod:`.analytic`)."""
 
-from constructions.cone_section import params
 from constructions.protocol import Construction, Layout, Result, lazy
 
-CONE_SECTION = Construction(
-    name=params.NAME,
-    description=params.DESCRIPTION,
-    specs=params.SPECS,
-    draft=lazy("constructions.cone_section.construction:draft"),
-    solve=lazy("constructions.cone_section.analytic:solve"),
-    validate=lazy("constructions.cone_section.validate:validate"),
+CONE_SECTION = Construction.from_package(
+    __name__,
     table=lazy("constructions.cone_section.analytic:table"),
     layout=Layout(sheet="A3", table_w=112.0, plan_views=("plan", "aux")),
     results=(
@@ -27,7 +21,6 @@ CONE_SECTION = Construction(
         Result("vertex.Y", label="Y_V", reading="Y_A"),
         Result("vertex.Z", label="Z_V", reading="Z_A"),
     ),
-    sample=lazy("constructions.cone_section.sampler:sample"),
     title="Plane section of a cone of revolution",
     source="Monge, Géométrie descriptive (1799), III; Wellman (1948)",
 )

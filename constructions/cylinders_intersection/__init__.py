@@ -5,13 +5,8 @@ curve of intersection by auxiliary frontal planes (parallel to both axes), with 
 from constructions.cylinders_intersection import params
 from constructions.protocol import Construction, Layout, Result, lazy
 
-CYLINDERS_INTERSECTION = Construction(
-    name=params.NAME,
-    description=params.DESCRIPTION,
-    specs=params.SPECS,
-    draft=lazy("constructions.cylinders_intersection.construction:draft"),
-    solve=lazy("constructions.cylinders_intersection.analytic:solve"),
-    validate=lazy("constructions.cylinders_intersection.validate:validate"),
+CYLINDERS_INTERSECTION = Construction.from_package(
+    __name__,
     table=lazy("constructions.cylinders_intersection.analytic:table"),
     layout=Layout(sheet="A3", table_w=112.0),
     results=tuple(
@@ -19,7 +14,6 @@ CYLINDERS_INTERSECTION = Construction(
         for k in range(1, params.MAX_PLANES + 1)
         for axis in "XYZ"
     ),
-    sample=lazy("constructions.cylinders_intersection.sampler:sample"),
     title="Intersection of two cylinders of revolution",
     source="Monge, Géométrie descriptive (1799), III: Des intersections des surfaces courbes",
 )

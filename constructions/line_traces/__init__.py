@@ -1,19 +1,12 @@
 """``line-traces``: the horizontal and vertical traces of a line given by two points, and the
 quadrants it passes through (:mod:`.construction`), against the exact values (:mod:`.analytic`)."""
 
-from constructions.line_traces import params
-from constructions.protocol import Construction, Layout, lazy, point_results
+from constructions.protocol import Construction, Layout, point_results
 
-LINE_TRACES = Construction(
-    name=params.NAME,
-    description=params.DESCRIPTION,
-    specs=params.SPECS,
-    draft=lazy("constructions.line_traces.construction:draft"),
-    solve=lazy("constructions.line_traces.analytic:solve"),
-    validate=lazy("constructions.line_traces.validate:validate"),
+LINE_TRACES = Construction.from_package(
+    __name__,
     layout=Layout(sheet="A3", table_w=112.0),
     results=point_results("H", "V"),
-    sample=lazy("constructions.line_traces.sampler:sample"),
     title="Traces of a line",
     source="Monge, Géométrie descriptive (1799)",
     steps_text=(

@@ -2,8 +2,7 @@
 frontal picture plane, with the principal point, the horizon and the vanishing points
 (:mod:`.construction`), against the exact central projection (:mod:`.analytic`)."""
 
-from constructions.perspective import params
-from constructions.protocol import Construction, Layout, Result, lazy
+from constructions.protocol import Construction, Layout, Result
 
 _CORNERS = ("a", "b", "c", "d", "a1", "b1", "c1", "d1")
 
@@ -12,20 +11,14 @@ def _label(k: str) -> str:
     return k[0] + ("₁" if k.endswith("1") else "")
 
 
-PERSPECTIVE = Construction(
-    name=params.NAME,
-    description=params.DESCRIPTION,
-    specs=params.SPECS,
-    draft=lazy("constructions.perspective.construction:draft"),
-    solve=lazy("constructions.perspective.analytic:solve"),
-    validate=lazy("constructions.perspective.validate:validate"),
+PERSPECTIVE = Construction.from_package(
+    __name__,
     layout=Layout(sheet="A3", table_w=112.0, plan_views=("plan", "perspective")),
     results=(
         *(Result(f"{k}.{c}", label=f"{c}_{{{_label(k)}}}") for k in _CORNERS for c in "xy"),
         Result("V1.x", label="x_{V1}"),
         Result("V2.x", label="x_{V2}"),
     ),
-    sample=lazy("constructions.perspective.sampler:sample"),
     title="Perspective of a box by visual rays",
     source="Hohenberg, Konstruktive Geometrie (1956), §§ 56–58",
     steps_text=(

@@ -2,19 +2,12 @@
 plane, and the line's visibility against the triangle in both views (:mod:`.construction`),
 against the exact point (:mod:`.analytic`)."""
 
-from constructions.piercing_point import params
-from constructions.protocol import Construction, Layout, Result, lazy
+from constructions.protocol import Construction, Layout, Result
 
-PIERCING_POINT = Construction(
-    name=params.NAME,
-    description=params.DESCRIPTION,
-    specs=params.SPECS,
-    draft=lazy("constructions.piercing_point.construction:draft"),
-    solve=lazy("constructions.piercing_point.analytic:solve"),
-    validate=lazy("constructions.piercing_point.validate:validate"),
+PIERCING_POINT = Construction.from_package(
+    __name__,
     layout=Layout(sheet="A3", table_w=112.0),
     results=(Result("I.X", label="X_I"), Result("I.Y", label="Y_I"), Result("I.Z", label="Z_I")),
-    sample=lazy("constructions.piercing_point.sampler:sample"),
     title="Piercing point of a line and a plane",
     source="Monge, Géométrie descriptive (1799)",
     steps_text=(

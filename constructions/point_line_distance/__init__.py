@@ -1,22 +1,15 @@
 """``point-line-distance``: the distance from a point to a line, by the plane through the point
 perpendicular to the line, its piercing point and the true length."""
 
-from constructions.point_line_distance import params
-from constructions.protocol import Construction, Layout, Result, lazy, point_results
+from constructions.protocol import Construction, Layout, Result, point_results
 
-POINT_LINE_DISTANCE = Construction(
-    name=params.NAME,
-    description=params.DESCRIPTION,
-    specs=params.SPECS,
-    draft=lazy("constructions.point_line_distance.construction:draft"),
-    solve=lazy("constructions.point_line_distance.analytic:solve"),
-    validate=lazy("constructions.point_line_distance.validate:validate"),
+POINT_LINE_DISTANCE = Construction.from_package(
+    __name__,
     layout=Layout(sheet="A3", table_w=112.0),
     results=(
         Result("distance", label="|PF|"),
         *point_results("F"),
     ),
-    sample=lazy("constructions.point_line_distance.sampler:sample"),
     title="Distance from a point to a line",
     source="Monge, Géométrie descriptive (1799), §§ 27–28: the plane perpendicular to a line",
     steps_text=(

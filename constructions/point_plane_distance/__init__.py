@@ -1,22 +1,15 @@
 """``point-plane-distance``: the perpendicular from a point to a plane given by three points,
 by a horizontal and a frontal of the plane; its foot by a projecting plane; the true distance."""
 
-from constructions.point_plane_distance import params
-from constructions.protocol import Construction, Layout, Result, lazy, point_results
+from constructions.protocol import Construction, Layout, Result, point_results
 
-POINT_PLANE_DISTANCE = Construction(
-    name=params.NAME,
-    description=params.DESCRIPTION,
-    specs=params.SPECS,
-    draft=lazy("constructions.point_plane_distance.construction:draft"),
-    solve=lazy("constructions.point_plane_distance.analytic:solve"),
-    validate=lazy("constructions.point_plane_distance.validate:validate"),
+POINT_PLANE_DISTANCE = Construction.from_package(
+    __name__,
     layout=Layout(sheet="A3", table_w=112.0),
     results=(
         Result("distance", label="|PF|"),
         *point_results("F"),
     ),
-    sample=lazy("constructions.point_plane_distance.sampler:sample"),
     title="Distance from a point to a plane",
     source="Monge, Géométrie descriptive (1799), § 27: the perpendicular to a plane",
     steps_text=(

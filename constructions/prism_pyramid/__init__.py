@@ -2,25 +2,18 @@
 piercing points of their edges, with visibility (:mod:`.construction`), against the exact
 edge–face intersections (:mod:`.analytic`)."""
 
-from constructions.prism_pyramid import params
-from constructions.protocol import Construction, Layout, Result, lazy
+from constructions.protocol import Construction, Layout, Result
 
 #: the most points the table lists (the penetration line of two triangular solids has at most 12)
 MAX_POINTS = 12
 
-PRISM_PYRAMID = Construction(
-    name=params.NAME,
-    description=params.DESCRIPTION,
-    specs=params.SPECS,
-    draft=lazy("constructions.prism_pyramid.construction:draft"),
-    solve=lazy("constructions.prism_pyramid.analytic:solve"),
-    validate=lazy("constructions.prism_pyramid.validate:validate"),
+PRISM_PYRAMID = Construction.from_package(
+    __name__,
     layout=Layout(sheet="A3", table_w=112.0),
     # X₁ is X of the point 1″ on the sheet
     results=tuple(
         Result(f"I{i + 1}.{a}", label=f"{a}_{{{i + 1}}}") for i in range(MAX_POINTS) for a in "XYZ"
     ),
-    sample=lazy("constructions.prism_pyramid.sampler:sample"),
     title="Penetration of a prism and a pyramid",
     source="Monge, Géométrie descriptive (1799), §§ 30–34",
     steps_text=(

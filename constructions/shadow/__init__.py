@@ -1,19 +1,13 @@
 """``shadow``: the shadows on the planes of projection of a segment and of a square prism
 standing on H, under the conventional light of descriptive geometry."""
 
-from constructions.protocol import Construction, Layout, Result, lazy
+from constructions.protocol import Construction, Layout, Result
 from constructions.shadow import params
 
-SHADOW = Construction(
-    name=params.NAME,
-    description=params.DESCRIPTION,
-    specs=params.SPECS,
-    draft=lazy("constructions.shadow.construction:draft"),
-    solve=lazy("constructions.shadow.analytic:solve"),
-    validate=lazy("constructions.shadow.validate:validate"),
+SHADOW = Construction.from_package(
+    __name__,
     layout=Layout(sheet="A3", table_w=112.0),
     results=tuple(Result(f"{p}_s.{axis}", label=f"{axis} of {p}ₛ") for p in params.POINTS for axis in "XYZ"),
-    sample=lazy("constructions.shadow.sampler:sample"),
     title="Shadows of a segment and a prism",
     source="Monge, Géométrie descriptive (1799), § 130 ff.: shadows under the conventional light",
     steps_text=(

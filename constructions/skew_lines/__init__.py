@@ -1,23 +1,16 @@
 """``skew-lines``: the shortest distance between two skew lines and their common perpendicular,
 by two successive auxiliary views that show one line as a point."""
 
-from constructions.protocol import Construction, Layout, Result, lazy, point_results
-from constructions.skew_lines import params
+from constructions.protocol import Construction, Layout, Result, point_results
 
-SKEW_LINES = Construction(
-    name=params.NAME,
-    description=params.DESCRIPTION,
-    specs=params.SPECS,
-    draft=lazy("constructions.skew_lines.construction:draft"),
-    solve=lazy("constructions.skew_lines.analytic:solve"),
-    validate=lazy("constructions.skew_lines.validate:validate"),
+SKEW_LINES = Construction.from_package(
+    __name__,
     # the auxiliary views derived from the plan move with it when the views are stacked
     layout=Layout(sheet="A3", table_w=112.0, plan_views=("plan", "plan-1", "plan-2")),
     results=(
         Result("distance", label="|MN|"),
         *point_results("M", "N"),
     ),
-    sample=lazy("constructions.skew_lines.sampler:sample"),
     title="Shortest distance between two skew lines",
     source="Wellman, Technical Descriptive Geometry (1957): the line method, by the point view of a line",
     steps_text=(

@@ -3,15 +3,9 @@ elevation (ellipses, dashed where hidden) by auxiliary horizontal planes, and in
 rabatment (:mod:`.construction`; exact solution in :mod:`.analytic`)."""
 
 from constructions.protocol import Construction, Layout, Result, lazy
-from constructions.sphere_section import params
 
-SPHERE_SECTION = Construction(
-    name=params.NAME,
-    description=params.DESCRIPTION,
-    specs=params.SPECS,
-    draft=lazy("constructions.sphere_section.construction:draft"),
-    solve=lazy("constructions.sphere_section.analytic:solve"),
-    validate=lazy("constructions.sphere_section.validate:validate"),
+SPHERE_SECTION = Construction.from_package(
+    __name__,
     table=lazy("constructions.sphere_section.analytic:table"),
     layout=Layout(sheet="A3", table_w=112.0, plan_views=("plan", "aux")),
     results=(
@@ -20,7 +14,6 @@ SPHERE_SECTION = Construction(
         Result("centre.Y", label="Y_K", reading="Y_K"),
         Result("centre.Z", label="Z_K", reading="Z_K"),
     ),
-    sample=lazy("constructions.sphere_section.sampler:sample"),
     title="Plane section of a sphere",
     source="Monge, Géométrie descriptive (1799), III; Wellman (1948)",
 )

@@ -2,16 +2,10 @@
 a vertical axis and by an auxiliary view (:mod:`.construction`), against the exact values
 (:mod:`.analytic`)."""
 
-from constructions.protocol import Construction, Layout, Result, lazy
-from constructions.true_length import params
+from constructions.protocol import Construction, Layout, Result
 
-TRUE_LENGTH = Construction(
-    name=params.NAME,
-    description=params.DESCRIPTION,
-    specs=params.SPECS,
-    draft=lazy("constructions.true_length.construction:draft"),
-    solve=lazy("constructions.true_length.analytic:solve"),
-    validate=lazy("constructions.true_length.validate:validate"),
+TRUE_LENGTH = Construction.from_package(
+    __name__,
     layout=Layout(sheet="A3", table_w=112.0),
     results=(
         Result("length_revolution", label="|AB| by revolution"),
@@ -19,7 +13,6 @@ TRUE_LENGTH = Construction(
         Result("alpha_deg", "deg", label="α (with H)"),
         Result("beta_deg", "deg", label="β (with V)"),
     ),
-    sample=lazy("constructions.true_length.sampler:sample"),
     title="True length and inclinations of a segment",
     source="Monge, Géométrie descriptive (1799)",
     steps_text=(

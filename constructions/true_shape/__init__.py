@@ -2,16 +2,10 @@
 line (:mod:`.construction`), its sides, angles and area against the exact values
 (:mod:`.analytic`)."""
 
-from constructions.protocol import Construction, Layout, Result, lazy
-from constructions.true_shape import params
+from constructions.protocol import Construction, Layout, Result
 
-TRUE_SHAPE = Construction(
-    name=params.NAME,
-    description=params.DESCRIPTION,
-    specs=params.SPECS,
-    draft=lazy("constructions.true_shape.construction:draft"),
-    solve=lazy("constructions.true_shape.analytic:solve"),
-    validate=lazy("constructions.true_shape.validate:validate"),
+TRUE_SHAPE = Construction.from_package(
+    __name__,
     layout=Layout(sheet="A3", table_w=112.0),
     results=(
         Result("a", label="a = |BC|"),
@@ -22,7 +16,6 @@ TRUE_SHAPE = Construction(
         Result("C_deg", "deg", label="angle C"),
         Result("area", label="area", formula="0.5*c*h_c"),
     ),
-    sample=lazy("constructions.true_shape.sampler:sample"),
     title="True shape of a triangle",
     source="Monge, Géométrie descriptive (1799)",
     steps_text=(

@@ -2,16 +2,10 @@
 from the vanishing points of three mutually perpendicular directions, drawn with ruler, set
 square and compass (:mod:`.construction`), against the exact values (:mod:`.analytic`)."""
 
-from constructions.protocol import Construction, Layout, Result, lazy
-from constructions.vanishing_points import params
+from constructions.protocol import Construction, Layout, Result
 
-VANISHING_POINTS = Construction(
-    name=params.NAME,
-    description=params.DESCRIPTION,
-    specs=params.SPECS,
-    draft=lazy("constructions.vanishing_points.construction:draft"),
-    solve=lazy("constructions.vanishing_points.analytic:solve"),
-    validate=lazy("constructions.vanishing_points.validate:validate"),
+VANISHING_POINTS = Construction.from_package(
+    __name__,
     layout=Layout(sheet="A3", table_w=112.0),
     results=(
         Result("c", label="c"),
@@ -20,7 +14,6 @@ VANISHING_POINTS = Construction(
         Result("tilt_deg", "deg", label="tilt t"),
         Result("swing_deg", "deg", label="swing κ"),
     ),
-    sample=lazy("constructions.vanishing_points.sampler:sample"),
     title="The camera from three vanishing points",
     source="Hohenberg, Konstruktive Geometrie (1956), § 60",
     steps_text=(
