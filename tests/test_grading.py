@@ -162,10 +162,10 @@ def test_cli_reports_bad_lines_on_stderr_and_exits_1(
 @pytest.fixture(scope="module")
 def klass(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[ws.Variant]]:
     d = tmp_path_factory.mktemp("class")
-    # Latin names with the diacritics the stroke lettering draws today (ß, ø, Ł … and other
-    # scripts come with issue 28.3, free text in any script)
-    names = ["Ada", "Émilie Dubois", "José Núñez", "Zoë Brontë", "François Çelik", "Ştefan Ionescu",
-             "Åsa Öberg", "Jiří Dvořák", "Anaïs", "Ilse Müller"]  # fmt: skip
+    # names from every script the worksheets draw: Latin with every diacritic (ß, Ł, ø, ễ),
+    # Greek, Cyrillic, Hebrew and Arabic (the last two set right to left)
+    names = ["Émilie Dubois", "Jürgen Groß", "Łukasz Wójcik", "Søren Kierkegård", "Nguyễn Thị Hằng",
+             "Ελένη Παπαδοπούλου", "Олена Шевченко", "נועה כהן", "محمد عبد المسيح", "Jiří Dvořák"]  # fmt: skip
     students = [ws.Student(f"s{k:02d}", f"{names[k % 10]} {k}") for k in range(30)]
     files, vs = ws.build_worksheets(["true-length", "line-traces"], students, 2026, Sheet("A3", "landscape"))
     (d / "answers.csv").write_text(str(files["answers.csv"]), encoding="utf-8")
