@@ -67,6 +67,8 @@ def result_rows(
             other = full.get(k)
             rows.append((*row, ", ".join(other) if isinstance(other, (list, tuple)) else "") if an else row)
     for s in c.specs:
+        if s.key not in values:  # idle for these values (a sampler leaves it out): not given
+            continue
         text = _given(values[s.key])  # a long list (36 ray angles) cut short: the table stays narrow
         row = (_symbol(s.key), text if len(text) <= 40 else text[:39].rstrip(", ") + " …")
         rows.append((*row, "") if an else row)

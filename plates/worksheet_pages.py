@@ -35,7 +35,12 @@ def _given_rows(c: Construction, values: Mapping[str, Any]) -> tuple[tuple[str, 
             return shown_unit(s.unit)
         return "mm" if s.kind in ("vector", "float", "floats") else "–"
 
-    return (("given", "value", "unit"), *((s.key, g(values[s.key]), unit(s)) for s in c.specs))
+    # the parameters the variant gives: a sampler leaves out those its choices make idle (a
+    # development's α by its traces: not the points Q, R, U of plane=points)
+    return (
+        ("given", "value", "unit"),
+        *((s.key, g(values[s.key]), unit(s)) for s in c.specs if s.key in values),
+    )
 
 
 def _title(c: Construction, v: Variant, seed: int, title: str | None, key: bool) -> Any:

@@ -113,6 +113,21 @@ def test_the_strip_lays_an_arc_along_a_line_and_the_protocol_verifies(
     assert any("lay_off_arc" in p for p in verify(doc))
 
 
+def test_the_strip_needs_its_arcs_end_on_the_arc() -> None:
+    """The arc carried is the one about the centre from its start: an end off that circle (a
+    chord's or a spiral's) is refused, however far along the heading it lies."""
+    d = Drafter()
+    o, a = d.free(Point(0.0, 0.0, "v")), d.free(Point(10.0, 0.0, "v"))
+    b = d.free(Point(0.0, -10.0, "v"))
+    s, t = d.free(Point(50.0, 0.0, "v")), d.free(Point(60.0, 0.0, "v"))
+    lay_off_arc(d, d.ruler(s, t), s, o, a, b)
+    doc = _doc(d)
+    assert verify(doc) == []
+    b_el = next(e for e in doc["elements"] if e["shape"].get("point") == [b.x, b.y])
+    b_el["shape"]["point"] = [0.0, -12.0]  # on the same heading, off the circle
+    assert any("not on the circle" in p for p in verify(doc))
+
+
 def _doc(d: Drafter) -> dict[str, Any]:
     from constructions.protocol_json import element, reading
 

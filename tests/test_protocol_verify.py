@@ -548,6 +548,8 @@ def check_element(
         # line or circle (first)
         p, start = point(shape), point(ins[1])
         centre, a, b = (point(s) for s in ins[2:5])
+        if abs(_dist(centre, b) - _dist(centre, a)) > TOL:
+            raise Bad("the arc's end is not on the circle about its centre through its start")
         turn = (_heading(_sub(b, centre)) - _heading(_sub(a, centre))) % 360.0
         want = _dist(centre, a) * math.radians(turn)
         target = ins[0]

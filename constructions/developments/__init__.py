@@ -56,7 +56,7 @@ DEVELOPMENT_CYLINDER = Construction(
     solve=lazy("constructions.developments.analytic:solve_cylinder"),
     validate=_validate("cylinder"),
     layout=LAYOUT,
-    results=(*_CURVED, Result("width", label="width (2πr)")),
+    results=(*_CURVED, Result("width", label="width")),
     sample=lazy("constructions.developments.sampler:sample_cylinder"),
     title="Development of a truncated cylinder",
     source=SOURCE,
@@ -96,8 +96,10 @@ DEVELOPMENT_CONE = Construction(
     layout=LAYOUT,
     results=(
         *_CURVED,
-        Result("slant", label="slant |SA| = √(r² + H²)"),
-        Result("sector_deg", "deg", label="sector θ"),
+        Result("slant", label="slant |SA|"),
+        # the protractor's reading from the radius S1 produced beyond S to the seam's radius
+        # (constructions.developments.apex.SECTOR_PAST), θ − 180°: a sector may exceed 180°
+        Result("sector_deg", "deg", label="sector θ", formula="180 + sector_past"),
     ),
     sample=lazy("constructions.developments.sampler:sample_cone"),
     title="Development of a truncated cone",

@@ -54,35 +54,33 @@ from drafting.tools.steps import LineClass, Step, readings
 
 C = LineClass
 
+#: the reading of the cone's sector: the angle from the first radius produced beyond S to the
+#: seam's radius, θ − 180° (the result ``sector_deg`` is ``180 + sector_past``)
+SECTOR_PAST = "sector_past"
+
 WORDS = {
     "pyramid": (
         "Given: the right pyramid on the regular {n}-gon A′B′… inscribed in the circle of radius r about O′, its "
         "apex S at the height H; the plane α by its traces h_α and v_α.",
-        "{edge} it cuts the edges in 1, 2, … {n}. True lengths by revolution about the axis: the edge SA whose "
-        "plan is parallel to that view's fold shows in true length there, and every lateral edge revolves onto "
-        "it: the level through i meets SA in i₀, and |Ai₀| is edge i's true length below the cut.",
-        "The section in the plan: i₀ recalled to the plan of SA, turned back about O′ onto the edge's plan in i′; "
-        "its elevation i″ at the height of i.",
-        "The true shape of the section: an auxiliary view with its fold ∥ α's edge; i₂ on the recall line "
-        "through i, at the distance of i′ from the edge view's fold, taken from the plan.",
-        "The development: the sector about S of radius |SA|; the base sides stepped round it with the compass; "
-        "on each radius the true length below the cut laid off with the divider. The cut line 1 2 … 1, the edges "
-        "as fold lines, a glue tab on the seam; the true lengths read with the scale.",
+        "{edge} it cuts the edges in 1, 2, … {n}. True lengths by revolution about the axis: the edge SA ∥ that "
+        "view's fold is in true length; the level through i meets it in i₀: |Ai₀| is edge i below the cut.",
+        "The section in the plan: i₀ recalled to SA′, turned about O′ back onto the edge's plan: i′; i″ at the "
+        "height of i.",
+        "The true shape: a fold ∥ α's edge; i₂ on the recall line through i, at the plan's distance of i′ from "
+        "the edge view's fold.",
+        "The development: the sector about S of radius |SA|, the base sides stepped round it with the compass, "
+        "on each radius the true length below the cut; the cut line, the folds, a glue tab; read the lengths.",
     ),
     "cone": (
         "Given: the cone of revolution on its base circle of radius r about O′, divided into {n} equal parts "
         "1′ … {n}′, its apex S at the height H; the plane α by its traces h_α and v_α.",
-        "{edge} it cuts the generators. True lengths by revolution about the axis: the contour generator of "
-        "that view shows in true length (the slant), and every generator revolves onto it: the level through "
-        "each cut point meets it where the generator's true length below the cut ends.",
-        "The section in the plan (an ellipse): each revolved cut point recalled to the contour generator's "
-        "plan, turned back about O′ onto its generator's plan; its elevation at its height.",
-        "The true shape of the section (an ellipse): an auxiliary view with its fold ∥ α's edge; each point on "
-        "the recall line through its edge-view point, at its plan's distance from the edge view's fold.",
-        "The development: the sector about S of radius the slant; the base circle's {n} arcs carried round it "
-        "with a paper strip; on each radius the generator's true length below the cut laid off with the divider. "
-        "The cut line, a glue tab on the seam; the true lengths with the scale, the sector's angle with the "
-        "protractor.",
+        "{edge} it cuts the generators; their true lengths by revolution onto the contour generator (the slant).",
+        "The section in the plan: each revolved point recalled, turned about O′ onto its generator; its "
+        "elevation at its height.",
+        "The true shape: a fold ∥ α's edge; each point at its plan's distance from the edge view's fold.",
+        "The development: a sector about S of radius the slant, the {n} base arcs carried round it with a paper "
+        "strip, the true lengths on its radii; the cut line, a glue tab. θ = 180° + the angle from the first "
+        "radius produced beyond S to the last.",
     ),
 }
 
@@ -233,8 +231,10 @@ def draft(
     h0, h1 = g.heading(Sd, D[0]), g.heading(Sd, D[n])
     turn = sweep(h0, h1) % 360.0 if curved else 0.0
     E: list[Point] = []
+    radii: list[Line] = []
     for i in range(n + 1):
         radius = d.ruler(D[i], Sd, C.CONSTRUCTION)
+        radii.append(radius)
         j = i % n
         E.append(
             d.lay_off(radius, D[i], (A2e, revolved[j]), label=None if curved else str(j + 1), cls=C.RESULT)
@@ -253,14 +253,17 @@ def draft(
     for i in range(n):
         d.read_length(f"l{i + 1}", D[i], E[i], s)
     d.read_length("slant" if curved else "edge", Sd, D[0], s)
-    result: dict[str, Any] = {}
     if curved:
-        # the protractor reads the sector's angle from S1 counter-clockwise to S1 again: over 180°
-        # it is read as the full turn less the angle on the other side
-        result["sector_deg"] = d.read_angle("sector_deg", Sd, D[0], D[n], arc_mm=12.0, label="θ") % 360.0
+        # the protractor reads at most 180°, and the sector may be wider: the radius S1 produced
+        # beyond S at the slant, the angle read from it counter-clockwise (the sense the arcs were
+        # carried in) to the seam's radius S1: θ − 180° (negative for a sector under 180°)
+        past = d.lay_off(radii[0], Sd, (Se, A2e))
+        d.segment(Sd, past, C.CONSTRUCTION)
+        d.read_angle(SECTOR_PAST, Sd, past, D[n], arc_mm=12.0, label="θ − 180°")
     done.append(d.step(5, words[4].format(n=n)))
-    out = {k: v.value for k, v in readings(done).items()}
-    out.update(result)
+    out: dict[str, Any] = {k: v.value for k, v in readings(done).items()}
+    if curved:
+        out["sector_deg"] = 180.0 + out[SECTOR_PAST]  # as Result("sector_deg", formula=…) states it
     return tuple(done), out
 
 

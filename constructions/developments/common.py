@@ -23,6 +23,7 @@ from drafting.core.record import record
 from drafting.dg.conics import divide_circle
 from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj, Traces, aux_view, project, trace_h, trace_v
 from drafting.dg.sections import EdgeView, GivenPlane, edge_view_clear_of, is_frontal_projecting, to_edge
+from drafting.tools import provenance
 from drafting.tools.instruments import Drafter, GivenValue, Pencil
 from drafting.tools.steps import LineClass
 
@@ -118,7 +119,7 @@ def place_solid(d: Drafter, frame: MongeFrame, G: Given, curved: bool, top: str)
     axis and its top at the height H (``top`` names it: T or S)."""
     s = frame.scale
     r = GivenValue(G.r / s, "r")
-    O = frame.place(d, (G.O[0], G.O[1], 0.0), "O")
+    O = frame.place(d, (G.O[0], G.O[1], 0.0), "O", source=provenance.point("O[0]", "O[1]", "0"))
     circle = d.compass(O.plan, r, C.GIVEN if curved else C.CONSTRUCTION)
     frontal = d.parallel(frame.ground_plan, O.plan, C.AXIS, draw=False)  # directed −Y
     first = d.lay_off(frontal, O.plan, r)
@@ -149,11 +150,20 @@ def place_traces(d: Drafter, frame: MongeFrame, G: Given) -> Traces3:
     :func:`traces_of_points`)."""
     if G.points:
         return traces_of_points(d, frame, G)
-    M = frame.place(d, (0.0, G.m, 0.0), "M")
-    d.datum("P", (G.P[0], G.P[1], 0.0))
     s = frame.scale
+    # M on the ground line: M′ and M″ on their ground lines, one sheet point when the views share
+    # one (then no recall segment joins them)
+    d.datum("M", (0.0, G.m, 0.0), provenance.point("0", "M", "0"))
+    M1 = d.place(frame.x0 + G.m / s, frame.y_plan, PLAN, "M′", C.GIVEN, given="M")
+    M2 = d.place(frame.x0 + G.m / s, frame.y_elev, ELEVATION, "M″", C.GIVEN, given="M")
+    if abs(frame.y_plan - frame.y_elev) > 1e-9:
+        d.segment(M1.in_view(ELEVATION), M2, C.RECALL)
+    M = Proj(M1, M2)
+    if d.logging:
+        d.note(f"M = (0, {G.m:g}, 0) placed as M′ and M″ on the ground line")
+    d.datum("P", (G.P[0], G.P[1], 0.0), provenance.point("P[0]", "P[1]", "0"))
     P = d.place(frame.x0 + G.P[1] / s, frame.y_plan + G.P[0] / s, PLAN, "P′", C.GIVEN, given="P")
-    V = frame.place(d, (0.0, G.V[0], G.V[1]), "V")
+    V = frame.place(d, (0.0, G.V[0], G.V[1]), "V", source=provenance.point("0", "V[0]", "V[1]"))
     h = d.ruler(M.plan, P, C.GIVEN, "h_α")
     v = d.ruler(M.elev, V.elev, C.GIVEN, "v_α")
     return Traces3(M, P, V, v, h)
@@ -240,8 +250,8 @@ def in_edge_view(d: Drafter, frame: MongeFrame, ev: EdgeView, plan: Point, elev:
 def edge_words(alpha: Plane) -> str:
     """How α is seen edge-on, in words."""
     if alpha.ev.is_elevation:
-        return "α ⊥ V shows edge-on in the elevation: v_α"
-    return "α shows edge-on as α₁ in the auxiliary elevation with its fold x₁ ⊥ h_α, where the axis stays vertical:"
+        return "α ⊥ V is edge-on in the elevation (v_α):"
+    return "α is edge-on as α₁ in an auxiliary elevation with its fold x₁ ⊥ h_α (the axis stays vertical):"
 
 
 def hidden_in_elevation(sol: Solid, i: int) -> bool:

@@ -1,5 +1,6 @@
 """Random well-conditioned data for the developments (worksheets, property tests): a solid of a
-size that keeps its development on an A3 sheet at 1:1, and α through a point of its axis, half
+size that keeps its development on an A3 sheet at 1:1 with a column free at the right for a
+worksheet's tables, and α through a point of its axis, half
 of them ⊥ V, the others turned 20°–55° from it, rising either way, clear of the base and the
 top (apex), never near horizontal. Values that fail validation or do not fit A3 at 1:1 are drawn
 again."""
@@ -12,6 +13,10 @@ from typing import Any
 
 from drafting.core.errors import GeometryError, UserError
 
+#: the width (mm) the drawing leaves free at the right of the A3 sheet at 1:1: a worksheet's data,
+#: answers and task in one column beside it (the data and answers tables, then the task's text)
+COLUMN = 160.0
+
 
 def _draw(rng: random.Random, solid: str) -> dict[str, Any] | None:
     apex = solid in ("pyramid", "cone")
@@ -19,7 +24,7 @@ def _draw(rng: random.Random, solid: str) -> dict[str, Any] | None:
     r = round(rng.uniform(18.0, 30.0) if apex else rng.uniform(14.0, 24.0), 1)
     h = round(rng.uniform(max(55.0, 1.6 * r), 90.0), 1)
     o = (round(rng.uniform(r + 5.0, r + 25.0), 1), round(rng.uniform(0.0, 50.0), 1))
-    n = rng.choice((8, 12, 16)) if curved else rng.randint(3, 8)
+    n = rng.choice((8, 12)) if curved else rng.randint(3, 8)
     # α through a point of the axis, rising along (gx, gy) at the slope g: half ⊥ V (gx = 0)
     frontal = rng.random() < 0.5
     phi = 0.0 if frontal else math.radians(rng.uniform(20.0, 55.0)) * rng.choice((-1.0, 1.0))
@@ -41,6 +46,7 @@ def _draw(rng: random.Random, solid: str) -> dict[str, Any] | None:
         "r": r,
         "H": h,
         "n": n,
+        "plane": "traces",  # α by its traces: Q, R, U (plane=points) are not this variant's data
         "M": m,
         "P": (x_p, m if frontal else round(y_p, 1)),
         "V": (round(y_v, 1), round(z_v, 1)),
@@ -51,17 +57,20 @@ def sample(rng: random.Random, solid: str) -> dict[str, Any]:
     """Valid, well-conditioned values for ``development-SOLID`` that fit A3 at 1:1."""
     from constructions.developments import CONSTRUCTIONS
     from constructions.developments.validate import validate
-    from drafting.sheet import Scale
+    from drafting.sheet import Scale, drawing_area
 
     c = next(x for x in CONSTRUCTIONS if x.name == f"development-{solid}")
+    column = drawing_area(c.layout.sheet_of()).right - COLUMN
     for _ in range(500):
         values = _draw(rng, solid)
         if values is None:
             continue
         try:
             validate(values, solid)
-            c.place(values, scale=Scale(1.0, "1:1"))
+            placed = c.place(values, scale=Scale(1.0, "1:1"))
         except (UserError, GeometryError):
+            continue
+        if placed.extent.right > column:  # no column on the right for a worksheet's tables
             continue
         return values
     raise RuntimeError(f"no well-conditioned development-{solid} values in 500 draws")

@@ -55,29 +55,23 @@ C = LineClass
 WORDS = {
     "prism": (
         "Given: the right prism on its base, the regular {n}-gon A′B′… inscribed in the circle of radius r about "
-        "O′, its edges of height H; the plane α ⊥ V by its traces h_α and v_α.",
-        "{edge} cuts the edges in 1, 2, … {n}, recalled to the elevation at their heights. The edges are "
-        "vertical, hence frontal: the elevation shows their parts below the cut in true length. The section's "
-        "plan is the base polygon.",
-        "The true shape of the section: an auxiliary view with its fold ∥ α's edge; i₂ on the recall line "
-        "through i's edge-view point, at the distance of i′ from that view's fold, taken from the plan.",
-        "The development: the ground line produced is the stretch-out line; the sides AB, BC, … laid off on it "
-        "with the divider; at each point the edge erected and the height of its cut point carried across from "
-        "the elevation. The cut line 1 2 … 1, the edges as fold lines, a glue tab on the seam; the true lengths "
-        "read with the scale.",
+        "O′, its edges of height H; the plane α by its traces h_α and v_α.",
+        "{edge} it cuts the edges in 1, 2, … {n}, recalled to the elevation; the edges are frontal: their parts "
+        "below the cut are in true length there.",
+        "The true shape: a fold ∥ α's edge; i₂ on the recall line through i, at the plan's distance of i′ from "
+        "the edge view's fold.",
+        "The development: on the ground line produced the sides AB, BC, … with the divider, at each point the "
+        "edge up to its cut height from the elevation; the cut line, the folds, a glue tab; read the lengths.",
     ),
     "cylinder": (
         "Given: the cylinder of revolution on its base circle of radius r about O′, divided into {n} equal parts "
-        "1′ … {n}′, its generators of height H; the plane α ⊥ V by its traces h_α and v_α.",
-        "{edge} cuts the generators, recalled to the elevation at their heights; they are vertical, hence "
-        "frontal: the elevation shows their parts below the cut in true length. The section's plan is the base "
-        "circle.",
-        "The true shape of the section (an ellipse): an auxiliary view with its fold ∥ α's edge; each point "
-        "on the recall line through its edge-view point, at its plan's distance from that view's fold.",
-        "The development: the ground line produced is the stretch-out line; the base circle's {n} arcs carried "
-        "onto it with a paper strip (rectified, so that the width is the circumference); at each point the "
-        "generator erected and its cut height carried across from the elevation. The cut line, a glue tab on "
-        "the seam; the true lengths read with the scale.",
+        "1′ … {n}′, its generators of height H; the plane α by its traces h_α and v_α.",
+        "{edge} it cuts the generators, recalled to the elevation; they are frontal: their parts below the cut "
+        "are in true length there.",
+        "The true shape: a fold ∥ α's edge; each point on its recall line at its plan's distance from the edge "
+        "view's fold.",
+        "The development: on the ground line produced the {n} base arcs carried with a paper strip, at each point "
+        "the generator up to its cut height from the elevation; the cut line, a glue tab; read the lengths.",
     ),
 }
 
