@@ -34,6 +34,7 @@ from drafting.dg.conics import divide_circle, french_curve
 from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj
 from drafting.dg.perspective import thales_circle
 from drafting.dg.solids import Standing, generator_seen
+from drafting.tools import provenance
 from drafting.tools.instruments import EXACT, Drafter, GivenValue, Pencil
 from drafting.tools.steps import LineClass, Step
 
@@ -118,10 +119,10 @@ def draft(
     steps: list[Step] = []
 
     # -- 1: the given solids ------------------------------------------------------------------------
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE)
+    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
     S = frame.place(d, S_, "S")  # type: ignore[arg-type]
-    O1 = frame.place(d, (O1_[0], O1_[1], 0.0), "O₁")
-    O2 = frame.place(d, (O2_[0], O2_[1], 0.0), "O₂")
+    O1 = frame.place(d, (O1_[0], O1_[1], 0.0), "O₁", source=provenance.point("O1[0]", "O1[1]", "0"))
+    O2 = frame.place(d, (O2_[0], O2_[1], 0.0), "O₂", source=provenance.point("O2[0]", "O2[1]", "0"))
     G = frame.place(d, G_, "G")  # type: ignore[arg-type]
     r1, r2 = GivenValue(r1_ / s, "r1"), GivenValue(r2_ / s, "r2")
     c1, cone_ends = _outline_cone(d, frame, S, O1, r1)

@@ -34,6 +34,7 @@ from typing import Any
 from drafting.core.geometry import Line, Point
 from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj, View, project
 from drafting.dg.perspective import image_of
+from drafting.tools import provenance
 from drafting.tools.instruments import EXACT, Drafter, GivenValue, Pencil
 from drafting.tools.steps import LineClass, Step, readings
 
@@ -97,9 +98,9 @@ def draft(
     steps: list[Step] = []
 
     # -- 1: the given box, the station point, the picture plane ----------------------------------
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE)
-    A = frame.place(d, (xa, ya, 0.0), "A")
-    B = frame.place(d, (xb, yb, 0.0), "B")
+    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
+    A = frame.place(d, (xa, ya, 0.0), "A", source=provenance.point("A[0]", "A[1]", "0"))
+    B = frame.place(d, (xb, yb, 0.0), "B", source=provenance.point("B[0]", "B[1]", "0"))
     S = frame.place(d, S_, "S")  # type: ignore[arg-type]
     ab = d.ruler(A.plan, B.plan, C.GIVEN)
     plan: dict[str, Point] = {"A": A.plan, "B": B.plan}

@@ -45,6 +45,7 @@ from drafting.core.errors import Parallel
 from drafting.core.geometry import Line, Point
 from drafting.dg.monge import ELEVATION, MongeFrame, Proj
 from drafting.dg.solids import Convex, Part, draw_seen, sheet_xyz
+from drafting.tools import provenance
 from drafting.tools.instruments import EXACT, Drafter, GivenValue, Pencil
 from drafting.tools.steps import LineClass, Step
 
@@ -99,10 +100,12 @@ def draft(
     steps: list[Step] = []
 
     # -- 1: the given solids ---------------------------------------------------------------------
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE)
+    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")  # Y = 0
     P: dict[str, Proj] = {"V": frame.place(d, V_, "V")}  # type: ignore[arg-type]
     for n in "ABCDEF":
-        P[n] = frame.place(d, (xy[n][0], xy[n][1], 0.0), n)
+        P[n] = frame.place(
+            d, (xy[n][0], xy[n][1], 0.0), n, source=provenance.point(f"{n}[0]", f"{n}[1]", "0")
+        )
     for n in "DEF":  # the prism's top: its height on the recall lines
         recall = frame.recall(d, P[n].plan)
         up = -1.0 if recall.direction[1] > 0 else 1.0

@@ -27,6 +27,7 @@ from typing import Any
 from drafting.core.geometry import Line, Point
 from drafting.dg.monge import ELEVATION, MongeFrame
 from drafting.dg.perspective import orthocentre, right_triangle_leg, thales_circle
+from drafting.tools import provenance
 from drafting.tools.instruments import EXACT, Drafter, Pencil
 from drafting.tools.steps import LineClass, Step, readings
 
@@ -61,12 +62,13 @@ def draft(
     steps: list[Step] = []
 
     # -- 1: the given vanishing points and the image axes ---------------------------------------
-    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE)  # the fiducial centre
+    # the fiducial centre: the frame's origin
+    origin = d.place(frame.x0, frame.y_elev, ELEVATION, None, C.REFERENCE, given="origin")
     gl = frame.ground_elev
     V: dict[str, Point] = {}
     for k in KEYS:
         x, y = xy[k]
-        d.datum(k, (0.0, x, y))
+        d.datum(k, (0.0, x, y), provenance.point("0", f"{k}[0]", f"{k}[1]"))  # the image plane X = 0
         V[k] = d.place(frame.x0 + x / s, frame.y_elev - y / s, ELEVATION, LABELS[k], C.GIVEN, given=k)
     ys = [p[1] for p in xy.values()]
     y_axis = d.perpendicular(gl, origin, C.AXIS, draw=False)
