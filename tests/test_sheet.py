@@ -160,8 +160,9 @@ def test_long_title_shrinks_then_is_shortened() -> None:
 @pytest.mark.parametrize("size,orientation", [("A4", "landscape"), ("A4", "portrait"), ("A3", "landscape")])
 def test_the_papers_source_is_not_cut(size: str, orientation: str) -> None:
     """The Hashish & Shebl plate's Source (106 mm at 2.5 mm) fits whole, also in A4's compact
-    block, where the Source field is 117 mm wide (the Construction field 63 mm: the longest
-    construction name of a plate on a sheet, 55 mm at 3.5 mm, still fits at full height)."""
+    block, where the Source field is 117 mm wide; the longest construction name of a plate on
+    a sheet fits the 63 mm Construction field whole, lettered smaller where it must but never
+    below ISO 3098's 2.5 mm (``prism-pyramid-intersection``: 2.9 mm on A4)."""
     from plates.catalogue import PLATES
 
     source = PLATES["hashish-shebl"].source
@@ -170,7 +171,7 @@ def test_the_papers_source_is_not_cut(size: str, orientation: str) -> None:
     g = title_block(Sheet(size, orientation), _block(source=source, construction=longest))  # type: ignore[arg-type]
     got = {p.text: p.height for p in walk(g) if isinstance(p, Lettering)}
     assert source in got and got[source] >= 2.5
-    assert got[longest] == 3.5
+    assert longest in got and 2.5 <= got[longest] <= 3.5  # whole, not cut with "…"
 
 
 def test_drawing_area_inside_frame_clear_of_title_block() -> None:

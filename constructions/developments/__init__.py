@@ -20,7 +20,7 @@ _CURVED = tuple(Result(f"l{i}", label=f"l{i}") for i in range(1, params.MAX_N + 
 LAYOUT = Layout(
     sheet="A3", table_w=140.0, free=True, tall=False, table_h=150.0, plan_views=("plan", "aux", "true1")
 )
-SOURCE = "Monge, Géométrie descriptive (1799); Wellman, Technical Descriptive Geometry (1948), ch. 16"
+SOURCE = "Wellman, Technical Descriptive Geometry (1948), ch. 16"
 
 
 def _validate(solid: str) -> Callable[[Mapping[str, Any]], None]:

@@ -27,7 +27,7 @@ __all__ = ["COLOURS", "LAST_MS", "STEP_MS", "apng_backend", "backend", "frames"]
 
 STEP_MS = 1500  #: how long a step's frame is shown (ms)
 LAST_MS = 5000  #: the last frame, the whole construction, held longer
-COLOURS = 64  #: the palette: black, greys, the result blue, the highlight red and their antialiasing
+COLOURS = 128  #: the palette: black, greys, the result blue, the highlight red and their antialiasing (64 moved the 5:1 detail views' grey lines across the ink threshold)
 
 
 def _step_docs(plate: Plate, cache: dict[str, Any]) -> list[m.Doc]:
