@@ -16,7 +16,8 @@ Keywords override or add any other field of :class:`~constructions.protocol.Cons
 from __future__ import annotations
 
 import importlib
-import importlib.util
+import os
+import sys
 from types import ModuleType
 from typing import Any
 
@@ -40,6 +41,17 @@ PARAMS_DATA = {
 }
 
 
+def _has_module(folders: list[str], module: str) -> bool:
+    """Whether the package folders hold ``module`` (a file, or a package), looked up on disk: the
+    import system is not asked, so that naming an analytic module loads nothing (and a guard that
+    refuses analytic imports while drawing is not tripped)."""
+    return any(
+        os.path.isfile(os.path.join(f, f"{module}.py"))
+        or os.path.isfile(os.path.join(f, module, "__init__.py"))
+        for f in folders
+    )
+
+
 def from_package(cls: Any, package: str | ModuleType, **fields: Any) -> Any:
     """The construction (of the class ``cls``: :class:`~constructions.protocol.Construction`) of
     ``package`` (its name or the module), see the module docstring."""
@@ -54,8 +66,9 @@ def from_package(cls: Any, package: str | ModuleType, **fields: Any) -> Any:
     found: dict[str, Any] = {
         field: getattr(params, const) for const, field in PARAMS_DATA.items() if hasattr(params, const)
     }
+    folders = list(getattr(sys.modules.get(name) or importlib.import_module(name), "__path__", ()))
     for field, (module, function) in CONVENTION.items():
-        if importlib.util.find_spec(f"{name}.{module}") is not None:
+        if _has_module(folders, module):
             found[field] = lazy(f"{name}.{module}:{function}")
     found.update(fields)
     return cls(name=params.NAME, description=params.DESCRIPTION, specs=tuple(params.SPECS), **found)

@@ -26,7 +26,7 @@ ABDEL_MESSIH = Construction(
     validate=lazy("constructions.abdel_messih.validate:validate"),
     table=lazy("constructions.abdel_messih.solver:table"),
     # the axes plate: the side view over the map, full height beside the title block on A2
-    layout=Layout(sheet="A3", table_w=130.0, plan_views=("map",), scratch=(200.0, 150.0, 300.0)),
+    layout=Layout(sheet="A2", table_w=130.0, plan_views=("map",), scratch=(200.0, 150.0, 300.0)),
     check=lazy("constructions.abdel_messih.check:check"),
     sample=lazy("constructions.abdel_messih.sampler:sample"),
     title="Axes of the map ellipse of an image circle",

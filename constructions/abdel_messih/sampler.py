@@ -11,12 +11,15 @@ from typing import Any
 from constructions.abdel_messih.distortion import SHIPPED
 from drafting.core.errors import UserError
 
+#: draws before the sampler gives up (a layout that cannot hold the drawing must not hang a test)
+TRIES = 2000
+
 
 def sample(rng: random.Random) -> dict[str, Any]:
     from constructions.registry import builtin
 
     c = builtin()["abdel-messih"]
-    while True:
+    for _ in range(TRIES):
         values: dict[str, Any] = {
             **c.defaults,
             "c": round(rng.uniform(15.0, 25.0), 1),
@@ -32,3 +35,4 @@ def sample(rng: random.Random) -> dict[str, Any]:
             continue
         if c.fits(values):
             return {k: v for k, v in values.items() if v != c.defaults.get(k)}
+    raise RuntimeError(f"abdel-messih: no valid values that fit {c.layout.sheet} at 1:1 in {TRIES} draws")
