@@ -32,6 +32,7 @@ from plates.cli_args import (
     fill_check,
     fill_params,
     fill_protocol,
+    fill_rectify,
     fill_solve,
     whole_number,
 )
@@ -105,14 +106,8 @@ def _subcommands() -> tuple[tuple[str, str, Callable[[argparse.ArgumentParser], 
         ("protocol", "the construction protocol: what each step drew", fill_protocol),
         ("build", "build plates to SVG, PDF and PNG", fill_build),
         *subcommands(whole_number),
-        ("rectify", "image points and photographs to the map through the nets", _fill_rectify),
+        ("rectify", "image points and photographs to the map through the nets", fill_rectify),
     )
-
-
-def _fill_rectify(p: argparse.ArgumentParser) -> None:
-    from plates.rectify import fill
-
-    fill(p)
 
 
 def build_parser(command: str | None = None) -> argparse.ArgumentParser:

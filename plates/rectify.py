@@ -33,29 +33,6 @@ UNITS = {"mm": 0.1, "cm": 1.0, "um": 1e-4, "µm": 1e-4}  #: to cm
 _COL = re.compile(r"^([xy])_(mm|cm|um|µm)$")
 
 
-def fill(p: argparse.ArgumentParser) -> None:
-    """The command's arguments (see :func:`plates.cli.build_parser`)."""
-    p.add_argument("name", metavar="NAME", choices=("abdel-messih",), help="the nets: abdel-messih")
-    what = p.add_mutually_exclusive_group(required=True)
-    what.add_argument("--points", metavar="FILE.csv", help="image points: header id,x_mm,y_mm (or x_cm,y_cm)")
-    what.add_argument("--image", metavar="PHOTO", help="a photograph (PNG, JPEG, TIFF) to rectify")
-    what.add_argument("--study", action="store_true", help="the net method's error against net density")
-    p.add_argument("--param", action="append", default=[], metavar="KEY=VALUE",
-                   help="set one of the nets' parameters (see 'monge params abdel-messih'); repeat for more")  # fmt: skip
-    p.add_argument("--params", metavar="FILE.toml", help="read the parameters from a TOML table")
-    p.add_argument("--out", default="rectified", metavar="DIR", help="output folder (default rectified)")
-    p.add_argument("--method", type=str.lower, choices=("exact", "net"), default="exact",
-                   help="photographs: exact (eqs. 3–4, default) or net (cell by cell)")  # fmt: skip
-    size = p.add_mutually_exclusive_group()
-    size.add_argument("--pixel-mm", type=float, metavar="MM", help="the photo's pixel size in mm")
-    size.add_argument("--dpi", type=float, metavar="DPI", help="the photo's scan resolution")
-    p.add_argument("--gsd", type=float, metavar="M", help="the map's ground sample distance in metres")
-    p.add_argument("--principal-point", metavar="X,Y", default="0,0",
-                   help="H′ in mm from the photo's centre, x right, y up (default 0,0)")  # fmt: skip
-    p.add_argument("--format", default="svg,pdf", metavar="FMT[,FMT…]",
-                   help="plate formats: svg, pdf, png, dxf (default svg,pdf)")  # fmt: skip
-
-
 # --- parameters -----------------------------------------------------------------------------------
 
 
