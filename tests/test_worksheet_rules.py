@@ -1,6 +1,7 @@
 """Worksheet rules, over every construction of the registry that has a sampler and results to
 grade (an analytic solution and declared results; the nets' sampler serves the honesty tests,
-their many readings are no worksheet's answers): worksheets build
+their many readings are no worksheet's answers) and a drawing that fits its sheet at 1:1:
+worksheets build
 at several seeds; their tolerances grade; the task, the drawing and the key come from one
 drawing; the student's sheet gives away no step; every table lies on the sheet."""
 
@@ -20,13 +21,23 @@ from plates import worksheet as ws
 
 A3 = Sheet("A3", "landscape")
 SAMPLED = sorted(
-    n for n, c in builtin().items() if c.sample is not None and c.solve is not None and c.results
-)
+    n
+    for n, c in builtin().items()
+    if c.sample is not None and c.solve is not None and c.results and c.fits(c.defaults)
+)  # worksheets are drawn at 1:1 or larger: a drawing that needs 1:2 (the net cell's transfer) makes none
 SEEDS = (1, 2, 3)
 
 
 def test_the_registry_has_samplers() -> None:
     assert {"cone-section", "cylinders-intersection", "hashish-shebl", "skew-lines"} <= set(SAMPLED)
+    assert len(SAMPLED) >= 20  # the classics and the new chapters
+
+
+def test_a_drawing_that_needs_a_reduction_gets_one_clear_line() -> None:
+    """abdel-messih-transfer draws at 1:2 on A3: no 1:1 worksheet, and the reason in one line."""
+    c = builtin()["abdel-messih-transfer"]
+    with pytest.raises(UserError, match=r"no variant for student s1 fits a A3 sheet at 1:1"):
+        ws.variants([c], [ws.Student("s1")], 11, A3, ws.careful_sigma())
 
 
 @pytest.fixture(scope="module", params=SAMPLED)

@@ -23,9 +23,11 @@ SPECS: tuple[Spec, ...] = (
 
 
 def sample(rng: random.Random) -> dict[str, Any]:
-    """A random point inside the default nets, off H′."""
-    r = 8.9 * rng.random() ** 0.5 + 0.05
-    t = rng.uniform(0.0, 360.0)
+    """The default nets and a random point inside them, off H′: every parameter, as a sampler
+    gives them (worksheets draw the values as they are)."""
     import math
 
-    return {"point": (round(r * math.sin(math.radians(t)), 4), round(r * math.cos(math.radians(t)), 4))}
+    r = 8.9 * rng.random() ** 0.5 + 0.05
+    t = rng.uniform(0.0, 360.0)
+    point = (round(r * math.sin(math.radians(t)), 4), round(r * math.cos(math.radians(t)), 4))
+    return {**{s.key: s.default for s in SPECS}, "point": point}
