@@ -149,8 +149,10 @@ class Plate:
             raise UserError(
                 f"pencil {pencil}: the pencil's σ must be a finite number ≥ 0 (sheet mm, e.g. 0.2)"
             )
-        if not 1 <= samples <= 100_000:
-            raise UserError(f"samples {samples}: allowed are 1 to 100000 noisy drawings")
+        from plates.cli_args import MAX_SAMPLES
+
+        if not 1 <= samples <= MAX_SAMPLES:
+            raise UserError(f"samples {samples}: allowed are 1 to {MAX_SAMPLES} noisy drawings")
         scale = self.options.scale.text if self.options.scale is not None else None
         from plates.values import drawing
 

@@ -75,20 +75,6 @@ class BuildSpec:
     tile: str | None = None  #: also the plate at full scale over pages of this size (``"A4"``)
 
 
-def formats() -> tuple[str, ...]:
-    """What ``--format`` takes: every backend of :func:`drafting.render.backends`."""
-    from drafting.render import all_backends
-
-    return tuple(all_backends())
-
-
-def series_formats() -> tuple[str, ...]:
-    """The formats a step series has a file per step in (HTML and DXF hold every step in one)."""
-    from drafting.render import all_backends
-
-    return tuple(name for name, b in all_backends().items() if b.series)
-
-
 def parse_formats(text: str | Sequence[str]) -> tuple[str, ...]:
     """``svg,pdf`` (or a sequence of names) → the formats, each one a backend's."""
     from drafting.render import BUILTIN, all_backends
