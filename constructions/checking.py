@@ -322,9 +322,10 @@ def agree_tolerance(value: float) -> float:
     return AGREE_ABS * max(1.0, abs(value))
 
 
-def study(c: Construction, values: Mapping[str, Any]) -> Study:
+def study(c: Construction, values: Mapping[str, Any], *, with_analytic: bool = True) -> Study:
     """The construction's study for :func:`budget`, :func:`target` and :func:`conditioning`: its
-    check module's (``study(values)`` next to its ``check``), or the generic one."""
+    check module's (``study(values)`` next to its ``check``), or the generic one; without the
+    analytic values (and without importing the analytic module) unless ``with_analytic``."""
     ref = getattr(c.check, "__doc__", "") or ""
     module = ref.partition(":")[0] if " (imported on first call)" in ref else ""
     if module:
@@ -332,5 +333,5 @@ def study(c: Construction, values: Mapping[str, Any]) -> Study:
 
         own = getattr(importlib.import_module(module), "study", None)
         if own is not None:
-            return own(values)
-    return study_of(c, values)
+            return own(values, with_analytic=with_analytic)
+    return study_of(c, values, with_analytic=with_analytic)

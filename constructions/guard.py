@@ -1,7 +1,7 @@
 """A construction draws with its analytic solution out of reach.
 
 :func:`drawing` is what :meth:`constructions.protocol.Construction.run` draws in: while it is
-open, importing a module named ``analytic`` (``*.analytic``) is refused, so is opening an analytic
+open, importing a module named ``analytic`` or ``solver`` (``*.analytic``, :data:`ANALYTIC`) is refused, so is opening an analytic
 module's source or compiled file and creating a process (``subprocess``, ``os.system``, ``os.exec*``,
 ``os.posix_spawn``, ``os.spawn*``, ``os.fork``), and the kernel is sealed
 (:mod:`drafting.core.seal`). An analytic module loaded before (``monge check`` solves, then draws
@@ -16,13 +16,19 @@ import importlib.abc
 import os
 import sys
 import types
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from typing import Any
+from typing import Any, TypeVar
 
 from drafting.core.errors import UserError
 from drafting.core.seal import drawing as _drawing
 from drafting.core.seal import sealed
+
+T = TypeVar("T")
+
+#: the modules that hold an analytic solution: ``analytic`` and the ``solver`` (``monge solve``'s
+#: front) of the papers' packages, which imports it
+ANALYTIC = frozenset({"analytic", "solver"})
 
 #: the audit events that create a process
 PROCESS_EVENTS = frozenset(
@@ -47,13 +53,14 @@ def _analytic_file(p: object) -> bool:
     if not isinstance(p, (str, bytes, os.PathLike)):
         return False
     name = os.path.basename(os.fsdecode(p))
-    return name == "analytic.py" or (name.startswith("analytic.") and name.endswith(".pyc"))
+    stem, _, suffix = name.partition(".")
+    return stem in ANALYTIC and (suffix == "py" or suffix.endswith("pyc"))
 
 
 class _Finder(importlib.abc.MetaPathFinder):
     def find_spec(self, fullname: str, path: Any, target: Any = None) -> None:
         who = _drawing()
-        if who is not None and fullname.rpartition(".")[2] == "analytic":
+        if who is not None and fullname.rpartition(".")[2] in ANALYTIC:
             raise AnalyticReached(
                 f"construction {who} imported {fullname} while drawing: the graphical path draws, "
                 "it does not compute the answer"
@@ -89,7 +96,7 @@ def _hide() -> list[tuple[str, types.ModuleType, types.ModuleType | None]]:
     draws, keeps its analytic out of reach too); what was taken, to put back."""
     hidden: list[tuple[str, types.ModuleType, types.ModuleType | None]] = []
     if _SEEN[0] != len(sys.modules):  # a scan only when modules were loaded since the last one
-        _SEEN[:] = [len(sys.modules), [n for n in sys.modules if n.rpartition(".")[2] == "analytic"]]
+        _SEEN[:] = [len(sys.modules), [n for n in sys.modules if n.rpartition(".")[2] in ANALYTIC]]
     for name in _SEEN[1]:
         found = sys.modules.get(name)
         if not isinstance(found, types.ModuleType):
@@ -122,3 +129,10 @@ def drawing(construction: str) -> Iterator[None]:
             yield
     finally:
         _restore(hidden)
+
+
+def guarded(construction: str, draw: Callable[..., T], *args: Any, **kwargs: Any) -> T:
+    """``draw(*args, **kwargs)`` inside :func:`drawing`: how a check module that compares the
+    two paths runs a drawing, the analytic solution it holds out of reach meanwhile."""
+    with drawing(construction):
+        return draw(*args, **kwargs)

@@ -192,19 +192,19 @@ class Study:
         return monte_carlo(one, sigma_mm, samples, seed, steps=steps, progress=progress)
 
 
-def study_of(c: Construction, values: Mapping[str, Any]) -> Study:
+def study_of(c: Construction, values: Mapping[str, Any], *, with_analytic: bool = True) -> Study:
     """The generic study of a construction: its :attr:`Construction.results` (or every reading),
-    against its analytic solution if it has one."""
+    against its analytic solution if it has one and ``with_analytic`` is true."""
     if c.draft is None:
         raise TypeError(f"construction {c.name} has no graphical path")
     keys = [r.key for r in c.results]
     steps, result = c.run(values, c.frame(values, Scale(1.0, "1:1")))
     got = flat(result)
     keys = [k for k in keys if k in got] if keys else list(got)
-    analytic = None
-    if c.solve is not None:
+    solution = None
+    if with_analytic and c.solve is not None:
         an = flat(c.solve(values))
-        analytic = {k: an[k] for k in keys if k in an}
+        solution = {k: an[k] for k in keys if k in an}
 
     def draw(frame: MongeFrame, pencil: Pencil) -> dict[str, float]:
         return flat(c.run(values, frame, pencil)[1])
@@ -216,7 +216,7 @@ def study_of(c: Construction, values: Mapping[str, Any]) -> Study:
         lambda scale: c.frame(values, scale),
         tuple(keys),
         {r.key: r.unit for r in c.results},
-        analytic,
+        solution,
         steps=tuple(s.number for s in steps),
         fits=_fits(c, values),
         labels={r.key: r.label or r.key for r in c.results},

@@ -43,6 +43,10 @@ class PlateDef:
     #: refused with ``not_drawn_why``
     not_drawn: tuple[str, ...] = ()
     not_drawn_why: str = ""
+    #: a pictorial figure of a paper's equations (no drawing, no readings): built from the
+    #: analytic module. Every other plate is built with the analytic solution out of reach
+    #: (:func:`plates.options.make_plate`)
+    from_equations: bool = False
 
     def specs(self) -> Any:
         """The parameters the plate takes: its builder module's ``SPECS`` where it has more keys
@@ -164,6 +168,7 @@ _PAPERS: dict[str, PlateDef] = {
             source="Hashish & Shebl (1989), Alexandria Eng. J., §2.1, Fig. 1",
             sheet="",
             series=False,
+            from_equations=True,
         ),
         PlateDef(
             "hashish-shebl-fig2",
@@ -174,6 +179,7 @@ _PAPERS: dict[str, PlateDef] = {
             source="Hashish & Shebl (1989), Alexandria Eng. J., §2.3, Fig. 2",
             sheet="",
             series=False,
+            from_equations=True,
         ),
         PlateDef(
             "hashish-shebl-fig3",
@@ -184,6 +190,7 @@ _PAPERS: dict[str, PlateDef] = {
             source="Hashish & Shebl (1989), Alexandria Eng. J., §2.2, §2.4, Fig. 3",
             sheet="",
             series=False,
+            from_equations=True,
         ),
         PlateDef(
             "hashish-shebl-fig4",
@@ -194,6 +201,7 @@ _PAPERS: dict[str, PlateDef] = {
             source="Hashish & Shebl (1989), Alexandria Eng. J., §3.1, Fig. 4",
             sheet="",
             series=False,
+            from_equations=True,
         ),
         PlateDef(
             "abdel-messih-fig1",
@@ -204,6 +212,7 @@ _PAPERS: dict[str, PlateDef] = {
             source="Abdel-Messih, Projective nets, §II, Fig. 1",
             sheet="",
             series=False,
+            from_equations=True,
         ),
         PlateDef(
             "abdel-messih-fig2",
@@ -214,6 +223,7 @@ _PAPERS: dict[str, PlateDef] = {
             source="Abdel-Messih, Projective nets, §III, Fig. 2",
             sheet="",
             series=False,
+            from_equations=True,
         ),
     )
 }

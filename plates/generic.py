@@ -1,5 +1,5 @@
 """The generic plate of a construction: its drawing fitted to the sheet beside a results table
-(graphical, and analytic where the construction has a solution), the given data, the scale bar,
+(the values read on the sheet), the given data, the scale bar,
 the title block and a circled number per step.
 
 Every construction that has no plate of its own is built this way: the classic problems, and a
@@ -51,28 +51,23 @@ def _given(v: Any) -> str:
 def result_rows(
     c: Construction, values: Mapping[str, Any], graphical: Mapping[str, Any]
 ) -> tuple[tuple[str, ...], ...]:
-    """The results table's rows: a header, one row per result, then the given data."""
+    """The results table's rows: a header, one row per result read on the sheet, then the given
+    data. The plate shows what was drawn and read, never the analytic solution (``monge check``
+    sets the two side by side): building a plate does not import the analytic module."""
     gr = flat(graphical)
-    full = c.solve(values) if c.solve is not None else {}
-    an = flat(full)
     keys = [r for r in c.results if r.key in gr] if c.results else []
-    header: tuple[str, ...] = ("", "graphical", "analytic") if an else ("", "graphical")
-    rows: list[tuple[str, ...]] = [header]
+    rows: list[tuple[str, ...]] = [("", "graphical")]
     for r in keys:
         unit = "°" if r.unit == "deg" else ""
-        row = (r.label or r.key, _num(gr[r.key]) + unit)
-        rows.append((*row, _num(an[r.key]) + unit if r.key in an else "–") if an else row)
+        rows.append((r.label or r.key, _num(gr[r.key]) + unit))
     for k, v in graphical.items():  # results in words (a line's quadrants): read, not measured
         if isinstance(v, (list, tuple)) and v and all(isinstance(x, str) for x in v):
-            row = (k, ", ".join(v))
-            other = full.get(k)
-            rows.append((*row, ", ".join(other) if isinstance(other, (list, tuple)) else "") if an else row)
+            rows.append((k, ", ".join(v)))
     for s in c.specs:
         if s.key not in values:  # idle for these values (a sampler leaves it out): not given
             continue
         text = _given(values[s.key])  # a long list (36 ray angles) cut short: the table stays narrow
-        row = (_symbol(s.key), text if len(text) <= 40 else text[:39].rstrip(", ") + " …")
-        rows.append((*row, "") if an else row)
+        rows.append((_symbol(s.key), text if len(text) <= 40 else text[:39].rstrip(", ") + " …"))
     return tuple(rows)
 
 

@@ -2,7 +2,7 @@
 
 The construction (``constructions/hashish_shebl/construction.py``) is drafted on a frame that
 :func:`drafting.sheet.layout.place_monge` fits to the sheet; beside it stand the table of results read
-on the sheet (with the analytic values and the paper's, for comparison, as in the paper's §3.3),
+on the sheet (for the paper's own example beside the values the paper prints, as in its §3.3),
 the scale bar and the title block.
 """
 
@@ -170,30 +170,33 @@ def _wrapped(lines: tuple[str, ...], width: float) -> tuple[str, ...]:
 
 
 def _rows(values: dict[str, Any], gr: dict[str, Any]) -> tuple[tuple[str, ...], ...]:
-    """The results table: graphical, analytic and, for the paper's own example only, the
-    paper's graphical values (§3.3); then the given data."""
-    from constructions.hashish_shebl import solver
+    """The results table: the values read on the sheet and, for the paper's own example only,
+    the values the paper prints (§3.3, analytical and graphical); then the given data.
 
-    an = solver.solve(values)
-    paper = an.get("paper") or {}
-    pg = paper.get("graphical") if paper else None
+    The plate is what was drawn and read: it shows no analytic solution of its own
+    (``monge check hashish-shebl`` sets the readings beside it)."""
+    from constructions.hashish_shebl.paper import PAPER, is_example
+
+    pa, pg = (PAPER["analytical"], PAPER["graphical"]) if is_example(values) else ({}, {})
 
     def f(v: float, n: int = 3) -> str:
         return f"{v:.{n}f}".replace("-", "−")
 
     def row(name: str, g: str, a: str, p: str) -> tuple[str, ...]:
-        return (name, g, a, p) if pg else (name, g, a)
+        return (name, g, a, p) if pg else (name, g)
 
-    rows: list[tuple[str, ...]] = [row("", "graphical", "analytic", "paper (gr.)")]
+    rows: list[tuple[str, ...]] = [row("", "graphical", "paper an.", "paper gr.")]
     for key, name in (("c", "c"), ("x1", "x₁"), ("y1", "y₁")):
-        rows.append(row(name, f(gr[key]), f(an[key]), f(pg[key], 2) if pg else ""))
+        rows.append(row(name, f(gr[key]), f(pa[key]) if pa else "", f(pg[key], 2) if pg else ""))
     for i, axis in enumerate("XYZ"):
-        rows.append(row(f"{axis}_P₁", f(gr["P1"][i]), f(an["P1"][i]), f(pg["P1"][i], 2) if pg else ""))
+        rows.append(
+            row(f"{axis}_P₁", f(gr["P1"][i]), f(pa["P1"][i]) if pa else "", f(pg["P1"][i], 2) if pg else "")
+        )
     rows.append(
         row(
             "θ",
             f(gr["theta_deg"], 2) + "°",
-            f(an["theta_deg"], 2) + "°",
+            f(pa["theta_deg"], 2) + "°" if pa else "",
             f(pg["theta_deg"], 2) + "°" if pg else "",
         )
     )
@@ -228,7 +231,9 @@ def _conditioning_note(values: dict[str, Any], frame: MongeFrame, width: float) 
     from constructions import checking
     from drafting.sheet.freetext import wrap
 
-    line = checking.conditioning(checking.study(HASHISH_SHEBL, values), samples=NOTE_SAMPLES, frame=frame)
+    line = checking.conditioning(
+        checking.study(HASHISH_SHEBL, values, with_analytic=False), samples=NOTE_SAMPLES, frame=frame
+    )
     if not line:
         return ()
     return tuple(wrap([_typeset(line.removeprefix("warning: "))], width, 3.5))

@@ -3,13 +3,16 @@ and the plate made from it in memory (:func:`make_plate`); no file is touched he
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from drafting.core.record import record, replace
 from drafting.sheet import Scale, Sheet, TitleBlock
 from drafting.sheet.plate import Plate
 from plates.catalogue import PLATES, PlateDef
+
+T = TypeVar("T")
 
 
 @record
@@ -42,11 +45,24 @@ def title_block(pdef: PlateDef, opts: Options, plate_title: str, source: str) ->
     )
 
 
+def drawn(pdef: PlateDef, build: Callable[[], T]) -> T:
+    """``build()`` with the analytic solution out of reach (:func:`constructions.guard.drawing`:
+    no ``*.analytic`` import, no analytic source opened, no process started, the kernel sealed),
+    unless the plate is a figure of the equations (:attr:`PlateDef.from_equations`). A plate is
+    what was drawn and read: a plate builder that reached for the answer fails here."""
+    if pdef.from_equations:
+        return build()
+    from constructions.guard import drawing
+
+    with drawing(pdef.name):
+        return build()
+
+
 def make_plate(pdef: PlateDef, values: dict[str, Any], opts: Options) -> Plate:
     """Build the plate in memory (no file is touched)."""
     builder = pdef.load()
     block = title_block(pdef, opts, pdef.title or pdef.description, pdef.source)
-    p = builder(values, opts.sheet, opts.scale, block)
+    p = drawn(pdef, lambda: builder(values, opts.sheet, opts.scale, block))
     if opts.details != p.details:
         p = replace(p, details=opts.details)
     if opts.width is not None and p.figure is not None:

@@ -182,12 +182,14 @@ def key_plate(c: Construction, v: Variant, seed: int, sheet: Any, title: str | N
     from drafting.sheet.plate import Table
     from plates.catalogue import PLATES, generic_def
     from plates.grading import decimals
+    from plates.options import drawn
 
     pdef = next(
         (p for p in PLATES.values() if p.construction is c and p.sheet and p.series), None
     ) or generic_def(c)
     scale = parse_scale(v.scale)
-    plate = pdef.load()(v.values, sheet, scale, _title(c, v, seed, title, key=True))
+    build = pdef.load()
+    plate = drawn(pdef, lambda: build(v.values, sheet, scale, _title(c, v, seed, title, key=True)))
     merged = _key_in_results(plate, v)
     if merged is not None:
         plate = merged

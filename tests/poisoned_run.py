@@ -11,9 +11,10 @@ any construction is imported,
 then validates and drafts every construction named (default: every built-in one; with
 ``--package``, the ``CONSTRUCTIONS`` of that package under ``DIR``) at its defaults, and prints one
 JSON object: per construction its readings by name, or ``{"error": "…"}``. With ``--cli`` it also
-runs ``monge protocol NAME --format json`` in-process (``monge build`` draws under the same
-guard, :mod:`constructions.guard`, but then fills the plate's table with the analytic values). Audit
-hooks cannot be removed: that is why this runs in a process of its own.
+runs ``monge protocol NAME --format json`` in-process for each of them, and ``monge build PLATE
+--format svg`` and the API's ``plates.api.make(PLATE).svg()`` for every catalogue plate but the
+figures of the equations (``PlateDef.from_equations``). Audit hooks cannot be removed: that is
+why this runs in a process of its own.
 """
 
 from __future__ import annotations
@@ -103,21 +104,32 @@ def main(argv: list[str]) -> int:
         import io
         import tempfile
 
+        from plates.catalogue import PLATES
         from plates.cli import main as monge
 
-        for name in names:
+        runs = [(name, ["protocol", name, "--format", "json"]) for name in names]
+        if not package:
+            plates = sorted(n for n, p in PLATES.items() if not p.from_equations)
+            runs += [(plate, ["build", plate, "--format", "svg", "--out", "OUT"]) for plate in plates]
+        for name, args in runs:
             with tempfile.TemporaryDirectory() as tmp:
-                for args in (
-                    ["protocol", name, "--format", "json"],
-                    ["build", name, "--format", "svg", "--out", tmp],
-                ):
-                    buf, err = io.StringIO(), io.StringIO()
-                    try:
-                        with contextlib.redirect_stdout(buf), contextlib.redirect_stderr(err):
-                            rc = monge(args)
-                    except BaseException as exc:
-                        rc, err = 99, io.StringIO(f"{type(exc).__name__}: {exc}")
-                    out[f"{name} {args[0]}"] = {"rc": rc, "stderr": err.getvalue()[-500:]}
+                args = [tmp if a == "OUT" else a for a in args]
+                buf, err = io.StringIO(), io.StringIO()
+                try:
+                    with contextlib.redirect_stdout(buf), contextlib.redirect_stderr(err):
+                        rc = monge(args)
+                except BaseException as exc:
+                    rc, err = 99, io.StringIO(f"{type(exc).__name__}: {exc}")
+                out[f"{name} {args[0]}"] = {"rc": rc, "stderr": err.getvalue()[-500:]}
+        if not package:
+            from plates import api
+
+            for plate in plates:
+                try:
+                    svg = api.make(plate).svg()
+                    out[f"{plate} api"] = {"ok": svg.startswith("<?xml") or svg.startswith("<svg")}
+                except BaseException as exc:
+                    out[f"{plate} api"] = {"error": f"{type(exc).__name__}: {exc}"}
     print(json.dumps(out, sort_keys=True))
     return 0
 

@@ -234,10 +234,10 @@ def test_axes_plate_remeasured_from_the_svg() -> None:
     assert (pts["M"][0] - nx) * cm == pytest.approx(e.yM, abs=0.01)
     assert (pts["B"][1] - ny) * cm == pytest.approx(e.b, abs=0.01)
     assert math.dist(pts["M′"], pts["(B′)"]) * cm == pytest.approx(e.xB_image, abs=0.01)
-    assert plate.tables[0].rows[0] == ("", "graphical", "eqs. i)–v)")
+    assert plate.tables[0].rows[0] == ("", "graphical")  # read on the sheet: no analytic column
     # the ray of the image pencil nearest 45° (θ′ = 40°) and its map ray, drafted and read
     row = next(r for r in plate.tables[0].rows if r[0] == "θ (θ′ = 40°)")
-    assert row[1] == row[2] == f"{check.eq5_map_angle(40.0, 45.0):.3f}°"
+    assert row[1] == f"{check.eq5_map_angle(40.0, 45.0):.3f}°"
     theta = math.degrees(math.atan2(pts["R"][1] - pts["H"][1], pts["R"][0] - pts["H"][0]))
     assert theta == pytest.approx(check.eq5_map_angle(40.0, 45.0), abs=1e-3)  # re-measured: +y right, +x down
 

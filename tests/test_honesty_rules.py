@@ -34,6 +34,7 @@ from constructions.protocol import Construction, Result, flat, read_results
 from constructions.registry import all_constructions
 from drafting.core.errors import UserError
 from drafting.tools.steps import Reading, Step
+from plates.catalogue import PLATES
 
 DRAWN = {n: c for n, c in sorted(all_constructions().items()) if c.draft is not None}
 SAMPLED = sorted(n for n, c in DRAWN.items() if c.sample is not None)
@@ -294,6 +295,63 @@ def test_monge_protocol_runs_poisoned(poisoned: dict[str, Any], name: str) -> No
     """``monge protocol`` (validation included) imports no analytic module, opens no analytic
     source and starts no process."""
     assert poisoned[f"{name} protocol"] == {"rc": 0, "stderr": ""}
+
+
+BUILT = sorted(n for n, p in PLATES.items() if not p.from_equations)
+
+
+@pytest.mark.parametrize("plate", BUILT)
+def test_monge_build_and_the_api_run_poisoned(poisoned: dict[str, Any], plate: str) -> None:
+    """``monge build PLATE`` and ``plates.api.make(PLATE).svg()`` import no analytic module, open
+    no analytic source and start no process: a plate shows what was drawn and read. Only the
+    figures of the papers' equations (``PlateDef.from_equations``) are built from them."""
+    build = poisoned[f"{plate} build"]
+    assert build["rc"] == 0, build
+    assert "poisoned" not in build["stderr"], build
+    assert poisoned[f"{plate} api"] == {"ok": True}
+
+
+def test_only_figures_are_built_from_the_equations() -> None:
+    """The exception is for pictorial figures alone: a plate of a construction that draws is
+    never declared to be built from the equations."""
+    for name, p in PLATES.items():
+        if p.from_equations:
+            assert p.builder.startswith("plates.figures:"), name
+            assert not p.sheet and not p.series, name
+
+
+def test_a_plate_builder_reaching_for_the_analytic_fails() -> None:
+    """The build itself refuses: a plate builder that imports an analytic module is stopped by
+    the guard :func:`plates.options.make_plate` builds in (in this process too)."""
+    from constructions.guard import AnalyticReached
+    from plates.options import drawn
+
+    pdef = PLATES["true-length"]
+
+    def cheat() -> object:
+        import importlib
+
+        return importlib.import_module("constructions.true_length.analytic")
+
+    with pytest.raises(AnalyticReached, match=r"imported constructions\.true_length\.analytic"):
+        drawn(pdef, cheat)
+    assert drawn(PLATES["hashish-shebl-fig4"], cheat).__name__ == "constructions.true_length.analytic"
+
+
+def test_a_solver_loaded_before_is_out_of_reach_while_drawing() -> None:
+    """``monge solve``'s front (``solver``) holds the analytic module: solved first, it is hidden
+    and refused while a construction draws, and back afterwards."""
+    import importlib
+
+    from constructions.guard import AnalyticReached, drawing
+
+    solver = importlib.import_module("constructions.hashish_shebl.solver")
+    with (
+        drawing("cheat"),
+        pytest.raises(AnalyticReached, match=r"imported constructions\.hashish_shebl\.solver"),
+    ):
+        importlib.import_module("constructions.hashish_shebl.solver")
+    assert importlib.import_module("constructions.hashish_shebl.solver") is solver
 
 
 def test_the_guard_refuses_the_analytic_while_drawing_in_process() -> None:

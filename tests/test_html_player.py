@@ -244,7 +244,7 @@ def test_results_table_fills_in_per_step() -> None:
     assert "final" in states[9].classes
     for k, g in states.items():
         letters = [e.attrs.get("aria-label") for e in g.iter()]
-        assert (letters.count(c) == 2) is (k >= 8), k  # graphical and analytic once read
+        assert (letters.count(c) == 1) is (k >= 8), k  # the graphical value, once read
         assert (letters.count(c) == 0) is (k < 8), k  # neither before: no answer shown early
     cells = [e for e in by_id(tree(HS), "protocol").iter() if "data-read-step" in e.attrs]
     assert {(e.attrs["data-read-step"], e.attrs["data-value"]) for e in cells} >= {("8", c), ("9", "20.03°")}
@@ -442,7 +442,7 @@ def test_space_ticks_a_focused_checkbox(page: Any) -> None:
 
 
 def test_no_answer_shows_before_its_step(page: Any) -> None:
-    """The pane's results table shows no value of a row, analytic or graphical, before the step
+    """The pane's results table shows no value of a row (read, or the paper's) before the step
     that reads it."""
     values = """() => [...document.querySelectorAll("#protocol table.results tr")].map(
         (tr) => [...tr.children].map((td) => td.textContent))"""
@@ -453,7 +453,7 @@ def test_no_answer_shows_before_its_step(page: Any) -> None:
     assert "24.976" not in " ".join(" ".join(r) for r in rows)
     page.keyboard.press("End")
     c_row = next(r for r in page.evaluate(values) if r and r[0] == "c")
-    assert c_row.count("24.976") == 2, c_row
+    assert c_row == ["c", "24.976", "24.975", "24.90"], c_row  # read; the paper's an. and gr.
 
 
 def _viewbox(page: Any) -> list[float]:

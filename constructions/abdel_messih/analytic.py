@@ -24,6 +24,7 @@ import math
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Literal
 
+from constructions.abdel_messih.params import map_scale_denominator as map_scale_denominator
 from drafting.core.record import record
 
 if TYPE_CHECKING:
@@ -149,11 +150,6 @@ def axes_map(c: float, nu: float, n: float, r: float) -> EllipseAxes:
     xBi = math.sqrt(r * r - yMi * yMi)
     xB = xBi * (n * math.cos(nu) + yM * math.sin(nu) / c)
     return EllipseAxes(r, kind, yA1, yA2, yM, yMi, xBi, xB, (yA2 - yA1) / 2, xB)
-
-
-def map_scale_denominator(c: float, h: float, n: float) -> float:
-    """N of the map scale 1 : N = n c / h (§III)."""
-    return h / (n * c)
 
 
 # --- vector geometry, independent of the equations ---------------------------------------------

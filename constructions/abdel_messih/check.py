@@ -35,7 +35,9 @@ from collections.abc import Mapping
 from typing import Any
 
 from constructions.abdel_messih import analytic, construction, scratch, solver
+from constructions.abdel_messih.params import NAME
 from constructions.checking import SPOILT, Study, conditioning, pencil_report
+from constructions.guard import guarded
 from constructions.protocol import flat
 from drafting.core.errors import GeometryError, UserError
 from drafting.core.record import field, record
@@ -202,7 +204,7 @@ def check(
     ellipses = []
     for e in an["ellipses"]:
         r, rc = e["r_image"], e["r_corrected"]
-        gr = construction.axes(construction.Given(c, nu, n, r, r - rc))
+        gr = guarded(NAME, construction.axes, construction.Given(c, nu, n, r, r - rc))
         bf = brute_force(vals, rc)
         an_vals = {k: e[k] for k in KEYS} if e["conic"] == "ellipse" else {"yA1": e["yA1"]}
         gr_vals = {k: gr[k] for k in KEYS if gr[k] is not None}
@@ -221,7 +223,7 @@ def check(
             }
         )
     thetas = [float(t) for t in vals["rays"]]
-    drafted = scratch.image_angles(c, nu, n, thetas)
+    drafted = guarded(NAME, scratch.image_angles, c, nu, n, thetas)
     rays = [
         {
             "theta_map_deg": t,
@@ -232,7 +234,7 @@ def check(
         for t, g, ray in zip(thetas, drafted, an["rays"], strict=True)
     ]
     images = [float(t) for t in vals.get("image_rays", construction.EVERY_10)]
-    drafted_map = scratch.map_angles(c, nu, n, images)
+    drafted_map = guarded(NAME, scratch.map_angles, c, nu, n, images)
     image_rays = []
     for t, g in zip(images, drafted_map, strict=True):
         want = eq5_map_angle(t, float(vals["nu"]))
@@ -275,7 +277,7 @@ def monte_carlo(
         given = construction.Given(c, nu, n, r, r - rc)
 
         def draw(frame: MongeFrame, pencil: Pencil, given: construction.Given = given) -> dict[str, float]:
-            return _ellipse(construction.solve(given, frame, pencil)[1])
+            return _ellipse(guarded(NAME, construction.solve, given, frame, pencil)[1])
 
         st = Study(
             f"r′ = {r:g} cm",
@@ -317,9 +319,11 @@ CONDITION_LIMITS = {
 RAYS = {"theta_map_deg", "theta_image_deg"}
 
 
-def study(values: Mapping[str, Any]) -> Study:
+def study(values: Mapping[str, Any], *, with_analytic: bool = True) -> Study:
     """The axes plate's drawing for the Monte Carlo: the middle radius and the ray nearest 45°
-    (:func:`construction.plate_given`), its results in cm and degrees against the analytic ones."""
+    (:func:`construction.plate_given`), its results in cm and degrees against the analytic ones
+    (``with_analytic`` false leaves the analytic values out of the study; its keys and the conic
+    still come from eqs. i)–v): this module compares the two paths and is on no plate's path)."""
     from constructions.abdel_messih import ABDEL_MESSIH
 
     vals = dict(values)
@@ -335,7 +339,7 @@ def study(values: Mapping[str, Any]) -> Study:
         an["theta_map_deg"] = eq5_map_angle(given.theta_image, given.nu)
 
     def draw(frame: MongeFrame, pencil: Pencil) -> dict[str, float]:
-        res = construction.solve(given, frame, pencil)[1]
+        res = guarded(NAME, construction.solve, given, frame, pencil)[1]
         if res["conic"] != e.conic:
             raise GeometryError(f"the noisy drawing's conic is a {res['conic']}, not a {e.conic}")
         return flat(res, list(an))
@@ -347,7 +351,7 @@ def study(values: Mapping[str, Any]) -> Study:
             return False
         return True
 
-    done = construction.solve(given, ABDEL_MESSIH.frame(vals, Scale(1.0, "1:1")))[0]
+    done = guarded(NAME, construction.solve, given, ABDEL_MESSIH.frame(vals, Scale(1.0, "1:1")))[0]
     return Study(
         ABDEL_MESSIH.name,
         vals,
@@ -355,7 +359,7 @@ def study(values: Mapping[str, Any]) -> Study:
         lambda scale: ABDEL_MESSIH.frame(vals, scale),
         tuple(an),
         {k: "deg" if k in RAYS else "cm" for k in an},
-        an,
+        an if with_analytic else None,
         steps=tuple(s.number for s in done),
         fits=fits,
         limits={k: v for k, v in CONDITION_LIMITS.items() if k in an},

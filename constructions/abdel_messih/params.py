@@ -8,6 +8,7 @@ construction draw stays a finite number a sheet can hold at some scale."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 from constructions.params import Spec, between, each, limit_text, open_interval
@@ -62,3 +63,14 @@ SPECS: tuple[Spec, ...] = (
         check=between(0, 1e5, lo_open=True),
     ),
 )
+
+
+def map_scale_denominator(c: float, h: float, n: float) -> float:
+    """N of the map scale 1 : N = n c / h (§III): the scale the parameters give the map."""
+    return h / (n * c)
+
+
+def map_scale_text(c: float, h: float, n: float) -> str:
+    """The map scale as the plates and ``monge solve`` write it: ``1:10000``."""
+    N = map_scale_denominator(c, h, n)
+    return f"1:{round(N)}" if math.isclose(N, round(N), rel_tol=1e-12) else f"1:{N:.6g}"

@@ -24,12 +24,9 @@ from constructions.abdel_messih import analytic
 from constructions.abdel_messih.params import DESCRIPTION as DESCRIPTION
 from constructions.abdel_messih.params import NAME as NAME
 from constructions.abdel_messih.params import SPECS as SPECS
+from constructions.abdel_messih.params import map_scale_text
 from constructions.abdel_messih.validate import corrected_radii, distortion_of
 from constructions.abdel_messih.validate import validate as validate
-
-
-def _scale_text(N: float) -> str:
-    return f"1:{round(N)}" if math.isclose(N, round(N), rel_tol=1e-12) else f"1:{N:.6g}"
 
 
 def solve(values: Mapping[str, Any]) -> dict[str, Any]:
@@ -60,7 +57,7 @@ def solve(values: Mapping[str, Any]) -> dict[str, Any]:
     return {
         "ellipses": ellipses,
         "rays": rays,
-        "map_scale": _scale_text(analytic.map_scale_denominator(c, h, n)),
+        "map_scale": map_scale_text(c, h, n),
     }
 
 

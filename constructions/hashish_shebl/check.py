@@ -18,7 +18,10 @@ from typing import Any
 
 from constructions.checking import Budget, Study, conditioning, pencil_lines, pencil_report
 from constructions.checking import budget as error_budget
-from constructions.hashish_shebl import construction, solver
+from constructions.guard import drawing
+from constructions.hashish_shebl import construction
+from constructions.hashish_shebl.paper import PAPER, is_example
+from constructions.hashish_shebl.params import NAME, SPECS
 from drafting.core.errors import UserError
 from drafting.core.record import record
 from drafting.dg.monge import MongeFrame
@@ -52,13 +55,19 @@ def frame_for(scale_text: str, values: Mapping[str, Any] | None = None) -> Monge
     """A frame at ``scale_text``; ``auto`` is the plate's (the construction's layout)."""
     from constructions.hashish_shebl import HASHISH_SHEBL
 
-    return HASHISH_SHEBL.frame(dict(values or solver.DEFAULTS), parse_scale(scale_text))
+    return HASHISH_SHEBL.frame(dict(values or {s.key: s.default for s in SPECS}), parse_scale(scale_text))
 
 
 def graphical(values: Mapping[str, Any], scale_text: str = "1:1", pencil: Pencil = EXACT) -> dict[str, Any]:
     """The nine steps drafted at ``scale_text``; the results read on the sheet."""
+    return _draw(values, frame_for(scale_text, values), pencil)
+
+
+def _draw(values: Mapping[str, Any], frame: MongeFrame, pencil: Pencil = EXACT) -> dict[str, Any]:
+    """The nine steps drafted on ``frame`` with the analytic solution out of reach (the guard)."""
     given = construction.Given.from_values(dict(values))
-    return construction.solve(given, frame_for(scale_text, values), pencil)[1]
+    with drawing(NAME):
+        return construction.solve(given, frame, pencil)[1]
 
 
 #: the results whose spread tells that a configuration is ill-conditioned: c (relative) and θ
@@ -99,19 +108,28 @@ class Report:
         return "\n".join(lines)
 
 
-def study(values: Mapping[str, Any]) -> Study:
+def study(values: Mapping[str, Any], *, with_analytic: bool = True) -> Study:
     """The Monte Carlo's view of the nine steps for ``values``: the flat results, the analytic
-    values, the paper's graphical ones (its example only), the limits of a well-conditioned
-    drawing and, for the warning, the angle α between the camera axis and OP (c = r cot α)."""
+    values (unless ``with_analytic`` is false: a plate's conditioning note needs none, and a plate
+    is built without the analytic module), the paper's graphical ones (its example only), the
+    limits of a well-conditioned drawing and, for the warning, the angle α between the camera
+    axis and OP, read as c = r cot α from the drawing's c and the given r = √(x² + y²)."""
+    import math
+
     from constructions.hashish_shebl import HASHISH_SHEBL
 
     vals = dict(values)
-    given = construction.Given.from_values(vals)
-    an = solver.solve(vals)
-    paper = an.get("paper")
+    exact = _draw(vals, HASHISH_SHEBL.frame(vals, None))
+    an = None
+    if with_analytic:
+        from constructions.hashish_shebl import solver
+
+        an = _flat(_pick(solver.solve(vals)))
+    paper = PAPER if is_example(vals) else None
+    alpha = math.degrees(math.atan2(math.hypot(*vals["xy"]), exact["c"]))
 
     def draw(frame: MongeFrame, pencil: Pencil) -> dict[str, float]:
-        return _flat(construction.solve(given, frame, pencil)[1])
+        return _flat(_draw(vals, frame, pencil))
 
     def fits(scale: Scale, sheet: Sheet) -> bool:
         try:
@@ -120,7 +138,7 @@ def study(values: Mapping[str, Any]) -> Study:
             return False
         return True
 
-    keys = tuple(_flat(_pick(an)))
+    keys = tuple(_flat(exact))
     return Study(
         HASHISH_SHEBL.name,
         vals,
@@ -128,12 +146,12 @@ def study(values: Mapping[str, Any]) -> Study:
         lambda scale: HASHISH_SHEBL.frame(vals, scale),
         keys,
         {k: "deg" if k == "theta_deg" else "" for k in keys},
-        _flat(_pick(an)),
+        an,
         _flat(_pick(paper["graphical"])) if paper else None,
         steps=tuple(range(1, 10)),
         fits=fits,
         limits=CONDITION_LIMITS,
-        context=f"α = {an['alpha_deg']:.1f}° between the camera axis and OP (c = r·cot α)",
+        context=f"α = {alpha:.1f}° between the camera axis and OP (c = r·cot α)",
         labels=LABELS,
     )
 
@@ -147,6 +165,8 @@ def check(
     scale: str | None = None,
 ) -> Report:
     """Analytic, graphical (exact drafting) and paper values; with ``pencil``, the Monte Carlo."""
+    from constructions.hashish_shebl import solver
+
     an = solver.solve(dict(values))
     paper = an.get("paper")
     paper_out = None

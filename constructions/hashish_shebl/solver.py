@@ -12,6 +12,8 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from constructions.hashish_shebl import analytic
+from constructions.hashish_shebl.paper import PAPER as PAPER
+from constructions.hashish_shebl.paper import is_example
 from constructions.hashish_shebl.params import DESCRIPTION as DESCRIPTION
 from constructions.hashish_shebl.params import NAME as NAME
 from constructions.hashish_shebl.params import SPECS as SPECS
@@ -29,27 +31,6 @@ def dms(deg: float) -> str:
     return f"{'-' if deg < 0 else ''}{d}°{m:02d}′{s // 10:02d}.{s % 10}″"
 
 
-# §3.3, the comparison table, exactly as printed.
-PAPER: dict[str, dict[str, Any]] = {
-    "analytical": {
-        "c": 24.975,
-        "P1": [-24.734, -18.55, 46.549],
-        "x1": 13.226,
-        "y1": -12.634,
-        "theta_deg": 19 + 59 / 60 + 53 / 3600,
-        "theta": "19°59′53″",
-    },
-    "graphical": {
-        "c": 24.9,
-        "P1": [-24.72, -18.52, 46.56],
-        "x1": 13.25,
-        "y1": -12.62,
-        "theta_deg": 19.80,
-        "theta": "19°48′",
-    },
-}
-
-
 def _list(v: Sequence[float]) -> list[float]:
     return [float(t) for t in v]
 
@@ -59,7 +40,6 @@ def solve(values: Mapping[str, Any]) -> dict[str, Any]:
     nu, phi, P, Z0, xy = values["nu"], values["phi"], values["P"], values["Z0"], values["xy"]
     sol = analytic.solve_vector(nu, phi, P, Z0, xy)
     rej = analytic.rejected_roots(nu, phi, P, Z0, xy)
-    is_paper = all(values[k] == DEFAULTS[k] for k in DEFAULTS)
     return {
         "nu": nu,
         "phi": phi,
@@ -81,7 +61,7 @@ def solve(values: Mapping[str, Any]) -> dict[str, Any]:
         "OP1": sol.OP1,
         "axis": _list(sol.axis),
         "rejected": {"c_other_axis": rej.c_other_axis, "P1_other_cylinder": _list(rej.P1_other_cylinder)},
-        "paper": PAPER if is_paper else None,
+        "paper": PAPER if is_example(values) else None,
     }
 
 

@@ -1,5 +1,6 @@
 """Plate ``abdel-messih-axes``: steps i)–v) of §III for one circle and one ray, step by step,
-with a table of the results read on the sheet beside the analytic ones."""
+with a table of the results read on the sheet (``monge check abdel-messih`` sets them beside
+eqs. i)–v))."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ import math
 from typing import Any
 
 from constructions.abdel_messih import construction as cn
-from constructions.abdel_messih import solver
+from constructions.abdel_messih.params import map_scale_text
 from drafting.core.geometry import Circle, Ellipse, Point, Segment
 from drafting.dg.monge import MongeFrame
 from drafting.render.style import MARKER_RADIUS as MARKER_R
@@ -38,11 +39,10 @@ def build_axes(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title:
     gr: dict[str, Any] = placed.result  # type: ignore[assignment]
     frame = placed.frame
     plate_scale = cm_scale(placed.scale)
-    an = solver.solve({**values, "radii": (given.r,), "rays": (given.theta or 0.0,)})
-    rows = _axes_rows(given, gr, an)
+    rows = _axes_rows(given, gr)
     notes = [
         "Map-scale form of §III, in cm:",
-        f"image 1:1, map {an['map_scale']} (= n·c/h);",
+        f"image 1:1, map {map_scale_text(given.c, float(values['h']), given.n)} (= n·c/h);",
         f"O at n·c = {given.n * given.c:g} cm above N,",
         f"H′ at c = {given.c:g} cm from O.",
         "″ side view, ′ picture plane,",
@@ -71,10 +71,9 @@ def build_axes(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title:
     )
 
 
-def _axes_rows(given: cn.Given, gr: dict[str, Any], an: dict[str, Any]) -> tuple[tuple[str, ...], ...]:
-    """The results table: each value read on the sheet beside eqs. i)–v) (and eq. 5 for the ray)."""
-    e = an["ellipses"][0]
-    rows: list[tuple[str, ...]] = [("", "graphical", "eqs. i)–v)")]
+def _axes_rows(given: cn.Given, gr: dict[str, Any]) -> tuple[tuple[str, ...], ...]:
+    """The results table: each value of steps i)–v) (and the ray's angle) read on the sheet."""
+    rows: list[tuple[str, ...]] = [("", "graphical")]
     names = (
         ("yA1", "y_A₁"),
         ("yA2", "y_A₂"),
@@ -85,27 +84,15 @@ def _axes_rows(given: cn.Given, gr: dict[str, Any], an: dict[str, Any]) -> tuple
         ("b", "b = x_B"),
     )
     for key, name in names:
-        rows.append((name, fmt(gr[key]), fmt(e[key])))
+        rows.append((name, fmt(gr[key])))
     if gr.get("theta_image_deg") is not None:
-        rows.append(
-            (
-                f"θ′ (θ = {given.theta:g}°)",
-                fmt(gr["theta_image_deg"], 3) + "°",
-                fmt(an["rays"][0]["theta_image_deg"], 3) + "°",
-            )
-        )
+        rows.append((f"θ′ (θ = {given.theta:g}°)", fmt(gr["theta_image_deg"], 3) + "°"))
     if given.theta_image is not None:
-        rows.append(
-            (
-                f"θ (θ′ = {given.theta_image:g}°)",
-                fmt(gr["theta_map_deg"], 3) + "°",
-                fmt(_eq5_map_angle(given.theta_image, given.nu), 3) + "°",
-            )
-        )
-    rows.append(("conic", str(gr["conic"]), str(e["conic"])))
-    rows.append(("c, ν, n", f"{given.c:g} cm, {given.nu:g}°, {given.n:g}", ""))
+        rows.append((f"θ (θ′ = {given.theta_image:g}°)", fmt(gr["theta_map_deg"], 3) + "°"))
+    rows.append(("conic", str(gr["conic"])))
+    rows.append(("c, ν, n", f"{given.c:g} cm, {given.nu:g}°, {given.n:g}"))
     rc = given.r - given.dr
-    rows.append(("r′", f"{given.r:g} cm" + (f" (r′ − Δr′ = {rc:.5f})" if given.dr else ""), ""))
+    rows.append(("r′", f"{given.r:g} cm" + (f" (r′ − Δr′ = {rc:.5f})" if given.dr else "")))
     return tuple(rows)
 
 
@@ -134,11 +121,3 @@ def _anchor(shape: object) -> Point | None:
     if isinstance(shape, Ellipse):
         return shape.at(-math.pi / 4)
     return None
-
-
-def _eq5_map_angle(theta_image: float, nu: float) -> float:
-    from constructions.abdel_messih.check import (
-        eq5_map_angle,  # the check module: only for a ray given in the image
-    )
-
-    return eq5_map_angle(theta_image, nu)

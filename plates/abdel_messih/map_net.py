@@ -54,7 +54,7 @@ def terrain_scale(N: float, k: float) -> Scale:
 def full_scale(values: Mapping[str, Any]) -> Scale:
     """The scale ``--sheet auto`` wants the map net at, or larger: its full scale 1 : h/(n·c),
     the map cm at 10 mm (its ``--scale`` is a terrain scale)."""
-    from constructions.abdel_messih.analytic import map_scale_denominator
+    from constructions.abdel_messih.params import map_scale_denominator
 
     n_c = map_scale_denominator(float(values["c"]), float(values["h"]), float(values["n"]))
     return terrain_scale(n_c, 1.0)

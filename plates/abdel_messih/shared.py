@@ -9,7 +9,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from constructions.abdel_messih import construction as cn
-from constructions.abdel_messih import solver
+from constructions.abdel_messih import params as am_params
 from constructions.abdel_messih.nets import DENSE_RAYS, NetRays, given_deg
 from constructions.params import Spec
 from drafting.core.errors import UserError
@@ -21,7 +21,7 @@ NET_MARGIN = 12.0  #: room (mm) kept around a net for its labels
 #: the plates' keys: the solver's, ``image_rays`` (the given pencil of the nets unless ``rays``
 #: is set, see the package docstring) and ``overlay`` (the image net for film)
 SPECS: tuple[Spec, ...] = (
-    *solver.SPECS,
+    *am_params.SPECS,
     Spec(
         "image_rays",
         "floats",
