@@ -236,27 +236,34 @@ def _answers(
     from drafting.sheet import parse_scale
 
     assert c.solve is not None and c.draft is not None
-    placed: dict[str, Any] = {}
-    for text in SCALES:
+
+    def place(text: str) -> Any:
+        """The drawing placed on the sheet at ``text``, or ``None`` where it does not fit (a
+        larger scale is placed only when the smaller one's tolerances are too loose)."""
         try:
-            placed[text] = c.place(values, sheet, parse_scale(text))
+            return c.place(values, sheet, parse_scale(text))
         except (UserError, GeometryError):
-            break
-    if "1:1" not in placed:
+            return None
+
+    first = place(SCALES[0])
+    if first is None:
         return None
     an = flat(c.solve(values))
-    results = graded_keys(c, values, placed["1:1"].frame)
+    results = graded_keys(c, values, first.frame)
     if not results:
         return None
     keys = [r.key for r in results]
     units = {r.key: unit_of(r) for r in results}
-    chosen, half = "1:1", _spread(c, values, placed["1:1"].frame, keys, sigma)
+    chosen, half = SCALES[0], _spread(c, values, first.frame, keys, sigma)
     if half is None:
         return None
-    for text in list(placed)[1:]:
+    for text in SCALES[1:]:
         if all(useful(an[k], rounded(half[k]), units[k]) for k in keys):
             break
-        better = _spread(c, values, placed[text].frame, keys, sigma)
+        placed = place(text)
+        if placed is None:
+            break
+        better = _spread(c, values, placed.frame, keys, sigma)
         if better is None:
             break
         chosen, half = text, better
