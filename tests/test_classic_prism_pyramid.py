@@ -125,11 +125,11 @@ def segments3(values: dict[str, Any]) -> list[tuple[np.ndarray, np.ndarray]]:
 
 def blocked(x: np.ndarray, toward: np.ndarray, solid: list[tuple[np.ndarray, float]]) -> bool:
     """Sampled: some point of the ray beyond x lies inside the solid."""
-    for t in np.linspace(1e-3, 200, 4000):
-        y = x + t * toward
-        if all(n @ y < c - 1e-9 for n, c in solid):
-            return True
-    return False
+    ys = x + np.linspace(1e-3, 200, 4000)[:, None] * toward
+    inside = np.ones(len(ys), dtype=bool)
+    for n, c in solid:
+        inside &= ys @ n < c - 1e-9
+    return bool(inside.any())
 
 
 def check_visibility(values: dict[str, Any], placed: Any) -> int:

@@ -67,18 +67,19 @@ def test_blocks_is_a_ray_through_the_inside(
     X = placed(d, x, "X")
     # sampled along the ray, in sheet mm, against the half-spaces by volumes
     start, u = np.array(sheet_xyz(FRAME, X)) * FRAME.scale, np.array(toward)
-    samples = [start + t * u for t in np.linspace(0.01, 400, 20000)]
+    samples = start + np.linspace(0.01, 400, 20000)[:, None] * u
 
-    def inside(q: np.ndarray) -> bool:
-        parts = sum(volume(*[q if k == i else pts[k] for k in range(4)]) for i in range(4))
-        return parts <= volume(*pts) * (1 + 1e-9)
+    def volumes(q: np.ndarray, b: np.ndarray, c: np.ndarray, e: np.ndarray) -> np.ndarray:
+        """The volumes of the tetrahedra (q, b, c, e), one per row q: :func:`volume` at once."""
+        return np.abs(np.sum((b - q) * np.cross(c - q, e - q), axis=-1)) / 6
 
     for i, j, k in ((0, 1, 2), (0, 1, 3), (0, 2, 3), (1, 2, 3)):
         n = np.cross(pts[j] - pts[i], pts[k] - pts[i])
         n = n / np.linalg.norm(n)
         # a ray along a face's plane runs on the boundary: inside or not is moot
         assume(abs(n @ u) > 1e-6 or abs(n @ (np.array(x) - pts[i])) > 1e-6 * size)
-    hits = [inside(q) for q in samples]
+    parts = sum(volumes(*[samples if k == i else pts[k] for k in range(4)]) for i in range(4))
+    hits = list(parts <= volume(*pts) * (1 + 1e-9))
     # keep the cases the sampling resolves: the ray misses, or runs inside over several samples
     assume(not any(hits) or sum(hits) >= 5)
     assert solid.blocks(sheet_xyz(FRAME, X), toward) == any(hits)
