@@ -1,7 +1,8 @@
-"""``perspective``: the analytic images against a hand-worked corner and a numpy central
-projection, the drafted readings against them (at the defaults and over sampled boxes, on the
-plate's frame), the perspective's hidden edges against a ray cast through the box, the named
-degenerate cases, the CLI and the protocol."""
+"""``perspective``: the analytic images of the house against hand-worked corners and vanishing
+points and a numpy central projection, the drafted readings against them (at the defaults and
+over sampled houses, on the plate's frame), the vanishing points of the roof's sloping edges on
+the vertical through V₂ and on the images of those edges, the perspective's hidden edges against
+a ray cast through the house, the named degenerate cases, the CLI and the protocol."""
 
 from __future__ import annotations
 
@@ -15,8 +16,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from constructions.perspective.analytic import solve
-from constructions.perspective.construction import EDGES
-from constructions.perspective.geometry import NAMES, corners
+from constructions.perspective.geometry import EDGES, FACES, NAMES, corners
 from constructions.protocol import flat
 from constructions.registry import get
 from drafting.core.geometry import Segment
@@ -29,11 +29,19 @@ KEYS = [r.key for r in C.results]
 
 def test_analytic_by_hand_at_the_defaults() -> None:
     r = solve(C.defaults)
-    # B = (25, 65, 0) from S = (100, 45, 40) onto X = 55: t = 45/75 = 0.6
-    assert (r["b.x"], r["b.y"]) == pytest.approx((12.0, -24.0))
-    assert (r["b1.x"], r["b1.y"]) == pytest.approx((12.0, -6.0))
-    # AB runs (−20, 35): its vanishing point at x = −45·35/−20
-    assert r["V1.x"] == pytest.approx(78.75) and r["V2.x"] == pytest.approx(-45 * -20 / -35)
+    # B = (25, 65, 0) from S = (90, 45, 40) onto X = 55: t = 35/65 = 7/13
+    assert (r["b.x"], r["b.y"]) == pytest.approx((7 / 13 * 20, 7 / 13 * -40))
+    assert r["b1.y"] == pytest.approx(7 / 13 * -10) and "b1.x" not in r  # b₁ straight above b
+    # AB runs (−20, 35), AD along (−35, −20) (away from S): the vanishing points at x = −35·u_Y/u_X
+    assert r["V1.x"] == pytest.approx(61.25) and r["V2.x"] == pytest.approx(-20.0)
+    # A₁E rises 7 over half the width 12.5 along AD: u_X = −12.5·35/√(35² + 20²)
+    u_x = -12.5 * 35 / (35**2 + 20**2) ** 0.5
+    assert r["V3.y"] == pytest.approx(-35 * 7 / u_x) and r["V4.y"] == pytest.approx(35 * 7 / u_x)
+    # E = the midpoint of A₁D₁ raised by roof: (45 − 12.5·35/40.31, 30 − 12.5·20/40.31, 37)
+    k = 12.5 / (35**2 + 20**2) ** 0.5
+    E = (45 - 35 * k, 30 - 20 * k, 37.0)
+    t = (55 - 90) / (E[0] - 90)
+    assert (r["e.x"], r["e.y"]) == pytest.approx((t * (E[1] - 45), t * (E[2] - 40)))
 
 
 def numpy_images(values: dict[str, Any]) -> dict[str, tuple[float, float]]:
@@ -55,26 +63,35 @@ def test_analytic_equals_a_numpy_central_projection(seed: int) -> None:
     values = C.sample(random.Random(seed))  # type: ignore[misc]
     r, want = solve(values), numpy_images(values)
     for k in NAMES:
-        assert (r[f"{k.lower()}.x"], r[f"{k.lower()}.y"]) == pytest.approx(want[k], abs=1e-9)
+        x = r[f"{k[0].lower()}.x"]  # an eave's corner straight above its base corner's image
+        assert (x, r[f"{k.lower()}.y"]) == pytest.approx(want[k], abs=1e-9)
 
 
 def hidden_by_ray(values: dict[str, Any], a: str, b: str) -> bool:
     """Whether the midpoint of edge ab is hidden from S: the segment from S to it passes through
-    the inside of the box (slab test in the box's own frame, the endpoint excluded)."""
+    the inside of the house (clipped by the half-spaces of its faces: it is convex), the
+    endpoint excluded."""
     P = {k: np.array(v) for k, v in corners(values).items()}
-    o, e1, e2, e3 = P["A"], P["B"] - P["A"], P["D"] - P["A"], P["A1"] - P["A"]
-    M = np.column_stack([e1, e2, e3])
-    S = np.linalg.solve(M, np.array(values["S"], dtype=float) - o)
-    m = np.linalg.solve(M, (P[a] + P[b]) / 2 - o)
+    centre = sum(P.values()) / len(P)
+    S = np.array(values["S"], dtype=float)
+    m = (P[a] + P[b]) / 2
     lo, hi = 0.0, 1.0 - 1e-6
-    for i in range(3):
-        dv = m[i] - S[i]
-        if abs(dv) < 1e-12:
-            if not 0 < S[i] < 1:
+    for names in FACES.values():
+        p0, p1, p2 = (P[k] for k in names[:3])
+        n = np.cross(p1 - p0, p2 - p0)
+        if n @ (centre - p0) > 0:
+            n = -n
+        # inside: n·(x − p0) < 0 along x = S + u (m − S)
+        c0, c1 = n @ (S - p0), n @ (m - S)
+        if abs(c1) < 1e-12:
+            if c0 >= 0:
                 return False
             continue
-        t0, t1 = sorted(((0 - S[i]) / dv, (1 - S[i]) / dv))
-        lo, hi = max(lo, t0), min(hi, t1)
+        u = -c0 / c1
+        if c1 > 0:
+            hi = min(hi, u)
+        else:
+            lo = max(lo, u)
     return lo < hi - 1e-9
 
 
@@ -104,7 +121,9 @@ def compare(values: dict[str, Any]) -> int:
 
 
 def test_graphical_equals_analytic_at_the_defaults_at_1_to_1() -> None:
-    assert compare(C.defaults) == 3  # the back corner C: its three edges
+    # the back corner C: its vertical and two base edges; the back eave D₁C₁ and the sloping C₁F
+    # (the eye, 3 above the ridge, sees the front roof face only)
+    assert compare(C.defaults) == 5
     assert C.place(C.defaults).scale.text == "1:1"
 
 
@@ -115,11 +134,26 @@ def test_graphical_equals_analytic_on_sampled_boxes(seed: int) -> None:
     compare(C.sample(random.Random(seed)))
 
 
-def test_an_eye_below_the_top_hides_the_top_edges_behind() -> None:
-    """Below the top, S sees only two walls: the back corner's vertical and its four horizontal
-    edges, at the bottom and at the top, are hidden."""
-    values = {**C.defaults, "S": (100.0, 45.0, 20.0)}
-    assert compare(values) == 5
+def test_an_eye_below_the_front_roof_plane_hides_the_ridge() -> None:
+    """An eye 2.5 above the ground is below the front roof face's plane: it sees no roof face, so
+    the ridge EF and the sloping edge B₁F are hidden too (7 edges); at 4 above the ground it still
+    sees the front face (5)."""
+    assert compare({**C.defaults, "S": (90.0, 45.0, 4.0)}) == 5
+    assert compare({**C.defaults, "S": (90.0, 45.0, 2.5)}) == 7
+
+
+def test_the_roofs_vanishing_points_lie_on_the_images_of_its_sloping_edges() -> None:
+    """V₃ and V₄ are drafted from the elevation and by symmetry, the images of A₁E, B₁F, D₁E,
+    C₁F each from its own two corners: the lines through the images pass through them, and both
+    stand on the vertical through V₂."""
+    for values in (C.defaults, C.sample(random.Random(3)), C.sample(random.Random(4))):  # type: ignore[misc]
+        r = flat(C.place(values).result)
+        for name, edges in (("V3", (("a1", "e"), ("b1", "f"))), ("V4", (("d1", "e"), ("c1", "f")))):
+            vx, vy = r["V2.x"], r[f"{name}.y"]
+            for p, q in edges:
+                (px, py), (qx, qy) = (r[f"{p[0]}.x"], r[f"{p}.y"]), (r[f"{q[0]}.x"], r[f"{q}.y"])
+                cross = (qx - px) * (vy - py) - (qy - py) * (vx - px)
+                assert abs(cross) <= 1e-9 * max(1.0, abs(vx), abs(vy)) ** 2, (name, p, q)
 
 
 @pytest.mark.parametrize("seed", range(3))

@@ -1,6 +1,12 @@
-"""The box's corners from its given data (plain arithmetic, no numpy): shared by the analytic
+"""The house's corners from its given data (plain arithmetic, no numpy): shared by the analytic
 solution, the validation and the sampler. Never imported by :mod:`.construction`, which lays
-the corners off with the set square and the scale."""
+the corners off with the set square and the scale.
+
+The house is a box ABCD·A₁B₁C₁D₁ on the ground with a gable roof: its ridge EF parallel to AB at
+the height ``h + roof``, over the middle of the width (E over the midpoint of AD, F over that of
+BC); the gables stand over AD and BC, the two roof faces slope from the eaves A₁B₁ and D₁C₁ up
+to the ridge.
+"""
 
 from __future__ import annotations
 
@@ -8,17 +14,19 @@ import math
 from collections.abc import Mapping
 from typing import Any
 
-Vec3 = tuple[float, float, float]
+from constructions.perspective.topology import EDGES, FACES, NAMES
 
-#: the corners in drawing order: the base ABCD, then the top A₁B₁C₁D₁ above them
-NAMES = ("A", "B", "C", "D", "A1", "B1", "C1", "D1")
+__all__ = ["EDGES", "FACES", "NAMES", "corners"]
+
+Vec3 = tuple[float, float, float]
 
 
 def corners(values: Mapping[str, Any]) -> dict[str, Vec3]:
-    """The eight corners: D = A + w·n, C = B + w·n with n the horizontal unit normal of AB on
-    the side away from the station point; the top h above the base."""
+    """The ten corners: D = A + w·n, C = B + w·n with n the horizontal unit normal of AB on the
+    side away from the station point; the eaves h above the base; E, F the ridge's ends, roof
+    above the midpoints of A₁D₁ and B₁C₁."""
     (xa, ya), (xb, yb) = (float(v) for v in values["A"]), (float(v) for v in values["B"])
-    w, h = float(values["w"]), float(values["h"])
+    w, h, roof = float(values["w"]), float(values["h"]), float(values["roof"])
     xs, ys = float(values["S"][0]), float(values["S"][1])
     ux, uy = xb - xa, yb - ya
     n = math.hypot(ux, uy)
@@ -32,4 +40,8 @@ def corners(values: Mapping[str, Any]) -> dict[str, Vec3]:
         "D": (xa + w * nx, ya + w * ny, 0.0),
     }
     top = {f"{k}1": (x, y, h) for k, (x, y, _) in base.items()}
-    return {**base, **top}
+    ridge = {
+        "E": (xa + 0.5 * w * nx, ya + 0.5 * w * ny, h + roof),
+        "F": (xb + 0.5 * w * nx, yb + 0.5 * w * ny, h + roof),
+    }
+    return {**base, **top, **ridge}

@@ -11,9 +11,10 @@ from drafting.core.errors import ParamError
 
 
 def sample(rng: random.Random) -> dict[str, Any]:
-    """A box 20–45 × 15–30 × 15–35 turned 20°–70° to π, in the first quadrant behind π, the
-    station point 35–60 in front of π, 5–25 above the box's top or below it, no corner within
-    5 of its profile plane; the drawing fits A3 at 1:1."""
+    """A house 20–45 × 15–30 × 15–35, its ridge 0.4–0.9 of the half width above the eaves,
+    turned 20°–70° to π, in the first quadrant behind π, the station point 35–60 in front of π,
+    from 10 below to 20 above the eaves, no corner within 5 of its profile plane; the drawing
+    (its vanishing points included) fits A3 at 1:1."""
     from constructions.perspective import PERSPECTIVE
 
     while True:
@@ -27,7 +28,8 @@ def sample(rng: random.Random) -> dict[str, Any]:
             round(rng.uniform(20, 80), 1),
             round(h + rng.uniform(-10, 20), 1),
         )
-        values = {"A": A, "B": B, "w": w, "h": h, "p": p, "S": S}
+        roof = round(rng.uniform(0.4, 0.9) * w / 2, 1)
+        values = {"A": A, "B": B, "w": w, "h": h, "roof": roof, "p": p, "S": S}
         if S[2] <= 2:
             continue
         P = corners(values)
