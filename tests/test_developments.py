@@ -330,8 +330,8 @@ def test_the_development_draws_fold_lines_and_a_glue_tab(solid: str) -> None:
     c = BY_NAME[f"development-{solid}"]
     steps, _ = c.run(c.defaults, c.frame(c.defaults))
     classes = {e.cls for e in elements(steps)}
-    assert LineClass.GLUE_TAB in classes
-    assert (LineClass.FOLD in classes) == (solid in ("prism", "pyramid"))  # a curved surface has no folds
+    # the tabs' seams fold (on a curved surface too; its generators: tests/test_development_nets.py)
+    assert LineClass.GLUE_TAB in classes and LineClass.FOLD in classes
 
 
 @pytest.mark.parametrize(

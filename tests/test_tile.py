@@ -140,7 +140,9 @@ def test_a_page_shows_the_plate_at_its_own_size(tmp_path: Path, capsys: pytest.C
     w, h = int((t.window[0] - 2) * k), int((t.window[1] - 2) * k)
     o = int((MARGIN_MM + 1) * k)
     a = page.crop((o, o, o + w, o + h))
-    x0, y0 = int((region.x + 1) * k), int((region.y + 1) * k)
+    # the sheet's pixel under the page's pixel o (the page shows the sheet from region's corner at
+    # MARGIN_MM): the nearest one, o having been truncated
+    x0, y0 = round(o + (region.x - MARGIN_MM) * k), round(o + (region.y - MARGIN_MM) * k)
     b = sheet.crop((x0, y0, x0 + w, y0 + h))
     da = {(x, y) for x in range(w) for y in range(h) if a.getpixel((x, y)) < 100}
     db = {(x, y) for x in range(w) for y in range(h) if b.getpixel((x, y)) < 100}

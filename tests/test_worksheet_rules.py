@@ -126,8 +126,11 @@ def test_every_table_lies_on_the_sheet(built: tuple[str, list[ws.Pages]]) -> Non
             ws.key_plate(c, p.variant, 11, A3, None),
             ws.worksheet_plate(c, p.variant, 11, A3, None),
         ):
+            # a free layout's drawing area is its room (the frame less a narrower inset:
+            # plates/generic.py), where its tables stand too
+            room = plate.drawing_area or area
             for r in layout_plate(plate).tables:
-                assert area.contains(r, tol=0.01), (plate.name, r)
+                assert room.contains(r, tol=0.01), (plate.name, r)
 
 
 def test_the_sheets_tables_keep_off_the_students_drawing(built: tuple[str, list[ws.Pages]]) -> None:

@@ -42,10 +42,11 @@ from constructions.developments.common import (
     section_classes,
     true_shape,
 )
+from constructions.developments.net import close_net
 from drafting.core import geometry as g
 from drafting.core.geometry import Line, Point
 from drafting.dg.conics import french_curve
-from drafting.dg.developments import glue_tab, lay_off_arc
+from drafting.dg.developments import lay_off_arc
 from drafting.dg.monge import MongeFrame
 from drafting.dg.sections import beside, elevation_of, recall_to_plan
 from drafting.tools.instruments import EXACT, Pencil
@@ -212,7 +213,8 @@ def draft(
     done.append(d.step(4, words[3].format(n=n)))
 
     # -- 5: the development --------------------------------------------------------------------------
-    x = right_of(frame, [*shape, *sol.plan, *cuts_e, *cuts2, alpha.V.elev, alpha.M.elev])
+    drawn = [*shape, *sol.plan, *cuts_e, *cuts2, alpha.V.elev, alpha.M.elev]
+    x = right_of(frame, drawn)
     Sd = d.free(elevation_point(x, S2.y), label="S", cls=C.RESULT, draw=True)
     first = d.perpendicular(frame.ground_elev, Sd, C.CONSTRUCTION, draw=False)  # directed down
     D = [d.lay_off(first, Sd, (Se, A2e), label=base_name(0, curved), cls=C.RESULT)]
@@ -229,7 +231,6 @@ def draft(
             d.arc_mark(chord, p)
             D.append(p)
     h0, h1 = g.heading(Sd, D[0]), g.heading(Sd, D[n])
-    turn = sweep(h0, h1) % 360.0 if curved else 0.0
     E: list[Point] = []
     radii: list[Line] = []
     for i in range(n + 1):
@@ -239,17 +240,21 @@ def draft(
         E.append(
             d.lay_off(radius, D[i], (A2e, revolved[j]), label=None if curved else str(j + 1), cls=C.RESULT)
         )
-        seam = i in (0, n)
-        d.segment(D[i], E[i], C.RESULT if seam else (C.CONSTRUCTION if curved else C.FOLD))
-    if curved:
-        d.arc(sector, h0, turn if turn > 0 else 360.0, C.RESULT)
-        french_curve(d, E, C.RESULT)
-    else:
+        if 0 < i < n:
+            d.segment(D[i], E[i], C.CONSTRUCTION if curved else C.FOLD)
+    if not curved:
         d.arc(sector, h0, sweep(h0, h1) % 360.0, C.CONSTRUCTION)
+    net = close_net(d, D, E, (sol.O.plan, sol.plan[0]) if curved else sol.plan, shape, curved, Sd, drawn, x)
+    if curved:  # the sector's arc, span by span: a fold where a tab is glued on
         for i in range(n):
-            d.segment(D[i], D[i + 1], C.RESULT)
-            d.segment(E[i], E[i + 1], C.RESULT)
-    glue_tab(d, D[n], E[n], D[n - 1])
+            a0 = g.heading(Sd, D[i])
+            span = sweep(a0, g.heading(Sd, D[i + 1])) % 360.0
+            d.arc(sector, a0, span if span > 0 else 360.0, net.bottom[i])
+        french_curve(d, E, classes=net.top)
+    else:
+        for i in range(n):
+            d.segment(D[i], D[i + 1], net.bottom[i])
+            d.segment(E[i], E[i + 1], net.top[i])
     for i in range(n):
         d.read_length(f"l{i + 1}", D[i], E[i], s)
     d.read_length("slant" if curved else "edge", Sd, D[0], s)

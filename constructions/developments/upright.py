@@ -42,9 +42,10 @@ from constructions.developments.common import (
     section_classes,
     true_shape,
 )
+from constructions.developments.net import close_net
 from drafting.core.geometry import Point
 from drafting.dg.conics import french_curve
-from drafting.dg.developments import glue_tab, lay_off_arc
+from drafting.dg.developments import lay_off_arc
 from drafting.dg.monge import MongeFrame, Proj
 from drafting.dg.sections import elevation_of, to_edge
 from drafting.tools.instruments import EXACT, Drafter, Pencil
@@ -193,9 +194,8 @@ def draft(
 
     # -- 4: the development --------------------------------------------------------------------------
     ground = frame.ground_elev
-    x = right_of(
-        frame, [*shape, *sol.plan, *edge_points, *(K.elev for K in cuts), alpha.V.elev, alpha.M.elev]
-    )
+    drawn = [*shape, *sol.plan, *edge_points, *(K.elev for K in cuts), alpha.V.elev, alpha.M.elev]
+    x = right_of(frame, drawn)
     D = [
         d.free(
             elevation_point(x, ground.p.y),
@@ -219,15 +219,16 @@ def draft(
         across = d.parallel(ground, K.elev, C.CONSTRUCTION)
         label = None if curved else str(i % n + 1)
         E.append(d.intersect(up, across, label=label, cls=C.RESULT))
-        seam = i in (0, n)
-        d.segment(D[i], E[i], C.RESULT if seam else (C.CONSTRUCTION if curved else C.FOLD))
-    d.segment(D[0], D[n], C.RESULT)
+        if 0 < i < n:
+            d.segment(D[i], E[i], C.CONSTRUCTION if curved else C.FOLD)
+    net = close_net(d, D, E, (sol.O.plan, sol.plan[0]) if curved else sol.plan, shape, curved, None, drawn, x)
+    for i in range(n):
+        d.segment(D[i], D[i + 1], net.bottom[i])
     if curved:
-        french_curve(d, E, C.RESULT)
+        french_curve(d, E, classes=net.top)
     else:
         for i in range(n):
-            d.segment(E[i], E[i + 1], C.RESULT)
-    glue_tab(d, D[n], E[n], D[n - 1])
+            d.segment(E[i], E[i + 1], net.top[i])
     for i in range(n):
         d.read_length(f"l{i + 1}", D[i], E[i], s)
     d.read_length("width" if curved else "perimeter", D[0], D[n], s)

@@ -14,7 +14,8 @@ result lies on the target at the source arc's length from the start (along the l
 the target circle's arc), which :mod:`constructions.protocol_json`'s checker re-verifies.
 
 **The glue tab** (:func:`glue_tab`): a trapezoid on the far side of a seam, its width and
-chamfers chosen freely (free points: nothing is read on it), drawn as :attr:`LineClass.GLUE_TAB`.
+chamfers chosen freely (free points: nothing is read on it), drawn as :attr:`LineClass.GLUE_TAB`;
+:func:`tab_outline` is where it goes (a look, for keeping tabs off the rest of the net).
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ from drafting.tools.steps import LineClass
 
 C = LineClass
 
-__all__ = ["arc_length", "glue_tab", "lay_off_arc"]
+__all__ = ["arc_length", "glue_tab", "lay_off_arc", "tab_outline"]
 
 
 def arc_length(centre: Point, a: Point, b: Point) -> float:
@@ -89,9 +90,21 @@ def lay_off_arc(
     return p
 
 
-def glue_tab(d: Drafter, a: Point, b: Point, away: Point, width_mm: float = 8.0) -> None:
-    """Draw a glue tab on the seam ab, on the side away from ``away``: a trapezoid ``width_mm``
-    wide with 45° chamfers (its corners free points on the perpendiculars and the parallel)."""
+def tab_outline(
+    a: Point, b: Point, away: Point, width_mm: float = 8.0, chamfer_a: float = 45.0, chamfer_b: float = 45.0
+) -> tuple[Point, Point, Point, Point]:
+    """Where the glue tab on the seam ab goes, on the side away from ``away`` (a look: the tab's
+    corners are free): a, its corner over a, its corner over b, b. Its width is ``width_mm``,
+    less on a short seam: at most 0.3 of the seam, and small enough that the chamfers (at
+    ``chamfer_a``, ``chamfer_b`` degrees to the seam) leave a fifth of the seam for its outer edge.
+
+    Example: a 40 mm seam gets a tab 8 mm wide, its outer edge 24 mm long.
+
+    >>> a, b, c = Point(0, 0, "v"), Point(40, 0, "v"), Point(20, -5, "v")
+    >>> _, p, q, _ = tab_outline(a, b, c)
+    >>> round(p.y, 9), round(q.x - p.x, 9)
+    (8.0, 24.0)
+    """
     g.same_view(a, b, away)
     seam = Line(a, b)
     ux, uy = seam.direction
@@ -99,14 +112,37 @@ def glue_tab(d: Drafter, a: Point, b: Point, away: Point, width_mm: float = 8.0)
     if seam.side(Point(a.x + nx, a.y + ny, a.view)) * seam.side(away) > 0:
         nx, ny = uy, -ux
     length = g.distance(a, b)
-    w = min(width_mm, 0.3 * length)
+    cot_a, cot_b = (1.0 / math.tan(math.radians(c)) for c in (chamfer_a, chamfer_b))
+    w = min(width_mm, 0.3 * length, 0.8 * length / (cot_a + cot_b))
+    a2 = Point(a.x + w * nx + w * cot_a * ux, a.y + w * ny + w * cot_a * uy, a.view)
+    b2 = Point(b.x + w * nx - w * cot_b * ux, b.y + w * ny - w * cot_b * uy, b.view)
+    return a, a2, b2, b
+
+
+def glue_tab(
+    d: Drafter,
+    a: Point,
+    b: Point,
+    away: Point,
+    width_mm: float = 8.0,
+    chamfer_a: float = 45.0,
+    chamfer_b: float = 45.0,
+) -> None:
+    """Draw a glue tab on the seam ab, on the side away from ``away``: a trapezoid ``width_mm``
+    wide (less on a short seam: :func:`tab_outline`) with chamfers at ``chamfer_a`` and
+    ``chamfer_b`` degrees to the seam (45° by default; less where the tab's end meets another
+    part of the net at a sharp angle); its corners are free points on the perpendiculars and the
+    parallel."""
+    _, a_out, b_out, _ = tab_outline(a, b, away, width_mm, chamfer_a, chamfer_b)
+    seam = Line(a, b)
     with d.group("glue tab"):
         pa = d.perpendicular(seam, a, C.GLUE_TAB, draw=False)
-        f = d.free(Point(a.x + w * nx, a.y + w * ny, a.view), on=pa)
+        foot = seam.at(seam.param(a_out))  # the tab's edge: a parallel at its width, taken freely
+        f = d.free(Point(a_out.x - foot.x + a.x, a_out.y - foot.y + a.y, a.view), on=pa)
         edge = d.parallel(seam, f, C.GLUE_TAB, draw=False)
-        # the chamfers' corners on the tab's edge, from where f was taken (it may have been moved)
-        a2 = d.free(edge.at(edge.param(Point(f.x + w * ux, f.y + w * uy, a.view))), on=edge)
-        b2 = d.free(edge.at(edge.param(Point(b.x + w * nx - w * ux, b.y + w * ny - w * uy, b.view))), on=edge)
+        # the chamfers' corners on the tab's edge (the edge may have been moved with f)
+        a2 = d.free(edge.at(edge.param(a_out)), on=edge)
+        b2 = d.free(edge.at(edge.param(b_out)), on=edge)
         d.segment(a, a2, C.GLUE_TAB)
         d.segment(a2, b2, C.GLUE_TAB)
         d.segment(b2, b, C.GLUE_TAB)

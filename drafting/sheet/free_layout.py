@@ -93,8 +93,8 @@ def footprint(
     views' points and lines, the plan's (``plan_views``) points and lines. Each point, circle,
     arc and ellipse is a box (an unlabelled circle or ellipse counts with the lines: it needs
     no room for a label); each labelled line adds its part nearest the points
-    (:data:`LINE_PIECE` long at 1:1, beyond them); other lines are cut at the edge of what the
-    rest occupies."""
+    (:data:`LINE_PIECE` long at 1:1, beyond them); a glue tab (a development's) counts whole, as
+    a line; other lines are cut at the edge of what the rest occupies."""
     upper: list[Box4] = []
     lower: list[Box4] = []
     up_lines: list[Box4] = []
@@ -109,6 +109,10 @@ def footprint(
             if isinstance(shape, Segment):
                 if e.label:
                     lines.append((shape, lower_view))
+                elif e.cls is LineClass.GLUE_TAB:  # a net's tab is cut out with it: all on the sheet
+                    x0, x1 = sorted((shape.p.x, shape.q.x))
+                    y0, y1 = sorted((shape.p.y, shape.q.y))
+                    (lo_lines if lower_view else up_lines).append((x0, y0, x1, y1))
                 continue
             if isinstance(shape, Polyline):
                 continue
