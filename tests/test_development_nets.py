@@ -35,8 +35,11 @@ SOLIDS = ("prism", "pyramid", "cylinder", "cone")
 MODULE = {"prism": "upright", "cylinder": "upright", "pyramid": "apex", "cone": "apex"}
 
 
-def drafted_net(solid: str, values: dict[str, Any], monkeypatch: pytest.MonkeyPatch) -> tuple[Any, ...]:
-    """The steps, the development's D and E, and the NetLines of the drawing at 1:1."""
+def drafted_net(
+    solid: str, values: dict[str, Any], monkeypatch: pytest.MonkeyPatch, scale: str | None = "1:1"
+) -> tuple[Any, ...]:
+    """The steps, the development's D and E, and the NetLines of the drawing at 1:1 (or at the
+    plate's scale for ``None``), in sheet mm."""
     import importlib
 
     mod = importlib.import_module(f"constructions.developments.{MODULE[solid]}")
@@ -52,8 +55,8 @@ def drafted_net(solid: str, values: dict[str, Any], monkeypatch: pytest.MonkeyPa
     c = BY_NAME[f"development-{solid}"]
     from drafting.sheet import parse_scale
 
-    placed = c.place(values, None, parse_scale("1:1"))
-    return placed.steps, seen["D"], seen["E"], seen["net"]
+    placed = c.place(values, None, parse_scale(scale) if scale else None)
+    return placed.steps, seen["D"], seen["E"], seen["net"], placed.scale.model_per_mm
 
 
 def cases() -> list[Any]:
@@ -102,11 +105,12 @@ def test_the_attached_faces_fold_onto_the_solid(
     solid: str, seed: int | None, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     values = _values(solid, seed)
-    _, D, E, net = drafted_net(solid, values, monkeypatch)
+    _, D, E, net, _ = drafted_net(solid, values, monkeypatch)
     n = int(values["n"])
     base3 = np.array(analytic.base_points(values))
     cuts3 = np.array(analytic.cut_points(values, solid in ("pyramid", "cone")))
     k, m = net.k, net.m
+    assert k >= 0 and m >= 0  # both attached (drawn apart only where no side clears: below)
     if solid in ("prism", "pyramid"):
         # the base about the side P_kP_{k+1} of the base line, the cut face about K_mK_{m+1}
         _folds_onto(net.base, (D[k], D[k + 1]), E[k], base3[k % n], base3[(k + 1) % n], base3)
@@ -156,7 +160,7 @@ def test_tabs_fold_lines_and_cuts_are_their_own_classes_and_tabs_keep_off_the_ne
     solid: str, seed: int | None, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     values = _values(solid, seed)
-    steps, D, E, net = drafted_net(solid, values, monkeypatch)
+    steps, D, E, net, _ = drafted_net(solid, values, monkeypatch)
     els = [e for s in steps for e in s.elements]
     tabs = [e.shape for e in els if e.cls is LineClass.GLUE_TAB and isinstance(e.shape, Segment)]
     assert len(tabs) == 3 * len(net.tabs)  # each tab: two chamfers and its outer edge
@@ -267,3 +271,35 @@ def test_a_curve_copied_at_a_point_keeps_its_shape_and_chord(seed: int) -> None:
     for x in range(n):
         if x != i:
             assert line.side(out[x]) * line.side(inner) < 0
+
+
+@pytest.mark.parametrize("solid", SOLIDS)
+def test_a_face_with_no_room_beside_its_edge_is_drawn_apart(
+    solid: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Where no side clears (forced here), the base and the cut face are drawn apart, right of
+    the net, still congruent with the solid's; every span of the base line and the cut line then
+    gets its tab where it has room (all of a prism's and pyramid's)."""
+    monkeypatch.setattr(net_mod, "choose", lambda *args, **kw: None)
+    values = _values(solid, None)
+    _, D, E, net, s = drafted_net(solid, values, monkeypatch, None)
+    n = int(values["n"])
+    assert net.k == net.m == -1
+    right = max(p.x for p in (*D, *E))
+    assert min(p.x for p in net.face) > right
+    cuts3 = np.array(analytic.cut_points(values, solid in ("pyramid", "cone")))
+    face = s * np.array([[p.x, p.y] for p in net.face])  # sheet mm to model units
+    for i in range(n):
+        for j in range(i + 1, n):
+            assert np.linalg.norm(face[i] - face[j]) == pytest.approx(
+                np.linalg.norm(cuts3[i] - cuts3[j]), abs=1e-7
+            )
+    if solid in ("prism", "pyramid"):
+        base3 = np.array(analytic.base_points(values))
+        base = s * np.array([[p.x, p.y] for p in net.base])
+        for i in range(n):
+            for j in range(i + 1, n):
+                assert np.linalg.norm(base[i] - base[j]) == pytest.approx(
+                    np.linalg.norm(base3[i] - base3[j]), abs=1e-7
+                )
+        assert len(net.tabs) == 2 * n + 1  # the seam, every span of the base line and the cut line
