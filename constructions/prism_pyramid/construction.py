@@ -18,7 +18,9 @@ are these:
 4. the points joined in order, two where they lie on one wall and one face; their coordinates
    read with the scale;
 5. the united solids drawn: each edge only where it runs outside the other solid, every part seen
-   or hidden (dashed) as the other view shows what lies in front of it.
+   or hidden (dashed) as the other view shows what lies in front of it: split where its
+   projection crosses another edge's, each piece is tested against every face whose projection
+   holds it by the recall line of one of its points (:func:`drafting.dg.seen.draw_by_faces`).
 
 This module never imports :mod:`.analytic`.
 """
@@ -38,13 +40,15 @@ from constructions.prism_pyramid.topology import (
     WALLS,
     Key,
     chains,
+    faces_of,
     segments,
 )
 from drafting.core import geometry as g
 from drafting.core.errors import Parallel
 from drafting.core.geometry import Line, Point
 from drafting.dg.monge import ELEVATION, MongeFrame, Proj
-from drafting.dg.solids import Convex, Part, draw_seen, sheet_xyz
+from drafting.dg.seen import draw_by_faces
+from drafting.dg.solids import Convex, Part, sheet_xyz
 from drafting.tools import provenance
 from drafting.tools.instruments import EXACT, Drafter, GivenValue, Pencil
 from drafting.tools.steps import LineClass, Step
@@ -165,17 +169,23 @@ def draft(
         + [(P[w[0]], P[w[1]], P[w[1] + "1"]) for w in WALLS],
     )
     above, on_ground = _body_parts(frame, P, pts, pyramid, prism)
-    line_parts = [(Part(pts[a], pts[b]), C.RESULT) for a, b in segments(chains(list(pts)))]
+    segs = segments(chains(list(pts)))
+    line_parts = [(Part(pts[a], pts[b]), C.RESULT, _common_faces(a, b)) for a, b in segs]
+    # the faces that can hide: the pyramid's lateral faces, the prism's walls and its top (the
+    # bases lie on the ground, under everything)
+    faces = {f: (P["V"], P[f[1]], P[f[2]]) for f in FACES}
+    faces |= {w: (P[w[0]], P[w[1]], P[w[1] + "1"], P[w[0] + "1"]) for w in WALLS}
+    faces["top"] = (P["D1"], P["E1"], P["F1"])
     # the plan: the edges above the ground and the pyramid's base (its outline); the prism's base
     # lies under its top
     base_plan = [pc for pc in on_ground if pc[1] == "pyramid"]
-    draw_seen(
-        d, frame, "plan", [*((pc[0], C.GIVEN) for pc in (*above, *base_plan)), *line_parts], [pyramid, prism]
-    )
+    plan_parts = [(pc[0], C.GIVEN, _edge_faces(pc[2])) for pc in (*above, *base_plan)]
+    draw_by_faces(d, frame, "plan", [*plan_parts, *line_parts], faces)
     # the elevation: the parts on the ground lie on the ground line, seen
-    for part, _ in on_ground:
+    for part, _, _ in on_ground:
         d.segment(part.a.elev, part.b.elev, C.GIVEN)
-    draw_seen(d, frame, ELEVATION, [*((pc[0], C.GIVEN) for pc in above), *line_parts], [pyramid, prism])
+    elev_parts = [(pc[0], C.GIVEN, _edge_faces(pc[2])) for pc in above]
+    draw_by_faces(d, frame, ELEVATION, [*elev_parts, *line_parts], faces)
     steps.append(d.step(5, TEXTS[5]))
     return tuple(steps), results
 
@@ -188,12 +198,12 @@ def _score(level: Line, edge: tuple[Proj, Proj]) -> float:
 
 def _body_parts(
     frame: MongeFrame, P: Mapping[str, Proj], pts: Mapping[Key, Proj], pyramid: Convex, prism: Convex
-) -> tuple[list[tuple[Part, str]], list[tuple[Part, str]]]:
+) -> tuple[list[tuple[Part, str, str]], list[tuple[Part, str, str]]]:
     """The edges of the united body: every edge of each solid cut at the penetration line's points
     on it, the pieces inside the other solid dropped (a look at the sheet). Returns the pieces
-    above the ground and those on it, each with the solid it belongs to."""
-    above: list[tuple[Part, str]] = []
-    on_ground: list[tuple[Part, str]] = []
+    above the ground and those on it, each with the solid and the edge it belongs to."""
+    above: list[tuple[Part, str, str]] = []
+    on_ground: list[tuple[Part, str, str]] = []
     edges = (
         *((e[0], e[1], e, "pyramid", False) for e in LATERAL),
         *((e[0], e[1], e, "pyramid", True) for e in BASE_EDGES),
@@ -217,8 +227,30 @@ def _body_parts(
         for u, w in pairwise(ends):
             if other.contains(_lifted(frame, _mid(u, w), other.size if ground else 0.0)):
                 continue  # inside the other solid: no edge of the united body
-            (on_ground if ground else above).append((Part(u, w), solid))
+            (on_ground if ground else above).append((Part(u, w), solid, edge))
     return above, on_ground
+
+
+def _edge_faces(edge: str) -> frozenset[str]:
+    """The faces an edge lies in (of those that can hide): a lateral edge VX in the two lateral
+    faces through X, a base edge XY in VXY, a vertical edge X in the two walls through X, a top
+    edge XY1 in the wall XY and the top, a bottom edge XY in the wall XY."""
+    if edge in LATERAL:
+        return frozenset(f for f in FACES if edge[1] in f)
+    if edge in BASE_EDGES:
+        return frozenset(f for f in FACES if edge[0] in f and edge[1] in f)
+    if edge in VERTICALS:
+        return frozenset(w for w in WALLS if edge in w)
+    if edge.endswith("1"):
+        return frozenset((edge[:2], "top"))
+    return frozenset((edge,))
+
+
+def _common_faces(a: Key, b: Key) -> frozenset[str]:
+    """The lateral face and the wall a part of the penetration line lies in: those of both ends."""
+    fa, wa = faces_of(a)
+    fb, wb = faces_of(b)
+    return (fa & fb) | (wa & wb)
 
 
 def _along(a: Proj, b: Proj, p: Proj) -> float:
