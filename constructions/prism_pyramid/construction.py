@@ -173,7 +173,7 @@ def draft(
     line_parts = [(Part(pts[a], pts[b]), C.RESULT, _common_faces(a, b)) for a, b in segs]
     # the faces that can hide: the pyramid's lateral faces, the prism's walls and its top (the
     # bases lie on the ground, under everything)
-    faces = {f: (P["V"], P[f[1]], P[f[2]]) for f in FACES}
+    faces: dict[str, tuple[Proj, ...]] = {f: (P["V"], P[f[1]], P[f[2]]) for f in FACES}
     faces |= {w: (P[w[0]], P[w[1]], P[w[1] + "1"], P[w[0] + "1"]) for w in WALLS}
     faces["top"] = (P["D1"], P["E1"], P["F1"])
     # the plan: the edges above the ground and the pyramid's base (its outline); the prism's base
