@@ -14,7 +14,7 @@ from drafting.core.boxes import seg_box_distance_le
 from drafting.render.scene import layout_plate
 from drafting.sheet import Sheet, TitleBlock
 from drafting.sheet.labels import shape_coords
-from drafting.sheet.markers import MARKER_LEADER_GAP, marker_leader
+from drafting.sheet.markers import BESIDE, MARKER_LEADER_GAP, marker_leader
 from drafting.sheet.plate import Plate
 from plates.catalogue import PLATES
 
@@ -59,11 +59,13 @@ def _near_ink(x: float, y: float, lines: list[list[tuple[float, float]]], r: flo
 def test_every_step_number_away_from_its_element_leads_to_it(name: str, sheet: Sheet | None) -> None:
     plate = _plate(name, sheet)
     assert plate.step_numbers, "the plate numbers its steps"
-    for mk in plate.step_numbers:
+    layout = layout_plate(plate)
+    drawn = layout.step_numbers if layout.step_numbers is not None else plate.step_numbers
+    for mk in (*plate.step_numbers, *drawn):
         ink = _step_ink(plate, mk.step)
         if mk.leader is None:
             # no leader only when the circle stands right at its step's line work
-            assert _near_ink(mk.x, mk.y, ink, R + 2 * MARKER_LEADER_GAP + 1.0 + 1e-6), (name, mk)
+            assert _near_ink(mk.x, mk.y, ink, R + BESIDE + 1e-6), (name, mk)
             continue
         (x0, y0), (x1, y1) = mk.leader
         assert math.hypot(x0 - mk.x, y0 - mk.y) == pytest.approx(R + MARKER_LEADER_GAP, abs=2e-3)
@@ -72,13 +74,17 @@ def test_every_step_number_away_from_its_element_leads_to_it(name: str, sheet: S
         assert abs(cross) < 1e-3 * math.hypot(x0 - mk.x, y0 - mk.y) * math.hypot(x1 - mk.x, y1 - mk.y)
         # … and ends just short of that step's drawing
         assert _near_ink(x1, y1, ink, MARKER_LEADER_GAP + 1e-3), (name, mk.step)
-    assert sum(mk.leader is not None for mk in plate.step_numbers) >= len(plate.step_numbers) // 2
 
 
-def test_the_hashish_shebl_markers_all_have_leaders_on_a3() -> None:
+def test_a_step_number_with_room_beside_its_drawing_needs_no_leader() -> None:
+    """Issue 24: a step number stands right at what its step drew where there is room; on the
+    paper's example on A3 most of the nine do (each leaderless one within reach of its ink, as
+    the test above checks)."""
     plate = _plate("hashish-shebl")
-    assert [mk.step for mk in plate.step_numbers] == list(range(1, 10))
-    assert all(mk.leader is not None for mk in plate.step_numbers)
+    drawn = layout_plate(plate).step_numbers
+    assert drawn is not None
+    assert [mk.step for mk in drawn] == list(range(1, 10))
+    assert sum(mk.leader is None for mk in drawn) >= 5, drawn
 
 
 def test_labels_keep_off_the_step_numbers_leaders() -> None:
@@ -114,9 +120,11 @@ def test_marker_leader_geometry() -> None:
     assert marker_leader(0.0, 0.0, 3.5, 0.0, R) is None  # the circle touches its element
     (a, b) = marker_leader(0.0, 0.0, 0.0, 10.0, R)  # type: ignore[misc]
     assert a == (0.0, R + MARKER_LEADER_GAP) and b == (0.0, 10.0 - MARKER_LEADER_GAP)
-    lead = marker_leader(10.0, 10.0, 13.0, 14.0, R)  # 5 mm away: 1 mm of leader
+    assert marker_leader(10.0, 10.0, 13.0, 14.0, R) is None  # 5 mm away: the circle 2 mm off, beside it
+    lead = marker_leader(10.0, 10.0, 16.0, 18.0, R)  # 10 mm away: 6 mm of leader
     assert lead is not None
-    assert math.dist(*lead) == pytest.approx(5.0 - R - 2 * MARKER_LEADER_GAP)
+    assert math.dist(*lead) == pytest.approx(10.0 - R - 2 * MARKER_LEADER_GAP)
+    assert marker_leader(0.0, 0.0, R + BESIDE + 0.01, 0.0, R) is not None
 
 
 def test_the_backends_draw_the_leaders(tmp_path: Any) -> None:
@@ -129,7 +137,10 @@ def test_the_backends_draw_the_leaders(tmp_path: Any) -> None:
     args = ["build", "hashish-shebl", "--format", "svg,pdf,dxf", "--details", "none", "--out", str(tmp_path)]
     assert main(args) == 0
     plate = _replace(_plate("hashish-shebl"), details="none")
-    leaders = [mk for mk in plate.step_numbers if mk.leader]
+    drawn = layout_plate(plate).step_numbers  # the layout places them with the labels
+    assert drawn is not None
+    leaders = [mk for mk in drawn if mk.leader]
+    assert leaders
     svg = (tmp_path / "hashish-shebl.svg").read_text(encoding="utf-8")
     groups = re.findall(r'<g id="step-number-[^"]*" class="step-number"[^>]*>(.*?)</g>', svg)
     assert len(groups) == len(plate.step_numbers)
@@ -143,8 +154,10 @@ def test_the_backends_draw_the_leaders(tmp_path: Any) -> None:
     from drafting.core.record import replace
     from drafting.render import build_outputs
 
-    with_l = build_outputs(plate, "a", ("pdf",))["a.pdf"]
-    bare = replace(plate, step_numbers=tuple(replace(mk, leader=None) for mk in plate.step_numbers))
+    # as drawn, and kept where they are (no points to move to): with and without their leaders
+    kept = replace(plate, step_numbers=tuple(replace(mk, anchors=()) for mk in drawn))
+    with_l = build_outputs(kept, "a", ("pdf",))["a.pdf"]
+    bare = replace(kept, step_numbers=tuple(replace(mk, leader=None) for mk in kept.step_numbers))
     without = build_outputs(bare, "b", ("pdf",))["b.pdf"]
 
     def ink(data: bytes) -> int:

@@ -59,7 +59,7 @@ from drafting.sheet.labels import (
     request_for,
     shape_coords,
 )
-from drafting.sheet.placer import place_labels
+from drafting.sheet.markers import place_together
 from drafting.sheet.plate import Plate, StepMarker, Table
 from drafting.tools.steps import Element, LineClass, Step
 
@@ -259,15 +259,21 @@ def layout_plate(plate: Plate) -> Placement:
         if got is not None:
             details, markers, placed, keep = got
     if placed is None:
-        fixed_leaders = [mk.leader for mk in markers if mk.leader]
-        placed = place_labels(requests, obstacles, frame_box, fixed_leaders=fixed_leaders) if requests else []
+        if requests or markers:
+            # the labels and the step numbers by one search: a step number stands where a label
+            # leaves room, and no leader of one crosses the other's
+            furniture = [*base_keep, *tables, *([notes] if notes is not None else [])]
+            placed, markers = place_together(requests, markers, view_lines, furniture, frame_box)
+            keep = [*furniture, *(_marker_rect(mk.x, mk.y) for mk in markers)]
+        else:
+            placed = []
     return Placement(
         {p.id: p for p in placed if not p.id.startswith(MARK_PREFIX)},
         tuple(tables),
         notes,
         tuple(keep),
         details,
-        markers if details else None,
+        markers,
         tuple(p for p in placed if p.id.startswith(MARK_PREFIX)),
     )
 

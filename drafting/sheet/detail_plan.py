@@ -261,7 +261,7 @@ def with_details(
     Details are kept only where every label of the view stays clear of line work, or where the
     view without them does no better; else one detail fewer is tried. ``obstacles`` are the
     view's line work and keep-outs without details; ``marker_rect`` a step number's keep-out."""
-    from drafting.sheet.placer import place_labels
+    from drafting.sheet.markers import place_together
 
     markers = plate.step_numbers
     most = MAX_DETAILS
@@ -276,27 +276,18 @@ def with_details(
         )
         if not planned.plans:
             return None
-        d_markers = planned.markers
-        d_keep = [*furniture, *(marker_rect(m.x, m.y) for m in d_markers), *planned.keep_out]
-        d_lines = [
-            *view_lines,
-            *(list(mk.leader) for mk in d_markers if mk.leader),
-            *(list(c) for c in planned.lines),
-        ]
-        d_placed = place_labels(
-            planned.requests,
-            Obstacles(d_lines, d_keep),
-            frame_box,
-            fixed_leaders=[mk.leader for mk in d_markers if mk.leader],
+        d_furniture = [*furniture, *planned.keep_out]
+        d_lines = [*view_lines, *(list(c) for c in planned.lines)]
+        d_placed, d_markers = place_together(
+            planned.requests, planned.markers, d_lines, d_furniture, frame_box
         )
+        d_keep = [*d_furniture, *(marker_rect(m.x, m.y) for m in d_markers)]
         if all(p.clear for p in d_placed):
             return planned.plans, d_markers, d_placed, d_keep
         if most == 1:
-            bare = place_labels(
-                requests, obstacles, frame_box, fixed_leaders=[mk.leader for mk in markers if mk.leader]
-            )
+            bare, b_markers = place_together(requests, markers, view_lines, furniture, frame_box)
             if not all(p.clear for p in bare):
                 return planned.plans, d_markers, d_placed, d_keep
-            return (), tuple(markers), bare, list(obstacles.keep_out)
+            return (), b_markers, bare, [*furniture, *(marker_rect(m.x, m.y) for m in b_markers)]
         most = len(planned.plans) - 1
     return None

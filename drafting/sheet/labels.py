@@ -91,6 +91,9 @@ class LabelRequest:
     kind: Kind
     anchors: tuple[tuple[float, float, float, float], ...]
     height: float = 3.5
+    #: a step number: its box holds a circle of diameter ``height``, whose distance from the
+    #: anchor sets the candidates (in sixteen directions on every ring)
+    circled: bool = False
 
 
 @record
@@ -503,6 +506,13 @@ def candidates(
 ) -> Iterator[tuple[float, float, float, float, float]]:
     """A label's candidate centres (cx, cy, ring distance, anchor x, anchor y), nearest ring first;
     ``far``: in sixteen directions from every anchor."""
+    if req.circled:
+        r = req.height / 2
+        for d in rings:
+            for ax, ay, _, _ in req.anchors:
+                for ux, uy in _SIXTEEN:
+                    yield ax + (d + r) * ux, ay + (d + r) * uy, d, ax, ay
+        return
     for ring, d in enumerate(rings):
         for ax, ay, nx, ny in req.anchors:
             for ux, uy in _SIXTEEN if far else _directions(nx, ny, ring):

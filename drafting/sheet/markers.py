@@ -1,70 +1,198 @@
 """The circled step numbers of a plate: each beside what its step drew, with a short leader
-(:func:`step_markers`, :func:`marker_leader`)."""
+only when it cannot stand right at it (:func:`step_markers`, :func:`marker_leader`).
+
+A step number may stand by any point of the element its step is known by: a point's own, a
+line's or a curve's every few millimetres along it (:func:`element_anchors`), so that it finds
+room next to what it numbers and needs no leader at all where there is room. The layout places
+the step numbers again together with the labels (:func:`marker_requests`, :func:`placed_markers`,
+:func:`drafting.render.scene.layout_plate`), one search for both.
+"""
 
 from __future__ import annotations
 
+import itertools
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Iterable, Sequence
 
-from drafting.core.record import replace
+from drafting.core.geometry import Point, Shape
 from drafting.sheet import (
     Rect,
 )
-from drafting.sheet.layout import shape_points
+from drafting.sheet.labels import LabelRequest, PlacedLabel
 from drafting.sheet.plate import StepMarker
 from drafting.tools.steps import Step
+
+Seg2 = tuple[tuple[float, float], tuple[float, float]]
+#: a step number's leader leaves this much (mm) between itself and its circle and its element
+MARKER_LEADER_GAP = 0.5
+#: a step number whose circle comes within this many mm of its element stands beside it: no
+#: leader (one shorter than 2.5 mm would be a tick, not a leader)
+BESIDE = 3.5
+#: cap height (mm) of "88", whose box holds a step number's circle
+MARKER_H = 6.0
+#: mm between two points of a line or curve a step number may stand by, and how many at most
+ANCHOR_STEP = 5.0
+MAX_ANCHORS = 24
+#: of each other element of the step, at most this many
+OTHER_ANCHORS = 6
+#: the id prefix of a step number's request among the labels
+PREFIX = "step-"
+
+
+def element_anchors(shape: Shape, area: Rect, most: int = MAX_ANCHORS) -> tuple[tuple[float, float], ...]:
+    """The points of an element a step number may stand by: a point's own; along a line or a
+    curve (clipped to ``area``) every :data:`ANCHOR_STEP` mm (at most :data:`MAX_ANCHORS`, evenly
+    spread), its middle first, then outwards, so that a tie goes to the middle."""
+    from drafting.sheet.labels import shape_coords
+
+    if isinstance(shape, Point):
+        return ((shape.x, shape.y),)
+    chains = shape_coords(shape, area)
+    pts: list[tuple[float, float]] = []
+    for pl in chains:
+        for (ax, ay), (bx, by) in itertools.pairwise(pl):
+            n = max(1, math.ceil(math.hypot(bx - ax, by - ay) / (ANCHOR_STEP / 4)))
+            pts += [(ax + (bx - ax) * k / n, ay + (by - ay) * k / n) for k in range(n)]
+        if pl:
+            pts.append(pl[-1])
+    if not pts:
+        return ()
+    # resampled at ANCHOR_STEP along the chain
+    out = [pts[0]]
+    run = 0.0
+    for p, q in itertools.pairwise(pts):
+        run += math.dist(p, q)
+        if run >= ANCHOR_STEP:
+            out.append(q)
+            run = 0.0
+    if len(out) > most:
+        out = [
+            out[round(k * (len(out) - 1) / (most - 1))] if most > 1 else out[len(out) // 2]
+            for k in range(most)
+        ]
+    mid = (len(out) - 1) / 2
+    order = sorted(range(len(out)), key=lambda k: (abs(k - mid), k))
+    return tuple(dict.fromkeys((round(out[k][0], 3), round(out[k][1], 3)) for k in order))
 
 
 def step_markers(
     steps: Sequence[Step],
     anchor_labels: dict[int, str],
     area: Rect,
-    height: float = 6.0,
+    height: float = MARKER_H,
     keep_out: Sequence[Rect] = (),
 ) -> tuple[StepMarker, ...]:
     """Circled step numbers near the element each step is known by (``anchor_labels``: step →
     label), placed like labels: clear of the line work, of each other and of ``keep_out``,
-    inside ``area``."""
-    from drafting.sheet.labels import Obstacles, point_label, request_for_shape
+    inside ``area``. Each keeps the points it may stand by (:attr:`StepMarker.anchors`): the
+    layout places them again, with the labels."""
+    from drafting.sheet.labels import Obstacles
 
     elements = [e for s in steps for e in s.elements]
-    requests = []
+    wanted: list[tuple[int, tuple[tuple[float, float], ...]]] = []
     for s in steps:
         want = anchor_labels.get(s.number)
         for e in s.elements:
             if want is not None and e.label == want:
-                # "88" at 6 mm boxes the 6 mm circle: the labels' gap then keeps circles apart;
-                # it may stand by any point of the element (a line's several), in any direction
-                req = request_for_shape(f"step-{s.number}", "88", e.shape, height, area)
-                if req is None:
+                anchors = element_anchors(e.shape, area)
+                if not anchors:
+                    from drafting.sheet.layout import shape_points
+
                     pts = shape_points(e.shape)
-                    x = sum(p[0] for p in pts) / len(pts)
-                    y = sum(p[1] for p in pts) / len(pts)
-                    req = point_label(f"step-{s.number}", "88", x, y, height)
-                anchors = tuple(dict.fromkeys((a[0], a[1], 0.0, 0.0) for a in req.anchors))
-                requests.append(replace(req, kind="point", anchors=anchors))
+                    if not pts:
+                        continue
+                    anchors = ((sum(p[0] for p in pts) / len(pts), sum(p[1] for p in pts) / len(pts)),)
+                # then anywhere on the rest of what the step drew: a step number stands
+                # beside its step's drawing rather than at the end of a long leader
+                rest = [
+                    a for o in s.elements if o is not e for a in element_anchors(o.shape, area, OTHER_ANCHORS)
+                ]
+                wanted.append((s.number, tuple(dict.fromkeys([*anchors, *rest]))))
                 break
+    first = [StepMarker(n, a[0][0], a[0][1], None, a[0], a) for n, a in wanted]
     from drafting.sheet.placer import place
 
+    obstacles = Obstacles.from_elements(elements, area, keep_out)
+    placed = place(
+        marker_requests(first, height),
+        obstacles,
+        area,
+        leaders=False,
+        leader_fn=marker_lead(height / 2),
+    )
+    return placed_markers(placed, first, height)
+
+
+def marker_requests(markers: Iterable[StepMarker], height: float = MARKER_H) -> list[LabelRequest]:
+    """The step numbers as requests for the label search: "88" (its box holds the circle) by
+    any of the points each may stand by."""
+    out = []
+    for mk in markers:
+        pts = mk.anchors or ((mk.anchor,) if mk.anchor is not None else ((mk.x, mk.y),))
+        anchors = tuple((x, y, 0.0, 0.0) for x, y in pts)
+        out.append(LabelRequest(f"{PREFIX}{mk.step}", "88", "point", anchors, height, circled=True))
+    return out
+
+
+def place_together(
+    requests: Sequence[LabelRequest],
+    markers: Sequence[StepMarker],
+    lines: Iterable[Sequence[tuple[float, float]]],
+    keep_out: Sequence[Rect],
+    frame: Rect,
+    height: float = MARKER_H,
+) -> tuple[list[PlacedLabel], tuple[StepMarker, ...]]:
+    """Labels and step numbers placed by one search (:func:`drafting.sheet.placer.place`) among
+    the line work ``lines``, clear of ``keep_out``, inside ``frame``: (the labels, the step
+    numbers). A step number with nowhere to stand (:attr:`StepMarker.anchors` empty) stays put
+    and is kept clear of."""
+    from drafting.sheet.labels import Obstacles
+    from drafting.sheet.placer import place
+
+    movable = [mk for mk in markers if mk.anchors]
+    fixed = [mk for mk in markers if not mk.anchors]
     r = height / 2
+    keep = [*keep_out, *(Rect(mk.x - r - 2.0, mk.y - r - 2.0, 2 * r + 4.0, 2 * r + 4.0) for mk in fixed)]
+    obstacles = Obstacles([*lines, *(list(mk.leader) for mk in fixed if mk.leader)], keep)
+    mreqs = marker_requests(movable, height)
+    lead = marker_lead(r)
+    placed = place(
+        [*requests, *mreqs],
+        obstacles,
+        frame,
+        fixed_leaders=[mk.leader for mk in fixed if mk.leader],
+        leader_fns={q.id: lead for q in mreqs},
+    )
+    labels = [p for p in placed if not p.id.startswith(PREFIX)]
+    return labels, placed_markers(placed, markers, height)
+
+
+def marker_lead(r: float) -> Callable[[float, float, tuple[float, float, float, float], float], Seg2 | None]:
+    """The leader function of a step number of radius ``r`` for the label search."""
 
     def lead(ax: float, ay: float, b: tuple[float, float, float, float], d: float) -> Seg2 | None:
         return marker_leader((b[0] + b[2]) / 2, (b[1] + b[3]) / 2, ax, ay, r)
 
-    obstacles = Obstacles.from_elements(elements, area, keep_out)
-    placed = place(requests, obstacles, area, leaders=False, leader_fn=lead)
-    out = []
+    return lead
+
+
+def placed_markers(
+    placed: Iterable[PlacedLabel], markers: Sequence[StepMarker], height: float = MARKER_H
+) -> tuple[StepMarker, ...]:
+    """The step numbers where the search put them (``placed``: its results for
+    :func:`marker_requests` of ``markers``), sorted by step; a step number the search did not
+    place keeps its place."""
+    by_step = {mk.step: mk for mk in markers}
+    out = dict(by_step)
     for p in placed:
+        if not p.id.startswith(PREFIX):
+            continue
+        step = int(p.id[len(PREFIX) :])
         at = p.anchor if p.anchor is not None else (p.x, p.y)
-        out.append(
-            StepMarker(int(p.id.split("-")[1]), p.x, p.y, marker_leader(p.x, p.y, *at, height / 2), at)
+        out[step] = StepMarker(
+            step, p.x, p.y, marker_leader(p.x, p.y, *at, height / 2), at, by_step[step].anchors
         )
-    return tuple(sorted(out, key=lambda m: m.step))
-
-
-Seg2 = tuple[tuple[float, float], tuple[float, float]]
-#: a step number's leader leaves this much (mm) between itself and its circle and its element
-MARKER_LEADER_GAP = 0.5
+    return tuple(out[k] for k in sorted(out))
 
 
 def marker_leader(
@@ -72,10 +200,10 @@ def marker_leader(
 ) -> tuple[tuple[float, float], tuple[float, float]] | None:
     """The leader of a step number circled at (cx, cy) with radius ``r`` to its element's anchor
     (ax, ay): from just outside the circle to just short of the anchor; ``None`` when the circle
-    stands within a millimetre of it (nothing to lead)."""
+    stands within :data:`BESIDE` mm of it (it plainly numbers what it touches)."""
     dx, dy = ax - cx, ay - cy
     d = math.hypot(dx, dy)
-    if d - r - 2 * MARKER_LEADER_GAP < 1.0:
+    if d - r < BESIDE:
         return None
     ux, uy = dx / d, dy / d
     a, b = r + MARKER_LEADER_GAP, d - MARKER_LEADER_GAP

@@ -24,7 +24,7 @@ long; a label with no such candidate is looked for on the far rings
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 
 from drafting.core.boxes import seg_meets_box, seg_near_box
 from drafting.core.record import record, replace
@@ -292,6 +292,7 @@ def place(
     leaders: bool = True,
     leader_fn: LeaderFn | None = None,
     region: Callable[[Box4], bool] | None = None,
+    leader_fns: Mapping[str, LeaderFn] | None = None,
 ) -> list[PlacedLabel]:
     """Place every label (see the module docstring); the placed labels in a fixed order.
 
@@ -299,7 +300,9 @@ def place(
     already drawn (a step number's), which a label's leader should not cross; ``leaders=False``:
     the caller draws its own leaders (with ``leader_fn``, else none), ``leader_fn`` gives the
     leader of a candidate (default: :func:`drafting.sheet.labels.leader_for`, for labels); ``region``,
-    when given, says which label boxes are allowed (a detail view's: those inside its circle).
+    when given, says which label boxes are allowed (a detail view's: those inside its circle);
+    ``leader_fns``, by request id, the leaders of some requests (step numbers placed with the
+    labels: :func:`drafting.sheet.markers.place_together`).
     """
     fixed = list(fixed)
     keep: list[Box4] = [(r.x, r.y, r.right, r.bottom) for r in obstacles.keep_out]
@@ -326,10 +329,20 @@ def place(
         w, h = lettering.measure(req.text, req.height)
         if w == 0:
             continue
+        own = leader_fns.get(req.id) if leader_fns else None
         st = _Stream(
-            req, w, h, obstacles, frame, keep, fixed_leaders, fn, leaders or leader_fn is not None, region
+            req,
+            w,
+            h,
+            obstacles,
+            frame,
+            keep,
+            fixed_leaders,
+            own or fn,
+            leaders or leader_fn is not None or own is not None,
+            region,
         )
-        cands = st.take(KEEP, BUDGET)
+        cands = st.take(KEEP, BUDGET * max(1, len(req.anchors) // 8))
         if not cands:
             cands = st.dirty_ones()
         if cands:
@@ -480,7 +493,7 @@ def place(
                 round(c.cy, 3),
                 (round(b[0], 3), round(b[1], 3), round(w, 3), round(h, 3)),
                 req.height,
-                c.leader if leaders else None,
+                c.leader if leaders or (leader_fns and req.id in leader_fns) else None,
                 clear,
                 (round(c.ax, 3), round(c.ay, 3)),
             )

@@ -118,6 +118,8 @@ class StepMarker:
     leader: tuple[tuple[float, float], tuple[float, float]] | None = None
     #: the point of the element it stands for (sheet mm), when known
     anchor: tuple[float, float] | None = None
+    #: the points of that element it may stand by (sheet mm): where the layout may move it
+    anchors: tuple[tuple[float, float], ...] = ()
 
 
 @record
