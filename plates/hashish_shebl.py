@@ -77,7 +77,7 @@ def build(values: dict[str, Any], sheet: Sheet, scale: Scale | None, title: Titl
     area = sheet.frame.inset(AREA_INSET)
     keep = (*fp.keep_out, scale_bar_extent(bar, placed.scale))
     notes_at = _notes_at(notes, steps, sheet, fp, keep) if notes else None
-    markers = step_markers(steps, MARKER_AT, area, keep_out=_marker_keep_out(keep, notes, notes_at))
+    markers = step_markers(steps, MARKER_AT, area)
     return Plate(
         sheet=sheet,
         title_block=title,
@@ -149,18 +149,6 @@ def _notes_at(
     hits = obstacles.hits([(r.x - 1, r.y - 1, r.right + 1, r.bottom + 1) for r in ok])
     best = min(range(len(ok)), key=lambda i: (hits[i], i))
     return ok[best].x, ok[best].y
-
-
-def _marker_keep_out(
-    keep: tuple[Rect, ...], notes: tuple[str, ...], at: tuple[float, float] | None
-) -> tuple[Rect, ...]:
-    """The step numbers keep out of the title block, the table, the scale bar and the notes."""
-    from drafting.render.scene import notes_size
-
-    if not notes or at is None:
-        return keep
-    w, h = notes_size(notes)
-    return (*keep, Rect(at[0] - 1.0, at[1] - 1.0, w + 2.0, h + 2.0))
 
 
 def _wrapped(lines: tuple[str, ...], width: float) -> tuple[str, ...]:

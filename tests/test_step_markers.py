@@ -81,9 +81,10 @@ def test_a_step_number_with_room_beside_its_drawing_needs_no_leader() -> None:
     paper's example on A3 most of the nine do (each leaderless one within reach of its ink, as
     the test above checks)."""
     plate = _plate("hashish-shebl")
-    drawn = layout_plate(plate).step_numbers
-    assert drawn is not None
-    assert [mk.step for mk in drawn] == list(range(1, 10))
+    layout = layout_plate(plate)
+    assert layout.step_numbers is not None
+    drawn = [*layout.step_numbers, *(mk for pl in layout.details for mk in pl.markers)]
+    assert sorted(mk.step for mk in drawn) == list(range(1, 10))
     assert sum(mk.leader is None for mk in drawn) >= 5, drawn
 
 

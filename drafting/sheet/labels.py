@@ -94,6 +94,9 @@ class LabelRequest:
     #: a step number: its box holds a circle of diameter ``height``, whose distance from the
     #: anchor sets the candidates (in sixteen directions on every ring)
     circled: bool = False
+    #: how many of the anchors (the first) are the element's own; a place by a later one (the
+    #: rest of a step's drawing, for a step number) costs more
+    own: int = 0
 
 
 @record
@@ -130,7 +133,7 @@ def segment_label(
     p: tuple[float, float],
     q: tuple[float, float],
     height: float = 3.5,
-    at: Sequence[float] = (0.88, 0.12, 0.7, 0.3, 0.5),
+    at: Sequence[float] = (0.88, 0.12, 0.7, 0.3, 0.5, 0.95, 0.05, 0.8, 0.2, 0.6, 0.4),
 ) -> LabelRequest:
     """A label beside the segment p–q, tried at the fractions ``at`` along it, both sides."""
     nx, ny = _left_normal(q[0] - p[0], q[1] - p[1])
@@ -161,19 +164,49 @@ def polyline_label(
     return LabelRequest(id, text, "line", tuple(anchors), height)
 
 
+#: the angles (degrees) at which a circle's label is tried: the diagonals, the axes, then every
+#: 7.5° between (a gap between the rays of a net is found where it is), outside and then inside
+_CIRCLE_AT: tuple[float, ...] = (
+    45,
+    135,
+    315,
+    225,
+    90,
+    0,
+    180,
+    270,
+    22.5,
+    67.5,
+    112.5,
+    157.5,
+    202.5,
+    247.5,
+    292.5,
+    337.5,
+)
+_CIRCLE_AT += tuple(a for a in (k * 7.5 for k in range(48)) if a not in _CIRCLE_AT)
+#: a circle this small (mm) is labelled outside only: inside, its label would hide it
+INSIDE_FROM = 8.0
+
+
 def circle_label(id: str, text: str, cx: float, cy: float, r: float, height: float = 3.5) -> LabelRequest:
-    """A label outside the circle, tried at 45°, 135°, 315°, 225°, 90°, 0°, 180°, 270°."""
+    """A label outside the circle, tried at 45°, 135°, 315°, 225°, 90°, 0°, 180°, 270°, then
+    every 7.5° between; then inside it (a circle over :data:`INSIDE_FROM` mm across)."""
     anchors = []
-    for a in (45, 135, 315, 225, 90, 0, 180, 270, 22.5, 67.5, 112.5, 157.5, 202.5, 247.5, 292.5, 337.5):
+    for a in _CIRCLE_AT:
         c, s = math.cos(math.radians(a)), -math.sin(math.radians(a))
         anchors.append((cx + r * c, cy + r * s, c, s))
+    if 2 * r > INSIDE_FROM:
+        for a in _CIRCLE_AT[:16]:
+            c, s = math.cos(math.radians(a)), -math.sin(math.radians(a))
+            anchors.append((cx + r * c, cy + r * s, -c, -s))
     return LabelRequest(id, text, "circle", tuple(anchors), height)
 
 
 def _ellipse_label(id: str, text: str, e: Ellipse, height: float) -> LabelRequest:
     anchors = []
-    for k in (1, 3, 7, 5, 2, 0, 4, 6):
-        p = e.at(k * math.pi / 4)
+    for k in (4, 12, 28, 20, 8, 0, 16, 24, *(k for k in range(32) if k % 4)):
+        p = e.at(k * math.pi / 16)
         dx, dy = p.x - e.center.x, p.y - e.center.y
         n = math.hypot(dx, dy) or 1.0
         anchors.append((p.x, p.y, dx / n, dy / n))
@@ -389,7 +422,7 @@ _ORDER = {"point": 0, "line": 1, "circle": 2}
 
 def _directions(nx: float, ny: float, ring: int) -> Sequence[tuple[float, float]]:
     if nx == 0 and ny == 0:
-        return _COMPASS if ring < 5 else _SIXTEEN
+        return _SIXTEEN
     return ((nx, ny),)
 
 

@@ -31,10 +31,10 @@ BESIDE = 3.5
 #: cap height (mm) of "88", whose box holds a step number's circle
 MARKER_H = 6.0
 #: mm between two points of a line or curve a step number may stand by, and how many at most
-ANCHOR_STEP = 5.0
-MAX_ANCHORS = 24
+ANCHOR_STEP = 6.0
+MAX_ANCHORS = 12
 #: of each other element of the step, at most this many
-OTHER_ANCHORS = 6
+OTHER_ANCHORS = 3
 #: the id prefix of a step number's request among the labels
 PREFIX = "step-"
 
@@ -79,17 +79,13 @@ def step_markers(
     steps: Sequence[Step],
     anchor_labels: dict[int, str],
     area: Rect,
-    height: float = MARKER_H,
-    keep_out: Sequence[Rect] = (),
 ) -> tuple[StepMarker, ...]:
-    """Circled step numbers near the element each step is known by (``anchor_labels``: step →
-    label), placed like labels: clear of the line work, of each other and of ``keep_out``,
-    inside ``area``. Each keeps the points it may stand by (:attr:`StepMarker.anchors`): the
-    layout places them again, with the labels."""
-    from drafting.sheet.labels import Obstacles
-
-    elements = [e for s in steps for e in s.elements]
-    wanted: list[tuple[int, tuple[tuple[float, float], ...]]] = []
+    """Circled step numbers for the element each step is known by (``anchor_labels``: step →
+    label), each with the points it may stand by (:attr:`StepMarker.anchors`: that element's,
+    then the rest of its step's drawing, inside ``area``). They stand at their element's first
+    point until the layout places them, together with the labels
+    (:func:`drafting.render.scene.layout_plate`, :func:`place_together`)."""
+    out = []
     for s in steps:
         want = anchor_labels.get(s.number)
         for e in s.elements:
@@ -107,20 +103,11 @@ def step_markers(
                 rest = [
                     a for o in s.elements if o is not e for a in element_anchors(o.shape, area, OTHER_ANCHORS)
                 ]
-                wanted.append((s.number, tuple(dict.fromkeys([*anchors, *rest]))))
+                every = tuple(dict.fromkeys([*anchors, *rest]))
+                x, y = anchors[0]
+                out.append(StepMarker(s.number, x, y, None, (x, y), every, len(anchors)))
                 break
-    first = [StepMarker(n, a[0][0], a[0][1], None, a[0], a) for n, a in wanted]
-    from drafting.sheet.placer import place
-
-    obstacles = Obstacles.from_elements(elements, area, keep_out)
-    placed = place(
-        marker_requests(first, height),
-        obstacles,
-        area,
-        leaders=False,
-        leader_fn=marker_lead(height / 2),
-    )
-    return placed_markers(placed, first, height)
+    return tuple(out)
 
 
 def marker_requests(markers: Iterable[StepMarker], height: float = MARKER_H) -> list[LabelRequest]:
@@ -130,7 +117,8 @@ def marker_requests(markers: Iterable[StepMarker], height: float = MARKER_H) -> 
     for mk in markers:
         pts = mk.anchors or ((mk.anchor,) if mk.anchor is not None else ((mk.x, mk.y),))
         anchors = tuple((x, y, 0.0, 0.0) for x, y in pts)
-        out.append(LabelRequest(f"{PREFIX}{mk.step}", "88", "point", anchors, height, circled=True))
+        own = mk.own or len(anchors)
+        out.append(LabelRequest(f"{PREFIX}{mk.step}", "88", "point", anchors, height, circled=True, own=own))
     return out
 
 
@@ -190,7 +178,13 @@ def placed_markers(
         step = int(p.id[len(PREFIX) :])
         at = p.anchor if p.anchor is not None else (p.x, p.y)
         out[step] = StepMarker(
-            step, p.x, p.y, marker_leader(p.x, p.y, *at, height / 2), at, by_step[step].anchors
+            step,
+            p.x,
+            p.y,
+            marker_leader(p.x, p.y, *at, height / 2),
+            at,
+            by_step[step].anchors,
+            by_step[step].own,
         )
     return tuple(out[k] for k in sorted(out))
 

@@ -50,7 +50,27 @@ Seg = tuple[tuple[float, float], tuple[float, float]]
 LeaderFn = Callable[[float, float, Box4, float], "Seg | None"]
 
 #: Rings (mm) of the first search, and the longest leader it allows: issue 24's 25 mm less a margin.
-RINGS = (1.2, 2.0, 3.0, 4.5, 6.5, 8.0, 10.0, 12.0, 14.5, 17.0, 20.0, 23.0)
+RINGS = (
+    1.2,
+    2.0,
+    3.0,
+    4.0,
+    5.0,
+    6.0,
+    7.0,
+    8.0,
+    9.0,
+    10.0,
+    11.0,
+    12.0,
+    13.5,
+    15.0,
+    16.5,
+    18.0,
+    20.0,
+    22.0,
+    24.5,
+)
 MAX_LEADER = 24.0
 #: Clear candidates kept per label (the nearest), and candidates touching line work kept when
 #: fewer than :data:`MIN_CLEAR` are clear.
@@ -64,7 +84,7 @@ PER_LEADER_MM = 1.0
 PER_MM = 0.35
 LEADER = 3.0
 TOUCH = 5000.0
-ALONG = 25.0
+ALONG = 400.0
 CONTACT = 20000.0
 CROSS = 300.0
 THROUGH = 5000.0
@@ -81,6 +101,11 @@ REPAIRS = 2
 _KIND_ORDER = {"point": 0, "line": 1, "circle": 2}
 #: Sweeps of the search at most (it stops when a sweep moves nothing).
 SWEEPS = 4
+#: the cost of a place by an anchor that is not the element's own (LabelRequest.own): as a
+#: leader of about 6 mm
+OTHER_ANCHOR = 9.0
+#: rounds of the last improvement over all of each label's places (:func:`_improve`)
+IMPROVE_ROUNDS = 2
 
 
 @record
@@ -184,15 +209,38 @@ class _Stream:
         self.tired = False  #: the repair found nothing more within its budget
         self._along: dict[int, bool] = {}
         self._it = self._run()
+        self._clear: list[Cand] = []
+
+    def _next(self) -> object:
+        """The next place of the scan: a clear candidate (kept in :attr:`_clear`), ``None`` for
+        one touching line work, ``_END`` at the end."""
+        c = next(self._it, _END)
+        if c is _END:
+            self.done = True
+        elif c is not None:
+            self._clear.append(c)  # type: ignore[arg-type]
+        return c
+
+    def every(self) -> Iterator[Cand]:
+        """All the label's clear candidates from the start, in order: those the scan found
+        already (for :meth:`take` too), then more; each place is looked at once."""
+        k = 0
+        while True:
+            if k < len(self._clear):
+                yield self._clear[k]
+                k += 1
+                continue
+            if self.done:
+                return
+            self._next()
 
     def take(self, n: int, budget: int) -> list[Cand]:
         """Up to ``n`` more clear candidates, looking at no more than ``budget`` places that pass
         the hard limits (fewer when the stream runs dry)."""
         out: list[Cand] = []
         while len(out) < n and budget > 0 and not self.done:
-            c = next(self._it, _END)
+            c = self._next()
             if c is _END:
-                self.done = True
                 break
             budget -= 1
             if isinstance(c, Cand):
@@ -209,6 +257,7 @@ class _Stream:
             self.fixed_leaders,
         )
         seen: set[tuple[int, int]] = set()
+        own = {(a[0], a[1]) for a in req.anchors[: req.own]} if req.own else None
         f = self.frame
         fx0, fy0, fx1, fy1 = f.x, f.y, f.right, f.bottom
         axs = [a[0] for a in req.anchors]
@@ -218,7 +267,7 @@ class _Stream:
         far_req = replace(req, anchors=tuple(dict.fromkeys((a[0], a[1], 0.0, 0.0) for a in req.anchors)))
         for rings, far, limit in (
             (RINGS, False, MAX_LEADER),
-            (RINGS[4:], True, MAX_LEADER),
+            (RINGS[6:], True, MAX_LEADER),
             (FAR_RINGS, True, 1e9),
         ):
             reach = rings[-1] + w + h + 1.0  # only what this pass's candidates can meet
@@ -241,7 +290,7 @@ class _Stream:
                     yield None
                     continue
                 leader = leader_fn(ax, ay, b, d)
-                cost = PER_MM * d
+                cost = PER_MM * d if own is None or (ax, ay) in own else PER_MM * d + OTHER_ANCHOR
                 if leader is not None:
                     (p, q) = leader
                     length = math.hypot(q[0] - p[0], q[1] - p[1])
@@ -460,17 +509,21 @@ def place(
 
         least = min(range(len(cands)), key=lambda k: badness(cands[k]))
         worst = badness(cands[least])
-        while not st.done:
-            got = st.take(1, LEGAL_BUDGET)
-            if not got:
-                break
-            bad = badness(got[0])
+        listed = {id(c) for c in cands}
+        for x in st.every():
+            if id(x) in listed:
+                continue
+            bad = badness(x)
             if bad < worst:
-                grow(i, got)
+                grow(i, [x])
+                listed.add(id(x))
                 least, worst = len(cands) - 1, bad
                 if bad[:3] == (0, 0, 0):
                     break
         choice[i] = least
+
+    def nbrs_all(i: int) -> list[int]:
+        return [j for j in range(n) if j != i]
 
     done: list[Cand] = []
     for i in range(n):
@@ -479,6 +532,21 @@ def place(
     # a label a later one could not keep clear of moves in its turn, against all the others
     for i in range(n):
         legalise(i, [items[j][3][choice[j]] for j in range(n) if j != i])
+    # last, each label in turn, the dearest first, looks through all its places nearer than
+    # its own for one clear of line work that costs less against all the others (a shorter
+    # leader, a crossing undone): the search's candidate lists hold only the nearest few
+    for _ in range(IMPROVE_ROUNDS):
+        moved = False
+        order = sorted(range(n), key=lambda i: (-streams[i].cost(items[i][3][choice[i]]), i))
+        for i in order:
+            others = [items[j][3][choice[j]] for j in nbrs_all(i)]
+            better = _improve(streams[i], items[i][3][choice[i]], others)
+            if better is not None:
+                grow(i, [better])
+                choice[i] = len(items[i][3]) - 1
+                moved = True
+        if not moved:
+            break
     out: list[PlacedLabel] = []
     for i, (req, w, h, cands) in enumerate(items):
         c = cands[choice[i]]
@@ -499,6 +567,31 @@ def place(
             )
         )
     return out
+
+
+def _improve(st: _Stream, cur: Cand, others: Sequence[Cand]) -> Cand | None:
+    """A place for a label cheaper than ``cur`` against ``others`` (its own cost and the
+    conflicts), clear of line work and touching no other label, from all its places in order
+    (nearest first) until no later one can be cheaper; ``None`` when there is none."""
+    total = st.cost(cur) + sum(_pair(cur, o) for o in others)
+    if cur.leader is None and cur.hits == 0 and total - cur.cost < 1.0:
+        return None  # beside its element, in no one's way: nothing to gain but a millimetre
+    best: Cand | None = None
+    for c in st.every():
+        # a lower bound of every later place's cost: its distance, and beyond LEADER_FROM its leader
+        bound = PER_MM * c.d + (LEADER + PER_LEADER_MM * (c.d - 1.5) if c.d >= ALONG_FROM - 4.0 else 0.0)
+        if bound >= total:
+            break
+        cost = st.cost(c)
+        if cost >= total:
+            continue
+        for o in others:
+            cost += _pair(c, o)
+            if cost >= total:
+                break
+        if cost < total:
+            best, total = c, cost
+    return best
 
 
 def _overlap(a: Box4, b: Box4) -> bool:

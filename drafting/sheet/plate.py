@@ -120,6 +120,9 @@ class StepMarker:
     anchor: tuple[float, float] | None = None
     #: the points of that element it may stand by (sheet mm): where the layout may move it
     anchors: tuple[tuple[float, float], ...] = ()
+    #: how many of them (the first) are the element's own; the others are the rest of its step's
+    #: drawing, where it stands only when its element has no room (0: all its own)
+    own: int = 0
 
 
 @record
