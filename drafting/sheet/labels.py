@@ -541,9 +541,11 @@ def candidates(
     ``far``: in sixteen directions from every anchor."""
     if req.circled:
         r = req.height / 2
+        own = req.own or len(req.anchors)
         for d in rings:
-            for ax, ay, _, _ in req.anchors:
-                for ux, uy in _SIXTEEN:
+            for k, (ax, ay, _, _) in enumerate(req.anchors):
+                # by the rest of its step's drawing, whose points lie close, eight directions
+                for ux, uy in _SIXTEEN if k < own else _COMPASS:
                     yield ax + (d + r) * ux, ay + (d + r) * uy, d, ax, ay
         return
     for ring, d in enumerate(rings):

@@ -35,6 +35,8 @@ ANCHOR_STEP = 6.0
 MAX_ANCHORS = 12
 #: of each other element of the step, at most this many
 OTHER_ANCHORS = 3
+#: and of all of them at most this many
+MAX_REST = 36
 #: the id prefix of a step number's request among the labels
 PREFIX = "step-"
 
@@ -103,7 +105,10 @@ def step_markers(
                 rest = [
                     a for o in s.elements if o is not e for a in element_anchors(o.shape, area, OTHER_ANCHORS)
                 ]
-                every = tuple(dict.fromkeys([*anchors, *rest]))
+                rest = [a for a in dict.fromkeys(rest) if a not in anchors]
+                if len(rest) > MAX_REST:
+                    rest = [rest[round(k * (len(rest) - 1) / (MAX_REST - 1))] for k in range(MAX_REST)]
+                every = (*anchors, *rest)
                 x, y = anchors[0]
                 out.append(StepMarker(s.number, x, y, None, (x, y), every, len(anchors)))
                 break
