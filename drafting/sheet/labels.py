@@ -47,7 +47,7 @@ RINGS = (1.2, 2.0, 3.0, 4.5, 6.5, 9.0, 12.0, 16.0, 21.0, 27.0, 35.0, 45.0)
 #: Further rings, tried only for a label none of whose :data:`RINGS` candidates is clear, in
 #: sixteen directions from each of its anchors (a line's or an arc's too, not only square to
 #: it): in a crowded drawing a label is led in from where there is room rather than set on a line.
-FAR_RINGS = (6.5, 9.0, 12.0, 16.0, 21.0, 27.0, 35.0, 45.0, 55.0, 70.0, 90.0)
+FAR_RINGS = (26.0, 28.0, 30.0, 32.5, 35.0, 38.0, 41.0, 45.0, 50.0, 55.0, 62.0, 70.0, 80.0, 90.0)
 #: Beyond this distance (mm) a leader line joins the label to its element.
 LEADER_FROM = 6.0
 #: Clearance (mm) between a label's box and line work (beyond the strokes' half-width).

@@ -49,8 +49,10 @@ from drafting.sheet.places import (
     LeaderFn,
     Seg,
     Stream,
+    cross,
     improve,
     pair_cost,
+    swapped,
 )
 
 __all__ = ["MAX_LEADER", "RINGS", "place", "place_labels"]
@@ -69,6 +71,8 @@ REPAIRS = 2
 _KIND_ORDER = {"point": 0, "line": 1, "circle": 2}
 #: Sweeps of the search at most (it stops when a sweep moves nothing).
 SWEEPS = 4
+#: rounds of swaps of two labels whose leaders cross
+SWAP_ROUNDS = 2
 #: rounds of the last improvement over all of each label's places (:func:`drafting.sheet.places.improve`)
 IMPROVE_ROUNDS = 2
 
@@ -289,6 +293,28 @@ def place(
                 moved = True
         if not moved:
             break
+    # leaders still crossing: the two labels swap places where that is clear and cheaper
+    for _ in range(SWAP_ROUNDS):
+        chosen = [items[i][3][choice[i]] for i in range(n)]
+        pairs = [
+            (i, j)
+            for i in range(n)
+            for j in range(i + 1, n)
+            if chosen[i].leader is not None
+            and chosen[j].leader is not None
+            and cross(chosen[i].leader, chosen[j].leader)  # type: ignore[arg-type]
+        ]
+        if not pairs:
+            break
+        for i, j in pairs:
+            ci, cj = items[i][3][choice[i]], items[j][3][choice[j]]
+            rest = [items[k][3][choice[k]] for k in range(n) if k not in (i, j)]
+            got = swapped(streams[i], ci, streams[j], cj, rest)
+            if got is not None:
+                grow(i, [got[0]])
+                choice[i] = len(items[i][3]) - 1
+                grow(j, [got[1]])
+                choice[j] = len(items[j][3]) - 1
     out: list[PlacedLabel] = []
     for i, (req, w, h, cands) in enumerate(items):
         c = cands[choice[i]]

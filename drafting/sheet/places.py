@@ -68,7 +68,7 @@ LEADER = 3.0
 TOUCH = 5000.0
 ALONG = 400.0
 CONTACT = 20000.0
-CROSS = 300.0
+CROSS = 1000.0
 THROUGH = 5000.0
 #: a leader longer than MAX_LEADER (found only on the far rings): its cost and per mm beyond
 LONG = 300.0
@@ -281,6 +281,49 @@ class Stream:
                 check = leader is not None and self.along and d >= ALONG_FROM - 1.0
                 yield Cand(cx, cy, b, d, ax, ay, leader, cost, envelope(b, leader), 0, check)
 
+    def at(self, cx: float, cy: float) -> Cand | None:
+        """A clear candidate with its box centred at (cx, cy), led from the nearest of the label's
+        points (for a swap of two labels' places); ``None`` when it breaks a hard limit or
+        touches line work."""
+        req, w, h = self.req, self.w, self.h
+        b = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
+        f = self.frame
+        if b[0] < f.x or b[1] < f.y or b[2] > f.right or b[3] > f.bottom:
+            return None
+        keep = self.all_keep
+        if any(b[0] < k[2] and k[0] < b[2] and b[1] < k[3] and k[1] < b[3] for k in keep):
+            return None
+        if self.region is not None and not self.region(b):
+            return None
+        if self.obstacles.count(b, stop_at=1):
+            return None
+        near = []
+        for ax, ay, _, _ in req.anchors:
+            if req.circled:  # the circle's distance
+                d = math.hypot(cx - ax, cy - ay) - h / 2
+            else:  # the box's nearest point's, as the rings measure it
+                d = math.hypot(max(b[0] - ax, 0.0, ax - b[2]), max(b[1] - ay, 0.0, ay - b[3]))
+            near.append((d, ax, ay))
+        d, ax, ay = min(near)
+        if d < 0:
+            return None
+        leader = self.leader_fn(ax, ay, b, d)
+        own = req.anchors[: req.own] if req.own else None
+        cost = PER_MM * d
+        if own is not None and not any(a[0] == ax and a[1] == ay for a in own):
+            cost += OTHER_ANCHOR
+        if leader is not None:
+            (p, q) = leader
+            length = math.hypot(q[0] - p[0], q[1] - p[1])
+            if length > MAX_LEADER:
+                return None
+            if any(seg_meets_box(p[0], p[1], q[0], q[1], k[0], k[1], k[2], k[3]) for k in keep):
+                return None
+            cost += LEADER + PER_LEADER_MM * length
+            cost += CROSS * sum(1 for fl in self.fixed_leaders if cross(leader, fl))
+        check = leader is not None and self.along and d >= ALONG_FROM - 1.0
+        return Cand(cx, cy, b, d, ax, ay, leader, cost, envelope(b, leader), 0, check)
+
     def cost(self, c: Cand) -> float:
         """A candidate's own cost, with :data:`ALONG` when its leader runs along a line (asked
         once, when first weighed)."""
@@ -326,3 +369,23 @@ def improve(st: Stream, cur: Cand, others: Sequence[Cand]) -> Cand | None:
         if cost < total:
             best, total = c, cost
     return best
+
+
+def swapped(si: Stream, ci: Cand, sj: Stream, cj: Cand, others: Sequence[Cand]) -> tuple[Cand, Cand] | None:
+    """Two labels whose leaders cross, each moved to the other's place (their boxes centred where
+    the other's was): the uncrossing move of boundary labelling, which shortens both leaders.
+    Each then moves to its cheapest place against the rest and the other (:func:`improve`); the
+    pair when it is clear and costs less against ``others`` (the rest) than before, else ``None``."""
+    ni, nj = si.at(cj.cx, cj.cy), sj.at(ci.cx, ci.cy)
+    if ni is None or nj is None:
+        return None
+    # each then settles where it costs least against the rest (a swapped leader may run along a line)
+    ni = improve(si, ni, [*others, nj]) or ni
+    nj = improve(sj, nj, [*others, ni]) or nj
+
+    def total(a: Cand, b: Cand) -> float:
+        return (
+            si.cost(a) + sj.cost(b) + pair_cost(a, b) + sum(pair_cost(a, o) + pair_cost(b, o) for o in others)
+        )
+
+    return (ni, nj) if total(ni, nj) < total(ci, cj) else None
