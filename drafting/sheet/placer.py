@@ -295,25 +295,19 @@ def place(
             break
     # leaders still crossing: the two labels swap places where that is clear and cheaper
     for _ in range(SWAP_ROUNDS):
-        chosen = [items[i][3][choice[i]] for i in range(n)]
-        pairs = [
-            (i, j)
-            for i in range(n)
-            for j in range(i + 1, n)
-            if chosen[i].leader is not None
-            and chosen[j].leader is not None
-            and cross(chosen[i].leader, chosen[j].leader)  # type: ignore[arg-type]
-        ]
+        now = [items[i][3][choice[i]] for i in range(n)]
+        led = [(i, c.leader) for i, c in enumerate(now) if c.leader is not None]
+        pairs = [(i, j) for a, (i, li) in enumerate(led) for j, lj in led[a + 1 :] if cross(li, lj)]
         if not pairs:
             break
         for i, j in pairs:
             ci, cj = items[i][3][choice[i]], items[j][3][choice[j]]
             rest = [items[k][3][choice[k]] for k in range(n) if k not in (i, j)]
-            got = swapped(streams[i], ci, streams[j], cj, rest)
-            if got is not None:
-                grow(i, [got[0]])
+            pair = swapped(streams[i], ci, streams[j], cj, rest)
+            if pair is not None:
+                grow(i, [pair[0]])
                 choice[i] = len(items[i][3]) - 1
-                grow(j, [got[1]])
+                grow(j, [pair[1]])
                 choice[j] = len(items[j][3]) - 1
     out: list[PlacedLabel] = []
     for i, (req, w, h, cands) in enumerate(items):
