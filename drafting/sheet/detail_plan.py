@@ -76,7 +76,7 @@ def plan_details(
 ) -> Planned:
     """The plate's details (:func:`drafting.sheet.details.find_details`, ``most`` of them at most) and
     what moves into them."""
-    from drafting.sheet.markers import marker_leader
+    from drafting.sheet.markers import marker_lead, marker_leader
     from drafting.sheet.placer import place
 
     markers = tuple(plate.step_numbers)
@@ -129,22 +129,35 @@ def plan_details(
             if a is not None and mk.step not in moved_markers and d.holds(*a):
                 p = d.to_detail(*a)
                 anchors[f"step-{mk.step}"] = p
-                mreqs.append(point_label(f"step-{mk.step}", "88", p[0], p[1], MARKER_H))
+                mreqs.append(
+                    LabelRequest(
+                        f"step-{mk.step}", "88", "point", ((p[0], p[1], 0.0, 0.0),), MARKER_H, circled=True
+                    )
+                )
                 moved_markers.add(mk.step)
-
-        def lead(
-            ax: float, ay: float, b: tuple[float, float, float, float], _d: float
-        ) -> tuple[tuple[float, float], tuple[float, float]] | None:
-            return marker_leader((b[0] + b[2]) / 2, (b[1] + b[3]) / 2, ax, ay, MARKER_H / 2)
-
-        placed_m = _apart(
-            [
-                p
-                for p in place(mreqs, obstacles, box, leaders=False, leader_fn=lead, region=inside)
-                if p.clear
-            ],
-            [],
-        )
+        lreqs = []
+        for r in requests:
+            el = by_id.get(r.id)
+            if (
+                el is None
+                or r.id in moved
+                or not isinstance(el.shape, Point)
+                or not d.holds(el.shape.x, el.shape.y)
+            ):
+                continue
+            x, y = d.to_detail(el.shape.x, el.shape.y)
+            lreqs.append(point_label(r.id, r.text, x, y, r.height))
+            moved.add(r.id)
+        # the detail's labels and step numbers by one search, as the view's
+        lead = marker_lead(MARKER_H / 2)
+        got = [
+            p
+            for p in place(
+                [*lreqs, *mreqs], obstacles, box, region=inside, leader_fns={q.id: lead for q in mreqs}
+            )
+            if p.clear
+        ]
+        placed_m = _apart([p for p in got if p.id.startswith("step-")], [])
         moved_markers -= {int(r.id.split("-")[1]) for r in mreqs} - {
             int(p.id.split("-")[1]) for p in placed_m
         }
@@ -163,28 +176,8 @@ def plan_details(
                 key=lambda m: m.step,
             )
         )
-        lreqs = []
-        for r in requests:
-            el = by_id.get(r.id)
-            if (
-                el is None
-                or r.id in moved
-                or not isinstance(el.shape, Point)
-                or not d.holds(el.shape.x, el.shape.y)
-            ):
-                continue
-            x, y = d.to_detail(el.shape.x, el.shape.y)
-            lreqs.append(point_label(r.id, r.text, x, y, r.height))
-            moved.add(r.id)
-        obstacles.add_lines([list(m.leader) for m in dmarkers if m.leader])
-        obstacles.keep_out = tuple(Rect(m.x - 5.0, m.y - 5.0, 10.0, 10.0) for m in dmarkers)
-        fixed_leaders = [m.leader for m in dmarkers if m.leader]
         labels = _apart(
-            [
-                lab
-                for lab in place(lreqs, obstacles, box, fixed_leaders=fixed_leaders, region=inside)
-                if lab.clear
-            ],
+            [lab for lab in got if not lab.id.startswith("step-") and not _led_through(lab, dmarkers)],
             [
                 (m.x - MARKER_H / 2, m.y - MARKER_H / 2, m.x + MARKER_H / 2, m.y + MARKER_H / 2)
                 for m in dmarkers
@@ -208,6 +201,18 @@ def plan_details(
     keep = tuple(Rect.from_bounds(*d.box()).inset(-2.0) for d in details)
     view_markers = tuple(mk for mk in markers if mk.step not in moved_markers)
     return Planned(tuple(plans), tuple(view_requests), view_markers, keep, tuple(marks))
+
+
+def _led_through(lab: PlacedLabel, markers: Sequence[StepMarker]) -> bool:
+    """Whether a step number's leader comes within reach of the label's box."""
+    from drafting.core.boxes import seg_box_distance_le
+    from drafting.sheet.labels import REACH
+
+    x, y, w, h = lab.bbox
+    b = (x, y, x + w, y + h)
+    return any(
+        m.leader is not None and seg_box_distance_le(*m.leader[0], *m.leader[1], b, REACH) for m in markers
+    )
 
 
 #: the least gap (mm) between two labels of a detail (the legibility report's, and a margin)

@@ -251,7 +251,7 @@ def place(
         # (touching no label first, then the fewest strokes, then no leader through one)
         def badness(x: Cand) -> tuple[int, int, int, float]:
             pairs = [pair_cost(x, o) for o in done]
-            return (sum(p >= CONTACT for p in pairs), x.hits, sum(p >= THROUGH for p in pairs), st.cost(x))
+            return (sum(p >= CONTACT for p in pairs), x.hits, sum(p >= THROUGH for p in pairs), x.cost)
 
         least = min(range(len(cands)), key=lambda k: badness(cands[k]))
         worst = badness(cands[least])

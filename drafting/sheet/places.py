@@ -58,6 +58,8 @@ RINGS = (
     24.5,
 )
 MAX_LEADER = 24.0
+#: the points of an element the far passes go out from, at most
+FAR_ANCHORS = 5
 #: candidates touching line work a stream keeps (for a label with no clear one)
 KEEP_DIRTY = 8
 #: Costs: per mm of leader, per mm of distance, per stroke touched, a leader along a line, a
@@ -234,7 +236,10 @@ class Stream:
         ays = [a[1] for a in req.anchors]
         # the far passes go out in sixteen directions from each distinct point of the element
         # (the two sides of a line share their points)
-        far_req = replace(req, anchors=tuple(dict.fromkeys((a[0], a[1], 0.0, 0.0) for a in req.anchors)))
+        # (at most FAR_ANCHORS of them, the first: a line's preferred fractions; a step number's
+        # own element's)
+        far_at = tuple(dict.fromkeys((a[0], a[1], 0.0, 0.0) for a in req.anchors))
+        far_req = replace(req, anchors=far_at[: req.own] if req.circled and req.own else far_at[:FAR_ANCHORS])
         for rings, far, limit in (
             (RINGS, False, MAX_LEADER),
             (RINGS[6:], True, MAX_LEADER),
@@ -359,7 +364,7 @@ def improve(st: Stream, cur: Cand, others: Sequence[Cand]) -> Cand | None:
         bound = PER_MM * c.d + (LEADER + PER_LEADER_MM * (c.d - 1.5) if c.d >= lead_from else 0.0)
         if bound >= total:
             break
-        cost = st.cost(c)
+        cost = c.cost  # without ALONG first: the test along the lines is dear, asked last
         if cost >= total:
             continue
         for o in others:
@@ -367,25 +372,73 @@ def improve(st: Stream, cur: Cand, others: Sequence[Cand]) -> Cand | None:
             if cost >= total:
                 break
         if cost < total:
-            best, total = c, cost
+            cost += st.cost(c) - c.cost
+            if cost < total:
+                best, total = c, cost
     return best
 
 
 def swapped(si: Stream, ci: Cand, sj: Stream, cj: Cand, others: Sequence[Cand]) -> tuple[Cand, Cand] | None:
-    """Two labels whose leaders cross, each moved to the other's place (their boxes centred where
-    the other's was): the uncrossing move of boundary labelling, which shortens both leaders.
-    Each then moves to its cheapest place against the rest and the other (:func:`improve`); the
-    pair when it is clear and costs less against ``others`` (the rest) than before, else ``None``."""
-    ni, nj = si.at(cj.cx, cj.cy), sj.at(ci.cx, ci.cy)
-    if ni is None or nj is None:
-        return None
-    # each then settles where it costs least against the rest (a swapped leader may run along a line)
-    ni = improve(si, ni, [*others, nj]) or ni
-    nj = improve(sj, nj, [*others, ni]) or nj
+    """Two labels whose leaders cross, placed again together: each moved to the other's place
+    (their boxes centred where the other's was: the uncrossing move of boundary labelling, which
+    shortens both leaders), then each settled where it costs least (:func:`improve`); failing
+    that, the cheapest pair of their places together (:func:`pair_search`). The pair when it is
+    clear and costs less against ``others`` (the rest) than before, else ``None``."""
 
     def total(a: Cand, b: Cand) -> float:
         return (
             si.cost(a) + sj.cost(b) + pair_cost(a, b) + sum(pair_cost(a, o) + pair_cost(b, o) for o in others)
         )
 
-    return (ni, nj) if total(ni, nj) < total(ci, cj) else None
+    old = total(ci, cj)
+    ni, nj = si.at(cj.cx, cj.cy), sj.at(ci.cx, ci.cy)
+    if ni is not None and nj is not None:
+        ni = improve(si, ni, [*others, nj]) or ni
+        nj = improve(sj, nj, [*others, ni]) or nj
+        if total(ni, nj) < old:
+            return ni, nj
+    return pair_search(si, sj, others, old)
+
+
+def _priced(st: Stream, others: Sequence[Cand], limit: float) -> list[tuple[float, Cand]]:
+    """A label's clear places costing less than ``limit`` with their conflicts against
+    ``others``, cheapest first (its places in order until no later one can)."""
+    lead_from = BESIDE if st.req.circled else LEADER_FROM
+    out = []
+    for c in st.every():
+        if PER_MM * c.d + (LEADER + PER_LEADER_MM * (c.d - 1.5) if c.d >= lead_from else 0.0) >= limit:
+            break
+        u = c.cost  # ALONG last, as in improve
+        for o in others:
+            if u >= limit:
+                break
+            u += pair_cost(c, o)
+        if u < limit:
+            u += st.cost(c) - c.cost
+            if u < limit:
+                out.append((u, c))
+    out.sort(key=lambda t: t[0])  # stable: equal costs keep the places' order
+    return out
+
+
+def pair_search(si: Stream, sj: Stream, others: Sequence[Cand], old: float) -> tuple[Cand, Cand] | None:
+    """The cheapest pair of places of two labels together, against ``others``: ``None`` unless
+    it costs less than ``old``."""
+    a_list = _priced(si, others, old)
+    if not a_list:
+        return None
+    b_list = _priced(sj, others, old - a_list[0][0])
+    if not b_list:
+        return None
+    best, got = old, None
+    for ua, a in a_list:
+        if ua + b_list[0][0] >= best:
+            break
+        for ub, b in b_list:
+            t = ua + ub
+            if t >= best:
+                break
+            t += pair_cost(a, b)
+            if t < best:
+                best, got = t, (a, b)
+    return got
