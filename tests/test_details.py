@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from leader_support import svg_measures
 
 from drafting.render.scene import layout_plate
 from drafting.render.svg import render_svg
@@ -41,36 +42,6 @@ def _classes(el: ET.Element) -> list[str]:
 
 def _floats(text: str) -> list[float]:
     return [float(t) for t in re.split(r"[ ,]+", text.strip())]
-
-
-def svg_measures(svg: str) -> Any:
-    """The leader measures read back from an SVG: labels by data-bbox, step numbers by their
-    circle, leaders by ``line.leader`` in either."""
-    root = ET.fromstring(svg)
-    labels = []
-    markers = []
-    for g in root.iter(NS + "g"):
-        cls = _classes(g)
-        line = g.find(NS + "line")
-        seg = None
-        if line is not None and "leader" in _classes(line):
-            seg = tuple(float(line.get(k) or 0) for k in ("x1", "y1", "x2", "y2"))
-        if "label" in cls and g.get("data-bbox"):
-            x, y, w, h = _floats(g.get("data-bbox") or "")
-            labels.append((g.get("id") or "", (x, y, x + w, y + h), seg))
-        elif "step-number" in cls:
-            c = g.find(NS + "circle")
-            assert c is not None
-            markers.append(
-                (
-                    g.get("id") or "",
-                    float(c.get("cx") or 0),
-                    float(c.get("cy") or 0),
-                    float(c.get("r") or 0),
-                    seg,
-                )
-            )
-    return leader_measures(labels, markers)  # type: ignore[arg-type]
 
 
 def test_segments_cross_only_properly() -> None:
