@@ -53,7 +53,6 @@ KNOWN_LONG: dict[str, str] = {
     "cone-section": "mean 9.4 mm: O″ (16.5) among the cone's generators, D′ (12)",
     "cylinders-intersection": "mean 8.5 mm: E‴ (18.5) in the profile view's lines",
     "development-cone": "mean 12, longest 20.5 mm: θ − 180° and step 3 in the development's rays",
-    "plane-intersection": "mean 10.3, longest 17 mm: step 2 in detail A",
     "shadow": "mean 17.5, longest 26.5 mm: (5ₛ)′ among the shadow's rays (two leaders only)",
 }
 

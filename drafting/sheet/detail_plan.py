@@ -23,6 +23,8 @@ from drafting.tools.steps import Element
 
 #: cap height (mm) of a step number's circle box, as :func:`drafting.sheet.markers.step_markers` sets it
 MARKER_H = 6.0
+#: the longest leader (mm) of a step number in a detail
+MARKER_LEAD = 10.0
 #: mm a label box keeps inside a detail's circle
 INSIDE = 0.8
 
@@ -157,7 +159,16 @@ def plan_details(
             )
             if p.clear
         ]
-        placed_m = _apart([p for p in got if p.id.startswith("step-")], [])
+        # a step number the detail can hold only at the end of a long leader stays on the view,
+        # where it may stand by the rest of its step's drawing
+        placed_m = _apart(
+            [
+                p
+                for p in got
+                if p.id.startswith("step-") and (p.leader is None or math.dist(*p.leader) <= MARKER_LEAD)
+            ],
+            [],
+        )
         moved_markers -= {int(r.id.split("-")[1]) for r in mreqs} - {
             int(p.id.split("-")[1]) for p in placed_m
         }

@@ -77,7 +77,7 @@ LONG = 300.0
 LONG_PER_MM = 5.0
 #: the cost of a place by an anchor that is not the element's own (LabelRequest.own): as a
 #: leader of about 6 mm
-OTHER_ANCHOR = 9.0
+OTHER_ANCHOR = 15.0
 
 
 @record
