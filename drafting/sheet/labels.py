@@ -47,7 +47,7 @@ RINGS = (1.2, 2.0, 3.0, 4.5, 6.5, 9.0, 12.0, 16.0, 21.0, 27.0, 35.0, 45.0)
 #: Further rings, tried only for a label none of whose :data:`RINGS` candidates is clear, in
 #: sixteen directions from each of its anchors (a line's or an arc's too, not only square to
 #: it): in a crowded drawing a label is led in from where there is room rather than set on a line.
-FAR_RINGS = (6.5, 9.0, 12.0, 16.0, 21.0, 27.0, 35.0, 45.0, 55.0, 70.0, 90.0)
+FAR_RINGS = (26.0, 28.0, 30.0, 32.5, 35.0, 38.0, 41.0, 45.0, 50.0, 55.0, 62.0, 70.0, 80.0, 90.0)
 #: Beyond this distance (mm) a leader line joins the label to its element.
 LEADER_FROM = 6.0
 #: Clearance (mm) between a label's box and line work (beyond the strokes' half-width).
@@ -91,6 +91,12 @@ class LabelRequest:
     kind: Kind
     anchors: tuple[tuple[float, float, float, float], ...]
     height: float = 3.5
+    #: a step number: its box holds a circle of diameter ``height``, whose distance from the
+    #: anchor sets the candidates (in sixteen directions on every ring)
+    circled: bool = False
+    #: how many of the anchors (the first) are the element's own; a place by a later one (the
+    #: rest of a step's drawing, for a step number) costs more
+    own: int = 0
 
 
 @record
@@ -127,7 +133,7 @@ def segment_label(
     p: tuple[float, float],
     q: tuple[float, float],
     height: float = 3.5,
-    at: Sequence[float] = (0.88, 0.12, 0.7, 0.3, 0.5),
+    at: Sequence[float] = (0.88, 0.12, 0.7, 0.3, 0.5, 0.95, 0.05, 0.8, 0.2, 0.6, 0.4),
 ) -> LabelRequest:
     """A label beside the segment p–q, tried at the fractions ``at`` along it, both sides."""
     nx, ny = _left_normal(q[0] - p[0], q[1] - p[1])
@@ -158,19 +164,49 @@ def polyline_label(
     return LabelRequest(id, text, "line", tuple(anchors), height)
 
 
+#: the angles (degrees) at which a circle's label is tried: the diagonals, the axes, then every
+#: 7.5° between (a gap between the rays of a net is found where it is), outside and then inside
+_CIRCLE_AT: tuple[float, ...] = (
+    45,
+    135,
+    315,
+    225,
+    90,
+    0,
+    180,
+    270,
+    22.5,
+    67.5,
+    112.5,
+    157.5,
+    202.5,
+    247.5,
+    292.5,
+    337.5,
+)
+_CIRCLE_AT += tuple(a for a in (k * 7.5 for k in range(48)) if a not in _CIRCLE_AT)
+#: a circle this small (mm) is labelled outside only: inside, its label would hide it
+INSIDE_FROM = 8.0
+
+
 def circle_label(id: str, text: str, cx: float, cy: float, r: float, height: float = 3.5) -> LabelRequest:
-    """A label outside the circle, tried at 45°, 135°, 315°, 225°, 90°, 0°, 180°, 270°."""
+    """A label outside the circle, tried at 45°, 135°, 315°, 225°, 90°, 0°, 180°, 270°, then
+    every 7.5° between; then inside it (a circle over :data:`INSIDE_FROM` mm across)."""
     anchors = []
-    for a in (45, 135, 315, 225, 90, 0, 180, 270, 22.5, 67.5, 112.5, 157.5, 202.5, 247.5, 292.5, 337.5):
+    for a in _CIRCLE_AT:
         c, s = math.cos(math.radians(a)), -math.sin(math.radians(a))
         anchors.append((cx + r * c, cy + r * s, c, s))
+    if 2 * r > INSIDE_FROM:
+        for a in _CIRCLE_AT[:16]:
+            c, s = math.cos(math.radians(a)), -math.sin(math.radians(a))
+            anchors.append((cx + r * c, cy + r * s, -c, -s))
     return LabelRequest(id, text, "circle", tuple(anchors), height)
 
 
 def _ellipse_label(id: str, text: str, e: Ellipse, height: float) -> LabelRequest:
     anchors = []
-    for k in (1, 3, 7, 5, 2, 0, 4, 6):
-        p = e.at(k * math.pi / 4)
+    for k in (4, 12, 28, 20, 8, 0, 16, 24, *(k for k in range(32) if k % 4)):
+        p = e.at(k * math.pi / 16)
         dx, dy = p.x - e.center.x, p.y - e.center.y
         n = math.hypot(dx, dy) or 1.0
         anchors.append((p.x, p.y, dx / n, dy / n))
@@ -386,7 +422,7 @@ _ORDER = {"point": 0, "line": 1, "circle": 2}
 
 def _directions(nx: float, ny: float, ring: int) -> Sequence[tuple[float, float]]:
     if nx == 0 and ny == 0:
-        return _COMPASS if ring < 5 else _SIXTEEN
+        return _SIXTEEN
     return ((nx, ny),)
 
 
@@ -503,6 +539,15 @@ def candidates(
 ) -> Iterator[tuple[float, float, float, float, float]]:
     """A label's candidate centres (cx, cy, ring distance, anchor x, anchor y), nearest ring first;
     ``far``: in sixteen directions from every anchor."""
+    if req.circled:
+        r = req.height / 2
+        own = req.own or len(req.anchors)
+        for d in rings:
+            for k, (ax, ay, _, _) in enumerate(req.anchors):
+                # by the rest of its step's drawing, whose points lie close, eight directions
+                for ux, uy in _SIXTEEN if k < own else _COMPASS:
+                    yield ax + (d + r) * ux, ay + (d + r) * uy, d, ax, ay
+        return
     for ring, d in enumerate(rings):
         for ax, ay, nx, ny in req.anchors:
             for ux, uy in _SIXTEEN if far else _directions(nx, ny, ring):
