@@ -50,6 +50,10 @@ RINGS = (1.2, 2.0, 3.0, 4.5, 6.5, 9.0, 12.0, 16.0, 21.0, 27.0, 35.0, 45.0)
 FAR_RINGS = (26.0, 28.0, 30.0, 32.5, 35.0, 38.0, 41.0, 45.0, 50.0, 55.0, 62.0, 70.0, 80.0, 90.0)
 #: Beyond this distance (mm) a leader line joins the label to its element.
 LEADER_FROM = 6.0
+#: a step number whose circle comes within this many mm of its element stands beside it: no
+#: leader (one shorter than 2.5 mm would be a tick, not a leader;
+#: :func:`drafting.sheet.markers.marker_leader`)
+BESIDE = 3.5
 #: Clearance (mm) between a label's box and line work (beyond the strokes' half-width).
 CLEARANCE = 0.4
 #: How near (mm) to a line's centre nothing is lettered: a wide line's half-width and the

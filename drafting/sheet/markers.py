@@ -18,16 +18,13 @@ from drafting.core.geometry import Point, Shape
 from drafting.sheet import (
     Rect,
 )
-from drafting.sheet.labels import LabelRequest, PlacedLabel
+from drafting.sheet.labels import BESIDE, LabelRequest, PlacedLabel
 from drafting.sheet.plate import StepMarker
 from drafting.tools.steps import Step
 
 Seg2 = tuple[tuple[float, float], tuple[float, float]]
 #: a step number's leader leaves this much (mm) between itself and its circle and its element
 MARKER_LEADER_GAP = 0.5
-#: a step number whose circle comes within this many mm of its element stands beside it: no
-#: leader (one shorter than 2.5 mm would be a tick, not a leader)
-BESIDE = 3.5
 #: cap height (mm) of "88", whose box holds a step number's circle
 MARKER_H = 6.0
 #: mm between two points of a line or curve a step number may stand by, and how many at most

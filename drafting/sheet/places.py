@@ -18,6 +18,7 @@ from drafting.core.record import record, replace
 from drafting.sheet import Rect
 from drafting.sheet.labels import (
     ALONG_FROM,
+    BESIDE,
     FAR_RINGS,
     LABEL_GAP,
     LEADER_FROM,
@@ -28,7 +29,6 @@ from drafting.sheet.labels import (
     candidates,
     leader_runs_along,
 )
-from drafting.sheet.markers import BESIDE
 
 Box4 = tuple[float, float, float, float]
 Seg = tuple[tuple[float, float], tuple[float, float]]
