@@ -31,7 +31,7 @@ from drafting.core import geometry as g
 from drafting.core.geometry import Line, Point
 from drafting.dg.conics import curve_spans, french_curve
 from drafting.dg.developments import glue_tab, tab_outline
-from drafting.dg.visibility import inside
+from drafting.dg.visibility import has_area, inside
 from drafting.tools.instruments import Drafter
 from drafting.tools.steps import LineClass
 
@@ -141,6 +141,7 @@ def glue(
     tab if that edge has one too); a tab that would lie on the net itself is left out (a look).
     Returns which edges got a tab."""
     n = len(outline)
+    area = has_area(outline)
     # the outside angle at each vertex, between its two edges, on the side away from the net:
     # the angle from the next edge round to the previous one is inside if its bisector is (a look)
     outside = []
@@ -149,7 +150,7 @@ def glue(
         turn = _turn(nxt, v, prev)
         h = math.radians(g.heading(v, nxt) + turn / 2)
         probe = Point(v.x + 0.05 * math.cos(h), v.y - 0.05 * math.sin(h), v.view)
-        outside.append(360.0 - turn if inside(probe, outline) else turn)
+        outside.append(360.0 - turn if inside(probe, outline, area) else turn)
     got: list[bool] = []
     for i in range(n):
         a, b = outline[i], outline[(i + 1) % n]
@@ -163,10 +164,12 @@ def glue(
         mid = Point((a.x + b.x) / 2, (a.y + b.y) / 2, a.view)
         ux, uy = Line(a, b).direction
         probe = Point(mid.x - uy * 0.1, mid.y + ux * 0.1, a.view)
-        inner_pt = probe if inside(probe, outline) else Point(mid.x + uy * 0.1, mid.y - ux * 0.1, a.view)
+        inner_pt = (
+            probe if inside(probe, outline, area) else Point(mid.x + uy * 0.1, mid.y - ux * 0.1, a.view)
+        )
         corners = tab_outline(a, b, inner_pt, width_mm, ends[0], ends[1])
         narrow = abs(Line(a, b).side(corners[1])) < 0.3 * width_mm  # too narrow to glue: left out
-        if narrow or any(inside(p, outline) for p in _samples(corners)):
+        if narrow or any(inside(p, outline, area) for p in _samples(corners)):
             got.append(False)
             continue
         glue_tab(d, a, b, inner_pt, width_mm, ends[0], ends[1])

@@ -70,24 +70,34 @@ class Portion:
 # what the draughtsman sees on the sheet
 
 
-def inside(p: Point, polygon: Sequence[Point]) -> bool:
-    """Whether the sheet point ``p`` lies strictly inside the polygon (by the crossing number);
-    a polygon of no area (a face seen edge-on) has no inside."""
+def has_area(polygon: Sequence[Point]) -> bool:
+    """Whether the polygon has an area (a face seen edge-on has none): :func:`inside`'s test,
+    for a caller asking of one polygon many times."""
     n = len(polygon)
     area2 = sum(
         polygon[i].x * polygon[(i + 1) % n].y - polygon[(i + 1) % n].x * polygon[i].y for i in range(n)
     )
     size = max(g.distance(polygon[0], v) for v in polygon[1:])
-    if abs(area2) <= g.TOL * size * size:
-        return False
+    return abs(area2) > g.TOL * size * size
+
+
+def inside(p: Point, polygon: Sequence[Point], area: bool | None = None) -> bool:
+    """Whether the sheet point ``p`` lies strictly inside the polygon (by the crossing number);
+    a polygon of no area (a face seen edge-on) has no inside. ``area``: :func:`has_area` of the
+    polygon when the caller knows it."""
+    n = len(polygon)
+    px, py = p.x, p.y
     crossings = 0
     for i in range(n):
         a, b = polygon[i], polygon[(i + 1) % n]
-        if (a.y > p.y) != (b.y > p.y):
-            x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)
-            if x > p.x:
+        if (a.y > py) != (b.y > py):
+            x = a.x + (py - a.y) * (b.x - a.x) / (b.y - a.y)
+            if x > px:
                 crossings += 1
-    return crossings % 2 == 1
+    if crossings % 2 == 0:
+        return False
+    # an odd count: inside, unless the polygon has no area (asked only now: the dear part)
+    return has_area(polygon) if area is None else area
 
 
 def _crossing(line: Line, a: Point, b: Point) -> tuple[float, float] | None:
