@@ -139,7 +139,7 @@ def task_table(plate: Any, words: Sequence[str], room: Any) -> Any:
         return Table("Task", tuple((ln,) for ln in lines), at="auto", height=2.5, header=False, id="task")
 
     area = drawing_area(plate.sheet)
-    placement = layout_plate(plate)
+    placement = layout_plate(plate, labels=False)  # room for a table: the labels go round it
     keep = (*placement.keep_out, *placement.tables, room)
     g = 4.0
     for x0, x1 in ((max(room.right + g, area.x), area.right), (area.x, min(room.x - g, area.right))):
@@ -267,7 +267,7 @@ def beside_tables(plate: Any, table: Any, avoid: Any = None) -> tuple[float, flo
     from drafting.sheet import drawing_area
     from drafting.sheet.labels import Obstacles, shape_coords
 
-    placement = layout_plate(plate)
+    placement = layout_plate(plate, labels=False)  # room for a table: the labels go round it
     area = drawing_area(plate.sheet)  # the whole sheet's, not the construction's fitted part
     w, h, _ = table_size(table)
     g = 4.0

@@ -180,6 +180,8 @@ def check_contours(values: dict[str, Any]) -> int:
     for el in placed.steps[4].elements:
         if not isinstance(el.shape, Segment) or el.shape.p.view != "elevation":
             continue
+        if el.cls not in (LineClass.GIVEN, LineClass.HIDDEN):
+            continue  # a construction line carried on for a look at what lies in front
         p, q = el.shape.p, el.shape.q
         m = np.array([((p.x + q.x) / 2 - frame.x0) * s, (frame.y_elev - (p.y + q.y) / 2) * s])
         found = []
@@ -223,3 +225,99 @@ def test_a_bite_drafted() -> None:
         (["11a", "0a", "1a", "2a", "3a", "4a", "4b", "3b", "2b", "1b", "0b", "11b"], True)
     ]
     check_contours(BITE)
+
+
+def plan_generators(values: dict[str, Any]) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The contour generators of the plan in space: the cylinder's through the points of its base
+    circle where the tangent runs along the axis's plan, the cone's tangents from S′ (when S′ lies
+    outside its base)."""
+    S = np.array(values["S"], dtype=float)
+    O1, O2 = np.array([*values["O1"], 0.0]), np.array([*values["O2"], 0.0])
+    gv = np.array(values["G"], dtype=float) - O2
+    r1, r2 = float(values["r1"]), float(values["r2"])
+    u = gv[:2] / np.linalg.norm(gv[:2])
+    nrm = np.array([-u[1], u[0], 0.0])
+    out = [(O2 + r2 * nrm, O2 + r2 * nrm + gv), (O2 - r2 * nrm, O2 - r2 * nrm + gv)]
+    d = math.dist(S[:2], O1[:2])
+    if d > r1:
+        w = (S[:2] - O1[:2]) / d
+        a = math.acos(r1 / d)
+        for sgn in (1, -1):
+            c, s_ = math.cos(sgn * a), math.sin(sgn * a)
+            t = O1[:2] + r1 * np.array([c * w[0] - s_ * w[1], s_ * w[0] + c * w[1]])
+            out.append((np.array([*t, 0.0]), S))
+    return out
+
+
+def check_plan(values: dict[str, Any]) -> int:
+    """Every straight seen or hidden part drawn in step 5 of the plan lies on a contour generator
+    of the plan, outside the other solid, dashed exactly when a solid lies above it (sampled
+    along the ray up); returns the number of dashed parts."""
+    __tracebackhide__ = True
+    from drafting.core.geometry import Segment
+    from drafting.tools.steps import LineClass
+
+    placed = C.place(values)
+    frame, s = placed.frame, placed.frame.scale
+    gens = plan_generators(values)
+    hidden = 0
+    for el in placed.steps[4].elements:
+        if not isinstance(el.shape, Segment) or el.shape.p.view != "plan":
+            continue
+        if el.cls not in (LineClass.GIVEN, LineClass.HIDDEN):
+            continue
+        p, q = el.shape.p, el.shape.q
+        m = np.array([((p.y + q.y) / 2 - frame.y_plan) * s, ((p.x + q.x) / 2 - frame.x0) * s])  # (X, Y)
+        found = []
+        for a, b in gens:
+            d2 = b[:2] - a[:2]
+            t = (m - a[:2]) @ d2 / (d2 @ d2)
+            if -1e-9 <= t <= 1 + 1e-9 and np.linalg.norm(a[:2] + t * d2 - m) < 1e-6:
+                found.append(a + t * (b - a))
+        assert len(found) == 1, f"the part at {m} is on {len(found)} contour generators of the plan"
+        X = found[0]
+        assert not inside_cone(values, X) and not inside_cylinder(values, X), X
+        up = [X + np.array([0, 0, t]) for t in np.linspace(1e-3, 200, 4000)]
+        behind = any(inside_cone(values, Y) or inside_cylinder(values, Y) for Y in up)
+        assert (el.cls is LineClass.HIDDEN) == behind, (el.cls, X)
+        hidden += el.cls is LineClass.HIDDEN
+    return hidden
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_plans_contours_are_cut_and_hide_each_other(seed: int) -> None:
+    """The cylinder's (and a cone's with S′ off its base) plan contours, cut where they enter and
+    leave the other solid, dashed where the other lies above: decided on the sheet."""
+    values = C.defaults if seed == 0 else C.sample(random.Random(seed))  # type: ignore[misc]
+    check_plan(values)
+    check_plan(
+        {**values, "S": (values["S"][0] + 45.0, values["S"][1], values["S"][2])} if seed == 0 else values
+    )
+
+
+def test_the_curves_points_are_seen_where_no_solid_lies_in_front() -> None:
+    """A point of the curve is seen in a view exactly when the ray to the viewer meets neither
+    solid (numpy); the drawing decides it with recall lines."""
+    from constructions.cone_cylinder.seen import Body, covered
+    from drafting.tools.instruments import Drafter
+
+    for values in (C.defaults, C.sample(random.Random(1)), BITE):  # type: ignore[misc]
+        placed = C.place(values)
+        frame, s = placed.frame, placed.frame.scale
+        pts = points(values)
+        d = Drafter()
+        S = frame.place(d, tuple(values["S"]), "S")
+        O1 = frame.place(d, (*values["O1"], 0.0), "O1")
+        O2 = frame.place(d, (*values["O2"], 0.0), "O2")
+        G = frame.place(d, tuple(values["G"]), "G")
+        from drafting.core.geometry import Circle
+
+        cone = Body(O1, Circle(O1.plan, float(values["r1"]) / s), apex=S)
+        cyl = Body(O2, Circle(O2.plan, float(values["r2"]) / s), top=G)
+        for key, P in pts.items():
+            X = frame.place(d, P, key)
+            for view, toward in (("plan", np.array([0, 0, 1.0])), ("elevation", np.array([1.0, 0, 0]))):
+                ray = [np.array(P) + t * toward for t in np.linspace(1e-3, 300, 6000)]
+                behind = any(inside_cone(values, Y) or inside_cylinder(values, Y) for Y in ray)
+                got = covered(d, frame, view, X, cone) or covered(d, frame, view, X, cyl)
+                assert got == behind, (key, view)

@@ -49,7 +49,7 @@ KNOWN_LONG: dict[str, str] = {
     "hashish-shebl-A4-portrait": "mean 10.2, longest 21.4 mm: D″ in detail A (2:1), (A), P₁″",
     "abdel-messih-map-net": "mean 12 mm: its one leader, the circle 2's, between the rays of the net",
     "abdel-messih-transfer": "mean 10.9, longest 17 mm: step 2 and Γ's leaders at 1:2",
-    "cone-cylinder-intersection": "mean 11.6, longest 26.5 mm: the intersection's points in the hatch",
+    "cone-cylinder-intersection": "mean 15.1, longest 33.5 mm: O₁″ among the recall lines, 6a′, 6b′ in the plan's contours",
     "cone-section": "mean 9.4 mm: O″ (16.5) among the cone's generators, D′ (12)",
     "cylinders-intersection": "mean 8.5 mm: E‴ (18.5) in the profile view's lines",
     "development-cone": "mean 12, longest 20.5 mm: θ − 180° and step 3 in the development's rays",

@@ -126,11 +126,11 @@ def test_every_table_lies_on_the_sheet(built: tuple[str, list[ws.Pages]]) -> Non
             ws.key_plate(c, p.variant, 11, A3, None),
             ws.worksheet_plate(c, p.variant, 11, A3, None),
         ):
-            # a free layout's drawing area is its room (the frame less a narrower inset:
-            # plates/generic.py), where its tables stand too
-            room = plate.drawing_area or area
+            # the sheet's drawing area, or a free layout's own drawing area (its room: the frame
+            # less a narrower inset, plates/generic.py; hashish-shebl's is its drawing's clip)
+            rooms = [area] + ([plate.drawing_area] if plate.drawing_area is not None else [])
             for r in layout_plate(plate).tables:
-                assert room.contains(r, tol=0.01), (plate.name, r)
+                assert any(room.contains(r, tol=0.01) for room in rooms), (plate.name, r)
 
 
 def test_the_sheets_tables_keep_off_the_students_drawing(built: tuple[str, list[ws.Pages]]) -> None:

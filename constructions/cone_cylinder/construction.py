@@ -14,26 +14,28 @@ Monge, *Géométrie descriptive* (1799), III; every textbook since:
 4. the cone's generators SAₖ, SBₖ meet the cylinder's generator through Kₖ in the points Pₖa,
    Pₖb of the curve (crossed in the view where they cross better, recalled into the other);
    the listed ones read with the scale;
-5. the curve through the points with a French curve, plane after plane: a part is seen where
-   both generators through its points are seen (the tangent plane's normal towards the viewer).
+5. the contour generators of both views cut where they enter and leave the other solid (by
+   the planes through l and them) and where they cross the other's outline, each piece left
+   out inside the other solid, else seen or dashed; the curve through the points with a French
+   curve, plane after plane, a point seen where neither solid lies in front of it: both decided
+   on the sheet with recall lines (:mod:`.seen`).
 
 The curve's points are only those of the division's planes: where a run of planes stops cutting
-the cone, the curve turns between two of them (not at the tangent plane itself). The solids'
-outlines are drawn without their mutual hiding. This module never imports :mod:`.analytic`.
+the cone, the curve turns between two of them (not at the tangent plane itself). This module
+never imports :mod:`.analytic`.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
-from itertools import pairwise
 from typing import Any
 
+from constructions.cone_cylinder.seen import Body, covered, pieces
 from drafting.core import geometry as g
-from drafting.core.geometry import Line, Point
+from drafting.core.geometry import Circle, Line, Point
 from drafting.dg.conics import divide_circle, french_curve
 from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj
 from drafting.dg.perspective import thales_circle
-from drafting.dg.solids import Standing, generator_seen
 from drafting.tools import provenance
 from drafting.tools.instruments import EXACT, Drafter, GivenValue, Pencil
 from drafting.tools.steps import LineClass, Step
@@ -49,8 +51,8 @@ TEXTS = {
     "the generator through Kₖ cuts the cone's base circle in Aₖ and Bₖ.",
     4: "The cone's generators SAₖ, SBₖ meet the cylinder's generator through Kₖ in the points of the curve; "
     "the listed ones read with the scale.",
-    5: "The curve through its points, plane after plane; seen where the generators through its points "
-    "are both seen.",
+    5: "The contours, cut where they enter and leave the other solid, and the curve through its points, "
+    "plane after plane; a part seen where no solid lies in front of it, else dashed.",
 }
 
 
@@ -60,18 +62,21 @@ def _sin(a: Line, b: Line) -> float:
 
 
 def _outline_cone(d: Drafter, frame: MongeFrame, S: Proj, O1: Proj, r1: GivenValue) -> Any:
-    """The cone's base circle and, in the plan, its outline; returns the circle and the ends of
-    the base in the elevation (the contour generators from S″ are drawn in step 5)."""
+    """The cone's base circle and, in the plan, the feet of its outline's tangents from S′ (none
+    when S′ lies over the base); returns the circle, the ends of the base in the elevation and
+    those feet (the contour generators are drawn in step 5, with their visibility)."""
     c1 = d.compass(O1.plan, r1, C.GIVEN)
     gl = frame.ground_elev
     b1, b2 = d.lay_off(gl, O1.elev, r1, sign=-1.0), d.lay_off(gl, O1.elev, r1)
     d.segment(b1, b2, C.GIVEN)
+    feet: list[Point] = []
     if g.distance(S.plan, O1.plan) > c1.radius:  # the apex's plan outside the base: the tangents
         thales, _ = thales_circle(d, S.plan, O1.plan)
         for sign in (1.0, -1.0):
-            t = d.intersect(thales, c1, side_of=(Line(S.plan, O1.plan), _beside(S.plan, O1.plan, sign)))
-            d.segment(S.plan, t, C.GIVEN)
-    return c1, (b1, b2)
+            feet.append(
+                d.intersect(thales, c1, side_of=(Line(S.plan, O1.plan), _beside(S.plan, O1.plan, sign)))
+            )
+    return c1, (b1, b2), feet
 
 
 def _beside(p: Point, q: Point, sign: float) -> Point:
@@ -81,24 +86,23 @@ def _beside(p: Point, q: Point, sign: float) -> Point:
 
 
 def _outline_cylinder(d: Drafter, frame: MongeFrame, O2: Proj, G: Proj, r2: GivenValue) -> Any:
-    """The cylinder's circles and plan outline, its base and top in the elevation; returns the base
-    circle and the ends of the base and the top in the elevation (the contours: step 5)."""
+    """The cylinder's circles, its base and top in the elevation; returns the base and top circles,
+    the ends of the base and the top in the elevation and the plan's contour generators (their feet
+    and tops; drawn in step 5, with their visibility)."""
     c2 = d.compass(O2.plan, r2, C.GIVEN)
-    d.compass(G.plan, r2, C.GIVEN)
+    c3 = d.compass(G.plan, r2, C.GIVEN)
     axis = d.line_through(O2.plan, G.plan)
     ends = {}
     for P in (O2.plan, G.plan):
         perp = d.perpendicular(axis, P, C.CONSTRUCTION, draw=False)
         ends[P] = (d.lay_off(perp, P, r2), d.lay_off(perp, P, r2, sign=-1.0))
-    for k in range(2):
-        d.segment(ends[O2.plan][k], ends[G.plan][k], C.GIVEN)
     gl = frame.ground_elev
     top = d.parallel(gl, G.elev, C.CONSTRUCTION, draw=False)
     b = (d.lay_off(gl, O2.elev, r2, sign=-1.0), d.lay_off(gl, O2.elev, r2))
     t = (d.lay_off(top, G.elev, r2, sign=-1.0), d.lay_off(top, G.elev, r2))
     d.segment(*b, C.GIVEN)
     d.segment(*t, C.GIVEN)
-    return c2, b, t
+    return c2, c3, b, t, [(ends[O2.plan][k], ends[G.plan][k]) for k in range(2)]
 
 
 def draft(
@@ -125,8 +129,8 @@ def draft(
     O2 = frame.place(d, (O2_[0], O2_[1], 0.0), "O₂", source=provenance.point("O2[0]", "O2[1]", "0"))
     G = frame.place(d, G_, "G")  # type: ignore[arg-type]
     r1, r2 = GivenValue(r1_ / s, "r1"), GivenValue(r2_ / s, "r2")
-    c1, cone_ends = _outline_cone(d, frame, S, O1, r1)
-    c2, cyl_base, cyl_top = _outline_cylinder(d, frame, O2, G, r2)
+    c1, cone_ends, cone_feet = _outline_cone(d, frame, S, O1, r1)
+    c2, top_circle, cyl_base, cyl_top, cyl_lines = _outline_cylinder(d, frame, O2, G, r2)
     steps.append(d.step(1, TEXTS[1]))
 
     # -- 2: the line l through S parallel to the generators, and its trace T --------------------------
@@ -190,51 +194,52 @@ def draft(
                 d.mark(pts[key].elev, f"{key}″", C.CONSTRUCTION)
                 results[f"P{key}"] = list(frame.read_xyz(d, f"P{key}", pts[key], origin))
 
-    # the cone's contour generators in the elevation (through its base's ends in Y) meet the
-    # cylinder where the planes through l and them cut it
+    # the contour generators, plan and elevation, cut where they enter and leave the other solid
+    # (by the planes through l and them): the cone's from their feet on its base circle to S,
+    # the cylinder's from their feet on its base circle to the top
     level1 = d.parallel(frame.ground_plan, O1.plan, C.CONSTRUCTION, draw=False)
-    cone_contours: list[tuple[Proj, Proj, list[Proj]]] = []
+    ctx = (T1, axis_plan, axis_elev, top)
+    cone_gens: dict[str, list[tuple[Proj, Proj, list[Proj]]]] = {PLAN: [], ELEVATION: []}
     for end, sign in zip(cone_ends, (-1.0, 1.0), strict=True):
-        foot = d.intersect(level1, c1, nearest_to=O1.plan.moved(sign * 10.0 * r1_ / s, 0.0))
-        Bc = Proj(foot, end)
-        cone = (
-            d.line_through(S.plan, Bc.plan, C.CONSTRUCTION, draw=False),
-            d.line_through(S.elev, Bc.elev, draw=False),
-        )
-        cuts: list[Proj] = []
-        trace = d.line_through(T1, Bc.plan, C.AUXILIARY)
-        if abs(trace.side(O2.plan)) < c2.radius:  # a look: the plane cuts the cylinder
-            far = 4.0 * (g.distance(T1, O2.plan) + c2.radius)
-            for at in (trace.at(-far), trace.at(far)):
-                root = d.intersect(trace, c2, nearest_to=at, cls=C.CONSTRUCTION)
-                Rp = Proj(root, frame.to_elev(d, root, frame.ground_elev))
-                cyl = (
-                    d.parallel(axis_plan, Rp.plan, C.CONSTRUCTION, draw=False),
-                    d.parallel(axis_elev, Rp.elev, C.CONSTRUCTION, draw=False),
-                )
-                Pc = _meet(d, frame, cone, cyl)
-                if -1e-9 <= frame.ground_elev.side(Pc.elev) <= top + 1e-9:
-                    d.mark(Pc.elev, None, C.CONSTRUCTION)
-                    cuts.append(Pc)
-        cone_contours.append((Bc, S, cuts))
-    cyl_contours: list[tuple[Proj, Proj, list[Proj]]] = []
+        f1 = d.intersect(level1, c1, nearest_to=O1.plan.moved(sign * 10.0 * r1_ / s, 0.0))
+        Bc = Proj(f1, end)
+        cone_gens[ELEVATION].append((Bc, S, _cone_cuts(d, frame, S, Bc, c2, ctx)))
+    for f1 in cone_feet:
+        Bc = Proj(f1, frame.to_elev(d, f1, frame.ground_elev))
+        cone_gens[PLAN].append((Bc, S, _cone_cuts(d, frame, S, Bc, c2, ctx)))
+    top_line = d.parallel(frame.ground_elev, G.elev, C.CONSTRUCTION, draw=False)
+    cyl_gens: dict[str, list[tuple[Proj, Proj, list[Proj]]]] = {PLAN: [], ELEVATION: []}
     for i, k in enumerate((0, n // 2)):
         bottom = Proj(K[k], cyl_base[i])
-        # the top of that generator in the plan, for the look only: K′ moved as O₂′ to G′
-        up = Proj(K[k].moved(G.plan.x - O2.plan.x, G.plan.y - O2.plan.y), cyl_top[i])
-        cyl_contours.append((bottom, up, [pts[f"{k}{tag}"] for tag in "ab" if f"{k}{tag}" in pts]))
+        # the top of that generator in the plan: its top's recall line on the parallel to the axis
+        up = Proj(
+            frame.to_plan(d, cyl_top[i], d.parallel(axis_plan, K[k], C.CONSTRUCTION, draw=False)), cyl_top[i]
+        )
+        cyl_gens[ELEVATION].append((bottom, up, [pts[f"{k}{tag}"] for tag in "ab" if f"{k}{tag}" in pts]))
+    for f1, f2 in cyl_lines:
+        bottom = Proj(f1, frame.to_elev(d, f1, frame.ground_elev))
+        up = Proj(f2, frame.to_elev(d, f2, top_line))
+        cyl_gens[PLAN].append((bottom, up, _cyl_cuts(d, frame, S, bottom, c1, ctx)))
     steps.append(d.step(4, TEXTS[4]))
 
     # -- 5: the contours and the curve with their visibility ---------------------------------------------
-    cone_solid = Standing(O1, c1.radius, apex=S)
-    cyl_solid = Standing(O2, c2.radius, top=G)
-    for contours, other in ((cone_contours, cyl_solid), (cyl_contours, cone_solid)):
-        for bottom, up, cuts in contours:
-            _contour(d, frame, bottom, up, cuts, other)
+    cone_body = Body(O1, c1, apex=S)
+    cyl_body = Body(O2, c2, top=G)
+    outlines = {  # each solid's outline in each view: what another line may pass behind
+        (PLAN, "cone"): [c1, *((S.plan, f) for f in cone_feet)],
+        (PLAN, "cyl"): [c2, top_circle, *cyl_lines],
+        (ELEVATION, "cone"): [(S.elev, e) for e in cone_ends],
+        (ELEVATION, "cyl"): [*zip(cyl_base, cyl_top, strict=True), cyl_top],
+    }
     for view in (PLAN, ELEVATION):
+        for low, high, cuts in cone_gens[view]:
+            pieces(d, frame, view, low, high, cuts, outlines[(view, "cyl")], cyl_body, cone_body)
+        for low, high, cuts in cyl_gens[view]:
+            pieces(d, frame, view, low, high, cuts, outlines[(view, "cone")], cone_body, cyl_body)
+    for view in (PLAN, ELEVATION):
+        # a point of the curve is seen where neither solid lies in front of it (drafted)
         seen = {
-            key: generator_seen(frame, O1, feet[key][0], S, view)
-            and generator_seen(frame, O2, feet[key][1], P, view)
+            key: not (covered(d, frame, view, P, cone_body) or covered(d, frame, view, P, cyl_body))
             for key, P in pts.items()
         }
         for run, closed in curve_runs(n, roots, pts):
@@ -250,32 +255,64 @@ def draft(
     return tuple(steps), results
 
 
-def _contour(
-    d: Drafter, frame: MongeFrame, bottom: Proj, up: Proj, cuts: list[Proj], other: Standing
-) -> None:
-    """A contour generator of the elevation from ``bottom`` to ``up``, cut at its points of the
-    curve: the parts inside the other solid left out, those it hides dashed (a look)."""
-    h0, h1 = (frame.ground_elev.side(P.elev) for P in (bottom, up))
-    ends = [bottom, *sorted(cuts, key=lambda P: frame.ground_elev.side(P.elev)), up]
-    for u, w in pairwise(ends):
-        f = ((frame.ground_elev.side(u.elev) + frame.ground_elev.side(w.elev)) / 2 - h0) / (h1 - h0)
-        mid = Proj(
-            Point(
-                bottom.plan.x + f * (up.plan.x - bottom.plan.x),
-                bottom.plan.y + f * (up.plan.y - bottom.plan.y),
-                PLAN,
-            ),
-            Point(
-                bottom.elev.x + f * (up.elev.x - bottom.elev.x),
-                bottom.elev.y + f * (up.elev.y - bottom.elev.y),
-                ELEVATION,
-            ),
-        )
-        if g.distance(u.elev, w.elev) <= 1e-9 * max(1.0, g.distance(bottom.elev, up.elev)) or other.contains(
-            frame, mid
-        ):
-            continue
-        d.segment(u.elev, w.elev, C.HIDDEN if other.hides(frame, mid) else C.GIVEN)
+def _cone_cuts(
+    d: Drafter, frame: MongeFrame, S: Proj, foot: Proj, c2: Circle, ctx: tuple[Point, Line, Line, float]
+) -> list[Proj]:
+    """Where the cone's generator from ``foot`` to S meets the cylinder: the plane through l and it
+    (trace T′foot′) cuts the cylinder's base circle in two points, whose generators meet it."""
+    T1, axis_plan, axis_elev, top = ctx
+    cone = (
+        d.line_through(S.plan, foot.plan, C.CONSTRUCTION, draw=False),
+        d.line_through(S.elev, foot.elev, draw=False),
+    )
+    cuts: list[Proj] = []
+    trace = d.line_through(T1, foot.plan, C.AUXILIARY)
+    if abs(trace.side(c2.center)) < c2.radius:  # a look: the plane cuts the cylinder
+        far = 4.0 * (g.distance(T1, c2.center) + c2.radius)
+        for at in (trace.at(-far), trace.at(far)):
+            root = d.intersect(trace, c2, nearest_to=at, cls=C.CONSTRUCTION)
+            Rp = Proj(root, frame.to_elev(d, root, frame.ground_elev))
+            cyl = (
+                d.parallel(axis_plan, Rp.plan, C.CONSTRUCTION, draw=False),
+                d.parallel(axis_elev, Rp.elev, C.CONSTRUCTION, draw=False),
+            )
+            Pc = _meet(d, frame, cone, cyl)
+            z = frame.ground_elev.side(Pc.elev)
+            if -1e-9 <= z <= min(top, frame.ground_elev.side(S.elev)) + 1e-9:
+                d.mark(Pc.plan, None, C.CONSTRUCTION)
+                d.mark(Pc.elev, None, C.CONSTRUCTION)
+                cuts.append(Pc)
+    return cuts
+
+
+def _cyl_cuts(
+    d: Drafter, frame: MongeFrame, S: Proj, foot: Proj, c1: Circle, ctx: tuple[Point, Line, Line, float]
+) -> list[Proj]:
+    """Where the cylinder's generator from ``foot`` meets the cone: the plane through l and it
+    (trace T′foot′) cuts the cone's base circle in two points, whose generators meet it."""
+    T1, axis_plan, axis_elev, top = ctx
+    cyl = (
+        d.parallel(axis_plan, foot.plan, C.CONSTRUCTION, draw=False),
+        d.parallel(axis_elev, foot.elev, C.CONSTRUCTION, draw=False),
+    )
+    cuts: list[Proj] = []
+    trace = d.line_through(T1, foot.plan, C.AUXILIARY)
+    if abs(trace.side(c1.center)) < c1.radius:  # a look: the plane cuts the cone
+        far = 4.0 * (g.distance(T1, c1.center) + c1.radius)
+        for at in (trace.at(-far), trace.at(far)):
+            root = d.intersect(trace, c1, nearest_to=at, cls=C.CONSTRUCTION)
+            Ap = Proj(root, frame.to_elev(d, root, frame.ground_elev))
+            cone = (
+                d.line_through(S.plan, Ap.plan, C.CONSTRUCTION, draw=False),
+                d.line_through(S.elev, Ap.elev, draw=False),
+            )
+            Pc = _meet(d, frame, cone, cyl)
+            z = frame.ground_elev.side(Pc.elev)
+            if -1e-9 <= z <= min(top, frame.ground_elev.side(S.elev)) + 1e-9:
+                d.mark(Pc.plan, None, C.CONSTRUCTION)
+                d.mark(Pc.elev, None, C.CONSTRUCTION)
+                cuts.append(Pc)
+    return cuts
 
 
 def _meet(d: Drafter, frame: MongeFrame, cone: tuple[Line, Line], cyl: tuple[Line, Line]) -> Proj:

@@ -198,8 +198,11 @@ def _marker_rect(x: float, y: float) -> Rect:
 _MARKER_R = 3.0
 
 
-def layout_plate(plate: Plate) -> Placement:
-    """Place tables, notes and labels for ``plate`` (all its steps)."""
+def layout_plate(plate: Plate, labels: bool = True) -> Placement:
+    """Place tables, notes and labels for ``plate`` (all its steps). ``labels=False``: the tables
+    and notes only (where a caller looks for room for one more table: the labels are placed
+    after the tables, round them, in the plate's own layout); no label, the step numbers where
+    the plate has them, no detail view."""
     area = plate.area
     sheet = plate.sheet
     elements = [e for s in plate.steps for e in s.elements]
@@ -245,6 +248,8 @@ def layout_plate(plate: Plate) -> Placement:
     if notes is not None:
         keep.append(notes)
     obstacles.keep_out = tuple(keep)
+    if not labels:
+        return Placement({}, tuple(tables), notes, tuple(keep), (), plate.step_numbers, ())
     frame_box = sheet.frame.inset(1.0)
     markers = plate.step_numbers
     details: tuple[DetailPlan, ...] = ()
