@@ -19,12 +19,12 @@ outside the other solid, seen or hidden as :func:`covered` finds at a point of i
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
 from itertools import pairwise
 
 from drafting.core import geometry as g
 from drafting.core.errors import Parallel
 from drafting.core.geometry import Circle, Line, Point
+from drafting.core.record import record
 from drafting.dg.monge import ELEVATION, PLAN, MongeFrame, Proj
 from drafting.tools.instruments import Drafter
 from drafting.tools.steps import LineClass
@@ -34,7 +34,7 @@ C = LineClass
 __all__ = ["Body", "covered", "pieces"]
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class Body:
     """A cone (``apex``) or an oblique cylinder (``top``, the centre of its top circle) standing
     on the circle ``base`` of the ground (its plan; ``O`` its centre by plan and elevation)."""

@@ -24,11 +24,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 
 from constructions.developments.net_layout import choose, circle_at, placed_copy
 from drafting.core import geometry as g
 from drafting.core.geometry import Line, Point
+from drafting.core.record import record
 from drafting.dg.conics import curve_spans, french_curve
 from drafting.dg.developments import glue_tab, tab_outline
 from drafting.dg.visibility import has_area, inside
@@ -188,7 +188,7 @@ def _samples(corners: tuple[Point, Point, Point, Point]) -> list[Point]:
     return out
 
 
-@dataclass(frozen=True, slots=True)
+@record
 class NetLines:
     """How close_net wants the lateral surface's boundary drawn: each span of the base line
     D[i]D[i + 1] and of the cut line E[i]E[i + 1] a cut (``RESULT``) or a fold (``FOLD``: a hinge
