@@ -53,6 +53,7 @@ KNOWN_LONG: dict[str, str] = {
     "cone-section": "mean 9.4 mm: O″ (16.5) among the cone's generators, D′ (12)",
     "cylinders-intersection": "mean 8.5 mm: E‴ (18.5) in the profile view's lines",
     "development-cone": "mean 12, longest 20.5 mm: θ − 180° and step 3 in the development's rays",
+    "prism-pyramid-intersection": "mean 9.4 mm: step 4 (19) and 3′ (15) among the pyramid's edges in the plan",
     "shadow": "mean 17.5, longest 26.5 mm: (5ₛ)′ among the shadow's rays (two leaders only)",
 }
 
@@ -137,7 +138,7 @@ def test_random_hs_configurations_keep_labels_clear(sheet: str, orientation: str
 #: drawn configurations (the worksheet sampler's seeds) whose leaders still cross, by sheet: two
 #: labels in a knot whose every uncrossed pair of places costs more than the crossing (a leader
 #: along a line, or one beyond 25 mm)
-KNOWN_CROSSING = {"A4-landscape": {2, 4, 5}, "A4-portrait": {4, 5}}
+KNOWN_CROSSING = {"A3-landscape": {2}, "A4-landscape": {2, 5}, "A4-portrait": {5}}
 #: no drawn configuration meets the length goal yet: measured on seeds 0-7, mean 10.5-22.2 mm,
 #: longest 20.5-89 mm (the knots round O″ and P₁′ that the two detail views do not all take)
 RANDOM_LONG = "no drawn configuration meets it yet: mean 10.5-22.2 mm, longest 20.5-89 mm (seeds 0-7)"

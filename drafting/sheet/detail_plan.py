@@ -11,10 +11,10 @@ mark, a thin circle and its letter, which is placed like a label.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 
 from drafting.core.geometry import Point
-from drafting.core.record import record
+from drafting.core.record import record, replace
 from drafting.sheet import Rect
 from drafting.sheet.details import MAX_DETAILS, Detail, enlarge, find_details
 from drafting.sheet.labels import POINT_MARK, LabelRequest, Obstacles, PlacedLabel, circle_label, point_label
@@ -27,6 +27,8 @@ MARKER_H = 6.0
 MARKER_LEAD = 10.0
 #: mm a label box keeps inside a detail's circle
 INSIDE = 0.8
+#: the details' letters, in order
+LETTERS = "ABCDEFGH"
 
 
 @record
@@ -75,9 +77,12 @@ def plan_details(
     polylines: Sequence[Sequence[tuple[float, float]]],
     keep_out: Sequence[Rect],
     most: int = MAX_DETAILS,
+    needs: Mapping[str, float] | None = None,
 ) -> Planned:
-    """The plate's details (:func:`drafting.sheet.details.find_details`, ``most`` of them at most) and
-    what moves into them."""
+    """The plate's details (:func:`drafting.sheet.details.find_details`, ``most`` of them at most,
+    the crowds of ``needs`` first) and what moves into them; a detail that takes no label and no
+    step number (its enlarged line work leaves none of them room) is not drawn, and the letters
+    run on without it."""
     from drafting.sheet.markers import marker_lead, marker_leader
     from drafting.sheet.placer import place
 
@@ -87,14 +92,14 @@ def plan_details(
     points = [(e.label, e.shape.x, e.shape.y) for e in elements if e.label and isinstance(e.shape, Point)]
     points += [(f"step {mk.step}", *a) for mk in markers if (a := _anchor(mk)) is not None]
     room = plate.sheet.frame.inset(3.0)
-    details = find_details(points, polylines, room, keep_out, most)
+    details = find_details(points, polylines, room, keep_out, most, needs)
     if not details:
         return Planned((), tuple(requests), markers, (), ())
     area = plate.area
     by_id = {e.id: e for e in elements}
     moved: set[str] = set()
     moved_markers: set[int] = set()
-    plans = []
+    plans: list[DetailPlan] = []
     for d in details:
         lines = []
         polys: list[list[tuple[float, float]]] = []
@@ -197,7 +202,12 @@ def plan_details(
         moved -= {r.id for r in lreqs} - {
             lab.id for lab in labels
         }  # no clear room in the detail: on the view
-        plans.append(DetailPlan(d, tuple(labels), dmarkers, tuple(lines)))
+        if not labels and not dmarkers:
+            continue  # it takes nothing: not drawn
+        plans.append(
+            DetailPlan(replace(d, letter=LETTERS[len(plans)]), tuple(labels), dmarkers, tuple(lines))
+        )
+    details = [pl.detail for pl in plans]
     view_requests = [r for r in requests if r.id not in moved]
     marks: list[tuple[tuple[float, float], ...]] = []
     for d in details:
@@ -261,6 +271,10 @@ def _apart(
     return out
 
 
+#: a layout: (its details, the view's step numbers, its labels, its keep-out rectangles)
+Laid = tuple[tuple[DetailPlan, ...], tuple[StepMarker, ...], list[PlacedLabel], list[Rect]]
+
+
 def with_details(
     plate: Plate,
     elements: Sequence[Element],
@@ -270,40 +284,159 @@ def with_details(
     obstacles: Obstacles,
     frame_box: Rect,
     marker_rect: Callable[[float, float], Rect],
-) -> tuple[tuple[DetailPlan, ...], tuple[StepMarker, ...], list[PlacedLabel], list[Rect]] | None:
+) -> Laid:
     """The view's labels placed with the plate's detail views: (details, the view's step numbers,
-    its labels, its keep-out rectangles), or ``None`` when the plate takes no detail.
+    its labels, its keep-out rectangles); no details where no points crowd.
 
-    Details are kept only where every label of the view stays clear of line work, or where the
-    view without them does no better; else one detail fewer is tried. ``obstacles`` are the
-    view's line work and keep-outs without details; ``marker_rect`` a step number's keep-out."""
+    First the details go where points crowd (:func:`drafting.sheet.details.find_details`). A
+    layout short of issue 24's goals (:func:`meets_goals`) is weighed (:func:`quality`) against
+    the layout without details, the details where that layout's labels fare worst
+    (:func:`needs`), and fewer details, each by a quick search; the plate takes the one that
+    fares best, details where they do as well. Every layout shares the view's line work and the
+    labels' scans over it (:class:`drafting.sheet.labels.Layered`,
+    :class:`drafting.sheet.places.Places`). ``obstacles`` are the view's line work and keep-outs
+    without details (unused: the layouts build their own); ``marker_rect`` a step number's
+    keep-out."""
     from drafting.sheet.markers import place_together
 
     markers = plate.step_numbers
-    most = MAX_DETAILS
-    while most > 0:
-        planned = plan_details(
-            plate,
-            elements,
-            requests,
-            view_lines,
-            [*furniture, *(marker_rect(m.x, m.y) for m in markers)],
-            most,
+    from drafting.sheet.places import Places
+
+    base = Obstacles(view_lines)  # the view's line work, shared by every layout tried
+    shared = Places()  # and the labels' scans over it
+    m_keep = [*furniture, *(marker_rect(m.x, m.y) for m in markers)]
+
+    Got = tuple[list[PlacedLabel], tuple[StepMarker, ...]]
+
+    def lay(planned: Planned | None, hold: list[Callable[[], Got]] | None = None) -> Got:
+        if planned is None:
+            return place_together(
+                requests, markers, (), furniture, frame_box, base=base, resume=hold, places=shared
+            )
+        return place_together(
+            planned.requests,
+            planned.markers,
+            [list(c) for c in planned.lines],
+            [*furniture, *planned.keep_out],
+            frame_box,
+            base=base,
+            resume=hold,
+            places=shared,
         )
-        if not planned.plans:
-            return None
-        d_furniture = [*furniture, *planned.keep_out]
-        d_lines = [*view_lines, *(list(c) for c in planned.lines)]
-        d_placed, d_markers = place_together(
-            planned.requests, planned.markers, d_lines, d_furniture, frame_box
-        )
-        d_keep = [*d_furniture, *(marker_rect(m.x, m.y) for m in d_markers)]
-        if all(p.clear for p in d_placed):
-            return planned.plans, d_markers, d_placed, d_keep
-        if most == 1:
-            bare, b_markers = place_together(requests, markers, view_lines, furniture, frame_box)
-            if not all(p.clear for p in bare):
-                return planned.plans, d_markers, d_placed, d_keep
-            return (), b_markers, bare, [*furniture, *(marker_rect(m.x, m.y) for m in b_markers)]
-        most = len(planned.plans) - 1
-    return None
+
+    def result(planned: Planned | None, got: Got) -> Laid:
+        placed, d_markers = got
+        plans = planned.plans if planned is not None else ()
+        keep = [*furniture, *(planned.keep_out if planned is not None else ())]
+        return plans, d_markers, placed, [*keep, *(marker_rect(m.x, m.y) for m in d_markers)]
+
+    # the details where points crowd, as many as find room (and fewer while one takes nothing),
+    # by a quick search first
+    first = plan_details(plate, elements, requests, view_lines, m_keep, MAX_DETAILS)
+    if not first.plans:
+        return result(None, lay(None))
+    go_on: list[Callable[[], Got]] = []
+    got = lay(first, go_on)
+    if meets_goals(got[0], got[1], first.plans, slack=EXPLORE_SLACK):
+        return result(first, go_on[0]())
+    # short of the goals: the layout without details, the details where its labels fare worst,
+    # fewer details, each weighed by a quick search; the best is searched in full
+    options: list[tuple[tuple[float, ...], Planned | None, Callable[[], Got]]] = [
+        (quality(got[0], got[1], first.plans), first, go_on[0])
+    ]
+    hold: list[Callable[[], Got]] = []
+    bare = lay(None, hold)
+    options.append((quality(bare[0], bare[1], ()), None, hold[0]))
+    need = needs(elements, *bare)
+    tried = {tuple(pl.detail for pl in first.plans)}
+    for by, most in ((need, MAX_DETAILS), (need, MAX_DETAILS - 1), (None, MAX_DETAILS - 1)):
+        if most < 1:
+            continue
+        planned = plan_details(plate, elements, requests, view_lines, m_keep, most, by)
+        chosen = tuple(pl.detail for pl in planned.plans)
+        if not planned.plans or chosen in tried:
+            continue
+        tried.add(chosen)
+        hold = []
+        quick = lay(planned, hold)
+        options.append((quality(quick[0], quick[1], planned.plans), planned, hold[0]))
+    # the least quality wins; between equals, details rather than none, then the first tried
+    k = min(range(len(options)), key=lambda k: (options[k][0], options[k][1] is None, k))
+    return result(options[k][1], options[k][2]())
+
+
+#: a leader's length (mm) that costs nothing in :func:`quality` and :func:`needs`: a label's
+#: leader starts there (:data:`drafting.sheet.labels.LEADER_FROM`)
+FREE_LEADER = 6.0
+#: issue 24's longest leader and mean leader (mm)
+LONG_LEADER = 25.0
+MEAN_LEADER = 8.0
+#: a first layout whose mean leader misses the goal by no more than this (mm), and which meets
+#: the others, is kept without weighing others (they cost two to three times the layout): the
+#: search for other details is spent where a plate is plainly short
+EXPLORE_SLACK = 1.0
+
+
+def _leaders(
+    labels: Sequence[PlacedLabel], markers: Sequence[StepMarker], plans: Sequence[DetailPlan]
+) -> list[tuple[tuple[float, float], tuple[float, float]]]:
+    out = [p.leader for p in labels if p.leader is not None]
+    out += [m.leader for m in markers if m.leader is not None]
+    for pl in plans:
+        out += [p.leader for p in pl.labels if p.leader is not None]
+        out += [m.leader for m in pl.markers if m.leader is not None]
+    return out
+
+
+def quality(
+    labels: Sequence[PlacedLabel], markers: Sequence[StepMarker], plans: Sequence[DetailPlan]
+) -> tuple[float, ...]:
+    """How a layout fares, lower better, compared in order: labels touching line work, leaders
+    that cross, leaders longer than :data:`LONG_LEADER`, and the leaders' total length beyond
+    :data:`FREE_LEADER` each (mm, to 0.1: the mean leader's goal)."""
+    from drafting.sheet.places import cross
+
+    segs = _leaders(labels, markers, plans)
+    lengths = [math.dist(*s) for s in segs]
+    crossings = sum(1 for i, s in enumerate(segs) for t in segs[i + 1 :] if cross(s, t))
+    return (
+        float(sum(1 for p in labels if not p.clear)),
+        float(crossings),
+        float(sum(1 for x in lengths if x > LONG_LEADER)),
+        round(sum(max(0.0, x - FREE_LEADER) for x in lengths), 1),
+    )
+
+
+def meets_goals(
+    labels: Sequence[PlacedLabel],
+    markers: Sequence[StepMarker],
+    plans: Sequence[DetailPlan],
+    slack: float = 0.0,
+) -> bool:
+    """Whether a layout meets issue 24's goals that :func:`quality` weighs: every label clear of
+    line work, no two leaders crossing, none longer than :data:`LONG_LEADER`, the mean leader at
+    most :data:`MEAN_LEADER` mm (and ``slack`` mm more)."""
+    key = quality(labels, markers, plans)
+    lengths = [math.dist(*s) for s in _leaders(labels, markers, plans)]
+    mean = sum(lengths) / len(lengths) if lengths else 0.0
+    return key[:3] == (0.0, 0.0, 0.0) and mean <= MEAN_LEADER + slack
+
+
+def needs(
+    elements: Sequence[Element], labels: Sequence[PlacedLabel], markers: Sequence[StepMarker]
+) -> dict[str, float]:
+    """How badly each labelled point's label (and each step number) fares on the view without
+    details, by the names :func:`plan_details` gives the points: its leader's length beyond
+    :data:`FREE_LEADER` mm, a label touching line work as a leader of 50 mm."""
+    by_id = {e.id: e for e in elements}
+    out: dict[str, float] = {}
+    for p in labels:
+        el = by_id.get(p.id)
+        if el is None or not el.label or not isinstance(el.shape, Point):
+            continue
+        n = max(0.0, math.dist(*p.leader) - FREE_LEADER) if p.leader is not None else 0.0
+        out[el.label] = n + (0.0 if p.clear else 50.0)
+    for m in markers:
+        if m.leader is not None:
+            out[f"step {m.step}"] = max(0.0, math.dist(*m.leader) - FREE_LEADER)
+    return out

@@ -3,7 +3,8 @@ is too dense for its labels, the region is encircled on the view by a thin conti
 with a capital letter, and drawn enlarged, ``A (5:1)``, in clear sheet space.
 
 :func:`find_details` looks for a crowd: a labelled point (or a step number's element) with
-:data:`CROWD` or more others within :data:`CROWD_MM` mm on the sheet. The region is the circle
+:data:`CROWD` or more others within :data:`CROWD_MM` mm on the sheet; given ``needs`` (how badly
+each point's label fares on the view without details), the crowd whose labels fare worst first. The region is the circle
 round them, the scale the smallest of :data:`SCALES` that sets its closest two points
 :data:`SPREAD_MM` mm apart (the largest when none does), lowered while the enlarged circle
 finds no room; the room is the nearest place to the region, inside the frame, where no line of
@@ -17,7 +18,7 @@ from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 from drafting.core.geometry import Arc, Circle, Ellipse, Line, Point, Polyline, Ray, Segment, Shape
 from drafting.core.record import record
@@ -140,11 +141,14 @@ def find_details(
     frame: Rect,
     keep_out: Sequence[Rect],
     most: int = MAX_DETAILS,
+    needs: Mapping[str, float] | None = None,
 ) -> list[Detail]:
     """The detail views a plate needs (see the module docstring), ``most`` of them at most:
     ``points`` are the labelled points and step numbers' elements (name, x, y) on the sheet,
     ``polylines`` the view's line work, ``frame`` where details may go, ``keep_out`` what they
-    keep clear of."""
+    keep clear of. ``needs``, by point name, how badly its label fares on the view without
+    details (its leader's length beyond the shortest, :func:`drafting.sheet.detail_plan.needs`):
+    the crowd whose labels fare worst is taken first, a crowd whose labels all fare well last."""
     pts = sorted(points, key=lambda p: (p[1], p[2], p[0]))
     if not any(sum(1 for q in pts if math.hypot(q[1] - p[1], q[2] - p[2]) <= CROWD_MM) > CROWD for p in pts):
         return []  # no crowd: the line work need not be indexed
@@ -153,7 +157,7 @@ def find_details(
     taken: set[int] = set()
     out: list[Detail] = []
     for letter in "ABCDEFGH"[:most]:
-        best: tuple[int, float, int] | None = None
+        best: tuple[float, int, float, int] | None = None
         for i, (_, x, y) in enumerate(pts):
             if i in taken:
                 continue
@@ -161,12 +165,13 @@ def find_details(
                 j for j, q in enumerate(pts) if j not in taken and math.hypot(q[1] - x, q[2] - y) <= CROWD_MM
             ]
             spread = sum(math.hypot(pts[j][1] - x, pts[j][2] - y) for j in near)
-            key = (len(near), -spread, -i)
+            need = round(sum(needs.get(pts[j][0], 0.0) for j in near), 3) if needs else 0.0
+            key = (need, len(near), -spread, -i)
             if len(near) > CROWD and (best is None or key > best):
                 best = key
         if best is None:
             break
-        i = -best[2]
+        i = -best[3]
         x, y = pts[i][1], pts[i][2]
         crowd = [
             j for j, q in enumerate(pts) if j not in taken and math.hypot(q[1] - x, q[2] - y) <= CROWD_MM

@@ -315,7 +315,13 @@ class Obstacles:
         self._segs: list[tuple[float, float, float, float]] = []
         self._boxes: list[tuple[float, float, float, float]] = []  # each segment's (x0, y0, x1, y1)
         self._grid: dict[tuple[int, int], list[int]] = {}
+        #: the same cells holding each segment's bounding box and ends (x0, y0, x1, y1, ax, ay,
+        #: bx, by), for "is this box clear?": no indexing in its loop
+        self._cells: dict[
+            tuple[int, int], list[tuple[float, float, float, float, float, float, float, float]]
+        ] = {}
         self._pending: list[Sequence[tuple[float, float]]] = list(polylines)
+        self._memo: dict[tuple[float, float, float, float], bool] = {}
 
     @classmethod
     def from_elements(
@@ -329,6 +335,7 @@ class Obstacles:
     def add_lines(self, polylines: Iterable[Sequence[tuple[float, float]]]) -> None:
         """Add strokes (indexed when the next query needs them)."""
         self._pending.extend(polylines)
+        self._memo.clear()
 
     def _index(self) -> None:
         polylines, self._pending = self._pending, []
@@ -344,8 +351,10 @@ class Obstacles:
                     (math.floor((ax + (bx - ax) * i / n) / c), math.floor((ay + (by - ay) * i / n) / c))
                     for i in range(n + 1)
                 }
+                item = (*boxes[k], ax, ay, bx, by)
                 for cell in cells:
                     grid.setdefault(cell, []).append(k)
+                    self._cells.setdefault(cell, []).append(item)
 
     def _near(self, b: tuple[float, float, float, float]) -> set[int]:
         if self._pending:
@@ -373,15 +382,18 @@ class Obstacles:
                 self._index()
             c = CELL
             m = r + c / 4
-            grid = self._grid
-            for i in range(math.floor((box[0] - m) / c), math.floor((box[2] + m) / c) + 1):
-                for j in range(math.floor((box[1] - m) / c), math.floor((box[3] + m) / c) + 1):
-                    for k in grid.get((i, j), ()):
-                        sx0, sy0, sx1, sy1 = boxes[k]
+            cells = self._cells
+            floor = math.floor
+            bx0, by0, bx1, by1 = box
+            for i in range(floor((bx0 - m) / c), floor((bx1 + m) / c) + 1):
+                for j in range(floor((by0 - m) / c), floor((by1 + m) / c) + 1):
+                    got = cells.get((i, j))
+                    if got is None:
+                        continue
+                    for sx0, sy0, sx1, sy1, ax, ay, bx, by in got:
                         if sx0 > x1 or sx1 < x0 or sy0 > y1 or sy1 < y0:
                             continue
-                        ax, ay, bx, by = segs[k]
-                        if seg_near_box(ax, ay, bx, by, box[0], box[1], box[2], box[3], r):
+                        if seg_near_box(ax, ay, bx, by, bx0, by0, bx1, by1, r):
                             return 1
             return 0
         n = 0
@@ -395,6 +407,14 @@ class Obstacles:
                 if stop_at and n >= stop_at:
                     break
         return n
+
+    def clear(self, box: tuple[float, float, float, float]) -> bool:
+        """``count(box, 1) == 0``, remembered: the layouts a plate tries (with details and
+        without, :class:`Layered`) ask it of the same candidate boxes again and again."""
+        got = self._memo.get(box)
+        if got is None:
+            got = self._memo[box] = self.count(box, 1) == 0
+        return got
 
     def segments_near(
         self, box: tuple[float, float, float, float], reach: float
@@ -412,6 +432,39 @@ class Obstacles:
     def hits(self, boxes: Sequence[tuple[float, float, float, float]]) -> list[int]:
         """For each box (x0, y0, x1, y1), how many stroke segments come within the reach of it."""
         return [self.count(b) for b in boxes]
+
+
+class Layered(Obstacles):
+    """Obstacles made of a shared ``base`` (a view's line work, asked by every layout a plate
+    tries) and strokes of its own (a detail's mark, a step number's fixed leader): the answers
+    are those of one :class:`Obstacles` holding the base's strokes and then its own, the base's
+    "is this box clear?" remembered across the layouts (:meth:`Obstacles.clear`)."""
+
+    def __init__(
+        self,
+        base: Obstacles,
+        polylines: Iterable[Sequence[tuple[float, float]]] = (),
+        keep_out: Iterable[Rect] = (),
+    ) -> None:
+        super().__init__(polylines, keep_out, base.reach)
+        self.base = base
+
+    def own_clear(self, box: tuple[float, float, float, float]) -> bool:
+        """Whether none of its own strokes (the base's aside) comes within reach of the box."""
+        return super().count(box, 1) == 0
+
+    def count(self, box: tuple[float, float, float, float], stop_at: int = 0) -> int:
+        if stop_at == 1:
+            return 1 if not self.base.clear(box) else super().count(box, 1)
+        n = self.base.count(box, stop_at)
+        if stop_at and n >= stop_at:
+            return n
+        return n + super().count(box, stop_at - n if stop_at else 0)
+
+    def segments_near(
+        self, box: tuple[float, float, float, float], reach: float
+    ) -> list[tuple[float, float, float, float]]:
+        return [*self.base.segments_near(box, reach), *super().segments_near(box, reach)]
 
 
 # --- placement -----------------------------------------------------------------------------

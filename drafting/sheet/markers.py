@@ -13,13 +13,17 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Callable, Iterable, Sequence
+from typing import TYPE_CHECKING
 
 from drafting.core.geometry import Point, Shape
 from drafting.sheet import (
     Rect,
 )
-from drafting.sheet.labels import BESIDE, LabelRequest, PlacedLabel
+from drafting.sheet.labels import BESIDE, LabelRequest, Obstacles, PlacedLabel
 from drafting.sheet.plate import StepMarker
+
+if TYPE_CHECKING:
+    from drafting.sheet.places import Places
 from drafting.tools.steps import Step
 
 Seg2 = tuple[tuple[float, float], tuple[float, float]]
@@ -131,30 +135,46 @@ def place_together(
     keep_out: Sequence[Rect],
     frame: Rect,
     height: float = MARKER_H,
+    base: Obstacles | None = None,
+    resume: list[Callable[[], tuple[list[PlacedLabel], tuple[StepMarker, ...]]]] | None = None,
+    places: Places | None = None,
 ) -> tuple[list[PlacedLabel], tuple[StepMarker, ...]]:
     """Labels and step numbers placed by one search (:func:`drafting.sheet.placer.place`) among
-    the line work ``lines``, clear of ``keep_out``, inside ``frame``: (the labels, the step
-    numbers). A step number with nowhere to stand (:attr:`StepMarker.anchors` empty) stays put
-    and is kept clear of."""
-    from drafting.sheet.labels import Obstacles
+    the line work ``lines`` (and ``base``'s, when given: a view's line work shared by several
+    layouts, :class:`drafting.sheet.labels.Layered`), clear of ``keep_out``, inside ``frame``:
+    (the labels, the step numbers). A step number with nowhere to stand
+    (:attr:`StepMarker.anchors` empty) stays put and is kept clear of. ``resume`` (a quick
+    search, resumed on demand), ``places``: as :func:`drafting.sheet.placer.place`'s."""
+    from drafting.sheet.labels import Layered
     from drafting.sheet.placer import place
 
     movable = [mk for mk in markers if mk.anchors]
     fixed = [mk for mk in markers if not mk.anchors]
     r = height / 2
     keep = [*keep_out, *(Rect(mk.x - r - 2.0, mk.y - r - 2.0, 2 * r + 4.0, 2 * r + 4.0) for mk in fixed)]
-    obstacles = Obstacles([*lines, *(list(mk.leader) for mk in fixed if mk.leader)], keep)
+    own = [*lines, *(list(mk.leader) for mk in fixed if mk.leader)]
+    obstacles = Obstacles(own, keep) if base is None else Layered(base, own, keep)
     mreqs = marker_requests(movable, height)
     lead = marker_lead(r)
+    hold: list[Callable[[], list[PlacedLabel]]] | None = [] if resume is not None else None
     placed = place(
         [*requests, *mreqs],
         obstacles,
         frame,
         fixed_leaders=[mk.leader for mk in fixed if mk.leader],
         leader_fns={q.id: lead for q in mreqs},
+        resume=hold,
+        places=places,
     )
-    labels = [p for p in placed if not p.id.startswith(PREFIX)]
-    return labels, placed_markers(placed, markers, height)
+
+    def split(got: list[PlacedLabel]) -> tuple[list[PlacedLabel], tuple[StepMarker, ...]]:
+        labels = [p for p in got if not p.id.startswith(PREFIX)]
+        return labels, placed_markers(got, markers, height)
+
+    if resume is not None and hold:
+        go_on = hold[0]
+        resume.append(lambda: split(go_on()))
+    return split(placed)
 
 
 def marker_lead(r: float) -> Callable[[float, float, tuple[float, float, float, float], float], Seg2 | None]:

@@ -47,6 +47,7 @@ from drafting.sheet.places import (
     Box4,
     Cand,
     LeaderFn,
+    Places,
     Seg,
     Stream,
     cross,
@@ -88,6 +89,8 @@ def place(
     leader_fn: LeaderFn | None = None,
     region: Callable[[Box4], bool] | None = None,
     leader_fns: Mapping[str, LeaderFn] | None = None,
+    resume: list[Callable[[], list[PlacedLabel]]] | None = None,
+    places: Places | None = None,
 ) -> list[PlacedLabel]:
     """Place every label (see the module docstring); the placed labels in a fixed order.
 
@@ -97,7 +100,12 @@ def place(
     leader of a candidate (default: :func:`drafting.sheet.labels.leader_for`, for labels); ``region``,
     when given, says which label boxes are allowed (a detail view's: those inside its circle);
     ``leader_fns``, by request id, the leaders of some requests (step numbers placed with the
-    labels: :func:`drafting.sheet.markers.place_together`).
+    labels: :func:`drafting.sheet.markers.place_together`); ``resume``, when given, makes the
+    search a quick one: without the last improvement and the swaps (a layout weighed against
+    others, :func:`drafting.sheet.detail_plan.with_details`), and appends to it a function that
+    goes on from there to the full search's placed labels;
+    ``places``: the labels' scans shared with other layouts on the same line work
+    (:class:`drafting.sheet.places.Places`, with :class:`drafting.sheet.labels.Layered` obstacles).
     """
     fixed = list(fixed)
     keep: list[Box4] = [(r.x, r.y, r.right, r.bottom) for r in obstacles.keep_out]
@@ -136,6 +144,8 @@ def place(
             own or fn,
             leaders or leader_fn is not None or own is not None,
             region,
+            places,
+            "marker" if own is not None else ("label" if fn is leader_for else ""),
         )
         cands = st.take(KEEP, BUDGET * max(1, len(req.anchors) // 8))
         if not cands:
@@ -278,57 +288,74 @@ def place(
     # a label a later one could not keep clear of moves in its turn, against all the others
     for i in range(n):
         legalise(i, [items[j][3][choice[j]] for j in range(n) if j != i])
-    # last, each label in turn, the dearest first, looks through all its places nearer than
-    # its own for one clear of line work that costs less against all the others (a shorter
-    # leader, a crossing undone): the search's candidate lists hold only the nearest few
-    for _ in range(IMPROVE_ROUNDS):
-        moved = False
-        order = sorted(range(n), key=lambda i: (-streams[i].cost(items[i][3][choice[i]]), i))
-        for i in order:
-            others = [items[j][3][choice[j]] for j in nbrs_all(i)]
-            better = improve(streams[i], items[i][3][choice[i]], others)
-            if better is not None:
-                grow(i, [better])
-                choice[i] = len(items[i][3]) - 1
-                moved = True
-        if not moved:
-            break
-    # leaders still crossing: the two labels swap places where that is clear and cheaper
-    for _ in range(SWAP_ROUNDS):
-        now = [items[i][3][choice[i]] for i in range(n)]
-        led = [(i, c.leader) for i, c in enumerate(now) if c.leader is not None]
-        pairs = [(i, j) for a, (i, li) in enumerate(led) for j, lj in led[a + 1 :] if cross(li, lj)]
-        if not pairs:
-            break
-        for i, j in pairs:
-            ci, cj = items[i][3][choice[i]], items[j][3][choice[j]]
-            rest = [items[k][3][choice[k]] for k in range(n) if k not in (i, j)]
-            pair = swapped(streams[i], ci, streams[j], cj, rest)
-            if pair is not None:
-                grow(i, [pair[0]])
-                choice[i] = len(items[i][3]) - 1
-                grow(j, [pair[1]])
-                choice[j] = len(items[j][3]) - 1
-    out: list[PlacedLabel] = []
-    for i, (req, w, h, cands) in enumerate(items):
-        c = cands[choice[i]]
-        b = c.box
-        clear = c.hits == 0
-        out.append(
-            PlacedLabel(
-                req.id,
-                req.text,
-                req.kind,
-                round(c.cx, 3),
-                round(c.cy, 3),
-                (round(b[0], 3), round(b[1], 3), round(w, 3), round(h, 3)),
-                req.height,
-                c.leader if leaders or (leader_fns and req.id in leader_fns) else None,
-                clear,
-                (round(c.ax, 3), round(c.ay, 3)),
+
+    def polish() -> None:
+        """The last improvement and the swaps (left out of a quick search until resumed)."""
+        # last, each label in turn, the dearest first, looks through all its places nearer
+        # than its own for one clear of line work that costs less against all the others (a
+        # shorter leader, a crossing undone): the search's candidate lists hold only the
+        # nearest few
+        for _ in range(IMPROVE_ROUNDS):
+            moved = False
+            order = sorted(range(n), key=lambda i: (-streams[i].cost(items[i][3][choice[i]]), i))
+            for i in order:
+                others = [items[j][3][choice[j]] for j in nbrs_all(i)]
+                better = improve(streams[i], items[i][3][choice[i]], others)
+                if better is not None:
+                    grow(i, [better])
+                    choice[i] = len(items[i][3]) - 1
+                    moved = True
+            if not moved:
+                break
+        # leaders still crossing: the two labels swap places where that is clear and cheaper
+        for _ in range(SWAP_ROUNDS):
+            now = [items[i][3][choice[i]] for i in range(n)]
+            led = [(i, c.leader) for i, c in enumerate(now) if c.leader is not None]
+            pairs = [(i, j) for a, (i, li) in enumerate(led) for j, lj in led[a + 1 :] if cross(li, lj)]
+            if not pairs:
+                break
+            for i, j in pairs:
+                ci, cj = items[i][3][choice[i]], items[j][3][choice[j]]
+                rest = [items[k][3][choice[k]] for k in range(n) if k not in (i, j)]
+                pair = swapped(streams[i], ci, streams[j], cj, rest)
+                if pair is not None:
+                    grow(i, [pair[0]])
+                    choice[i] = len(items[i][3]) - 1
+                    grow(j, [pair[1]])
+                    choice[j] = len(items[j][3]) - 1
+
+    def placed() -> list[PlacedLabel]:
+        out: list[PlacedLabel] = []
+        for i, (req, w, h, cands) in enumerate(items):
+            c = cands[choice[i]]
+            b = c.box
+            clear = c.hits == 0
+            out.append(
+                PlacedLabel(
+                    req.id,
+                    req.text,
+                    req.kind,
+                    round(c.cx, 3),
+                    round(c.cy, 3),
+                    (round(b[0], 3), round(b[1], 3), round(w, 3), round(h, 3)),
+                    req.height,
+                    c.leader if leaders or (leader_fns and req.id in leader_fns) else None,
+                    clear,
+                    (round(c.ax, 3), round(c.ay, 3)),
+                )
             )
-        )
-    return out
+        return out
+
+    if resume is None:
+        polish()
+        return placed()
+
+    def rest() -> list[PlacedLabel]:
+        polish()
+        return placed()
+
+    resume.append(rest)  # the search goes on from here when asked: the same as a full one
+    return placed()
 
 
 def _overlap(a: Box4, b: Box4) -> bool:

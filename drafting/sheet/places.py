@@ -155,6 +155,40 @@ def envelope(box: Box4, leader: Seg | None) -> Box4:
 #: the end of a candidate stream
 _END = object()
 
+#: A place of a label's scan before the layout's own limits: (pass, centre x, y, box, ring
+#: distance, anchor x, y, leader, its length, own cost but the fixed leaders' crossings)
+Raw = tuple[int, float, float, Box4, float, float, float, Seg | None, float, float]
+
+
+class Places:
+    """The places of labels' scans shared by the layouts a plate tries (with details and without,
+    :func:`drafting.sheet.detail_plan.with_details`): what does not depend on a layout (the
+    candidates in order, inside the frame, their leaders and own costs, whether the shared line
+    work touches them, :class:`drafting.sheet.labels.Layered`'s base) is found once per label
+    and replayed; each layout applies its own keep-outs, region and strokes
+    (:meth:`Stream._replay`), so that its stream is the one it would scan alone."""
+
+    def __init__(self) -> None:
+        self._scans: dict[tuple[object, ...], tuple[list[Raw], Iterator[Raw]]] = {}
+
+    def scan(self, key: tuple[object, ...], make: Callable[[], Iterator[Raw]]) -> Iterator[Raw]:
+        """The places of the scan ``key``, from the first: those found already, then more
+        (made by ``make()`` the first time)."""
+        got = self._scans.get(key)
+        if got is None:
+            got = self._scans[key] = ([], make())
+        buf, it = got
+        k = 0
+        while True:
+            if k < len(buf):
+                yield buf[k]
+                k += 1
+                continue
+            nxt = next(it, None)
+            if nxt is None:
+                return
+            buf.append(nxt)
+
 
 class Stream:
     """A label's candidates, produced lazily in preference order (nearest ring first), with the
@@ -172,6 +206,8 @@ class Stream:
         leader_fn: LeaderFn,
         along: bool,
         region: Callable[[Box4], bool] | None,
+        places: Places | None = None,
+        leader_kind: str = "",
     ) -> None:
         self.req, self.w, self.h = req, w, h
         self.obstacles, self.frame, self.all_keep = obstacles, frame, keep
@@ -180,7 +216,12 @@ class Stream:
         self.done = False
         self.tired = False  #: the repair found nothing more within its budget
         self._along: dict[int, bool] = {}
-        self._it = self._run()
+        base = getattr(obstacles, "base", None)
+        if places is not None and base is not None and leader_kind:
+            key = (req, w, h, (frame.x, frame.y, frame.right, frame.bottom), id(base), leader_kind)
+            self._it = self._replay(places.scan(key, self._raw), obstacles, base)
+        else:
+            self._it = self._run()
         self._clear: list[Cand] = []
 
     def _next(self) -> object:
@@ -285,6 +326,81 @@ class Stream:
                 # weighs (:meth:`along`): the test is dear, and most places are never weighed
                 check = leader is not None and self.along and d >= ALONG_FROM - 1.0
                 yield Cand(cx, cy, b, d, ax, ay, leader, cost, envelope(b, leader), 0, check)
+
+    def _raw(self) -> Iterator[Raw]:
+        """The scan's places before the layout's own limits (see :class:`Places`), in the order
+        of :meth:`_run`: its candidates inside the frame, with their leaders and own costs."""
+        req, w, h, leader_fn = self.req, self.w, self.h, self.leader_fn
+        seen: set[tuple[int, int]] = set()
+        own = {(a[0], a[1]) for a in req.anchors[: req.own]} if req.own else None
+        f = self.frame
+        fx0, fy0, fx1, fy1 = f.x, f.y, f.right, f.bottom
+        far_at = tuple(dict.fromkeys((a[0], a[1], 0.0, 0.0) for a in req.anchors))
+        far_req = replace(req, anchors=far_at[: req.own] if req.circled and req.own else far_at[:FAR_ANCHORS])
+        for k, (rings, far) in enumerate(((RINGS, False), (RINGS[6:], True), (FAR_RINGS, True))):
+            for cx, cy, d, ax, ay in candidates(far_req if far else req, w, h, rings, far):
+                key = (int(cx * 100), int(cy * 100))
+                if key in seen:
+                    continue
+                seen.add(key)
+                b = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
+                if b[0] < fx0 or b[1] < fy0 or b[2] > fx1 or b[3] > fy1:
+                    continue
+                leader = leader_fn(ax, ay, b, d)
+                cost = PER_MM * d if own is None or (ax, ay) in own else PER_MM * d + OTHER_ANCHOR
+                length = 0.0
+                if leader is not None:
+                    (p, q) = leader
+                    length = math.hypot(q[0] - p[0], q[1] - p[1])
+                    cost += LEADER + PER_LEADER_MM * length
+                    if length > MAX_LEADER:
+                        cost += LONG + LONG_PER_MM * (length - MAX_LEADER)
+                yield (k, cx, cy, b, d, ax, ay, leader, length, cost)
+
+    def _replay(self, raw: Iterator[Raw], obstacles: Obstacles, base: Obstacles) -> Iterator[Cand | None]:
+        """:meth:`_run`'s stream from the shared places: this layout's keep-outs, region and
+        strokes (``base``'s, whose answers are remembered across layouts, and ``obstacles``'
+        own) applied in :meth:`_run`'s order."""
+        region, fixed_leaders = self.region, self.fixed_leaders
+        own_clear = getattr(obstacles, "own_clear", None)
+        limits = (MAX_LEADER, MAX_LEADER, 1e9)
+        req, w, h = self.req, self.w, self.h
+        axs = [a[0] for a in req.anchors]
+        ays = [a[1] for a in req.anchors]
+        keeps: dict[int, list[Box4]] = {}
+        clear = base.clear
+        for k, cx, cy, b, d, ax, ay, leader, length, cost in raw:
+            keep = keeps.get(k)
+            if keep is None:
+                rings = (RINGS, RINGS[6:], FAR_RINGS)[k]
+                reach = rings[-1] + w + h + 1.0
+                x0, y0 = min(axs) - reach, min(ays) - reach
+                x1, y1 = max(axs) + reach, max(ays) + reach
+                keep = keeps[k] = [
+                    q for q in self.all_keep if q[0] < x1 and x0 < q[2] and q[1] < y1 and y0 < q[3]
+                ]
+            if any(b[0] < q[2] and q[0] < b[2] and b[1] < q[3] and q[1] < b[3] for q in keep):
+                continue
+            if region is not None and not region(b):
+                continue
+            dirty = not clear(b) or (own_clear is not None and not own_clear(b))
+            if dirty and len(self.dirty) >= KEEP_DIRTY:
+                yield None
+                continue
+            if leader is not None:
+                if length > limits[k]:
+                    continue
+                (p, q2) = leader
+                if any(seg_meets_box(p[0], p[1], q2[0], q2[1], q[0], q[1], q[2], q[3]) for q in keep):
+                    continue
+                if fixed_leaders:
+                    cost += CROSS * sum(1 for fl in fixed_leaders if cross(leader, fl))
+            if dirty:
+                self.dirty.append(Cand(cx, cy, b, d, ax, ay, leader, cost, envelope(b, leader), 1))
+                yield None
+                continue
+            check = leader is not None and self.along and d >= ALONG_FROM - 1.0
+            yield Cand(cx, cy, b, d, ax, ay, leader, cost, envelope(b, leader), 0, check)
 
     def at(self, cx: float, cy: float) -> Cand | None:
         """A clear candidate with its box centred at (cx, cy), led from the nearest of the label's
