@@ -123,10 +123,12 @@ def _notes_at(
     notes: tuple[str, ...], steps: tuple[Step, ...], sheet: Sheet, fp: FreePlacement, keep: tuple[Rect, ...]
 ) -> tuple[float, float]:
     """Where the notes go: under the table and scale bar, else in another corner of the frame,
-    the first place clear of the line work (else the one crossing the fewest strokes)."""
-    from drafting.render.scene import notes_size
+    the first place clear of the line work (else the one crossing the fewest strokes), never on
+    the centring marks' reach into the frame."""
+    from drafting.render.scene import centring_keep_out, notes_size
     from drafting.sheet.labels import Obstacles
 
+    keep = (*keep, *centring_keep_out(sheet))
     w, h = notes_size(notes)
     f = sheet.frame.inset(AREA_INSET)
     tb = fp.keep_out[0]

@@ -252,3 +252,25 @@ def test_a_label_with_no_room_near_is_led_in_from_further() -> None:
     assert lab.clear and lab.leader is not None
     x0, y0, w, h = lab.bbox
     assert x0 + w < 50.0 or x0 > 150.0 or y0 + h < 50.0 or y0 > 150.0
+
+
+@pytest.mark.parametrize(
+    ("size", "orientation"), [("A4", "landscape"), ("A4", "portrait"), ("A3", "landscape")]
+)
+def test_the_notes_keep_off_the_centring_marks(size: str, orientation: str) -> None:
+    """A plate's notes (the conditioning note of a configuration drawn at 1:2) stand inside the
+    frame and off the centring marks' reach into it, on sampled configurations."""
+    from drafting.render.scene import centring_keep_out
+
+    sheet = Sheet(size, orientation)
+    seen = 0
+    for seed in range(1, 9):
+        p = _plate(HASHISH_SHEBL.sample(random.Random(seed)), sheet)  # type: ignore[misc]
+        if not p.notes:
+            continue
+        seen += 1
+        w, h = notes_size(p.notes)
+        r = Rect(*p.notes_at, w, h)
+        assert sheet.frame.contains(r), (seed, r)
+        assert not any(r.intersects(k) for k in centring_keep_out(sheet)), (seed, r)
+    assert seen, "no sampled configuration had a note: the test tests nothing"

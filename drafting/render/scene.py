@@ -177,7 +177,7 @@ def _scale_bar_rect(plate: Plate) -> Rect | None:
     return Rect(r.x - 1.0, r.y - 1.0, r.w + 2.0, r.h + 2.0)
 
 
-def _centring_keep_out(sheet: Sheet) -> list[Rect]:
+def centring_keep_out(sheet: Sheet) -> list[Rect]:
     """The parts of the four centring marks that reach into the frame: no label may sit on them."""
     f = sheet.frame
     cx, cy = sheet.width / 2, sheet.height / 2
@@ -214,7 +214,7 @@ def layout_plate(plate: Plate, labels: bool = True) -> Placement:
         if req is not None:
             requests.append(req)
     auto = any(t.at == "auto" for t in plate.tables) or (plate.notes and plate.notes_at is None)
-    keep: list[Rect] = [title_block_rect(sheet), *_centring_keep_out(sheet)]
+    keep: list[Rect] = [title_block_rect(sheet), *centring_keep_out(sheet)]
     sb = _scale_bar_rect(plate)
     if sb is not None:
         keep.append(sb)
