@@ -255,14 +255,23 @@ def test_graphical_equals_analytic_at_the_defaults_at_1_to_1(name: str) -> None:
     agree(c, c.defaults)
 
 
+#: the constructions whose drawing is dearest (their sampled runs took 10-60 s at 60 examples):
+#: fewer examples, the same rule
+FEWER_EXAMPLES = {"development-cylinder": 20, "development-cone": 25, "cone-cylinder-intersection": 25}
+
+
 @pytest.mark.parametrize("name", NAMES)
-@settings(max_examples=60, deadline=None)
-@given(seed=st.integers(0, 2**32 - 1))
-def test_graphical_equals_analytic_on_sampled_configurations(name: str, seed: int) -> None:
+def test_graphical_equals_analytic_on_sampled_configurations(name: str) -> None:
     c = construction(name)
-    values = c.sample(random.Random(seed))  # type: ignore[misc]
-    c.validate(values)
-    agree(c, values)
+
+    @settings(max_examples=FEWER_EXAMPLES.get(name, 60), deadline=None)
+    @given(seed=st.integers(0, 2**32 - 1))
+    def check(seed: int) -> None:
+        values = c.sample(random.Random(seed))  # type: ignore[misc]
+        c.validate(values)
+        agree(c, values)
+
+    check()
 
 
 @pytest.mark.parametrize("name", NAMES)

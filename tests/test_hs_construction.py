@@ -242,7 +242,9 @@ def test_pencil_spread_shrinks_with_a_larger_drawing() -> None:
 # -- the plate adapts to any valid configuration ---------------------------------------------------
 
 
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
+# 12 examples: each lays out a plate short of issue 24's goals, which weighs several layouts
+# (drafting.sheet.detail_plan.with_details); tests/test_leaders.py draws more configurations
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
 @given(configurations())
 def test_plate_layout_adapts(g: Given) -> None:
     """Views apart, line work inside the drawing area, labels inside the frame and disjoint."""

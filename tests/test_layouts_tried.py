@@ -16,7 +16,8 @@ from hypothesis import strategies as st
 from drafting.render.scene import layout_plate
 from drafting.sheet import Rect, Sheet, TitleBlock
 from drafting.sheet import detail_plan as dp
-from drafting.sheet.labels import Layered, Obstacles, point_label
+from drafting.sheet.labels import Obstacles, point_label
+from drafting.sheet.layered import Layered
 from drafting.sheet.markers import place_together
 from drafting.sheet.placer import place
 from drafting.sheet.places import Places

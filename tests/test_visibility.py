@@ -377,3 +377,28 @@ def test_a_segment_wholly_over_the_face_is_decided_at_its_ends_by_a_line_of_the_
     drawn = d.step(1, "x").elements
     box = max(max(abs(e.shape.x - 200), abs(e.shape.y - 150)) for e in drawn if isinstance(e.shape, Point))
     assert box <= 80.0 + 1e-9  # no edge produced beyond the triangle
+
+
+def test_inside_many_is_inside_for_each_point() -> None:
+    """visibility.inside_many (numpy, all points and edges at once) answers as inside() point by
+    point: on random polygons, points on a vertex's level and on no-area polygons too."""
+    import random
+
+    from drafting.core.geometry import Point as P
+    from drafting.dg.visibility import inside, inside_many
+
+    rnd = random.Random(7)
+    for t in range(400):
+        n = rnd.randint(3, 30)
+        poly = [P(rnd.uniform(0, 10), rnd.choice([rnd.uniform(0, 10), 5.0]), "plan") for _ in range(n)]
+        if t % 9 == 0:
+            poly = [P(float(i), 2.0 * i, "plan") for i in range(n)]  # a face seen edge-on
+        pts = [
+            P(
+                rnd.choice([rnd.uniform(-1, 11), poly[0].x]),
+                rnd.choice([rnd.uniform(-1, 11), 5.0, poly[1].y]),
+                "plan",
+            )
+            for _ in range(25)
+        ]
+        assert inside_many(pts, poly) == [inside(p, poly) for p in pts], t

@@ -31,7 +31,7 @@ from drafting.core.geometry import Line, Point
 from drafting.core.record import record
 from drafting.dg.conics import curve_spans, french_curve
 from drafting.dg.developments import glue_tab, tab_outline
-from drafting.dg.visibility import has_area, inside
+from drafting.dg.visibility import has_area, inside, inside_many
 from drafting.tools.instruments import Drafter
 from drafting.tools.steps import LineClass
 
@@ -144,13 +144,17 @@ def glue(
     area = has_area(outline)
     # the outside angle at each vertex, between its two edges, on the side away from the net:
     # the angle from the next edge round to the previous one is inside if its bisector is (a look)
-    outside = []
+    turns, probes = [], []
     for i in range(n):
         prev, v, nxt = outline[i - 1], outline[i], outline[(i + 1) % n]
         turn = _turn(nxt, v, prev)
         h = math.radians(g.heading(v, nxt) + turn / 2)
-        probe = Point(v.x + 0.05 * math.cos(h), v.y - 0.05 * math.sin(h), v.view)
-        outside.append(360.0 - turn if inside(probe, outline, area) else turn)
+        turns.append(turn)
+        probes.append(Point(v.x + 0.05 * math.cos(h), v.y - 0.05 * math.sin(h), v.view))
+    outside = [
+        360.0 - turn if held else turn
+        for turn, held in zip(turns, inside_many(probes, outline, area), strict=True)
+    ]
     got: list[bool] = []
     for i in range(n):
         a, b = outline[i], outline[(i + 1) % n]
@@ -169,7 +173,7 @@ def glue(
         )
         corners = tab_outline(a, b, inner_pt, width_mm, ends[0], ends[1])
         narrow = abs(Line(a, b).side(corners[1])) < 0.3 * width_mm  # too narrow to glue: left out
-        if narrow or any(inside(p, outline, area) for p in _samples(corners)):
+        if narrow or any(inside_many(_samples(corners), outline, area)):
             got.append(False)
             continue
         glue_tab(d, a, b, inner_pt, width_mm, ends[0], ends[1])

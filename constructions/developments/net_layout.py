@@ -15,7 +15,7 @@ import math
 from collections.abc import Callable, Sequence
 
 from drafting.core.geometry import Point
-from drafting.dg.visibility import inside
+from drafting.dg.visibility import inside_many
 
 __all__ = ["choose", "circle_at", "placed_copy"]
 
@@ -105,9 +105,9 @@ def _clash(
     probes = _tab_probes(piece, hinge, room)
     small = _shrunk(piece, 0.05)
     for ob in obstacles:
-        if any(inside(q, ob) for q in probes):
+        if any(inside_many(probes, ob)):
             return True
-        if any(inside(v, small) for v in _shrunk(ob, 0.05)):
+        if any(inside_many(_shrunk(ob, 0.05), small)):
             return True
     return False
 

@@ -100,6 +100,30 @@ def inside(p: Point, polygon: Sequence[Point], area: bool | None = None) -> bool
     return has_area(polygon) if area is None else area
 
 
+def inside_many(points: Sequence[Point], polygon: Sequence[Point], area: bool | None = None) -> list[bool]:
+    """:func:`inside` of each point, at once (the same crossing numbers, computed for all the
+    points and edges together: the nets' glue tabs and faces ask thousands)."""
+    if not points:
+        return []
+    import numpy as np  # only here: a cold build that asks no net never imports numpy
+
+    ax = np.array([v.x for v in polygon])
+    ay = np.array([v.y for v in polygon])
+    bx, by = np.concatenate((ax[1:], ax[:1])), np.concatenate((ay[1:], ay[:1]))
+    px = np.array([p.x for p in points])[:, None]
+    py = np.array([p.y for p in points])[:, None]
+    spans = (ay > py) != (by > py)
+    den = np.where(spans, by - ay, 1.0)
+    x = ax + (py - ay) * (bx - ax) / den
+    odd = (np.count_nonzero(spans & (x > px), axis=1) % 2).astype(bool)
+    if not odd.any():
+        return [False] * len(points)
+    # an odd count somewhere: inside, unless the polygon has no area (asked only now)
+    if not (has_area(polygon) if area is None else area):
+        return [False] * len(points)
+    return [bool(v) for v in odd]
+
+
 def _crossing(line: Line, a: Point, b: Point) -> tuple[float, float] | None:
     """Where ``line`` crosses the segment ab: (its parameter on the line, the fraction along ab),
     or None when they are parallel or the edge is seen as a point."""

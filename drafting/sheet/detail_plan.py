@@ -293,7 +293,7 @@ def with_details(
     the layout without details, the details where that layout's labels fare worst
     (:func:`needs`), and fewer details, each by a quick search; the plate takes the one that
     fares best, details where they do as well. Every layout shares the view's line work and the
-    labels' scans over it (:class:`drafting.sheet.labels.Layered`,
+    labels' scans over it (:class:`drafting.sheet.layered.Layered`,
     :class:`drafting.sheet.places.Places`). ``obstacles`` are the view's line work and keep-outs
     without details (unused: the layouts build their own); ``marker_rect`` a step number's
     keep-out."""

@@ -141,11 +141,11 @@ def place_together(
 ) -> tuple[list[PlacedLabel], tuple[StepMarker, ...]]:
     """Labels and step numbers placed by one search (:func:`drafting.sheet.placer.place`) among
     the line work ``lines`` (and ``base``'s, when given: a view's line work shared by several
-    layouts, :class:`drafting.sheet.labels.Layered`), clear of ``keep_out``, inside ``frame``:
+    layouts, :class:`drafting.sheet.layered.Layered`), clear of ``keep_out``, inside ``frame``:
     (the labels, the step numbers). A step number with nowhere to stand
     (:attr:`StepMarker.anchors` empty) stays put and is kept clear of. ``resume`` (a quick
     search, resumed on demand), ``places``: as :func:`drafting.sheet.placer.place`'s."""
-    from drafting.sheet.labels import Layered
+    from drafting.sheet.layered import Layered
     from drafting.sheet.placer import place
 
     movable = [mk for mk in markers if mk.anchors]

@@ -105,7 +105,7 @@ def place(
     others, :func:`drafting.sheet.detail_plan.with_details`), and appends to it a function that
     goes on from there to the full search's placed labels;
     ``places``: the labels' scans shared with other layouts on the same line work
-    (:class:`drafting.sheet.places.Places`, with :class:`drafting.sheet.labels.Layered` obstacles).
+    (:class:`drafting.sheet.places.Places`, with :class:`drafting.sheet.layered.Layered` obstacles).
     """
     fixed = list(fixed)
     keep: list[Box4] = [(r.x, r.y, r.right, r.bottom) for r in obstacles.keep_out]

@@ -164,7 +164,7 @@ class Places:
     """The places of labels' scans shared by the layouts a plate tries (with details and without,
     :func:`drafting.sheet.detail_plan.with_details`): what does not depend on a layout (the
     candidates in order, inside the frame, their leaders and own costs, whether the shared line
-    work touches them, :class:`drafting.sheet.labels.Layered`'s base) is found once per label
+    work touches them, :class:`drafting.sheet.layered.Layered`'s base) is found once per label
     and replayed; each layout applies its own keep-outs, region and strokes
     (:meth:`Stream._replay`), so that its stream is the one it would scan alone."""
 
