@@ -135,8 +135,11 @@ def _notes_at(
     x = fp.table_at[0] + TABLE_W - w if fp.table_at[0] + TABLE_W / 2 > f.x + f.w / 2 else fp.table_at[0]
     under = fp.table_at[1] + TABLE_H + BAR_UNDER + NOTE_GAP
     above = fp.table_at[1] - NOTE_GAP - h
+    # under the table, else moved left past a centring mark's reach, else the other places
+    reach = max((k.right - k.x for k in centring_keep_out(sheet)), default=0.0)
     cands = [
         (x, under),
+        (x - reach - 0.5, under),
         (x, above),
         (f.right - w, f.y),
         (f.x, f.y),

@@ -258,55 +258,57 @@ def draft(
 def _cone_cuts(
     d: Drafter, frame: MongeFrame, S: Proj, foot: Proj, c2: Circle, ctx: tuple[Point, Line, Line, float]
 ) -> list[Proj]:
-    """Where the cone's generator from ``foot`` to S meets the cylinder: the plane through l and it
-    (trace T′foot′) cuts the cylinder's base circle in two points, whose generators meet it."""
-    T1, axis_plan, axis_elev, top = ctx
-    cone = (
-        d.line_through(S.plan, foot.plan, C.CONSTRUCTION, draw=False),
-        d.line_through(S.elev, foot.elev, draw=False),
-    )
-    cuts: list[Proj] = []
-    trace = d.line_through(T1, foot.plan, C.AUXILIARY)
-    if abs(trace.side(c2.center)) < c2.radius:  # a look: the plane cuts the cylinder
-        far = 4.0 * (g.distance(T1, c2.center) + c2.radius)
-        for at in (trace.at(-far), trace.at(far)):
-            root = d.intersect(trace, c2, nearest_to=at, cls=C.CONSTRUCTION)
-            Rp = Proj(root, frame.to_elev(d, root, frame.ground_elev))
-            cyl = (
-                d.parallel(axis_plan, Rp.plan, C.CONSTRUCTION, draw=False),
-                d.parallel(axis_elev, Rp.elev, C.CONSTRUCTION, draw=False),
-            )
-            Pc = _meet(d, frame, cone, cyl)
-            z = frame.ground_elev.side(Pc.elev)
-            if -1e-9 <= z <= min(top, frame.ground_elev.side(S.elev)) + 1e-9:
-                d.mark(Pc.plan, None, C.CONSTRUCTION)
-                d.mark(Pc.elev, None, C.CONSTRUCTION)
-                cuts.append(Pc)
-    return cuts
+    """Where the cone's generator from ``foot`` to S meets the cylinder (:func:`_cuts`)."""
+    return _cuts(d, frame, S, foot, c2, ctx, cone_from_foot=True)
 
 
 def _cyl_cuts(
     d: Drafter, frame: MongeFrame, S: Proj, foot: Proj, c1: Circle, ctx: tuple[Point, Line, Line, float]
 ) -> list[Proj]:
-    """Where the cylinder's generator from ``foot`` meets the cone: the plane through l and it
-    (trace T′foot′) cuts the cone's base circle in two points, whose generators meet it."""
+    """Where the cylinder's generator from ``foot`` meets the cone (:func:`_cuts`)."""
+    return _cuts(d, frame, S, foot, c1, ctx, cone_from_foot=False)
+
+
+def _cuts(
+    d: Drafter,
+    frame: MongeFrame,
+    S: Proj,
+    foot: Proj,
+    other_base: Circle,
+    ctx: tuple[Point, Line, Line, float],
+    *,
+    cone_from_foot: bool,
+) -> list[Proj]:
+    """Where the generator from ``foot`` (the cone's, to S, or the cylinder's, along its axis)
+    meets the other solid: the plane through l and it (trace T′foot′) cuts the other's base circle
+    in two points, whose generators meet it within both solids' heights."""
     T1, axis_plan, axis_elev, top = ctx
-    cyl = (
-        d.parallel(axis_plan, foot.plan, C.CONSTRUCTION, draw=False),
-        d.parallel(axis_elev, foot.elev, C.CONSTRUCTION, draw=False),
-    )
+
+    def cone_through(P: Proj) -> tuple[Line, Line]:
+        return (
+            d.line_through(S.plan, P.plan, C.CONSTRUCTION, draw=False),
+            d.line_through(S.elev, P.elev, draw=False),
+        )
+
+    def cyl_through(P: Proj) -> tuple[Line, Line]:
+        return (
+            d.parallel(axis_plan, P.plan, C.CONSTRUCTION, draw=False),
+            d.parallel(axis_elev, P.elev, C.CONSTRUCTION, draw=False),
+        )
+
+    own = cone_through(foot) if cone_from_foot else cyl_through(foot)
     cuts: list[Proj] = []
     trace = d.line_through(T1, foot.plan, C.AUXILIARY)
-    if abs(trace.side(c1.center)) < c1.radius:  # a look: the plane cuts the cone
-        far = 4.0 * (g.distance(T1, c1.center) + c1.radius)
+    if abs(trace.side(other_base.center)) < other_base.radius:  # a look: the plane cuts the other
+        far = 4.0 * (g.distance(T1, other_base.center) + other_base.radius)
         for at in (trace.at(-far), trace.at(far)):
-            root = d.intersect(trace, c1, nearest_to=at, cls=C.CONSTRUCTION)
-            Ap = Proj(root, frame.to_elev(d, root, frame.ground_elev))
-            cone = (
-                d.line_through(S.plan, Ap.plan, C.CONSTRUCTION, draw=False),
-                d.line_through(S.elev, Ap.elev, draw=False),
+            root = d.intersect(trace, other_base, nearest_to=at, cls=C.CONSTRUCTION)
+            R = Proj(root, frame.to_elev(d, root, frame.ground_elev))
+            Pc = (
+                _meet(d, frame, own, cyl_through(R))
+                if cone_from_foot
+                else _meet(d, frame, cone_through(R), own)
             )
-            Pc = _meet(d, frame, cone, cyl)
             z = frame.ground_elev.side(Pc.elev)
             if -1e-9 <= z <= min(top, frame.ground_elev.side(S.elev)) + 1e-9:
                 d.mark(Pc.plan, None, C.CONSTRUCTION)
