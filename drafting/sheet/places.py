@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator, Sequence
+from typing import Any
 
 from drafting.core.boxes import seg_meets_box, seg_near_box
 from drafting.core.record import record, replace
@@ -156,8 +157,9 @@ def envelope(box: Box4, leader: Seg | None) -> Box4:
 _END = object()
 
 #: A place of a label's scan before the layout's own limits: (pass, centre x, y, box, ring
-#: distance, anchor x, y, leader, its length, own cost but the fixed leaders' crossings)
-Raw = tuple[int, float, float, Box4, float, float, float, Seg | None, float, float]
+#: distance, anchor x, y, its distance's cost, and a list that keeps its leader, the leader's
+#: length and the own cost but the fixed leaders' crossings, once a layout has asked for them)
+Raw = tuple[int, float, float, Box4, float, float, float, float, list[Any]]
 
 
 class Places:
@@ -264,8 +266,8 @@ class Stream:
         """The scan's places before the layout's own limits (see :class:`Places`), in preference
         order: its candidates inside the frame (nearest ring first; the far passes from the
         element's distinct points, at most :data:`FAR_ANCHORS` of them, a step number's own
-        element's), with their leaders and own costs."""
-        req, w, h, leader_fn = self.req, self.w, self.h, self.leader_fn
+        element's); their leaders are found when a layout needs them (:meth:`_replay`)."""
+        req, w, h = self.req, self.w, self.h
         seen: set[tuple[int, int]] = set()
         own = {(a[0], a[1]) for a in req.anchors[: req.own]} if req.own else None
         f = self.frame
@@ -281,16 +283,8 @@ class Stream:
                 b = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
                 if b[0] < fx0 or b[1] < fy0 or b[2] > fx1 or b[3] > fy1:
                     continue
-                leader = leader_fn(ax, ay, b, d)
                 cost = PER_MM * d if own is None or (ax, ay) in own else PER_MM * d + OTHER_ANCHOR
-                length = 0.0
-                if leader is not None:
-                    (p, q) = leader
-                    length = math.hypot(q[0] - p[0], q[1] - p[1])
-                    cost += LEADER + PER_LEADER_MM * length
-                    if length > MAX_LEADER:
-                        cost += LONG + LONG_PER_MM * (length - MAX_LEADER)
-                yield (k, cx, cy, b, d, ax, ay, leader, length, cost)
+                yield (k, cx, cy, b, d, ax, ay, cost, [])
 
     def _replay(self, raw: Iterator[Raw], obstacles: Obstacles, base: Obstacles) -> Iterator[Cand | None]:
         """The stream: clear candidates, and ``None`` for each place looked at that touches line
@@ -305,7 +299,8 @@ class Stream:
         ays = [a[1] for a in req.anchors]
         keeps: dict[int, list[Box4]] = {}
         clear = base.clear
-        for k, cx, cy, b, d, ax, ay, leader, length, cost in raw:
+        leader_fn = self.leader_fn
+        for k, cx, cy, b, d, ax, ay, cost, lead in raw:
             keep = keeps.get(k)
             if keep is None:
                 rings = (RINGS, RINGS[6:], FAR_RINGS)[k]
@@ -323,6 +318,17 @@ class Stream:
             if dirty and len(self.dirty) >= KEEP_DIRTY:
                 yield None
                 continue
+            if not lead:  # the leader, found once for every layout that gets this far
+                leader = leader_fn(ax, ay, b, d)
+                length = 0.0
+                if leader is not None:
+                    (p, q) = leader
+                    length = math.hypot(q[0] - p[0], q[1] - p[1])
+                    cost += LEADER + PER_LEADER_MM * length
+                    if length > MAX_LEADER:
+                        cost += LONG + LONG_PER_MM * (length - MAX_LEADER)
+                lead.extend((leader, length, cost))
+            leader, length, cost = lead
             if leader is not None:
                 if length > limits[k]:
                     continue
