@@ -336,7 +336,15 @@ def with_details(
     if not first.plans:
         return result(None, lay(None))
     go_on: list[Callable[[], Got]] = []
-    got = lay(first, go_on)
+    # the first layout on its own (the common case ends here): the others share their scans
+    got = place_together(
+        first.requests,
+        first.markers,
+        [*view_lines, *(list(c) for c in first.lines)],
+        [*furniture, *first.keep_out],
+        frame_box,
+        resume=go_on,
+    )
     if meets_goals(got[0], got[1], first.plans, slack=EXPLORE_SLACK):
         return result(first, go_on[0]())
     # short of the goals: the layout without details, the details where its labels fare worst,

@@ -222,8 +222,10 @@ class Stream:
         if places is not None and base is not None and leader_kind:
             key = (req, w, h, (frame.x, frame.y, frame.right, frame.bottom), id(base), leader_kind)
             self._it = self._replay(places.scan(key, self._raw), obstacles, base)
+        elif base is None:
+            self._it = self._run()  # one layout on its own line work: the scan in one loop
         else:
-            self._it = self._replay(self._raw(), obstacles, base if base is not None else obstacles)
+            self._it = self._replay(self._raw(), obstacles, base)
         self._clear: list[Cand] = []
 
     def _next(self) -> object:
@@ -261,6 +263,78 @@ class Stream:
             if isinstance(c, Cand):
                 out.append(c)
         return out
+
+    def _run(self) -> Iterator[Cand | None]:
+        """Clear candidates, and ``None`` for each place looked at that touches line work: the
+        stream of one layout on its own line work in one loop. :meth:`_raw` and :meth:`_replay`
+        give the same stream in two halves, so that layouts can share the first
+        (tests/test_layouts_tried.py holds the two to the same labels); kept apart because the
+        one loop is a fifth cheaper for the plate that weighs no other layout (HS at A3: 53 ms
+        layout, as before the sharing, against 64-77 ms through the halves)."""
+        req, w, h = self.req, self.w, self.h
+        obstacles, region, leader_fn, fixed_leaders = (
+            self.obstacles,
+            self.region,
+            self.leader_fn,
+            self.fixed_leaders,
+        )
+        seen: set[tuple[int, int]] = set()
+        own = {(a[0], a[1]) for a in req.anchors[: req.own]} if req.own else None
+        f = self.frame
+        fx0, fy0, fx1, fy1 = f.x, f.y, f.right, f.bottom
+        axs = [a[0] for a in req.anchors]
+        ays = [a[1] for a in req.anchors]
+        # the far passes go out in sixteen directions from each distinct point of the element
+        # (the two sides of a line share their points)
+        # (at most FAR_ANCHORS of them, the first: a line's preferred fractions; a step number's
+        # own element's)
+        far_at = tuple(dict.fromkeys((a[0], a[1], 0.0, 0.0) for a in req.anchors))
+        far_req = replace(req, anchors=far_at[: req.own] if req.circled and req.own else far_at[:FAR_ANCHORS])
+        for rings, far, limit in (
+            (RINGS, False, MAX_LEADER),
+            (RINGS[6:], True, MAX_LEADER),
+            (FAR_RINGS, True, 1e9),
+        ):
+            reach = rings[-1] + w + h + 1.0  # only what this pass's candidates can meet
+            x0, y0, x1, y1 = min(axs) - reach, min(ays) - reach, max(axs) + reach, max(ays) + reach
+            keep = [k for k in self.all_keep if k[0] < x1 and x0 < k[2] and k[1] < y1 and y0 < k[3]]
+            for cx, cy, d, ax, ay in candidates(far_req if far else req, w, h, rings, far):
+                key = (int(cx * 100), int(cy * 100))
+                if key in seen:
+                    continue
+                seen.add(key)
+                b = (cx - w / 2, cy - h / 2, cx + w / 2, cy + h / 2)
+                if b[0] < fx0 or b[1] < fy0 or b[2] > fx1 or b[3] > fy1:
+                    continue
+                if any(b[0] < k[2] and k[0] < b[2] and b[1] < k[3] and k[1] < b[3] for k in keep):
+                    continue
+                if region is not None and not region(b):
+                    continue
+                dirty = obstacles.count(b, stop_at=1) > 0
+                if dirty and len(self.dirty) >= KEEP_DIRTY:
+                    yield None
+                    continue
+                leader = leader_fn(ax, ay, b, d)
+                cost = PER_MM * d if own is None or (ax, ay) in own else PER_MM * d + OTHER_ANCHOR
+                if leader is not None:
+                    (p, q) = leader
+                    length = math.hypot(q[0] - p[0], q[1] - p[1])
+                    if length > limit:
+                        continue
+                    if any(seg_meets_box(p[0], p[1], q[0], q[1], k[0], k[1], k[2], k[3]) for k in keep):
+                        continue
+                    cost += LEADER + PER_LEADER_MM * length
+                    if length > MAX_LEADER:
+                        cost += LONG + LONG_PER_MM * (length - MAX_LEADER)
+                    cost += CROSS * sum(1 for fl in fixed_leaders if cross(leader, fl))
+                if dirty:
+                    self.dirty.append(Cand(cx, cy, b, d, ax, ay, leader, cost, envelope(b, leader), 1))
+                    yield None
+                    continue
+                # whether a long leader runs along a line is asked only of the places the search
+                # weighs (:meth:`along`): the test is dear, and most places are never weighed
+                check = leader is not None and self.along and d >= ALONG_FROM - 1.0
+                yield Cand(cx, cy, b, d, ax, ay, leader, cost, envelope(b, leader), 0, check)
 
     def _raw(self) -> Iterator[Raw]:
         """The scan's places before the layout's own limits (see :class:`Places`), in preference
