@@ -52,7 +52,7 @@ KNOWN_LONG: dict[str, str] = {
     "cone-cylinder-intersection": "mean 15.1, longest 33.5 mm: O₁″ among the recall lines, 6a′, 6b′ in the plan's contours",
     "cone-section": "mean 9.4 mm: O″ (16.5) among the cone's generators, D′ (12)",
     "cylinders-intersection": "mean 8.5 mm: E‴ (18.5) in the profile view's lines",
-    "development-cone": "mean 12, longest 20.5 mm: θ − 180° and step 3 in the development's rays",
+    "development-cone": "mean 8.3 mm: step 3 (12.5) and O′ (10.5) among the plan's twelve generators",
     "prism-pyramid-intersection": "mean 9.4 mm: step 4 (19) and 3′ (15) among the pyramid's edges in the plan",
     "shadow": "mean 17.5, longest 26.5 mm: (5ₛ)′ among the shadow's rays (two leaders only)",
 }

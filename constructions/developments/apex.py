@@ -264,7 +264,7 @@ def draft(
         # carried in) to the seam's radius S1: θ − 180° (negative for a sector under 180°)
         past = d.lay_off(radii[0], Sd, (Se, A2e))
         d.segment(Sd, past, C.CONSTRUCTION)
-        d.read_angle(SECTOR_PAST, Sd, past, D[n], arc_mm=12.0, label="θ − 180°")
+        d.read_angle(SECTOR_PAST, Sd, past, D[n], arc_mm=8.0, label="θ − 180°")
     done.append(d.step(5, words[4].format(n=n)))
     out: dict[str, Any] = {k: v.value for k, v in readings(done).items()}
     if curved:
