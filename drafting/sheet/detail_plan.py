@@ -333,8 +333,8 @@ def with_details(
     # the details where points crowd, as many as find room (and fewer while one takes nothing),
     # by a quick search first
     first = plan_details(plate, elements, requests, view_lines, m_keep, MAX_DETAILS)
-    if not first.plans:
-        return result(None, lay(None))
+    if not first.plans:  # no crowd: one layout, on its own line work
+        return result(None, place_together(requests, markers, view_lines, furniture, frame_box))
     go_on: list[Callable[[], Got]] = []
     # the first layout on its own (the common case ends here): the others share their scans
     got = place_together(
