@@ -128,7 +128,8 @@ def _notes_at(
     from drafting.render.scene import centring_keep_out, notes_size
     from drafting.sheet.labels import Obstacles
 
-    keep = (*keep, *centring_keep_out(sheet))
+    marks = centring_keep_out(sheet)
+    keep = (*keep, *marks)
     w, h = notes_size(notes)
     f = sheet.frame.inset(AREA_INSET)
     tb = fp.keep_out[0]
@@ -136,7 +137,7 @@ def _notes_at(
     under = fp.table_at[1] + TABLE_H + BAR_UNDER + NOTE_GAP
     above = fp.table_at[1] - NOTE_GAP - h
     # under the table, else moved left past a centring mark's reach, else the other places
-    reach = max((k.right - k.x for k in centring_keep_out(sheet)), default=0.0)
+    reach = max((k.right - k.x for k in marks), default=0.0)
     cands = [
         (x, under),
         (x - reach - 0.5, under),

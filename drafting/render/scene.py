@@ -258,11 +258,9 @@ def layout_plate(plate: Plate, labels: bool = True) -> Placement:
         from drafting.sheet.detail_plan import with_details
 
         furniture = [*base_keep, *tables, *([notes] if notes is not None else [])]
-        got = with_details(
-            plate, elements, requests, view_lines, furniture, obstacles, frame_box, _marker_rect
+        details, markers, placed, keep = with_details(
+            plate, elements, requests, view_lines, furniture, frame_box, _marker_rect
         )
-        if got is not None:
-            details, markers, placed, keep = got
     if placed is None:
         if requests or markers:
             # the labels and the step numbers by one search: a step number stands where a label

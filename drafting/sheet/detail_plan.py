@@ -281,7 +281,6 @@ def with_details(
     requests: Sequence[LabelRequest],
     view_lines: Sequence[Sequence[tuple[float, float]]],
     furniture: Sequence[Rect],
-    obstacles: Obstacles,
     frame_box: Rect,
     marker_rect: Callable[[float, float], Rect],
 ) -> Laid:
@@ -292,11 +291,10 @@ def with_details(
     layout short of issue 24's goals (:func:`meets_goals`) is weighed (:func:`quality`) against
     the layout without details, the details where that layout's labels fare worst
     (:func:`needs`), and fewer details, each by a quick search; the plate takes the one that
-    fares best, details where they do as well. Every layout shares the view's line work and the
-    labels' scans over it (:class:`drafting.sheet.layered.Layered`,
-    :class:`drafting.sheet.places.Places`). ``obstacles`` are the view's line work and keep-outs
-    without details (unused: the layouts build their own); ``marker_rect`` a step number's
-    keep-out."""
+    fares best, details where they do as well. The first layout is searched on its own line work;
+    the layouts weighed after it share the view's line work and the labels' scans over it
+    (:class:`drafting.sheet.layered.Layered`, :class:`drafting.sheet.places.Places`).
+    ``marker_rect`` gives a step number's keep-out."""
     from drafting.sheet.markers import place_together
 
     markers = plate.step_numbers

@@ -153,6 +153,22 @@ def envelope(box: Box4, leader: Seg | None) -> Box4:
     return (x0 - g, y0 - g, x1 + g, y1 + g)
 
 
+#: the scan's passes: (rings, from the element's distinct points only, the longest leader)
+PASSES: tuple[tuple[tuple[float, ...], bool, float], ...] = (
+    (RINGS, False, MAX_LEADER),
+    (RINGS[6:], True, MAX_LEADER),
+    (FAR_RINGS, True, 1e9),
+)
+
+
+def led(cost: float, length: float) -> float:
+    """A place's own cost with its leader of ``length`` mm (and the dear part beyond MAX_LEADER)."""
+    cost += LEADER + PER_LEADER_MM * length
+    if length > MAX_LEADER:
+        cost += LONG + LONG_PER_MM * (length - MAX_LEADER)
+    return cost
+
+
 #: the end of a candidate stream
 _END = object()
 
@@ -264,6 +280,16 @@ class Stream:
                 out.append(c)
         return out
 
+    def _keep_near(self, rings: Sequence[float]) -> list[Box4]:
+        """The keep-outs a pass on ``rings`` can meet (its farthest candidate and its leader)."""
+        req, w, h = self.req, self.w, self.h
+        reach = rings[-1] + w + h + 1.0
+        x0 = min(a[0] for a in req.anchors) - reach
+        y0 = min(a[1] for a in req.anchors) - reach
+        x1 = max(a[0] for a in req.anchors) + reach
+        y1 = max(a[1] for a in req.anchors) + reach
+        return [k for k in self.all_keep if k[0] < x1 and x0 < k[2] and k[1] < y1 and y0 < k[3]]
+
     def _run(self) -> Iterator[Cand | None]:
         """Clear candidates, and ``None`` for each place looked at that touches line work: the
         stream of one layout on its own line work in one loop. :meth:`_raw` and :meth:`_replay`
@@ -282,22 +308,14 @@ class Stream:
         own = {(a[0], a[1]) for a in req.anchors[: req.own]} if req.own else None
         f = self.frame
         fx0, fy0, fx1, fy1 = f.x, f.y, f.right, f.bottom
-        axs = [a[0] for a in req.anchors]
-        ays = [a[1] for a in req.anchors]
         # the far passes go out in sixteen directions from each distinct point of the element
         # (the two sides of a line share their points)
         # (at most FAR_ANCHORS of them, the first: a line's preferred fractions; a step number's
         # own element's)
         far_at = tuple(dict.fromkeys((a[0], a[1], 0.0, 0.0) for a in req.anchors))
         far_req = replace(req, anchors=far_at[: req.own] if req.circled and req.own else far_at[:FAR_ANCHORS])
-        for rings, far, limit in (
-            (RINGS, False, MAX_LEADER),
-            (RINGS[6:], True, MAX_LEADER),
-            (FAR_RINGS, True, 1e9),
-        ):
-            reach = rings[-1] + w + h + 1.0  # only what this pass's candidates can meet
-            x0, y0, x1, y1 = min(axs) - reach, min(ays) - reach, max(axs) + reach, max(ays) + reach
-            keep = [k for k in self.all_keep if k[0] < x1 and x0 < k[2] and k[1] < y1 and y0 < k[3]]
+        for rings, far, limit in PASSES:
+            keep = self._keep_near(rings)
             for cx, cy, d, ax, ay in candidates(far_req if far else req, w, h, rings, far):
                 key = (int(cx * 100), int(cy * 100))
                 if key in seen:
@@ -323,9 +341,7 @@ class Stream:
                         continue
                     if any(seg_meets_box(p[0], p[1], q[0], q[1], k[0], k[1], k[2], k[3]) for k in keep):
                         continue
-                    cost += LEADER + PER_LEADER_MM * length
-                    if length > MAX_LEADER:
-                        cost += LONG + LONG_PER_MM * (length - MAX_LEADER)
+                    cost = led(cost, length)
                     cost += CROSS * sum(1 for fl in fixed_leaders if cross(leader, fl))
                 if dirty:
                     self.dirty.append(Cand(cx, cy, b, d, ax, ay, leader, cost, envelope(b, leader), 1))
@@ -348,7 +364,7 @@ class Stream:
         fx0, fy0, fx1, fy1 = f.x, f.y, f.right, f.bottom
         far_at = tuple(dict.fromkeys((a[0], a[1], 0.0, 0.0) for a in req.anchors))
         far_req = replace(req, anchors=far_at[: req.own] if req.circled and req.own else far_at[:FAR_ANCHORS])
-        for k, (rings, far) in enumerate(((RINGS, False), (RINGS[6:], True), (FAR_RINGS, True))):
+        for k, (rings, far, _) in enumerate(PASSES):
             for cx, cy, d, ax, ay in candidates(far_req if far else req, w, h, rings, far):
                 key = (int(cx * 100), int(cy * 100))
                 if key in seen:
@@ -367,23 +383,11 @@ class Stream:
         remembered) and, for :class:`drafting.sheet.layered.Layered` obstacles, their own."""
         region, fixed_leaders = self.region, self.fixed_leaders
         own_clear = getattr(obstacles, "own_clear", None)
-        limits = (MAX_LEADER, MAX_LEADER, 1e9)
-        req, w, h = self.req, self.w, self.h
-        axs = [a[0] for a in req.anchors]
-        ays = [a[1] for a in req.anchors]
-        keeps: dict[int, list[Box4]] = {}
+        keeps = [self._keep_near(rings) for rings, _, _ in PASSES]
         clear = base.clear
         leader_fn = self.leader_fn
         for k, cx, cy, b, d, ax, ay, cost, lead in raw:
-            keep = keeps.get(k)
-            if keep is None:
-                rings = (RINGS, RINGS[6:], FAR_RINGS)[k]
-                reach = rings[-1] + w + h + 1.0
-                x0, y0 = min(axs) - reach, min(ays) - reach
-                x1, y1 = max(axs) + reach, max(ays) + reach
-                keep = keeps[k] = [
-                    q for q in self.all_keep if q[0] < x1 and x0 < q[2] and q[1] < y1 and y0 < q[3]
-                ]
+            keep = keeps[k]
             if any(b[0] < q[2] and q[0] < b[2] and b[1] < q[3] and q[1] < b[3] for q in keep):
                 continue
             if region is not None and not region(b):
@@ -398,13 +402,11 @@ class Stream:
                 if leader is not None:
                     (p, q) = leader
                     length = math.hypot(q[0] - p[0], q[1] - p[1])
-                    cost += LEADER + PER_LEADER_MM * length
-                    if length > MAX_LEADER:
-                        cost += LONG + LONG_PER_MM * (length - MAX_LEADER)
+                    cost = led(cost, length)
                 lead.extend((leader, length, cost))
             leader, length, cost = lead
             if leader is not None:
-                if length > limits[k]:
+                if length > PASSES[k][2]:
                     continue
                 (p, q2) = leader
                 if any(seg_meets_box(p[0], p[1], q2[0], q2[1], q[0], q[1], q[2], q[3]) for q in keep):
@@ -456,7 +458,7 @@ class Stream:
                 return None
             if any(seg_meets_box(p[0], p[1], q[0], q[1], k[0], k[1], k[2], k[3]) for k in keep):
                 return None
-            cost += LEADER + PER_LEADER_MM * length
+            cost = led(cost, length)  # no more than MAX_LEADER here
             cost += CROSS * sum(1 for fl in self.fixed_leaders if cross(leader, fl))
         check = leader is not None and self.along and d >= ALONG_FROM - 1.0
         return Cand(cx, cy, b, d, ax, ay, leader, cost, envelope(b, leader), 0, check)
